@@ -1,0 +1,16 @@
+# Wraps the installed OMPL behind one imported target, arcnav::ompl.
+#  - OMPL >= 1.7 (and 2.x) export the imported target ompl::ompl.
+#  - OMPL 1.5.2 (Debian 12) sets OMPL_INCLUDE_DIRS / OMPL_LIBRARIES only.
+# Everything in this project links arcnav::ompl and never looks at the difference again.
+if(TARGET arcnav::ompl)
+    return()
+endif()
+find_package(ompl REQUIRED)
+add_library(arcnav::ompl INTERFACE IMPORTED GLOBAL)
+if(TARGET ompl::ompl)
+    target_link_libraries(arcnav::ompl INTERFACE ompl::ompl)
+else()
+    target_include_directories(arcnav::ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+    target_link_libraries(arcnav::ompl INTERFACE ${OMPL_LIBRARIES})
+endif()
+message(STATUS "OMPL ${OMPL_VERSION} found")

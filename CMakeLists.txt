@@ -13,6 +13,7 @@ option(ARCNAV_BUILD_WORLD "Build the OctoMap 3D-world library (src/arcnav)" ON)
 option(ARCNAV_BUILD_DEMOS "Build the demo applications (demos/)" ON)
 option(ARCNAV_BUILD_BENCHMARKS "Build the benchmark programs (benchmarks/)" ON)
 option(ARCNAV_BUILD_TESTS "Build the GoogleTest suites (tests/)" ON)
+set(ARCNAV_COMPONENTS ".*" CACHE STRING "Regular expression of the sub-folders of demos/, benchmarks/ and tests/ to build")
 set(ARCNAV_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address;undefined' or 'thread'")
 
 if(ARCNAV_SANITIZE)

@@ -3,7 +3,7 @@
 set -euo pipefail
 PACKAGES=(
     build-essential cmake ninja-build pkg-config
-    libompl-dev ompl-demos
+    libompl-dev ompl-demos libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev
     liboctomap-dev libdynamicedt3d-dev octomap-tools
     libfcl-dev libccd-dev libassimp-dev
     libeigen3-dev libsuitesparse-dev

@@ -38,6 +38,8 @@
 #define OMPL_GEOMETRIC_PLANNERS_BITSTAR2_BITSTAR2_
 
 #include <atomic>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -159,6 +161,9 @@ namespace ompl
             /** \brief Number of batches started so far. */
             std::size_t numBatches() const;
 
+            /** \brief Attach a problem definition; the search of an earlier problem is forgotten. */
+            void setProblemDefinition(const base::ProblemDefinitionPtr &pdef) override;
+
         private:
             using StatePtr = bitstar2::State *;
             using Direction = bitstar2::Direction;
@@ -166,37 +171,39 @@ namespace ompl
             // The steps of solve().
             bool ensureSetup();
             base::PlannerStatus ensureStartAndGoalStates(const base::PlannerTerminationCondition &ptc);
-            void addNewGoalStates(const base::PlannerTerminationCondition &ptc, unsigned int maxNew);
+            void addNewGoalStates(unsigned int maxNew);
             void iterate(const base::PlannerTerminationCondition &ptc);
             void startNewBatch(const base::PlannerTerminationCondition &ptc);
             void processEdge(const bitstar2::Edge &edge);
             void tryConnectTrees(StatePtr state, Direction direction);
             base::PlannerStatus reportStatus();
 
-            // Graph building.
-            StatePtr newState();
-            StatePtr addSample(const base::State *state);
+            // The graph.
+            void resetSearch();
+            StatePtr addState(const base::State *state);
+            void updateHeuristics(StatePtr state) const;
             void addRoot(StatePtr state, Direction direction);
             void connect(StatePtr parent, StatePtr child, Direction direction, const base::Cost &edgeCost);
+            bool updateDescendantCosts(StatePtr state, Direction direction);
             void expand(StatePtr state, Direction direction);
-            void neighbours(StatePtr state, std::vector<StatePtr> &out);
-            void updateDescendantCosts(StatePtr state, Direction direction);
-            void disconnectSubtree(StatePtr state, Direction direction);
+            void neighbours(StatePtr state, std::vector<StatePtr> &out) const;
+            void removeFromTree(StatePtr state, Direction direction);
             void prune();
             void updateRadius();
 
-            // Edges, always evaluated in the start-to-goal direction.
+            // Edges, always validated and costed in the start-to-goal direction.
             base::Cost edgeCostHeuristic(StatePtr parent, StatePtr child, Direction direction) const;
-            bool edgeValidAndCost(StatePtr parent, StatePtr child, Direction direction, base::Cost &cost);
-            base::Cost costToComeHeuristic(StatePtr state) const;
-            base::Cost costToGoHeuristic(StatePtr state) const;
-            base::Cost heuristicTo(StatePtr state, Direction direction) const;
+            base::Cost edgeCost(StatePtr parent, StatePtr child, Direction direction) const;
+            bool isEdgeValid(StatePtr parent, StatePtr child, Direction direction);
+            bool better(const base::Cost &a, const base::Cost &b) const
+            {
+                return opt_->isCostBetterThan(a, b);
+            }
 
-            // Solutions.
-            void addBridge(StatePtr forward, StatePtr reverse, const base::Cost &edgeCost);
-            void updateBestBridge();
+            // Solutions: a state in both trees is a solution of cost g_F + g_R.
+            void updateBestSolution();
             void publishSolution();
-            std::shared_ptr<PathGeometric> buildPath(StatePtr forward, StatePtr reverse) const;
+            std::vector<const base::State *> solutionStates(StatePtr meeting) const;
             void publishApproximateSolution();
 
             // Settings.
@@ -213,14 +220,14 @@ namespace ompl
             base::OptimizationObjectivePtr opt_;
             base::InformedSamplerPtr sampler_;
             RNG rng_;
-            bool setupForQuery_{false};
 
-            // Graph: every sample is one State that may be a vertex of either tree or of both.
+            // Graph: every sample is one State that may be a vertex of either tree, of both, or of neither.
             std::vector<std::unique_ptr<bitstar2::State>> states_;
             std::unique_ptr<NearestNeighbors<StatePtr>> samplesNN_;
             std::unique_ptr<NearestNeighbors<StatePtr>> treeNN_[2];
             std::vector<StatePtr> treeVertices_[2];
             std::vector<StatePtr> roots_[2];
+            std::vector<StatePtr> meetingStates_;
             std::size_t nextId_{0u};
             double radius_{0.0};
             unsigned int k_{0u};
@@ -228,18 +235,19 @@ namespace ompl
             // Search.
             bitstar2::EdgeQueue queue_;
             std::unordered_map<std::uint64_t, bool> checkedEdges_;
-            base::Cost bestCost_;
-            base::Cost prunedCost_;
-            base::Cost publishedCost_;
-            StatePtr bestBridge_[2]{nullptr, nullptr};
-            std::vector<bitstar2::Bridge> bridges_;
-            bool bridgesDirty_{false};
+            bool symmetricMotions_{true};
+            base::Cost bestCost_{std::numeric_limits<double>::infinity()};
+            base::Cost prunedCost_{std::numeric_limits<double>::infinity()};
+            base::Cost publishedCost_{std::numeric_limits<double>::infinity()};
+            StatePtr bestMeeting_{nullptr};
+            bool solutionsDirty_{false};
             bool newSolution_{false};
             StatePtr approximateState_{nullptr};
-            double approximateDistance_{0.0};
+            double approximateDistance_{std::numeric_limits<double>::infinity()};
+            mutable std::vector<StatePtr> scratch_;
 
-            // Progress, read from the benchmark's thread.
-            std::atomic<double> bestCostValue_;
+            // Progress, read from the benchmark's thread while solve() runs.
+            std::atomic<double> bestCostValue_{std::numeric_limits<double>::infinity()};
             std::atomic<std::size_t> iterations_{0u};
             std::atomic<std::size_t> batches_{0u};
             std::atomic<std::size_t> numVertices_[2];

@@ -1,0 +1,3 @@
+add_executable(arcnav_plan3d plan3d.cpp)
+target_link_libraries(arcnav_plan3d PRIVATE bitstar2::bitstar2)
+install(TARGETS arcnav_plan3d RUNTIME DESTINATION bin)

@@ -1,0 +1,201 @@
+// The planning demo: 2BIT* through a 3D world of boxes (a room with shelves, a table and a wall with a
+// doorway), printing the time to the first solution, the cost over time and the final path.
+//
+//   arcnav_plan3d [--time SECONDS] [--seed N] [--strategy nearest|random|mixed|adaptive] [--csv FILE]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <ompl/geometric/planners/bitstar2/BITstar2.h>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    struct Box
+    {
+        double lo[3];
+        double hi[3];
+        bool contains(const double *p, double margin) const
+        {
+            for (int i = 0; i < 3; ++i)
+                if (p[i] < lo[i] - margin || p[i] > hi[i] + margin)
+                    return false;
+            return true;
+        }
+    };
+
+    // A 10 m x 6 m x 3 m room: a wall at x = 5 with a doorway, a table, shelves and a pillar.
+    std::vector<Box> makeWorld()
+    {
+        return {
+            {{4.9, 0.0, 0.0}, {5.1, 2.5, 3.0}},  // wall, left of the doorway
+            {{4.9, 3.5, 0.0}, {5.1, 6.0, 3.0}},  // wall, right of the doorway
+            {{4.9, 2.5, 2.2}, {5.1, 3.5, 3.0}},  // lintel above the doorway
+            {{1.5, 1.5, 0.7}, {3.5, 4.5, 0.8}},  // table top
+            {{7.0, 0.0, 0.0}, {7.5, 4.0, 2.0}},  // shelf
+            {{8.0, 4.5, 0.0}, {8.6, 5.1, 3.0}},  // pillar
+        };
+    }
+
+    struct Options
+    {
+        double time = 2.0;
+        unsigned long seed = 0;
+        std::string strategy = "mixed";
+        std::string csv;
+    };
+
+    Options parse(int argc, char **argv)
+    {
+        Options options;
+        for (int i = 1; i < argc; ++i)
+        {
+            const std::string arg = argv[i];
+            auto value = [&]() -> std::string {
+                if (i + 1 >= argc)
+                    throw std::invalid_argument("option " + arg + " needs a value");
+                return argv[++i];
+            };
+            if (arg == "--time")
+                options.time = std::stod(value());
+            else if (arg == "--seed")
+                options.seed = std::stoul(value());
+            else if (arg == "--strategy")
+                options.strategy = value();
+            else if (arg == "--csv")
+                options.csv = value();
+            else if (arg == "--help" || arg == "-h")
+            {
+                std::cout << "usage: arcnav_plan3d [--time SECONDS] [--seed N] "
+                             "[--strategy nearest|random|mixed|adaptive] [--csv FILE]\n";
+                std::exit(0);
+            }
+            else
+                throw std::invalid_argument("unknown option '" + arg + "' (see --help)");
+        }
+        if (!(options.time > 0.0))
+            throw std::invalid_argument("--time must be positive");
+        return options;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    Options options;
+    try
+    {
+        options = parse(argc, argv);
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "arcnav_plan3d: " << e.what() << "\n";
+        return 2;
+    }
+    if (options.seed != 0)
+        ompl::RNG::setSeed(options.seed);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+
+    const std::vector<Box> world = makeWorld();
+    const double robotRadius = 0.2;
+    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+    ob::RealVectorBounds bounds(3);
+    bounds.setLow(0, 0.0), bounds.setHigh(0, 10.0);
+    bounds.setLow(1, 0.0), bounds.setHigh(1, 6.0);
+    bounds.setLow(2, 0.0), bounds.setHigh(2, 3.0);
+    space->setBounds(bounds);
+
+    og::SimpleSetup setup(space);
+    setup.setStateValidityChecker([&](const ob::State *state) {
+        const double *p = state->as<ob::RealVectorStateSpace::StateType>()->values;
+        for (const Box &box : world)
+            if (box.contains(p, robotRadius))
+                return false;
+        return true;
+    });
+    setup.getSpaceInformation()->setStateValidityCheckingResolution(0.005);
+
+    ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
+    start[0] = 0.5, start[1] = 3.0, start[2] = 0.3;  // under the table's far side
+    goal[0] = 9.5, goal[1] = 1.0, goal[2] = 2.5;     // high up behind the shelf
+    setup.setStartAndGoalStates(start, goal);
+    setup.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(setup.getSpaceInformation()));
+
+    auto planner = std::make_shared<og::BITstar2>(setup.getSpaceInformation());
+    try
+    {
+        planner->setConnectionStrategy(options.strategy);
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "arcnav_plan3d: --strategy: " << e.what() << "\n";
+        return 2;
+    }
+    setup.setPlanner(planner);
+    setup.setup();
+
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::pair<double, double>> progress;
+    setup.getProblemDefinition()->setIntermediateSolutionCallback(
+        [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost cost) {
+            const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            progress.emplace_back(t, cost.value());
+        });
+
+    std::printf("2BIT* (%s) in a 10 x 6 x 3 m room, %zu boxes, robot radius %.2f m, %.1f s budget\n",
+                options.strategy.c_str(), world.size(), robotRadius, options.time);
+    const ob::PlannerStatus status = setup.solve(options.time);
+    if (status != ob::PlannerStatus::EXACT_SOLUTION)
+    {
+        std::printf("no solution: %s\n", status.asString().c_str());
+        return 1;
+    }
+
+    std::printf("time to first solution: %.4f s (cost %.4f m; straight-line lower bound %.4f m)\n",
+                progress.front().first, progress.front().second, space->distance(start.get(), goal.get()));
+    std::printf("cost over time:\n");
+    for (const auto &[t, cost] : progress)
+        std::printf("  %8.4f s  %.4f m\n", t, cost);
+
+    auto &path = setup.getSolutionPath();
+    std::printf("final path (%zu states, cost %.4f m):\n", path.getStateCount(),
+                path.cost(setup.getOptimizationObjective()).value());
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    {
+        const double *p = path.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
+        std::printf("  %.3f %.3f %.3f\n", p[0], p[1], p[2]);
+    }
+    ompl::base::PlannerData data(setup.getSpaceInformation());
+    planner->getPlannerData(data);
+    for (const auto &[name, fn] : planner->getPlannerProgressProperties())
+        std::printf("%-32s %s\n", name.c_str(), fn().c_str());
+
+    if (!options.csv.empty())
+    {
+        std::ofstream out(options.csv);
+        if (!out)
+        {
+            std::cerr << "arcnav_plan3d: cannot write --csv " << options.csv << "\n";
+            return 2;
+        }
+        out << "x,y,z\n";
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            const double *p = path.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
+            out << p[0] << "," << p[1] << "," << p[2] << "\n";
+        }
+    }
+    return 0;
+}

@@ -1,0 +1,117 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+#ifndef OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_EDGEQUEUE_
+#define OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_EDGEQUEUE_
+
+#include <vector>
+
+#include "ompl/base/OptimizationObjective.h"
+
+#include "ompl/geometric/planners/bitstar2/datastructures/Direction.h"
+#include "ompl/geometric/planners/bitstar2/datastructures/State.h"
+
+namespace ompl
+{
+    namespace geometric
+    {
+        namespace bitstar2
+        {
+            /** \brief A candidate edge of one tree: \e parent is a vertex of the tree in \e direction,
+                \e child the state it would connect. The key is the lower bound on the cost of a solution
+                through the edge, g(parent) + c^(parent, child) + h^(child), at insertion time. */
+            struct Edge
+            {
+                State *parent;
+                State *child;
+                Direction direction;
+                base::Cost key;
+            };
+
+            /** \brief One priority queue for the edges of both trees, best key first. Both searches are
+                interleaved by their keys, so the tree whose best edge promises the cheaper solution is
+                expanded next. Keys can go stale when a parent is rewired; the planner re-evaluates an
+                edge when it is popped, so stale entries cost time, never correctness. */
+            class EdgeQueue
+            {
+            public:
+                /** \brief Order by the given objective. */
+                void setObjective(const base::OptimizationObjectivePtr &objective)
+                {
+                    objective_ = objective;
+                }
+
+                /** \brief Insert an edge. */
+                void push(const Edge &edge);
+
+                /** \brief The edge with the best key; the queue must not be empty. */
+                const Edge &top() const
+                {
+                    return heap_.front();
+                }
+
+                /** \brief Remove the edge with the best key. */
+                void pop();
+
+                /** \brief Whether the queue is empty. */
+                bool empty() const
+                {
+                    return heap_.empty();
+                }
+
+                /** \brief Number of queued edges. */
+                std::size_t size() const
+                {
+                    return heap_.size();
+                }
+
+                /** \brief Remove all edges and release their memory. */
+                void clear()
+                {
+                    std::vector<Edge>().swap(heap_);
+                }
+
+            private:
+                bool worse(const Edge &a, const Edge &b) const;
+
+                base::OptimizationObjectivePtr objective_;
+                std::vector<Edge> heap_;
+            };
+        }  // namespace bitstar2
+    }      // namespace geometric
+}  // namespace ompl
+
+#endif  // OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_EDGEQUEUE_

@@ -1,0 +1,967 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+#include "ompl/geometric/planners/bitstar2/BITstar2.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ompl/base/goals/GoalSampleableRegion.h"
+#include "ompl/base/objectives/PathLengthOptimizationObjective.h"
+#include "ompl/base/samplers/informed/RejectionInfSampler.h"
+#include "ompl/tools/config/SelfConfig.h"
+#include "ompl/util/Exception.h"
+#include "ompl/util/GeometricEquations.h"
+#include "ompl/util/String.h"
+
+#include "ompl/geometric/planners/bitstar2/datastructures/OmplCompat.h"
+
+namespace ompl
+{
+    namespace geometric
+    {
+        using bitstar2::Direction;
+        using bitstar2::Edge;
+        using bitstar2::index;
+        using bitstar2::opposite;
+
+        namespace
+        {
+            // Goal states taken from a goal region per batch: regions with many (or infinitely many) states
+            // are sampled over time, never in a loop that ignores the termination condition.
+            constexpr unsigned int INITIAL_GOAL_STATES = 10u;
+            constexpr unsigned int GOAL_STATES_PER_BATCH = 5u;
+        }  // namespace
+
+        BITstar2::BITstar2(const base::SpaceInformationPtr &si, const std::string &name) : base::Planner(si, name)
+        {
+            specs_.recognizedGoal = base::GOAL_SAMPLEABLE_REGION;
+            specs_.approximateSolutions = true;
+            specs_.optimizingPaths = true;
+            specs_.multithreaded = false;
+            specs_.directed = true;
+            specs_.canReportIntermediateSolutions = true;
+            numVertices_[0] = 0u;
+            numVertices_[1] = 0u;
+
+            declareParam<double>("rewire_factor", this, &BITstar2::setRewireFactor, &BITstar2::getRewireFactor,
+                                 "1.0:0.01:3.0");
+            declareParam<unsigned int>("samples_per_batch", this, &BITstar2::setSamplesPerBatch,
+                                       &BITstar2::getSamplesPerBatch, "1:1:1000000");
+            declareParam<bool>("use_k_nearest", this, &BITstar2::setUseKNearest, &BITstar2::getUseKNearest, "0,1");
+            declareParam<bool>("use_graph_pruning", this, &BITstar2::setUseGraphPruning,
+                               &BITstar2::getUseGraphPruning, "0,1");
+            declareParam<double>("prune_threshold_as_fractional_cost_change", this,
+                                 &BITstar2::setPruneThresholdFraction, &BITstar2::getPruneThresholdFraction,
+                                 "0.0:0.01:1.0");
+            declareParam<std::string>("connection_strategy", this, &BITstar2::setConnectionStrategy,
+                                      &BITstar2::getConnectionStrategy, "nearest,random,mixed,adaptive");
+            declareParam<double>("nearest_connection_probability", this, &BITstar2::setNearestConnectionProbability,
+                                 &BITstar2::getNearestConnectionProbability, "0.0:0.05:1.0");
+            declareParam<bool>("find_approximate_solutions", this, &BITstar2::setFindApproximateSolutions,
+                               &BITstar2::getFindApproximateSolutions, "0,1");
+            declareParam<bool>("stop_on_each_solution_improvement", this, &BITstar2::setStopOnEachSolutionImprovement,
+                               &BITstar2::getStopOnEachSolutionImprovement, "0,1");
+
+            // Every property reads an atomic: they are polled from the benchmark's thread during solve().
+            addPlannerProgressProperty("best cost DOUBLE", [this] { return ompl::toString(bestCostValue_.load()); });
+            addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
+            addPlannerProgressProperty("batches INTEGER", [this] { return std::to_string(batches_.load()); });
+            addPlannerProgressProperty("forward vertices INTEGER",
+                                       [this] { return std::to_string(numVertices_[0].load()); });
+            addPlannerProgressProperty("reverse vertices INTEGER",
+                                       [this] { return std::to_string(numVertices_[1].load()); });
+            addPlannerProgressProperty("state collision checks INTEGER",
+                                       [this] { return std::to_string(stateChecks_.load()); });
+            addPlannerProgressProperty("edge collision checks INTEGER",
+                                       [this] { return std::to_string(edgeChecks_.load()); });
+            addPlannerProgressProperty("connection attempts INTEGER",
+                                       [this] { return std::to_string(connectionAttempts_.load()); });
+            addPlannerProgressProperty("connection successes INTEGER",
+                                       [this] { return std::to_string(connectionSuccesses_.load()); });
+        }
+
+        BITstar2::~BITstar2() = default;
+
+        // ---------------------------------------------------------------------------------------------------
+        // Set-up and re-entrance.
+
+        void BITstar2::setup()
+        {
+            Planner::setup();
+            if (!pdef_)
+            {
+                OMPL_WARN("%s: setup() was called without a problem definition; it will run again in solve().",
+                          getName().c_str());
+                setup_ = false;
+                return;
+            }
+
+            if (pdef_->hasOptimizationObjective())
+                opt_ = pdef_->getOptimizationObjective();
+            else
+            {
+                OMPL_INFORM("%s: No optimization objective specified. Defaulting to optimizing path length.",
+                            getName().c_str());
+                opt_ = std::make_shared<base::PathLengthOptimizationObjective>(si_);
+                pdef_->setOptimizationObjective(opt_);
+            }
+            queue_.setObjective(opt_);
+            symmetricMotions_ = si_->getStateSpace()->hasSymmetricInterpolate();
+
+            // Informed sampling where the objective offers it, rejection sampling of the informed set otherwise.
+            const unsigned int maxCalls = std::numeric_limits<unsigned int>::max();
+            try
+            {
+                sampler_ = opt_->allocInformedStateSampler(pdef_, maxCalls);
+            }
+            catch (const ompl::Exception &e)
+            {
+                OMPL_INFORM("%s: no direct informed sampler for this problem (%s); using rejection sampling.",
+                            getName().c_str(), e.what());
+                sampler_ = std::make_shared<base::RejectionInfSampler>(pdef_, maxCalls);
+            }
+
+            auto distance = [this](const StatePtr &a, const StatePtr &b) { return si_->distance(a->raw(), b->raw()); };
+            samplesNN_.reset(tools::SelfConfig::getDefaultNearestNeighbors<StatePtr>(this));
+            samplesNN_->setDistanceFunction(distance);
+            for (auto &nn : treeNN_)
+            {
+                nn.reset(tools::SelfConfig::getDefaultNearestNeighbors<StatePtr>(this));
+                nn->setDistanceFunction(distance);
+            }
+            resetSearch();
+        }
+
+        void BITstar2::setProblemDefinition(const base::ProblemDefinitionPtr &pdef)
+        {
+            Planner::setProblemDefinition(pdef);
+            resetSearch();
+            setup_ = false;
+        }
+
+        void BITstar2::clear()
+        {
+            Planner::clear();
+            resetSearch();
+            strategy_.reset();
+            setup_ = false;
+        }
+
+        void BITstar2::clearQuery()
+        {
+            // Samples of an informed set belong to one query: forgetting the query forgets the graph.
+            Planner::clearQuery();
+            resetSearch();
+        }
+
+        void BITstar2::resetSearch()
+        {
+            queue_.clear();
+            for (auto d : {Direction::FORWARD, Direction::REVERSE})
+            {
+                if (treeNN_[index(d)])
+                    treeNN_[index(d)]->clear();
+                treeVertices_[index(d)].clear();
+                roots_[index(d)].clear();
+                numVertices_[index(d)] = 0u;
+            }
+            if (samplesNN_)
+                samplesNN_->clear();
+            meetingStates_.clear();
+            states_.clear();
+            std::unordered_map<std::uint64_t, bool>().swap(checkedEdges_);
+            nextId_ = 0u;
+            radius_ = 0.0;
+            k_ = 0u;
+            const base::Cost infinite{std::numeric_limits<double>::infinity()};
+            bestCost_ = opt_ ? opt_->infiniteCost() : infinite;
+            prunedCost_ = bestCost_;
+            publishedCost_ = bestCost_;
+            bestMeeting_ = nullptr;
+            solutionsDirty_ = false;
+            newSolution_ = false;
+            approximateState_ = nullptr;
+            approximateDistance_ = std::numeric_limits<double>::infinity();
+            bestCostValue_ = bestCost_.value();
+            iterations_ = 0u;
+            batches_ = 0u;
+            stateChecks_ = 0u;
+            edgeChecks_ = 0u;
+            connectionAttempts_ = 0u;
+            connectionSuccesses_ = 0u;
+        }
+
+        bool BITstar2::ensureSetup()
+        {
+            if (!pdef_)
+            {
+                OMPL_ERROR("%s: no problem definition was set.", getName().c_str());
+                return false;
+            }
+            if (!setup_)
+                setup();
+            return setup_;
+        }
+
+        // ---------------------------------------------------------------------------------------------------
+        // solve() and its steps.
+
+        base::PlannerStatus BITstar2::solve(const base::PlannerTerminationCondition &ptc)
+        {
+            if (!ensureSetup())
+                return base::PlannerStatus::ABORT;
+            checkValidity();
+            if (dynamic_cast<base::GoalSampleableRegion *>(pdef_->getGoal().get()) == nullptr)
+            {
+                OMPL_ERROR("%s: the goal must be a GoalSampleableRegion (the reverse tree grows from goal states).",
+                           getName().c_str());
+                return base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+            }
+
+            const base::PlannerStatus inputStatus = ensureStartAndGoalStates(ptc);
+            if (inputStatus != base::PlannerStatus::UNKNOWN)
+                return inputStatus;
+
+            OMPL_INFORM("%s: starting planning with %u states (%u forward and %u reverse vertices).",
+                        getName().c_str(), static_cast<unsigned int>(states_.size()),
+                        static_cast<unsigned int>(numVertices_[0].load()),
+                        static_cast<unsigned int>(numVertices_[1].load()));
+
+            newSolution_ = false;
+            while (!ptc && !(stopOnImprovement_ && newSolution_))
+            {
+                if (bestMeeting_ != nullptr && opt_->isSatisfied(bestCost_))
+                    break;
+                iterate(ptc);
+            }
+            return reportStatus();
+        }
+
+        base::PlannerStatus BITstar2::ensureStartAndGoalStates(const base::PlannerTerminationCondition &ptc)
+        {
+            bool newStarts = false;
+            while (const base::State *start = pis_.nextStart())
+            {
+                addRoot(addState(start), Direction::FORWARD);
+                newStarts = true;
+            }
+            if (roots_[index(Direction::FORWARD)].empty())
+            {
+                OMPL_ERROR("%s: there are no valid start states.", getName().c_str());
+                return base::PlannerStatus::INVALID_START;
+            }
+
+            if (roots_[index(Direction::REVERSE)].empty())
+            {
+                // Wait (within the termination condition) for the first goal state, then take what is ready.
+                if (const base::State *goal = pis_.nextGoal(ptc))
+                    addRoot(addState(goal), Direction::REVERSE);
+                addNewGoalStates(INITIAL_GOAL_STATES - 1u);
+            }
+            if (roots_[index(Direction::REVERSE)].empty())
+            {
+                OMPL_ERROR("%s: there are no valid goal states (none could be sampled, or all were invalid).",
+                           getName().c_str());
+                return base::PlannerStatus::INVALID_GOAL;
+            }
+
+            if (newStarts)
+                for (const auto &state : states_)
+                    updateHeuristics(state.get());
+            return base::PlannerStatus::UNKNOWN;
+        }
+
+        void BITstar2::addNewGoalStates(unsigned int maxNew)
+        {
+            for (unsigned int i = 0u; i < maxNew && pis_.haveMoreGoalStates(); ++i)
+            {
+                const base::State *goal = pis_.nextGoal();
+                if (goal == nullptr)
+                    break;
+                StatePtr state = addState(goal);
+                // A goal state that cannot be on a better solution is not worth a root.
+                if (bestMeeting_ != nullptr && !better(opt_->combineCosts(state->costToComeHeuristic,
+                                                                          state->costToGoHeuristic),
+                                                       bestCost_))
+                {
+                    samplesNN_->remove(state);
+                    states_.pop_back();
+                    continue;
+                }
+                addRoot(state, Direction::REVERSE);
+            }
+        }
+
+        void BITstar2::iterate(const base::PlannerTerminationCondition &ptc)
+        {
+            ++iterations_;
+            if (queue_.empty() || !better(queue_.top().key, bestCost_))
+            {
+                startNewBatch(ptc);
+                return;
+            }
+            const Edge edge = queue_.top();
+            queue_.pop();
+            processEdge(edge);
+            if (solutionsDirty_)
+                updateBestSolution();
+        }
+
+        void BITstar2::startNewBatch(const base::PlannerTerminationCondition &ptc)
+        {
+            ++batches_;
+            queue_.clear();
+            if (batches_ > 1u)
+                addNewGoalStates(GOAL_STATES_PER_BATCH);
+
+            // Prune when the solution improved enough since the last prune.
+            if (usePruning_ && bestMeeting_ != nullptr)
+            {
+                const bool firstPrune = !opt_->isFinite(prunedCost_);
+                const double change = firstPrune ? 1.0 :
+                                                   std::abs(prunedCost_.value() - bestCost_.value()) /
+                                                       std::max(std::abs(prunedCost_.value()), 1e-12);
+                if (firstPrune || change > pruneFraction_)
+                    prune();
+            }
+
+            // New samples from the informed set of the current solution (the whole space without one).
+            base::State *sample = si_->allocState();
+            for (unsigned int i = 0u; i < samplesPerBatch_ && !ptc; ++i)
+            {
+                if (!sampler_->sampleUniform(sample, bestCost_))
+                    continue;
+                ++stateChecks_;
+                if (si_->isValid(sample))
+                    addState(sample);
+            }
+            si_->freeState(sample);
+
+            updateRadius();
+            for (auto d : {Direction::FORWARD, Direction::REVERSE})
+            {
+                // Expanding a vertex may add vertices: iterate over a copy of the current list.
+                scratch_ = treeVertices_[index(d)];
+                const std::vector<StatePtr> vertices = scratch_;
+                for (StatePtr vertex : vertices)
+                    expand(vertex, d);
+            }
+        }
+
+        void BITstar2::processEdge(const Edge &edge)
+        {
+            StatePtr parent = edge.parent;
+            StatePtr child = edge.child;
+            const Direction d = edge.direction;
+            const bitstar2::TreeVertex &parentVertex = parent->vertex(d);
+            const bitstar2::TreeVertex &childVertex = child->vertex(d);
+            if (!parentVertex.inTree || childVertex.isRoot || childVertex.parent == parent)
+                return;
+
+            // Lazy: first the heuristic, then the true cost, the collision check only if the edge still helps.
+            const base::Cost costToGoHeuristic = d == Direction::FORWARD ? child->costToGoHeuristic :
+                                                                           child->costToComeHeuristic;
+            const base::Cost newCostHeuristic =
+                opt_->combineCosts(parentVertex.cost, edgeCostHeuristic(parent, child, d));
+            if (!better(opt_->combineCosts(newCostHeuristic, costToGoHeuristic), bestCost_))
+                return;
+            if (childVertex.inTree && !better(newCostHeuristic, childVertex.cost))
+                return;
+
+            const base::Cost cost = edgeCost(parent, child, d);
+            const base::Cost newCost = opt_->combineCosts(parentVertex.cost, cost);
+            if (!better(opt_->combineCosts(newCost, costToGoHeuristic), bestCost_))
+                return;
+            if (childVertex.inTree && !better(newCost, childVertex.cost))
+                return;
+            if (!isEdgeValid(parent, child, d))
+                return;
+
+            const bool wasInTree = childVertex.inTree;
+            connect(parent, child, d, cost);
+            expand(child, d);
+            if (!wasInTree)
+                tryConnectTrees(child, d);
+        }
+
+        void BITstar2::tryConnectTrees(StatePtr state, Direction direction)
+        {
+            const Direction other = opposite(direction);
+            const auto &otherVertices = treeVertices_[index(other)];
+            if (otherVertices.empty() || state->inTree(other))
+                return;
+
+            const auto target = strategy_.choose(rng_);
+            StatePtr goal = target == bitstar2::ConnectionStrategy::Target::NEAREST ?
+                                treeNN_[index(other)]->nearest(state) :
+                                otherVertices[rng_.uniformInt(0, static_cast<int>(otherVertices.size()) - 1)];
+            const bitstar2::TreeVertex &goalVertex = goal->vertex(direction);
+            if (goal == state || goalVertex.isRoot)
+                return;
+
+            // The connection makes `goal` a vertex of this tree, so the solution through it costs
+            // g(state) + c(state, goal) + g_other(goal). Skip attempts that cannot improve anything.
+            const base::Cost &stateCost = state->vertex(direction).cost;
+            const base::Cost &otherCost = goal->vertex(other).cost;
+            const base::Cost viaHeuristic = opt_->combineCosts(stateCost, edgeCostHeuristic(state, goal, direction));
+            if (!better(opt_->combineCosts(viaHeuristic, otherCost), bestCost_))
+                return;
+            if (goalVertex.inTree && !better(viaHeuristic, goalVertex.cost))
+                return;
+
+            ++connectionAttempts_;
+            const base::Cost cost = edgeCost(state, goal, direction);
+            const base::Cost via = opt_->combineCosts(stateCost, cost);
+            const bool success = better(opt_->combineCosts(via, otherCost), bestCost_) &&
+                                 (!goalVertex.inTree || better(via, goalVertex.cost)) &&
+                                 isEdgeValid(state, goal, direction);
+            strategy_.report(target, success);
+            if (!success)
+                return;
+            ++connectionSuccesses_;
+            connect(state, goal, direction, cost);
+            updateBestSolution();
+            expand(goal, direction);
+        }
+
+        base::PlannerStatus BITstar2::reportStatus()
+        {
+            if (solutionsDirty_)
+                updateBestSolution();
+            if (bestMeeting_ != nullptr)
+            {
+                // Solutions are published when found; re-publish if the user emptied the problem's solutions.
+                if (!pdef_->hasExactSolution())
+                {
+                    publishedCost_ = opt_->infiniteCost();
+                    publishSolution();
+                }
+                OMPL_INFORM("%s: solution of cost %.6f; %u batches, %u iterations, %u forward and %u reverse "
+                            "vertices, %u samples, %u edge checks.",
+                            getName().c_str(), publishedCost_.value(), static_cast<unsigned int>(batches_.load()),
+                            static_cast<unsigned int>(iterations_.load()),
+                            static_cast<unsigned int>(numVertices_[0].load()),
+                            static_cast<unsigned int>(numVertices_[1].load()),
+                            static_cast<unsigned int>(states_.size()), static_cast<unsigned int>(edgeChecks_.load()));
+                return base::PlannerStatus::EXACT_SOLUTION;
+            }
+            if (findApproximate_ && approximateState_ != nullptr)
+            {
+                publishApproximateSolution();
+                OMPL_INFORM("%s: no exact solution; approximate solution %.6f from the goal.", getName().c_str(),
+                            approximateDistance_);
+                return base::PlannerStatus::APPROXIMATE_SOLUTION;
+            }
+            OMPL_INFORM("%s: no solution found (%u batches, %u samples, %u edge checks).", getName().c_str(),
+                        static_cast<unsigned int>(batches_.load()), static_cast<unsigned int>(states_.size()),
+                        static_cast<unsigned int>(edgeChecks_.load()));
+            return base::PlannerStatus::TIMEOUT;
+        }
+
+        // ---------------------------------------------------------------------------------------------------
+        // The graph.
+
+        BITstar2::StatePtr BITstar2::addState(const base::State *state)
+        {
+            states_.push_back(std::make_unique<bitstar2::State>(si_, nextId_++));
+            StatePtr added = states_.back().get();
+            si_->copyState(added->raw(), state);
+            updateHeuristics(added);
+            samplesNN_->add(added);
+            return added;
+        }
+
+        void BITstar2::updateHeuristics(StatePtr state) const
+        {
+            base::Cost toCome = opt_->infiniteCost();
+            for (StatePtr start : roots_[index(Direction::FORWARD)])
+                toCome = opt_->betterCost(toCome, opt_->motionCostHeuristic(start->raw(), state->raw()));
+            if (roots_[index(Direction::FORWARD)].empty())
+                toCome = opt_->identityCost();
+            state->costToComeHeuristic = toCome;
+            state->costToGoHeuristic = opt_->costToGo(state->raw(), pdef_->getGoal().get());
+        }
+
+        void BITstar2::addRoot(StatePtr state, Direction direction)
+        {
+            bitstar2::TreeVertex &vertex = state->vertex(direction);
+            vertex.inTree = true;
+            vertex.isRoot = true;
+            vertex.parent = nullptr;
+            vertex.cost = opt_->identityCost();
+            vertex.edgeCost = opt_->identityCost();
+            vertex.listIndex = treeVertices_[index(direction)].size();
+            treeVertices_[index(direction)].push_back(state);
+            treeNN_[index(direction)]->add(state);
+            roots_[index(direction)].push_back(state);
+            ++numVertices_[index(direction)];
+            if (direction == Direction::FORWARD && findApproximate_)
+            {
+                double distance = std::numeric_limits<double>::infinity();
+                pdef_->getGoal()->isSatisfied(state->raw(), &distance);
+                if (distance < approximateDistance_)
+                {
+                    approximateDistance_ = distance;
+                    approximateState_ = state;
+                }
+            }
+            if (state->inTree(opposite(direction)) && !state->isMeeting)
+            {
+                state->isMeeting = true;
+                meetingStates_.push_back(state);
+                solutionsDirty_ = true;
+            }
+        }
+
+        void BITstar2::connect(StatePtr parent, StatePtr child, Direction direction, const base::Cost &edgeCost)
+        {
+            bitstar2::TreeVertex &vertex = child->vertex(direction);
+            if (vertex.inTree)
+            {
+                auto &siblings = vertex.parent->vertex(direction).children;
+                siblings.erase(std::find(siblings.begin(), siblings.end(), child));
+            }
+            else
+            {
+                vertex.inTree = true;
+                vertex.listIndex = treeVertices_[index(direction)].size();
+                treeVertices_[index(direction)].push_back(child);
+                treeNN_[index(direction)]->add(child);
+                ++numVertices_[index(direction)];
+                if (child->inTree(opposite(direction)) && !child->isMeeting)
+                {
+                    child->isMeeting = true;
+                    meetingStates_.push_back(child);
+                }
+            }
+            vertex.parent = parent;
+            vertex.edgeCost = edgeCost;
+            vertex.cost = opt_->combineCosts(parent->vertex(direction).cost, edgeCost);
+            parent->vertex(direction).children.push_back(child);
+
+            const bool meetingChanged = updateDescendantCosts(child, direction);
+            solutionsDirty_ = solutionsDirty_ || meetingChanged || child->isMeeting;
+
+            if (direction == Direction::FORWARD && findApproximate_)
+            {
+                double distance = std::numeric_limits<double>::infinity();
+                pdef_->getGoal()->isSatisfied(child->raw(), &distance);
+                if (distance < approximateDistance_)
+                {
+                    approximateDistance_ = distance;
+                    approximateState_ = child;
+                }
+            }
+        }
+
+        bool BITstar2::updateDescendantCosts(StatePtr state, Direction direction)
+        {
+            // Iterative depth-first walk: trees can be deep.
+            bool meetingChanged = false;
+            std::vector<StatePtr> stack(state->vertex(direction).children);
+            while (!stack.empty())
+            {
+                StatePtr current = stack.back();
+                stack.pop_back();
+                bitstar2::TreeVertex &vertex = current->vertex(direction);
+                vertex.cost = opt_->combineCosts(vertex.parent->vertex(direction).cost, vertex.edgeCost);
+                meetingChanged = meetingChanged || current->isMeeting;
+                stack.insert(stack.end(), vertex.children.begin(), vertex.children.end());
+            }
+            return meetingChanged;
+        }
+
+        void BITstar2::expand(StatePtr state, Direction direction)
+        {
+            const bitstar2::TreeVertex &vertex = state->vertex(direction);
+            std::vector<StatePtr> near;
+            neighbours(state, near);
+            for (StatePtr candidate : near)
+            {
+                if (candidate == state || candidate == vertex.parent)
+                    continue;
+                const bitstar2::TreeVertex &candidateVertex = candidate->vertex(direction);
+                if (candidateVertex.isRoot || candidateVertex.parent == state)
+                    continue;
+                const base::Cost costToGo = direction == Direction::FORWARD ? candidate->costToGoHeuristic :
+                                                                              candidate->costToComeHeuristic;
+                const base::Cost via = opt_->combineCosts(vertex.cost, edgeCostHeuristic(state, candidate, direction));
+                const base::Cost key = opt_->combineCosts(via, costToGo);
+                if (!better(key, bestCost_))
+                    continue;
+                if (candidateVertex.inTree && !better(via, candidateVertex.cost))
+                    continue;
+                queue_.push(Edge{state, candidate, direction, key});
+            }
+        }
+
+        void BITstar2::neighbours(StatePtr state, std::vector<StatePtr> &out) const
+        {
+            out.clear();
+            if (useKNearest_)
+                samplesNN_->nearestK(state, k_ + 1u, out);
+            else
+                samplesNN_->nearestR(state, radius_, out);
+        }
+
+        void BITstar2::updateRadius()
+        {
+            const auto n = static_cast<double>(si_->getStateDimension());
+            const auto q = static_cast<double>(std::max<std::size_t>(states_.size(), 2u));
+            // The constants of the random geometric graph that make BIT* a.s.a.o. (Gammell et al., 2020).
+            const double kRgg = std::exp(1.0) * (1.0 + 1.0 / n);
+            k_ = static_cast<unsigned int>(std::ceil(rewireFactor_ * kRgg * std::log(q)));
+            const double measure = sampler_->getInformedMeasure(bestCost_);
+            const double rRgg = 2.0 * std::pow((1.0 + 1.0 / n) * (measure / unitNBallMeasure(si_->getStateDimension())),
+                                               1.0 / n);
+            radius_ = rewireFactor_ * rRgg * std::pow(std::log(q) / q, 1.0 / n);
+        }
+
+        void BITstar2::removeFromTree(StatePtr state, Direction direction)
+        {
+            // Removes the state and its subtree from the tree; the states stay in the graph as samples.
+            std::vector<StatePtr> stack{state};
+            bitstar2::TreeVertex &top = state->vertex(direction);
+            if (top.parent != nullptr)
+            {
+                auto &siblings = top.parent->vertex(direction).children;
+                siblings.erase(std::find(siblings.begin(), siblings.end(), state));
+            }
+            auto &list = treeVertices_[index(direction)];
+            while (!stack.empty())
+            {
+                StatePtr current = stack.back();
+                stack.pop_back();
+                bitstar2::TreeVertex &vertex = current->vertex(direction);
+                stack.insert(stack.end(), vertex.children.begin(), vertex.children.end());
+                // O(1) removal from the vertex list.
+                StatePtr last = list.back();
+                list[vertex.listIndex] = last;
+                last->vertex(direction).listIndex = vertex.listIndex;
+                list.pop_back();
+                --numVertices_[index(direction)];
+                vertex = bitstar2::TreeVertex();
+                current->isMeeting = false;
+            }
+        }
+
+        void BITstar2::prune()
+        {
+            prunedCost_ = bestCost_;
+
+            // States on the best solution are never pruned (their heuristic may exceed its cost by rounding).
+            std::vector<bool> keep(nextId_, false);
+            for (StatePtr s = bestMeeting_; s != nullptr; s = s->vertex(Direction::FORWARD).parent)
+                keep[s->id()] = true;
+            for (StatePtr s = bestMeeting_; s != nullptr; s = s->vertex(Direction::REVERSE).parent)
+                keep[s->id()] = true;
+
+            std::vector<bool> remove(nextId_, false);
+            std::size_t numRemoved = 0u;
+            for (const auto &state : states_)
+            {
+                StatePtr s = state.get();
+                if (keep[s->id()] || s->vertex(Direction::FORWARD).isRoot || s->vertex(Direction::REVERSE).isRoot)
+                    continue;
+                const base::Cost bound = opt_->combineCosts(s->costToComeHeuristic, s->costToGoHeuristic);
+                if (better(bestCost_, bound))
+                {
+                    remove[s->id()] = true;
+                    ++numRemoved;
+                }
+            }
+            if (numRemoved == 0u)
+                return;
+
+            for (const auto &state : states_)
+                for (auto d : {Direction::FORWARD, Direction::REVERSE})
+                    if (remove[state->id()] && state->inTree(d))
+                        removeFromTree(state.get(), d);
+
+            // Rebuild the lists and nearest-neighbour structures from the survivors (one pass each).
+            std::vector<std::unique_ptr<bitstar2::State>> survivors;
+            survivors.reserve(states_.size() - numRemoved);
+            for (auto &state : states_)
+                if (!remove[state->id()])
+                    survivors.push_back(std::move(state));
+            states_ = std::move(survivors);
+
+            std::vector<StatePtr> all;
+            all.reserve(states_.size());
+            for (const auto &state : states_)
+                all.push_back(state.get());
+            samplesNN_->clear();
+            samplesNN_->add(all);
+            meetingStates_.clear();
+            for (auto d : {Direction::FORWARD, Direction::REVERSE})
+            {
+                treeNN_[index(d)]->clear();
+                treeNN_[index(d)]->add(treeVertices_[index(d)]);
+            }
+            for (StatePtr s : treeVertices_[index(Direction::FORWARD)])
+            {
+                s->isMeeting = s->inTree(Direction::REVERSE);
+                if (s->isMeeting)
+                    meetingStates_.push_back(s);
+            }
+            if (approximateState_ != nullptr && remove[approximateState_->id()])
+                approximateState_ = nullptr;
+            OMPL_DEBUG("%s: pruned %u states, %u remain.", getName().c_str(), static_cast<unsigned int>(numRemoved),
+                       static_cast<unsigned int>(states_.size()));
+        }
+
+        // ---------------------------------------------------------------------------------------------------
+        // Edges. In the reverse tree the motion runs from the child to its parent (towards the goal).
+
+        base::Cost BITstar2::edgeCostHeuristic(StatePtr parent, StatePtr child, Direction direction) const
+        {
+            return direction == Direction::FORWARD ? opt_->motionCostHeuristic(parent->raw(), child->raw()) :
+                                                     opt_->motionCostHeuristic(child->raw(), parent->raw());
+        }
+
+        base::Cost BITstar2::edgeCost(StatePtr parent, StatePtr child, Direction direction) const
+        {
+            return direction == Direction::FORWARD ? opt_->motionCost(parent->raw(), child->raw()) :
+                                                     opt_->motionCost(child->raw(), parent->raw());
+        }
+
+        bool BITstar2::isEdgeValid(StatePtr parent, StatePtr child, Direction direction)
+        {
+            StatePtr from = direction == Direction::FORWARD ? parent : child;
+            StatePtr to = direction == Direction::FORWARD ? child : parent;
+            std::uint64_t a = from->id();
+            std::uint64_t b = to->id();
+            if (symmetricMotions_ && b < a)
+                std::swap(a, b);
+            const std::uint64_t key = (a << 32u) ^ b;
+            auto found = checkedEdges_.find(key);
+            if (found != checkedEdges_.end())
+                return found->second;
+            ++edgeChecks_;
+            const bool valid = si_->checkMotion(from->raw(), to->raw());
+            checkedEdges_.emplace(key, valid);
+            return valid;
+        }
+
+        // ---------------------------------------------------------------------------------------------------
+        // Solutions.
+
+        void BITstar2::updateBestSolution()
+        {
+            solutionsDirty_ = false;
+            StatePtr best = bestMeeting_;
+            base::Cost bestCost = bestCost_;
+            if (best != nullptr)
+                bestCost = opt_->combineCosts(best->vertex(Direction::FORWARD).cost,
+                                              best->vertex(Direction::REVERSE).cost);
+            for (StatePtr s : meetingStates_)
+            {
+                const base::Cost cost =
+                    opt_->combineCosts(s->vertex(Direction::FORWARD).cost, s->vertex(Direction::REVERSE).cost);
+                if (best == nullptr || better(cost, bestCost))
+                {
+                    best = s;
+                    bestCost = cost;
+                }
+            }
+            if (best == nullptr || (best == bestMeeting_ && !better(bestCost, bestCost_)))
+                return;
+            if (!better(bestCost, bestCost_))
+                return;
+            bestMeeting_ = best;
+            bestCost_ = bestCost;
+            newSolution_ = true;
+            publishSolution();
+        }
+
+        std::vector<const base::State *> BITstar2::solutionStates(StatePtr meeting) const
+        {
+            std::vector<const base::State *> states;
+            if (meeting == nullptr)
+                return states;
+            for (StatePtr s = meeting; s != nullptr; s = s->vertex(Direction::FORWARD).parent)
+                states.push_back(s->raw());
+            std::reverse(states.begin(), states.end());
+            for (StatePtr s = meeting->vertex(Direction::REVERSE).parent; s != nullptr;
+                 s = s->vertex(Direction::REVERSE).parent)
+                states.push_back(s->raw());
+            return states;
+        }
+
+        void BITstar2::publishSolution()
+        {
+            const std::vector<const base::State *> states = solutionStates(bestMeeting_);
+            auto path = bitstar2::compat::makePath(si_, states);
+            const base::Cost cost = path->cost(opt_);
+            if (opt_->isFinite(publishedCost_) && !better(cost, publishedCost_))
+                return;
+            publishedCost_ = cost;
+            bestCostValue_ = cost.value();
+            bitstar2::compat::addSolution(pdef_, path, opt_, cost, getName(), false, 0.0);
+            if (const auto &callback = pdef_->getIntermediateSolutionCallback())
+                callback(this, states, cost);
+        }
+
+        void BITstar2::publishApproximateSolution()
+        {
+            std::vector<const base::State *> states;
+            for (StatePtr s = approximateState_; s != nullptr; s = s->vertex(Direction::FORWARD).parent)
+                states.push_back(s->raw());
+            std::reverse(states.begin(), states.end());
+            auto path = bitstar2::compat::makePath(si_, states);
+            bitstar2::compat::addSolution(pdef_, path, opt_, path->cost(opt_), getName(), true, approximateDistance_);
+        }
+
+        void BITstar2::getPlannerData(base::PlannerData &data) const
+        {
+            Planner::getPlannerData(data);
+            for (StatePtr root : roots_[index(Direction::FORWARD)])
+                data.addStartVertex(base::PlannerDataVertex(root->raw(), 1));
+            for (StatePtr root : roots_[index(Direction::REVERSE)])
+                data.addGoalVertex(base::PlannerDataVertex(root->raw(), 2));
+            for (auto d : {Direction::FORWARD, Direction::REVERSE})
+            {
+                const int tag = d == Direction::FORWARD ? 1 : 2;
+                for (StatePtr s : treeVertices_[index(d)])
+                {
+                    const bitstar2::TreeVertex &vertex = s->vertex(d);
+                    if (vertex.parent == nullptr)
+                        continue;
+                    // Edges in the start-to-goal direction: forward parent -> child, reverse child -> parent.
+                    base::PlannerDataVertex parent(vertex.parent->raw(), tag);
+                    base::PlannerDataVertex child(s->raw(), tag);
+                    if (d == Direction::FORWARD)
+                        data.addEdge(parent, child, base::PlannerDataEdge(), vertex.edgeCost);
+                    else
+                        data.addEdge(child, parent, base::PlannerDataEdge(), vertex.edgeCost);
+                }
+            }
+            data.properties["best cost DOUBLE"] = ompl::toString(bestCostValue_.load());
+        }
+
+        base::Cost BITstar2::bestCost() const
+        {
+            return base::Cost(bestCostValue_.load());
+        }
+
+        // ---------------------------------------------------------------------------------------------------
+        // Parameters.
+
+        void BITstar2::setRewireFactor(double rewireFactor)
+        {
+            rewireFactor_ = rewireFactor;
+        }
+        double BITstar2::getRewireFactor() const
+        {
+            return rewireFactor_;
+        }
+        void BITstar2::setSamplesPerBatch(unsigned int samples)
+        {
+            samplesPerBatch_ = std::max(samples, 1u);
+        }
+        unsigned int BITstar2::getSamplesPerBatch() const
+        {
+            return samplesPerBatch_;
+        }
+        void BITstar2::setUseKNearest(bool useKNearest)
+        {
+            useKNearest_ = useKNearest;
+        }
+        bool BITstar2::getUseKNearest() const
+        {
+            return useKNearest_;
+        }
+        void BITstar2::setUseGraphPruning(bool prune)
+        {
+            usePruning_ = prune;
+        }
+        bool BITstar2::getUseGraphPruning() const
+        {
+            return usePruning_;
+        }
+        void BITstar2::setPruneThresholdFraction(double fractionalChange)
+        {
+            if (fractionalChange < 0.0 || fractionalChange > 1.0)
+                throw Exception(getName(), "prune_threshold_as_fractional_cost_change must be in [0, 1]");
+            pruneFraction_ = fractionalChange;
+        }
+        double BITstar2::getPruneThresholdFraction() const
+        {
+            return pruneFraction_;
+        }
+        void BITstar2::setConnectionStrategy(const std::string &strategy)
+        {
+            strategy_.setMode(strategy);
+        }
+        std::string BITstar2::getConnectionStrategy() const
+        {
+            return strategy_.modeName();
+        }
+        void BITstar2::setNearestConnectionProbability(double probability)
+        {
+            strategy_.setProbability(probability);
+        }
+        double BITstar2::getNearestConnectionProbability() const
+        {
+            return strategy_.probability();
+        }
+        void BITstar2::setFindApproximateSolutions(bool findApproximate)
+        {
+            findApproximate_ = findApproximate;
+        }
+        bool BITstar2::getFindApproximateSolutions() const
+        {
+            return findApproximate_;
+        }
+        void BITstar2::setStopOnEachSolutionImprovement(bool stop)
+        {
+            stopOnImprovement_ = stop;
+        }
+        bool BITstar2::getStopOnEachSolutionImprovement() const
+        {
+            return stopOnImprovement_;
+        }
+        std::size_t BITstar2::numIterations() const
+        {
+            return iterations_.load();
+        }
+        std::size_t BITstar2::numBatches() const
+        {
+            return batches_.load();
+        }
+    }  // namespace geometric
+}  // namespace ompl

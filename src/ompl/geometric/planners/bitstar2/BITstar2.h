@@ -244,7 +244,6 @@ namespace ompl
             bool newSolution_{false};
             StatePtr approximateState_{nullptr};
             double approximateDistance_{std::numeric_limits<double>::infinity()};
-            mutable std::vector<StatePtr> scratch_;
 
             // Progress, read from the benchmark's thread while solve() runs.
             std::atomic<double> bestCostValue_{std::numeric_limits<double>::infinity()};

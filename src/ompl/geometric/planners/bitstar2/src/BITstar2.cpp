@@ -372,14 +372,13 @@ namespace ompl
             si_->freeState(sample);
 
             updateRadius();
+            // Queue the edges of every vertex (to old and new samples alike; edges that cannot improve a
+            // vertex are filtered when queued, edges already checked are answered by the cache). A vertex
+            // list does not change while its tree is expanded, and the loop honours the termination
+            // condition: an interrupted batch only misses edges that the next batch queues again.
             for (auto d : {Direction::FORWARD, Direction::REVERSE})
-            {
-                // Expanding a vertex may add vertices: iterate over a copy of the current list.
-                scratch_ = treeVertices_[index(d)];
-                const std::vector<StatePtr> vertices = scratch_;
-                for (StatePtr vertex : vertices)
-                    expand(vertex, d);
-            }
+                for (std::size_t i = 0u; i < treeVertices_[index(d)].size() && !ptc; ++i)
+                    expand(treeVertices_[index(d)][i], d);
         }
 
         void BITstar2::processEdge(const Edge &edge)

@@ -1,0 +1,262 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+
+#include "arcnav/world/Body.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include "arcnav/Error.h"
+
+namespace arcnav
+{
+    namespace
+    {
+        double parseNumber(const std::string &text, const std::string &what, const std::string &field)
+        {
+            try
+            {
+                std::size_t used = 0;
+                double v = std::stod(text, &used);
+                if (used != text.size() || !std::isfinite(v))
+                    throw std::invalid_argument(text);
+                return v;
+            }
+            catch (const std::exception &)
+            {
+                throw Error(what, field, "expected a number, got '" + text + "'");
+            }
+        }
+
+        std::vector<std::string> split(const std::string &text, char sep)
+        {
+            std::vector<std::string> out;
+            std::stringstream ss(text);
+            std::string item;
+            while (std::getline(ss, item, sep))
+                out.push_back(item);
+            return out;
+        }
+    }  // namespace
+
+    std::vector<Sphere> coverBoxWithSpheres(const Eigen::Vector3d &min, const Eigen::Vector3d &max, double cell)
+    {
+        const Eigen::Vector3d size = max - min;
+        Eigen::Vector3i n;
+        for (int i = 0; i < 3; ++i)
+            n[i] = std::max(1, static_cast<int>(std::ceil(size[i] / cell - 1e-9)));
+        const Eigen::Vector3d step = size.cwiseQuotient(n.cast<double>());
+        // The sphere through a cell's corners contains the cell; a hair more guards rounding.
+        const double radius = 0.5 * step.norm() * (1.0 + 1e-9) + 1e-12;
+        std::vector<Sphere> spheres;
+        for (int i = 0; i < n.x(); ++i)
+            for (int j = 0; j < n.y(); ++j)
+                for (int k = 0; k < n.z(); ++k)
+                {
+                    Sphere s;
+                    s.centre = min + step.cwiseProduct(Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5));
+                    s.radius = radius;
+                    spheres.push_back(s);
+                }
+        return spheres;
+    }
+
+    Body Body::point()
+    {
+        Body b;
+        b.kind_ = Kind::Point;
+        b.spheres_ = {Sphere{}};
+        b.finish();
+        return b;
+    }
+
+    Body Body::sphere(double radius, const Eigen::Vector3d &centre)
+    {
+        if (!(radius > 0.0) || !std::isfinite(radius))
+            throw Error("body", "sphere radius", "expected a positive number of metres");
+        Body b;
+        b.kind_ = Kind::Sphere;
+        b.spheres_ = {Sphere{centre, radius}};
+        b.finish();
+        return b;
+    }
+
+    Body Body::sphereSet(std::vector<Sphere> spheres)
+    {
+        if (spheres.empty())
+            throw Error("body", "spheres", "expected at least one sphere");
+        for (const auto &s : spheres)
+            if (!(s.radius >= 0.0) || !std::isfinite(s.radius) || !s.centre.allFinite())
+                throw Error("body", "sphere radius", "expected finite centres and radii >= 0 m");
+        Body b;
+        b.kind_ = Kind::SphereSet;
+        b.spheres_ = std::move(spheres);
+        b.finish();
+        return b;
+    }
+
+    Body Body::box(const Eigen::Vector3d &size, const Eigen::Vector3d &centre)
+    {
+        if (!(size.minCoeff() > 0.0) || !size.allFinite())
+            throw Error("body", "box size", "expected three positive edge lengths in metres");
+        Body b;
+        b.kind_ = Kind::Box;
+        b.boxSize_ = size;
+        b.boxCentre_ = centre;
+        b.spheres_ = coverBoxWithSpheres(centre - 0.5 * size, centre + 0.5 * size, 0.5 * size.minCoeff());
+        b.finish();
+        return b;
+    }
+
+    Body Body::mesh(TriangleMesh mesh)
+    {
+        if (mesh.triangles.empty() || mesh.vertices.empty())
+            throw Error("body", "mesh", "expected at least one triangle");
+        for (const auto &t : mesh.triangles)
+            for (int i = 0; i < 3; ++i)
+                if (t[i] < 0 || t[i] >= static_cast<int>(mesh.vertices.size()))
+                    throw Error("body", "mesh triangle index", "expected indices below the vertex count");
+        Body b;
+        b.kind_ = Kind::Mesh;
+        Eigen::AlignedBox3d box;
+        for (const auto &v : mesh.vertices)
+            box.extend(v);
+        b.mesh_ = std::make_shared<const TriangleMesh>(std::move(mesh));
+        const Eigen::Vector3d size = box.sizes().cwiseMax(Eigen::Vector3d::Constant(1e-6));
+        b.spheres_ = coverBoxWithSpheres(box.min(), box.min() + size, std::max(0.5 * size.minCoeff(), size.maxCoeff() / 8));
+        b.finish();
+        return b;
+    }
+
+    Body Body::meshFromFile(const std::string &path, double scale)
+    {
+        if (!(scale > 0.0) || !std::isfinite(scale))
+            throw Error(path, "scale", "expected a positive mesh scale");
+        if (!std::ifstream(path).good())
+            throw Error(path, "file", "cannot open the mesh file (missing or unreadable)");
+        Assimp::Importer importer;
+        const aiScene *scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                                           aiProcess_PreTransformVertices);
+        if (scene == nullptr)
+            throw Error(path, "mesh", std::string("expected a mesh assimp can read (.dae, .stl, .obj, .ply): ") +
+                                          importer.GetErrorString());
+        TriangleMesh mesh;
+        for (unsigned int m = 0; m < scene->mNumMeshes; ++m)
+        {
+            const aiMesh *am = scene->mMeshes[m];
+            const int offset = static_cast<int>(mesh.vertices.size());
+            for (unsigned int v = 0; v < am->mNumVertices; ++v)
+                mesh.vertices.emplace_back(scale * am->mVertices[v].x, scale * am->mVertices[v].y,
+                                           scale * am->mVertices[v].z);
+            for (unsigned int f = 0; f < am->mNumFaces; ++f)
+            {
+                const aiFace &face = am->mFaces[f];
+                if (face.mNumIndices == 3)
+                    mesh.triangles.emplace_back(offset + face.mIndices[0], offset + face.mIndices[1],
+                                                offset + face.mIndices[2]);
+            }
+        }
+        if (mesh.triangles.empty())
+            throw Error(path, "mesh", "expected at least one triangle in the file");
+        return Body::mesh(std::move(mesh));
+    }
+
+    Body Body::parse(const std::string &description, const std::string &what)
+    {
+        const auto colon = description.find(':');
+        const std::string kind = description.substr(0, colon);
+        const std::string rest = colon == std::string::npos ? "" : description.substr(colon + 1);
+        try
+        {
+            if (kind == "point" && rest.empty())
+                return point();
+            if (kind == "sphere")
+                return sphere(parseNumber(rest, what, "sphere radius"));
+            if (kind == "box")
+            {
+                const auto parts = split(rest, ',');
+                if (parts.size() != 3)
+                    throw Error(what, "box", "expected box:SX,SY,SZ (three edge lengths in metres)");
+                return box({parseNumber(parts[0], what, "box size x"), parseNumber(parts[1], what, "box size y"),
+                            parseNumber(parts[2], what, "box size z")});
+            }
+            if (kind == "spheres")
+            {
+                std::vector<Sphere> spheres;
+                for (const auto &item : split(rest, ';'))
+                {
+                    const auto p = split(item, ',');
+                    if (p.size() != 4)
+                        throw Error(what, "spheres", "expected spheres:x,y,z,r;x,y,z,r;... (metres)");
+                    spheres.push_back({{parseNumber(p[0], what, "sphere x"), parseNumber(p[1], what, "sphere y"),
+                                        parseNumber(p[2], what, "sphere z")},
+                                       parseNumber(p[3], what, "sphere radius")});
+                }
+                return sphereSet(std::move(spheres));
+            }
+            if (kind == "mesh" && !rest.empty())
+            {
+                // mesh:PATH or mesh:PATH:SCALE (the last field is a scale when it parses as a number)
+                const auto last = rest.rfind(':');
+                if (last != std::string::npos)
+                {
+                    const std::string tail = rest.substr(last + 1);
+                    char *end = nullptr;
+                    const double s = std::strtod(tail.c_str(), &end);
+                    if (!tail.empty() && end != nullptr && *end == '\0')
+                        return meshFromFile(rest.substr(0, last), s);
+                }
+                return meshFromFile(rest);
+            }
+        }
+        catch (const Error &e)
+        {
+            if (e.input() == "body" && what != "body")
+                throw Error(what, e.field(), std::string(e.what()).substr(e.input().size() + e.field().size() + 4));
+            throw;
+        }
+        throw Error(what, "kind", "expected point, sphere:R, spheres:x,y,z,r;..., box:SX,SY,SZ or mesh:PATH[:SCALE], got '" +
+                                      description + "'");
+    }
+
+    void Body::finish()
+    {
+        localBounds_.setEmpty();
+        boundingRadius_ = 0.0;
+        for (const auto &s : spheres_)
+        {
+            localBounds_.extend(s.centre - Eigen::Vector3d::Constant(s.radius));
+            localBounds_.extend(s.centre + Eigen::Vector3d::Constant(s.radius));
+            boundingRadius_ = std::max(boundingRadius_, s.centre.norm() + s.radius);
+        }
+    }
+
+    std::string Body::describe() const
+    {
+        std::ostringstream os;
+        switch (kind_)
+        {
+            case Kind::Point:
+                os << "point";
+                break;
+            case Kind::Sphere:
+                os << "sphere r=" << spheres_[0].radius << " m";
+                break;
+            case Kind::SphereSet:
+                os << spheres_.size() << " spheres";
+                break;
+            case Kind::Box:
+                os << "box " << boxSize_.x() << " x " << boxSize_.y() << " x " << boxSize_.z() << " m";
+                break;
+            case Kind::Mesh:
+                os << "mesh of " << mesh_->triangles.size() << " triangles";
+                break;
+        }
+        os << " (" << spheres_.size() << " checking spheres, bounding radius " << boundingRadius_ << " m)";
+        return os.str();
+    }
+}  // namespace arcnav

@@ -1,0 +1,71 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+
+#ifndef ARCNAV_WORLD_COLLISION_MAP_
+#define ARCNAV_WORLD_COLLISION_MAP_
+
+#include <memory>
+
+#include <Eigen/Geometry>
+#include <octomap/OcTree.h>
+
+namespace arcnav
+{
+    /** \brief How space the map has never seen is treated. */
+    enum class UnknownPolicy
+    {
+        Occupied,  ///< unknown space is an obstacle (default, safe)
+        Free       ///< unknown space is free
+    };
+
+    /** \brief The map as both collision engines see it: a copy of an octomap::OcTree in which every voxel is
+        either occupied or free, decided once with the source tree's own test (OcTree::isNodeOccupied, i.e. the
+        tree's occupancy threshold), and unknown voxels are made occupied or left out by the UnknownPolicy.
+
+        Deciding once keeps the two engines consistent: FCL calls a node occupied at log-odds >= threshold and
+        octomap at > threshold; here occupied leaves are far above and free leaves far below any threshold. */
+    class CollisionMap
+    {
+    public:
+        /** \brief Build from \e source (not modified). Throws arcnav::Error if the map has no known voxel. */
+        CollisionMap(const octomap::OcTree &source, UnknownPolicy unknown);
+
+        /** \brief The classified tree (occupied leaves +2 log-odds, free leaves -2, threshold 0.5). */
+        const std::shared_ptr<const octomap::OcTree> &tree() const
+        {
+            return tree_;
+        }
+
+        /** \brief Bounds of the source map's known voxels (m): states whose body origin lies outside are invalid. */
+        const Eigen::AlignedBox3d &bounds() const
+        {
+            return bounds_;
+        }
+
+        /** \brief Voxel edge length (m). */
+        double resolution() const
+        {
+            return tree_->getResolution();
+        }
+
+        /** \brief The unknown-space policy the map was built with. */
+        UnknownPolicy unknownPolicy() const
+        {
+            return unknown_;
+        }
+
+        /** \brief True when the voxel containing \e p is an obstacle (occupied, or unknown under Occupied). */
+        bool isObstacle(const Eigen::Vector3d &p) const;
+
+        /** \brief Log-odds stored for occupied leaves of the classified tree. */
+        static constexpr float occupiedLogOdds = 2.0f;
+        /** \brief Log-odds stored for free leaves of the classified tree. */
+        static constexpr float freeLogOdds = -2.0f;
+
+    private:
+        std::shared_ptr<const octomap::OcTree> tree_;
+        Eigen::AlignedBox3d bounds_;
+        UnknownPolicy unknown_;
+    };
+}  // namespace arcnav
+
+#endif

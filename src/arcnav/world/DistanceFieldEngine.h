@@ -1,0 +1,110 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+
+#ifndef ARCNAV_WORLD_DISTANCE_FIELD_ENGINE_
+#define ARCNAV_WORLD_DISTANCE_FIELD_ENGINE_
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "arcnav/world/CollisionEngine.h"
+
+namespace arcnav
+{
+    /** \brief Settings of the distance-field engine; every one has a default. */
+    struct DistanceFieldOptions
+    {
+        /** \brief The window (m) the field covers; default: the map's bounds grown by the body's bounding radius,
+            the margin and two voxels. Obstacles outside the window are taken to lie just outside it. */
+        std::optional<Eigen::AlignedBox3d> window;
+        /** \brief Distances are computed up to this value (m); 0 picks the body's largest sphere radius plus the
+            margin plus four voxels, the least that lets every state be decided. Larger values make clearance()
+            (and with it the motion validator's skips) see further at the cost of build time. */
+        double maxDistance{0.0};
+        /** \brief Extra distance (voxels) subtracted for dynamicEDT3D's propagation, which is not proven exact. */
+        double slackVoxels{0.5};
+        /** \brief Called with the fraction done while the field is built. */
+        std::function<void(double)> progress;
+    };
+
+    /** \brief The fast engine: a Euclidean distance field (dynamicEDT3D) over a bounded window of the map, for the
+        body's sphere set (the body itself, or a conservative cover of a box or mesh).
+
+        A sphere (centre c, radius r) is free when the field's distance at c exceeds r plus the margin. The field
+        holds, for each voxel, a lower bound on the distance from \e any point of that voxel to \e any point of any
+        obstacle voxel: dynamicEDT3D measures d between voxel centres, a query point lies up to half a voxel diagonal
+        from its voxel's centre and an obstacle voxel reaches half a diagonal from its own, so the bound is
+        d - sqrt(3) * resolution - slack. Hence the engine never calls a state free that the exact engine (with the
+        same body spheres and margin) calls in collision. */
+    class DistanceFieldEngine : public CollisionEngine
+    {
+    public:
+        /** \brief Build the field for \e body over \e map. Throws arcnav::Error if the window is empty or too big. */
+        DistanceFieldEngine(std::shared_ptr<const CollisionMap> map, Body body, double margin = 0.0,
+                            DistanceFieldOptions options = DistanceFieldOptions());
+
+        bool isFree(const Eigen::Isometry3d &T_world_body) const override;
+        double clearance(const Eigen::Isometry3d &T_world_body) const override;
+        bool hasCheapClearance() const override
+        {
+            return true;
+        }
+        std::string name() const override
+        {
+            return "fast";
+        }
+
+        /** \brief The conservative distance (m) from any point of the voxel holding \e p to the nearest obstacle
+            voxel, capped at maxDistance(); -infinity outside the window. */
+        double lowerBoundDistance(const Eigen::Vector3d &p) const;
+
+        /** \brief The window covered (m, voxel-aligned). */
+        const Eigen::AlignedBox3d &window() const
+        {
+            return window_;
+        }
+
+        /** \brief Voxels along x, y, z. */
+        const Eigen::Vector3i &size() const
+        {
+            return size_;
+        }
+
+        /** \brief Largest distance represented (m). */
+        double maxDistance() const
+        {
+            return maxDistance_;
+        }
+
+        /** \brief Bytes the engine keeps (one float per window voxel). */
+        std::size_t memoryBytes() const
+        {
+            return field_.size() * sizeof(float);
+        }
+
+        /** \brief Bytes dynamicEDT3D needed while the field was built (its cells, occupancy grid and row pointers). */
+        std::size_t buildMemoryBytes() const
+        {
+            return buildBytes_;
+        }
+
+        /** \brief Seconds spent building the field. */
+        double buildSeconds() const
+        {
+            return buildSeconds_;
+        }
+
+    private:
+        std::vector<float> field_;
+        Eigen::AlignedBox3d window_;
+        Eigen::Vector3i size_;
+        Eigen::Vector3i minKey_;
+        double inverseResolution_;
+        double maxDistance_;
+        std::size_t buildBytes_{0};
+        double buildSeconds_{0.0};
+    };
+}  // namespace arcnav
+
+#endif

@@ -44,6 +44,7 @@
 // OMPL >= 2.0 headers no longer include config.h for us; without it, OMPL_VERSION_VALUE would read as 0.
 #include "ompl/config.h"
 
+#include "ompl/base/OptimizationObjective.h"
 #include "ompl/base/PlannerStatus.h"
 #include "ompl/base/ProblemDefinition.h"
 #include "ompl/geometric/PathGeometric.h"

@@ -26,6 +26,7 @@ namespace arcnav
         const auto start = std::chrono::steady_clock::now();
         const octomap::OcTree &tree = *map_->tree();
         const double res = tree.getResolution();
+        resolution_ = res;
         inverseResolution_ = 1.0 / res;
 
         double maxRadius = 0.0;
@@ -95,6 +96,16 @@ namespace arcnav
         if (options.progress)
             options.progress(0.2);
 
+        occupied_.assign((cells + 63) / 64, 0);
+        for (int x = 0; x < nx; ++x)
+            for (int y = 0; y < ny; ++y)
+                for (int z = 0; z < nz; ++z)
+                    if (grid[x][y][z])
+                    {
+                        const std::size_t i = (std::size_t(x) * ny + y) * nz + z;
+                        occupied_[i >> 6] |= std::uint64_t(1) << (i & 63);
+                    }
+
         const int maxCells = int(std::ceil(maxDistance_ * inverseResolution_ + std::sqrt(3.0) + options.slackVoxels)) + 1;
         DynamicEDT3D edt(maxCells * maxCells);
         edt.initializeMap(nx, ny, nz, grid);
@@ -132,10 +143,78 @@ namespace arcnav
         return field_[(std::size_t(x) * size_.y() + y) * size_.z() + z];
     }
 
+    namespace
+    {
+        // FCL decides contact with its own tolerances; a sphere that clears a voxel by less than this is not free.
+        constexpr double contactTolerance = 1e-4;
+    }  // namespace
+
+    bool DistanceFieldEngine::refine(const Eigen::Vector3d &c, double reach) const
+    {
+        ++refined_;
+        // Voxel x spans [(key - 2^15) * res, (key - 2^15 + 1) * res); window index i has key minKey + i.
+        int lo[3], hi[3];
+        for (int a = 0; a < 3; ++a)
+        {
+            lo[a] = int(std::floor((c[a] - reach) * inverseResolution_)) + 32768 - minKey_[a];
+            hi[a] = int(std::floor((c[a] + reach) * inverseResolution_)) + 32768 - minKey_[a];
+            if (lo[a] < 0 || hi[a] >= size_[a])
+                return false;  // the sphere reaches beyond the window: nothing known there
+        }
+        const double reach2 = reach * reach;
+        for (int x = lo[0]; x <= hi[0]; ++x)
+        {
+            const double x0 = double(x + minKey_[0] - 32768) * resolution_;
+            const double dx = std::max({x0 - c.x(), 0.0, c.x() - (x0 + resolution_)});
+            for (int y = lo[1]; y <= hi[1]; ++y)
+            {
+                const double y0 = double(y + minKey_[1] - 32768) * resolution_;
+                const double dy = std::max({y0 - c.y(), 0.0, c.y() - (y0 + resolution_)});
+                const double dxy2 = dx * dx + dy * dy;
+                if (dxy2 >= reach2)
+                    continue;
+                for (int z = lo[2]; z <= hi[2]; ++z)
+                {
+                    if (!occupiedCell(x, y, z))
+                        continue;
+                    const double z0 = double(z + minKey_[2] - 32768) * resolution_;
+                    const double dz = std::max({z0 - c.z(), 0.0, c.z() - (z0 + resolution_)});
+                    if (dxy2 + dz * dz < reach2)
+                        return false;
+                }
+            }
+        }
+        return true;
+    }
+
+    bool DistanceFieldEngine::isSphereFree(const Eigen::Vector3d &centre, double radius) const
+    {
+        const double bound = lowerBoundDistance(centre);
+        if (bound > radius + margin_ + contactTolerance)
+            return true;
+        if (bound == -std::numeric_limits<double>::infinity())
+            return false;
+        return refine(centre, radius + margin_ + contactTolerance);
+    }
+
     bool DistanceFieldEngine::isFree(const Eigen::Isometry3d &T_world_body) const
     {
-        for (const auto &s : body_.spheres())
-            if (!(lowerBoundDistance(T_world_body * s.centre) > s.radius + margin_))
+        // Cheap decisions first: every sphere the bound clears, then the undecided ones refined.
+        const auto &spheres = body_.spheres();
+        bool undecided = false;
+        for (const auto &s : spheres)
+        {
+            const double bound = lowerBoundDistance(T_world_body * s.centre);
+            if (bound > s.radius + margin_ + contactTolerance)
+                continue;
+            if (bound == -std::numeric_limits<double>::infinity() || bound < -2.0 * resolution_)
+                return false;  // outside the window, or the centre is inside an obstacle voxel
+            undecided = true;
+        }
+        if (!undecided)
+            return true;
+        for (const auto &s : spheres)
+            if (!isSphereFree(T_world_body * s.centre, s.radius))
                 return false;
         return true;
     }

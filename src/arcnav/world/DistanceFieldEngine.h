@@ -3,6 +3,7 @@
 #ifndef ARCNAV_WORLD_DISTANCE_FIELD_ENGINE_
 #define ARCNAV_WORLD_DISTANCE_FIELD_ENGINE_
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -31,12 +32,14 @@ namespace arcnav
     /** \brief The fast engine: a Euclidean distance field (dynamicEDT3D) over a bounded window of the map, for the
         body's sphere set (the body itself, or a conservative cover of a box or mesh).
 
-        A sphere (centre c, radius r) is free when the field's distance at c exceeds r plus the margin. The field
-        holds, for each voxel, a lower bound on the distance from \e any point of that voxel to \e any point of any
-        obstacle voxel: dynamicEDT3D measures d between voxel centres, a query point lies up to half a voxel diagonal
-        from its voxel's centre and an obstacle voxel reaches half a diagonal from its own, so the bound is
-        d - sqrt(3) * resolution - slack. Hence the engine never calls a state free that the exact engine (with the
-        same body spheres and margin) calls in collision. */
+        The field holds, for each voxel, a lower bound on the distance from \e any point of that voxel to \e any
+        point of any obstacle voxel: dynamicEDT3D measures d between voxel centres, a query point lies up to half a
+        voxel diagonal from its voxel's centre and an obstacle voxel reaches half a diagonal from its own, so the
+        bound is (d - sqrt(3) - slack) * resolution. A sphere (centre c, radius r) whose bound at c exceeds r plus
+        the margin is free at once. Only spheres in the band where the bound cannot decide (within about two voxels
+        of an obstacle) are refined against the window's occupancy bits: the exact distance from c to every
+        obstacle voxel in reach. Either way the engine never calls a state free that the exact engine (with the same
+        spheres and margin) calls in collision, and it is almost as permissive. */
     class DistanceFieldEngine : public CollisionEngine
     {
     public:
@@ -77,10 +80,19 @@ namespace arcnav
             return maxDistance_;
         }
 
-        /** \brief Bytes the engine keeps (one float per window voxel). */
+        /** \brief Bytes the engine keeps: one float (distance bound) and one bit (occupancy) per window voxel. */
         std::size_t memoryBytes() const
         {
-            return field_.size() * sizeof(float);
+            return field_.size() * sizeof(float) + occupied_.size() * sizeof(std::uint64_t);
+        }
+
+        /** \brief True when the sphere (\e centre, \e radius) keeps more than the margin from every obstacle voxel. */
+        bool isSphereFree(const Eigen::Vector3d &centre, double radius) const;
+
+        /** \brief Spheres decided by the bound alone / by refinement since construction (statistics). */
+        std::size_t refinedQueries() const
+        {
+            return refined_;
         }
 
         /** \brief Bytes dynamicEDT3D needed while the field was built (its cells, occupancy grid and row pointers). */
@@ -96,7 +108,17 @@ namespace arcnav
         }
 
     private:
+        bool occupiedCell(int x, int y, int z) const
+        {
+            const std::size_t i = (std::size_t(x) * size_.y() + y) * size_.z() + z;
+            return (occupied_[i >> 6] >> (i & 63)) & 1u;
+        }
+        bool refine(const Eigen::Vector3d &centre, double reach) const;
+
         std::vector<float> field_;
+        std::vector<std::uint64_t> occupied_;
+        mutable std::atomic<std::size_t> refined_{0};
+        double resolution_;
         Eigen::AlignedBox3d window_;
         Eigen::Vector3i size_;
         Eigen::Vector3i minKey_;

@@ -43,6 +43,7 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "ompl/base/Planner.h"
@@ -146,6 +147,12 @@ namespace ompl
             /** \brief Get P. */
             double getNearestConnectionProbability() const;
 
+            /** \brief Before the first solution, only queue edges that add states to a tree; the rewirings are
+                queued once, at the first batch after the first solution. */
+            void setDelayRewiringUntilInitialSolution(bool delay);
+            /** \brief Get whether rewiring is delayed until the first solution. */
+            bool getDelayRewiringUntilInitialSolution() const;
+
             /** \brief Return the forward vertex closest to the goal when no exact solution is found. */
             void setFindApproximateSolutions(bool findApproximate);
             /** \brief Get whether approximate solutions are returned. */
@@ -185,9 +192,11 @@ namespace ompl
             void addRoot(StatePtr state, Direction direction);
             void connect(StatePtr parent, StatePtr child, Direction direction, const base::Cost &edgeCost);
             bool updateDescendantCosts(StatePtr state, Direction direction);
-            void expand(StatePtr state, Direction direction);
-            void neighbours(StatePtr state, std::vector<StatePtr> &out) const;
-            void removeFromTree(StatePtr state, Direction direction);
+            void queueExpansion(StatePtr state, Direction direction, bool newSamplesOnly);
+            void expand(StatePtr state, Direction direction, bool newSamplesOnly);
+            void queueEdge(StatePtr parent, StatePtr child, Direction direction);
+            const std::vector<StatePtr> &neighbours(StatePtr state);
+            void removeFromTree(StatePtr state, Direction direction, std::vector<StatePtr> &removed);
             void prune();
             void updateRadius();
 
@@ -212,6 +221,7 @@ namespace ompl
             bool useKNearest_{true};
             bool usePruning_{true};
             double pruneFraction_{0.05};
+            bool delayRewiring_{true};
             bool findApproximate_{false};
             bool stopOnImprovement_{false};
             bitstar2::ConnectionStrategy strategy_;
@@ -228,6 +238,7 @@ namespace ompl
             std::vector<StatePtr> treeVertices_[2];
             std::vector<StatePtr> roots_[2];
             std::vector<StatePtr> meetingStates_;
+            std::vector<std::pair<StatePtr, Direction>> pendingRoots_;
             std::size_t nextId_{0u};
             double radius_{0.0};
             unsigned int k_{0u};
@@ -240,6 +251,7 @@ namespace ompl
             base::Cost prunedCost_{std::numeric_limits<double>::infinity()};
             base::Cost publishedCost_{std::numeric_limits<double>::infinity()};
             StatePtr bestMeeting_{nullptr};
+            bool rewiringPending_{false};
             bool solutionsDirty_{false};
             bool newSolution_{false};
             StatePtr approximateState_{nullptr};

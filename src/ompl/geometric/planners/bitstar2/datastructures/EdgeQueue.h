@@ -50,15 +50,28 @@ namespace ompl
     {
         namespace bitstar2
         {
-            /** \brief A candidate edge of one tree: \e parent is a vertex of the tree in \e direction,
-                \e child the state it would connect. The key is the lower bound on the cost of a solution
-                through the edge, g(parent) + c^(parent, child) + h^(child), at insertion time. */
+            /** \brief An entry of the search queue. Its key is a lower bound on the cost of any solution that
+                processing the entry can produce, so that all entries are processed in one order:
+                - EDGE: \e parent is a vertex of the tree in \e direction, \e child the state it would connect;
+                  key g(parent) + c^(parent, child) + h^(child) at insertion time.
+                - EXPANSION / NEW_EXPANSION: queue the edges from vertex \e parent to all its neighbours / to this
+                  batch's samples only; key g(parent) + h^(parent), which bounds the keys of all its edges.
+                - SAMPLE: queue the edges into sample \e parent from the tree vertices among its neighbours (so
+                  that the k-nearest graph is used symmetrically); key h^(start, parent) + h^(parent, goal). */
             struct Edge
             {
+                enum class Kind
+                {
+                    EDGE,
+                    EXPANSION,
+                    NEW_EXPANSION,
+                    SAMPLE
+                };
                 State *parent;
                 State *child;
                 Direction direction;
                 base::Cost key;
+                Kind kind;
             };
 
             /** \brief One priority queue for the edges of both trees, best key first. Both searches are

@@ -120,6 +120,12 @@ namespace ompl
                 base::Cost costToComeHeuristic{0.0};
                 /** \brief Admissible estimate of the cost from this state to the goal. */
                 base::Cost costToGoHeuristic{0.0};
+                /** \brief The neighbours in the random geometric graph, valid in the batch neighboursBatch. */
+                std::vector<State *> neighbours;
+                /** \brief The batch in which this state became a sample (or a sample again, after pruning). */
+                std::size_t batchAdded{0u};
+                /** \brief The batch in which neighbours was computed. */
+                std::size_t neighboursBatch{0u};
                 /** \brief Whether the planner lists this state as a meeting point of the two trees. */
                 bool isMeeting{false};
 

@@ -91,6 +91,8 @@ namespace ompl
                                       &BITstar2::getConnectionStrategy, "nearest,random,mixed,adaptive");
             declareParam<double>("nearest_connection_probability", this, &BITstar2::setNearestConnectionProbability,
                                  &BITstar2::getNearestConnectionProbability, "0.0:0.05:1.0");
+            declareParam<bool>("delay_rewiring_to_first_solution", this, &BITstar2::setDelayRewiringUntilInitialSolution,
+                               &BITstar2::getDelayRewiringUntilInitialSolution, "0,1");
             declareParam<bool>("find_approximate_solutions", this, &BITstar2::setFindApproximateSolutions,
                                &BITstar2::getFindApproximateSolutions, "0,1");
             declareParam<bool>("stop_on_each_solution_improvement", this, &BITstar2::setStopOnEachSolutionImprovement,
@@ -202,6 +204,7 @@ namespace ompl
             if (samplesNN_)
                 samplesNN_->clear();
             meetingStates_.clear();
+            pendingRoots_.clear();
             states_.clear();
             std::unordered_map<std::uint64_t, bool>().swap(checkedEdges_);
             nextId_ = 0u;
@@ -212,6 +215,7 @@ namespace ompl
             prunedCost_ = bestCost_;
             publishedCost_ = bestCost_;
             bestMeeting_ = nullptr;
+            rewiringPending_ = false;
             solutionsDirty_ = false;
             newSolution_ = false;
             approximateState_ = nullptr;
@@ -336,7 +340,24 @@ namespace ompl
             }
             const Edge edge = queue_.top();
             queue_.pop();
-            processEdge(edge);
+            switch (edge.kind)
+            {
+                case Edge::Kind::EDGE:
+                    processEdge(edge);
+                    break;
+                case Edge::Kind::EXPANSION:
+                    expand(edge.parent, edge.direction, false);
+                    break;
+                case Edge::Kind::NEW_EXPANSION:
+                    expand(edge.parent, edge.direction, true);
+                    break;
+                case Edge::Kind::SAMPLE:
+                    for (StatePtr vertex : neighbours(edge.parent))
+                        for (auto d : {Direction::FORWARD, Direction::REVERSE})
+                            if (vertex->inTree(d))
+                                queueEdge(vertex, edge.parent, d);
+                    break;
+            }
             if (solutionsDirty_)
                 updateBestSolution();
         }
@@ -372,13 +393,32 @@ namespace ompl
             si_->freeState(sample);
 
             updateRadius();
-            // Queue the edges of every vertex (to old and new samples alike; edges that cannot improve a
-            // vertex are filtered when queued, edges already checked are answered by the cache). A vertex
-            // list does not change while its tree is expanded, and the loop honours the termination
-            // condition: an interrupted batch only misses edges that the next batch queues again.
-            for (auto d : {Direction::FORWARD, Direction::REVERSE})
-                for (std::size_t i = 0u; i < treeVertices_[index(d)].size() && !ptc; ++i)
-                    expand(treeVertices_[index(d)][i], d);
+            // Lazy, ordered connection of the new samples: each is queued with the key h^(start, x) + h^(x, goal),
+            // which bounds the keys of all edges into it, and when it comes up, the tree vertices among its k
+            // nearest neighbours (or within the radius) queue their edges to it. Each new sample is so connected
+            // to its neighbourhood as in PRM*/RRT*; old vertices are not expanded again (their edges to old states
+            // were queued when they joined or improved in their tree, and costs only fall, so nothing filtered out
+            // then can improve the solution now). New roots are expanded in full.
+            for (const auto &[root, direction] : pendingRoots_)
+                queueExpansion(root, direction, false);
+            pendingRoots_.clear();
+            // The rewirings delayed until the first solution: expand every vertex and look up every state once.
+            const bool rewireAll = rewiringPending_ && bestMeeting_ != nullptr;
+            if (rewireAll)
+            {
+                rewiringPending_ = false;
+                for (auto d : {Direction::FORWARD, Direction::REVERSE})
+                    for (StatePtr vertex : treeVertices_[index(d)])
+                        queueExpansion(vertex, d, false);
+            }
+            for (const auto &state : states_)
+            {
+                if (state->batchAdded != batches_.load() && !rewireAll)
+                    continue;
+                const base::Cost key = opt_->combineCosts(state->costToComeHeuristic, state->costToGoHeuristic);
+                if (better(key, bestCost_))
+                    queue_.push(Edge{state.get(), nullptr, Direction::FORWARD, key, Edge::Kind::SAMPLE});
+            }
         }
 
         void BITstar2::processEdge(const Edge &edge)
@@ -412,7 +452,7 @@ namespace ompl
 
             const bool wasInTree = childVertex.inTree;
             connect(parent, child, d, cost);
-            expand(child, d);
+            queueExpansion(child, d, false);
             if (!wasInTree)
                 tryConnectTrees(child, d);
         }
@@ -454,7 +494,7 @@ namespace ompl
             ++connectionSuccesses_;
             connect(state, goal, direction, cost);
             updateBestSolution();
-            expand(goal, direction);
+            queueExpansion(goal, direction, false);
         }
 
         base::PlannerStatus BITstar2::reportStatus()
@@ -499,6 +539,7 @@ namespace ompl
             states_.push_back(std::make_unique<bitstar2::State>(si_, nextId_++));
             StatePtr added = states_.back().get();
             si_->copyState(added->raw(), state);
+            added->batchAdded = batches_.load();
             updateHeuristics(added);
             samplesNN_->add(added);
             return added;
@@ -527,6 +568,7 @@ namespace ompl
             treeVertices_[index(direction)].push_back(state);
             treeNN_[index(direction)]->add(state);
             roots_[index(direction)].push_back(state);
+            pendingRoots_.emplace_back(state, direction);
             ++numVertices_[index(direction)];
             if (direction == Direction::FORWARD && findApproximate_)
             {
@@ -604,37 +646,59 @@ namespace ompl
             return meetingChanged;
         }
 
-        void BITstar2::expand(StatePtr state, Direction direction)
+        void BITstar2::queueExpansion(StatePtr state, Direction direction, bool newSamplesOnly)
         {
-            const bitstar2::TreeVertex &vertex = state->vertex(direction);
-            std::vector<StatePtr> near;
-            neighbours(state, near);
-            for (StatePtr candidate : near)
-            {
-                if (candidate == state || candidate == vertex.parent)
-                    continue;
-                const bitstar2::TreeVertex &candidateVertex = candidate->vertex(direction);
-                if (candidateVertex.isRoot || candidateVertex.parent == state)
-                    continue;
-                const base::Cost costToGo = direction == Direction::FORWARD ? candidate->costToGoHeuristic :
-                                                                              candidate->costToComeHeuristic;
-                const base::Cost via = opt_->combineCosts(vertex.cost, edgeCostHeuristic(state, candidate, direction));
-                const base::Cost key = opt_->combineCosts(via, costToGo);
-                if (!better(key, bestCost_))
-                    continue;
-                if (candidateVertex.inTree && !better(via, candidateVertex.cost))
-                    continue;
-                queue_.push(Edge{state, candidate, direction, key});
-            }
+            const base::Cost costToGo =
+                direction == Direction::FORWARD ? state->costToGoHeuristic : state->costToComeHeuristic;
+            const base::Cost key = opt_->combineCosts(state->vertex(direction).cost, costToGo);
+            if (better(key, bestCost_))
+                queue_.push(Edge{state, nullptr, direction, key,
+                                 newSamplesOnly ? Edge::Kind::NEW_EXPANSION : Edge::Kind::EXPANSION});
         }
 
-        void BITstar2::neighbours(StatePtr state, std::vector<StatePtr> &out) const
+        void BITstar2::expand(StatePtr state, Direction direction, bool newSamplesOnly)
         {
-            out.clear();
-            if (useKNearest_)
-                samplesNN_->nearestK(state, k_ + 1u, out);
-            else
-                samplesNN_->nearestR(state, radius_, out);
+            if (!state->inTree(direction))
+                return;
+            const std::size_t batch = batches_.load();
+            for (StatePtr candidate : neighbours(state))
+                if (!newSamplesOnly || candidate->batchAdded == batch)
+                    queueEdge(state, candidate, direction);
+        }
+
+        void BITstar2::queueEdge(StatePtr parent, StatePtr child, Direction direction)
+        {
+            const bitstar2::TreeVertex &vertex = parent->vertex(direction);
+            const bitstar2::TreeVertex &childVertex = child->vertex(direction);
+            if (child == parent || child == vertex.parent || childVertex.isRoot || childVertex.parent == parent)
+                return;
+            const base::Cost costToGo =
+                direction == Direction::FORWARD ? child->costToGoHeuristic : child->costToComeHeuristic;
+            // Before the first solution only edges that grow a tree are worth their cost; rewirings wait.
+            if (childVertex.inTree && delayRewiring_ && bestMeeting_ == nullptr)
+                return;
+            const base::Cost via = opt_->combineCosts(vertex.cost, edgeCostHeuristic(parent, child, direction));
+            const base::Cost key = opt_->combineCosts(via, costToGo);
+            if (!better(key, bestCost_))
+                return;
+            if (childVertex.inTree && !better(via, childVertex.cost))
+                return;
+            queue_.push(Edge{parent, child, direction, key, Edge::Kind::EDGE});
+        }
+
+        const std::vector<BITstar2::StatePtr> &BITstar2::neighbours(StatePtr state)
+        {
+            // Samples are only added at the start of a batch, so a state's neighbours are cached per batch.
+            if (state->neighboursBatch != batches_.load() || state->neighbours.empty())
+            {
+                state->neighbours.clear();
+                if (useKNearest_)
+                    samplesNN_->nearestK(state, k_ + 1u, state->neighbours);
+                else
+                    samplesNN_->nearestR(state, radius_, state->neighbours);
+                state->neighboursBatch = batches_.load();
+            }
+            return state->neighbours;
         }
 
         void BITstar2::updateRadius()
@@ -650,7 +714,7 @@ namespace ompl
             radius_ = rewireFactor_ * rRgg * std::pow(std::log(q) / q, 1.0 / n);
         }
 
-        void BITstar2::removeFromTree(StatePtr state, Direction direction)
+        void BITstar2::removeFromTree(StatePtr state, Direction direction, std::vector<StatePtr> &removed)
         {
             // Removes the state and its subtree from the tree; the states stay in the graph as samples.
             std::vector<StatePtr> stack{state};
@@ -665,6 +729,7 @@ namespace ompl
             {
                 StatePtr current = stack.back();
                 stack.pop_back();
+                removed.push_back(current);
                 bitstar2::TreeVertex &vertex = current->vertex(direction);
                 stack.insert(stack.end(), vertex.children.begin(), vertex.children.end());
                 // O(1) removal from the vertex list.
@@ -706,10 +771,15 @@ namespace ompl
             if (numRemoved == 0u)
                 return;
 
+            std::vector<StatePtr> disconnected;
             for (const auto &state : states_)
                 for (auto d : {Direction::FORWARD, Direction::REVERSE})
                     if (remove[state->id()] && state->inTree(d))
-                        removeFromTree(state.get(), d);
+                        removeFromTree(state.get(), d, disconnected);
+            // Survivors of removed subtrees are samples again, to be reconnected like new ones.
+            for (StatePtr s : disconnected)
+                if (!remove[s->id()])
+                    s->batchAdded = batches_.load();
 
             // Rebuild the lists and nearest-neighbour structures from the survivors (one pass each).
             std::vector<std::unique_ptr<bitstar2::State>> survivors;
@@ -722,7 +792,11 @@ namespace ompl
             std::vector<StatePtr> all;
             all.reserve(states_.size());
             for (const auto &state : states_)
+            {
+                // Cached neighbour lists may name removed states.
+                std::vector<StatePtr>().swap(state->neighbours);
                 all.push_back(state.get());
+            }
             samplesNN_->clear();
             samplesNN_->add(all);
             meetingStates_.clear();
@@ -801,6 +875,8 @@ namespace ompl
                 return;
             if (!better(bestCost, bestCost_))
                 return;
+            if (bestMeeting_ == nullptr && delayRewiring_)
+                rewiringPending_ = true;
             bestMeeting_ = best;
             bestCost_ = bestCost;
             newSolution_ = true;
@@ -937,6 +1013,14 @@ namespace ompl
         double BITstar2::getNearestConnectionProbability() const
         {
             return strategy_.probability();
+        }
+        void BITstar2::setDelayRewiringUntilInitialSolution(bool delay)
+        {
+            delayRewiring_ = delay;
+        }
+        bool BITstar2::getDelayRewiringUntilInitialSolution() const
+        {
+            return delayRewiring_;
         }
         void BITstar2::setFindApproximateSolutions(bool findApproximate)
         {

@@ -51,8 +51,13 @@ namespace ompl
                     return true;
                 if (objective_->isCostBetterThan(a.key, b.key))
                     return false;
-                // Equal keys: a deterministic order, older children first.
-                return a.child->id() > b.child->id();
+                // Equal keys: expansions and look-ups before edges (their keys bound their edges' keys), then a
+                // deterministic order by ids.
+                if (a.kind != b.kind)
+                    return a.kind == Edge::Kind::EDGE;
+                if (a.parent->id() != b.parent->id())
+                    return a.parent->id() > b.parent->id();
+                return a.kind == Edge::Kind::EDGE && a.child->id() > b.child->id();
             }
 
             void EdgeQueue::push(const Edge &edge)

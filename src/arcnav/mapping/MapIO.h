@@ -1,0 +1,42 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+
+#ifndef ARCNAV_MAPPING_MAP_IO_
+#define ARCNAV_MAPPING_MAP_IO_
+
+#include <memory>
+#include <string>
+
+#include <octomap/OcTree.h>
+
+namespace arcnav
+{
+    /** \brief Load an occupancy map from .bt (OcTree::writeBinary) or .ot (OcTree::write, type OcTree). The file is
+        checked completely before OctoMap parses it, so missing, truncated or wrong-format files throw an
+        arcnav::Error naming the file and the field instead of crashing or hanging. */
+    std::shared_ptr<octomap::OcTree> loadMap(const std::string &path);
+
+    /** \brief Save \e tree as .bt (maximum-likelihood, compact) or .ot (full log-odds) by the file's extension.
+        Throws arcnav::Error naming the file on any other extension or a write failure. */
+    void saveMap(const octomap::OcTree &tree, const std::string &path);
+
+    /** \brief Summary of a map for `arcnav info`. */
+    struct MapInfo
+    {
+        double resolution{0.0};                 ///< voxel edge (m)
+        std::size_t nodes{0};                   ///< all nodes
+        std::size_t leaves{0};                  ///< leaf nodes
+        std::size_t occupiedLeaves{0};          ///< occupied leaves
+        std::size_t freeLeaves{0};              ///< free leaves
+        double occupiedVolume{0.0};             ///< m^3 of occupied space
+        double freeVolume{0.0};                 ///< m^3 of free space
+        double min[3]{0, 0, 0};                 ///< bounds of known space (m)
+        double max[3]{0, 0, 0};                 ///< bounds of known space (m)
+        std::size_t memoryBytes{0};             ///< OcTree::memoryUsage()
+        double occupancyThreshold{0.5};         ///< the tree's threshold
+    };
+
+    /** \brief Compute a MapInfo. */
+    MapInfo mapInfo(const octomap::OcTree &tree);
+}  // namespace arcnav
+
+#endif

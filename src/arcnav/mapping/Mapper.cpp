@@ -1,0 +1,489 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+
+#include "arcnav/mapping/Mapper.h"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <unordered_set>
+
+#include "arcnav/Error.h"
+#include "arcnav/mapping/Image.h"
+#include "arcnav/mapping/RayCast.h"
+
+namespace arcnav
+{
+    void SensorModel::validate() const
+    {
+        auto check = [](bool ok, const char *field, const char *expected) {
+            if (!ok)
+                throw Error("sensor model", field, expected);
+        };
+        check(resolution > 0.0 && std::isfinite(resolution), "resolution", "expected a positive voxel size in metres");
+        check(probHit > 0.5 && probHit < 1.0, "probHit", "expected a probability in (0.5, 1)");
+        check(probMiss > 0.0 && probMiss < 0.5, "probMiss", "expected a probability in (0, 0.5)");
+        check(clampMin > 0.0 && clampMin < clampMax && clampMax < 1.0, "clamping",
+              "expected 0 < clampMin < clampMax < 1");
+        check(occupancyThreshold > 0.0 && occupancyThreshold < 1.0, "occupancyThreshold",
+              "expected a probability in (0, 1)");
+        check(std::isfinite(maxRange), "maxRange", "expected a finite range in metres (negative: unlimited)");
+    }
+
+    std::shared_ptr<octomap::OcTree> makeMap(const SensorModel &model)
+    {
+        model.validate();
+        auto tree = std::make_shared<octomap::OcTree>(model.resolution);
+        tree->setProbHit(model.probHit);
+        tree->setProbMiss(model.probMiss);
+        tree->setClampingThresMin(model.clampMin);
+        tree->setClampingThresMax(model.clampMax);
+        tree->setOccupancyThres(model.occupancyThreshold);
+        return tree;
+    }
+
+    Eigen::Isometry3d toIsometry(const octomap::pose6d &pose)
+    {
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        const auto &q = pose.rot();
+        T.linear() = Eigen::Quaterniond(q.u(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
+        T.translation() = Eigen::Vector3d(pose.x(), pose.y(), pose.z());
+        return T;
+    }
+
+    namespace
+    {
+        // castRay() specialised for the dense scratch grid: the same DDA steps and stopping rules (so the same voxels
+        // as OcTree::computeRayKeys), with the grid index advanced alongside the key, the key compared as one
+        // integer, and the next axis chosen once per step (the smallest tMax is also what the end test needs).
+        template <typename Visit>
+        void castRayDense(const octomap::OcTree &tree, const octomap::point3d &origin, const octomap::point3d &end,
+                          const octomap::OcTreeKey &lo, std::size_t sy, std::size_t sz, Visit &&visit)
+        {
+            octomap::OcTreeKey key, endKey;
+            if (!tree.coordToKeyChecked(origin, key) || !tree.coordToKeyChecked(end, endKey) || key == endKey)
+                return;
+            auto pack = [](const octomap::OcTreeKey &k) {
+                return std::uint64_t(k[0]) | (std::uint64_t(k[1]) << 16) | (std::uint64_t(k[2]) << 32);
+            };
+            std::uint64_t packed = pack(key);
+            const std::uint64_t packedEnd = pack(endKey);
+            std::int64_t index = (std::int64_t(key[0] - lo[0]) * std::int64_t(sy) + std::int64_t(key[1] - lo[1])) *
+                                     std::int64_t(sz) +
+                                 std::int64_t(key[2] - lo[2]);
+            visit(std::size_t(index), packed);
+
+            octomap::point3d direction = end - origin;
+            const float length = float(direction.norm());
+            direction /= length;
+            const double resolution = tree.getResolution();
+            int step[3];
+            double tMax[3], tDelta[3];
+            std::int64_t indexStep[3], packedStep[3];
+            const std::int64_t stride[3] = {std::int64_t(sy * sz), std::int64_t(sz), 1};
+            for (unsigned int i = 0; i < 3; ++i)
+            {
+                step[i] = direction(i) > 0.0 ? 1 : direction(i) < 0.0 ? -1 : 0;
+                indexStep[i] = step[i] * stride[i];
+                packedStep[i] = std::int64_t(step[i]) * (std::int64_t(1) << (16 * i));
+                if (step[i] != 0)
+                {
+                    double border = tree.keyToCoord(key[i]);
+                    border += float(step[i] * resolution * 0.5);
+                    tMax[i] = (border - origin(i)) / direction(i);
+                    tDelta[i] = resolution / std::fabs(direction(i));
+                }
+                else
+                {
+                    tMax[i] = std::numeric_limits<double>::max();
+                    tDelta[i] = std::numeric_limits<double>::max();
+                }
+            }
+            // The stepping loop keeps tMax in registers and picks the axis with selects rather than branches (the
+            // comparisons are unpredictable). The choice is octomap's: x if tMax.x < tMax.y and < tMax.z, y if
+            // tMax.y <= tMax.x and < tMax.z, z otherwise.
+            double t0 = tMax[0], t1 = tMax[1], t2 = tMax[2];
+            const double d0 = tDelta[0], d1 = tDelta[1], d2 = tDelta[2];
+            const double limit = length;
+            while (true)
+            {
+                const bool xy = t0 < t1;
+                const bool notZ = (xy ? t0 : t1) < t2;
+                const bool s0 = xy && notZ, s1 = !xy && notZ, s2 = !notZ;
+                packed += (s0 ? std::uint64_t(packedStep[0]) : 0) + (s1 ? std::uint64_t(packedStep[1]) : 0) +
+                          (s2 ? std::uint64_t(packedStep[2]) : 0);
+                index += (s0 ? indexStep[0] : 0) + (s1 ? indexStep[1] : 0) + (s2 ? indexStep[2] : 0);
+                t0 += s0 ? d0 : 0.0;
+                t1 += s1 ? d1 : 0.0;
+                t2 += s2 ? d2 : 0.0;
+                if (packed == packedEnd)
+                    return;
+                if (std::min(std::min(t0, t1), t2) > limit)
+                    return;
+                visit(std::size_t(index), packed);
+            }
+        }
+
+        // OcTree::updateNode(key, update, lazy = true) without its second descent: octomap first searches the key
+        // (to skip voxels already at the clamping bound) and then descends again to update. Here one descent does
+        // both, with octomap's rules: a pruned leaf on the way is expanded, a missing child is created, and a leaf
+        // already at the bound in the update's direction is left alone. The root must exist.
+        void lazyUpdate(octomap::OcTree &tree, const octomap::OcTreeKey &key, float update)
+        {
+            const float clampMin = tree.getClampingThresMinLog(), clampMax = tree.getClampingThresMaxLog();
+            auto saturated = [&](const octomap::OcTreeNode *n) {
+                return (update >= 0 && n->getLogOdds() >= clampMax) || (update <= 0 && n->getLogOdds() <= clampMin);
+            };
+            const int depth = int(tree.getTreeDepth());
+            octomap::OcTreeNode *node = tree.getRoot();
+            bool justCreated = false;
+            for (int d = 0; d < depth; ++d)
+            {
+                const unsigned int pos = octomap::computeChildIdx(key, depth - 1 - d);
+                if (!tree.nodeChildExists(node, pos))
+                {
+                    if (!tree.nodeHasChildren(node) && !justCreated)
+                    {
+                        if (saturated(node))
+                            return;  // a pruned leaf at the bound: octomap's search() would stop here too
+                        tree.expandNode(node);
+                        justCreated = false;
+                    }
+                    else
+                    {
+                        tree.createNodeChild(node, pos);
+                        justCreated = true;
+                    }
+                }
+                else
+                    justCreated = false;
+                node = tree.getNodeChild(node, pos);
+            }
+            if (!justCreated && saturated(node))
+                return;
+            tree.updateNodeLogOdds(node, update);
+        }
+    }  // namespace
+
+    Mapper::Mapper(octomap::OcTree &tree, SensorModel model) : tree_(tree), model_(model)
+    {
+        model_.resolution = tree.getResolution();
+        model_.validate();
+        tree_.setProbHit(model_.probHit);
+        tree_.setProbMiss(model_.probMiss);
+        tree_.setClampingThresMin(model_.clampMin);
+        tree_.setClampingThresMax(model_.clampMax);
+        tree_.setOccupancyThres(model_.occupancyThreshold);
+    }
+
+    InsertStats Mapper::insertPointCloud(const PointCloud &points_sensor, const Eigen::Isometry3d &T_world_sensor)
+    {
+        std::vector<octomap::point3d> world;
+        world.reserve(points_sensor.size());
+        for (const auto &p : points_sensor)
+        {
+            const Eigen::Vector3d w = T_world_sensor * p;
+            if (w.allFinite())
+                world.emplace_back(float(w.x()), float(w.y()), float(w.z()));
+        }
+        const Eigen::Vector3d o = T_world_sensor.translation();
+        return insertWorldPoints(world, octomap::point3d(float(o.x()), float(o.y()), float(o.z())));
+    }
+
+    InsertStats Mapper::insertPointCloud(const octomap::Pointcloud &points_sensor,
+                                         const Eigen::Isometry3d &T_world_sensor)
+    {
+        PointCloud points;
+        points.reserve(points_sensor.size());
+        for (const auto &p : points_sensor)
+            points.emplace_back(p.x(), p.y(), p.z());
+        return insertPointCloud(points, T_world_sensor);
+    }
+
+    InsertStats Mapper::insertDepthImage(const DepthImage &image, const Intrinsics &intrinsics,
+                                         const Eigen::Isometry3d &T_world_sensor)
+    {
+        return insertPointCloud(depthToPoints(image, intrinsics), T_world_sensor);
+    }
+
+    InsertStats Mapper::insertScanGraph(const octomap::ScanGraph &graph,
+                                        const std::function<void(std::size_t, std::size_t)> &progress)
+    {
+        InsertStats total;
+        std::size_t done = 0;
+        for (auto it = graph.begin(); it != graph.end(); ++it)
+        {
+            const InsertStats s = insertPointCloud(*(*it)->scan, toIsometry((*it)->pose));
+            total.beams += s.beams;
+            total.freeVoxels += s.freeVoxels;
+            total.occupiedVoxels += s.occupiedVoxels;
+            if (progress)
+                progress(++done, graph.size());
+        }
+        return total;
+    }
+
+    InsertStats Mapper::insertWorldPoints(const std::vector<octomap::point3d> &points, const octomap::point3d &origin)
+    {
+        InsertStats stats;
+        stats.beams = points.size();
+        free_.clear();
+        occupied_.clear();
+        const double maxRange = model_.maxRange;
+
+        // End points of the beams: the point itself, or the point at max range along a longer beam.
+        std::vector<octomap::point3d> ends(points.size());
+        std::vector<bool> hit(points.size());
+        octomap::OcTreeKey lo, hi, key;
+        if (!tree_.coordToKeyChecked(origin, lo))
+            throw Error("point cloud", "sensor origin", "expected a sensor origin inside the map's addressable cube");
+        hi = lo;
+        for (std::size_t i = 0; i < points.size(); ++i)
+        {
+            const octomap::point3d &p = points[i];
+            if (maxRange < 0.0 || (p - origin).norm() <= maxRange)
+            {
+                ends[i] = p;
+                hit[i] = true;
+            }
+            else
+            {
+                ends[i] = origin + (p - origin).normalized() * float(maxRange);
+                hit[i] = false;
+            }
+            if (tree_.coordToKeyChecked(ends[i], key))
+                for (int a = 0; a < 3; ++a)
+                {
+                    lo[a] = std::min(lo[a], key[a]);
+                    hi[a] = std::max(hi[a], key[a]);
+                }
+        }
+
+        // Distinct voxels via a dense scratch grid over the beams' bounding box (1 byte a voxel: 1 free, 2
+        // occupied); a hash set when that box is too large.
+        const std::size_t sx = std::size_t(hi[0] - lo[0]) + 1, sy = std::size_t(hi[1] - lo[1]) + 1,
+                          sz = std::size_t(hi[2] - lo[2]) + 1;
+        const bool dense = sx * sy * sz <= (std::size_t(1) << 27);
+        std::unordered_set<octomap::OcTreeKey, octomap::OcTreeKey::KeyHash> freeSet, occSet;
+        if (dense)
+            scratch_.assign(sx * sy * sz, 0);
+        auto index = [&](const octomap::OcTreeKey &k) {
+            return (std::size_t(k[0] - lo[0]) * sy + std::size_t(k[1] - lo[1])) * sz + std::size_t(k[2] - lo[2]);
+        };
+
+        for (std::size_t i = 0; i < points.size(); ++i)
+        {
+            if (dense)
+                castRayDense(tree_, origin, ends[i], lo, sy, sz, [&](std::size_t at, std::uint64_t packed) {
+                    std::uint8_t &c = scratch_[at];
+                    if (c == 0)
+                    {
+                        c = 1;
+                        free_.emplace_back(std::uint16_t(packed), std::uint16_t(packed >> 16), std::uint16_t(packed >> 32));
+                    }
+                });
+            else
+                castRay(tree_, origin, ends[i], [&](const octomap::OcTreeKey &k) {
+                    if (freeSet.insert(k).second)
+                        free_.push_back(k);
+                });
+            if (hit[i] && tree_.coordToKeyChecked(ends[i], key))
+            {
+                if (dense)
+                {
+                    std::uint8_t &c = scratch_[index(key)];
+                    if (c != 2)
+                    {
+                        c = 2;
+                        occupied_.push_back(key);
+                    }
+                }
+                else if (occSet.insert(key).second)
+                    occupied_.push_back(key);
+            }
+        }
+
+        // Occupied wins over free; updates are lazy and inner nodes are recomputed once.
+        const float missLog = tree_.getProbMissLog(), hitLog = tree_.getProbHitLog();
+        auto update = [this](const octomap::OcTreeKey &k, float logOdds) {
+            if (tree_.getRoot() == nullptr)
+                tree_.updateNode(k, logOdds, true);  // creates the root
+            else
+                lazyUpdate(tree_, k, logOdds);
+        };
+        for (const auto &k : free_)
+        {
+            const bool alsoOccupied = dense ? scratch_[index(k)] == 2 : occSet.count(k) > 0;
+            if (!alsoOccupied)
+            {
+                update(k, missLog);
+                ++stats.freeVoxels;
+            }
+        }
+        for (const auto &k : occupied_)
+        {
+            update(k, hitLog);
+            ++stats.occupiedVoxels;
+        }
+        tree_.updateInnerOccupancy();
+        return stats;
+    }
+
+    PointCloud depthToPoints(const DepthImage &image, const Intrinsics &K)
+    {
+        if (!(K.fx > 0.0) || !(K.fy > 0.0) || !std::isfinite(K.cx) || !std::isfinite(K.cy))
+            throw Error("intrinsics", "fx/fy/cx/cy", "expected positive focal lengths and a finite principal point");
+        PointCloud points;
+        points.reserve(image.metres.size());
+        for (int v = 0; v < image.height; ++v)
+            for (int u = 0; u < image.width; ++u)
+            {
+                const double z = image.at(u, v);
+                if (!(z > 0.0) || !std::isfinite(z))
+                    continue;
+                points.emplace_back((u - K.cx) * z / K.fx, (v - K.cy) * z / K.fy, z);
+            }
+        return points;
+    }
+
+    namespace
+    {
+        DepthImage readPfm(const std::string &path)
+        {
+            std::ifstream in(path, std::ios::binary);
+            if (!in)
+                throw Error(path, "file", "cannot open (missing or unreadable)");
+            std::string magic;
+            int width = 0, height = 0;
+            double scale = 0.0;
+            in >> magic >> width >> height >> scale;
+            if (magic != "Pf")
+                throw Error(path, "magic", "expected a single-channel PFM ('Pf') of float metres");
+            if (!in || width <= 0 || height <= 0 || width > 100000 || height > 100000 || scale == 0.0)
+                throw Error(path, "header", "expected 'Pf', width, height and a non-zero scale");
+            in.get();  // the single whitespace before the data
+            DepthImage image;
+            image.width = width;
+            image.height = height;
+            image.metres.resize(std::size_t(width) * height);
+            std::vector<float> row(width);
+            const bool swap = scale > 0.0;  // positive scale: big-endian data
+            for (int y = 0; y < height; ++y)
+            {
+                if (!in.read(reinterpret_cast<char *>(row.data()), std::streamsize(width * sizeof(float))))
+                    throw Error(path, "data", "expected " + std::to_string(height) + " rows of " +
+                                                  std::to_string(width) + " floats (file truncated)");
+                for (int x = 0; x < width; ++x)
+                {
+                    float v = row[x];
+                    if (swap)
+                    {
+                        std::uint32_t b;
+                        std::memcpy(&b, &v, 4);
+                        b = __builtin_bswap32(b);
+                        std::memcpy(&v, &b, 4);
+                    }
+                    // PFM rows run bottom to top.
+                    image.metres[std::size_t(height - 1 - y) * width + x] = v;
+                }
+            }
+            return image;
+        }
+    }  // namespace
+
+    DepthImage readDepthImage(const std::string &path, double pngScale)
+    {
+        if (!(pngScale > 0.0) || !std::isfinite(pngScale))
+            throw Error(path, "depth scale", "expected a positive number of metres per PNG unit");
+        std::string lower = path;
+        for (auto &c : lower)
+            c = char(std::tolower(static_cast<unsigned char>(c)));
+        if (lower.size() >= 4 && lower.compare(lower.size() - 4, 4, ".pfm") == 0)
+            return readPfm(path);
+        const Gray16Image png = readPng16(path);
+        DepthImage image;
+        image.width = png.width;
+        image.height = png.height;
+        image.metres.resize(png.pixels.size());
+        for (std::size_t i = 0; i < png.pixels.size(); ++i)
+            image.metres[i] = float(png.pixels[i] * pngScale);
+        return image;
+    }
+
+    namespace
+    {
+        // Walks a ScanGraph binary file with bounds checks so octomap never reads past its end.
+        void validateScanGraph(const std::string &path, const std::string &data)
+        {
+            std::size_t pos = 0;
+            auto need = [&](std::size_t n, const std::string &field) {
+                if (data.size() - pos < n)
+                    throw Error(path, field, "expected more data (file truncated or not an OctoMap scan graph)");
+            };
+            auto u32 = [&](const std::string &field) {
+                need(4, field);
+                std::uint32_t v;
+                std::memcpy(&v, data.data() + pos, 4);
+                pos += 4;
+                return v;
+            };
+            auto vector = [&](std::uint32_t dim, const std::string &field) {
+                if (u32(field) != dim)
+                    throw Error(path, field, "expected a " + std::to_string(dim) + "-vector (not a scan graph)");
+                need(8 * dim, field);
+                for (std::uint32_t i = 0; i < dim; ++i)
+                {
+                    double v;
+                    std::memcpy(&v, data.data() + pos, 8);
+                    if (!std::isfinite(v))
+                        throw Error(path, field, "expected finite numbers");
+                    pos += 8;
+                }
+            };
+            const std::uint32_t nodes = u32("node count");
+            if (nodes > data.size() / 80)
+                throw Error(path, "node count", "expected at most one node per 80 bytes (not an OctoMap scan graph)");
+            for (std::uint32_t n = 0; n < nodes; ++n)
+            {
+                const std::string node = "node " + std::to_string(n);
+                const std::uint32_t points = u32(node + " point count");
+                if (points > (data.size() - pos) / 28)
+                    throw Error(path, node + " point count", "expected no more points than the file holds (file truncated or not a scan graph)");
+                for (std::uint32_t i = 0; i < points; ++i)
+                    vector(3, node + " point");
+                vector(3, node + " position");
+                vector(4, node + " orientation");
+                u32(node + " id");
+            }
+            const std::uint32_t edges = u32("edge count");
+            if (edges > (data.size() - pos) / 80)
+                throw Error(path, "edge count", "expected no more edges than the file holds");
+            for (std::uint32_t e = 0; e < edges; ++e)
+            {
+                const std::string edge = "edge " + std::to_string(e);
+                u32(edge + " first id");
+                u32(edge + " second id");
+                vector(3, edge + " position");
+                vector(4, edge + " orientation");
+                need(8, edge + " weight");
+                pos += 8;
+            }
+        }
+    }  // namespace
+
+    std::unique_ptr<octomap::ScanGraph> readScanGraph(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            throw Error(path, "file", "cannot open (missing or unreadable)");
+        std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        validateScanGraph(path, data);
+        in.clear();
+        in.seekg(0);
+        auto graph = std::make_unique<octomap::ScanGraph>();
+        graph->readBinary(in);
+        if (graph->size() == 0)
+            throw Error(path, "nodes", "expected at least one scan in the graph");
+        return graph;
+    }
+}  // namespace arcnav

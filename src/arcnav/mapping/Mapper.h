@@ -1,0 +1,137 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+
+#ifndef ARCNAV_MAPPING_MAPPER_
+#define ARCNAV_MAPPING_MAPPER_
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <octomap/OcTree.h>
+#include <octomap/ScanGraph.h>
+
+#include "arcnav/mapping/PointCloudIO.h"
+
+namespace arcnav
+{
+    /** \brief The sensor model of an occupancy map; defaults as octomap_server. */
+    struct SensorModel
+    {
+        /** \brief Voxel edge length (m) of new maps. */
+        double resolution{0.05};
+        /** \brief Probability a hit voxel is occupied. */
+        double probHit{0.7};
+        /** \brief Probability a traversed voxel is occupied. */
+        double probMiss{0.4};
+        /** \brief Lower clamping bound of occupancy. */
+        double clampMin{0.12};
+        /** \brief Upper clamping bound of occupancy. */
+        double clampMax{0.97};
+        /** \brief Occupancy above which a voxel counts as occupied. */
+        double occupancyThreshold{0.5};
+        /** \brief Beams longer than this (m) mark free space up to it and no hit; negative: unlimited. */
+        double maxRange{-1.0};
+
+        /** \brief Throws arcnav::Error naming the field if a value is out of range. */
+        void validate() const;
+    };
+
+    /** \brief A new, empty map with \e model's resolution and probabilities. */
+    std::shared_ptr<octomap::OcTree> makeMap(const SensorModel &model);
+
+    /** \brief Pinhole intrinsics (pixels), optical frame: x right, y down, z forward. */
+    struct Intrinsics
+    {
+        double fx{0.0}, fy{0.0}, cx{0.0}, cy{0.0};
+    };
+
+    /** \brief A depth image in metres (0 or non-finite: no return), row 0 at the top. */
+    struct DepthImage
+    {
+        /** \brief Width in pixels. */
+        int width{0};
+        /** \brief Height in pixels. */
+        int height{0};
+        /** \brief Depth along the optical axis (m), row-major. */
+        std::vector<float> metres;
+
+        /** \brief Depth at pixel (u, v). */
+        float at(int u, int v) const
+        {
+            return metres[std::size_t(v) * width + u];
+        }
+    };
+
+    /** \brief Read a depth image: a 16-bit grey PNG whose values times \e pngScale are metres (default 0.001: mm),
+        or a PFM file of float metres. Throws arcnav::Error naming the file if it is missing, truncated or of
+        another format. */
+    DepthImage readDepthImage(const std::string &path, double pngScale = 0.001);
+
+    /** \brief Points (optical frame) of a depth image, skipping pixels without a return. */
+    PointCloud depthToPoints(const DepthImage &image, const Intrinsics &intrinsics);
+
+    /** \brief What one insertion did. */
+    struct InsertStats
+    {
+        /** \brief Beams cast. */
+        std::size_t beams{0};
+        /** \brief Distinct voxels updated as free. */
+        std::size_t freeVoxels{0};
+        /** \brief Distinct voxels updated as occupied. */
+        std::size_t occupiedVoxels{0};
+    };
+
+    /** \brief Inserts sensor data into an octomap::OcTree with ray casting for free space.
+
+        The result is the same map OcTree::insertPointCloud() (not discretised) builds: each beam clears the
+        voxels it traverses (OctoMap's own ray keys) and marks its end voxel occupied, beams longer than the max
+        range clear up to it; a voxel is updated once per scan and occupied wins over free. It is faster because
+        distinct voxels are found with a dense scratch grid around the sensor instead of a hash set, and the
+        updates are lazy, with inner nodes recomputed once per scan. */
+    class Mapper
+    {
+    public:
+        /** \brief Insert into \e tree, whose probabilities and clamping are set to \e model's. */
+        Mapper(octomap::OcTree &tree, SensorModel model = SensorModel());
+
+        /** \brief Insert \e points_sensor (sensor frame) seen from \e T_world_sensor. */
+        InsertStats insertPointCloud(const PointCloud &points_sensor, const Eigen::Isometry3d &T_world_sensor);
+
+        /** \brief Insert an octomap point cloud given in the sensor frame. */
+        InsertStats insertPointCloud(const octomap::Pointcloud &points_sensor, const Eigen::Isometry3d &T_world_sensor);
+
+        /** \brief Insert a depth image seen from \e T_world_sensor (the optical frame's pose). */
+        InsertStats insertDepthImage(const DepthImage &image, const Intrinsics &intrinsics,
+                                     const Eigen::Isometry3d &T_world_sensor);
+
+        /** \brief Insert every node of a scan graph (scans in the node's frame); \e progress gets (done, total). */
+        InsertStats insertScanGraph(const octomap::ScanGraph &graph,
+                                    const std::function<void(std::size_t, std::size_t)> &progress = {});
+
+        /** \brief The sensor model. */
+        const SensorModel &model() const
+        {
+            return model_;
+        }
+
+    private:
+        InsertStats insertWorldPoints(const std::vector<octomap::point3d> &points_world, const octomap::point3d &origin);
+
+        octomap::OcTree &tree_;
+        SensorModel model_;
+        std::vector<std::uint8_t> scratch_;
+        std::vector<octomap::OcTreeKey> free_, occupied_;
+    };
+
+    /** \brief A 6D pose of octomap as an Eigen isometry. */
+    Eigen::Isometry3d toIsometry(const octomap::pose6d &pose);
+
+    /** \brief Read an OctoMap ScanGraph (.graph, binary). Throws arcnav::Error naming the file if it is missing,
+        truncated or not a scan graph. */
+    std::unique_ptr<octomap::ScanGraph> readScanGraph(const std::string &path);
+}  // namespace arcnav
+
+#endif

@@ -1,0 +1,81 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+
+#ifndef ARCNAV_MAPPING_SLICE_
+#define ARCNAV_MAPPING_SLICE_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <octomap/OcTree.h>
+
+#include "arcnav/mapping/Image.h"
+
+namespace arcnav
+{
+    /** \brief What a 2D slice covers. */
+    struct SliceOptions
+    {
+        /** \brief Lower edge of the height band (m). */
+        double bandMin{0.0};
+        /** \brief Upper edge of the height band (m). */
+        double bandMax{0.0};
+        /** \brief The robot's height range (m) for the missed-voxel report; by default (min >= max) the band. */
+        double robotMin{0.0};
+        /** \brief See robotMin. */
+        double robotMax{0.0};
+
+        /** \brief Throws arcnav::Error naming the field if the band is empty or not finite. */
+        void validate() const;
+    };
+
+    /** \brief An occupied voxel the slice misses: inside the robot's height but outside the band, in a column the
+        slice does not mark occupied. */
+    struct MissedVoxel
+    {
+        /** \brief Voxel centre (m). */
+        Eigen::Vector3d centre;
+        /** \brief Column in the slice (x to the right, y counted from the bottom). */
+        int column{0}, row{0};
+    };
+
+    /** \brief A 2D occupancy grid in ROS OccupancyGrid convention (cells from the origin, x right, y up): 100
+        occupied, 0 free, -1 unknown. */
+    struct Slice
+    {
+        double resolution{0.0};            ///< cell edge (m)
+        Eigen::Vector2d origin{0.0, 0.0};  ///< world (x, y) of the lower-left corner of cell (0, 0)
+        int width{0};                      ///< cells along x
+        int height{0};                     ///< cells along y
+        std::vector<std::int8_t> cells;    ///< row-major from y = 0 (bottom row)
+        SliceOptions options;              ///< what was sliced
+        std::vector<MissedVoxel> missed;   ///< what the slice misses
+
+        /** \brief Cell at column \e x, row \e y (y from the bottom). */
+        std::int8_t at(int x, int y) const
+        {
+            return cells[std::size_t(y) * width + x];
+        }
+        /** \brief The cell holding world point (x, y); false when outside. */
+        bool cellOf(double x, double y, int &cx, int &cy) const;
+        /** \brief Number of missed voxel columns (distinct cells). */
+        std::size_t missedColumns() const;
+    };
+
+    /** \brief Slice \e tree: a column is occupied if any occupied voxel meets the band, free if none does and some
+        free voxel does, unknown otherwise. Throws arcnav::Error if the band misses the map or the map is empty. */
+    Slice makeSlice(const octomap::OcTree &tree, const SliceOptions &options);
+
+    /** \brief Write \e slice in ROS map_server format: \e yamlPath and a .pgm beside it (same stem); occupied 0,
+        free 254, unknown 205, thresholds 0.65 / 0.196, mode trinary. Returns the .pgm path. */
+    std::string writeMapServer(const Slice &slice, const std::string &yamlPath);
+
+    /** \brief The slice as a picture, north up: free white, occupied black, unknown grey, missed voxels red. */
+    RgbImage renderSlice(const Slice &slice, int scale = 1);
+
+    /** \brief Write the missed voxels as CSV (x,y,z,column,row), one line each, with a header. */
+    void writeMissedReport(const Slice &slice, const std::string &csvPath);
+}  // namespace arcnav
+
+#endif

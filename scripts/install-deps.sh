@@ -8,8 +8,9 @@ PACKAGES=(
     libfcl-dev libccd-dev libassimp-dev
     libeigen3-dev libsuitesparse-dev
     libcli11-dev libyaml-cpp-dev libspdlog-dev
-    libcairo2-dev libpng-dev python3-matplotlib
+    libcairo2-dev libpng-dev zlib1g-dev libbz2-dev python3-matplotlib
     libgtest-dev libgmock-dev libbenchmark-dev
+    parallel
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

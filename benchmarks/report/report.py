@@ -1,0 +1,279 @@
+#!/usr/bin/python3
+"""Report of an arcnav_benchmark database (built by ompl_benchmark_statistics / benchmarks/shard/merge.sh).
+
+For every problem (experiment): success rate over time, median cost over time with a 99 % nonparametric
+confidence interval (unsolved runs count as infinite cost), time to first solution (median and interval),
+and 2BIT*'s ratios against every peer. Writes PNG plots and summary.md into the output folder.
+
+    report.py results.db -o report/ [--confidence 0.99] [--points 100]
+"""
+import argparse
+import math
+import os
+import sqlite3
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import benchstats as bs  # noqa: E402
+
+OURS_PREFIX = "BITstar2"
+# Peers the headline compares against (their names in the database, without "geometric_").
+HEADLINE_TIME_PEERS = {"RRTConnect": 1.0}  # at most 1.0 x
+HEADLINE_STRICT_TIME_PEERS = ["AITstar", "kBITstar"]  # strictly below
+HEADLINE_COST_PEERS = ["kBITstar", "AITstar"]  # median cost at every mark at most theirs
+COST_MARKS = [0.1, 0.25, 0.5, 1.0]  # fractions of the time limit
+
+
+def planner_label(name):
+    return name[len("geometric_"):] if name.startswith("geometric_") else name
+
+
+def columns(cur, table):
+    return [row[1] for row in cur.execute("PRAGMA table_info(%s)" % table)]
+
+
+def load(db_path):
+    """{problem: {"timelimit": s, "planners": {name: [run dict]}}}"""
+    if not os.path.exists(db_path):
+        raise SystemExit("report.py: no database '%s'" % db_path)
+    conn = sqlite3.connect(db_path)
+    cur = conn.cursor()
+    run_cols = columns(cur, "runs")
+    for needed in ("time_first_solution", "best_cost", "first_solution_cost"):
+        if needed not in run_cols:
+            raise SystemExit("report.py: '%s' has no runs.%s column; expected a database of arcnav_benchmark logs"
+                             % (db_path, needed))
+    problems = {}
+    rows = cur.execute(
+        """SELECT experiments.name, experiments.timelimit, plannerConfigs.name, runs.id, runs.time,
+                  runs.time_first_solution, runs.first_solution_cost, runs.best_cost
+           FROM runs JOIN experiments ON experiments.id = runs.experimentid
+                     JOIN plannerConfigs ON plannerConfigs.id = runs.plannerid
+           ORDER BY experiments.name, plannerConfigs.name, runs.id""").fetchall()
+    by_id = {}
+    for exp, limit, planner, rid, time, tfs, fcost, best in rows:
+        p = problems.setdefault(exp, {"timelimit": limit, "planners": {}})
+        p["timelimit"] = max(p["timelimit"], limit)
+        run = {"time": time, "tfs": tfs, "first_cost": fcost, "best": best, "progress": []}
+        p["planners"].setdefault(planner_label(planner), []).append(run)
+        by_id[rid] = run
+    if "best_cost" in columns(cur, "progress"):
+        for rid, t, c in cur.execute(
+                "SELECT runid, time, best_cost FROM progress WHERE best_cost IS NOT NULL ORDER BY runid, time"):
+            if rid in by_id:
+                by_id[rid]["progress"].append((t, c))
+    conn.close()
+    return problems
+
+
+def time_grid(limit, points):
+    low = limit * 1e-3
+    return [low * (limit / low) ** (i / (points - 1.0)) for i in range(points)]
+
+
+def analyse(problem, confidence, points):
+    limit = problem["timelimit"]
+    grid = time_grid(limit, points)
+    out = {}
+    for name, runs in problem["planners"].items():
+        tfs = [r["tfs"] for r in runs]
+        costs = [[bs.cost_at(t, r["progress"], r["tfs"], r["first_cost"], r["time"], r["best"]) for r in runs]
+                 for t in grid]
+        med = [bs.median_ci(c, confidence) for c in costs]
+        marks = {}
+        for f in COST_MARKS:
+            t = f * limit
+            marks[f] = bs.median_ci(
+                [bs.cost_at(t, r["progress"], r["tfs"], r["first_cost"], r["time"], r["best"]) for r in runs],
+                confidence)
+        out[name] = {
+            "runs": len(runs),
+            "success": [bs.success_rate_at(t, tfs) for t in grid],
+            "final_success": bs.success_rate_at(limit * (1 + 1e-9), tfs) if runs else float("nan"),
+            "cost": med,
+            "marks": marks,
+            "tfs": bs.median_ci([bs.INF if x is None else x for x in tfs], confidence),
+        }
+    return grid, out
+
+
+def fmt(x, digits=4):
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "n/a"
+    if math.isinf(x):
+        return "inf"
+    return "%.*g" % (digits, x)
+
+
+def plots(name, grid, stats, out_dir, confidence):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    files = []
+    names = sorted(stats)
+    colours = {n: plt.cm.tab10(i % 10) for i, n in enumerate(names)}
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for n in names:
+        ax.step(grid, [100.0 * s for s in stats[n]["success"]], where="post", label=n, color=colours[n])
+    ax.set_xscale("log")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("success [%]")
+    ax.set_ylim(-2, 102)
+    ax.set_title("%s: success rate" % name)
+    ax.legend(fontsize="small")
+    ax.grid(True, which="both", alpha=0.3)
+    files.append("%s_success.png" % name)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, files[-1]), dpi=100)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    finite = lambda v: v if not (math.isinf(v) or math.isnan(v)) else float("nan")  # noqa: E731
+    for n in names:
+        med = [finite(m) for m, _, _ in stats[n]["cost"]]
+        lo = [finite(l) for _, l, _ in stats[n]["cost"]]
+        hi = [finite(h) for _, _, h in stats[n]["cost"]]
+        ax.plot(grid, med, label=n, color=colours[n], drawstyle="steps-post")
+        ax.fill_between(grid, lo, hi, color=colours[n], alpha=0.15, step="post")
+    ax.set_xscale("log")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("cost")
+    ax.set_title("%s: median cost, %g %% CI (unsolved = inf)" % (name, 100 * confidence))
+    ax.legend(fontsize="small")
+    ax.grid(True, which="both", alpha=0.3)
+    files.append("%s_cost.png" % name)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, files[-1]), dpi=100)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for i, n in enumerate(names):
+        m, lo, hi = stats[n]["tfs"]
+        if math.isinf(m) or math.isnan(m):
+            ax.plot([i], [grid[-1]], marker="x", color=colours[n])
+            continue
+        lo = m if math.isnan(lo) else lo
+        hi = grid[-1] if (math.isnan(hi) or math.isinf(hi)) else hi
+        ax.errorbar([i], [m], yerr=[[m - lo], [hi - m]], fmt="o", color=colours[n], capsize=4)
+    ax.set_xticks(range(len(names)))
+    ax.set_xticklabels(names, rotation=30, ha="right", fontsize="small")
+    ax.set_yscale("log")
+    ax.set_ylabel("time to first solution [s]")
+    ax.set_title("%s: median time to first solution, %g %% CI (x: median unsolved)" % (name, 100 * confidence))
+    ax.grid(True, which="both", alpha=0.3)
+    files.append("%s_first_solution.png" % name)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, files[-1]), dpi=100)
+    plt.close(fig)
+    return files
+
+
+def headline(name, stats):
+    """Plain verdicts of the product's headline for each 2BIT* variant on one problem."""
+    lines = []
+    ours = [n for n in stats if n.startswith(OURS_PREFIX)]
+    peers = [n for n in stats if not n.startswith(OURS_PREFIX)]
+    for v in sorted(ours):
+        s = stats[v]
+        best_peer = max([stats[p]["final_success"] for p in peers], default=float("nan"))
+        if peers:
+            ok = s["final_success"] >= best_peer
+            lines.append("- %s: success %s %% vs best peer %s %%: %s" % (
+                v, fmt(100 * s["final_success"], 3), fmt(100 * best_peer, 3), "met" if ok else "**SHORT**"))
+        for p, factor in HEADLINE_TIME_PEERS.items():
+            if p in stats:
+                r = bs.ratio(s["tfs"][0], stats[p]["tfs"][0])
+                ok = not math.isnan(r) and r <= factor
+                lines.append("- %s: median time to first solution %s x %s's (target <= %g x): %s" % (
+                    v, fmt(r, 3), p, factor, "met" if ok else "**SHORT**"))
+        for p in HEADLINE_STRICT_TIME_PEERS:
+            if p in stats:
+                r = bs.ratio(s["tfs"][0], stats[p]["tfs"][0])
+                ok = not math.isnan(r) and r < 1.0
+                lines.append("- %s: median time to first solution %s x %s's (target < 1 x): %s" % (
+                    v, fmt(r, 3), p, "met" if ok else "**SHORT**"))
+        for p in HEADLINE_COST_PEERS:
+            if p in stats:
+                worst = max(cost_ratios(s, stats[p]), default=float("nan"))
+                ok = not math.isnan(worst) and worst <= 1.0
+                lines.append("- %s: worst median-cost ratio to %s over the marks %s of the time limit: %s: %s" % (
+                    v, p, ", ".join("%g" % f for f in COST_MARKS), fmt(worst, 3), "met" if ok else "**SHORT**"))
+    return lines
+
+
+def cost_ratios(a, b):
+    """Ratios of a's to b's median cost at the marks where at least one of them has a finite median."""
+    out = []
+    for f in COST_MARKS:
+        r = bs.ratio(a["marks"][f][0], b["marks"][f][0])
+        if not math.isnan(r):
+            out.append(r)
+    return out
+
+
+def ratio_table(stats):
+    ours = sorted(n for n in stats if n.startswith(OURS_PREFIX))
+    peers = sorted(n for n in stats if n not in ours)
+    rows = []
+    for v in ours:
+        for p in peers + [o for o in ours if o != v]:
+            a, b = stats[v], stats[p]
+            rows.append("| %s | %s | %s | %s | %s | %s |" % (
+                v, p, fmt(bs.ratio(a["final_success"], b["final_success"]), 3),
+                fmt(bs.ratio(a["tfs"][0], b["tfs"][0]), 3),
+                fmt(bs.ratio(a["marks"][1.0][0], b["marks"][1.0][0]), 3),
+                fmt(max(cost_ratios(a, b), default=float("nan")), 3)))
+    if not rows:
+        return []
+    return ["| 2BIT* | peer | success ratio | median first-solution time ratio | median final cost ratio | "
+            "worst median cost ratio at %s x limit |" % "/".join("%g" % f for f in COST_MARKS),
+            "| --- | --- | ---: | ---: | ---: | ---: |"] + rows
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("database")
+    parser.add_argument("-o", "--out", default="report")
+    parser.add_argument("--confidence", type=float, default=0.99)
+    parser.add_argument("--points", type=int, default=100, help="time marks per plot (log-spaced)")
+    parser.add_argument("--no-plots", action="store_true")
+    args = parser.parse_args(argv)
+    problems = load(args.database)
+    if not problems:
+        raise SystemExit("report.py: '%s' has no runs" % args.database)
+    os.makedirs(args.out, exist_ok=True)
+    md = ["# Benchmark report", "",
+          "Database `%s`. Medians with %g %% nonparametric (order-statistic) confidence intervals; "
+          "a run without an exact solution counts as infinite cost and as not solved; n/a: undefined "
+          "(too few runs for the interval, or both medians infinite)." % (args.database, 100 * args.confidence), ""]
+    for name in sorted(problems):
+        grid, stats = analyse(problems[name], args.confidence, args.points)
+        md += ["## %s" % name, "", "Time limit %s s." % fmt(problems[name]["timelimit"]), "",
+               "| planner | runs | success | median time to first solution [s] | CI | median final cost | CI |",
+               "| --- | ---: | ---: | ---: | --- | ---: | --- |"]
+        for n in sorted(stats):
+            s = stats[n]
+            m, lo, hi = s["tfs"]
+            c, clo, chi = s["marks"][1.0]
+            md.append("| %s | %d | %s %% | %s | [%s, %s] | %s | [%s, %s] |" % (
+                n, s["runs"], fmt(100 * s["final_success"], 3), fmt(m), fmt(lo), fmt(hi), fmt(c), fmt(clo),
+                fmt(chi)))
+        md.append("")
+        table = ratio_table(stats)
+        if table:
+            md += ["Ratios of 2BIT* to each peer (below 1 is better for time and cost, above 1 for success):", ""]
+            md += table + [""]
+            md += ["Headline checks:", ""] + headline(name, stats) + [""]
+        if not args.no_plots:
+            for f in plots(name, grid, stats, args.out, args.confidence):
+                md.append("![%s](%s)" % (f, f))
+            md.append("")
+    with open(os.path.join(args.out, "summary.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+    print("report.py: %d problem(s) -> %s" % (len(problems), os.path.join(args.out, "summary.md")))
+
+
+if __name__ == "__main__":
+    main()

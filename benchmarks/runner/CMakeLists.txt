@@ -1,0 +1,24 @@
+# arcnav_benchmark: the benchmark runner (ompl::tools::Benchmark on YAML problem sets). See doc/benchmarks.md.
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# The abstract problems are a sibling component; add them here when no one else has (e.g. when only this
+# component is selected by ARCNAV_COMPONENTS).
+if(NOT TARGET arcnav_abstract_problems)
+    add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../problems/abstract ${PROJECT_BINARY_DIR}/benchmarks/problems/abstract)
+endif()
+
+add_library(arcnav_benchmark_core STATIC
+    src/Config.cpp
+    src/Planners.cpp
+    src/ProblemFactory.cpp
+    src/Runner.cpp)
+target_include_directories(arcnav_benchmark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(arcnav_benchmark_core PUBLIC arcnav_abstract_problems bitstar2::bitstar2 arcnav::ompl
+    PRIVATE yaml-cpp)
+target_compile_features(arcnav_benchmark_core PUBLIC cxx_std_17)
+target_compile_options(arcnav_benchmark_core PRIVATE -Wall -Wextra)
+
+add_executable(arcnav_benchmark src/main.cpp)
+target_link_libraries(arcnav_benchmark PRIVATE arcnav_benchmark_core CLI11::CLI11)
+target_compile_options(arcnav_benchmark PRIVATE -Wall -Wextra)

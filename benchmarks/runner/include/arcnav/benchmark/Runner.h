@@ -1,0 +1,90 @@
+// Runs one shard of a problem set (problems x planners x run range) with ompl::tools::Benchmark and writes one
+// OMPL .log file per problem.
+#ifndef ARCNAV_BENCHMARK_RUNNER_H
+#define ARCNAV_BENCHMARK_RUNNER_H
+
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <mutex>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Cost.h>
+#include <ompl/base/ProblemDefinition.h>
+
+#include "arcnav/benchmark/Config.h"
+
+namespace arcnav
+{
+    namespace benchmark
+    {
+        /** \brief The part of a set one invocation runs. Empty name lists mean "all". */
+        struct ShardSelection
+        {
+            std::vector<std::string> problems;
+            std::vector<std::string> planners;
+            /** \brief Runs [firstRun, lastRun) (0-based); lastRun 0 means the set's run count. */
+            unsigned int firstRun{0u};
+            unsigned int lastRun{0u};
+            /** \brief Overrides every problem's time limit when positive. */
+            double timeLimit{0.0};
+            std::string outDir{"."};
+            bool progressBar{true};
+        };
+
+        /** \brief Parses "A:B" (0 <= A < B) into a run range. Throws std::invalid_argument. */
+        void parseRunRange(const std::string &text, unsigned int &first, unsigned int &last);
+
+        /** \brief Checks the selection's names against the set and fills empty lists with everything. Throws
+            ConfigError naming the unknown name and the choices. */
+        ShardSelection resolveSelection(const ProblemSet &set, ShardSelection selection);
+
+        /** \brief The seed of OMPL's RNG for a shard: a hash of the set's seed, the selection and the run range
+            (so that every shard is reproducible and different shards draw different samples). */
+        std::uint32_t shardSeed(const ProblemSet &set, const ShardSelection &selection);
+
+        /** \brief The log file a shard writes for one problem. */
+        std::string logFileName(const ShardSelection &selection, const std::string &problem);
+
+        /** \brief One line per shard, "problem planner A:B", splitting every problem x planner pair of the
+            selection into chunks of runsPerShard runs. */
+        std::vector<std::string> listShards(const ProblemSet &set, const ShardSelection &selection,
+                                            unsigned int runsPerShard);
+
+        /** \brief Records the first exact solution of a run, the same way for every planner: the pre-run event
+            calls start(), which wraps the problem definition's intermediate-solution callback (the wrapper
+            forwards to the callback that was there before); the first call's time after start() is the time to
+            first solution. The post-run event calls finish(): planners that never called the callback but solved
+            exactly get their solve time instead. */
+        class FirstSolutionRecorder
+        {
+        public:
+            /** \brief Installs the wrapper on pdef and restarts the clock. */
+            void start(const ompl::base::ProblemDefinitionPtr &pdef);
+            /** \brief Number of callback calls since start(). */
+            unsigned int calls() const;
+            /** \brief Seconds from start() to the first callback call, infinity if there was none. */
+            double firstCallTime() const;
+            /** \brief Cost passed to the first callback call, infinity if there was none. */
+            double firstCallCost() const;
+
+        private:
+            mutable std::mutex mutex_;
+            std::chrono::steady_clock::time_point start_{};
+            unsigned int calls_{0u};
+            double firstTime_{std::numeric_limits<double>::infinity()};
+            double firstCost_{std::numeric_limits<double>::infinity()};
+            ompl::base::ReportIntermediateSolutionFn original_;
+            bool haveOriginal_{false};
+        };
+
+        /** \brief Runs the selection, writes the logs into selection.outDir, draws a progress bar on `progress`
+            (when selection.progressBar). Returns the paths of the logs written. */
+        std::vector<std::string> runShard(const ProblemSet &set, const ShardSelection &selection,
+                                          std::ostream &progress);
+    } // namespace benchmark
+} // namespace arcnav
+
+#endif // ARCNAV_BENCHMARK_RUNNER_H

@@ -1,0 +1,191 @@
+#include "arcnav/benchmark/Planners.h"
+
+#include <algorithm>
+#include <functional>
+#include <stdexcept>
+
+#include <ompl/geometric/planners/bitstar2/BITstar2.h>
+#include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+
+// Planners that only newer OMPL releases ship are detected from their headers at compile time, so the same
+// runner builds against Debian's 1.5.2 and against 2.x.
+#if __has_include(<ompl/geometric/planners/informedtrees/EITstar.h>)
+#include <ompl/geometric/planners/informedtrees/EITstar.h>
+#define ARCNAV_HAVE_EITSTAR 1
+#endif
+#if __has_include(<ompl/geometric/planners/lazyinformedtrees/BLITstar.h>)
+#include <ompl/geometric/planners/lazyinformedtrees/BLITstar.h>
+#define ARCNAV_HAVE_BLITSTAR 1
+#endif
+#if __has_include(<ompl/geometric/planners/rrt/AORRTC.h>)
+#include <ompl/geometric/planners/rrt/AORRTC.h>
+#define ARCNAV_HAVE_AORRTC 1
+#endif
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace arcnav
+{
+    namespace benchmark
+    {
+        namespace
+        {
+            using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr &)>;
+
+            struct Entry
+            {
+                std::string name;
+                Factory make; // empty when this build's OMPL lacks the planner
+            };
+
+            // OMPL 1.5.2's BIT* (and ABIT*) progress properties other than the best cost read containers that the
+            // planner modifies while the benchmark's thread samples them every millisecond: the runner crashed in
+            // BITstar::ImplicitGraph::numSamples(). For OMPL's planners, keep only the plain scalar properties
+            // (best cost, iterations, batches); 2BIT*'s properties are atomics and stay as they are.
+            template <class PlannerT>
+            class ScalarProgress : public PlannerT
+            {
+            public:
+                explicit ScalarProgress(const ob::SpaceInformationPtr &si) : PlannerT(si)
+                {
+                    auto &properties = ob::Planner::plannerProgressProperties_;
+                    for (auto it = properties.begin(); it != properties.end();)
+                    {
+                        const std::string name = it->first.substr(0, it->first.find_last_of(' '));
+                        if (name == "best cost" || name == "iterations" || name == "batches")
+                            ++it;
+                        else
+                            it = properties.erase(it);
+                    }
+                }
+            };
+
+            template <class PlannerT>
+            Factory ompl()
+            {
+                return [](const ob::SpaceInformationPtr &si) { return std::make_shared<ScalarProgress<PlannerT>>(si); };
+            }
+
+            ob::PlannerPtr bitstar2(const ob::SpaceInformationPtr &si, const std::string &strategy)
+            {
+                auto planner = std::make_shared<og::BITstar2>(si);
+                planner->setConnectionStrategy(strategy);
+                return planner;
+            }
+
+            const std::vector<Entry> &registry()
+            {
+                static const std::vector<Entry> entries{
+                    {"BITstar2-mixed", [](const ob::SpaceInformationPtr &si) { return bitstar2(si, "mixed"); }},
+                    {"BITstar2-adaptive", [](const ob::SpaceInformationPtr &si) { return bitstar2(si, "adaptive"); }},
+                    {"RRTConnect", ompl<og::RRTConnect>()},
+                    {"BITstar", ompl<og::BITstar>()},
+                    {"ABITstar", ompl<og::ABITstar>()},
+                    {"AITstar", ompl<og::AITstar>()},
+                    {"InformedRRTstar", ompl<og::InformedRRTstar>()},
+                    {"RRTstar", ompl<og::RRTstar>()},
+                    {"BFMT", ompl<og::BFMT>()},
+#ifdef ARCNAV_HAVE_EITSTAR
+                    {"EITstar", ompl<og::EITstar>()},
+#else
+                    {"EITstar", {}},
+#endif
+#ifdef ARCNAV_HAVE_BLITSTAR
+                    {"BLITstar", ompl<og::BLITstar>()},
+#else
+                    {"BLITstar", {}},
+#endif
+#ifdef ARCNAV_HAVE_AORRTC
+                    {"AORRTC", ompl<og::AORRTC>()},
+#else
+                    {"AORRTC", {}},
+#endif
+                };
+                return entries;
+            }
+
+            const Entry *find(const std::string &name)
+            {
+                for (const auto &e : registry())
+                    if (e.name == name)
+                        return &e;
+                return nullptr;
+            }
+        } // namespace
+
+        const std::vector<std::string> &knownPlanners()
+        {
+            static const std::vector<std::string> names = []
+            {
+                std::vector<std::string> n;
+                for (const auto &e : registry())
+                    n.push_back(e.name);
+                return n;
+            }();
+            return names;
+        }
+
+        const std::vector<std::string> &availablePlanners()
+        {
+            static const std::vector<std::string> names = []
+            {
+                std::vector<std::string> n;
+                for (const auto &e : registry())
+                    if (e.make)
+                        n.push_back(e.name);
+                return n;
+            }();
+            return names;
+        }
+
+        bool isKnownPlanner(const std::string &name)
+        {
+            return find(name) != nullptr;
+        }
+
+        bool isAvailablePlanner(const std::string &name)
+        {
+            const Entry *e = find(name);
+            return e != nullptr && static_cast<bool>(e->make);
+        }
+
+        ob::PlannerPtr makePlanner(const std::string &name, const ob::SpaceInformationPtr &si,
+                                   const std::map<std::string, std::string> &parameters)
+        {
+            const Entry *e = find(name);
+            if (e == nullptr)
+                throw std::invalid_argument("unknown planner '" + name + "'");
+            if (!e->make)
+                throw std::invalid_argument("planner '" + name + "' is not in the OMPL this runner was built with");
+            ob::PlannerPtr planner = e->make(si);
+            // The k-nearest variants of BIT* and ABIT* may not be called "BITstar"/"ABITstar" (OMPL renames them, with
+            // a warning, to "kBITstar"/"kABITstar", their default names from 1.6 on); every other planner appears in
+            // the log under the name of the config.
+            planner->setName(name == "BITstar" || name == "ABITstar" ? "k" + name : name);
+            for (const auto &kv : parameters)
+            {
+                if (!planner->params().hasParam(kv.first))
+                {
+                    std::vector<std::string> names;
+                    planner->params().getParamNames(names);
+                    std::string list;
+                    for (const auto &n : names)
+                        list += (list.empty() ? "" : ", ") + n;
+                    throw std::invalid_argument("planner '" + name + "' has no parameter '" + kv.first +
+                                                "'; expected one of: " + list);
+                }
+                if (!planner->params().setParam(kv.first, kv.second))
+                    throw std::invalid_argument("planner '" + name + "' rejected " + kv.first + " = '" + kv.second +
+                                                "'");
+            }
+            return planner;
+        }
+    } // namespace benchmark
+} // namespace arcnav

@@ -1,0 +1,330 @@
+#include "arcnav/benchmark/Runner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "arcnav/benchmark/Planners.h"
+#include "arcnav/benchmark/ProblemFactory.h"
+
+namespace ob = ompl::base;
+namespace ot = ompl::tools;
+
+namespace arcnav
+{
+    namespace benchmark
+    {
+        namespace
+        {
+            std::string joined(const std::vector<std::string> &names)
+            {
+                std::string out;
+                for (const auto &n : names)
+                    out += (out.empty() ? "" : ", ") + n;
+                return out;
+            }
+
+            std::string real(double v)
+            {
+                if (std::isinf(v))
+                    return "inf"; // ompl_benchmark_statistics stores inf and nan as NULL
+                std::ostringstream s;
+                s << std::setprecision(17) << v;
+                return s.str();
+            }
+
+            void makeDirectories(const std::string &dir)
+            {
+                std::string partial;
+                std::stringstream parts(dir);
+                std::string part;
+                if (!dir.empty() && dir[0] == '/')
+                    partial = "/";
+                while (std::getline(parts, part, '/'))
+                {
+                    if (part.empty())
+                        continue;
+                    partial += part + "/";
+                    if (mkdir(partial.c_str(), 0775) != 0 && errno != EEXIST)
+                        throw std::runtime_error("cannot create the output folder '" + partial + "'");
+                }
+            }
+
+            // A one-line progress bar: redrawn in place on a terminal, a line per finished planner otherwise.
+            class ProgressBar
+            {
+            public:
+                ProgressBar(std::ostream &out, std::size_t total, bool enabled, bool tty)
+                    : out_(out), total_(total), enabled_(enabled), tty_(tty)
+                {
+                }
+
+                void update(std::size_t done, const std::string &problem, const std::string &planner, unsigned int run,
+                            unsigned int solved, unsigned int runsOfPlanner, bool lastOfPlanner)
+                {
+                    if (!enabled_)
+                        return;
+                    const double fraction = total_ == 0 ? 1.0 : static_cast<double>(done) / total_;
+                    if (!tty_ && !lastOfPlanner)
+                        return;
+                    constexpr int width = 30;
+                    const int filled = static_cast<int>(std::round(fraction * width));
+                    out_ << (tty_ ? "\r\033[K" : "") << "[" << std::string(filled, '#')
+                         << std::string(width - filled, '.') << "] " << done << "/" << total_ << " " << problem << " "
+                         << planner << " run " << run << " (solved " << solved << "/" << runsOfPlanner << ")";
+                    if (!tty_)
+                        out_ << "\n";
+                    out_.flush();
+                }
+
+                void finish()
+                {
+                    if (enabled_ && tty_)
+                        out_ << "\n";
+                }
+
+            private:
+                std::ostream &out_;
+                std::size_t total_;
+                bool enabled_;
+                bool tty_;
+            };
+        } // namespace
+
+        void parseRunRange(const std::string &text, unsigned int &first, unsigned int &last)
+        {
+            const auto colon = text.find(':');
+            auto number = [&text](const std::string &s) -> unsigned int
+            {
+                if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 9)
+                    throw std::invalid_argument("--runs '" + text + "': expected A:B with integers 0 <= A < B");
+                return static_cast<unsigned int>(std::stoul(s));
+            };
+            if (colon == std::string::npos)
+                throw std::invalid_argument("--runs '" + text + "': expected A:B with integers 0 <= A < B");
+            first = number(text.substr(0, colon));
+            last = number(text.substr(colon + 1));
+            if (first >= last)
+                throw std::invalid_argument("--runs '" + text + "': expected A < B (runs A..B-1)");
+        }
+
+        ShardSelection resolveSelection(const ProblemSet &set, ShardSelection selection)
+        {
+            std::vector<std::string> problemNames;
+            for (const auto &p : set.problems)
+                problemNames.push_back(p.name);
+            for (const auto &name : selection.problems)
+                if (std::find(problemNames.begin(), problemNames.end(), name) == problemNames.end())
+                    throw ConfigError(set.file + ": --problem '" + name +
+                                      "' is not in the set; expected one of: " + joined(problemNames));
+            for (const auto &name : selection.planners)
+                if (std::find(set.planners.begin(), set.planners.end(), name) == set.planners.end())
+                    throw ConfigError(
+                        set.file + ": --planner '" + name + "' is not among the set's planners" +
+                        (isKnownPlanner(name) && !isAvailablePlanner(name) ? " (this build's OMPL lacks it)" : "") +
+                        "; expected one of: " + joined(set.planners));
+            if (selection.problems.empty())
+                selection.problems = problemNames;
+            if (selection.planners.empty())
+                selection.planners = set.planners;
+            if (selection.lastRun == 0u)
+                selection.lastRun = std::max(set.runs, selection.firstRun + 1u);
+            return selection;
+        }
+
+        std::uint32_t shardSeed(const ProblemSet &set, const ShardSelection &selection)
+        {
+            // FNV-1a over the set's seed, the selected names and the run range.
+            std::uint32_t h = 2166136261u;
+            auto mix = [&h](const std::string &s)
+            {
+                for (unsigned char c : s)
+                {
+                    h ^= c;
+                    h *= 16777619u;
+                }
+                h ^= 0xffu;
+                h *= 16777619u;
+            };
+            mix(std::to_string(set.seed));
+            for (const auto &p : selection.problems)
+                mix(p);
+            for (const auto &p : selection.planners)
+                mix(p);
+            mix(std::to_string(selection.firstRun) + ":" + std::to_string(selection.lastRun));
+            return h == 0u ? 1u : h;
+        }
+
+        std::string logFileName(const ShardSelection &selection, const std::string &problem)
+        {
+            const std::string planner = selection.planners.size() == 1u ? selection.planners.front() : "all";
+            return selection.outDir + "/" + problem + "." + planner + ".runs" + std::to_string(selection.firstRun) +
+                   "-" + std::to_string(selection.lastRun) + ".log";
+        }
+
+        std::vector<std::string> listShards(const ProblemSet &set, const ShardSelection &selection,
+                                            unsigned int runsPerShard)
+        {
+            if (runsPerShard == 0u)
+                throw std::invalid_argument("runs per shard: expected a positive integer");
+            std::vector<std::string> lines;
+            for (const auto &problem : selection.problems)
+                for (const auto &planner : selection.planners)
+                    for (unsigned int a = selection.firstRun; a < selection.lastRun; a += runsPerShard)
+                        lines.push_back(problem + " " + planner + " " + std::to_string(a) + ":" +
+                                        std::to_string(std::min(a + runsPerShard, selection.lastRun)));
+            (void)set;
+            return lines;
+        }
+
+        void FirstSolutionRecorder::start(const ob::ProblemDefinitionPtr &pdef)
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (!haveOriginal_)
+            {
+                original_ = pdef->getIntermediateSolutionCallback();
+                haveOriginal_ = true;
+            }
+            calls_ = 0u;
+            firstTime_ = std::numeric_limits<double>::infinity();
+            firstCost_ = std::numeric_limits<double>::infinity();
+            start_ = std::chrono::steady_clock::now();
+            pdef->setIntermediateSolutionCallback(
+                [this](const ob::Planner *planner, const std::vector<const ob::State *> &states, const ob::Cost cost)
+                {
+                    const auto now = std::chrono::steady_clock::now();
+                    {
+                        std::lock_guard<std::mutex> guard(mutex_);
+                        if (calls_++ == 0u)
+                        {
+                            firstTime_ = std::chrono::duration<double>(now - start_).count();
+                            firstCost_ = cost.value();
+                        }
+                    }
+                    if (original_)
+                        original_(planner, states, cost);
+                });
+        }
+
+        unsigned int FirstSolutionRecorder::calls() const
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            return calls_;
+        }
+
+        double FirstSolutionRecorder::firstCallTime() const
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            return firstTime_;
+        }
+
+        double FirstSolutionRecorder::firstCallCost() const
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            return firstCost_;
+        }
+
+        std::vector<std::string> runShard(const ProblemSet &set, const ShardSelection &selection,
+                                          std::ostream &progress)
+        {
+            makeDirectories(selection.outDir);
+            const unsigned int runCount = selection.lastRun - selection.firstRun;
+            ProgressBar bar(progress, selection.problems.size() * selection.planners.size() * runCount,
+                            selection.progressBar, isatty(STDERR_FILENO) != 0);
+            std::size_t done = 0u;
+            std::vector<std::string> logs;
+            for (const auto &problemName : selection.problems)
+            {
+                const ProblemSpec &spec =
+                    *std::find_if(set.problems.begin(), set.problems.end(),
+                                  [&problemName](const ProblemSpec &p) { return p.name == problemName; });
+                problems::Problem problem = makeProblem(spec);
+                const ob::ProblemDefinitionPtr pdef = problem.pdef();
+                ot::Benchmark b(*problem.setup, spec.name);
+                b.addExperimentParameter("problem_set", "TEXT", set.name);
+                b.addExperimentParameter("kind", "TEXT", spec.kind);
+                b.addExperimentParameter("dimension", "INTEGER", std::to_string(problem.space()->getDimension()));
+                for (const auto &plannerName : selection.planners)
+                {
+                    auto params = set.plannerParameters.find(plannerName);
+                    try
+                    {
+                        b.addPlanner(makePlanner(plannerName, problem.si(),
+                                                 params == set.plannerParameters.end()
+                                                     ? std::map<std::string, std::string>{}
+                                                     : params->second));
+                    }
+                    catch (const std::invalid_argument &e)
+                    {
+                        throw ConfigError(set.file + ": planner_parameters." + plannerName + ": " + e.what());
+                    }
+                }
+
+                FirstSolutionRecorder recorder;
+                std::map<std::string, unsigned int> runsDone;
+                std::map<std::string, unsigned int> solvedRuns;
+                b.setPreRunEvent([&recorder, &pdef](const ob::PlannerPtr &) { recorder.start(pdef); });
+                b.setPostRunEvent(
+                    [&](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run)
+                    {
+                        const std::string &name = planner->getName();
+                        const unsigned int index = selection.firstRun + runsDone[name]++;
+                        const bool exact = pdef->hasExactSolution();
+                        const double inf = std::numeric_limits<double>::infinity();
+                        double bestCost = inf;
+                        if (exact)
+                            bestCost = pdef->getSolutionPath()->cost(pdef->getOptimizationObjective()).value();
+                        const bool fromCallback = recorder.calls() > 0u;
+                        double firstTime = inf;
+                        double firstCost = inf;
+                        if (exact)
+                        {
+                            // Planners that report intermediate solutions are timed at the first report; the others
+                            // (RRTConnect, BFMT*, ...) stop at their first solution, so their solve time is it.
+                            firstTime = fromCallback ? recorder.firstCallTime() : std::stod(run["time REAL"]);
+                            firstCost = fromCallback ? recorder.firstCallCost() : bestCost;
+                        }
+                        // The benchmark copies each progress property's last value into the run, so planners
+                        // with a "best cost" progress property would get a second best_cost column (which
+                        // ompl_benchmark_statistics rejects). Ours replaces it: the same value, for every planner.
+                        for (auto it = run.begin(); it != run.end();)
+                        {
+                            if (it->first.rfind("best cost ", 0) == 0)
+                                it = run.erase(it);
+                            else
+                                ++it;
+                        }
+                        run["time_first_solution REAL"] = real(firstTime);
+                        run["best_cost REAL"] = real(bestCost);
+                        run["first_solution_cost REAL"] = real(firstCost);
+                        run["first_solution_from_callback BOOLEAN"] = fromCallback ? "1" : "0";
+                        run["intermediate_solutions INTEGER"] = std::to_string(recorder.calls());
+                        run["run_index INTEGER"] = std::to_string(index);
+                        if (exact)
+                            ++solvedRuns[name];
+                        bar.update(++done, spec.name, name, index, solvedRuns[name], runsDone[name],
+                                   runsDone[name] == runCount);
+                    });
+
+                ot::Benchmark::Request request(selection.timeLimit > 0.0 ? selection.timeLimit : spec.timeLimit,
+                                               set.memoryLimit, runCount, set.timeBetweenUpdates, false, false,
+                                               set.simplify);
+                b.benchmark(request);
+                const std::string file = logFileName(selection, spec.name);
+                if (!b.saveResultsToFile(file.c_str()))
+                    throw std::runtime_error("cannot write the log file '" + file + "'");
+                logs.push_back(file);
+            }
+            bar.finish();
+            return logs;
+        }
+    } // namespace benchmark
+} // namespace arcnav

@@ -1,0 +1,103 @@
+// arcnav_benchmark: runs a problem set (or one shard of it) with ompl::tools::Benchmark and writes OMPL .log
+// files for ompl_benchmark_statistics. See doc/benchmarks.md.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include <ompl/config.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "arcnav/benchmark/Config.h"
+#include "arcnav/benchmark/Planners.h"
+#include "arcnav/benchmark/ProblemFactory.h"
+#include "arcnav/benchmark/Runner.h"
+
+namespace ab = arcnav::benchmark;
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"Benchmarks planners on a YAML problem set with ompl::tools::Benchmark; writes OMPL .log files "
+                 "(one per problem) that ompl_benchmark_statistics loads into an SQLite database."};
+    std::string configPath;
+    ab::ShardSelection selection;
+    std::string runs;
+    unsigned int listShards = 0u;
+    bool list = false;
+    bool check = false;
+    bool quiet = false;
+    bool verbose = false;
+    app.add_option("config", configPath, "problem-set configuration (YAML)")->required();
+    app.add_option("--problem", selection.problems, "run only this problem (repeatable)");
+    app.add_option("--planner", selection.planners, "run only this planner (repeatable)");
+    app.add_option("--runs", runs, "run range A:B, runs A..B-1 (default 0:runs of the set)");
+    app.add_option("--time", selection.timeLimit, "time limit per run in seconds (overrides the set)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--out", selection.outDir, "output folder for the .log files")->capture_default_str();
+    app.add_option("--list-shards", listShards,
+                   "print one line 'problem planner A:B' per shard of N runs and exit (input for GNU parallel, Slurm)");
+    app.add_flag("--list", list, "print the problems, the planners and the planners this build lacks, and exit");
+    app.add_flag("--check", check, "validate the configuration and build every selected problem, then exit");
+    app.add_flag("--quiet", quiet, "no progress bar");
+    app.add_flag("--verbose", verbose, "show OMPL's informational messages");
+    CLI11_PARSE(app, argc, argv);
+
+    ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+    try
+    {
+        const ab::ProblemSet set = ab::loadProblemSet(configPath);
+        if (!runs.empty())
+            ab::parseRunRange(runs, selection.firstRun, selection.lastRun);
+        selection = ab::resolveSelection(set, selection);
+        selection.progressBar = !quiet;
+        for (const auto &name : quiet ? std::vector<std::string>{} : set.unavailablePlanners)
+            std::cerr << "arcnav_benchmark: note: skipping planner '" << name << "': OMPL " << OMPL_MAJOR_VERSION << "."
+                      << OMPL_MINOR_VERSION << "." << OMPL_PATCH_VERSION << " does not have it\n";
+        if (list)
+        {
+            std::cout << "set " << set.name << " (" << set.file << "): " << set.runs << " runs, time limit "
+                      << set.timeLimit << " s\nproblems:\n";
+            for (const auto &p : set.problems)
+                std::cout << "  " << p.name << " (" << p.kind << ", " << p.timeLimit << " s)\n";
+            std::cout << "planners:\n";
+            for (const auto &p : set.planners)
+                std::cout << "  " << p << "\n";
+            std::cout << "planners this build can run:";
+            for (const auto &p : ab::availablePlanners())
+                std::cout << " " << p;
+            std::cout << "\n";
+            return 0;
+        }
+        if (listShards > 0u)
+        {
+            for (const auto &line : ab::listShards(set, selection, listShards))
+                std::cout << line << "\n";
+            return 0;
+        }
+        if (check)
+        {
+            for (const auto &name : selection.problems)
+                for (const auto &spec : set.problems)
+                    if (spec.name == name)
+                        ab::makeProblem(spec);
+            std::cout << set.file << ": ok (" << selection.problems.size() << " problems, " << selection.planners.size()
+                      << " planners)\n";
+            return 0;
+        }
+        const std::uint32_t seed = ab::shardSeed(set, selection);
+        ompl::RNG::setSeed(seed);
+        for (const auto &log : ab::runShard(set, selection, std::cerr))
+            std::cout << log << "\n";
+    }
+    catch (const ab::ConfigError &e)
+    {
+        std::cerr << "arcnav_benchmark: configuration error: " << e.what() << "\n";
+        return 2;
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "arcnav_benchmark: error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

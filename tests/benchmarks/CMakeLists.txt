@@ -1,0 +1,29 @@
+# Tests of the benchmark infrastructure (ctest label "benchmarks"): the runner's unit tests (GoogleTest), the
+# report's statistics against hand computations, malformed configurations, and a tiny sweep end to end (runner,
+# ompl_benchmark_statistics via benchmarks/shard/merge.sh, database checks, report).
+if(NOT TARGET arcnav_benchmark)
+    message(STATUS "tests/benchmarks: the runner (benchmarks/runner) is not built; skipping")
+    return()
+endif()
+
+# Debian's interpreter (python3-matplotlib and ompl_benchmark_statistics live there), not one earlier on PATH.
+find_program(ARCNAV_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT ARCNAV_PYTHON3)
+    find_program(ARCNAV_PYTHON3 python3 REQUIRED)
+endif()
+
+add_executable(benchmark_runner_test RunnerTest.cpp)
+target_link_libraries(benchmark_runner_test PRIVATE arcnav_benchmark_core GTest::gtest_main)
+target_compile_options(benchmark_runner_test PRIVATE -Wall -Wextra)
+gtest_discover_tests(benchmark_runner_test TEST_PREFIX "benchmarks." PROPERTIES LABELS benchmarks)
+
+add_test(NAME benchmarks.report_statistics
+    COMMAND ${ARCNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_benchstats.py)
+add_test(NAME benchmarks.malformed_configs
+    COMMAND ${ARCNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_errors.py --runner $<TARGET_FILE:arcnav_benchmark>)
+add_test(NAME benchmarks.tiny_sweep
+    COMMAND ${ARCNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.py --runner $<TARGET_FILE:arcnav_benchmark>
+            --work ${CMAKE_CURRENT_BINARY_DIR}/tiny_sweep)
+set_tests_properties(benchmarks.report_statistics benchmarks.malformed_configs benchmarks.tiny_sweep
+    PROPERTIES LABELS benchmarks)
+set_tests_properties(benchmarks.tiny_sweep PROPERTIES TIMEOUT 300)

@@ -1,0 +1,273 @@
+// Unit tests of the benchmark runner: configuration errors, the runner's own problems, shards and the
+// first-solution recorder.
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <ompl/base/ScopedState.h>
+
+#include "arcnav/benchmark/Config.h"
+#include "arcnav/benchmark/Planners.h"
+#include "arcnav/benchmark/ProblemFactory.h"
+#include "arcnav/benchmark/Runner.h"
+
+namespace ab = arcnav::benchmark;
+namespace ob = ompl::base;
+
+namespace
+{
+    const char *kValid = R"(name: unit
+time_limit: 0.5
+runs: 4
+planners: [BITstar2-mixed, RRTConnect]
+problems:
+  - name: boxes
+    kind: random_boxes
+    dimension: 4
+    seed: 3
+  - name: enclosed
+    kind: double_enclosure
+    dimension: 2
+    time_limit: 2
+)";
+
+    // The message of the ConfigError that parsing `text` throws ("" when it does not throw).
+    std::string errorOf(const std::string &text, const std::string &baseDir = ".")
+    {
+        try
+        {
+            ab::parseProblemSet(text, "cfg.yaml", baseDir);
+        }
+        catch (const ab::ConfigError &e)
+        {
+            return e.what();
+        }
+        return "";
+    }
+
+    std::string replaced(std::string text, const std::string &from, const std::string &to)
+    {
+        const auto at = text.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        return text.replace(at, from.size(), to);
+    }
+} // namespace
+
+TEST(BenchmarkConfig, ParsesAValidSet)
+{
+    const ab::ProblemSet set = ab::parseProblemSet(kValid, "cfg.yaml", ".");
+    EXPECT_EQ(set.name, "unit");
+    EXPECT_EQ(set.runs, 4u);
+    EXPECT_DOUBLE_EQ(set.timeBetweenUpdates, 0.001);
+    ASSERT_EQ(set.planners.size(), 2u);
+    ASSERT_EQ(set.problems.size(), 2u);
+    EXPECT_EQ(set.problems[0].dimension, 4u);
+    EXPECT_EQ(set.problems[0].seed, 3u);
+    EXPECT_DOUBLE_EQ(set.problems[0].timeLimit, 0.5);
+    EXPECT_DOUBLE_EQ(set.problems[1].timeLimit, 2.0);
+    EXPECT_EQ(set.problems[1].where, "cfg.yaml:10");
+}
+
+TEST(BenchmarkConfig, MissingFieldNamesFileLineFieldAndExpectation)
+{
+    const std::string e = errorOf(replaced(kValid, "    kind: random_boxes\n", ""));
+    EXPECT_NE(e.find("cfg.yaml:6: problems[0].kind: missing field; expected one of:"), std::string::npos) << e;
+    EXPECT_NE(e.find("random_boxes"), std::string::npos) << e;
+    const std::string e2 = errorOf(replaced(kValid, "    dimension: 4\n", ""));
+    EXPECT_NE(e2.find("problems[0].dimension: missing field; expected an integer in [2, 16]"), std::string::npos) << e2;
+}
+
+TEST(BenchmarkConfig, UnknownPlanner)
+{
+    const std::string e = errorOf(replaced(kValid, "RRTConnect]", "RRTConect]"));
+    EXPECT_NE(e.find("cfg.yaml:4: planners[1]: unknown planner 'RRTConect'; expected one of: BITstar2-mixed"),
+              std::string::npos)
+        << e;
+}
+
+TEST(BenchmarkConfig, UnknownProblemKind)
+{
+    const std::string e = errorOf(replaced(kValid, "kind: random_boxes", "kind: random_box"));
+    EXPECT_NE(e.find("cfg.yaml:7: problems[0].kind: unknown problem kind 'random_box'; expected one of:"),
+              std::string::npos)
+        << e;
+}
+
+TEST(BenchmarkConfig, BadValuesAndUnknownFields)
+{
+    const std::string e = errorOf(replaced(kValid, "dimension: 4", "dimension: 40"));
+    EXPECT_NE(e.find("problems[0].dimension: expected an integer in [2, 16], got '40'"), std::string::npos) << e;
+    const std::string e2 = errorOf(replaced(kValid, "    seed: 3\n", "    sead: 3\n"));
+    EXPECT_NE(e2.find("problems[0].sead: unknown field for kind 'random_boxes'; expected one of:"), std::string::npos)
+        << e2;
+    const std::string e3 = errorOf(replaced(kValid, "time_limit: 0.5", "time_limit: soon"));
+    EXPECT_NE(e3.find("cfg.yaml:2: time_limit: expected a number in (0, 1e+06], got 'soon'"), std::string::npos) << e3;
+    const std::string e4 = errorOf("name: [unclosed\n");
+    EXPECT_NE(e4.find("cfg.yaml:"), std::string::npos) << e4;
+    EXPECT_NE(e4.find("not valid YAML"), std::string::npos) << e4;
+}
+
+TEST(BenchmarkConfig, BadMapPath)
+{
+    const std::string text = "name: maps\nplanners: [RRTConnect]\nproblems:\n"
+                             "  - {name: m, kind: grid_map, map_file: no/such/map.txt}\n";
+    const std::string e = errorOf(text, "/base");
+    EXPECT_NE(e.find("cfg.yaml:4: problems[0].map_file: cannot read '/base/no/such/map.txt'; expected an existing, "
+                     "readable ASCII map file"),
+              std::string::npos)
+        << e;
+}
+
+TEST(BenchmarkConfig, PlannersMissingFromThisOmplAreSkipped)
+{
+    const ab::ProblemSet set = ab::parseProblemSet(
+        "name: s\nplanners: [RRTConnect, EITstar, AORRTC]\nproblems: [{name: b, kind: wall_gap, dimension: 2}]\n",
+        "cfg.yaml", ".");
+    EXPECT_EQ(set.planners.size() + set.unavailablePlanners.size(), 3u);
+    EXPECT_EQ(set.planners.front(), "RRTConnect");
+    for (const auto &name : set.unavailablePlanners)
+        EXPECT_FALSE(ab::isAvailablePlanner(name)) << name;
+}
+
+TEST(BenchmarkPlanners, EveryAvailablePlannerIsBuiltUnderItsName)
+{
+    const auto problem = ab::makeEnclosureProblem(2, ab::Enclosure::Start);
+    for (const auto &name : ab::availablePlanners())
+    {
+        const auto planner = ab::makePlanner(name, problem.si());
+        ASSERT_TRUE(planner != nullptr) << name;
+        const std::string expected = name == "BITstar" || name == "ABITstar" ? "k" + name : name;
+        EXPECT_EQ(planner->getName(), expected);
+    }
+    EXPECT_THROW(ab::makePlanner("RRTConnect", problem.si(), {{"no_such_parameter", "1"}}), std::invalid_argument);
+    EXPECT_NO_THROW(ab::makePlanner("BITstar2-mixed", problem.si(), {{"samples_per_batch", "50"}}));
+}
+
+TEST(BenchmarkProblems, DoubleEnclosureOpensOnlyAwayFromTheOtherEnd)
+{
+    const auto p = ab::makeEnclosureProblem(2, ab::Enclosure::Both);
+    const auto &space = p.space();
+    auto at = [&space](double x, double y)
+    {
+        ob::ScopedState<> s(space);
+        s[0] = x;
+        s[1] = y;
+        return s;
+    };
+    // Out through the back (-x0) of the start's shell, around, in through the back (+x0) of the goal's shell.
+    const std::vector<ob::ScopedState<>> path{at(0.25, 0.25), at(0.05, 0.25), at(0.05, 0.95),
+                                              at(0.95, 0.95), at(0.95, 0.75), at(0.75, 0.75)};
+    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    {
+        EXPECT_TRUE(p.si()->checkMotion(path[i].get(), path[i + 1].get())) << "segment " << i;
+        EXPECT_TRUE(p.validSegment(path[i].get(), path[i + 1].get(), 1e-3)) << "segment " << i;
+    }
+    // Every other face is closed.
+    EXPECT_FALSE(p.si()->checkMotion(at(0.25, 0.25).get(), at(0.75, 0.75).get()));
+    EXPECT_FALSE(p.si()->checkMotion(at(0.25, 0.25).get(), at(0.45, 0.25).get()));
+    EXPECT_FALSE(p.si()->checkMotion(at(0.25, 0.25).get(), at(0.25, 0.05).get()));
+    EXPECT_FALSE(p.si()->checkMotion(at(0.25, 0.25).get(), at(0.25, 0.45).get()));
+    EXPECT_FALSE(p.si()->checkMotion(at(0.75, 0.75).get(), at(0.55, 0.75).get()));
+}
+
+TEST(BenchmarkProblems, EnclosureShellHasAHoleOfTheRequestedSizeInEveryDimension)
+{
+    for (unsigned int n : {2u, 3u, 5u})
+    {
+        const std::vector<double> c(n, 0.5);
+        const auto boxes = ab::enclosureBoxes(c, 0.1, 0.02, 0.04, -1);
+        EXPECT_EQ(boxes.size(), 2u * n - 1u + 2u * (n - 1u));
+        std::vector<double> inHole(c);
+        inHole[0] = 0.5 - 0.11; // inside the -x0 wall, in the hole
+        std::vector<double> besideHole(inHole);
+        besideHole[n - 1] = 0.5 + 0.03; // inside the wall, just outside the hole
+        bool holeFree = true;
+        bool besideBlocked = false;
+        for (const auto &b : boxes)
+        {
+            holeFree = holeFree && !b.contains(inHole.data());
+            besideBlocked = besideBlocked || b.contains(besideHole.data());
+        }
+        EXPECT_TRUE(holeFree) << n;
+        EXPECT_TRUE(besideBlocked) << n;
+    }
+}
+
+TEST(BenchmarkProblems, EveryKindBuilds)
+{
+    const std::string map = testing::TempDir() + "/arcnav_bench_map.txt";
+    {
+        std::ofstream out(map);
+        out << "; a comment\n#######\n#S...G#\n#######\n";
+    }
+    const ab::ProblemSet set = ab::parseProblemSet("name: all\nplanners: [RRTConnect]\nproblems:\n"
+                                                   "  - {name: a, kind: random_boxes, dimension: 3}\n"
+                                                   "  - {name: b, kind: wall_gap, dimension: 8}\n"
+                                                   "  - {name: c, kind: start_enclosure, dimension: 16}\n"
+                                                   "  - {name: d, kind: goal_enclosure, dimension: 4}\n"
+                                                   "  - {name: e, kind: se2_boxes}\n"
+                                                   "  - {name: f, kind: se3_boxes}\n"
+                                                   "  - {name: g, kind: dubins_boxes, seed: 2}\n"
+                                                   "  - {name: h, kind: reeds_shepp_boxes, seed: 2}\n"
+                                                   "  - {name: i, kind: grid_map, map_file: " +
+                                                       map + "}\n",
+                                                   "cfg.yaml", ".");
+    for (const auto &spec : set.problems)
+    {
+        const auto p = ab::makeProblem(spec);
+        EXPECT_EQ(p.name, spec.name);
+        EXPECT_TRUE(p.validState(p.pdef()->getStartState(0))) << spec.name;
+    }
+}
+
+TEST(BenchmarkShards, RunRangesAndShardLists)
+{
+    unsigned int a = 0;
+    unsigned int b = 0;
+    ab::parseRunRange("5:12", a, b);
+    EXPECT_EQ(a, 5u);
+    EXPECT_EQ(b, 12u);
+    EXPECT_THROW(ab::parseRunRange("3:3", a, b), std::invalid_argument);
+    EXPECT_THROW(ab::parseRunRange("3", a, b), std::invalid_argument);
+    EXPECT_THROW(ab::parseRunRange("-1:2", a, b), std::invalid_argument);
+
+    const ab::ProblemSet set = ab::parseProblemSet(kValid, "cfg.yaml", ".");
+    const ab::ShardSelection all = ab::resolveSelection(set, {});
+    EXPECT_EQ(all.lastRun, 4u);
+    const auto shards = ab::listShards(set, all, 3);
+    ASSERT_EQ(shards.size(), 2u * 2u * 2u);
+    EXPECT_EQ(shards[0], "boxes BITstar2-mixed 0:3");
+    EXPECT_EQ(shards[1], "boxes BITstar2-mixed 3:4");
+
+    ab::ShardSelection unknown;
+    unknown.problems = {"nope"};
+    EXPECT_THROW(ab::resolveSelection(set, unknown), ab::ConfigError);
+
+    ab::ShardSelection other = all;
+    other.firstRun = 2;
+    EXPECT_NE(ab::shardSeed(set, all), ab::shardSeed(set, other));
+    EXPECT_EQ(ab::shardSeed(set, all), ab::shardSeed(set, ab::resolveSelection(set, {})));
+}
+
+TEST(BenchmarkRecorder, WrapsTheCallbackOnceAndRecordsTheFirstCall)
+{
+    const auto problem = ab::makeEnclosureProblem(2, ab::Enclosure::Start);
+    const ob::ProblemDefinitionPtr pdef = problem.pdef();
+    int originalCalls = 0;
+    pdef->setIntermediateSolutionCallback([&originalCalls](const ob::Planner *, const std::vector<const ob::State *> &,
+                                                           const ob::Cost) { ++originalCalls; });
+    ab::FirstSolutionRecorder recorder;
+    for (int round = 0; round < 2; ++round)
+    {
+        recorder.start(pdef);
+        EXPECT_EQ(recorder.calls(), 0u);
+        EXPECT_TRUE(std::isinf(recorder.firstCallTime()));
+        pdef->getIntermediateSolutionCallback()(nullptr, {}, ob::Cost(3.0));
+        pdef->getIntermediateSolutionCallback()(nullptr, {}, ob::Cost(2.0));
+        EXPECT_EQ(recorder.calls(), 2u);
+        EXPECT_DOUBLE_EQ(recorder.firstCallCost(), 3.0);
+        EXPECT_GE(recorder.firstCallTime(), 0.0);
+        EXPECT_EQ(originalCalls, 2 * (round + 1)); // forwarded exactly once per call, also after a restart
+    }
+}

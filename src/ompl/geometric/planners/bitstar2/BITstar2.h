@@ -267,7 +267,7 @@ namespace ompl
             std::atomic<std::size_t> connectionAttempts_{0u};
             std::atomic<std::size_t> connectionSuccesses_{0u};
         };
-    }  // namespace geometric
-}  // namespace ompl
+    } // namespace geometric
+} // namespace ompl
 
-#endif  // OMPL_GEOMETRIC_PLANNERS_BITSTAR2_BITSTAR2_
+#endif // OMPL_GEOMETRIC_PLANNERS_BITSTAR2_BITSTAR2_

@@ -120,8 +120,8 @@ namespace ompl
                 double successes_[2]{0.0, 0.0};
                 double attempts_[2]{0.0, 0.0};
             };
-        }  // namespace bitstar2
-    }      // namespace geometric
-}  // namespace ompl
+        } // namespace bitstar2
+    }     // namespace geometric
+} // namespace ompl
 
-#endif  // OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_CONNECTIONSTRATEGY_
+#endif // OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_CONNECTIONSTRATEGY_

@@ -64,8 +64,8 @@ namespace ompl
             {
                 return static_cast<std::size_t>(direction);
             }
-        }  // namespace bitstar2
-    }      // namespace geometric
-}  // namespace ompl
+        } // namespace bitstar2
+    }     // namespace geometric
+} // namespace ompl
 
-#endif  // OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_DIRECTION_
+#endif // OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_DIRECTION_

@@ -123,8 +123,8 @@ namespace ompl
                 base::OptimizationObjectivePtr objective_;
                 std::vector<Edge> heap_;
             };
-        }  // namespace bitstar2
-    }      // namespace geometric
-}  // namespace ompl
+        } // namespace bitstar2
+    }     // namespace geometric
+} // namespace ompl
 
-#endif  // OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_EDGEQUEUE_
+#endif // OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_EDGEQUEUE_

@@ -96,15 +96,15 @@ namespace ompl
                     return status == base::PlannerStatus::EXACT_SOLUTION ||
                            status == base::PlannerStatus::APPROXIMATE_SOLUTION;
                 }
-            }  // namespace compat
+            } // namespace compat
 
             // Other differences the planner avoids rather than switches on:
             // - OptimizationObjective::motionCostBestEstimate and subtractCosts (OMPL >= 1.7): not used.
             // - PlannerInputStates::use(const ProblemDefinition *) (removed in 1.6.0): the planner lets
             //   Planner::setProblemDefinition() attach the problem, and never calls use() itself.
             // - Planner::solve(double) is hidden by the override: BITstar2.h has `using Planner::solve;`.
-        }  // namespace bitstar2
-    }      // namespace geometric
-}  // namespace ompl
+        } // namespace bitstar2
+    }     // namespace geometric
+} // namespace ompl
 
-#endif  // OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_OMPLCOMPAT_
+#endif // OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_OMPLCOMPAT_

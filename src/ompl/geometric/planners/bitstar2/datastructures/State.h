@@ -135,8 +135,8 @@ namespace ompl
                 std::size_t id_;
                 TreeVertex vertices_[2];
             };
-        }  // namespace bitstar2
-    }      // namespace geometric
-}  // namespace ompl
+        } // namespace bitstar2
+    }     // namespace geometric
+} // namespace ompl
 
-#endif  // OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_STATE_
+#endif // OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_STATE_

@@ -64,7 +64,7 @@ namespace ompl
             // are sampled over time, never in a loop that ignores the termination condition.
             constexpr unsigned int INITIAL_GOAL_STATES = 10u;
             constexpr unsigned int GOAL_STATES_PER_BATCH = 5u;
-        }  // namespace
+        } // namespace
 
         BITstar2::BITstar2(const base::SpaceInformationPtr &si, const std::string &name) : base::Planner(si, name)
         {
@@ -82,8 +82,8 @@ namespace ompl
             declareParam<unsigned int>("samples_per_batch", this, &BITstar2::setSamplesPerBatch,
                                        &BITstar2::getSamplesPerBatch, "1:1:1000000");
             declareParam<bool>("use_k_nearest", this, &BITstar2::setUseKNearest, &BITstar2::getUseKNearest, "0,1");
-            declareParam<bool>("use_graph_pruning", this, &BITstar2::setUseGraphPruning,
-                               &BITstar2::getUseGraphPruning, "0,1");
+            declareParam<bool>("use_graph_pruning", this, &BITstar2::setUseGraphPruning, &BITstar2::getUseGraphPruning,
+                               "0,1");
             declareParam<double>("prune_threshold_as_fractional_cost_change", this,
                                  &BITstar2::setPruneThresholdFraction, &BITstar2::getPruneThresholdFraction,
                                  "0.0:0.01:1.0");
@@ -91,7 +91,8 @@ namespace ompl
                                       &BITstar2::getConnectionStrategy, "nearest,random,mixed,adaptive");
             declareParam<double>("nearest_connection_probability", this, &BITstar2::setNearestConnectionProbability,
                                  &BITstar2::getNearestConnectionProbability, "0.0:0.05:1.0");
-            declareParam<bool>("delay_rewiring_to_first_solution", this, &BITstar2::setDelayRewiringUntilInitialSolution,
+            declareParam<bool>("delay_rewiring_to_first_solution", this,
+                               &BITstar2::setDelayRewiringUntilInitialSolution,
                                &BITstar2::getDelayRewiringUntilInitialSolution, "0,1");
             declareParam<bool>("find_approximate_solutions", this, &BITstar2::setFindApproximateSolutions,
                                &BITstar2::getFindApproximateSolutions, "0,1");
@@ -260,9 +261,8 @@ namespace ompl
             if (inputStatus != base::PlannerStatus::UNKNOWN)
                 return inputStatus;
 
-            OMPL_INFORM("%s: starting planning with %u states (%u forward and %u reverse vertices).",
-                        getName().c_str(), static_cast<unsigned int>(states_.size()),
-                        static_cast<unsigned int>(numVertices_[0].load()),
+            OMPL_INFORM("%s: starting planning with %u states (%u forward and %u reverse vertices).", getName().c_str(),
+                        static_cast<unsigned int>(states_.size()), static_cast<unsigned int>(numVertices_[0].load()),
                         static_cast<unsigned int>(numVertices_[1].load()));
 
             newSolution_ = false;
@@ -318,9 +318,8 @@ namespace ompl
                     break;
                 StatePtr state = addState(goal);
                 // A goal state that cannot be on a better solution is not worth a root.
-                if (bestMeeting_ != nullptr && !better(opt_->combineCosts(state->costToComeHeuristic,
-                                                                          state->costToGoHeuristic),
-                                                       bestCost_))
+                if (bestMeeting_ != nullptr &&
+                    !better(opt_->combineCosts(state->costToComeHeuristic, state->costToGoHeuristic), bestCost_))
                 {
                     samplesNN_->remove(state);
                     states_.pop_back();
@@ -342,21 +341,21 @@ namespace ompl
             queue_.pop();
             switch (edge.kind)
             {
-                case Edge::Kind::EDGE:
-                    processEdge(edge);
-                    break;
-                case Edge::Kind::EXPANSION:
-                    expand(edge.parent, edge.direction, false);
-                    break;
-                case Edge::Kind::NEW_EXPANSION:
-                    expand(edge.parent, edge.direction, true);
-                    break;
-                case Edge::Kind::SAMPLE:
-                    for (StatePtr vertex : neighbours(edge.parent))
-                        for (auto d : {Direction::FORWARD, Direction::REVERSE})
-                            if (vertex->inTree(d))
-                                queueEdge(vertex, edge.parent, d);
-                    break;
+            case Edge::Kind::EDGE:
+                processEdge(edge);
+                break;
+            case Edge::Kind::EXPANSION:
+                expand(edge.parent, edge.direction, false);
+                break;
+            case Edge::Kind::NEW_EXPANSION:
+                expand(edge.parent, edge.direction, true);
+                break;
+            case Edge::Kind::SAMPLE:
+                for (StatePtr vertex : neighbours(edge.parent))
+                    for (auto d : {Direction::FORWARD, Direction::REVERSE})
+                        if (vertex->inTree(d))
+                            queueEdge(vertex, edge.parent, d);
+                break;
             }
             if (solutionsDirty_)
                 updateBestSolution();
@@ -373,8 +372,8 @@ namespace ompl
             if (usePruning_ && bestMeeting_ != nullptr)
             {
                 const bool firstPrune = !opt_->isFinite(prunedCost_);
-                const double change = firstPrune ? 1.0 :
-                                                   std::abs(prunedCost_.value() - bestCost_.value()) /
+                const double change = firstPrune ? 1.0
+                                                 : std::abs(prunedCost_.value() - bestCost_.value()) /
                                                        std::max(std::abs(prunedCost_.value()), 1e-12);
                 if (firstPrune || change > pruneFraction_)
                     prune();
@@ -432,8 +431,8 @@ namespace ompl
                 return;
 
             // Lazy: first the heuristic, then the true cost, the collision check only if the edge still helps.
-            const base::Cost costToGoHeuristic = d == Direction::FORWARD ? child->costToGoHeuristic :
-                                                                           child->costToComeHeuristic;
+            const base::Cost costToGoHeuristic =
+                d == Direction::FORWARD ? child->costToGoHeuristic : child->costToComeHeuristic;
             const base::Cost newCostHeuristic =
                 opt_->combineCosts(parentVertex.cost, edgeCostHeuristic(parent, child, d));
             if (!better(opt_->combineCosts(newCostHeuristic, costToGoHeuristic), bestCost_))
@@ -465,9 +464,9 @@ namespace ompl
                 return;
 
             const auto target = strategy_.choose(rng_);
-            StatePtr goal = target == bitstar2::ConnectionStrategy::Target::NEAREST ?
-                                treeNN_[index(other)]->nearest(state) :
-                                otherVertices[rng_.uniformInt(0, static_cast<int>(otherVertices.size()) - 1)];
+            StatePtr goal = target == bitstar2::ConnectionStrategy::Target::NEAREST
+                                ? treeNN_[index(other)]->nearest(state)
+                                : otherVertices[rng_.uniformInt(0, static_cast<int>(otherVertices.size()) - 1)];
             const bitstar2::TreeVertex &goalVertex = goal->vertex(direction);
             if (goal == state || goalVertex.isRoot)
                 return;
@@ -521,13 +520,14 @@ namespace ompl
             if (findApproximate_ && approximateState_ != nullptr)
             {
                 publishApproximateSolution();
-                OMPL_INFORM("%s: no exact solution; approximate solution %.6f from the goal.", getName().c_str(),
-                            approximateDistance_);
+                OMPL_WARN("%s: no exact solution; returning an approximate solution %.6f from the goal.",
+                          getName().c_str(), approximateDistance_);
                 return base::PlannerStatus::APPROXIMATE_SOLUTION;
             }
-            OMPL_INFORM("%s: no solution found (%u batches, %u samples, %u edge checks).", getName().c_str(),
-                        static_cast<unsigned int>(batches_.load()), static_cast<unsigned int>(states_.size()),
-                        static_cast<unsigned int>(edgeChecks_.load()));
+            OMPL_WARN(
+                "%s: no solution found before the termination condition (%u batches, %u samples, %u edge checks).",
+                getName().c_str(), static_cast<unsigned int>(batches_.load()),
+                static_cast<unsigned int>(states_.size()), static_cast<unsigned int>(edgeChecks_.load()));
             return base::PlannerStatus::TIMEOUT;
         }
 
@@ -709,8 +709,8 @@ namespace ompl
             const double kRgg = std::exp(1.0) * (1.0 + 1.0 / n);
             k_ = static_cast<unsigned int>(std::ceil(rewireFactor_ * kRgg * std::log(q)));
             const double measure = sampler_->getInformedMeasure(bestCost_);
-            const double rRgg = 2.0 * std::pow((1.0 + 1.0 / n) * (measure / unitNBallMeasure(si_->getStateDimension())),
-                                               1.0 / n);
+            const double rRgg =
+                2.0 * std::pow((1.0 + 1.0 / n) * (measure / unitNBallMeasure(si_->getStateDimension())), 1.0 / n);
             radius_ = rewireFactor_ * rRgg * std::pow(std::log(q) / q, 1.0 / n);
         }
 
@@ -822,14 +822,14 @@ namespace ompl
 
         base::Cost BITstar2::edgeCostHeuristic(StatePtr parent, StatePtr child, Direction direction) const
         {
-            return direction == Direction::FORWARD ? opt_->motionCostHeuristic(parent->raw(), child->raw()) :
-                                                     opt_->motionCostHeuristic(child->raw(), parent->raw());
+            return direction == Direction::FORWARD ? opt_->motionCostHeuristic(parent->raw(), child->raw())
+                                                   : opt_->motionCostHeuristic(child->raw(), parent->raw());
         }
 
         base::Cost BITstar2::edgeCost(StatePtr parent, StatePtr child, Direction direction) const
         {
-            return direction == Direction::FORWARD ? opt_->motionCost(parent->raw(), child->raw()) :
-                                                     opt_->motionCost(child->raw(), parent->raw());
+            return direction == Direction::FORWARD ? opt_->motionCost(parent->raw(), child->raw())
+                                                   : opt_->motionCost(child->raw(), parent->raw());
         }
 
         bool BITstar2::isEdgeValid(StatePtr parent, StatePtr child, Direction direction)
@@ -859,8 +859,8 @@ namespace ompl
             StatePtr best = bestMeeting_;
             base::Cost bestCost = bestCost_;
             if (best != nullptr)
-                bestCost = opt_->combineCosts(best->vertex(Direction::FORWARD).cost,
-                                              best->vertex(Direction::REVERSE).cost);
+                bestCost =
+                    opt_->combineCosts(best->vertex(Direction::FORWARD).cost, best->vertex(Direction::REVERSE).cost);
             for (StatePtr s : meetingStates_)
             {
                 const base::Cost cost =
@@ -1046,5 +1046,5 @@ namespace ompl
         {
             return batches_.load();
         }
-    }  // namespace geometric
-}  // namespace ompl
+    } // namespace geometric
+} // namespace ompl

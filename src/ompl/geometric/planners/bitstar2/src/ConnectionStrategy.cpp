@@ -55,7 +55,7 @@ namespace ompl
                 constexpr double DISCOUNT = 0.98;
                 constexpr double MIN_PROBABILITY = 0.05;
                 constexpr double MAX_PROBABILITY = 0.95;
-            }  // namespace
+            } // namespace
 
             void ConnectionStrategy::setMode(const std::string &name)
             {
@@ -77,14 +77,14 @@ namespace ompl
             {
                 switch (mode_)
                 {
-                    case Mode::NEAREST:
-                        return "nearest";
-                    case Mode::RANDOM:
-                        return "random";
-                    case Mode::MIXED:
-                        return "mixed";
-                    case Mode::ADAPTIVE:
-                        return "adaptive";
+                case Mode::NEAREST:
+                    return "nearest";
+                case Mode::RANDOM:
+                    return "random";
+                case Mode::MIXED:
+                    return "mixed";
+                case Mode::ADAPTIVE:
+                    return "adaptive";
                 }
                 return "mixed";
             }
@@ -102,14 +102,14 @@ namespace ompl
             {
                 switch (mode_)
                 {
-                    case Mode::NEAREST:
-                        return 1.0;
-                    case Mode::RANDOM:
-                        return 0.0;
-                    case Mode::MIXED:
-                        return probability_;
-                    case Mode::ADAPTIVE:
-                        break;
+                case Mode::NEAREST:
+                    return 1.0;
+                case Mode::RANDOM:
+                    return 0.0;
+                case Mode::MIXED:
+                    return probability_;
+                case Mode::ADAPTIVE:
+                    break;
                 }
                 const double rateNearest = successes_[0] / attempts_[0];
                 const double rateRandom = successes_[1] / attempts_[1];
@@ -160,6 +160,6 @@ namespace ompl
                 successes_[1] = PRIOR_ATTEMPTS * (1.0 - probability_);
                 attempts_[0] = attempts_[1] = PRIOR_ATTEMPTS;
             }
-        }  // namespace bitstar2
-    }      // namespace geometric
-}  // namespace ompl
+        } // namespace bitstar2
+    }     // namespace geometric
+} // namespace ompl

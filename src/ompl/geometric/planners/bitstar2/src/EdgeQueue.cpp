@@ -63,7 +63,8 @@ namespace ompl
             void EdgeQueue::push(const Edge &edge)
             {
                 heap_.push_back(edge);
-                std::push_heap(heap_.begin(), heap_.end(), [this](const Edge &a, const Edge &b) { return worse(a, b); });
+                std::push_heap(heap_.begin(), heap_.end(),
+                               [this](const Edge &a, const Edge &b) { return worse(a, b); });
             }
 
             void EdgeQueue::pop()
@@ -71,6 +72,6 @@ namespace ompl
                 std::pop_heap(heap_.begin(), heap_.end(), [this](const Edge &a, const Edge &b) { return worse(a, b); });
                 heap_.pop_back();
             }
-        }  // namespace bitstar2
-    }      // namespace geometric
-}  // namespace ompl
+        } // namespace bitstar2
+    }     // namespace geometric
+} // namespace ompl

@@ -43,7 +43,7 @@ namespace ompl
         namespace bitstar2
         {
             State::State(const base::SpaceInformationPtr &si, std::size_t id)
-              : si_(si), state_(si->allocState()), id_(id)
+                : si_(si), state_(si->allocState()), id_(id)
             {
             }
 
@@ -51,6 +51,6 @@ namespace ompl
             {
                 si_->freeState(state_);
             }
-        }  // namespace bitstar2
-    }      // namespace geometric
-}  // namespace ompl
+        } // namespace bitstar2
+    }     // namespace geometric
+} // namespace ompl

@@ -15,7 +15,7 @@ namespace arcnav
     public:
         /** \brief An error about \e input (a file name or an argument name), its \e field, and what was \e expected. */
         Error(const std::string &input, const std::string &field, const std::string &expected)
-          : std::runtime_error(input + ": " + field + ": " + expected), input_(input), field_(field)
+            : std::runtime_error(input + ": " + field + ": " + expected), input_(input), field_(field)
         {
         }
 
@@ -35,6 +35,6 @@ namespace arcnav
         std::string input_;
         std::string field_;
     };
-}  // namespace arcnav
+} // namespace arcnav
 
 #endif

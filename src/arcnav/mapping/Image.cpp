@@ -14,7 +14,7 @@
 namespace arcnav
 {
     RgbImage::RgbImage(int width, int height, std::uint8_t r, std::uint8_t g, std::uint8_t b)
-      : width_(width), height_(height), data_(std::size_t(std::max(width, 0)) * std::max(height, 0) * 3)
+        : width_(width), height_(height), data_(std::size_t(std::max(width, 0)) * std::max(height, 0) * 3)
     {
         for (std::size_t i = 0; i < data_.size(); i += 3)
         {
@@ -102,13 +102,13 @@ namespace arcnav
                          PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
             png_write_info(png, info);
             if (bitDepth == 16)
-                png_set_swap(png);  // our 16-bit rows are little-endian in memory, PNG is big-endian
+                png_set_swap(png); // our 16-bit rows are little-endian in memory, PNG is big-endian
             for (int y = 0; y < height; ++y)
                 png_write_row(png, const_cast<png_bytep>(data + std::size_t(y) * rowBytes));
             png_write_end(png, nullptr);
             png_destroy_write_struct(&png, &info);
         }
-    }  // namespace
+    } // namespace
 
     void writePng(const std::string &path, const RgbImage &image)
     {
@@ -162,10 +162,9 @@ namespace arcnav
         png_set_swap(png);
         image.pixels.resize(std::size_t(image.width) * image.height);
         for (int y = 0; y < image.height; ++y)
-            png_read_row(png, reinterpret_cast<png_bytep>(image.pixels.data() + std::size_t(y) * image.width),
-                         nullptr);
+            png_read_row(png, reinterpret_cast<png_bytep>(image.pixels.data() + std::size_t(y) * image.width), nullptr);
         png_read_end(png, nullptr);
         png_destroy_read_struct(&png, &info, nullptr);
         return image;
     }
-}  // namespace arcnav
+} // namespace arcnav

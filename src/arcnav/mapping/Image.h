@@ -64,6 +64,6 @@ namespace arcnav
 
     /** \brief Write a single-channel 16-bit PNG. */
     void writePng16(const std::string &path, const Gray16Image &image);
-}  // namespace arcnav
+} // namespace arcnav
 
 #endif

@@ -132,7 +132,7 @@ namespace arcnav
             os << in.rdbuf();
             return os.str();
         }
-    }  // namespace
+    } // namespace
 
     std::shared_ptr<octomap::OcTree> loadMap(const std::string &path)
     {
@@ -149,8 +149,9 @@ namespace arcnav
             if (h.size > 0)
                 walkBinary(path, data, h.dataStart, 0, nodes);
             if (static_cast<long long>(nodes) != h.size)
-                throw Error(path, "size", "expected " + std::to_string(h.size) + " nodes as the header says, the data has " +
-                                              std::to_string(nodes));
+                throw Error(path, "size",
+                            "expected " + std::to_string(h.size) + " nodes as the header says, the data has " +
+                                std::to_string(nodes));
             auto tree = std::make_shared<octomap::OcTree>(h.resolution);
             std::istringstream in(data);
             if (!tree->readBinary(in))
@@ -164,8 +165,9 @@ namespace arcnav
         if (h.size > 0)
             walkFull(path, data, h.dataStart, 0, nodes);
         if (static_cast<long long>(nodes) != h.size)
-            throw Error(path, "size", "expected " + std::to_string(h.size) + " nodes as the header says, the data has " +
-                                          std::to_string(nodes));
+            throw Error(path, "size",
+                        "expected " + std::to_string(h.size) + " nodes as the header says, the data has " +
+                            std::to_string(nodes));
         std::istringstream in(data);
         std::unique_ptr<octomap::AbstractOcTree> abstract(octomap::AbstractOcTree::read(in));
         auto *tree = dynamic_cast<octomap::OcTree *>(abstract.get());
@@ -217,4 +219,4 @@ namespace arcnav
         tree.getMetricMax(info.max[0], info.max[1], info.max[2]);
         return info;
     }
-}  // namespace arcnav
+} // namespace arcnav

@@ -22,21 +22,21 @@ namespace arcnav
     /** \brief Summary of a map for `arcnav info`. */
     struct MapInfo
     {
-        double resolution{0.0};                 ///< voxel edge (m)
-        std::size_t nodes{0};                   ///< all nodes
-        std::size_t leaves{0};                  ///< leaf nodes
-        std::size_t occupiedLeaves{0};          ///< occupied leaves
-        std::size_t freeLeaves{0};              ///< free leaves
-        double occupiedVolume{0.0};             ///< m^3 of occupied space
-        double freeVolume{0.0};                 ///< m^3 of free space
-        double min[3]{0, 0, 0};                 ///< bounds of known space (m)
-        double max[3]{0, 0, 0};                 ///< bounds of known space (m)
-        std::size_t memoryBytes{0};             ///< OcTree::memoryUsage()
-        double occupancyThreshold{0.5};         ///< the tree's threshold
+        double resolution{0.0};         ///< voxel edge (m)
+        std::size_t nodes{0};           ///< all nodes
+        std::size_t leaves{0};          ///< leaf nodes
+        std::size_t occupiedLeaves{0};  ///< occupied leaves
+        std::size_t freeLeaves{0};      ///< free leaves
+        double occupiedVolume{0.0};     ///< m^3 of occupied space
+        double freeVolume{0.0};         ///< m^3 of free space
+        double min[3]{0, 0, 0};         ///< bounds of known space (m)
+        double max[3]{0, 0, 0};         ///< bounds of known space (m)
+        std::size_t memoryBytes{0};     ///< OcTree::memoryUsage()
+        double occupancyThreshold{0.5}; ///< the tree's threshold
     };
 
     /** \brief Compute a MapInfo. */
     MapInfo mapInfo(const octomap::OcTree &tree);
-}  // namespace arcnav
+} // namespace arcnav
 
 #endif

@@ -16,7 +16,8 @@ namespace arcnav
 {
     void SensorModel::validate() const
     {
-        auto check = [](bool ok, const char *field, const char *expected) {
+        auto check = [](bool ok, const char *field, const char *expected)
+        {
             if (!ok)
                 throw Error("sensor model", field, expected);
         };
@@ -63,14 +64,13 @@ namespace arcnav
             octomap::OcTreeKey key, endKey;
             if (!tree.coordToKeyChecked(origin, key) || !tree.coordToKeyChecked(end, endKey) || key == endKey)
                 return;
-            auto pack = [](const octomap::OcTreeKey &k) {
-                return std::uint64_t(k[0]) | (std::uint64_t(k[1]) << 16) | (std::uint64_t(k[2]) << 32);
-            };
+            auto pack = [](const octomap::OcTreeKey &k)
+            { return std::uint64_t(k[0]) | (std::uint64_t(k[1]) << 16) | (std::uint64_t(k[2]) << 32); };
             std::uint64_t packed = pack(key);
             const std::uint64_t packedEnd = pack(endKey);
-            std::int64_t index = (std::int64_t(key[0] - lo[0]) * std::int64_t(sy) + std::int64_t(key[1] - lo[1])) *
-                                     std::int64_t(sz) +
-                                 std::int64_t(key[2] - lo[2]);
+            std::int64_t index =
+                (std::int64_t(key[0] - lo[0]) * std::int64_t(sy) + std::int64_t(key[1] - lo[1])) * std::int64_t(sz) +
+                std::int64_t(key[2] - lo[2]);
             visit(std::size_t(index), packed);
 
             octomap::point3d direction = end - origin;
@@ -131,9 +131,8 @@ namespace arcnav
         void lazyUpdate(octomap::OcTree &tree, const octomap::OcTreeKey &key, float update)
         {
             const float clampMin = tree.getClampingThresMinLog(), clampMax = tree.getClampingThresMaxLog();
-            auto saturated = [&](const octomap::OcTreeNode *n) {
-                return (update >= 0 && n->getLogOdds() >= clampMax) || (update <= 0 && n->getLogOdds() <= clampMin);
-            };
+            auto saturated = [&](const octomap::OcTreeNode *n)
+            { return (update >= 0 && n->getLogOdds() >= clampMax) || (update <= 0 && n->getLogOdds() <= clampMin); };
             const int depth = int(tree.getTreeDepth());
             octomap::OcTreeNode *node = tree.getRoot();
             bool justCreated = false;
@@ -145,7 +144,7 @@ namespace arcnav
                     if (!tree.nodeHasChildren(node) && !justCreated)
                     {
                         if (saturated(node))
-                            return;  // a pruned leaf at the bound: octomap's search() would stop here too
+                            return; // a pruned leaf at the bound: octomap's search() would stop here too
                         tree.expandNode(node);
                         justCreated = false;
                     }
@@ -163,7 +162,7 @@ namespace arcnav
                 return;
             tree.updateNodeLogOdds(node, update);
         }
-    }  // namespace
+    } // namespace
 
     Mapper::Mapper(octomap::OcTree &tree, SensorModel model) : tree_(tree), model_(model)
     {
@@ -267,26 +266,30 @@ namespace arcnav
         std::unordered_set<octomap::OcTreeKey, octomap::OcTreeKey::KeyHash> freeSet, occSet;
         if (dense)
             scratch_.assign(sx * sy * sz, 0);
-        auto index = [&](const octomap::OcTreeKey &k) {
-            return (std::size_t(k[0] - lo[0]) * sy + std::size_t(k[1] - lo[1])) * sz + std::size_t(k[2] - lo[2]);
-        };
+        auto index = [&](const octomap::OcTreeKey &k)
+        { return (std::size_t(k[0] - lo[0]) * sy + std::size_t(k[1] - lo[1])) * sz + std::size_t(k[2] - lo[2]); };
 
         for (std::size_t i = 0; i < points.size(); ++i)
         {
             if (dense)
-                castRayDense(tree_, origin, ends[i], lo, sy, sz, [&](std::size_t at, std::uint64_t packed) {
-                    std::uint8_t &c = scratch_[at];
-                    if (c == 0)
-                    {
-                        c = 1;
-                        free_.emplace_back(std::uint16_t(packed), std::uint16_t(packed >> 16), std::uint16_t(packed >> 32));
-                    }
-                });
+                castRayDense(tree_, origin, ends[i], lo, sy, sz,
+                             [&](std::size_t at, std::uint64_t packed)
+                             {
+                                 std::uint8_t &c = scratch_[at];
+                                 if (c == 0)
+                                 {
+                                     c = 1;
+                                     free_.emplace_back(std::uint16_t(packed), std::uint16_t(packed >> 16),
+                                                        std::uint16_t(packed >> 32));
+                                 }
+                             });
             else
-                castRay(tree_, origin, ends[i], [&](const octomap::OcTreeKey &k) {
-                    if (freeSet.insert(k).second)
-                        free_.push_back(k);
-                });
+                castRay(tree_, origin, ends[i],
+                        [&](const octomap::OcTreeKey &k)
+                        {
+                            if (freeSet.insert(k).second)
+                                free_.push_back(k);
+                        });
             if (hit[i] && tree_.coordToKeyChecked(ends[i], key))
             {
                 if (dense)
@@ -305,9 +308,10 @@ namespace arcnav
 
         // Occupied wins over free; updates are lazy and inner nodes are recomputed once.
         const float missLog = tree_.getProbMissLog(), hitLog = tree_.getProbHitLog();
-        auto update = [this](const octomap::OcTreeKey &k, float logOdds) {
+        auto update = [this](const octomap::OcTreeKey &k, float logOdds)
+        {
             if (tree_.getRoot() == nullptr)
-                tree_.updateNode(k, logOdds, true);  // creates the root
+                tree_.updateNode(k, logOdds, true); // creates the root
             else
                 lazyUpdate(tree_, k, logOdds);
         };
@@ -361,18 +365,19 @@ namespace arcnav
                 throw Error(path, "magic", "expected a single-channel PFM ('Pf') of float metres");
             if (!in || width <= 0 || height <= 0 || width > 100000 || height > 100000 || scale == 0.0)
                 throw Error(path, "header", "expected 'Pf', width, height and a non-zero scale");
-            in.get();  // the single whitespace before the data
+            in.get(); // the single whitespace before the data
             DepthImage image;
             image.width = width;
             image.height = height;
             image.metres.resize(std::size_t(width) * height);
             std::vector<float> row(width);
-            const bool swap = scale > 0.0;  // positive scale: big-endian data
+            const bool swap = scale > 0.0; // positive scale: big-endian data
             for (int y = 0; y < height; ++y)
             {
                 if (!in.read(reinterpret_cast<char *>(row.data()), std::streamsize(width * sizeof(float))))
-                    throw Error(path, "data", "expected " + std::to_string(height) + " rows of " +
-                                                  std::to_string(width) + " floats (file truncated)");
+                    throw Error(path, "data",
+                                "expected " + std::to_string(height) + " rows of " + std::to_string(width) +
+                                    " floats (file truncated)");
                 for (int x = 0; x < width; ++x)
                 {
                     float v = row[x];
@@ -389,7 +394,7 @@ namespace arcnav
             }
             return image;
         }
-    }  // namespace
+    } // namespace
 
     DepthImage readDepthImage(const std::string &path, double pngScale)
     {
@@ -416,18 +421,21 @@ namespace arcnav
         void validateScanGraph(const std::string &path, const std::string &data)
         {
             std::size_t pos = 0;
-            auto need = [&](std::size_t n, const std::string &field) {
+            auto need = [&](std::size_t n, const std::string &field)
+            {
                 if (data.size() - pos < n)
                     throw Error(path, field, "expected more data (file truncated or not an OctoMap scan graph)");
             };
-            auto u32 = [&](const std::string &field) {
+            auto u32 = [&](const std::string &field)
+            {
                 need(4, field);
                 std::uint32_t v;
                 std::memcpy(&v, data.data() + pos, 4);
                 pos += 4;
                 return v;
             };
-            auto vector = [&](std::uint32_t dim, const std::string &field) {
+            auto vector = [&](std::uint32_t dim, const std::string &field)
+            {
                 if (u32(field) != dim)
                     throw Error(path, field, "expected a " + std::to_string(dim) + "-vector (not a scan graph)");
                 need(8 * dim, field);
@@ -448,7 +456,8 @@ namespace arcnav
                 const std::string node = "node " + std::to_string(n);
                 const std::uint32_t points = u32(node + " point count");
                 if (points > (data.size() - pos) / 28)
-                    throw Error(path, node + " point count", "expected no more points than the file holds (file truncated or not a scan graph)");
+                    throw Error(path, node + " point count",
+                                "expected no more points than the file holds (file truncated or not a scan graph)");
                 for (std::uint32_t i = 0; i < points; ++i)
                     vector(3, node + " point");
                 vector(3, node + " position");
@@ -469,7 +478,7 @@ namespace arcnav
                 pos += 8;
             }
         }
-    }  // namespace
+    } // namespace
 
     std::unique_ptr<octomap::ScanGraph> readScanGraph(const std::string &path)
     {
@@ -486,4 +495,4 @@ namespace arcnav
             throw Error(path, "nodes", "expected at least one scan in the graph");
         return graph;
     }
-}  // namespace arcnav
+} // namespace arcnav

@@ -118,7 +118,8 @@ namespace arcnav
         }
 
     private:
-        InsertStats insertWorldPoints(const std::vector<octomap::point3d> &points_world, const octomap::point3d &origin);
+        InsertStats insertWorldPoints(const std::vector<octomap::point3d> &points_world,
+                                      const octomap::point3d &origin);
 
         octomap::OcTree &tree_;
         SensorModel model_;
@@ -132,6 +133,6 @@ namespace arcnav
     /** \brief Read an OctoMap ScanGraph (.graph, binary). Throws arcnav::Error naming the file if it is missing,
         truncated or not a scan graph. */
     std::unique_ptr<octomap::ScanGraph> readScanGraph(const std::string &path);
-}  // namespace arcnav
+} // namespace arcnav
 
 #endif

@@ -286,7 +286,7 @@ namespace arcnav
             std::string format;
             long long vertices = -1;
             bool inVertex = false, vertexSeen = false, otherBefore = false;
-            std::vector<std::pair<std::string, std::string>> props;  // (name, type)
+            std::vector<std::pair<std::string, std::string>> props; // (name, type)
             for (const auto &line : h.lines)
             {
                 std::istringstream ls(line);
@@ -361,14 +361,16 @@ namespace arcnav
                     stride += typeSize(props[i].second);
                 }
                 if (text.size() < h.dataStart || (text.size() - h.dataStart) / stride < std::size_t(vertices))
-                    throw Error(path, "vertex data", "expected " + std::to_string(vertices) + " vertices of " +
-                                                         std::to_string(stride) + " bytes (file truncated)");
+                    throw Error(path, "vertex data",
+                                "expected " + std::to_string(vertices) + " vertices of " + std::to_string(stride) +
+                                    " bytes (file truncated)");
                 const char *base = text.data() + h.dataStart;
                 for (long long v = 0; v < vertices; ++v)
                 {
                     const char *p = base + std::size_t(v) * stride;
                     addPoint(out, readBinary(p + offset[ix], props[ix].second),
-                             readBinary(p + offset[iy], props[iy].second), readBinary(p + offset[iz], props[iz].second));
+                             readBinary(p + offset[iy], props[iy].second),
+                             readBinary(p + offset[iz], props[iz].second));
                 }
             }
             else
@@ -455,7 +457,8 @@ namespace arcnav
                     offset[i] = stride;
                     stride += sizes[i] * counts[i];
                 }
-                auto typeName = [&](int i) -> std::string {
+                auto typeName = [&](int i) -> std::string
+                {
                     const std::string &t = types[i];
                     const std::size_t s = sizes[i];
                     if (t == "F" && s == 4)
@@ -466,8 +469,9 @@ namespace arcnav
                 };
                 const std::string tx = typeName(ix), ty = typeName(iy), tz = typeName(iz);
                 if (stride == 0 || (text.size() - h.dataStart) / stride < std::size_t(points))
-                    throw Error(path, "binary data", "expected " + std::to_string(points) + " points of " +
-                                                         std::to_string(stride) + " bytes (file truncated)");
+                    throw Error(path, "binary data",
+                                "expected " + std::to_string(points) + " points of " + std::to_string(stride) +
+                                    " bytes (file truncated)");
                 const char *base = text.data() + h.dataStart;
                 for (long long v = 0; v < points; ++v)
                 {
@@ -477,11 +481,11 @@ namespace arcnav
                 }
             }
             else
-                throw Error(path, "DATA", "expected ascii or binary (binary_compressed is not supported), got '" +
-                                              data + "'");
+                throw Error(path, "DATA",
+                            "expected ascii or binary (binary_compressed is not supported), got '" + data + "'");
             return out;
         }
-    }  // namespace
+    } // namespace
 
     std::string readFileMaybeCompressed(const std::string &path)
     {
@@ -542,4 +546,4 @@ namespace arcnav
         if (!out)
             throw Error(path, "file", "could not write all points");
     }
-}  // namespace arcnav
+} // namespace arcnav

@@ -25,6 +25,6 @@ namespace arcnav
 
     /** \brief Save a point cloud as .ply (binary little-endian), .pcd (ascii) or "x y z" text (other extensions). */
     void savePointCloud(const std::string &path, const PointCloud &points);
-}  // namespace arcnav
+} // namespace arcnav
 
 #endif

@@ -59,6 +59,6 @@ namespace arcnav
             visit(key);
         }
     }
-}  // namespace arcnav
+} // namespace arcnav
 
 #endif

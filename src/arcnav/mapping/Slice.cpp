@@ -43,8 +43,9 @@ namespace arcnav
         tree.getMetricMin(x0, y0, z0);
         tree.getMetricMax(x1, y1, z1);
         if (options.bandMax < z0 || options.bandMin > z1)
-            throw Error("slice", "band", "expected a band that meets the map's z range [" + std::to_string(z0) + ", " +
-                                             std::to_string(z1) + "] m");
+            throw Error("slice", "band",
+                        "expected a band that meets the map's z range [" + std::to_string(z0) + ", " +
+                            std::to_string(z1) + "] m");
         SliceOptions o = options;
         if (!(o.robotMax > o.robotMin))
         {
@@ -69,7 +70,7 @@ namespace arcnav
         const int robotLo = zKey(std::min(o.robotMin, o.bandMin)), robotHi = zKey(std::max(o.robotMax, o.bandMax));
         const unsigned int depth = tree.getTreeDepth();
 
-        std::vector<octomap::OcTreeKey> candidates;  // occupied voxels outside the band, in the robot's height
+        std::vector<octomap::OcTreeKey> candidates; // occupied voxels outside the band, in the robot's height
         const octomap::OcTreeKey bbMin(kmin[0], kmin[1], std::uint16_t(std::max(robotLo, int(kmin[2]))));
         const octomap::OcTreeKey bbMax(kmax[0], kmax[1], std::uint16_t(std::min(robotHi, int(kmax[2]))));
         if (bbMin[2] <= bbMax[2])
@@ -86,8 +87,8 @@ namespace arcnav
                             continue;
                         std::int8_t &cell = slice.cells[std::size_t(cy) * slice.width + cx];
                         const int zlo = std::max(int(k[2]), robotLo), zhi = std::min(int(k[2]) + cube - 1, robotHi);
-                        const bool inBand = zlo <= bandHi && zhi >= bandLo && int(k[2]) <= bandHi &&
-                                            int(k[2]) + cube - 1 >= bandLo;
+                        const bool inBand =
+                            zlo <= bandHi && zhi >= bandLo && int(k[2]) <= bandHi && int(k[2]) + cube - 1 >= bandLo;
                         if (inBand)
                         {
                             if (occupied)
@@ -124,7 +125,7 @@ namespace arcnav
             if (!pgm)
                 throw Error(pgmPath, "file", "cannot create the .pgm image");
             pgm << "P5\n# arcnav slice\n" << slice.width << ' ' << slice.height << "\n255\n";
-            for (int y = slice.height - 1; y >= 0; --y)  // image row 0 is the top (largest y)
+            for (int y = slice.height - 1; y >= 0; --y) // image row 0 is the top (largest y)
                 for (int x = 0; x < slice.width; ++x)
                 {
                     const std::int8_t c = slice.at(x, y);
@@ -145,8 +146,8 @@ namespace arcnav
         yaml << "origin: [" << slice.origin.x() << ", " << slice.origin.y() << ", 0.0]\n";
         yaml << "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
         yaml << "# band: [" << slice.options.bandMin << ", " << slice.options.bandMax << "] m, robot: ["
-             << slice.options.robotMin << ", " << slice.options.robotMax << "] m, missed voxels: " << slice.missed.size()
-             << " in " << slice.missedColumns() << " columns\n";
+             << slice.options.robotMin << ", " << slice.options.robotMax
+             << "] m, missed voxels: " << slice.missed.size() << " in " << slice.missedColumns() << " columns\n";
         if (!yaml)
             throw Error(yamlPath, "file", "could not write the .yaml file");
         return pgmPath;
@@ -156,7 +157,8 @@ namespace arcnav
     {
         scale = std::max(1, scale);
         RgbImage image(slice.width * scale, slice.height * scale, 205, 205, 205);
-        auto fill = [&](int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+        auto fill = [&](int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b)
+        {
             const int top = (slice.height - 1 - y) * scale;
             for (int dy = 0; dy < scale; ++dy)
                 for (int dx = 0; dx < scale; ++dx)
@@ -184,8 +186,9 @@ namespace arcnav
         out << "x,y,z,column,row\n";
         out.precision(9);
         for (const auto &m : slice.missed)
-            out << m.centre.x() << ',' << m.centre.y() << ',' << m.centre.z() << ',' << m.column << ',' << m.row << '\n';
+            out << m.centre.x() << ',' << m.centre.y() << ',' << m.centre.z() << ',' << m.column << ',' << m.row
+                << '\n';
         if (!out)
             throw Error(csvPath, "file", "could not write the report");
     }
-}  // namespace arcnav
+} // namespace arcnav

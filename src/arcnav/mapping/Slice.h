@@ -44,13 +44,13 @@ namespace arcnav
         occupied, 0 free, -1 unknown. */
     struct Slice
     {
-        double resolution{0.0};            ///< cell edge (m)
-        Eigen::Vector2d origin{0.0, 0.0};  ///< world (x, y) of the lower-left corner of cell (0, 0)
-        int width{0};                      ///< cells along x
-        int height{0};                     ///< cells along y
-        std::vector<std::int8_t> cells;    ///< row-major from y = 0 (bottom row)
-        SliceOptions options;              ///< what was sliced
-        std::vector<MissedVoxel> missed;   ///< what the slice misses
+        double resolution{0.0};           ///< cell edge (m)
+        Eigen::Vector2d origin{0.0, 0.0}; ///< world (x, y) of the lower-left corner of cell (0, 0)
+        int width{0};                     ///< cells along x
+        int height{0};                    ///< cells along y
+        std::vector<std::int8_t> cells;   ///< row-major from y = 0 (bottom row)
+        SliceOptions options;             ///< what was sliced
+        std::vector<MissedVoxel> missed;  ///< what the slice misses
 
         /** \brief Cell at column \e x, row \e y (y from the bottom). */
         std::int8_t at(int x, int y) const
@@ -76,6 +76,6 @@ namespace arcnav
 
     /** \brief Write the missed voxels as CSV (x,y,z,column,row), one line each, with a header. */
     void writeMissedReport(const Slice &slice, const std::string &csvPath);
-}  // namespace arcnav
+} // namespace arcnav
 
 #endif

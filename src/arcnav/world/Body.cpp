@@ -41,7 +41,7 @@ namespace arcnav
                 out.push_back(item);
             return out;
         }
-    }  // namespace
+    } // namespace
 
     std::vector<Sphere> coverBoxWithSpheres(const Eigen::Vector3d &min, const Eigen::Vector3d &max, double cell)
     {
@@ -127,7 +127,8 @@ namespace arcnav
             box.extend(v);
         b.mesh_ = std::make_shared<const TriangleMesh>(std::move(mesh));
         const Eigen::Vector3d size = box.sizes().cwiseMax(Eigen::Vector3d::Constant(1e-6));
-        b.spheres_ = coverBoxWithSpheres(box.min(), box.min() + size, std::max(0.5 * size.minCoeff(), size.maxCoeff() / 8));
+        b.spheres_ =
+            coverBoxWithSpheres(box.min(), box.min() + size, std::max(0.5 * size.minCoeff(), size.maxCoeff() / 8));
         b.finish();
         return b;
     }
@@ -142,8 +143,9 @@ namespace arcnav
         const aiScene *scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                            aiProcess_PreTransformVertices);
         if (scene == nullptr)
-            throw Error(path, "mesh", std::string("expected a mesh assimp can read (.dae, .stl, .obj, .ply): ") +
-                                          importer.GetErrorString());
+            throw Error(path, "mesh",
+                        std::string("expected a mesh assimp can read (.dae, .stl, .obj, .ply): ") +
+                            importer.GetErrorString());
         TriangleMesh mesh;
         for (unsigned int m = 0; m < scene->mNumMeshes; ++m)
         {
@@ -219,8 +221,9 @@ namespace arcnav
                 throw Error(what, e.field(), std::string(e.what()).substr(e.input().size() + e.field().size() + 4));
             throw;
         }
-        throw Error(what, "kind", "expected point, sphere:R, spheres:x,y,z,r;..., box:SX,SY,SZ or mesh:PATH[:SCALE], got '" +
-                                      description + "'");
+        throw Error(what, "kind",
+                    "expected point, sphere:R, spheres:x,y,z,r;..., box:SX,SY,SZ or mesh:PATH[:SCALE], got '" +
+                        description + "'");
     }
 
     void Body::finish()
@@ -240,23 +243,23 @@ namespace arcnav
         std::ostringstream os;
         switch (kind_)
         {
-            case Kind::Point:
-                os << "point";
-                break;
-            case Kind::Sphere:
-                os << "sphere r=" << spheres_[0].radius << " m";
-                break;
-            case Kind::SphereSet:
-                os << spheres_.size() << " spheres";
-                break;
-            case Kind::Box:
-                os << "box " << boxSize_.x() << " x " << boxSize_.y() << " x " << boxSize_.z() << " m";
-                break;
-            case Kind::Mesh:
-                os << "mesh of " << mesh_->triangles.size() << " triangles";
-                break;
+        case Kind::Point:
+            os << "point";
+            break;
+        case Kind::Sphere:
+            os << "sphere r=" << spheres_[0].radius << " m";
+            break;
+        case Kind::SphereSet:
+            os << spheres_.size() << " spheres";
+            break;
+        case Kind::Box:
+            os << "box " << boxSize_.x() << " x " << boxSize_.y() << " x " << boxSize_.z() << " m";
+            break;
+        case Kind::Mesh:
+            os << "mesh of " << mesh_->triangles.size() << " triangles";
+            break;
         }
         os << " (" << spheres_.size() << " checking spheres, bounding radius " << boundingRadius_ << " m)";
         return os.str();
     }
-}  // namespace arcnav
+} // namespace arcnav

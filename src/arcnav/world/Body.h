@@ -50,7 +50,8 @@ namespace arcnav
 
         /** \brief A point at the body origin. */
         static Body point();
-        /** \brief One sphere of \e radius (m) centred at \e centre (body frame). Throws arcnav::Error if radius <= 0. */
+        /** \brief One sphere of \e radius (m) centred at \e centre (body frame). Throws arcnav::Error if radius <= 0.
+         */
         static Body sphere(double radius, const Eigen::Vector3d &centre = Eigen::Vector3d::Zero());
         /** \brief A union of spheres. Throws arcnav::Error if the set is empty or a radius is negative. */
         static Body sphereSet(std::vector<Sphere> spheres);
@@ -134,6 +135,6 @@ namespace arcnav
     /** \brief Spheres whose union contains the axis-aligned box [\e min, \e max]: the box is cut into near-cubic
         cells no larger than \e cell (m) and each cell gets the sphere through its corners. */
     std::vector<Sphere> coverBoxWithSpheres(const Eigen::Vector3d &min, const Eigen::Vector3d &max, double cell);
-}  // namespace arcnav
+} // namespace arcnav
 
 #endif

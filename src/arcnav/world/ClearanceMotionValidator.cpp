@@ -13,16 +13,11 @@ namespace arcnav
     namespace ob = ompl::base;
 
     ClearanceMotionValidator::ClearanceMotionValidator(const ob::SpaceInformationPtr &si,
-                                                       std::shared_ptr<const DistanceFieldEngine> field,
-                                                       SpaceKind kind, double height, double bodyRadius,
-                                                       double resolution, double margin)
-      : ob::MotionValidator(si)
-      , field_(std::move(field))
-      , kind_(kind)
-      , height_(height)
-      , bodyRadius_(bodyRadius)
-      , step_(0.5 * resolution)
-      , margin_(margin)
+                                                       std::shared_ptr<const DistanceFieldEngine> field, SpaceKind kind,
+                                                       double height, double bodyRadius, double resolution,
+                                                       double margin)
+        : ob::MotionValidator(si), field_(std::move(field)), kind_(kind), height_(height), bodyRadius_(bodyRadius),
+          step_(0.5 * resolution), margin_(margin)
     {
     }
 
@@ -114,4 +109,4 @@ namespace arcnav
             ++valid_;
         return ok;
     }
-}  // namespace arcnav
+} // namespace arcnav

@@ -62,6 +62,6 @@ namespace arcnav
         mutable std::atomic<std::size_t> checked_{0};
         mutable std::atomic<std::size_t> skipped_{0};
     };
-}  // namespace arcnav
+} // namespace arcnav
 
 #endif

@@ -20,7 +20,7 @@ namespace arcnav
     public:
         /** \brief The engine checks \e body against \e map, keeping \e margin (m) of extra distance. */
         CollisionEngine(std::shared_ptr<const CollisionMap> map, Body body, double margin)
-          : map_(std::move(map)), body_(std::move(body)), margin_(margin)
+            : map_(std::move(map)), body_(std::move(body)), margin_(margin)
         {
         }
         virtual ~CollisionEngine() = default;
@@ -71,6 +71,6 @@ namespace arcnav
 
     /** \brief Shared pointer to a CollisionEngine. */
     using CollisionEnginePtr = std::shared_ptr<const CollisionEngine>;
-}  // namespace arcnav
+} // namespace arcnav
 
 #endif

@@ -17,8 +17,8 @@ namespace arcnav
             if (!tree.nodeHasChildren(node))
             {
                 // octomap's own test: occupied iff log-odds > the tree's threshold
-                node->setLogOdds(node->getLogOdds() > thresholdLogOdds ? CollisionMap::occupiedLogOdds :
-                                                                         CollisionMap::freeLogOdds);
+                node->setLogOdds(node->getLogOdds() > thresholdLogOdds ? CollisionMap::occupiedLogOdds
+                                                                       : CollisionMap::freeLogOdds);
                 return;
             }
             for (unsigned int i = 0; i < 8; ++i)
@@ -29,7 +29,7 @@ namespace arcnav
                     tree.createNodeChild(node, i)->setLogOdds(CollisionMap::occupiedLogOdds);
             }
         }
-    }  // namespace
+    } // namespace
 
     CollisionMap::CollisionMap(const octomap::OcTree &source, UnknownPolicy unknown) : unknown_(unknown)
     {
@@ -58,4 +58,4 @@ namespace arcnav
             return unknown_ == UnknownPolicy::Occupied;
         return node->getLogOdds() > 0.0f;
     }
-}  // namespace arcnav
+} // namespace arcnav

@@ -13,8 +13,8 @@ namespace arcnav
     /** \brief How space the map has never seen is treated. */
     enum class UnknownPolicy
     {
-        Occupied,  ///< unknown space is an obstacle (default, safe)
-        Free       ///< unknown space is free
+        Occupied, ///< unknown space is an obstacle (default, safe)
+        Free      ///< unknown space is free
     };
 
     /** \brief The map as both collision engines see it: a copy of an octomap::OcTree in which every voxel is
@@ -66,6 +66,6 @@ namespace arcnav
         Eigen::AlignedBox3d bounds_;
         UnknownPolicy unknown_;
     };
-}  // namespace arcnav
+} // namespace arcnav
 
 #endif

@@ -17,11 +17,11 @@ namespace arcnav
         // dynamicEDT3D's bytes per cell: its dataCell (float, four ints, char, bool, padded) plus the bool grid.
         constexpr std::size_t edtBytesPerCell = 28 + 1;
         constexpr std::size_t maxWindowCells = std::size_t(1) << 30;
-    }  // namespace
+    } // namespace
 
     DistanceFieldEngine::DistanceFieldEngine(std::shared_ptr<const CollisionMap> map, Body body, double margin,
                                              DistanceFieldOptions options)
-      : CollisionEngine(std::move(map), std::move(body), margin)
+        : CollisionEngine(std::move(map), std::move(body), margin)
     {
         const auto start = std::chrono::steady_clock::now();
         const octomap::OcTree &tree = *map_->tree();
@@ -59,8 +59,9 @@ namespace arcnav
         if (cells > maxWindowCells)
             throw Error("distance field", "window", "expected at most 2^30 voxels, got " + std::to_string(cells));
         const octomap::point3d wmin = tree.keyToCoord(kmin), wmax = tree.keyToCoord(kmax);
-        window_ = Eigen::AlignedBox3d(Eigen::Vector3d(wmin.x(), wmin.y(), wmin.z()) - Eigen::Vector3d::Constant(res / 2),
-                                      Eigen::Vector3d(wmax.x(), wmax.y(), wmax.z()) + Eigen::Vector3d::Constant(res / 2));
+        window_ =
+            Eigen::AlignedBox3d(Eigen::Vector3d(wmin.x(), wmin.y(), wmin.z()) - Eigen::Vector3d::Constant(res / 2),
+                                Eigen::Vector3d(wmax.x(), wmax.y(), wmax.z()) + Eigen::Vector3d::Constant(res / 2));
 
         // The occupancy grid, in dynamicEDT3D's layout (it takes ownership and frees it).
         const int nx = size_.x(), ny = size_.y(), nz = size_.z();
@@ -106,7 +107,8 @@ namespace arcnav
                         occupied_[i >> 6] |= std::uint64_t(1) << (i & 63);
                     }
 
-        const int maxCells = int(std::ceil(maxDistance_ * inverseResolution_ + std::sqrt(3.0) + options.slackVoxels)) + 1;
+        const int maxCells =
+            int(std::ceil(maxDistance_ * inverseResolution_ + std::sqrt(3.0) + options.slackVoxels)) + 1;
         DynamicEDT3D edt(maxCells * maxCells);
         edt.initializeMap(nx, ny, nz, grid);
         edt.update(false);
@@ -147,7 +149,7 @@ namespace arcnav
     {
         // FCL decides contact with its own tolerances; a sphere that clears a voxel by less than this is not free.
         constexpr double contactTolerance = 1e-4;
-    }  // namespace
+    } // namespace
 
     bool DistanceFieldEngine::refine(const Eigen::Vector3d &c, double reach) const
     {
@@ -159,7 +161,7 @@ namespace arcnav
             lo[a] = int(std::floor((c[a] - reach) * inverseResolution_)) + 32768 - minKey_[a];
             hi[a] = int(std::floor((c[a] + reach) * inverseResolution_)) + 32768 - minKey_[a];
             if (lo[a] < 0 || hi[a] >= size_[a])
-                return false;  // the sphere reaches beyond the window: nothing known there
+                return false; // the sphere reaches beyond the window: nothing known there
         }
         const double reach2 = reach * reach;
         for (int x = lo[0]; x <= hi[0]; ++x)
@@ -208,7 +210,7 @@ namespace arcnav
             if (bound > s.radius + margin_ + contactTolerance)
                 continue;
             if (bound == -std::numeric_limits<double>::infinity() || bound < -2.0 * resolution_)
-                return false;  // outside the window, or the centre is inside an obstacle voxel
+                return false; // outside the window, or the centre is inside an obstacle voxel
             undecided = true;
         }
         if (!undecided)
@@ -226,4 +228,4 @@ namespace arcnav
             best = std::min(best, lowerBoundDistance(T_world_body * s.centre) - s.radius);
         return best;
     }
-}  // namespace arcnav
+} // namespace arcnav

@@ -127,6 +127,6 @@ namespace arcnav
         std::size_t buildBytes_{0};
         double buildSeconds_{0.0};
     };
-}  // namespace arcnav
+} // namespace arcnav
 
 #endif

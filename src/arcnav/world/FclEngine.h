@@ -14,7 +14,7 @@ namespace fcl
     class CollisionGeometry;
     template <typename S>
     class CollisionObject;
-}  // namespace fcl
+} // namespace fcl
 
 namespace arcnav
 {
@@ -44,6 +44,6 @@ namespace arcnav
         std::shared_ptr<fcl::CollisionObject<double>> tree_;
         std::vector<std::pair<std::shared_ptr<fcl::CollisionGeometry<double>>, Eigen::Isometry3d>> parts_;
     };
-}  // namespace arcnav
+} // namespace arcnav
 
 #endif

@@ -6,9 +6,9 @@
 
 namespace arcnav
 {
-    OctoMapValidityChecker::OctoMapValidityChecker(const ompl::base::SpaceInformationPtr &si,
-                                                   CollisionEnginePtr engine, SpaceKind kind, double height)
-      : ompl::base::StateValidityChecker(si), engine_(std::move(engine)), kind_(kind), height_(height)
+    OctoMapValidityChecker::OctoMapValidityChecker(const ompl::base::SpaceInformationPtr &si, CollisionEnginePtr engine,
+                                                   SpaceKind kind, double height)
+        : ompl::base::StateValidityChecker(si), engine_(std::move(engine)), kind_(kind), height_(height)
     {
         specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::BOUNDED_APPROXIMATE;
     }
@@ -33,4 +33,4 @@ namespace arcnav
             return 0.0;
         return engine_->clearance(T_world_body) - engine_->margin();
     }
-}  // namespace arcnav
+} // namespace arcnav

@@ -44,6 +44,6 @@ namespace arcnav
         SpaceKind kind_;
         double height_;
     };
-}  // namespace arcnav
+} // namespace arcnav
 
 #endif

@@ -26,7 +26,7 @@ namespace arcnav
             std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
             return s;
         }
-    }  // namespace
+    } // namespace
 
     SpaceKind parseSpaceKind(const std::string &text, const std::string &what)
     {
@@ -44,12 +44,12 @@ namespace arcnav
     {
         switch (kind)
         {
-            case SpaceKind::R3:
-                return "r3";
-            case SpaceKind::SE2:
-                return "se2";
-            case SpaceKind::SE3:
-                return "se3";
+        case SpaceKind::R3:
+            return "r3";
+        case SpaceKind::SE2:
+            return "se2";
+        case SpaceKind::SE3:
+            return "se3";
         }
         return "?";
     }
@@ -73,42 +73,42 @@ namespace arcnav
     {
         switch (kind)
         {
-            case SpaceKind::R3:
+        case SpaceKind::R3:
+        {
+            auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+            ob::RealVectorBounds b(3);
+            for (int i = 0; i < 3; ++i)
             {
-                auto space = std::make_shared<ob::RealVectorStateSpace>(3);
-                ob::RealVectorBounds b(3);
-                for (int i = 0; i < 3; ++i)
-                {
-                    b.setLow(i, bounds.min()[i]);
-                    b.setHigh(i, bounds.max()[i]);
-                }
-                space->setBounds(b);
-                return space;
+                b.setLow(i, bounds.min()[i]);
+                b.setHigh(i, bounds.max()[i]);
             }
-            case SpaceKind::SE2:
+            space->setBounds(b);
+            return space;
+        }
+        case SpaceKind::SE2:
+        {
+            auto space = std::make_shared<ob::SE2StateSpace>();
+            ob::RealVectorBounds b(2);
+            for (int i = 0; i < 2; ++i)
             {
-                auto space = std::make_shared<ob::SE2StateSpace>();
-                ob::RealVectorBounds b(2);
-                for (int i = 0; i < 2; ++i)
-                {
-                    b.setLow(i, bounds.min()[i]);
-                    b.setHigh(i, bounds.max()[i]);
-                }
-                space->setBounds(b);
-                return space;
+                b.setLow(i, bounds.min()[i]);
+                b.setHigh(i, bounds.max()[i]);
             }
-            case SpaceKind::SE3:
+            space->setBounds(b);
+            return space;
+        }
+        case SpaceKind::SE3:
+        {
+            auto space = std::make_shared<ob::SE3StateSpace>();
+            ob::RealVectorBounds b(3);
+            for (int i = 0; i < 3; ++i)
             {
-                auto space = std::make_shared<ob::SE3StateSpace>();
-                ob::RealVectorBounds b(3);
-                for (int i = 0; i < 3; ++i)
-                {
-                    b.setLow(i, bounds.min()[i]);
-                    b.setHigh(i, bounds.max()[i]);
-                }
-                space->setBounds(b);
-                return space;
+                b.setLow(i, bounds.min()[i]);
+                b.setHigh(i, bounds.max()[i]);
             }
+            space->setBounds(b);
+            return space;
+        }
         }
         throw Error("space", "kind", "expected r3, se2 or se3");
     }
@@ -118,27 +118,27 @@ namespace arcnav
         Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
         switch (kind)
         {
-            case SpaceKind::R3:
-            {
-                const auto *s = state->as<ob::RealVectorStateSpace::StateType>();
-                T.translation() = Eigen::Vector3d(s->values[0], s->values[1], s->values[2]);
-                break;
-            }
-            case SpaceKind::SE2:
-            {
-                const auto *s = state->as<ob::SE2StateSpace::StateType>();
-                T.translation() = Eigen::Vector3d(s->getX(), s->getY(), height);
-                T.linear() = Eigen::AngleAxisd(s->getYaw(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-                break;
-            }
-            case SpaceKind::SE3:
-            {
-                const auto *s = state->as<ob::SE3StateSpace::StateType>();
-                T.translation() = Eigen::Vector3d(s->getX(), s->getY(), s->getZ());
-                const auto &r = s->rotation();
-                T.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
-                break;
-            }
+        case SpaceKind::R3:
+        {
+            const auto *s = state->as<ob::RealVectorStateSpace::StateType>();
+            T.translation() = Eigen::Vector3d(s->values[0], s->values[1], s->values[2]);
+            break;
+        }
+        case SpaceKind::SE2:
+        {
+            const auto *s = state->as<ob::SE2StateSpace::StateType>();
+            T.translation() = Eigen::Vector3d(s->getX(), s->getY(), height);
+            T.linear() = Eigen::AngleAxisd(s->getYaw(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+            break;
+        }
+        case SpaceKind::SE3:
+        {
+            const auto *s = state->as<ob::SE3StateSpace::StateType>();
+            T.translation() = Eigen::Vector3d(s->getX(), s->getY(), s->getZ());
+            const auto &r = s->rotation();
+            T.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+            break;
+        }
         }
         return T;
     }
@@ -147,41 +147,42 @@ namespace arcnav
     {
         const unsigned int n = stateValueCount(kind);
         if (values.size() != n)
-            throw Error(what, "values", "expected " + std::to_string(n) + " numbers for a " + toString(kind) +
-                                            " state, got " + std::to_string(values.size()));
+            throw Error(what, "values",
+                        "expected " + std::to_string(n) + " numbers for a " + toString(kind) + " state, got " +
+                            std::to_string(values.size()));
         for (double v : values)
             if (!std::isfinite(v))
                 throw Error(what, "values", "expected finite numbers");
         switch (kind)
         {
-            case SpaceKind::R3:
-            {
-                auto *s = state->as<ob::RealVectorStateSpace::StateType>();
-                for (int i = 0; i < 3; ++i)
-                    s->values[i] = values[i];
-                break;
-            }
-            case SpaceKind::SE2:
-            {
-                auto *s = state->as<ob::SE2StateSpace::StateType>();
-                s->setXY(values[0], values[1]);
-                s->setYaw(std::remainder(values[2], 2 * M_PI));
-                break;
-            }
-            case SpaceKind::SE3:
-            {
-                auto *s = state->as<ob::SE3StateSpace::StateType>();
-                s->setXYZ(values[0], values[1], values[2]);
-                Eigen::Quaterniond q(values[6], values[3], values[4], values[5]);
-                if (q.norm() < 1e-9)
-                    throw Error(what, "quaternion", "expected a non-zero quaternion qx qy qz qw");
-                q.normalize();
-                s->rotation().x = q.x();
-                s->rotation().y = q.y();
-                s->rotation().z = q.z();
-                s->rotation().w = q.w();
-                break;
-            }
+        case SpaceKind::R3:
+        {
+            auto *s = state->as<ob::RealVectorStateSpace::StateType>();
+            for (int i = 0; i < 3; ++i)
+                s->values[i] = values[i];
+            break;
+        }
+        case SpaceKind::SE2:
+        {
+            auto *s = state->as<ob::SE2StateSpace::StateType>();
+            s->setXY(values[0], values[1]);
+            s->setYaw(std::remainder(values[2], 2 * M_PI));
+            break;
+        }
+        case SpaceKind::SE3:
+        {
+            auto *s = state->as<ob::SE3StateSpace::StateType>();
+            s->setXYZ(values[0], values[1], values[2]);
+            Eigen::Quaterniond q(values[6], values[3], values[4], values[5]);
+            if (q.norm() < 1e-9)
+                throw Error(what, "quaternion", "expected a non-zero quaternion qx qy qz qw");
+            q.normalize();
+            s->rotation().x = q.x();
+            s->rotation().y = q.y();
+            s->rotation().z = q.z();
+            s->rotation().w = q.w();
+            break;
+        }
         }
     }
 
@@ -189,22 +190,22 @@ namespace arcnav
     {
         switch (kind)
         {
-            case SpaceKind::R3:
-            {
-                const auto *s = state->as<ob::RealVectorStateSpace::StateType>();
-                return {s->values[0], s->values[1], s->values[2]};
-            }
-            case SpaceKind::SE2:
-            {
-                const auto *s = state->as<ob::SE2StateSpace::StateType>();
-                return {s->getX(), s->getY(), s->getYaw()};
-            }
-            case SpaceKind::SE3:
-            {
-                const auto *s = state->as<ob::SE3StateSpace::StateType>();
-                const auto &r = s->rotation();
-                return {s->getX(), s->getY(), s->getZ(), r.x, r.y, r.z, r.w};
-            }
+        case SpaceKind::R3:
+        {
+            const auto *s = state->as<ob::RealVectorStateSpace::StateType>();
+            return {s->values[0], s->values[1], s->values[2]};
+        }
+        case SpaceKind::SE2:
+        {
+            const auto *s = state->as<ob::SE2StateSpace::StateType>();
+            return {s->getX(), s->getY(), s->getYaw()};
+        }
+        case SpaceKind::SE3:
+        {
+            const auto *s = state->as<ob::SE3StateSpace::StateType>();
+            const auto &r = s->rotation();
+            return {s->getX(), s->getY(), s->getZ(), r.x, r.y, r.z, r.w};
+        }
         }
         return {};
     }
@@ -219,9 +220,9 @@ namespace arcnav
         world.map = std::make_shared<const CollisionMap>(map, options.unknown);
         const Eigen::AlignedBox3d &bounds = world.map->bounds();
         if (kind == SpaceKind::SE2 && (options.height < bounds.min().z() || options.height > bounds.max().z()))
-            throw Error("world", "height", "expected the SE2 body height inside the map's z range [" +
-                                               std::to_string(bounds.min().z()) + ", " +
-                                               std::to_string(bounds.max().z()) + "] m");
+            throw Error("world", "height",
+                        "expected the SE2 body height inside the map's z range [" + std::to_string(bounds.min().z()) +
+                            ", " + std::to_string(bounds.max().z()) + "] m");
         auto space = makeStateSpace(kind, bounds);
         world.si = std::make_shared<ob::SpaceInformation>(space);
         if (options.engine == EngineKind::Fast || options.fieldForMotions)
@@ -232,9 +233,9 @@ namespace arcnav
             world.engine = std::make_shared<const FclEngine>(world.map, body, options.margin);
         world.si->setStateValidityChecker(
             std::make_shared<OctoMapValidityChecker>(world.si, world.engine, kind, options.height));
-        world.si->setMotionValidator(std::make_shared<ClearanceMotionValidator>(
-            world.si, world.field, kind, options.height, body.boundingRadius(), world.map->resolution(),
-            options.margin));
+        world.si->setMotionValidator(
+            std::make_shared<ClearanceMotionValidator>(world.si, world.field, kind, options.height,
+                                                       body.boundingRadius(), world.map->resolution(), options.margin));
         // Resolution of OMPL's own discrete checks (used by some planners directly): half a voxel over the extent.
         const double extent = space->getMaximumExtent();
         if (extent > 0.0)
@@ -249,4 +250,4 @@ namespace arcnav
     {
         return makeWorld(map, body, kind, options).si;
     }
-}  // namespace arcnav
+} // namespace arcnav

@@ -20,9 +20,9 @@ namespace arcnav
     /** \brief How a planning state becomes a body pose. */
     enum class SpaceKind
     {
-        R3,   ///< position only (x, y, z), body not rotated
-        SE2,  ///< ground robot: (x, y, yaw) at a fixed height of the body frame
-        SE3   ///< aerial robot: position and orientation
+        R3,  ///< position only (x, y, z), body not rotated
+        SE2, ///< ground robot: (x, y, yaw) at a fixed height of the body frame
+        SE3  ///< aerial robot: position and orientation
     };
 
     /** \brief Parse "r3", "se2" or "se3" (any case). Throws arcnav::Error naming \e what otherwise. */
@@ -34,8 +34,8 @@ namespace arcnav
     /** \brief Which engine decides validity. */
     enum class EngineKind
     {
-        Exact,  ///< FCL, the body's own geometry vs the octree
-        Fast    ///< the distance field, the body's spheres
+        Exact, ///< FCL, the body's own geometry vs the octree
+        Fast   ///< the distance field, the body's spheres
     };
 
     /** \brief Parse "exact"/"fcl" or "fast"/"edt". Throws arcnav::Error naming \e what otherwise. */
@@ -101,6 +101,6 @@ namespace arcnav
     /** \brief makeWorld(...).si. */
     ompl::base::SpaceInformationPtr makeSpaceInformation(const octomap::OcTree &map, const Body &body, SpaceKind kind,
                                                          const WorldOptions &options = WorldOptions());
-}  // namespace arcnav
+} // namespace arcnav
 
 #endif

@@ -191,9 +191,9 @@ namespace ompl
             void updateHeuristics(StatePtr state) const;
             void addRoot(StatePtr state, Direction direction);
             void connect(StatePtr parent, StatePtr child, Direction direction, const base::Cost &edgeCost);
-            bool updateDescendantCosts(StatePtr state, Direction direction);
-            void queueExpansion(StatePtr state, Direction direction, bool newSamplesOnly);
-            void expand(StatePtr state, Direction direction, bool newSamplesOnly);
+            void updateDescendantCosts(StatePtr state, Direction direction);
+            void queueExpansion(StatePtr state, Direction direction);
+            void expand(StatePtr state, Direction direction);
             void queueEdge(StatePtr parent, StatePtr child, Direction direction);
             const std::vector<StatePtr> &neighbours(StatePtr state);
             void removeFromTree(StatePtr state, Direction direction, std::vector<StatePtr> &removed);
@@ -237,7 +237,7 @@ namespace ompl
             std::unique_ptr<NearestNeighbors<StatePtr>> treeNN_[2];
             std::vector<StatePtr> treeVertices_[2];
             std::vector<StatePtr> roots_[2];
-            std::vector<StatePtr> meetingStates_;
+            std::vector<StatePtr> changedMeetings_;
             std::vector<std::pair<StatePtr, Direction>> pendingRoots_;
             std::size_t nextId_{0u};
             double radius_{0.0};

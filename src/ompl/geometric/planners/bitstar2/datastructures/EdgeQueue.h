@@ -54,8 +54,8 @@ namespace ompl
                 processing the entry can produce, so that all entries are processed in one order:
                 - EDGE: \e parent is a vertex of the tree in \e direction, \e child the state it would connect;
                   key g(parent) + c^(parent, child) + h^(child) at insertion time.
-                - EXPANSION / NEW_EXPANSION: queue the edges from vertex \e parent to all its neighbours / to this
-                  batch's samples only; key g(parent) + h^(parent), which bounds the keys of all its edges.
+                - EXPANSION: queue the edges from vertex \e parent to its neighbours; key g(parent) + h^(parent),
+                  which bounds the keys of all its edges.
                 - SAMPLE: queue the edges into sample \e parent from the tree vertices among its neighbours (so
                   that the k-nearest graph is used symmetrically); key h^(start, parent) + h^(parent, goal). */
             struct Edge
@@ -64,7 +64,6 @@ namespace ompl
                 {
                     EDGE,
                     EXPANSION,
-                    NEW_EXPANSION,
                     SAMPLE
                 };
                 State *parent;

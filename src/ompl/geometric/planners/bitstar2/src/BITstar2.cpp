@@ -204,7 +204,7 @@ namespace ompl
             }
             if (samplesNN_)
                 samplesNN_->clear();
-            meetingStates_.clear();
+            changedMeetings_.clear();
             pendingRoots_.clear();
             states_.clear();
             std::unordered_map<std::uint64_t, bool>().swap(checkedEdges_);
@@ -341,21 +341,18 @@ namespace ompl
             queue_.pop();
             switch (edge.kind)
             {
-            case Edge::Kind::EDGE:
-                processEdge(edge);
-                break;
-            case Edge::Kind::EXPANSION:
-                expand(edge.parent, edge.direction, false);
-                break;
-            case Edge::Kind::NEW_EXPANSION:
-                expand(edge.parent, edge.direction, true);
-                break;
-            case Edge::Kind::SAMPLE:
-                for (StatePtr vertex : neighbours(edge.parent))
-                    for (auto d : {Direction::FORWARD, Direction::REVERSE})
-                        if (vertex->inTree(d))
-                            queueEdge(vertex, edge.parent, d);
-                break;
+                case Edge::Kind::EDGE:
+                    processEdge(edge);
+                    break;
+                case Edge::Kind::EXPANSION:
+                    expand(edge.parent, edge.direction);
+                    break;
+                case Edge::Kind::SAMPLE:
+                    for (StatePtr vertex : neighbours(edge.parent))
+                        for (auto d : {Direction::FORWARD, Direction::REVERSE})
+                            if (vertex->inTree(d))
+                                queueEdge(vertex, edge.parent, d);
+                    break;
             }
             if (solutionsDirty_)
                 updateBestSolution();
@@ -399,7 +396,7 @@ namespace ompl
             // were queued when they joined or improved in their tree, and costs only fall, so nothing filtered out
             // then can improve the solution now). New roots are expanded in full.
             for (const auto &[root, direction] : pendingRoots_)
-                queueExpansion(root, direction, false);
+                queueExpansion(root, direction);
             pendingRoots_.clear();
             // The rewirings delayed until the first solution: expand every vertex and look up every state once.
             const bool rewireAll = rewiringPending_ && bestMeeting_ != nullptr;
@@ -408,7 +405,7 @@ namespace ompl
                 rewiringPending_ = false;
                 for (auto d : {Direction::FORWARD, Direction::REVERSE})
                     for (StatePtr vertex : treeVertices_[index(d)])
-                        queueExpansion(vertex, d, false);
+                        queueExpansion(vertex, d);
             }
             for (const auto &state : states_)
             {
@@ -451,7 +448,7 @@ namespace ompl
 
             const bool wasInTree = childVertex.inTree;
             connect(parent, child, d, cost);
-            queueExpansion(child, d, false);
+            queueExpansion(child, d);
             if (!wasInTree)
                 tryConnectTrees(child, d);
         }
@@ -493,7 +490,7 @@ namespace ompl
             ++connectionSuccesses_;
             connect(state, goal, direction, cost);
             updateBestSolution();
-            queueExpansion(goal, direction, false);
+            queueExpansion(goal, direction);
         }
 
         base::PlannerStatus BITstar2::reportStatus()
@@ -580,10 +577,10 @@ namespace ompl
                     approximateState_ = state;
                 }
             }
-            if (state->inTree(opposite(direction)) && !state->isMeeting)
+            if (state->inTree(opposite(direction)))
             {
                 state->isMeeting = true;
-                meetingStates_.push_back(state);
+                changedMeetings_.push_back(state);
                 solutionsDirty_ = true;
             }
         }
@@ -603,19 +600,18 @@ namespace ompl
                 treeVertices_[index(direction)].push_back(child);
                 treeNN_[index(direction)]->add(child);
                 ++numVertices_[index(direction)];
-                if (child->inTree(opposite(direction)) && !child->isMeeting)
-                {
+                if (child->inTree(opposite(direction)))
                     child->isMeeting = true;
-                    meetingStates_.push_back(child);
-                }
             }
             vertex.parent = parent;
             vertex.edgeCost = edgeCost;
             vertex.cost = opt_->combineCosts(parent->vertex(direction).cost, edgeCost);
             parent->vertex(direction).children.push_back(child);
 
-            const bool meetingChanged = updateDescendantCosts(child, direction);
-            solutionsDirty_ = solutionsDirty_ || meetingChanged || child->isMeeting;
+            if (child->isMeeting)
+                changedMeetings_.push_back(child);
+            updateDescendantCosts(child, direction);
+            solutionsDirty_ = solutionsDirty_ || !changedMeetings_.empty();
 
             if (direction == Direction::FORWARD && findApproximate_)
             {
@@ -629,10 +625,9 @@ namespace ompl
             }
         }
 
-        bool BITstar2::updateDescendantCosts(StatePtr state, Direction direction)
+        void BITstar2::updateDescendantCosts(StatePtr state, Direction direction)
         {
-            // Iterative depth-first walk: trees can be deep.
-            bool meetingChanged = false;
+            // Iterative depth-first walk (trees can be deep); meeting states whose cost fell are noted.
             std::vector<StatePtr> stack(state->vertex(direction).children);
             while (!stack.empty())
             {
@@ -640,30 +635,27 @@ namespace ompl
                 stack.pop_back();
                 bitstar2::TreeVertex &vertex = current->vertex(direction);
                 vertex.cost = opt_->combineCosts(vertex.parent->vertex(direction).cost, vertex.edgeCost);
-                meetingChanged = meetingChanged || current->isMeeting;
+                if (current->isMeeting)
+                    changedMeetings_.push_back(current);
                 stack.insert(stack.end(), vertex.children.begin(), vertex.children.end());
             }
-            return meetingChanged;
         }
 
-        void BITstar2::queueExpansion(StatePtr state, Direction direction, bool newSamplesOnly)
+        void BITstar2::queueExpansion(StatePtr state, Direction direction)
         {
             const base::Cost costToGo =
                 direction == Direction::FORWARD ? state->costToGoHeuristic : state->costToComeHeuristic;
             const base::Cost key = opt_->combineCosts(state->vertex(direction).cost, costToGo);
             if (better(key, bestCost_))
-                queue_.push(Edge{state, nullptr, direction, key,
-                                 newSamplesOnly ? Edge::Kind::NEW_EXPANSION : Edge::Kind::EXPANSION});
+                queue_.push(Edge{state, nullptr, direction, key, Edge::Kind::EXPANSION});
         }
 
-        void BITstar2::expand(StatePtr state, Direction direction, bool newSamplesOnly)
+        void BITstar2::expand(StatePtr state, Direction direction)
         {
             if (!state->inTree(direction))
                 return;
-            const std::size_t batch = batches_.load();
             for (StatePtr candidate : neighbours(state))
-                if (!newSamplesOnly || candidate->batchAdded == batch)
-                    queueEdge(state, candidate, direction);
+                queueEdge(state, candidate, direction);
         }
 
         void BITstar2::queueEdge(StatePtr parent, StatePtr child, Direction direction)
@@ -799,17 +791,23 @@ namespace ompl
             }
             samplesNN_->clear();
             samplesNN_->add(all);
-            meetingStates_.clear();
             for (auto d : {Direction::FORWARD, Direction::REVERSE})
             {
                 treeNN_[index(d)]->clear();
                 treeNN_[index(d)]->add(treeVertices_[index(d)]);
             }
             for (StatePtr s : treeVertices_[index(Direction::FORWARD)])
-            {
                 s->isMeeting = s->inTree(Direction::REVERSE);
-                if (s->isMeeting)
-                    meetingStates_.push_back(s);
+            changedMeetings_.clear();
+            // Forget checked edges that touch removed states, so the cache stays as small as the graph.
+            for (auto it = checkedEdges_.begin(); it != checkedEdges_.end();)
+            {
+                const std::uint64_t a = it->first >> 32u;
+                const std::uint64_t b = it->first & 0xffffffffu;
+                if (remove[a] || remove[b])
+                    it = checkedEdges_.erase(it);
+                else
+                    ++it;
             }
             if (approximateState_ != nullptr && remove[approximateState_->id()])
                 approximateState_ = nullptr;
@@ -840,7 +838,7 @@ namespace ompl
             std::uint64_t b = to->id();
             if (symmetricMotions_ && b < a)
                 std::swap(a, b);
-            const std::uint64_t key = (a << 32u) ^ b;
+            const std::uint64_t key = (a << 32u) | b;
             auto found = checkedEdges_.find(key);
             if (found != checkedEdges_.end())
                 return found->second;
@@ -855,14 +853,18 @@ namespace ompl
 
         void BITstar2::updateBestSolution()
         {
+            // Costs only fall, so the best solution is the best of the current one and the meeting states
+            // whose cost changed since the last update.
             solutionsDirty_ = false;
             StatePtr best = bestMeeting_;
-            base::Cost bestCost = bestCost_;
+            base::Cost bestCost = opt_->infiniteCost();
             if (best != nullptr)
                 bestCost =
                     opt_->combineCosts(best->vertex(Direction::FORWARD).cost, best->vertex(Direction::REVERSE).cost);
-            for (StatePtr s : meetingStates_)
+            for (StatePtr s : changedMeetings_)
             {
+                if (!s->isMeeting)
+                    continue;
                 const base::Cost cost =
                     opt_->combineCosts(s->vertex(Direction::FORWARD).cost, s->vertex(Direction::REVERSE).cost);
                 if (best == nullptr || better(cost, bestCost))
@@ -871,9 +873,8 @@ namespace ompl
                     bestCost = cost;
                 }
             }
-            if (best == nullptr || (best == bestMeeting_ && !better(bestCost, bestCost_)))
-                return;
-            if (!better(bestCost, bestCost_))
+            changedMeetings_.clear();
+            if (best == nullptr || !better(bestCost, bestCost_))
                 return;
             if (bestMeeting_ == nullptr && delayRewiring_)
                 rewiringPending_ = true;

@@ -77,14 +77,14 @@ namespace ompl
             {
                 switch (mode_)
                 {
-                case Mode::NEAREST:
-                    return "nearest";
-                case Mode::RANDOM:
-                    return "random";
-                case Mode::MIXED:
-                    return "mixed";
-                case Mode::ADAPTIVE:
-                    return "adaptive";
+                    case Mode::NEAREST:
+                        return "nearest";
+                    case Mode::RANDOM:
+                        return "random";
+                    case Mode::MIXED:
+                        return "mixed";
+                    case Mode::ADAPTIVE:
+                        return "adaptive";
                 }
                 return "mixed";
             }
@@ -102,14 +102,14 @@ namespace ompl
             {
                 switch (mode_)
                 {
-                case Mode::NEAREST:
-                    return 1.0;
-                case Mode::RANDOM:
-                    return 0.0;
-                case Mode::MIXED:
-                    return probability_;
-                case Mode::ADAPTIVE:
-                    break;
+                    case Mode::NEAREST:
+                        return 1.0;
+                    case Mode::RANDOM:
+                        return 0.0;
+                    case Mode::MIXED:
+                        return probability_;
+                    case Mode::ADAPTIVE:
+                        break;
                 }
                 const double rateNearest = successes_[0] / attempts_[0];
                 const double rateRandom = successes_[1] / attempts_[1];

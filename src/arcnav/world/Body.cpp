@@ -243,21 +243,21 @@ namespace arcnav
         std::ostringstream os;
         switch (kind_)
         {
-        case Kind::Point:
-            os << "point";
-            break;
-        case Kind::Sphere:
-            os << "sphere r=" << spheres_[0].radius << " m";
-            break;
-        case Kind::SphereSet:
-            os << spheres_.size() << " spheres";
-            break;
-        case Kind::Box:
-            os << "box " << boxSize_.x() << " x " << boxSize_.y() << " x " << boxSize_.z() << " m";
-            break;
-        case Kind::Mesh:
-            os << "mesh of " << mesh_->triangles.size() << " triangles";
-            break;
+            case Kind::Point:
+                os << "point";
+                break;
+            case Kind::Sphere:
+                os << "sphere r=" << spheres_[0].radius << " m";
+                break;
+            case Kind::SphereSet:
+                os << spheres_.size() << " spheres";
+                break;
+            case Kind::Box:
+                os << "box " << boxSize_.x() << " x " << boxSize_.y() << " x " << boxSize_.z() << " m";
+                break;
+            case Kind::Mesh:
+                os << "mesh of " << mesh_->triangles.size() << " triangles";
+                break;
         }
         os << " (" << spheres_.size() << " checking spheres, bounding radius " << boundingRadius_ << " m)";
         return os.str();

@@ -16,8 +16,8 @@ namespace arcnav
     {
         // dynamicEDT3D's bytes per cell: its dataCell (float, four ints, char, bool, padded) plus the bool grid.
         constexpr std::size_t edtBytesPerCell = 28 + 1;
-        constexpr std::size_t maxWindowCells = std::size_t(1) << 30;
-    } // namespace
+        constexpr std::size_t maxWindowCells = std::size_t(1) << 27; // about 3.7 GiB while dynamicEDT3D runs
+    }                                                                // namespace
 
     DistanceFieldEngine::DistanceFieldEngine(std::shared_ptr<const CollisionMap> map, Body body, double margin,
                                              DistanceFieldOptions options)
@@ -57,7 +57,9 @@ namespace arcnav
         }
         const std::size_t cells = std::size_t(size_.x()) * size_.y() * size_.z();
         if (cells > maxWindowCells)
-            throw Error("distance field", "window", "expected at most 2^30 voxels, got " + std::to_string(cells));
+            throw Error("distance field", "window",
+                        "expected at most 2^27 voxels (set DistanceFieldOptions::window to a smaller box), got " +
+                            std::to_string(cells));
         const octomap::point3d wmin = tree.keyToCoord(kmin), wmax = tree.keyToCoord(kmax);
         window_ =
             Eigen::AlignedBox3d(Eigen::Vector3d(wmin.x(), wmin.y(), wmin.z()) - Eigen::Vector3d::Constant(res / 2),

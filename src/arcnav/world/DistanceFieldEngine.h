@@ -43,7 +43,8 @@ namespace arcnav
     class DistanceFieldEngine : public CollisionEngine
     {
     public:
-        /** \brief Build the field for \e body over \e map. Throws arcnav::Error if the window is empty or too big. */
+        /** \brief Build the field for \e body over \e map. Throws arcnav::Error if the window is empty or too big (over
+         * 2^27 voxels). */
         DistanceFieldEngine(std::shared_ptr<const CollisionMap> map, Body body, double margin = 0.0,
                             DistanceFieldOptions options = DistanceFieldOptions());
 

@@ -19,39 +19,39 @@ namespace arcnav
 
         switch (body_.kind())
         {
-        case Body::Kind::Point:
-            parts_.emplace_back(std::make_shared<fcl::Sphered>(1e-6 + margin_), Eigen::Isometry3d::Identity());
-            break;
-        case Body::Kind::Sphere:
-        case Body::Kind::SphereSet:
-            for (const auto &s : body_.spheres())
+            case Body::Kind::Point:
+                parts_.emplace_back(std::make_shared<fcl::Sphered>(1e-6 + margin_), Eigen::Isometry3d::Identity());
+                break;
+            case Body::Kind::Sphere:
+            case Body::Kind::SphereSet:
+                for (const auto &s : body_.spheres())
+                {
+                    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+                    T.translation() = s.centre;
+                    parts_.emplace_back(std::make_shared<fcl::Sphered>(std::max(s.radius, 1e-6) + margin_), T);
+                }
+                break;
+            case Body::Kind::Box:
             {
                 Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-                T.translation() = s.centre;
-                parts_.emplace_back(std::make_shared<fcl::Sphered>(std::max(s.radius, 1e-6) + margin_), T);
+                T.translation() = body_.boxCentre();
+                const Eigen::Vector3d size = body_.boxSize() + Eigen::Vector3d::Constant(2 * margin_);
+                parts_.emplace_back(std::make_shared<fcl::Boxd>(size), T);
+                break;
             }
-            break;
-        case Body::Kind::Box:
-        {
-            Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-            T.translation() = body_.boxCentre();
-            const Eigen::Vector3d size = body_.boxSize() + Eigen::Vector3d::Constant(2 * margin_);
-            parts_.emplace_back(std::make_shared<fcl::Boxd>(size), T);
-            break;
-        }
-        case Body::Kind::Mesh:
-        {
-            auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-            const auto &mesh = body_.triangleMesh();
-            std::vector<fcl::Triangle> triangles;
-            for (const auto &t : mesh.triangles)
-                triangles.emplace_back(t[0], t[1], t[2]);
-            model->beginModel();
-            model->addSubModel(mesh.vertices, triangles);
-            model->endModel();
-            parts_.emplace_back(model, Eigen::Isometry3d::Identity());
-            break;
-        }
+            case Body::Kind::Mesh:
+            {
+                auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+                const auto &mesh = body_.triangleMesh();
+                std::vector<fcl::Triangle> triangles;
+                for (const auto &t : mesh.triangles)
+                    triangles.emplace_back(t[0], t[1], t[2]);
+                model->beginModel();
+                model->addSubModel(mesh.vertices, triangles);
+                model->endModel();
+                parts_.emplace_back(model, Eigen::Isometry3d::Identity());
+                break;
+            }
         }
     }
 

@@ -44,12 +44,12 @@ namespace arcnav
     {
         switch (kind)
         {
-        case SpaceKind::R3:
-            return "r3";
-        case SpaceKind::SE2:
-            return "se2";
-        case SpaceKind::SE3:
-            return "se3";
+            case SpaceKind::R3:
+                return "r3";
+            case SpaceKind::SE2:
+                return "se2";
+            case SpaceKind::SE3:
+                return "se3";
         }
         return "?";
     }
@@ -73,42 +73,42 @@ namespace arcnav
     {
         switch (kind)
         {
-        case SpaceKind::R3:
-        {
-            auto space = std::make_shared<ob::RealVectorStateSpace>(3);
-            ob::RealVectorBounds b(3);
-            for (int i = 0; i < 3; ++i)
+            case SpaceKind::R3:
             {
-                b.setLow(i, bounds.min()[i]);
-                b.setHigh(i, bounds.max()[i]);
+                auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+                ob::RealVectorBounds b(3);
+                for (int i = 0; i < 3; ++i)
+                {
+                    b.setLow(i, bounds.min()[i]);
+                    b.setHigh(i, bounds.max()[i]);
+                }
+                space->setBounds(b);
+                return space;
             }
-            space->setBounds(b);
-            return space;
-        }
-        case SpaceKind::SE2:
-        {
-            auto space = std::make_shared<ob::SE2StateSpace>();
-            ob::RealVectorBounds b(2);
-            for (int i = 0; i < 2; ++i)
+            case SpaceKind::SE2:
             {
-                b.setLow(i, bounds.min()[i]);
-                b.setHigh(i, bounds.max()[i]);
+                auto space = std::make_shared<ob::SE2StateSpace>();
+                ob::RealVectorBounds b(2);
+                for (int i = 0; i < 2; ++i)
+                {
+                    b.setLow(i, bounds.min()[i]);
+                    b.setHigh(i, bounds.max()[i]);
+                }
+                space->setBounds(b);
+                return space;
             }
-            space->setBounds(b);
-            return space;
-        }
-        case SpaceKind::SE3:
-        {
-            auto space = std::make_shared<ob::SE3StateSpace>();
-            ob::RealVectorBounds b(3);
-            for (int i = 0; i < 3; ++i)
+            case SpaceKind::SE3:
             {
-                b.setLow(i, bounds.min()[i]);
-                b.setHigh(i, bounds.max()[i]);
+                auto space = std::make_shared<ob::SE3StateSpace>();
+                ob::RealVectorBounds b(3);
+                for (int i = 0; i < 3; ++i)
+                {
+                    b.setLow(i, bounds.min()[i]);
+                    b.setHigh(i, bounds.max()[i]);
+                }
+                space->setBounds(b);
+                return space;
             }
-            space->setBounds(b);
-            return space;
-        }
         }
         throw Error("space", "kind", "expected r3, se2 or se3");
     }
@@ -118,27 +118,27 @@ namespace arcnav
         Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
         switch (kind)
         {
-        case SpaceKind::R3:
-        {
-            const auto *s = state->as<ob::RealVectorStateSpace::StateType>();
-            T.translation() = Eigen::Vector3d(s->values[0], s->values[1], s->values[2]);
-            break;
-        }
-        case SpaceKind::SE2:
-        {
-            const auto *s = state->as<ob::SE2StateSpace::StateType>();
-            T.translation() = Eigen::Vector3d(s->getX(), s->getY(), height);
-            T.linear() = Eigen::AngleAxisd(s->getYaw(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-            break;
-        }
-        case SpaceKind::SE3:
-        {
-            const auto *s = state->as<ob::SE3StateSpace::StateType>();
-            T.translation() = Eigen::Vector3d(s->getX(), s->getY(), s->getZ());
-            const auto &r = s->rotation();
-            T.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
-            break;
-        }
+            case SpaceKind::R3:
+            {
+                const auto *s = state->as<ob::RealVectorStateSpace::StateType>();
+                T.translation() = Eigen::Vector3d(s->values[0], s->values[1], s->values[2]);
+                break;
+            }
+            case SpaceKind::SE2:
+            {
+                const auto *s = state->as<ob::SE2StateSpace::StateType>();
+                T.translation() = Eigen::Vector3d(s->getX(), s->getY(), height);
+                T.linear() = Eigen::AngleAxisd(s->getYaw(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+                break;
+            }
+            case SpaceKind::SE3:
+            {
+                const auto *s = state->as<ob::SE3StateSpace::StateType>();
+                T.translation() = Eigen::Vector3d(s->getX(), s->getY(), s->getZ());
+                const auto &r = s->rotation();
+                T.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+                break;
+            }
         }
         return T;
     }
@@ -155,34 +155,34 @@ namespace arcnav
                 throw Error(what, "values", "expected finite numbers");
         switch (kind)
         {
-        case SpaceKind::R3:
-        {
-            auto *s = state->as<ob::RealVectorStateSpace::StateType>();
-            for (int i = 0; i < 3; ++i)
-                s->values[i] = values[i];
-            break;
-        }
-        case SpaceKind::SE2:
-        {
-            auto *s = state->as<ob::SE2StateSpace::StateType>();
-            s->setXY(values[0], values[1]);
-            s->setYaw(std::remainder(values[2], 2 * M_PI));
-            break;
-        }
-        case SpaceKind::SE3:
-        {
-            auto *s = state->as<ob::SE3StateSpace::StateType>();
-            s->setXYZ(values[0], values[1], values[2]);
-            Eigen::Quaterniond q(values[6], values[3], values[4], values[5]);
-            if (q.norm() < 1e-9)
-                throw Error(what, "quaternion", "expected a non-zero quaternion qx qy qz qw");
-            q.normalize();
-            s->rotation().x = q.x();
-            s->rotation().y = q.y();
-            s->rotation().z = q.z();
-            s->rotation().w = q.w();
-            break;
-        }
+            case SpaceKind::R3:
+            {
+                auto *s = state->as<ob::RealVectorStateSpace::StateType>();
+                for (int i = 0; i < 3; ++i)
+                    s->values[i] = values[i];
+                break;
+            }
+            case SpaceKind::SE2:
+            {
+                auto *s = state->as<ob::SE2StateSpace::StateType>();
+                s->setXY(values[0], values[1]);
+                s->setYaw(std::remainder(values[2], 2 * M_PI));
+                break;
+            }
+            case SpaceKind::SE3:
+            {
+                auto *s = state->as<ob::SE3StateSpace::StateType>();
+                s->setXYZ(values[0], values[1], values[2]);
+                Eigen::Quaterniond q(values[6], values[3], values[4], values[5]);
+                if (q.norm() < 1e-9)
+                    throw Error(what, "quaternion", "expected a non-zero quaternion qx qy qz qw");
+                q.normalize();
+                s->rotation().x = q.x();
+                s->rotation().y = q.y();
+                s->rotation().z = q.z();
+                s->rotation().w = q.w();
+                break;
+            }
         }
     }
 
@@ -190,22 +190,22 @@ namespace arcnav
     {
         switch (kind)
         {
-        case SpaceKind::R3:
-        {
-            const auto *s = state->as<ob::RealVectorStateSpace::StateType>();
-            return {s->values[0], s->values[1], s->values[2]};
-        }
-        case SpaceKind::SE2:
-        {
-            const auto *s = state->as<ob::SE2StateSpace::StateType>();
-            return {s->getX(), s->getY(), s->getYaw()};
-        }
-        case SpaceKind::SE3:
-        {
-            const auto *s = state->as<ob::SE3StateSpace::StateType>();
-            const auto &r = s->rotation();
-            return {s->getX(), s->getY(), s->getZ(), r.x, r.y, r.z, r.w};
-        }
+            case SpaceKind::R3:
+            {
+                const auto *s = state->as<ob::RealVectorStateSpace::StateType>();
+                return {s->values[0], s->values[1], s->values[2]};
+            }
+            case SpaceKind::SE2:
+            {
+                const auto *s = state->as<ob::SE2StateSpace::StateType>();
+                return {s->getX(), s->getY(), s->getYaw()};
+            }
+            case SpaceKind::SE3:
+            {
+                const auto *s = state->as<ob::SE3StateSpace::StateType>();
+                const auto &r = s->rotation();
+                return {s->getX(), s->getY(), s->getZ(), r.x, r.y, r.z, r.w};
+            }
         }
         return {};
     }

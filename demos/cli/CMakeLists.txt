@@ -1,0 +1,19 @@
+# `arcnav`: the command line of the 3D-world layer (map, slice, plan, info). One file per subcommand.
+if(NOT TARGET arcnav::world)
+    return()
+endif()
+find_package(CLI11 REQUIRED)
+
+file(GLOB ARCNAV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(arcnav_cli ${ARCNAV_CLI_SOURCES})
+set_target_properties(arcnav_cli PROPERTIES OUTPUT_NAME arcnav)
+target_link_libraries(arcnav_cli PRIVATE arcnav::world CLI11::CLI11)
+target_compile_options(arcnav_cli PRIVATE -Wall -Wextra)
+
+# 2BIT* is the default planner when its library is part of the build.
+option(ARCNAV_WORLD_USE_BITSTAR2 "Link the 2BIT* planner into the world tests and the arcnav CLI" ON)
+if(TARGET bitstar2::bitstar2 AND ARCNAV_WORLD_USE_BITSTAR2)
+    target_link_libraries(arcnav_cli PRIVATE bitstar2::bitstar2)
+    target_compile_definitions(arcnav_cli PRIVATE ARCNAV_HAVE_BITSTAR2=1)
+endif()
+install(TARGETS arcnav_cli RUNTIME DESTINATION bin)

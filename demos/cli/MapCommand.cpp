@@ -1,0 +1,144 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+
+// arcnav map: depth images, point clouds and scan graphs into an OctoMap (.bt / .ot).
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include "Commands.h"
+#include "arcnav/Error.h"
+#include "arcnav/mapping/MapIO.h"
+#include "arcnav/mapping/Mapper.h"
+
+namespace arcnav_cli
+{
+    namespace
+    {
+        struct MapOptions
+        {
+            std::string output;
+            std::vector<std::string> depths, depthPoses, clouds, cloudPoses;
+            std::string graph, intrinsics;
+            double depthScale{0.001};
+            arcnav::SensorModel model;
+        };
+
+        // "x y z qx qy qz qw" or "x y z" (identity rotation) into a pose.
+        Eigen::Isometry3d parsePose(const std::string &text, const std::string &what)
+        {
+            const auto v = parseNumbers(text, what);
+            if (v.size() != 3 && v.size() != 7)
+                throw arcnav::Error(what, "pose",
+                                    "expected 'x y z' or 'x y z qx qy qz qw', got " + std::to_string(v.size()) +
+                                        " numbers");
+            Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+            T.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+            if (v.size() == 7)
+            {
+                Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
+                if (q.norm() < 1e-9)
+                    throw arcnav::Error(what, "quaternion", "expected a non-zero quaternion");
+                T.linear() = q.normalized().toRotationMatrix();
+            }
+            return T;
+        }
+
+        void run(const MapOptions &o)
+        {
+            if (o.depths.empty() && o.clouds.empty() && o.graph.empty())
+                throw arcnav::Error("arguments", "input", "expected at least one --depth, --cloud or --graph");
+            if (o.depthPoses.size() != o.depths.size())
+                throw arcnav::Error("--depth-pose", "count",
+                                    "expected one pose per --depth image (" + std::to_string(o.depths.size()) +
+                                        "), got " + std::to_string(o.depthPoses.size()));
+            if (!o.cloudPoses.empty() && o.cloudPoses.size() != o.clouds.size())
+                throw arcnav::Error("--cloud-pose", "count",
+                                    "expected none or one pose per --cloud (" + std::to_string(o.clouds.size()) + ")");
+            arcnav::Intrinsics K;
+            if (!o.depths.empty())
+            {
+                const auto k = parseNumbers(o.intrinsics, "--intrinsics");
+                if (k.size() != 4)
+                    throw arcnav::Error("--intrinsics", "values", "expected fx,fy,cx,cy (pixels)");
+                K = {k[0], k[1], k[2], k[3]};
+                if (!(K.fx > 0) || !(K.fy > 0))
+                    throw arcnav::Error("--intrinsics", "fx/fy", "expected positive focal lengths");
+            }
+            // Parse every pose before the long work starts.
+            std::vector<Eigen::Isometry3d> depthPoses, cloudPoses;
+            for (const auto &p : o.depthPoses)
+                depthPoses.push_back(parsePose(p, "--depth-pose"));
+            for (const auto &p : o.cloudPoses)
+                cloudPoses.push_back(parsePose(p, "--cloud-pose"));
+
+            auto tree = arcnav::makeMap(o.model);
+            arcnav::Mapper mapper(*tree, o.model);
+            const auto start = std::chrono::steady_clock::now();
+            std::size_t beams = 0;
+            const std::size_t total = o.depths.size() + o.clouds.size();
+            std::size_t done = 0;
+            for (std::size_t i = 0; i < o.depths.size(); ++i)
+            {
+                const auto image = arcnav::readDepthImage(o.depths[i], o.depthScale);
+                beams += mapper.insertDepthImage(image, K, depthPoses[i]).beams;
+                progress("inserting", double(++done) / total);
+            }
+            for (std::size_t i = 0; i < o.clouds.size(); ++i)
+            {
+                const auto cloud = arcnav::loadPointCloud(o.clouds[i]);
+                beams +=
+                    mapper.insertPointCloud(cloud, cloudPoses.empty() ? Eigen::Isometry3d::Identity() : cloudPoses[i])
+                        .beams;
+                progress("inserting", double(++done) / total);
+            }
+            if (!o.graph.empty())
+            {
+                const auto graph = arcnav::readScanGraph(o.graph);
+                beams += mapper
+                             .insertScanGraph(*graph, [](std::size_t d, std::size_t t)
+                                              { progress("scan graph", double(d) / double(t)); })
+                             .beams;
+            }
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            tree->prune();
+            arcnav::saveMap(*tree, o.output);
+            const auto info = arcnav::mapInfo(*tree);
+            std::cout << "wrote " << o.output << ": " << beams << " beams read and inserted in " << seconds << " s, "
+                      << info.leaves << " leaves (" << info.occupiedLeaves << " occupied), resolution "
+                      << info.resolution << " m\n";
+        }
+    } // namespace
+
+    void registerMap(CLI::App &app)
+    {
+        auto o = std::make_shared<MapOptions>();
+        CLI::App *sub = app.add_subcommand("map", "Build an OctoMap from depth images, point clouds or a scan graph");
+        sub->add_option("-o,--output", o->output, "Map to write (.bt or .ot)")->required();
+        sub->add_option("--depth", o->depths, "Depth image: 16-bit PNG (units set by --depth-scale) or PFM (float m)")
+            ->check(CLI::ExistingFile);
+        sub->add_option("--depth-pose", o->depthPoses, "Optical-frame pose per depth image: 'x y z qx qy qz qw'");
+        sub->add_option("--intrinsics", o->intrinsics, "Pinhole intrinsics for depth images: fx,fy,cx,cy (pixels)");
+        sub->add_option("--depth-scale", o->depthScale, "Metres per PNG depth unit")
+            ->capture_default_str()
+            ->check(CLI::PositiveNumber);
+        sub->add_option("--cloud", o->clouds, "Point cloud: .ply, .pcd or 'x y z' text, optionally .gz/.bz2")
+            ->check(CLI::ExistingFile);
+        sub->add_option("--cloud-pose", o->cloudPoses, "Sensor pose per cloud: 'x y z [qx qy qz qw]' (default origin)");
+        sub->add_option("--graph", o->graph, "OctoMap scan graph (.graph)")->check(CLI::ExistingFile);
+        sub->add_option("-r,--resolution", o->model.resolution, "Voxel size (m)")
+            ->capture_default_str()
+            ->check(CLI::PositiveNumber);
+        sub->add_option("--max-range", o->model.maxRange, "Beam range cap (m); negative: unlimited")
+            ->capture_default_str();
+        sub->add_option("--prob-hit", o->model.probHit, "Sensor model hit probability")
+            ->capture_default_str()
+            ->check(CLI::Range(0.5, 1.0));
+        sub->add_option("--prob-miss", o->model.probMiss, "Sensor model miss probability")
+            ->capture_default_str()
+            ->check(CLI::Range(0.0, 0.5));
+        sub->add_option("--clamp-min", o->model.clampMin, "Lower clamping probability")->capture_default_str();
+        sub->add_option("--clamp-max", o->model.clampMax, "Upper clamping probability")->capture_default_str();
+        sub->callback([o] { run(*o); });
+    }
+} // namespace arcnav_cli

@@ -1,0 +1,267 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+
+// arcnav plan: load a map, a body, a space kind, start and goal; plan with 2BIT* or any OMPL planner; write the
+// path as CSV and a PNG top view over a slice of the map.
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "Commands.h"
+#include "PlannerFactory.h"
+#include "arcnav/Error.h"
+#include "arcnav/mapping/MapIO.h"
+#include "arcnav/mapping/Slice.h"
+#include "arcnav/world/StateSpaces.h"
+
+namespace arcnav_cli
+{
+    namespace
+    {
+        struct PlanArgs
+        {
+            std::string map, body{"sphere:0.2"}, space{"se3"}, start, goal, planner, engine{"fast"};
+            std::string unknown{"occupied"}, objective{"length"}, output{"path.csv"}, png;
+            double time{5.0}, margin{0.0}, height{0.0};
+            double bandMin{NAN}, bandMax{NAN};
+            bool simplify{false};
+            bool first{false};
+            int interpolate{0};
+            unsigned int seed{0};
+            int scale{2};
+        };
+
+        std::string stem(const std::string &path)
+        {
+            const auto dot = path.rfind('.');
+            return dot == std::string::npos || path.find('/', dot) != std::string::npos ? path : path.substr(0, dot);
+        }
+
+        void checkEndpoint(const arcnav::World &world, const ompl::base::State *s, const std::string &what)
+        {
+            if (world.si->isValid(s))
+                return;
+            const auto &b = world.map->bounds();
+            const Eigen::Vector3d p = arcnav::poseFromState(world.kind, s, world.options.height).translation();
+            if (!b.contains(p))
+                throw arcnav::Error(what, "position",
+                                    "expected a position inside the map's bounds [" + std::to_string(b.min().x()) +
+                                        ".." + std::to_string(b.max().x()) + ", " + std::to_string(b.min().y()) + ".." +
+                                        std::to_string(b.max().y()) + ", " + std::to_string(b.min().z()) + ".." +
+                                        std::to_string(b.max().z()) + "] m");
+            throw arcnav::Error(
+                what, "pose",
+                "expected a collision-free pose; the body collides with an occupied" +
+                    std::string(world.options.unknown == arcnav::UnknownPolicy::Occupied ? " or unknown" : "") +
+                    " voxel there");
+        }
+
+        void writeCsv(const std::string &path, arcnav::SpaceKind kind, const ompl::geometric::PathGeometric &p)
+        {
+            std::ofstream out(path);
+            if (!out)
+                throw arcnav::Error(path, "file", "cannot create the path CSV");
+            out << (kind == arcnav::SpaceKind::SE3   ? "x,y,z,qx,qy,qz,qw\n"
+                    : kind == arcnav::SpaceKind::SE2 ? "x,y,yaw\n"
+                                                     : "x,y,z\n");
+            out.precision(9);
+            for (std::size_t i = 0; i < p.getStateCount(); ++i)
+            {
+                const auto v = arcnav::stateValues(kind, p.getState(i));
+                for (std::size_t j = 0; j < v.size(); ++j)
+                    out << (j ? "," : "") << v[j];
+                out << '\n';
+            }
+            if (!out)
+                throw arcnav::Error(path, "file", "could not write the path");
+        }
+
+        void run(PlanArgs a)
+        {
+            if (!(a.time > 0))
+                throw arcnav::Error("--time", "value", "expected a positive number of seconds");
+            const arcnav::SpaceKind kind = arcnav::parseSpaceKind(a.space, "--space");
+            arcnav::WorldOptions options;
+            options.engine = arcnav::parseEngineKind(a.engine, "--engine");
+            if (a.unknown == "occupied")
+                options.unknown = arcnav::UnknownPolicy::Occupied;
+            else if (a.unknown == "free")
+                options.unknown = arcnav::UnknownPolicy::Free;
+            else
+                throw arcnav::Error("--unknown", "policy", "expected occupied or free, got '" + a.unknown + "'");
+            options.margin = a.margin;
+            options.height = a.height;
+            if (a.objective != "length" && a.objective != "clearance")
+                throw arcnav::Error("--objective", "name", "expected length or clearance, got '" + a.objective + "'");
+            const arcnav::Body body = arcnav::Body::parse(a.body, "--body");
+            const auto startValues = parseNumbers(a.start, "--start");
+            const auto goalValues = parseNumbers(a.goal, "--goal");
+            if (a.planner.empty())
+                a.planner = haveBITstar2() ? "BITstar2" : "RRTConnect";
+            validatePlannerName(a.planner);
+            if (a.seed != 0)
+                ompl::RNG::setSeed(a.seed);
+
+            for (const auto *v : {&startValues, &goalValues})
+                if (v->size() != arcnav::stateValueCount(kind))
+                    throw arcnav::Error(v == &startValues ? "--start" : "--goal", "values",
+                                        "expected " + std::to_string(arcnav::stateValueCount(kind)) +
+                                            " numbers for a " + arcnav::toString(kind) + " state, got " +
+                                            std::to_string(v->size()));
+
+            const auto tree = arcnav::loadMap(a.map);
+            // Positions outside the map are refused before the (slower) world is built.
+            double lo[3], hi[3];
+            tree->getMetricMin(lo[0], lo[1], lo[2]);
+            tree->getMetricMax(hi[0], hi[1], hi[2]);
+            for (const auto *v : {&startValues, &goalValues})
+            {
+                const double z = kind == arcnav::SpaceKind::SE2 ? a.height : (*v)[2];
+                const double p[3] = {(*v)[0], (*v)[1], z};
+                for (int i = 0; i < 3; ++i)
+                    if (p[i] < lo[i] || p[i] > hi[i])
+                        throw arcnav::Error(v == &startValues ? "--start" : "--goal", "position",
+                                            "expected a position inside the map's bounds [" + std::to_string(lo[0]) +
+                                                ".." + std::to_string(hi[0]) + ", " + std::to_string(lo[1]) + ".." +
+                                                std::to_string(hi[1]) + ", " + std::to_string(lo[2]) + ".." +
+                                                std::to_string(hi[2]) + "] m");
+            }
+            std::cerr << "building the " << arcnav::toString(kind) << " world for " << body.describe() << " ...\n";
+            options.field.progress = [](double f) { progress("distance field", f); };
+            const arcnav::World world = arcnav::makeWorld(*tree, body, kind, options);
+            auto si = world.si;
+            ompl::base::ScopedState<> start(si), goal(si);
+            arcnav::setState(kind, startValues, start.get(), "--start");
+            arcnav::setState(kind, goalValues, goal.get(), "--goal");
+            checkEndpoint(world, start.get(), "--start");
+            checkEndpoint(world, goal.get(), "--goal");
+
+            auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+            pdef->setStartAndGoalStates(start, goal);
+            if (a.objective == "clearance")
+                pdef->setOptimizationObjective(std::make_shared<ompl::base::MaximizeMinClearanceObjective>(si));
+            else
+                pdef->setOptimizationObjective(std::make_shared<ompl::base::PathLengthOptimizationObjective>(si));
+            auto planner = makePlanner(a.planner, si);
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+            std::cerr << "planning with " << planner->getName() << " for up to " << a.time << " s ...\n";
+            const auto t0 = std::chrono::steady_clock::now();
+            const double budget = a.time;
+            // Progress while the planner runs: the termination condition is polled often by every planner.
+            auto ptc = ompl::base::PlannerTerminationCondition(
+                [t0, budget]
+                {
+                    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                    static int lastPercent = -1;
+                    const int percent = int(100 * std::min(1.0, s / budget));
+                    if (percent != lastPercent && percent % 5 == 0)
+                    {
+                        lastPercent = percent;
+                        progress("planning", s / budget);
+                    }
+                    return s >= budget;
+                });
+            // Anytime planners run to the budget (unless --first); the others stop at their first solution.
+            const auto status =
+                planner->solve(a.first ? ompl::base::plannerOrTerminationCondition(
+                                             ptc, ompl::base::exactSolnPlannerTerminationCondition(pdef))
+                                       : ptc);
+            std::cerr << '\n';
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            if (status != ompl::base::PlannerStatus::EXACT_SOLUTION)
+                throw CLI::RuntimeError("arcnav plan: no solution found by " + planner->getName() + " in " +
+                                            std::to_string(a.time) + " s (" + status.asString() + ")",
+                                        3);
+            auto path = std::make_shared<ompl::geometric::PathGeometric>(
+                *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
+            if (a.simplify)
+                ompl::geometric::PathSimplifier(si).simplifyMax(*path);
+            if (a.interpolate > 0)
+                path->interpolate(std::max<unsigned int>(a.interpolate, path->getStateCount()));
+            bool allValid = path->check();
+            writeCsv(a.output, kind, *path);
+
+            // The top view over a slice at the body's height.
+            const Eigen::Vector3d s0 = arcnav::poseFromState(kind, start.get(), a.height).translation();
+            arcnav::SliceOptions band;
+            band.bandMin = std::isnan(a.bandMin) ? s0.z() - 0.1 : a.bandMin;
+            band.bandMax = std::isnan(a.bandMax) ? s0.z() + 0.1 : a.bandMax;
+            const arcnav::Slice slice = arcnav::makeSlice(*tree, band);
+            arcnav::RgbImage image = arcnav::renderSlice(slice, a.scale);
+            auto pixel = [&](const ompl::base::State *st)
+            {
+                const Eigen::Vector3d p = arcnav::poseFromState(kind, st, a.height).translation();
+                const double px = (p.x() - slice.origin.x()) / slice.resolution * a.scale;
+                const double py = (slice.height - (p.y() - slice.origin.y()) / slice.resolution) * a.scale;
+                return Eigen::Vector2d(px, py);
+            };
+            for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
+            {
+                const auto p = pixel(path->getState(i)), q = pixel(path->getState(i + 1));
+                image.line(p.x(), p.y(), q.x(), q.y(), 20, 80, 230, 2);
+            }
+            const auto ps = pixel(start.get()), pg = pixel(goal.get());
+            image.disc(ps.x(), ps.y(), 2.5 * a.scale, 0, 170, 0);
+            image.disc(pg.x(), pg.y(), 2.5 * a.scale, 240, 140, 0);
+            const std::string png = a.png.empty() ? stem(a.output) + ".png" : a.png;
+            arcnav::writePng(png, image);
+
+            std::cout << planner->getName() << ": solution with " << path->getStateCount() << " states, length "
+                      << path->length() << " m-equivalent, cost "
+                      << pdef->getSolutionPath()->cost(pdef->getOptimizationObjective()).value() << ", in " << seconds
+                      << " s" << (allValid ? "" : " (WARNING: the path does not re-check as valid)") << "\n";
+            std::cout << "wrote " << a.output << " and " << png << "\n";
+        }
+    } // namespace
+
+    void registerPlan(CLI::App &app)
+    {
+        auto a = std::make_shared<PlanArgs>();
+        CLI::App *sub = app.add_subcommand("plan", "Plan a path for a body in a map with 2BIT* or any OMPL planner");
+        sub->add_option("--map", a->map, "Map (.bt or .ot)")->required();
+        sub->add_option("--start", a->start,
+                        "Start: 'x y z' (r3), 'x y yaw' (se2) or 'x y z qx qy qz qw' (se3), commas or spaces")
+            ->required();
+        sub->add_option("--goal", a->goal, "Goal, like --start")->required();
+        sub->add_option("--space", a->space, "State space: r3, se2 (fixed --height) or se3")->capture_default_str();
+        sub->add_option("--body", a->body, "point | sphere:R | spheres:x,y,z,r;... | box:SX,SY,SZ | mesh:FILE[:SCALE]")
+            ->capture_default_str();
+        sub->add_option(
+            "--planner", a->planner,
+            "Planner name (default BITstar2 if built, else RRTConnect); one of: " +
+                []
+                {
+                    std::string s;
+                    for (const auto &n : plannerNames())
+                        s += (s.empty() ? "" : ", ") + n;
+                    return s;
+                }());
+        sub->add_option("-t,--time", a->time, "Planning time (s)")->capture_default_str();
+        sub->add_option("--engine", a->engine, "Validity engine: fast (distance field) or exact (FCL)")
+            ->capture_default_str();
+        sub->add_option("--unknown", a->unknown, "Unknown space: occupied or free")->capture_default_str();
+        sub->add_option("--margin", a->margin, "Extra distance kept from obstacles (m)")->capture_default_str();
+        sub->add_option("--height", a->height, "Body height for se2 (m)")->capture_default_str();
+        sub->add_option("--objective", a->objective, "Optimisation objective: length or clearance")
+            ->capture_default_str();
+        sub->add_option("-o,--output", a->output, "Path CSV to write")->capture_default_str();
+        sub->add_option("--png", a->png, "Top view to write (default: <output>.png)");
+        sub->add_option("--band-min", a->bandMin, "Slice band under the top view (default: start height - 0.1 m)");
+        sub->add_option("--band-max", a->bandMax, "Slice band under the top view (default: start height + 0.1 m)");
+        sub->add_option("--interpolate", a->interpolate, "Write at least this many states (0: the planner's)");
+        sub->add_flag("--simplify", a->simplify, "Shorten the path with OMPL's simplifier");
+        sub->add_flag("--first", a->first, "Stop at the first solution (anytime planners otherwise use all of --time)");
+        sub->add_option("--seed", a->seed, "Random seed (0: OMPL's default)");
+        sub->add_option("--scale", a->scale, "Pixels per map cell in the PNG")->check(CLI::Range(1, 16));
+        sub->callback([a] { run(*a); });
+    }
+} // namespace arcnav_cli

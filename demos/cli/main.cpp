@@ -1,0 +1,94 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+
+// arcnav: the command line of the 3D-world layer. Each subcommand lives in its own file and registers itself
+// in Commands.h; errors in user input are arcnav::Error, printed with the subcommand's name, exit code 1.
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include <ompl/util/Console.h>
+
+#include "Commands.h"
+#include "arcnav/Error.h"
+
+namespace arcnav_cli
+{
+    std::vector<double> parseNumbers(const std::string &text, const std::string &what)
+    {
+        std::string s = text;
+        for (auto &c : s)
+            if (c == ',')
+                c = ' ';
+        std::istringstream in(s);
+        std::vector<double> values;
+        std::string token;
+        while (in >> token)
+        {
+            char *end = nullptr;
+            const double v = std::strtod(token.c_str(), &end);
+            if (end == token.c_str() || *end != '\0' || !std::isfinite(v))
+                throw arcnav::Error(what, "value",
+                                    "expected numbers separated by commas or spaces, got '" + token + "'");
+            values.push_back(v);
+        }
+        return values;
+    }
+
+    void progress(const std::string &label, double fraction)
+    {
+        fraction = std::min(1.0, std::max(0.0, fraction));
+        const int width = 30, filled = int(std::lround(fraction * width));
+        std::cerr << '\r' << label << " [" << std::string(filled, '#') << std::string(width - filled, ' ') << "] "
+                  << int(std::lround(100 * fraction)) << '%' << (fraction >= 1.0 ? "\n" : "") << std::flush;
+    }
+} // namespace arcnav_cli
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"arcnav: OctoMap worlds for OMPL planners - build maps, slice them, plan in them."};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "arcnav 0.1.0");
+    for (const auto &add : arcnav_cli::subcommands())
+        add(app);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const std::string first = argc > 1 ? argv[1] : "";
+    if (!first.empty() && first[0] != '-' &&
+        app.get_subcommands([&first](const CLI::App *sub) { return sub->check_name(first); }).empty())
+    {
+        std::string known;
+        for (const auto *sub : app.get_subcommands({}))
+            known += (known.empty() ? "" : ", ") + sub->get_name();
+        std::cerr << "arcnav: error: unknown subcommand '" << first << "'; expected one of " << known << std::endl;
+        return 1;
+    }
+    try
+    {
+        app.parse(argc, argv);
+    }
+    catch (const CLI::RuntimeError &e)
+    {
+        // Raised by a subcommand that ran but failed (e.g. no solution): CLI11 would exit silently.
+        std::cerr << e.what() << std::endl;
+        return e.get_exit_code();
+    }
+    catch (const CLI::ParseError &e)
+    {
+        return app.exit(e);
+    }
+    catch (const arcnav::Error &e)
+    {
+        std::string command = "arcnav";
+        for (const auto *sub : app.get_subcommands())
+            command += " " + sub->get_name();
+        std::cerr << command << ": error: " << e.what() << std::endl;
+        return 1;
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "arcnav: unexpected error: " << e.what() << std::endl;
+        return 2;
+    }
+    return 0;
+}

@@ -1,0 +1,195 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+
+// Exact vs fast agreement and planning on the real map geb079.bt.
+
+#include <iostream>
+
+#include <gtest/gtest.h>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#ifdef ARCNAV_HAVE_BITSTAR2
+#include "ompl/geometric/planners/bitstar2/BITstar2.h"
+#endif
+
+#include "TestWorlds.h"
+#include "arcnav/mapping/MapIO.h"
+#include "arcnav/world/DistanceFieldEngine.h"
+#include "arcnav/world/FclEngine.h"
+#include "arcnav/world/OctoMapValidityChecker.h"
+#include "arcnav/world/StateSpaces.h"
+
+using namespace arcnav;
+
+namespace
+{
+    std::shared_ptr<octomap::OcTree> geb079()
+    {
+        static std::shared_ptr<octomap::OcTree> tree = loadMap(arcnav_test::dataFile("geb079.bt"));
+        return tree;
+    }
+
+    // Three spheres along x: a small aerial robot.
+    Body drone()
+    {
+        return Body::sphereSet({{{-0.15, 0, 0}, 0.12}, {{0, 0, 0.02}, 0.15}, {{0.15, 0, 0}, 0.12}});
+    }
+
+    struct Agreement
+    {
+        std::size_t states{0}, exactFree{0}, fastFree{0}, falseFree{0};
+    };
+
+    // Random SE(3) poses in the map's bounds, checked by both engines.
+    Agreement compare(UnknownPolicy policy, std::size_t n, double margin)
+    {
+        auto map = std::make_shared<const CollisionMap>(*geb079(), policy);
+        const Body body = drone();
+        FclEngine exact(map, body, margin);
+        DistanceFieldEngine fast(map, body, margin);
+        ompl::RNG rng(20260613);
+        const auto &b = map->bounds();
+        Agreement a;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+            T.translation() =
+                Eigen::Vector3d(rng.uniformReal(b.min().x(), b.max().x()), rng.uniformReal(b.min().y(), b.max().y()),
+                                rng.uniformReal(b.min().z(), b.max().z()));
+            double q[4];
+            rng.quaternion(q);
+            T.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).toRotationMatrix();
+            const bool e = exact.isFree(T), f = fast.isFree(T);
+            ++a.states;
+            a.exactFree += e;
+            a.fastFree += f;
+            a.falseFree += (f && !e);
+        }
+        return a;
+    }
+} // namespace
+
+TEST(Geb079, FastEngineNeverCallsFreeWhatExactCallsInCollision_UnknownOccupied)
+{
+    const Agreement a = compare(UnknownPolicy::Occupied, 100000, 0.0);
+    std::cout << "exact free " << a.exactFree << ", fast free " << a.fastFree << " of " << a.states << std::endl;
+    EXPECT_EQ(a.states, 100000u);
+    EXPECT_EQ(a.falseFree, 0u) << a.falseFree << " states the fast engine calls free collide in FCL";
+    // The comparison means something only if both engines see free space, and the fast one is not uselessly strict.
+    EXPECT_GT(a.exactFree, 2000u);
+    // The refinement near obstacles makes the fast engine nearly as permissive as the exact one.
+    EXPECT_GE(a.fastFree, a.exactFree * 99 / 100) << "fast " << a.fastFree << " vs exact " << a.exactFree;
+}
+
+TEST(Geb079, FastEngineNeverCallsFreeWhatExactCallsInCollision_UnknownFreeWithMargin)
+{
+    const Agreement a = compare(UnknownPolicy::Free, 100000, 0.05);
+    std::cout << "exact free " << a.exactFree << ", fast free " << a.fastFree << " of " << a.states << std::endl;
+    EXPECT_EQ(a.falseFree, 0u) << a.falseFree << " states the fast engine calls free collide in FCL";
+    EXPECT_GT(a.exactFree, 20000u);
+    // The refinement near obstacles makes the fast engine nearly as permissive as the exact one.
+    EXPECT_GE(a.fastFree, a.exactFree * 99 / 100) << "fast " << a.fastFree << " vs exact " << a.exactFree;
+}
+
+TEST(Geb079, FastClearanceIsALowerBoundOfFclDistance)
+{
+    auto map = std::make_shared<const CollisionMap>(*geb079(), UnknownPolicy::Free);
+    const Body body = Body::sphere(0.1);
+    FclEngine exact(map, body);
+    DistanceFieldOptions options;
+    options.maxDistance = 1.0;
+    DistanceFieldEngine fast(map, body, 0.0, options);
+    ompl::RNG rng(7);
+    const auto &b = map->bounds();
+    int compared = 0;
+    for (int i = 0; i < 300; ++i)
+    {
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.translation() =
+            Eigen::Vector3d(rng.uniformReal(b.min().x(), b.max().x()), rng.uniformReal(b.min().y(), b.max().y()),
+                            rng.uniformReal(b.min().z(), b.max().z()));
+        const double c = fast.clearance(T);
+        if (c <= 0.0)
+            continue;
+        ++compared;
+        EXPECT_LE(c, exact.clearance(T) + 1e-6) << "at " << T.translation().transpose();
+    }
+    EXPECT_GT(compared, 50);
+}
+
+namespace
+{
+    void planAndRevalidate(const std::string &plannerName)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        WorldOptions options;
+        options.engine = EngineKind::Fast;
+        const World world = makeWorld(*geb079(), drone(), SpaceKind::SE3, options);
+        auto si = world.si;
+        ompl::base::ScopedState<> start(si), goal(si);
+        // Along the corridor of building 079 (free in the map).
+        setState(SpaceKind::SE3, {-4.0, -1.0, 1.0, 0, 0, 0, 1}, start.get());
+        setState(SpaceKind::SE3, {6.5, -1.0, 1.0, 0, 0, 0.7071068, 0.7071068}, goal.get());
+        ASSERT_TRUE(si->isValid(start.get()));
+        ASSERT_TRUE(si->isValid(goal.get()));
+
+        auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+        pdef->setStartAndGoalStates(start, goal);
+        pdef->setOptimizationObjective(std::make_shared<ompl::base::PathLengthOptimizationObjective>(si));
+        ompl::base::PlannerPtr planner;
+#ifdef ARCNAV_HAVE_BITSTAR2
+        if (plannerName == "BITstar2")
+            planner = std::make_shared<ompl::geometric::BITstar2>(si);
+#endif
+        if (!planner)
+            planner = std::make_shared<ompl::geometric::RRTConnect>(si);
+        planner->setProblemDefinition(pdef);
+        planner->setup();
+        // Stop at the first solution (2BIT* and the other anytime planners would use the whole budget).
+        const auto status = planner->solve(
+            ompl::base::plannerOrTerminationCondition(ompl::base::timedPlannerTerminationCondition(30.0),
+                                                      ompl::base::exactSolnPlannerTerminationCondition(pdef)));
+        ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION) << planner->getName() << ": " << status.asString();
+        std::cout << planner->getName() << " found a path of " << pdef->getSolutionPath()->length() << std::endl;
+        auto *path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        ASSERT_GE(path->getStateCount(), 2u);
+
+        // Re-validate with the exact engine: every state, and every motion densely (1 cm of body motion).
+        auto map = std::make_shared<const CollisionMap>(*geb079(), UnknownPolicy::Occupied);
+        FclEngine exact(map, drone());
+        const double radius = drone().boundingRadius();
+        std::size_t checked = 0;
+        for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
+        {
+            const auto *a = path->getState(i), *b = path->getState(i + 1);
+            const Eigen::Isometry3d Ta = poseFromState(SpaceKind::SE3, a), Tb = poseFromState(SpaceKind::SE3, b);
+            const double length = (Ta.translation() - Tb.translation()).norm() +
+                                  radius * Eigen::AngleAxisd(Ta.linear().transpose() * Tb.linear()).angle();
+            const int n = std::max(1, int(std::ceil(length / 0.01)));
+            ompl::base::State *s = si->allocState();
+            for (int k = 0; k <= n; ++k)
+            {
+                si->getStateSpace()->interpolate(a, b, double(k) / n, s);
+                ASSERT_TRUE(exact.isFree(poseFromState(SpaceKind::SE3, s)))
+                    << "segment " << i << " at " << double(k) / n << " collides in FCL";
+                ++checked;
+            }
+            si->freeState(s);
+        }
+        EXPECT_GT(checked, 1000u);
+    }
+} // namespace
+
+TEST(Geb079, PathPlannedWithFastEngineIsFreeForExactEngine)
+{
+#ifdef ARCNAV_HAVE_BITSTAR2
+    planAndRevalidate("BITstar2");
+#else
+    planAndRevalidate("RRTConnect");
+#endif
+}

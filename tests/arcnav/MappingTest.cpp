@@ -1,0 +1,349 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+
+// Mapping from depth images, clouds and scan graphs; map and cloud I/O.
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include "TestWorlds.h"
+#include "arcnav/Error.h"
+#include "arcnav/mapping/Image.h"
+#include "arcnav/mapping/MapIO.h"
+#include "arcnav/mapping/Mapper.h"
+#include "arcnav/mapping/PointCloudIO.h"
+#include "arcnav/mapping/RayCast.h"
+#include <ompl/util/RandomNumbers.h>
+
+using namespace arcnav;
+
+namespace
+{
+    // Optical frame (x right, y down, z forward) looking along world +x from (0, 0, 1).
+    Eigen::Isometry3d cameraPose()
+    {
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        Eigen::Matrix3d R;
+        R.col(0) = Eigen::Vector3d(0, -1, 0); // optical x -> world -y
+        R.col(1) = Eigen::Vector3d(0, 0, -1); // optical y -> world -z
+        R.col(2) = Eigen::Vector3d(1, 0, 0);  // optical z -> world +x
+        T.linear() = R;
+        T.translation() = Eigen::Vector3d(0, 0, 1);
+        return T;
+    }
+
+    // The scene in world coordinates: a wall at x = 3 and a 0.6 x 0.6 m panel facing the camera at x = 2,
+    // centred on the optical axis. Depth along the optical axis is the world x distance.
+    double sceneDepth(double xo, double yo)
+    {
+        // Ray direction in the optical frame (xo, yo, 1); at depth z it reaches optical (xo z, yo z, z).
+        const double z = 2.0;
+        if (std::abs(xo * z) <= 0.3 && std::abs(yo * z) <= 0.3)
+            return z;
+        return 3.0;
+    }
+
+    bool occupied(const octomap::OcTree &tree, double x, double y, double z)
+    {
+        const auto *n = tree.search(x, y, z);
+        return n != nullptr && tree.isNodeOccupied(n);
+    }
+    bool known(const octomap::OcTree &tree, double x, double y, double z)
+    {
+        return tree.search(x, y, z) != nullptr;
+    }
+} // namespace
+
+TEST(Mapping, SyntheticDepthImageGivesOccupiedVoxelsWhereTheSceneIs)
+{
+    const int W = 160, H = 120;
+    const Intrinsics K{120.0, 120.0, 79.5, 59.5};
+    Gray16Image png;
+    png.width = W;
+    png.height = H;
+    png.pixels.resize(W * H);
+    for (int v = 0; v < H; ++v)
+        for (int u = 0; u < W; ++u)
+            png.pixels[v * W + u] =
+                std::uint16_t(std::lround(1000.0 * sceneDepth((u - K.cx) / K.fx, (v - K.cy) / K.fy)));
+    png.pixels[0] = 0; // no return: skipped
+    const std::string file = arcnav_test::tempFile("depth.png");
+    writePng16(file, png);
+    const DepthImage depth = readDepthImage(file);
+    std::remove(file.c_str());
+    ASSERT_EQ(depth.width, W);
+    EXPECT_FLOAT_EQ(depth.at(W / 2, H / 2), 2.0f);
+
+    SensorModel model;
+    model.resolution = 0.05;
+    auto tree = makeMap(model);
+    Mapper mapper(*tree, model);
+    const InsertStats stats = mapper.insertDepthImage(depth, K, cameraPose());
+    EXPECT_EQ(stats.beams, std::size_t(W * H - 1));
+
+    // The panel's face (x = 2, |y|, |z - 1| <= 0.3) and the wall (x = 3) are occupied ...
+    EXPECT_TRUE(occupied(*tree, 2.01, 0.0, 1.0));
+    EXPECT_TRUE(occupied(*tree, 2.01, 0.2, 1.2));
+    EXPECT_TRUE(occupied(*tree, 3.01, 0.6, 1.0));
+    EXPECT_TRUE(occupied(*tree, 3.01, -0.8, 0.5));
+    // ... the space in front is free, the space behind the panel was never seen.
+    EXPECT_TRUE(known(*tree, 1.0, 0.0, 1.0));
+    EXPECT_FALSE(occupied(*tree, 1.0, 0.0, 1.0));
+    EXPECT_FALSE(occupied(*tree, 2.5, 0.5, 1.0));
+    EXPECT_FALSE(known(*tree, 2.5, 0.0, 1.0));
+
+    // Every occupied voxel lies on the scene: within one voxel of x = 2 (inside the panel) or x = 3.
+    std::size_t occupiedVoxels = 0, offScene = 0;
+    for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it)
+    {
+        if (!tree->isNodeOccupied(*it))
+            continue;
+        ++occupiedVoxels;
+        const double x = it.getX(), y = it.getY(), z = it.getZ();
+        const bool onPanel = std::abs(x - 2.0) <= 0.05 && std::abs(y) <= 0.35 && std::abs(z - 1.0) <= 0.35;
+        const bool onWall = std::abs(x - 3.0) <= 0.05;
+        offScene += !(onPanel || onWall);
+    }
+    EXPECT_GT(occupiedVoxels, 500u);
+    EXPECT_EQ(offScene, 0u);
+}
+
+TEST(Mapping, FloatDepthImagesInMetresReadAsPfm)
+{
+    // A 3 x 2 PFM (little-endian: negative scale), rows stored bottom to top.
+    const std::string file = arcnav_test::tempFile("depth.pfm");
+    {
+        std::ofstream out(file, std::ios::binary);
+        out << "Pf\n3 2\n-1.0\n";
+        const float bottom[3] = {1.5f, 2.5f, 0.0f}, top[3] = {0.25f, 0.5f, 0.75f};
+        out.write(reinterpret_cast<const char *>(bottom), sizeof(bottom));
+        out.write(reinterpret_cast<const char *>(top), sizeof(top));
+    }
+    const DepthImage depth = readDepthImage(file);
+    std::remove(file.c_str());
+    ASSERT_EQ(depth.width, 3);
+    ASSERT_EQ(depth.height, 2);
+    EXPECT_FLOAT_EQ(depth.at(0, 0), 0.25f); // row 0 is the top
+    EXPECT_FLOAT_EQ(depth.at(1, 1), 2.5f);
+    const PointCloud points = depthToPoints(depth, Intrinsics{1.0, 1.0, 1.0, 0.5});
+    EXPECT_EQ(points.size(), 5u);            // the 0 m pixel has no return
+    EXPECT_NEAR(points[0].x(), -0.25, 1e-9); // (u - cx) z / fx
+    EXPECT_NEAR(points[0].y(), -0.125, 1e-9);
+    EXPECT_NEAR(points[0].z(), 0.25, 1e-9);
+}
+
+TEST(Mapping, MapperBuildsTheSameMapAsOctomapInsertPointCloud)
+{
+    const PointCloud scan = loadPointCloud(arcnav_test::dataFile("scan.dat.bz2"));
+    ASSERT_EQ(scan.size(), 88206u);
+    SensorModel model;
+    model.resolution = 0.1;
+    model.maxRange = 5.0;
+    auto ours = makeMap(model);
+    Mapper mapper(*ours, model);
+    mapper.insertPointCloud(scan, Eigen::Isometry3d::Identity());
+
+    auto plain = makeMap(model);
+    octomap::Pointcloud cloud;
+    for (const auto &p : scan)
+        cloud.push_back(float(p.x()), float(p.y()), float(p.z()));
+    plain->insertPointCloud(cloud, octomap::point3d(0, 0, 0), model.maxRange);
+
+    ours->prune();
+    plain->prune();
+    std::size_t occupiedOurs = 0, freeOurs = 0, mismatched = 0;
+    for (auto it = ours->begin_leafs(), end = ours->end_leafs(); it != end; ++it)
+    {
+        const bool occ = ours->isNodeOccupied(*it);
+        (occ ? occupiedOurs : freeOurs)++;
+        const auto *other = plain->search(it.getKey(), it.getDepth());
+        mismatched += other == nullptr || plain->isNodeOccupied(other) != occ;
+    }
+    std::size_t occupiedPlain = 0, freePlain = 0;
+    for (auto it = plain->begin_leafs(), end = plain->end_leafs(); it != end; ++it)
+        (plain->isNodeOccupied(*it) ? occupiedPlain : freePlain)++;
+    std::cout << "occupied " << occupiedOurs << " vs " << occupiedPlain << ", free " << freeOurs << " vs " << freePlain
+              << ", mismatched " << mismatched << std::endl;
+    EXPECT_GT(occupiedPlain, 2000u);
+    EXPECT_NEAR(double(occupiedOurs), double(occupiedPlain), 0.01 * occupiedPlain);
+    EXPECT_NEAR(double(freeOurs), double(freePlain), 0.01 * freePlain);
+    EXPECT_LE(mismatched, (occupiedPlain + freePlain) / 100);
+}
+
+TEST(Mapping, CastRayVisitsTheVoxelsOfComputeRayKeys)
+{
+    octomap::OcTree tree(0.05);
+    ompl::RNG rng(11);
+    octomap::KeyRay ray;
+    std::vector<octomap::OcTreeKey> ours;
+    std::size_t keys = 0;
+    for (int i = 0; i < 20000; ++i)
+    {
+        const octomap::point3d a(float(rng.uniformReal(-3, 3)), float(rng.uniformReal(-3, 3)),
+                                 float(rng.uniformReal(-3, 3)));
+        octomap::point3d b(float(rng.uniformReal(-3, 3)), float(rng.uniformReal(-3, 3)), float(rng.uniformReal(-3, 3)));
+        if (i % 10 == 0)
+            b = octomap::point3d(a.x() + 1.0f, a.y(), a.z()); // axis-aligned rays: ties in the DDA
+        ours.clear();
+        ASSERT_TRUE(tree.computeRayKeys(a, b, ray));
+        ASSERT_TRUE(castRay(tree, a, b, [&](const octomap::OcTreeKey &k) { ours.push_back(k); }));
+        ASSERT_EQ(ours.size(), ray.size()) << "ray " << i;
+        for (std::size_t j = 0; j < ours.size(); ++j)
+            ASSERT_EQ(ours[j], *(ray.begin() + j)) << "ray " << i << " key " << j;
+        keys += ours.size();
+    }
+    EXPECT_GT(keys, 100000u);
+}
+
+TEST(Mapping, RepeatedScansFromSeveralPosesMatchOctomapLeafForLeaf)
+{
+    const PointCloud full = loadPointCloud(arcnav_test::dataFile("scan.dat.bz2"));
+    PointCloud scan;
+    for (std::size_t i = 0; i < full.size(); i += 4)
+        scan.push_back(full[i]);
+    SensorModel model;
+    model.resolution = 0.1;
+    model.maxRange = 4.0;
+    auto ours = makeMap(model), plain = makeMap(model);
+    Mapper mapper(*ours, model);
+    // Six scans from three poses: repeated updates reach the clamping bounds and meet pruned nodes.
+    for (int round = 0; round < 6; ++round)
+    {
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.translation() = Eigen::Vector3d(0.3 * (round % 3), -0.2 * (round % 3), 0.1 * (round % 2));
+        T.linear() = Eigen::AngleAxisd(0.2 * (round % 3), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        mapper.insertPointCloud(scan, T);
+        octomap::Pointcloud cloud;
+        for (const auto &p : scan)
+        {
+            const Eigen::Vector3d w = T * p;
+            cloud.push_back(float(w.x()), float(w.y()), float(w.z()));
+        }
+        const Eigen::Vector3d o = T.translation();
+        plain->insertPointCloud(cloud, octomap::point3d(float(o.x()), float(o.y()), float(o.z())), model.maxRange);
+    }
+    ours->prune();
+    plain->prune();
+    EXPECT_EQ(ours->getNumLeafNodes(), plain->getNumLeafNodes());
+    std::size_t differ = 0, leaves = 0;
+    for (auto it = plain->begin_leafs(), end = plain->end_leafs(); it != end; ++it)
+    {
+        ++leaves;
+        const auto *n = ours->search(it.getKey(), it.getDepth());
+        differ += n == nullptr || std::abs(n->getLogOdds() - it->getLogOdds()) > 1e-5f;
+    }
+    EXPECT_GT(leaves, 5000u);
+    EXPECT_EQ(differ, 0u);
+}
+
+TEST(Mapping, ScanGraphInsertion)
+{
+    const auto graph = readScanGraph(arcnav_test::dataFile("spherical_scan.graph"));
+    ASSERT_EQ(graph->size(), 1u);
+    EXPECT_EQ((*graph->begin())->scan->size(), 10201u);
+    SensorModel model;
+    model.resolution = 0.1;
+    auto tree = makeMap(model);
+    Mapper mapper(*tree, model);
+    std::size_t calls = 0;
+    const InsertStats stats = mapper.insertScanGraph(*graph,
+                                                     [&](std::size_t done, std::size_t total)
+                                                     {
+                                                         ++calls;
+                                                         EXPECT_LE(done, total);
+                                                     });
+    EXPECT_EQ(calls, 1u);
+    EXPECT_EQ(stats.beams, 10201u);
+    EXPECT_GT(stats.occupiedVoxels, 1000u);
+    // The sensor origin (1, 0, -0.5) lies in free space.
+    const auto *origin = tree->search(1.0, 0.0, -0.5);
+    ASSERT_NE(origin, nullptr);
+    EXPECT_FALSE(tree->isNodeOccupied(origin));
+}
+
+TEST(MapIO, BtAndOtRoundTrip)
+{
+    auto tree = arcnav_test::boxWorld();
+    for (const std::string ext : {".bt", ".ot"})
+    {
+        const std::string file = arcnav_test::tempFile("map" + ext);
+        saveMap(*tree, file);
+        auto back = loadMap(file);
+        std::remove(file.c_str());
+        SCOPED_TRACE(ext);
+        EXPECT_DOUBLE_EQ(back->getResolution(), tree->getResolution());
+        EXPECT_EQ(back->getNumLeafNodes(), tree->getNumLeafNodes());
+        std::size_t differ = 0;
+        for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it)
+        {
+            const auto *n = back->search(it.getKey(), it.getDepth());
+            if (n == nullptr || back->isNodeOccupied(n) != tree->isNodeOccupied(*it))
+                ++differ;
+            else if (ext == ".ot")
+                differ += std::abs(n->getLogOdds() - it->getLogOdds()) > 1e-6f;
+        }
+        EXPECT_EQ(differ, 0u);
+    }
+    const MapInfo info = mapInfo(*tree);
+    EXPECT_NEAR(info.occupiedVolume, 0.6 * 0.6 * 0.6, 1e-6);
+    EXPECT_NEAR(info.freeVolume, 4 * 4 * 2 - 0.6 * 0.6 * 0.6, 1e-6);
+    EXPECT_NEAR(info.min[0], -2.0, 1e-6);
+    EXPECT_NEAR(info.max[2], 2.0, 1e-6);
+}
+
+TEST(PointCloudIO, EveryFormatRoundTrips)
+{
+    const PointCloud points = {{0, 0, 0}, {1.5, -2.25, 3.125}, {-0.5, 0.25, 10}};
+    for (const std::string ext : {".ply", ".pcd", ".xyz"})
+    {
+        const std::string file = arcnav_test::tempFile("cloud" + ext);
+        savePointCloud(file, points);
+        const PointCloud back = loadPointCloud(file);
+        std::remove(file.c_str());
+        SCOPED_TRACE(ext);
+        ASSERT_EQ(back.size(), points.size());
+        for (std::size_t i = 0; i < points.size(); ++i)
+            EXPECT_NEAR((back[i] - points[i]).norm(), 0.0, 1e-5);
+    }
+    // Compressed text: gzip here, bzip2 is scan.dat.bz2.
+    {
+        const std::string file = arcnav_test::tempFile("cloud.xyz.gz");
+        gzFile gz = gzopen(file.c_str(), "wb");
+        ASSERT_NE(gz, nullptr);
+        const std::string text = "# a comment\n1 2 3\n\n4.5, 5.5, 6.5\n";
+        gzwrite(gz, text.data(), unsigned(text.size()));
+        gzclose(gz);
+        const PointCloud back = loadPointCloud(file);
+        std::remove(file.c_str());
+        ASSERT_EQ(back.size(), 2u);
+        EXPECT_DOUBLE_EQ(back[1].x(), 4.5);
+    }
+    // ASCII PLY with extra properties, and a PCD with binary data.
+    {
+        const std::string file = arcnav_test::tempFile("ascii.ply");
+        std::ofstream(file)
+            << "ply\nformat ascii 1.0\ncomment x\nelement vertex 2\nproperty double x\nproperty double y\n"
+               "property double z\nproperty uchar red\nelement face 0\nproperty list uchar int v\n"
+               "end_header\n1 2 3 255\n4 5 6 0\n";
+        const PointCloud back = loadPointCloud(file);
+        std::remove(file.c_str());
+        ASSERT_EQ(back.size(), 2u);
+        EXPECT_DOUBLE_EQ(back[1].z(), 6.0);
+    }
+    {
+        const std::string file = arcnav_test::tempFile("binary.pcd");
+        std::ofstream out(file, std::ios::binary);
+        out << "VERSION 0.7\nFIELDS x y z intensity\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+               "POINTS 2\nDATA binary\n";
+        const float data[8] = {1, 2, 3, 9, -1, -2, -3, 9};
+        out.write(reinterpret_cast<const char *>(data), sizeof(data));
+        out.close();
+        const PointCloud back = loadPointCloud(file);
+        std::remove(file.c_str());
+        ASSERT_EQ(back.size(), 2u);
+        EXPECT_DOUBLE_EQ(back[1].y(), -2.0);
+    }
+}

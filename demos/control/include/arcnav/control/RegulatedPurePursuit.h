@@ -1,0 +1,90 @@
+#ifndef ARCNAV_CONTROL_REGULATEDPUREPURSUIT_H
+#define ARCNAV_CONTROL_REGULATEDPUREPURSUIT_H
+
+#include "arcnav/control/PathFollower.h"
+
+#include <functional>
+#include <string>
+
+namespace arcnav
+{
+    namespace control
+    {
+        /** \brief Distance [m] from the world point (x, y) to the nearest obstacle the robot body could hit
+            (0 inside one, large when free). Supplied by the map (distance field) or the simulator. */
+        using ClearanceFunction = std::function<double(double x, double y)>;
+
+        /** \brief Parameters of RegulatedPurePursuit, named and defaulted as in Nav2's
+            nav2_regulated_pure_pursuit_controller (plus goal and footprint settings, which Nav2 keeps elsewhere). */
+        struct RegulatedPurePursuitParams
+        {
+            double desired_linear_vel = 0.5;                   ///< cruise speed [m/s]
+            double lookahead_dist = 0.6;                       ///< fixed lookahead [m] (when not velocity-scaled)
+            double min_lookahead_dist = 0.3;                   ///< [m]
+            double max_lookahead_dist = 0.9;                   ///< [m]
+            double lookahead_time = 1.5;                       ///< velocity-scaled lookahead = |v| * this [s]
+            bool use_velocity_scaled_lookahead_dist = true;    ///< scale the lookahead with speed
+            double min_approach_linear_velocity = 0.05;        ///< floor of the approach slow-down [m/s]
+            double approach_velocity_scaling_dist = 0.6;       ///< slow down within this path length of the goal [m]
+            bool use_regulated_linear_velocity_scaling = true; ///< slow down on tight curves
+            double regulated_linear_scaling_min_radius = 0.9;  ///< curves tighter than this are slowed [m]
+            double regulated_linear_scaling_min_speed = 0.25;  ///< regulation never goes below this [m/s]
+            bool use_cost_regulated_linear_velocity_scaling = true; ///< slow down near obstacles
+            double cost_scaling_dist = 0.6;                         ///< clearance below which to slow [m]
+            double cost_scaling_gain = 1.0;                         ///< speed factor = gain * clearance / dist
+            double max_angular_vel = 1.8;                           ///< [rad/s]
+            double max_linear_accel = 1.0;                          ///< [m/s^2]
+            double max_angular_accel = 3.2;                         ///< [rad/s^2]
+            bool use_rotate_to_heading = true;                      ///< turn on the spot when facing away
+            double rotate_to_heading_angular_vel = 1.8;             ///< [rad/s]
+            double rotate_to_heading_min_angle = 0.785; ///< turn on the spot beyond this heading error [rad]
+            bool use_collision_detection = true;        ///< stop when the arc ahead hits an obstacle
+            double max_allowed_time_to_collision_up_to_carrot = 1.0; ///< collision horizon [s]
+            double footprint_radius = 0.3;                           ///< robot radius for the collision check [m]
+            double xy_goal_tolerance = 0.1;                          ///< [m]
+            double yaw_goal_tolerance = 0.25;                        ///< [rad]
+            bool align_to_goal_heading = false;                      ///< turn to the goal pose's yaw at the end
+        };
+
+        /** \brief Regulated pure pursuit (Macenski et al., 2023): a pure-pursuit carrot at a speed-scaled lookahead;
+            speed limited by the curvature to the carrot, by the clearance to obstacles, and slowed on approach to
+            the goal; rotates in place when facing away; stops when the arc ahead would collide. */
+        class RegulatedPurePursuit : public PathFollower
+        {
+        public:
+            /** \brief A follower; \a clearance may be empty (no obstacle regulation, no collision detection). */
+            explicit RegulatedPurePursuit(const RegulatedPurePursuitParams &params = RegulatedPurePursuitParams(),
+                                          ClearanceFunction clearance = ClearanceFunction());
+
+            void setPath(const Path &path) override;
+            FollowResult computeVelocity(const Pose2D &pose, const VelocityCommand &velocity, double dt) override;
+
+            /** \brief Replaces the clearance callback. */
+            void setClearanceFunction(ClearanceFunction clearance)
+            {
+                clearance_ = std::move(clearance);
+            }
+            /** \brief The parameters. */
+            const RegulatedPurePursuitParams &params() const
+            {
+                return params_;
+            }
+
+        private:
+            double limitAcceleration(double target, double current, double maxAccel, double dt) const;
+            bool arcCollides(const Pose2D &pose, double v, double w, double horizon, double &minClearance) const;
+
+            RegulatedPurePursuitParams params_;
+            ClearanceFunction clearance_;
+            Path path_;
+            std::size_t progressSegment_ = 0; // the robot has passed the vertices before this segment
+        };
+
+        /** \brief Reads RegulatedPurePursuitParams from YAML text (the keys above; a Nav2 `FollowPath:` map or a
+            flat map). Unknown keys and bad values throw std::invalid_argument naming \a sourceName and the key. */
+        RegulatedPurePursuitParams parseRegulatedPurePursuitParams(const std::string &yamlText,
+                                                                   const std::string &sourceName = "<string>");
+    } // namespace control
+} // namespace arcnav
+
+#endif

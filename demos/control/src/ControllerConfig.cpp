@@ -1,0 +1,97 @@
+#include "arcnav/control/RegulatedPurePursuit.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace arcnav
+{
+    namespace control
+    {
+        RegulatedPurePursuitParams parseRegulatedPurePursuitParams(const std::string &yamlText,
+                                                                   const std::string &sourceName)
+        {
+            RegulatedPurePursuitParams p;
+            const std::map<std::string, double *> numbers = {
+                {"desired_linear_vel", &p.desired_linear_vel},
+                {"lookahead_dist", &p.lookahead_dist},
+                {"min_lookahead_dist", &p.min_lookahead_dist},
+                {"max_lookahead_dist", &p.max_lookahead_dist},
+                {"lookahead_time", &p.lookahead_time},
+                {"min_approach_linear_velocity", &p.min_approach_linear_velocity},
+                {"approach_velocity_scaling_dist", &p.approach_velocity_scaling_dist},
+                {"regulated_linear_scaling_min_radius", &p.regulated_linear_scaling_min_radius},
+                {"regulated_linear_scaling_min_speed", &p.regulated_linear_scaling_min_speed},
+                {"cost_scaling_dist", &p.cost_scaling_dist},
+                {"cost_scaling_gain", &p.cost_scaling_gain},
+                {"max_angular_vel", &p.max_angular_vel},
+                {"max_linear_accel", &p.max_linear_accel},
+                {"max_angular_accel", &p.max_angular_accel},
+                {"rotate_to_heading_angular_vel", &p.rotate_to_heading_angular_vel},
+                {"rotate_to_heading_min_angle", &p.rotate_to_heading_min_angle},
+                {"max_allowed_time_to_collision_up_to_carrot", &p.max_allowed_time_to_collision_up_to_carrot},
+                {"footprint_radius", &p.footprint_radius},
+                {"xy_goal_tolerance", &p.xy_goal_tolerance},
+                {"yaw_goal_tolerance", &p.yaw_goal_tolerance}};
+            const std::map<std::string, bool *> booleans = {
+                {"use_velocity_scaled_lookahead_dist", &p.use_velocity_scaled_lookahead_dist},
+                {"use_regulated_linear_velocity_scaling", &p.use_regulated_linear_velocity_scaling},
+                {"use_cost_regulated_linear_velocity_scaling", &p.use_cost_regulated_linear_velocity_scaling},
+                {"use_rotate_to_heading", &p.use_rotate_to_heading},
+                {"use_collision_detection", &p.use_collision_detection},
+                {"align_to_goal_heading", &p.align_to_goal_heading}};
+
+            YAML::Node root;
+            try
+            {
+                root = YAML::Load(yamlText);
+            }
+            catch (const YAML::Exception &e)
+            {
+                throw std::invalid_argument(sourceName + ": field '<syntax>': expected valid YAML, got '" + e.msg +
+                                            "'");
+            }
+            if (root.IsNull())
+                return p;
+            if (!root.IsMap())
+                throw std::invalid_argument(sourceName + ": field '<root>': expected a map of controller parameters");
+            if (root["FollowPath"])
+                root = root["FollowPath"];
+            for (const auto &item : root)
+            {
+                const std::string key = item.first.as<std::string>();
+                const YAML::Node &value = item.second;
+                if (key == "plugin")
+                    continue;
+                if (auto n = numbers.find(key); n != numbers.end())
+                {
+                    double v = 0.0;
+                    if (!value.IsScalar() || !YAML::convert<double>::decode(value, v) || !std::isfinite(v) || v < 0.0)
+                        throw std::invalid_argument(
+                            sourceName + ": field '" + key + "': expected a number >= 0, got '" +
+                            (value.IsScalar() ? value.Scalar() : std::string("a list/map")) + "'");
+                    *n->second = v;
+                }
+                else if (auto b = booleans.find(key); b != booleans.end())
+                {
+                    bool v = false;
+                    if (!value.IsScalar() || !YAML::convert<bool>::decode(value, v))
+                        throw std::invalid_argument(sourceName + ": field '" + key + "': expected true or false");
+                    *b->second = v;
+                }
+                else
+                    throw std::invalid_argument(sourceName + ": field '" + key +
+                                                "': expected a regulated pure pursuit parameter (see doc/stack.md), "
+                                                "got unknown key");
+            }
+            if (p.min_lookahead_dist > p.max_lookahead_dist)
+                throw std::invalid_argument(sourceName +
+                                            ": field 'min_lookahead_dist': expected <= max_lookahead_dist");
+            if (p.desired_linear_vel <= 0.0)
+                throw std::invalid_argument(sourceName + ": field 'desired_linear_vel': expected a number > 0");
+            return p;
+        }
+    } // namespace control
+} // namespace arcnav

@@ -1,0 +1,216 @@
+#include "arcnav/control/RegulatedPurePursuit.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace arcnav
+{
+    namespace control
+    {
+        namespace
+        {
+            double wrap(double a)
+            {
+                return std::atan2(std::sin(a), std::cos(a));
+            }
+        } // namespace
+
+        const char *toString(FollowStatus status)
+        {
+            switch (status)
+            {
+            case FollowStatus::NoPath:
+                return "no-path";
+            case FollowStatus::Following:
+                return "following";
+            case FollowStatus::RotatingToHeading:
+                return "rotating-to-heading";
+            case FollowStatus::Blocked:
+                return "blocked";
+            case FollowStatus::GoalReached:
+                return "goal-reached";
+            }
+            return "?";
+        }
+
+        RegulatedPurePursuit::RegulatedPurePursuit(const RegulatedPurePursuitParams &params,
+                                                   ClearanceFunction clearance)
+            : params_(params), clearance_(std::move(clearance))
+        {
+        }
+
+        void RegulatedPurePursuit::setPath(const Path &path)
+        {
+            path_ = path;
+            progressSegment_ = 0;
+        }
+
+        double RegulatedPurePursuit::limitAcceleration(double target, double current, double maxAccel, double dt) const
+        {
+            if (!(dt > 0.0))
+                return target;
+            return std::clamp(target, current - maxAccel * dt, current + maxAccel * dt);
+        }
+
+        bool RegulatedPurePursuit::arcCollides(const Pose2D &pose, double v, double w, double horizon,
+                                               double &minClearance) const
+        {
+            if (!clearance_ || v <= 0.0)
+                return false;
+            // Walk the constant-twist arc in steps of a fraction of the footprint.
+            const double distance = std::max(v * horizon, params_.footprint_radius);
+            const double step = 0.25 * params_.footprint_radius;
+            const double curvature = w / v;
+            for (double s = step; s <= distance + 1e-9; s += step)
+            {
+                double x, y;
+                if (std::abs(curvature) > 1e-9)
+                {
+                    const double yaw = pose.yaw + curvature * s;
+                    x = pose.x + (std::sin(yaw) - std::sin(pose.yaw)) / curvature;
+                    y = pose.y - (std::cos(yaw) - std::cos(pose.yaw)) / curvature;
+                }
+                else
+                {
+                    x = pose.x + s * std::cos(pose.yaw);
+                    y = pose.y + s * std::sin(pose.yaw);
+                }
+                const double c = clearance_(x, y);
+                minClearance = std::min(minClearance, c);
+                if (c < params_.footprint_radius)
+                    return true;
+            }
+            return false;
+        }
+
+        FollowResult RegulatedPurePursuit::computeVelocity(const Pose2D &pose, const VelocityCommand &velocity,
+                                                           double dt)
+        {
+            FollowResult result;
+            if (path_.empty())
+                return result;
+            const RegulatedPurePursuitParams &p = params_;
+            const Eigen::Vector2d robot(pose.x, pose.y);
+
+            // Progress along the path: search a window ahead of the last progress so that a path passing near
+            // itself (a loop) does not make the robot skip ahead.
+            std::size_t windowEnd = progressSegment_;
+            double windowLength = 0.0;
+            while (windowEnd + 1 < path_.size() && windowLength < 2.0 * p.max_lookahead_dist + 1.0)
+            {
+                windowLength += std::hypot(path_[windowEnd + 1].x - path_[windowEnd].x,
+                                           path_[windowEnd + 1].y - path_[windowEnd].y);
+                ++windowEnd;
+            }
+            const PathPoint closest =
+                closestPoint(path_, robot, progressSegment_, std::max(windowEnd, progressSegment_ + 1));
+            progressSegment_ = closest.segment;
+            const Pose2D &goal = path_.back();
+            result.remaining = std::max(0.0, pathLength(path_) - closest.distanceAlong);
+            const double goalDistance = std::hypot(goal.x - pose.x, goal.y - pose.y);
+            result.clearance = clearance_ ? clearance_(pose.x, pose.y) : INFINITY;
+
+            // At the goal: optionally align, then stop.
+            if (goalDistance <= p.xy_goal_tolerance && result.remaining <= p.xy_goal_tolerance + 1e-9)
+            {
+                const double headingError = wrap(goal.yaw - pose.yaw);
+                if (p.align_to_goal_heading && std::abs(headingError) > p.yaw_goal_tolerance)
+                {
+                    result.status = FollowStatus::RotatingToHeading;
+                    const double w = std::copysign(p.rotate_to_heading_angular_vel, headingError);
+                    result.command.w = limitAcceleration(w, velocity.w, p.max_angular_accel, dt);
+                    result.reason = "align to goal heading";
+                    return result;
+                }
+                result.status = FollowStatus::GoalReached;
+                result.reason = "within goal tolerance";
+                return result;
+            }
+
+            // The carrot: where the path leaves the lookahead circle.
+            double lookahead = p.lookahead_dist;
+            if (p.use_velocity_scaled_lookahead_dist)
+                lookahead = std::abs(velocity.v) * p.lookahead_time;
+            lookahead = std::clamp(lookahead, p.min_lookahead_dist, p.max_lookahead_dist);
+            const PathPoint carrot = firstPointOutside(path_, closest, robot, lookahead);
+            result.carrot_world = carrot.p_world;
+            result.lookahead = lookahead;
+            const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+            const Eigen::Vector2d rel = carrot.p_world - robot;
+            const double xBase = c * rel.x() + s * rel.y(), yBase = -s * rel.x() + c * rel.y();
+            const double d2 = xBase * xBase + yBase * yBase;
+            result.curvature = d2 > 1e-12 ? 2.0 * yBase / d2 : 0.0;
+
+            // Facing away from the carrot: turn on the spot first.
+            const double angleToCarrot = std::atan2(yBase, xBase);
+            if (p.use_rotate_to_heading && std::abs(angleToCarrot) > p.rotate_to_heading_min_angle)
+            {
+                result.status = FollowStatus::RotatingToHeading;
+                const double w = std::copysign(p.rotate_to_heading_angular_vel, angleToCarrot);
+                result.command.w = limitAcceleration(w, velocity.w, p.max_angular_accel, dt);
+                result.reason = "rotate to path heading";
+                return result;
+            }
+
+            // Regulation: curvature and proximity, each a ceiling below the cruise speed.
+            double v = p.desired_linear_vel;
+            result.reason = "cruise";
+            double regulated = v;
+            if (p.use_regulated_linear_velocity_scaling && std::abs(result.curvature) > 1e-9)
+            {
+                const double radius = 1.0 / std::abs(result.curvature);
+                if (radius < p.regulated_linear_scaling_min_radius)
+                {
+                    regulated = v * radius / p.regulated_linear_scaling_min_radius;
+                    result.reason = "curvature";
+                }
+            }
+            if (p.use_cost_regulated_linear_velocity_scaling && clearance_ && result.clearance < p.cost_scaling_dist)
+            {
+                const double byCost = v * p.cost_scaling_gain * result.clearance / p.cost_scaling_dist;
+                if (byCost < regulated)
+                {
+                    regulated = byCost;
+                    result.reason = "obstacle proximity";
+                }
+            }
+            if (regulated < v)
+                v = std::max(regulated, std::min(p.regulated_linear_scaling_min_speed, v));
+
+            // Approach: slow down over the last stretch of the path.
+            if (result.remaining < p.approach_velocity_scaling_dist)
+            {
+                const double byApproach =
+                    std::max(p.desired_linear_vel * result.remaining / p.approach_velocity_scaling_dist,
+                             p.min_approach_linear_velocity);
+                if (byApproach < v)
+                {
+                    v = byApproach;
+                    result.reason = "approach";
+                }
+            }
+
+            // Collision ahead along the arc we would drive (checked at the regulated, not the ramped, speed).
+            if (p.use_collision_detection &&
+                arcCollides(pose, v, v * result.curvature, p.max_allowed_time_to_collision_up_to_carrot,
+                            result.clearance))
+            {
+                result.status = FollowStatus::Blocked;
+                result.reason =
+                    "collision ahead within " + std::to_string(p.max_allowed_time_to_collision_up_to_carrot) + " s";
+                return result;
+            }
+
+            v = limitAcceleration(v, velocity.v, p.max_linear_accel, dt);
+            double w = v * result.curvature;
+            if (std::abs(w) > p.max_angular_vel)
+            {
+                v *= p.max_angular_vel / std::abs(w);
+                w = std::copysign(p.max_angular_vel, w);
+            }
+            result.command = {v, w};
+            result.status = FollowStatus::Following;
+            return result;
+        }
+    } // namespace control
+} // namespace arcnav

@@ -1,0 +1,70 @@
+#ifndef ARCNAV_EKF_CONFIG_H
+#define ARCNAV_EKF_CONFIG_H
+
+#include "arcnav/ekf/Estimator.h"
+#include "arcnav/ekf/State.h"
+
+#include <string>
+#include <vector>
+
+namespace arcnav
+{
+    namespace ekf
+    {
+        /** \brief The kind of message a sensor produces (robot_localization: odomN / imuN). */
+        enum class SensorType
+        {
+            Odometry, ///< body-frame twist (wheel odometry)
+            Imu       ///< orientation, angular velocity, linear acceleration
+        };
+
+        /** \brief One sensor of the config (keys odomN, odomN_config, ... or imuN, imuN_config, ...). */
+        struct SensorConfig
+        {
+            /** \brief "odom0", "imu1", ... */
+            std::string name;
+            /** \brief Odometry or Imu. */
+            SensorType type = SensorType::Odometry;
+            /** \brief The CSV file (key odomN / imuN, resolved relative to the config file); may be empty. */
+            std::string path;
+            /** \brief Which state variables to fuse (key <name>_config, 15 booleans). */
+            UpdateMask mask{};
+            /** \brief Gate for orientation (<name>_pose_rejection_threshold), in standard deviations. */
+            double poseRejectionThreshold = NO_REJECTION;
+            /** \brief Gate for linear/angular velocity (<name>_twist_rejection_threshold). */
+            double twistRejectionThreshold = NO_REJECTION;
+            /** \brief Gate for linear acceleration (<name>_linear_acceleration_rejection_threshold, IMU only). */
+            double linearAccelerationRejectionThreshold = NO_REJECTION;
+            /** \brief Subtract gravity from the accelerometer (<name>_remove_gravitational_acceleration, IMU only). */
+            bool removeGravitationalAcceleration = false;
+        };
+
+        /** \brief The whole filter configuration, with robot_localization's key names and defaults. */
+        struct EkfConfig
+        {
+            /** \brief Output rate of the pose trajectory [Hz] (key frequency, default 30). */
+            double frequency = 30.0;
+            /** \brief gravitational_acceleration [m/s^2] (default 9.80665). */
+            double gravitationalAcceleration = 9.80665;
+            /** \brief Filter settings: two_d_mode, smooth_lagged_data, history_length, initial_state,
+                initial_estimate_covariance, process_noise_covariance. */
+            FilterParams filter;
+            /** \brief odom0, odom1, ..., imu0, imu1, ... in that order. */
+            std::vector<SensorConfig> sensors;
+            /** \brief Keys that were recognised but ignored (frames, ROS-only settings) or unknown. */
+            std::vector<std::string> warnings;
+            /** \brief The file it came from ("<string>" for parseConfig). */
+            std::string source;
+        };
+
+        /** \brief Reads a YAML config file. Accepts robot_localization's ROS 2 layout
+            (`node_name: {ros__parameters: {...}}`) as well as a flat map. Throws ConfigError. */
+        EkfConfig loadConfig(const std::string &path);
+
+        /** \brief Parses YAML text; \a sourceName is used in error messages and to resolve relative CSV paths
+            (its directory). Throws ConfigError. */
+        EkfConfig parseConfig(const std::string &yamlText, const std::string &sourceName = "<string>");
+    } // namespace ekf
+} // namespace arcnav
+
+#endif

@@ -1,0 +1,94 @@
+#ifndef ARCNAV_EKF_EKF_H
+#define ARCNAV_EKF_EKF_H
+
+#include "arcnav/ekf/Measurement.h"
+#include "arcnav/ekf/State.h"
+
+namespace arcnav
+{
+    namespace ekf
+    {
+        /** \brief Outcome of one correction step. */
+        struct CorrectionResult
+        {
+            /** \brief False when the Mahalanobis gate rejected the measurement (or it had nothing to fuse). */
+            bool accepted = false;
+            /** \brief Mahalanobis distance of the innovation, in standard deviations. */
+            double mahalanobis = 0.0;
+            /** \brief Number of state variables fused. */
+            int dimension = 0;
+        };
+
+        /** \brief The Extended Kalman Filter of robot_localization's ekf_localization_node: 15-D state, omnidirectional
+            (constant acceleration, body-frame velocity) motion model, direct state-space measurements.
+
+            This class is the mathematics only; time ordering, late measurements and initialisation live in Estimator.
+         */
+        class Ekf
+        {
+        public:
+            Ekf();
+
+            /** \brief Sets the state estimate. */
+            void setState(const StateVector &state);
+            /** \brief The state estimate. */
+            const StateVector &state() const
+            {
+                return state_;
+            }
+
+            /** \brief Sets the estimate covariance. */
+            void setCovariance(const StateMatrix &covariance);
+            /** \brief The estimate covariance. */
+            const StateMatrix &covariance() const
+            {
+                return covariance_;
+            }
+
+            /** \brief Sets the process noise covariance Q (per second: the prediction adds Q * dt). */
+            void setProcessNoiseCovariance(const StateMatrix &q)
+            {
+                processNoise_ = q;
+            }
+            /** \brief The process noise covariance per second. */
+            const StateMatrix &processNoiseCovariance() const
+            {
+                return processNoise_;
+            }
+
+            /** \brief In 2D mode z, roll, pitch and their rates (and az) are held at 0. */
+            void setTwoDMode(bool twoD);
+            /** \brief Whether 2D mode is on. */
+            bool twoDMode() const
+            {
+                return twoDMode_;
+            }
+
+            /** \brief Propagates state and covariance by dt seconds (dt <= 0 does nothing). */
+            void predict(double dt);
+
+            /** \brief Fuses a measurement (with Mahalanobis gating and a Joseph-form covariance update). */
+            CorrectionResult correct(const Measurement &measurement);
+
+            /** \brief The motion model f(x, dt). */
+            static StateVector transition(const StateVector &state, double dt);
+
+            /** \brief The Jacobian of the motion model df/dx at (x, dt), derived analytically. */
+            static StateMatrix transitionJacobian(const StateVector &state, double dt);
+
+        private:
+            void enforceTwoD();
+            void wrapStateAngles();
+
+            StateVector state_;
+            StateMatrix covariance_;
+            StateMatrix processNoise_;
+            bool twoDMode_ = false;
+        };
+
+        /** \brief robot_localization's default process_noise_covariance (diagonal). */
+        StateMatrix defaultProcessNoiseCovariance();
+    } // namespace ekf
+} // namespace arcnav
+
+#endif

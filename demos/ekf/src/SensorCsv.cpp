@@ -1,0 +1,383 @@
+#include "arcnav/ekf/SensorCsv.h"
+
+#include "arcnav/ekf/Errors.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace arcnav
+{
+    namespace ekf
+    {
+        namespace
+        {
+            const std::vector<std::string> ODOMETRY_COLUMNS = {
+                "t", "vx", "vy", "vz", "wx", "wy", "wz", "var_vx", "var_vy", "var_vz", "var_wx", "var_wy", "var_wz"};
+            const std::vector<std::string> IMU_COLUMNS = {
+                "t",  "qx",       "qy",        "qz",      "qw",     "wx",     "wy",     "wz",     "ax",     "ay",
+                "az", "var_roll", "var_pitch", "var_yaw", "var_wx", "var_wy", "var_wz", "var_ax", "var_ay", "var_az"};
+            const std::vector<std::string> TUM_COLUMNS = {"t", "x", "y", "z", "qx", "qy", "qz", "qw"};
+
+            std::string trim(const std::string &s)
+            {
+                const auto b = s.find_first_not_of(" \t\r");
+                if (b == std::string::npos)
+                    return "";
+                const auto e = s.find_last_not_of(" \t\r");
+                return s.substr(b, e - b + 1);
+            }
+
+            std::vector<std::string> split(const std::string &line, char separator)
+            {
+                std::vector<std::string> fields;
+                if (separator == ' ')
+                {
+                    std::istringstream in(line);
+                    std::string f;
+                    while (in >> f)
+                        fields.push_back(f);
+                    return fields;
+                }
+                std::string field;
+                std::istringstream in(line);
+                while (std::getline(in, field, separator))
+                    fields.push_back(trim(field));
+                if (!line.empty() && line.back() == separator)
+                    fields.emplace_back();
+                return fields;
+            }
+
+            /** Reads a headed CSV file and returns its rows as numbers, with checks that name line and column. */
+            class Table
+            {
+            public:
+                Table(const std::string &path, const std::vector<std::string> &columns, char separator,
+                      bool headerRequired)
+                    : path_(path)
+                {
+                    std::ifstream in(path);
+                    if (!in)
+                        throw CsvError(path, 0, "", "a readable file", "cannot open");
+                    std::string line;
+                    int lineNumber = 0;
+                    bool headerSeen = !headerRequired;
+                    const std::string expectedHeader = join(columns, separator);
+                    while (std::getline(in, line))
+                    {
+                        ++lineNumber;
+                        std::string text = trim(line);
+                        if (text.empty())
+                            continue;
+                        if (text[0] == '#')
+                        {
+                            if (!headerSeen)
+                            {
+                                // A commented header ("# t x y ...") is accepted too.
+                                text = trim(text.substr(1));
+                                if (split(text, separator) == columns)
+                                    headerSeen = true;
+                            }
+                            continue;
+                        }
+                        const std::vector<std::string> fields = split(text, separator);
+                        if (!headerSeen)
+                        {
+                            if (fields != columns)
+                                throw CsvError(path, lineNumber, "<header>", "the header '" + expectedHeader + "'",
+                                               text);
+                            headerSeen = true;
+                            continue;
+                        }
+                        if (fields.size() != columns.size())
+                            throw CsvError(path, lineNumber,
+                                           fields.size() < columns.size() ? columns[fields.size()] : "<end of line>",
+                                           std::to_string(columns.size()) + " fields (" + expectedHeader + ")",
+                                           std::to_string(fields.size()) + " fields");
+                        std::vector<double> row(columns.size());
+                        for (std::size_t c = 0; c < columns.size(); ++c)
+                        {
+                            const char *begin = fields[c].c_str();
+                            char *end = nullptr;
+                            errno = 0;
+                            row[c] = std::strtod(begin, &end);
+                            if (fields[c].empty() || end != begin + fields[c].size() || errno == ERANGE ||
+                                !std::isfinite(row[c]))
+                                throw CsvError(path, lineNumber, columns[c], "a finite number", fields[c]);
+                        }
+                        if (!rows_.empty() && row[0] < rows_.back()[0])
+                            throw CsvError(path, lineNumber, columns[0],
+                                           "time stamps that do not decrease (previous " +
+                                               std::to_string(rows_.back()[0]) + ")",
+                                           fields[0]);
+                        rows_.push_back(row);
+                        lines_.push_back(lineNumber);
+                    }
+                    if (!headerSeen)
+                        throw CsvError(path, lineNumber, "<header>", "the header '" + expectedHeader + "'",
+                                       "an empty file");
+                }
+
+                static std::string join(const std::vector<std::string> &columns, char separator)
+                {
+                    std::string s;
+                    for (std::size_t i = 0; i < columns.size(); ++i)
+                        s += (i ? std::string(1, separator) : std::string()) + columns[i];
+                    return s;
+                }
+
+                const std::vector<std::vector<double>> &rows() const
+                {
+                    return rows_;
+                }
+                int line(std::size_t row) const
+                {
+                    return lines_[row];
+                }
+                const std::string &path() const
+                {
+                    return path_;
+                }
+
+            private:
+                std::string path_;
+                std::vector<std::vector<double>> rows_;
+                std::vector<int> lines_;
+            };
+
+            void requireVariance(const Table &table, std::size_t row, const std::vector<std::string> &columns,
+                                 std::size_t column)
+            {
+                if (table.rows()[row][column] < 0.0)
+                    throw CsvError(table.path(), table.line(row), columns[column], "a variance >= 0",
+                                   std::to_string(table.rows()[row][column]));
+            }
+
+            std::ofstream openForWriting(const std::string &path)
+            {
+                std::ofstream out(path);
+                if (!out)
+                    throw CsvError(path, 0, "", "a writable file", "cannot open");
+                out << std::setprecision(12);
+                return out;
+            }
+        } // namespace
+
+        Eigen::Vector3d rollPitchYaw(const Eigen::Quaterniond &q_in)
+        {
+            const Eigen::Quaterniond q = q_in.normalized();
+            const double sinrCosp = 2.0 * (q.w() * q.x() + q.y() * q.z());
+            const double cosrCosp = 1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y());
+            const double sinp = std::max(-1.0, std::min(1.0, 2.0 * (q.w() * q.y() - q.z() * q.x())));
+            const double sinyCosp = 2.0 * (q.w() * q.z() + q.x() * q.y());
+            const double cosyCosp = 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z());
+            return Eigen::Vector3d(std::atan2(sinrCosp, cosrCosp), std::asin(sinp), std::atan2(sinyCosp, cosyCosp));
+        }
+
+        Eigen::Quaterniond quaternionFromRollPitchYaw(double roll, double pitch, double yaw)
+        {
+            return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                      Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                                      Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
+        }
+
+        std::vector<OdometryTwist> readOdometryCsv(const std::string &path)
+        {
+            const Table table(path, ODOMETRY_COLUMNS, ',', true);
+            std::vector<OdometryTwist> out;
+            out.reserve(table.rows().size());
+            for (std::size_t r = 0; r < table.rows().size(); ++r)
+            {
+                const std::vector<double> &row = table.rows()[r];
+                for (std::size_t c = 7; c < 13; ++c)
+                    requireVariance(table, r, ODOMETRY_COLUMNS, c);
+                OdometryTwist m;
+                m.t = row[0];
+                m.v_base = Eigen::Vector3d(row[1], row[2], row[3]);
+                m.w_base = Eigen::Vector3d(row[4], row[5], row[6]);
+                for (int i = 0; i < 6; ++i)
+                    m.variance(i) = row[7 + i];
+                out.push_back(m);
+            }
+            return out;
+        }
+
+        void writeOdometryCsv(const std::string &path, const std::vector<OdometryTwist> &messages)
+        {
+            std::ofstream out = openForWriting(path);
+            out << Table::join(ODOMETRY_COLUMNS, ',') << '\n';
+            for (const OdometryTwist &m : messages)
+            {
+                out << m.t << ',' << m.v_base.x() << ',' << m.v_base.y() << ',' << m.v_base.z() << ',' << m.w_base.x()
+                    << ',' << m.w_base.y() << ',' << m.w_base.z();
+                for (int i = 0; i < 6; ++i)
+                    out << ',' << m.variance(i);
+                out << '\n';
+            }
+        }
+
+        std::vector<ImuSample> readImuCsv(const std::string &path)
+        {
+            const Table table(path, IMU_COLUMNS, ',', true);
+            std::vector<ImuSample> out;
+            out.reserve(table.rows().size());
+            for (std::size_t r = 0; r < table.rows().size(); ++r)
+            {
+                const std::vector<double> &row = table.rows()[r];
+                ImuSample m;
+                m.t = row[0];
+                m.varOrientation = Eigen::Vector3d(row[11], row[12], row[13]);
+                if (m.hasOrientation())
+                {
+                    for (std::size_t c = 11; c < 14; ++c)
+                        requireVariance(table, r, IMU_COLUMNS, c);
+                    const Eigen::Quaterniond q(row[4], row[1], row[2], row[3]);
+                    if (std::abs(q.norm() - 1.0) > 1e-3)
+                        throw CsvError(path, table.line(r), "qx,qy,qz,qw", "a unit quaternion (norm 1 +- 1e-3)",
+                                       "norm " + std::to_string(q.norm()));
+                    m.q_world_imu = q.normalized();
+                }
+                m.w_imu = Eigen::Vector3d(row[5], row[6], row[7]);
+                m.a_imu = Eigen::Vector3d(row[8], row[9], row[10]);
+                for (std::size_t c = 14; c < 20; ++c)
+                    requireVariance(table, r, IMU_COLUMNS, c);
+                m.varAngularVelocity = Eigen::Vector3d(row[14], row[15], row[16]);
+                m.varLinearAcceleration = Eigen::Vector3d(row[17], row[18], row[19]);
+                out.push_back(m);
+            }
+            return out;
+        }
+
+        void writeImuCsv(const std::string &path, const std::vector<ImuSample> &messages)
+        {
+            std::ofstream out = openForWriting(path);
+            out << Table::join(IMU_COLUMNS, ',') << '\n';
+            for (const ImuSample &m : messages)
+            {
+                const Eigen::Quaterniond &q = m.q_world_imu;
+                out << m.t << ',' << q.x() << ',' << q.y() << ',' << q.z() << ',' << q.w();
+                for (int i = 0; i < 3; ++i)
+                    out << ',' << m.w_imu(i);
+                for (int i = 0; i < 3; ++i)
+                    out << ',' << m.a_imu(i);
+                for (int i = 0; i < 3; ++i)
+                    out << ',' << m.varOrientation(i);
+                for (int i = 0; i < 3; ++i)
+                    out << ',' << m.varAngularVelocity(i);
+                for (int i = 0; i < 3; ++i)
+                    out << ',' << m.varLinearAcceleration(i);
+                out << '\n';
+            }
+        }
+
+        std::vector<TumPose> readTum(const std::string &path)
+        {
+            const Table table(path, TUM_COLUMNS, ' ', false);
+            std::vector<TumPose> out;
+            for (std::size_t r = 0; r < table.rows().size(); ++r)
+            {
+                const std::vector<double> &row = table.rows()[r];
+                TumPose p;
+                p.t = row[0];
+                p.p_world_base = Eigen::Vector3d(row[1], row[2], row[3]);
+                const Eigen::Quaterniond q(row[7], row[4], row[5], row[6]);
+                if (std::abs(q.norm() - 1.0) > 1e-3)
+                    throw CsvError(path, table.line(r), "qx qy qz qw", "a unit quaternion",
+                                   "norm " + std::to_string(q.norm()));
+                p.q_world_base = q.normalized();
+                out.push_back(p);
+            }
+            return out;
+        }
+
+        void writeTum(const std::string &path, const std::vector<TumPose> &poses)
+        {
+            std::ofstream out = openForWriting(path);
+            out << "# t x y z qx qy qz qw\n";
+            for (const TumPose &p : poses)
+            {
+                const Eigen::Quaterniond &q = p.q_world_base;
+                out << p.t << ' ' << p.p_world_base.x() << ' ' << p.p_world_base.y() << ' ' << p.p_world_base.z() << ' '
+                    << q.x() << ' ' << q.y() << ' ' << q.z() << ' ' << q.w() << '\n';
+            }
+        }
+
+        TumPose toTumPose(double t, const StateVector &state)
+        {
+            TumPose p;
+            p.t = t;
+            p.p_world_base = state.segment<3>(X);
+            p.q_world_base = quaternionFromRollPitchYaw(state(ROLL), state(PITCH), state(YAW));
+            return p;
+        }
+
+        std::optional<Measurement> toMeasurement(const OdometryTwist &message, const SensorConfig &sensor,
+                                                 bool twoDMode)
+        {
+            Measurement m;
+            m.time = message.t;
+            m.source = sensor.name + "_twist";
+            m.rejectionThreshold = sensor.twistRejectionThreshold;
+            m.covariance.setZero();
+            bool any = false;
+            for (int k = 0; k < 6; ++k)
+            {
+                const int i = VX + k;
+                m.z(i) = k < 3 ? message.v_base(k) : message.w_base(k - 3);
+                m.covariance(i, i) = message.variance(k);
+                m.mask[i] = sensor.mask[i] && !(twoDMode && isThreeDOnly(i));
+                any = any || m.mask[i];
+            }
+            if (!any)
+                return std::nullopt;
+            return m;
+        }
+
+        std::vector<Measurement> toMeasurements(const ImuSample &message, const SensorConfig &sensor, bool twoDMode,
+                                                double gravity, const Eigen::Vector3d &fallbackRollPitchYaw)
+        {
+            std::vector<Measurement> out;
+            auto group = [&](const char *suffix, int first, const Eigen::Vector3d &values,
+                             const Eigen::Vector3d &variances, double threshold)
+            {
+                Measurement m;
+                m.time = message.t;
+                m.source = sensor.name + suffix;
+                m.rejectionThreshold = threshold;
+                m.covariance.setZero();
+                bool any = false;
+                for (int k = 0; k < 3; ++k)
+                {
+                    const int i = first + k;
+                    m.z(i) = values(k);
+                    m.covariance(i, i) = variances(k);
+                    m.mask[i] = sensor.mask[i] && !(twoDMode && isThreeDOnly(i));
+                    any = any || m.mask[i];
+                }
+                if (any)
+                    out.push_back(m);
+            };
+
+            const Eigen::Vector3d rpy =
+                message.hasOrientation() ? rollPitchYaw(message.q_world_imu) : fallbackRollPitchYaw;
+            if (message.hasOrientation())
+                group("_pose", ROLL, rpy, message.varOrientation, sensor.poseRejectionThreshold);
+            group("_twist", VROLL, message.w_imu, message.varAngularVelocity, sensor.twistRejectionThreshold);
+
+            Eigen::Vector3d a_base = message.a_imu;
+            if (sensor.removeGravitationalAcceleration)
+            {
+                // An accelerometer at rest reads +g upwards: f = a - R^T g_world with g_world = (0, 0, -g).
+                const Eigen::Matrix3d R_world_base =
+                    quaternionFromRollPitchYaw(rpy(0), rpy(1), rpy(2)).toRotationMatrix();
+                a_base -= R_world_base.transpose() * Eigen::Vector3d(0.0, 0.0, gravity);
+            }
+            group("_acceleration", AX, a_base, message.varLinearAcceleration,
+                  sensor.linearAccelerationRejectionThreshold);
+            return out;
+        }
+    } // namespace ekf
+} // namespace arcnav

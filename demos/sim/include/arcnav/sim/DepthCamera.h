@@ -1,0 +1,95 @@
+#ifndef ARCNAV_SIM_DEPTHCAMERA_H
+#define ARCNAV_SIM_DEPTHCAMERA_H
+
+#include "arcnav/sim/World.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace arcnav
+{
+    namespace sim
+    {
+        /** \brief Pinhole intrinsics of a depth camera (pixels). */
+        struct CameraIntrinsics
+        {
+            int width = 848;   ///< [px]
+            int height = 480;  ///< [px]
+            double fx = 425.0; ///< [px]
+            double fy = 425.0; ///< [px]
+            double cx = 424.0; ///< [px]
+            double cy = 240.0; ///< [px]
+
+            /** \brief RealSense D455 depth at 848x480 (about 87 x 58 degrees). */
+            static CameraIntrinsics d455();
+            /** \brief The same field of view at 212x120 (a quarter of the resolution). */
+            static CameraIntrinsics d455Downscaled();
+            /** \brief These intrinsics scaled by \a factor (e.g. 0.25). */
+            CameraIntrinsics scaled(double factor) const;
+        };
+
+        /** \brief Depth camera settings. */
+        struct DepthCameraParams
+        {
+            CameraIntrinsics intrinsics = CameraIntrinsics::d455(); ///< intrinsics
+            double minRange = 0.4;         ///< closer returns are invalid [m] (depth, i.e. along the optical axis)
+            double maxRange = 6.0;         ///< farther returns are invalid [m]
+            double noiseCoefficient = 0.0; ///< depth noise stddev = this * depth^2 [1/m] (D455: about 0.002)
+            bool invalidAsZero = false;    ///< write 0 instead of NaN for "no return"
+        };
+
+        /** \brief A float depth image, row-major, metres along the optical axis (z), NaN or 0 for no return. */
+        struct DepthImage
+        {
+            int width = 0;            ///< [px]
+            int height = 0;           ///< [px]
+            double time = 0.0;        ///< when it was rendered [s]
+            std::vector<float> depth; ///< width * height values [m]
+            /** \brief Depth at column u, row v. */
+            float at(int u, int v) const
+            {
+                return depth[static_cast<std::size_t>(v) * width + u];
+            }
+        };
+
+        /** \brief Rotation from the camera optical frame (x right, y down, z forward) to a body frame whose x is
+            forward and z up (REP 103 / REP 105). */
+        Eigen::Matrix3d R_body_optical();
+
+        /** \brief The usual mounting: optical frame at (x, y, z) in base_link, looking forward, pitched down by
+            \a pitchDown [rad]. */
+        Eigen::Isometry3d cameraMount(double x, double y, double z, double pitchDown = 0.0);
+
+        /** \brief Renders depth images by casting one ray per pixel centre against the world's primitives
+            analytically (boxes, cylinders, floor, people at the render time). */
+        class DepthCamera
+        {
+        public:
+            /** \brief A camera with these settings. */
+            explicit DepthCamera(const DepthCameraParams &params = DepthCameraParams());
+
+            /** \brief Renders the world seen from the optical frame T_world_optical at \a time; noise (if any) is
+                drawn from a generator seeded with \a seed. */
+            DepthImage render(const World &world, const Eigen::Isometry3d &T_world_optical, double time = 0.0,
+                              std::uint32_t seed = 0) const;
+
+            /** \brief The ray through pixel centre (u, v) in the optical frame, scaled so that z = 1. */
+            Eigen::Vector3d ray_optical(int u, int v) const;
+
+            /** \brief The settings. */
+            const DepthCameraParams &params() const
+            {
+                return params_;
+            }
+
+        private:
+            DepthCameraParams params_;
+        };
+    } // namespace sim
+} // namespace arcnav
+
+#endif

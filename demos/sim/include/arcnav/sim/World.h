@@ -1,0 +1,118 @@
+#ifndef ARCNAV_SIM_WORLD_H
+#define ARCNAV_SIM_WORLD_H
+
+#include "arcnav/sim/Person.h"
+
+#include <Eigen/Core>
+
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace arcnav
+{
+    namespace sim
+    {
+        /** \brief A solid box, rotated by yaw about the vertical axis through its centre. */
+        struct Box
+        {
+            std::string name;                                       ///< for diagnostics
+            Eigen::Vector3d center_world = Eigen::Vector3d::Zero(); ///< centre [m]
+            Eigen::Vector3d size = Eigen::Vector3d::Ones();         ///< full extents along its own axes [m]
+            double yaw = 0.0;                                       ///< rotation about z [rad]
+        };
+
+        /** \brief A solid vertical cylinder from zMin to zMin + height. */
+        struct Cylinder
+        {
+            std::string name;                                       ///< for diagnostics
+            Eigen::Vector2d center_world = Eigen::Vector2d::Zero(); ///< axis position [m]
+            double zMin = 0.0;                                      ///< bottom [m]
+            double height = 1.0;                                    ///< [m]
+            double radius = 0.5;                                    ///< [m]
+        };
+
+        /** \brief A ray-cast result. */
+        struct RayHit
+        {
+            /** \brief Ray parameter of the hit: the distance in units of the direction's length; infinity on a miss. */
+            double t = std::numeric_limits<double>::infinity();
+            /** \brief Name of the object hit ("floor" for the ground plane, empty on a miss). */
+            std::string object;
+            /** \brief True when something was hit. */
+            bool hit() const
+            {
+                return t < std::numeric_limits<double>::infinity();
+            }
+        };
+
+        /** \brief A world made of boxes, vertical cylinders, an optional floor plane z = 0 and moving people. */
+        class World
+        {
+        public:
+            std::string name = "world";         ///< name of the world
+            bool floor = true;                  ///< whether the plane z = 0 is solid (seen by the depth camera)
+            std::vector<Box> boxes;             ///< static boxes (walls, table tops, legs, ...)
+            std::vector<Cylinder> cylinders;    ///< static cylinders (pillars, bins, ...)
+            std::vector<CrossingPerson> people; ///< moving obstacles
+
+            /** \brief First hit of the ray origin + t * direction with t in [tMin, tMax], people placed at \a time. */
+            RayHit raycast(const Eigen::Vector3d &origin_world, const Eigen::Vector3d &direction_world, double tMin,
+                           double tMax, double time = 0.0) const;
+
+            /** \brief Like raycast, without the object's name: the ray parameter of the first hit, infinity on a
+                miss (the depth camera's inner loop). */
+            double raycastDistance(const Eigen::Vector3d &origin_world, const Eigen::Vector3d &direction_world,
+                                   double tMin, double tMax, double time = 0.0) const;
+
+            /** \brief Horizontal distance [m] from (x, y) to the nearest obstacle whose vertical extent overlaps
+                [zMin, zMax] (0 inside one); the floor does not count. People are placed at \a time. */
+            double clearance(double x, double y, double zMin, double zMax, double time = 0.0) const;
+
+            /** \brief True when a vertical cylinder body (radius, from zMin to zMax) at (x, y) overlaps an obstacle. */
+            bool collides(double x, double y, double radius, double zMin, double zMax, double time = 0.0) const
+            {
+                return clearance(x, y, zMin, zMax, time) < radius;
+            }
+
+            /** \brief Axis-aligned bounds of the static objects: (xmin, ymin, zmin) and (xmax, ymax, zmax). */
+            std::pair<Eigen::Vector3d, Eigen::Vector3d> bounds() const;
+        };
+
+        /** \brief A bad world file: names the file, the field and what was expected. */
+        class WorldError : public std::runtime_error
+        {
+        public:
+            /** \brief \a field e.g. "objects[3].size". */
+            WorldError(const std::string &file, const std::string &field, const std::string &expected,
+                       const std::string &got = "");
+        };
+
+        /** \brief Loads a world from YAML (see doc/stack.md for the format). Throws WorldError. */
+        World loadWorld(const std::string &path);
+        /** \brief Parses YAML world text; \a sourceName appears in error messages. Throws WorldError. */
+        World parseWorld(const std::string &yamlText, const std::string &sourceName = "<string>");
+
+        /** \brief The YAML text of a built-in world ("lab" or "corridor"); throws WorldError for other names. */
+        std::string builtinWorldYaml(const std::string &name);
+        /** \brief A built-in world ("lab" or "corridor"). */
+        World builtinWorld(const std::string &name);
+        /** \brief Names of the built-in worlds. */
+        std::vector<std::string> builtinWorldNames();
+
+        /** \brief Geometry of the built-in lab that tests and demos rely on. */
+        struct LabDimensions
+        {
+            static constexpr double ROOM_X = 10.0;        ///< room length along x [m] (inside, from x = 0)
+            static constexpr double ROOM_Y = 8.0;         ///< room width along y [m] (inside, from y = 0)
+            static constexpr double WALL_HEIGHT = 2.5;    ///< [m]
+            static constexpr double TABLE_HEIGHT = 0.75;  ///< top of the tables [m]
+            static constexpr double CHAIR_SEAT = 0.45;    ///< top of the chair seats [m]
+            static constexpr double SENSOR_HEIGHT = 0.25; ///< depth sensor mounting height [m]
+            static constexpr double ROBOT_HEIGHT = 1.0;   ///< robot top [m]
+        };
+    } // namespace sim
+} // namespace arcnav
+
+#endif

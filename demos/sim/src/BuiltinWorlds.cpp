@@ -1,0 +1,65 @@
+#include "arcnav/sim/World.h"
+
+namespace arcnav
+{
+    namespace sim
+    {
+        namespace
+        {
+            // The lab: a 10 m x 8 m room (inside x in [0, 10], y in [0, 8]) with three tables (tops at 0.75 m: above
+            // a depth sensor at 0.25 m, below the 1.0 m robot top), chairs (seats at 0.45 m), a shelf, a pillar, a
+            // bin and a low bench. A person crosses the room along x = 6.3 m. The strip x in [1.5, 7], y in [1, 2.5]
+            // is free for test drives.
+            const char *const LAB_YAML = R"(name: lab
+floor: true
+objects:
+  - {type: room, name: walls, min: [0, 0], max: [10, 8], height: 2.5, thickness: 0.1}
+  - {type: table, name: table_a, center: [2.5, 6.0], size: [1.6, 0.8], height: 0.75}
+  - {type: table, name: table_b, center: [7.5, 6.0], size: [1.6, 0.8], height: 0.75}
+  - {type: table, name: table_c, center: [5.0, 4.0], size: [1.2, 1.2], height: 0.75}
+  - {type: chair, name: chair_a, center: [2.5, 5.25], yaw: 1.5707963267948966}
+  - {type: chair, name: chair_b, center: [7.5, 5.25], yaw: 1.5707963267948966}
+  - {type: chair, name: chair_c_south, center: [5.0, 3.1], yaw: 1.5707963267948966}
+  - {type: chair, name: chair_c_north, center: [5.0, 4.9], yaw: -1.5707963267948966}
+  - {type: box, name: shelf, center: [9.75, 2.0, 0.9], size: [0.4, 1.6, 1.8]}
+  - {type: box, name: bench, center: [0.5, 3.0, 0.2], size: [0.6, 1.2, 0.4]}
+  - {type: cylinder, name: pillar, center: [8.0, 1.5], radius: 0.15, height: 2.5}
+  - {type: cylinder, name: bin, center: [0.6, 0.6], radius: 0.2, height: 0.5}
+people:
+  - {name: person, start: [6.3, 7.5], end: [6.3, 0.5], speed: 0.8, start_time: 0.0, ping_pong: true}
+)";
+
+            // The corridor: 20 m x 2 m (inside x in [0, 20], y in [0, 2]) with a cabinet, a bench whose seat is
+            // above sensor height, and a pillar; a person walks the length of it.
+            const char *const CORRIDOR_YAML = R"(name: corridor
+floor: true
+objects:
+  - {type: room, name: walls, min: [0, 0], max: [20, 2], height: 2.5, thickness: 0.1}
+  - {type: box, name: cabinet, center: [6.0, 0.25, 0.5], size: [0.8, 0.5, 1.0]}
+  - {type: table, name: bench, center: [12.0, 1.75], size: [1.2, 0.4], height: 0.5}
+  - {type: cylinder, name: pillar, center: [16.0, 0.2], radius: 0.15, height: 2.5}
+people:
+  - {name: person, start: [19.0, 1.0], end: [1.0, 1.0], speed: 1.0, start_time: 2.0, ping_pong: true}
+)";
+        } // namespace
+
+        std::vector<std::string> builtinWorldNames()
+        {
+            return {"lab", "corridor"};
+        }
+
+        std::string builtinWorldYaml(const std::string &name)
+        {
+            if (name == "lab")
+                return LAB_YAML;
+            if (name == "corridor")
+                return CORRIDOR_YAML;
+            throw WorldError("<built-in worlds>", "name", "'lab' or 'corridor'", "'" + name + "'");
+        }
+
+        World builtinWorld(const std::string &name)
+        {
+            return parseWorld(builtinWorldYaml(name), "<built-in " + name + ">");
+        }
+    } // namespace sim
+} // namespace arcnav

@@ -1,0 +1,210 @@
+#include "arcnav/sim/DepthCamera.h"
+
+#include <array>
+#include <cmath>
+#include <random>
+
+namespace arcnav
+{
+    namespace sim
+    {
+        CameraIntrinsics CameraIntrinsics::d455()
+        {
+            return CameraIntrinsics{848, 480, 425.0, 425.0, 424.0, 240.0};
+        }
+
+        CameraIntrinsics CameraIntrinsics::d455Downscaled()
+        {
+            return d455().scaled(0.25);
+        }
+
+        CameraIntrinsics CameraIntrinsics::scaled(double factor) const
+        {
+            CameraIntrinsics k;
+            k.width = static_cast<int>(std::lround(width * factor));
+            k.height = static_cast<int>(std::lround(height * factor));
+            k.fx = fx * factor;
+            k.fy = fy * factor;
+            k.cx = cx * factor;
+            k.cy = cy * factor;
+            return k;
+        }
+
+        Eigen::Matrix3d R_body_optical()
+        {
+            Eigen::Matrix3d R;
+            // Columns: the optical x (right), y (down), z (forward) axes in the body frame (x fwd, y left, z up).
+            R << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+            return R;
+        }
+
+        Eigen::Isometry3d cameraMount(double x, double y, double z, double pitchDown)
+        {
+            Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+            T.linear() = Eigen::AngleAxisd(pitchDown, Eigen::Vector3d::UnitY()).toRotationMatrix() * R_body_optical();
+            T.translation() = Eigen::Vector3d(x, y, z);
+            return T;
+        }
+
+        DepthCamera::DepthCamera(const DepthCameraParams &params) : params_(params)
+        {
+        }
+
+        Eigen::Vector3d DepthCamera::ray_optical(int u, int v) const
+        {
+            const CameraIntrinsics &k = params_.intrinsics;
+            return Eigen::Vector3d((u + 0.5 - k.cx) / k.fx, (v + 0.5 - k.cy) / k.fy, 1.0);
+        }
+
+        namespace
+        {
+            /** Pixel rectangle [u0, u1) x [v0, v1). */
+            struct PixelRect
+            {
+                int u0 = 0, v0 = 0, u1 = 0, v1 = 0;
+                bool overlaps(const PixelRect &o) const
+                {
+                    return u0 < o.u1 && o.u0 < u1 && v0 < o.v1 && o.v0 < v1;
+                }
+            };
+
+            /** Conservative image footprint of the convex hull of \a corners_world; false when it cannot be seen
+                (behind the camera, beyond max range or outside the image). */
+            bool footprint(const std::array<Eigen::Vector3d, 8> &corners_world,
+                           const Eigen::Isometry3d &T_optical_world, const CameraIntrinsics &k, double maxRange,
+                           PixelRect &rect)
+            {
+                double uMin = INFINITY, uMax = -INFINITY, vMin = INFINITY, vMax = -INFINITY, zMin = INFINITY,
+                       zMax = -INFINITY;
+                bool behind = false;
+                for (const Eigen::Vector3d &c : corners_world)
+                {
+                    const Eigen::Vector3d p = T_optical_world * c;
+                    zMin = std::min(zMin, p.z());
+                    zMax = std::max(zMax, p.z());
+                    if (p.z() < 1e-6)
+                    {
+                        behind = true;
+                        continue;
+                    }
+                    const double u = k.fx * p.x() / p.z() + k.cx, v = k.fy * p.y() / p.z() + k.cy;
+                    uMin = std::min(uMin, u);
+                    uMax = std::max(uMax, u);
+                    vMin = std::min(vMin, v);
+                    vMax = std::max(vMax, v);
+                }
+                if (zMax < 0.0 || zMin > maxRange)
+                    return false;
+                if (behind) // straddles the camera plane: the projection is unbounded, test everywhere
+                {
+                    rect = PixelRect{0, 0, k.width, k.height};
+                    return true;
+                }
+                rect.u0 = std::max(0, static_cast<int>(std::floor(uMin)) - 1);
+                rect.v0 = std::max(0, static_cast<int>(std::floor(vMin)) - 1);
+                rect.u1 = std::min(k.width, static_cast<int>(std::ceil(uMax)) + 1);
+                rect.v1 = std::min(k.height, static_cast<int>(std::ceil(vMax)) + 1);
+                return rect.u0 < rect.u1 && rect.v0 < rect.v1;
+            }
+
+            std::array<Eigen::Vector3d, 8> corners(const Box &b)
+            {
+                std::array<Eigen::Vector3d, 8> out;
+                const double c = std::cos(b.yaw), s = std::sin(b.yaw);
+                for (int i = 0; i < 8; ++i)
+                {
+                    const Eigen::Vector3d local(((i & 1) ? 0.5 : -0.5) * b.size.x(),
+                                                ((i & 2) ? 0.5 : -0.5) * b.size.y(),
+                                                ((i & 4) ? 0.5 : -0.5) * b.size.z());
+                    out[i] = b.center_world +
+                             Eigen::Vector3d(c * local.x() - s * local.y(), s * local.x() + c * local.y(), local.z());
+                }
+                return out;
+            }
+
+            std::array<Eigen::Vector3d, 8> corners(const Cylinder &cyl)
+            {
+                std::array<Eigen::Vector3d, 8> out;
+                for (int i = 0; i < 8; ++i)
+                    out[i] = Eigen::Vector3d(cyl.center_world.x() + ((i & 1) ? cyl.radius : -cyl.radius),
+                                             cyl.center_world.y() + ((i & 2) ? cyl.radius : -cyl.radius),
+                                             cyl.zMin + ((i & 4) ? cyl.height : 0.0));
+                return out;
+            }
+
+            constexpr int TILE = 16;
+        } // namespace
+
+        DepthImage DepthCamera::render(const World &world, const Eigen::Isometry3d &T_world_optical, double time,
+                                       std::uint32_t seed) const
+        {
+            const CameraIntrinsics &k = params_.intrinsics;
+            DepthImage image;
+            image.width = k.width;
+            image.height = k.height;
+            image.time = time;
+            image.depth.assign(static_cast<std::size_t>(k.width) * k.height, 0.0f);
+            const float invalid = params_.invalidAsZero ? 0.0f : std::numeric_limits<float>::quiet_NaN();
+
+            // People move: place them once for this frame, as cylinders.
+            std::vector<Cylinder> cylinders = world.cylinders;
+            for (const CrossingPerson &p : world.people)
+            {
+                Cylinder c;
+                c.name = p.name;
+                c.center_world = p.position(time);
+                c.radius = p.radius;
+                c.height = p.height;
+                cylinders.push_back(c);
+            }
+
+            // Each primitive's image footprint; rays are cast per tile against the primitives overlapping it only.
+            const Eigen::Isometry3d T_optical_world = T_world_optical.inverse();
+            std::vector<std::pair<PixelRect, std::size_t>> boxRects, cylinderRects;
+            PixelRect rect;
+            for (std::size_t i = 0; i < world.boxes.size(); ++i)
+                if (footprint(corners(world.boxes[i]), T_optical_world, k, params_.maxRange, rect))
+                    boxRects.emplace_back(rect, i);
+            for (std::size_t i = 0; i < cylinders.size(); ++i)
+                if (footprint(corners(cylinders[i]), T_optical_world, k, params_.maxRange, rect))
+                    cylinderRects.emplace_back(rect, i);
+
+            std::mt19937 rng(seed);
+            std::normal_distribution<double> normal(0.0, 1.0);
+            const Eigen::Vector3d origin = T_world_optical.translation();
+            const Eigen::Matrix3d R = T_world_optical.linear();
+            World tile;
+            tile.floor = world.floor;
+            for (int tv = 0; tv < k.height; tv += TILE)
+                for (int tu = 0; tu < k.width; tu += TILE)
+                {
+                    const PixelRect tileRect{tu, tv, std::min(tu + TILE, k.width), std::min(tv + TILE, k.height)};
+                    tile.boxes.clear();
+                    tile.cylinders.clear();
+                    for (const auto &[r, i] : boxRects)
+                        if (r.overlaps(tileRect))
+                            tile.boxes.push_back(world.boxes[i]);
+                    for (const auto &[r, i] : cylinderRects)
+                        if (r.overlaps(tileRect))
+                            tile.cylinders.push_back(cylinders[i]);
+                    for (int v = tileRect.v0; v < tileRect.v1; ++v)
+                        for (int u = tileRect.u0; u < tileRect.u1; ++u)
+                        {
+                            // The ray has z = 1 in the optical frame, so its parameter at the hit is the depth.
+                            const Eigen::Vector3d d_world = R * ray_optical(u, v);
+                            const double depthHit = tile.raycastDistance(origin, d_world, 0.0, params_.maxRange);
+                            float value = invalid;
+                            if (depthHit >= params_.minRange && depthHit <= params_.maxRange)
+                            {
+                                double depth = depthHit;
+                                if (params_.noiseCoefficient > 0.0)
+                                    depth += params_.noiseCoefficient * depth * depth * normal(rng);
+                                value = static_cast<float>(depth);
+                            }
+                            image.depth[static_cast<std::size_t>(v) * k.width + u] = value;
+                        }
+                }
+            return image;
+        }
+    } // namespace sim
+} // namespace arcnav

@@ -1,0 +1,137 @@
+// Helpers shared by the stack suites: simulator messages as EKF messages, runs, errors.
+#ifndef ARCNAV_TESTS_STACK_SUPPORT_H
+#define ARCNAV_TESTS_STACK_SUPPORT_H
+
+#include "arcnav/ekf/OfflineFusion.h"
+#include "arcnav/sim/DiffDriveSimulator.h"
+#include "arcnav/sim/DriveScript.h"
+
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace stacktest
+{
+    inline std::string tmpPath(const std::string &name)
+    {
+        return std::string(ARCNAV_STACK_TEST_TMP) + "/" + name;
+    }
+
+    inline void writeFile(const std::string &path, const std::string &text)
+    {
+        std::ofstream out(path);
+        out << text;
+    }
+
+    inline arcnav::ekf::OdometryTwist toEkf(const arcnav::sim::OdometryMessage &m)
+    {
+        arcnav::ekf::OdometryTwist o;
+        o.t = m.t;
+        o.v_base = m.v_base;
+        o.w_base = m.w_base;
+        o.variance = m.variance;
+        return o;
+    }
+
+    inline arcnav::ekf::ImuSample toEkf(const arcnav::sim::ImuMessage &m)
+    {
+        arcnav::ekf::ImuSample s;
+        s.t = m.t;
+        s.q_world_imu = m.q_world_imu;
+        s.w_imu = m.w_imu;
+        s.a_imu = m.a_imu;
+        s.varOrientation = m.varOrientation;
+        s.varAngularVelocity = m.varAngularVelocity;
+        s.varLinearAcceleration = m.varLinearAcceleration;
+        return s;
+    }
+
+    /** A recorded simulated drive. */
+    struct Drive
+    {
+        std::vector<arcnav::ekf::OdometryTwist> odometry;
+        std::vector<arcnav::ekf::ImuSample> imu;
+        std::vector<arcnav::sim::StampedPose> groundTruth;
+    };
+
+    /** Two laps of a rounded rectangle in the free strip of the lab (x in [1.5, 7], y in [1, 2.5]). */
+    inline Drive driveLabLoop(const arcnav::sim::OdometryParams &odometry, std::uint32_t seed = 7, int laps = 2)
+    {
+        arcnav::sim::DiffDriveParams robot;
+        arcnav::sim::ImuParams imu;
+        arcnav::sim::Pose2 start{2.0, 1.2, 0.0};
+        arcnav::sim::DiffDriveSimulator sim(robot, odometry, imu, start, seed);
+        arcnav::sim::run(sim, arcnav::sim::roundedRectangle(4.6, 0.5, 0.4, 0.5, laps));
+        Drive d;
+        for (const auto &m : sim.takeOdometry())
+            d.odometry.push_back(toEkf(m));
+        for (const auto &m : sim.takeImu())
+            d.imu.push_back(toEkf(m));
+        d.groundTruth = sim.groundTruth();
+        return d;
+    }
+
+    /** Planar dead reckoning of odometry twists (what odometry alone would report). */
+    inline std::vector<arcnav::ekf::TumPose> deadReckoning(const std::vector<arcnav::ekf::OdometryTwist> &odometry,
+                                                           double x0, double y0, double yaw0)
+    {
+        std::vector<arcnav::ekf::TumPose> out;
+        double x = x0, y = y0, yaw = yaw0, t = 0.0;
+        for (const auto &m : odometry)
+        {
+            const double dt = m.t - t;
+            t = m.t;
+            yaw += 0.5 * m.w_base.z() * dt;
+            x += m.v_base.x() * dt * std::cos(yaw);
+            y += m.v_base.x() * dt * std::sin(yaw);
+            yaw += 0.5 * m.w_base.z() * dt;
+            arcnav::ekf::TumPose p;
+            p.t = m.t;
+            p.p_world_base = Eigen::Vector3d(x, y, 0.0);
+            p.q_world_base = arcnav::ekf::quaternionFromRollPitchYaw(0, 0, yaw);
+            out.push_back(p);
+        }
+        return out;
+    }
+
+    /** Position RMSE [m] of an estimate against ground truth, matching each estimate to the nearest truth time. */
+    inline double positionRmse(const std::vector<arcnav::ekf::TumPose> &estimate,
+                               const std::vector<arcnav::sim::StampedPose> &truth)
+    {
+        double sum = 0.0;
+        std::size_t n = 0, j = 0;
+        for (const auto &e : estimate)
+        {
+            while (j + 1 < truth.size() && std::abs(truth[j + 1].t - e.t) <= std::abs(truth[j].t - e.t))
+                ++j;
+            if (std::abs(truth[j].t - e.t) > 0.01)
+                continue;
+            sum += (e.p_world_base - truth[j].p_world_base).squaredNorm();
+            ++n;
+        }
+        return n ? std::sqrt(sum / n) : INFINITY;
+    }
+
+    /** The usual config: planar robot, odometry vx, vyaw and the IMU's yaw rate (and roll/pitch ignored). */
+    inline const char *planarConfigYaml()
+    {
+        return R"(frequency: 50
+two_d_mode: true
+smooth_lagged_data: true
+history_length: 2.0
+odom0_config: [false, false, false,  false, false, false,
+               true,  true,  false,  false, false, true,
+               false, false, false]
+odom0_twist_rejection_threshold: 5.0
+imu0_config: [false, false, false,  false, false, false,
+              false, false, false,  false, false, true,
+              true,  true,  false]
+imu0_remove_gravitational_acceleration: true
+imu0_twist_rejection_threshold: 5.0
+initial_state: [2.0, 1.2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+)";
+    }
+} // namespace stacktest
+
+#endif

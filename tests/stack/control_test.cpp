@@ -1,0 +1,363 @@
+// Regulated pure pursuit driving the simulator's differential-drive robot.
+#include "arcnav/control/BlockageMonitor.h"
+#include "arcnav/control/LocalObstacleGrid.h"
+#include "arcnav/control/RegulatedPurePursuit.h"
+#include "arcnav/sim/DepthCamera.h"
+#include "arcnav/sim/DiffDriveSimulator.h"
+#include "arcnav/sim/World.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+using namespace arcnav;
+
+namespace
+{
+    /** East 3 m, a quarter circle of \a radius to the left, north 3 m; sampled every 5 cm. */
+    control::Path cornerPath(double radius = 0.5)
+    {
+        control::Path path;
+        for (double x = 0.0; x < 3.0; x += 0.05)
+            path.push_back({x, 0.0, 0.0});
+        for (double a = 0.0; a < M_PI / 2; a += 0.05 / radius)
+            path.push_back({3.0 + radius * std::sin(a), radius - radius * std::cos(a), a});
+        for (double y = radius; y <= 3.0 + radius + 1e-9; y += 0.05)
+            path.push_back({3.0 + radius, y, M_PI / 2});
+        return path;
+    }
+
+    struct Sample
+    {
+        double t, x, y, v;
+        control::FollowStatus status;
+        double remaining;
+    };
+
+    struct DriveLog
+    {
+        std::vector<Sample> samples;
+        control::FollowStatus final = control::FollowStatus::NoPath;
+        double minClearance = INFINITY;
+        int blockedSteps = 0;
+    };
+
+    /** Runs the follower at 20 Hz on the simulated robot in \a world until the goal or \a timeout. */
+    DriveLog drive(const sim::World &world, const control::Path &path, control::RegulatedPurePursuitParams params,
+                   double timeout, bool useClearance = true)
+    {
+        sim::OdometryParams odometry;
+        sim::DiffDriveSimulator robot(sim::DiffDriveParams(), odometry, sim::ImuParams(),
+                                      sim::Pose2{path.front().x, path.front().y, path.front().yaw}, 3);
+        control::ClearanceFunction clearance;
+        if (useClearance)
+            clearance = [&world, &robot](double x, double y) { return world.clearance(x, y, 0.0, 1.0, robot.time()); };
+        control::RegulatedPurePursuit follower(params, clearance);
+        follower.setPath(path);
+        DriveLog run;
+        const double dt = 0.05;
+        while (robot.time() < timeout)
+        {
+            const sim::Pose2 pose = robot.pose();
+            const sim::VelocityCommand velocity = robot.velocity();
+            const control::FollowResult r =
+                follower.computeVelocity({pose.x, pose.y, pose.yaw}, {velocity.v, velocity.w}, dt);
+            run.samples.push_back({robot.time(), pose.x, pose.y, velocity.v, r.status, r.remaining});
+            run.minClearance = std::min(run.minClearance, world.clearance(pose.x, pose.y, 0.0, 1.0, robot.time()));
+            run.final = r.status;
+            run.blockedSteps += r.status == control::FollowStatus::Blocked ? 1 : 0;
+            if (r.status == control::FollowStatus::GoalReached)
+                break;
+            robot.advance(dt, {r.command.v, r.command.w});
+        }
+        return run;
+    }
+
+    double crossTrackError(const control::Path &path, double x, double y)
+    {
+        return (control::closestPoint(path, Eigen::Vector2d(x, y), 0, path.size()).p_world - Eigen::Vector2d(x, y))
+            .norm();
+    }
+
+    sim::World emptyWorld()
+    {
+        sim::World w;
+        w.name = "empty";
+        return w;
+    }
+} // namespace
+
+TEST(RegulatedPurePursuit, ReachesTheGoalInAnEmptyWorldAndStaysOnThePath)
+{
+    const control::Path path = cornerPath();
+    const DriveLog run = drive(emptyWorld(), path, control::RegulatedPurePursuitParams(), 60.0);
+    ASSERT_EQ(run.final, control::FollowStatus::GoalReached);
+    const Sample &last = run.samples.back();
+    EXPECT_NEAR(last.x, path.back().x, 0.1);
+    EXPECT_NEAR(last.y, path.back().y, 0.1);
+    EXPECT_LT(last.t, 25.0); // ~7.3 m at <= 0.5 m/s
+    double worst = 0.0;
+    for (const Sample &s : run.samples)
+        worst = std::max(worst, crossTrackError(path, s.x, s.y));
+    EXPECT_LT(worst, 0.15);
+}
+
+TEST(RegulatedPurePursuit, SlowsDownInTheCurveAndOnApproach)
+{
+    // The pursuit arc to a carrot 0.3-0.9 m ahead is wider than the path's corner, so a tight corner is needed
+    // for the arc's radius to drop below regulated_linear_scaling_min_radius (0.9 m) by much.
+    auto speeds = [](double radius)
+    {
+        const control::Path path = cornerPath(radius);
+        const DriveLog run = drive(emptyWorld(), path, control::RegulatedPurePursuitParams(), 60.0);
+        EXPECT_EQ(run.final, control::FollowStatus::GoalReached);
+        double straight = 0.0, corner = INFINITY, approach = 0.0;
+        for (const Sample &s : run.samples)
+        {
+            if (s.x > 1.0 && s.x < 2.0 && std::abs(s.y) < 0.1)
+                straight = std::max(straight, s.v);
+            if (s.x > 2.5 && s.y < radius + 0.3) // around the corner
+                corner = std::min(corner, s.v);
+            if (s.remaining < 0.15 && s.status == control::FollowStatus::Following)
+                approach = std::max(approach, s.v);
+        }
+        return std::array<double, 3>{straight, corner, approach};
+    };
+    const auto wide = speeds(0.5), tight = speeds(0.2);
+    EXPECT_NEAR(wide[0], 0.5, 0.02);
+    EXPECT_LT(wide[1], 0.45);
+    EXPECT_LT(tight[1], 0.4);
+    EXPECT_LT(tight[1], wide[1] - 0.03);
+    EXPECT_GE(tight[1], 0.25 - 0.02); // regulated_linear_scaling_min_speed is the floor
+    EXPECT_LT(wide[2], 0.2);
+}
+
+TEST(RegulatedPurePursuit, SlowsNearObstaclesThroughTheClearanceCallback)
+{
+    control::Path path;
+    for (double x = 0.0; x <= 6.0 + 1e-9; x += 0.05)
+        path.push_back({x, 0.0, 0.0});
+    sim::World world = emptyWorld();
+    sim::Box crate;
+    crate.name = "crate";
+    crate.center_world = Eigen::Vector3d(3.0, 0.65, 0.5); // its edge is 0.4 m from the path
+    crate.size = Eigen::Vector3d(1.0, 0.5, 1.0);
+    world.boxes.push_back(crate);
+
+    auto speedBesideCrate = [&](bool useClearance)
+    {
+        const DriveLog run = drive(world, path, control::RegulatedPurePursuitParams(), 60.0, useClearance);
+        EXPECT_EQ(run.final, control::FollowStatus::GoalReached);
+        EXPECT_GT(run.minClearance, 0.3); // never touched it
+        double v = 0.0;
+        for (const Sample &s : run.samples)
+            if (s.x > 2.8 && s.x < 3.2)
+                v = std::max(v, s.v);
+        return v;
+    };
+    const double blind = speedBesideCrate(false);
+    const double regulated = speedBesideCrate(true);
+    EXPECT_NEAR(blind, 0.5, 0.02);
+    EXPECT_LT(regulated, 0.5 * 0.4 / 0.6 + 0.02); // cost_scaling_gain * clearance / cost_scaling_dist
+}
+
+TEST(RegulatedPurePursuit, StopsForAPersonStandingInTheWayAndGoesOnWhenTheyLeave)
+{
+    control::Path path;
+    for (double x = 0.0; x <= 6.0 + 1e-9; x += 0.05)
+        path.push_back({x, 0.0, 0.0});
+    sim::World world = emptyWorld();
+    sim::CrossingPerson person;
+    person.start_world = Eigen::Vector2d(3.0, -2.0);
+    person.end_world = Eigen::Vector2d(3.0, 2.0);
+    person.speed = 1.0;
+    person.pingPong = false;
+    person.stopAtFraction = 0.5; // stands on the path at (3, 0) from t = 2 s ...
+    person.stopDuration = 8.0;   // ... until t = 10 s, then walks off
+    world.people.push_back(person);
+
+    const DriveLog run = drive(world, path, control::RegulatedPurePursuitParams(), 60.0);
+    ASSERT_EQ(run.final, control::FollowStatus::GoalReached);
+    EXPECT_GT(run.blockedSteps, 40);  // waited several seconds
+    EXPECT_GT(run.minClearance, 0.3); // never touched the person
+    // While blocked the robot comes to rest short of the person, and only moves on after they leave.
+    bool stoppedBeforePerson = false;
+    for (const Sample &s : run.samples)
+    {
+        if (s.t > 6.0 && s.t < 9.5)
+        {
+            EXPECT_LT(s.x, 3.0 - 0.25 - 0.3);
+            EXPECT_EQ(s.status, control::FollowStatus::Blocked) << "t=" << s.t;
+            stoppedBeforePerson = stoppedBeforePerson || std::abs(s.v) < 1e-6;
+        }
+    }
+    EXPECT_TRUE(stoppedBeforePerson);
+    EXPECT_GT(run.samples.back().t, 10.0);
+}
+
+TEST(RegulatedPurePursuit, RotatesInPlaceWhenThePathIsBehind)
+{
+    control::Path path;
+    for (double x = 0.0; x >= -3.0 - 1e-9; x -= 0.05)
+        path.push_back({x, 0.0, M_PI});
+    path.front().yaw = 0.0; // the robot starts facing +x, away from the path
+    const DriveLog run = drive(emptyWorld(), path, control::RegulatedPurePursuitParams(), 60.0);
+    ASSERT_EQ(run.final, control::FollowStatus::GoalReached);
+    ASSERT_GT(run.samples.size(), 3u);
+    EXPECT_EQ(run.samples[1].status, control::FollowStatus::RotatingToHeading);
+    EXPECT_NEAR(run.samples.back().x, -3.0, 0.1);
+}
+
+TEST(RegulatedPurePursuit, ParamsFromYamlWithNav2NamesAndErrors)
+{
+    const auto p = control::parseRegulatedPurePursuitParams(
+        "FollowPath:\n  plugin: nav2_regulated_pure_pursuit_controller::RegulatedPurePursuitController\n"
+        "  desired_linear_vel: 0.8\n  use_rotate_to_heading: false\n",
+        "nav2.yaml");
+    EXPECT_DOUBLE_EQ(p.desired_linear_vel, 0.8);
+    EXPECT_FALSE(p.use_rotate_to_heading);
+    EXPECT_DOUBLE_EQ(p.lookahead_time, 1.5); // default kept
+    try
+    {
+        control::parseRegulatedPurePursuitParams("desired_linear_vell: 0.8\n", "nav2.yaml");
+        FAIL() << "no error";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("nav2.yaml: field 'desired_linear_vell'"), std::string::npos);
+    }
+    EXPECT_THROW(control::parseRegulatedPurePursuitParams("max_angular_vel: fast\n"), std::invalid_argument);
+}
+
+namespace
+{
+    struct DepthDrive
+    {
+        DriveLog run;
+        control::BlockageMonitor monitor{3.0};
+        std::vector<control::NavigationAction> actions;
+        double closestToPerson = INFINITY; // ground truth, from the robot's body edge
+    };
+
+    /** Follows \a path seeing obstacles only through the robot's depth camera (a live grid per frame, 20 Hz). */
+    void driveOnDepth(const sim::World &world, const control::Path &path, double timeout, DepthDrive &out)
+    {
+        sim::DiffDriveSimulator robot(sim::DiffDriveParams(), sim::OdometryParams(), sim::ImuParams(),
+                                      sim::Pose2{path.front().x, path.front().y, path.front().yaw}, 3);
+        sim::DepthCameraParams cameraParams;
+        cameraParams.intrinsics = sim::CameraIntrinsics::d455Downscaled();
+        const sim::DepthCamera camera(cameraParams);
+        const Eigen::Isometry3d T_base_optical = sim::cameraMount(0.2, 0.0, 0.25);
+        control::LocalObstacleGrid grid;
+        control::RegulatedPurePursuit follower(control::RegulatedPurePursuitParams(), grid.clearanceFunction());
+        follower.setPath(path);
+        const double dt = 0.05;
+        while (robot.time() < timeout)
+        {
+            const sim::DepthImage image = camera.render(world, robot.T_world_base() * T_base_optical, robot.time());
+            const auto &k = cameraParams.intrinsics;
+            grid.clear();
+            grid.addDepthImage(image.depth.data(), image.width, image.height, k.fx, k.fy, k.cx, k.cy,
+                               robot.T_world_base() * T_base_optical);
+            const sim::Pose2 pose = robot.pose();
+            const sim::VelocityCommand velocity = robot.velocity();
+            const control::FollowResult r =
+                follower.computeVelocity({pose.x, pose.y, pose.yaw}, {velocity.v, velocity.w}, dt);
+            out.run.samples.push_back({robot.time(), pose.x, pose.y, velocity.v, r.status, r.remaining});
+            out.run.final = r.status;
+            out.closestToPerson =
+                std::min(out.closestToPerson, world.clearance(pose.x, pose.y, 0.0, 1.0, robot.time()) - 0.3);
+            const control::NavigationAction action = out.monitor.update(robot.time(), r.status);
+            out.actions.push_back(action);
+            if (action == control::NavigationAction::Done)
+                break;
+            if (action == control::NavigationAction::Replan)
+                out.monitor.resetAfterReplan(); // no planner here: the caller would plan again now
+            robot.advance(dt, {r.command.v, r.command.w});
+        }
+    }
+
+    sim::World personStandingOnThePath(double stopDuration)
+    {
+        sim::World world;
+        world.name = "person";
+        sim::CrossingPerson person;
+        person.start_world = Eigen::Vector2d(3.0, -2.0);
+        person.end_world = Eigen::Vector2d(3.0, 2.0);
+        person.pingPong = false;
+        person.stopAtFraction = 0.5; // on the path at (3, 0) from t = 2 s
+        person.stopDuration = stopDuration;
+        world.people.push_back(person);
+        return world;
+    }
+
+    control::Path straightPath()
+    {
+        control::Path path;
+        for (double x = 0.0; x <= 6.0 + 1e-9; x += 0.05)
+            path.push_back({x, 0.0, 0.0});
+        return path;
+    }
+} // namespace
+
+TEST(LocalObstacleGrid, ClearanceFromADepthFrameMatchesTheGeometry)
+{
+    sim::World world; // with the floor: floor returns must not count as obstacles
+    sim::Box box;
+    box.center_world = Eigen::Vector3d(2.5, 0.0, 0.5); // near face at x = 2
+    box.size = Eigen::Vector3d(1.0, 2.0, 1.0);
+    world.boxes.push_back(box);
+    sim::DepthCameraParams params;
+    params.intrinsics = sim::CameraIntrinsics::d455Downscaled();
+    const sim::DepthCamera camera(params);
+    const Eigen::Isometry3d T_world_optical = sim::cameraMount(0.2, 0.0, 0.25);
+    const sim::DepthImage image = camera.render(world, T_world_optical);
+    const auto &k = params.intrinsics;
+
+    control::LocalObstacleGrid grid;
+    grid.addDepthImage(image.depth.data(), image.width, image.height, k.fx, k.fy, k.cx, k.cy, T_world_optical);
+    EXPECT_GT(grid.size(), 10u);
+    EXPECT_NEAR(grid.clearance(0.0, 0.0), 2.0, 0.06);
+    EXPECT_NEAR(grid.clearance(1.7, 0.0), 0.3, 0.06);
+    EXPECT_NEAR(grid.clearance(1.7, 0.5), 0.3, 0.06);
+    EXPECT_NEAR(grid.clearance(-5.0, 0.0), 2.0, 1e-12); // nothing within the search radius
+
+    sim::World floorOnly;
+    control::LocalObstacleGrid empty;
+    const sim::DepthImage floorImage = camera.render(floorOnly, T_world_optical);
+    empty.addDepthImage(floorImage.depth.data(), floorImage.width, floorImage.height, k.fx, k.fy, k.cx, k.cy,
+                        T_world_optical);
+    EXPECT_EQ(empty.size(), 0u);
+}
+
+TEST(RegulatedPurePursuit, SeesAPersonInTheLiveDepthFramesWaitsAndGoesOnWhenTheyLeave)
+{
+    DepthDrive d;
+    driveOnDepth(personStandingOnThePath(4.0), straightPath(), 40.0, d); // stands from t = 2 s to t = 6 s
+    ASSERT_EQ(d.run.final, control::FollowStatus::GoalReached);
+    EXPECT_EQ(d.monitor.waits(), 1);
+    EXPECT_EQ(d.monitor.replans(), 0); // cleared before the 3 s timeout
+    EXPECT_GT(d.closestToPerson, 0.0); // never touched
+    ASSERT_EQ(d.monitor.log().size(), 2u);
+    EXPECT_NE(d.monitor.log()[0].find("blocked ahead, waiting"), std::string::npos);
+    EXPECT_NE(d.monitor.log()[1].find("path clear again"), std::string::npos);
+}
+
+TEST(RegulatedPurePursuit, PersonWhoStaysInTheWayMakesTheMonitorAskForAReplanAfterTheTimeout)
+{
+    DepthDrive d;
+    driveOnDepth(personStandingOnThePath(INFINITY), straightPath(), 12.0, d);
+    EXPECT_EQ(d.run.final, control::FollowStatus::Blocked);
+    EXPECT_GT(d.closestToPerson, 0.0);
+    // Each wait ends in a replan after 3 s, after which (no planner here) the next wait starts; the last is running.
+    EXPECT_GE(d.monitor.replans(), 2);
+    EXPECT_EQ(d.monitor.waits(), d.monitor.replans() + 1);
+    const auto firstReplan = std::find(d.actions.begin(), d.actions.end(), control::NavigationAction::Replan);
+    ASSERT_NE(firstReplan, d.actions.end());
+    const std::size_t i = static_cast<std::size_t>(firstReplan - d.actions.begin());
+    const auto firstWait = std::find(d.actions.begin(), d.actions.end(), control::NavigationAction::Wait);
+    const std::size_t w = static_cast<std::size_t>(firstWait - d.actions.begin());
+    EXPECT_NEAR(d.run.samples[i].t - d.run.samples[w].t, 3.0, 0.051);
+}

@@ -1,0 +1,217 @@
+#include "StackTestSupport.h"
+
+#include "arcnav/sim/DepthCamera.h"
+#include "arcnav/sim/World.h"
+
+#include <gtest/gtest.h>
+
+using namespace arcnav::sim;
+
+namespace
+{
+    World oneBox(double distance)
+    {
+        World w;
+        w.floor = false;
+        Box b;
+        b.name = "target";
+        b.center_world = Eigen::Vector3d(distance + 0.5, 0.0, 0.5); // near face at x = distance
+        b.size = Eigen::Vector3d(1.0, 2.0, 1.0);
+        w.boxes.push_back(b);
+        return w;
+    }
+
+    std::string worldErrorOf(const std::string &yaml)
+    {
+        try
+        {
+            parseWorld(yaml, "room.yaml");
+        }
+        catch (const WorldError &e)
+        {
+            return e.what();
+        }
+        ADD_FAILURE() << "no WorldError for:\n" << yaml;
+        return "";
+    }
+} // namespace
+
+TEST(DepthCamera, SeesABoxAtTheDistanceGeometrySays)
+{
+    const World world = oneBox(2.0);
+    DepthCameraParams params;
+    params.intrinsics = CameraIntrinsics::d455Downscaled();
+    const DepthCamera camera(params);
+    // Robot at the origin, camera 0.25 m up looking along +x.
+    const Eigen::Isometry3d T_world_optical = cameraMount(0.0, 0.0, 0.25);
+    const DepthImage image = camera.render(world, T_world_optical);
+    ASSERT_EQ(image.width, 212);
+    ASSERT_EQ(image.height, 120);
+
+    // Depth is along the optical axis, so every pixel on the flat face reads 2.0 m.
+    EXPECT_NEAR(image.at(106, 60), 2.0, 1e-5);
+    EXPECT_NEAR(image.at(60, 70), 2.0, 1e-5);
+    // The face spans y in [-1, 1]: its edge is at u = cx + fx * 1 / 2 = 106 + 53.
+    EXPECT_NEAR(image.at(158, 60), 2.0, 1e-5);
+    EXPECT_TRUE(std::isnan(image.at(160, 60))); // past the edge: nothing (no floor, no walls)
+    // The box top is at z = 1: 0.75 m above the camera, i.e. 0.375 rad-ish up; rows above it see nothing.
+    const int vTop = static_cast<int>(60 - 106.25 * 0.75 / 2.0);
+    EXPECT_NEAR(image.at(106, vTop + 2), 2.0, 1e-5);
+    EXPECT_TRUE(std::isnan(image.at(106, vTop - 2)));
+}
+
+TEST(DepthCamera, SeesTheFloorAndHonoursRangeLimitsAndIntrinsics)
+{
+    World world; // floor only
+    DepthCameraParams params;
+    params.maxRange = 4.0;
+    params.invalidAsZero = true;
+    const DepthCamera camera(params);
+    const DepthImage image = camera.render(world, cameraMount(0.0, 0.0, 0.25));
+    ASSERT_EQ(image.width, 848);
+    ASSERT_EQ(image.height, 480);
+    // Bottom row: the ray drops (v + 0.5 - cy) / fy per metre of depth, so it meets z = 0 at h * fy / (v + 0.5 - cy).
+    const double expected = 0.25 * 425.0 / (479.5 - 240.0);
+    EXPECT_NEAR(image.at(424, 479), expected, 1e-4);
+    // Above the horizon: no return, written as 0.
+    EXPECT_EQ(image.at(424, 100), 0.0f);
+    // Near the horizon the floor is beyond max range.
+    EXPECT_EQ(image.at(424, 245), 0.0f);
+}
+
+TEST(DepthCamera, PitchedCameraLooksDown)
+{
+    World world;
+    const DepthCamera camera(DepthCameraParams{CameraIntrinsics::d455Downscaled(), 0.1, 10.0, 0.0, false});
+    const double pitch = 0.3;
+    const DepthImage image = camera.render(world, cameraMount(0.0, 0.0, 0.5, pitch));
+    // The optical axis meets the floor at range 0.5 / sin(pitch).
+    EXPECT_NEAR(image.at(106, 60), 0.5 / std::sin(pitch), 0.04);
+}
+
+TEST(World, RaycastHitsRotatedBoxAndCylinderFromOutsideOnly)
+{
+    World w;
+    w.floor = false;
+    Box b;
+    b.name = "rotated";
+    b.center_world = Eigen::Vector3d(5, 0, 0);
+    b.size = Eigen::Vector3d(1, 1, 1);
+    b.yaw = M_PI / 4;
+    w.boxes.push_back(b);
+    Cylinder c;
+    c.name = "post";
+    c.center_world = Eigen::Vector2d(0, 3);
+    c.radius = 0.5;
+    c.height = 2.0;
+    w.cylinders.push_back(c);
+
+    RayHit h = w.raycast(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), 0.0, 100.0);
+    EXPECT_EQ(h.object, "rotated");
+    EXPECT_NEAR(h.t, 5.0 - std::sqrt(0.5), 1e-9); // a corner points at us
+    h = w.raycast(Eigen::Vector3d(0, 0, 1.0), Eigen::Vector3d(0, 1, 0), 0.0, 100.0);
+    EXPECT_EQ(h.object, "post");
+    EXPECT_NEAR(h.t, 2.5, 1e-9);
+    EXPECT_FALSE(w.raycast(Eigen::Vector3d(0, 0, 2.5), Eigen::Vector3d(0, 1, 0), 0.0, 100.0).hit()); // above it
+    EXPECT_FALSE(w.raycast(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(-1, 0, 0), 0.0, 100.0).hit());
+}
+
+TEST(World, LabTablesAreAboveSensorHeightAndBelowRobotTop)
+{
+    const World lab = builtinWorld("lab");
+    EXPECT_EQ(lab.name, "lab");
+    ASSERT_EQ(lab.people.size(), 1u);
+    int tables = 0;
+    for (const Box &b : lab.boxes)
+        if (b.name.find(".top") != std::string::npos)
+        {
+            ++tables;
+            const double top = b.center_world.z() + 0.5 * b.size.z();
+            EXPECT_NEAR(top, LabDimensions::TABLE_HEIGHT, 1e-9);
+            EXPECT_GT(top, LabDimensions::SENSOR_HEIGHT);
+            EXPECT_LT(top, LabDimensions::ROBOT_HEIGHT);
+        }
+    EXPECT_EQ(tables, 3);
+
+    // Under table_c's top at sensor height only the legs are in the way, but the robot's body hits the top.
+    const double x = 5.0, y = 4.0;
+    EXPECT_GT(lab.clearance(x, y, LabDimensions::SENSOR_HEIGHT, LabDimensions::SENSOR_HEIGHT), 0.3);
+    EXPECT_EQ(lab.clearance(x, y, 0.0, LabDimensions::ROBOT_HEIGHT), 0.0);
+    EXPECT_TRUE(lab.collides(x, y, 0.3, 0.0, LabDimensions::ROBOT_HEIGHT));
+
+    // Walls bound the room.
+    const auto [lo, hi] = lab.bounds();
+    EXPECT_NEAR(lo.x(), -0.1, 1e-9);
+    EXPECT_NEAR(hi.y(), 8.1, 1e-9);
+    EXPECT_NEAR(lab.clearance(0.5, 4.5, 0.0, 2.0), 0.5, 1e-9); // west wall (the bench ends at y = 3.6)
+
+    const World corridor = builtinWorld("corridor");
+    EXPECT_EQ(corridor.name, "corridor");
+    EXPECT_NEAR(corridor.clearance(3.0, 1.0, 0.0, 1.0), 1.0, 1e-9);
+}
+
+TEST(World, YamlWorldLoadsAndBadFieldsAreNamed)
+{
+    const std::string path = stacktest::tmpPath("two_things.yaml");
+    stacktest::writeFile(path, "name: two\nfloor: false\nobjects:\n"
+                               "  - {type: box, center: [1, 2, 0.5], size: [1, 1, 1], yaw: 0.1}\n"
+                               "  - {type: cylinder, name: can, center: [3, 3], radius: 0.2, height: 0.4}\n");
+    const World w = loadWorld(path);
+    EXPECT_EQ(w.name, "two");
+    EXPECT_FALSE(w.floor);
+    ASSERT_EQ(w.boxes.size(), 1u);
+    ASSERT_EQ(w.cylinders.size(), 1u);
+    EXPECT_EQ(w.cylinders[0].name, "can");
+
+    std::string m = worldErrorOf("objects:\n  - {type: box, center: [1, 2], size: [1, 1, 1]}\n");
+    EXPECT_NE(m.find("room.yaml: field 'objects[0].center': expected a list of 3 numbers"), std::string::npos) << m;
+    m = worldErrorOf("objects:\n  - {type: cylinder, center: [1, 2], radius: -1, height: 1}\n");
+    EXPECT_NE(m.find("objects[0].radius"), std::string::npos) << m;
+    EXPECT_NE(m.find("> 0"), std::string::npos) << m;
+    m = worldErrorOf("objects:\n  - {type: sphere, center: [1, 2, 3]}\n");
+    EXPECT_NE(m.find("objects[0].type"), std::string::npos) << m;
+    m = worldErrorOf("objects:\n  - {type: box, center: [1, 2, 3], size: [1, 1, 1], colour: red}\n");
+    EXPECT_NE(m.find("objects[0].colour"), std::string::npos) << m;
+    m = worldErrorOf("people:\n  - {start: [0, 0], end: [1, 0], stop_at: 2}\n");
+    EXPECT_NE(m.find("people[0].stop_at"), std::string::npos) << m;
+    m = worldErrorOf("flor: true\n");
+    EXPECT_NE(m.find("'flor'"), std::string::npos) << m;
+    EXPECT_THROW(builtinWorld("garden"), WorldError);
+    EXPECT_THROW(loadWorld("/nonexistent/world.yaml"), WorldError);
+}
+
+TEST(DepthCamera, TiledRenderingEqualsOneRayPerPixelAgainstEverything)
+{
+    const World lab = builtinWorld("lab");
+    DepthCameraParams params;
+    params.intrinsics = CameraIntrinsics::d455Downscaled();
+    const DepthCamera camera(params);
+    const Eigen::Isometry3d T_base_optical = cameraMount(0.2, 0.0, LabDimensions::SENSOR_HEIGHT, 0.1);
+    // Poses looking at tables, chairs, the crossing person, a wall up close and out of a corner.
+    const double poses[][4] = {{2.0, 1.2, 0.0, 0.0},  {5.0, 1.5, 1.57, 3.0}, {6.0, 2.0, 1.2, 8.0},
+                               {9.5, 7.5, -2.4, 0.0}, {0.5, 0.5, 0.8, 12.0}, {4.0, 2.2, 3.0, 5.0}};
+    int valid = 0;
+    for (const auto &p : poses)
+    {
+        Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
+        T_world_base.translate(Eigen::Vector3d(p[0], p[1], 0.0))
+            .rotate(Eigen::AngleAxisd(p[2], Eigen::Vector3d::UnitZ()));
+        const Eigen::Isometry3d T_world_optical = T_world_base * T_base_optical;
+        const DepthImage image = camera.render(lab, T_world_optical, p[3]);
+        for (int v = 0; v < image.height; ++v)
+            for (int u = 0; u < image.width; ++u)
+            {
+                const Eigen::Vector3d d = T_world_optical.linear() * camera.ray_optical(u, v);
+                const double t = lab.raycastDistance(T_world_optical.translation(), d, 0.0, params.maxRange, p[3]);
+                const bool hit = t >= params.minRange && t <= params.maxRange;
+                ASSERT_EQ(hit, !std::isnan(image.at(u, v)))
+                    << "pose " << p[0] << "," << p[1] << " pixel " << u << "," << v;
+                if (hit)
+                {
+                    ASSERT_EQ(static_cast<float>(t), image.at(u, v));
+                    ++valid;
+                }
+            }
+    }
+    EXPECT_GT(valid, 6 * 212 * 120 / 2);
+}

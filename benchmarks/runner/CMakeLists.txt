@@ -1,6 +1,8 @@
 # arcnav_benchmark: the benchmark runner (ompl::tools::Benchmark on YAML problem sets). See doc/benchmarks.md.
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(fcl REQUIRED)     # Debian libfcl-dev (0.7): mesh-vs-mesh collision of the .cfg problems
+find_package(assimp REQUIRED)  # Debian libassimp-dev: the .cfg problems' meshes
 
 # The abstract problems are a sibling component; add them here when no one else has (e.g. when only this
 # component is selected by ARCNAV_COMPONENTS).
@@ -10,12 +12,14 @@ endif()
 
 add_library(arcnav_benchmark_core STATIC
     src/Config.cpp
+    src/MeshProblem.cpp
+    src/OmplAppConfig.cpp
     src/Planners.cpp
     src/ProblemFactory.cpp
     src/Runner.cpp)
 target_include_directories(arcnav_benchmark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcnav_benchmark_core PUBLIC arcnav_abstract_problems bitstar2::bitstar2 arcnav::ompl
-    PRIVATE yaml-cpp)
+target_link_libraries(arcnav_benchmark_core PUBLIC arcnav_abstract_problems bitstar2::bitstar2 arcnav::ompl fcl
+    PRIVATE yaml-cpp assimp::assimp)
 target_compile_features(arcnav_benchmark_core PUBLIC cxx_std_17)
 target_compile_options(arcnav_benchmark_core PRIVATE -Wall -Wextra)
 

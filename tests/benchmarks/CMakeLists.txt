@@ -17,6 +17,13 @@ target_link_libraries(benchmark_runner_test PRIVATE arcnav_benchmark_core GTest:
 target_compile_options(benchmark_runner_test PRIVATE -Wall -Wextra)
 gtest_discover_tests(benchmark_runner_test TEST_PREFIX "benchmarks." PROPERTIES LABELS benchmarks)
 
+# The OMPL.app-style .cfg problems (meshes and configurations from the source tree).
+add_executable(benchmark_cfg_test CfgTest.cpp)
+target_link_libraries(benchmark_cfg_test PRIVATE arcnav_benchmark_core GTest::gtest_main)
+target_compile_definitions(benchmark_cfg_test PRIVATE ARCNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(benchmark_cfg_test PRIVATE -Wall -Wextra)
+gtest_discover_tests(benchmark_cfg_test TEST_PREFIX "benchmarks." PROPERTIES LABELS benchmarks)
+
 add_test(NAME benchmarks.report_statistics
     COMMAND ${ARCNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_benchstats.py)
 add_test(NAME benchmarks.malformed_configs
@@ -24,6 +31,10 @@ add_test(NAME benchmarks.malformed_configs
 add_test(NAME benchmarks.tiny_sweep
     COMMAND ${ARCNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.py --runner $<TARGET_FILE:arcnav_benchmark>
             --work ${CMAKE_CURRENT_BINARY_DIR}/tiny_sweep)
+add_test(NAME benchmarks.cfg_sweep
+    COMMAND ${ARCNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_cfg_sweep.py --runner $<TARGET_FILE:arcnav_benchmark>
+            --work ${CMAKE_CURRENT_BINARY_DIR}/cfg_sweep)
 set_tests_properties(benchmarks.report_statistics benchmarks.malformed_configs benchmarks.tiny_sweep
-    PROPERTIES LABELS benchmarks)
+    benchmarks.cfg_sweep PROPERTIES LABELS benchmarks)
+set_tests_properties(benchmarks.cfg_sweep PROPERTIES TIMEOUT 300)
 set_tests_properties(benchmarks.tiny_sweep PROPERTIES TIMEOUT 300)

@@ -34,6 +34,64 @@ CASES = {
 }
 
 
+HERE = os.path.dirname(os.path.abspath(__file__))
+MESHES = os.path.normpath(os.path.join(HERE, "..", "..", "benchmarks", "problems", "meshes"))
+
+GOOD_CFG = """[problem]
+name=cli_cfg
+robot=%(m)s/robot_box.stl
+world=%(m)s/wall_window.obj
+start.x=-2
+start.y=-1.5
+start.z=0
+start.theta=0
+start.axis.x=0
+start.axis.y=0
+start.axis.z=1
+goal.x=2
+goal.y=1.5
+goal.z=0
+goal.theta=0
+goal.axis.x=0
+goal.axis.y=0
+goal.axis.z=1
+volume.min.x=-3
+volume.min.y=-3
+volume.min.z=-3
+volume.max.x=3
+volume.max.y=3
+volume.max.z=3
+[benchmark]
+time_limit=0.1
+mem_limit=1000
+run_count=1
+[planner]
+rrtconnect=
+bitstar2=
+""" % {"m": MESHES}
+
+# OMPL.app configurations: file, line, [section] key, what was expected. "unreadable" needs --check (the mesh is
+# read when the problem is built).
+CFG_CASES = {
+    "missing_key.cfg": (GOOD_CFG.replace("start.z=0\n", ""),
+                        ["missing_key.cfg: [problem] start.z: missing key; expected a number"]),
+    "unknown_planner.cfg": (GOOD_CFG.replace("bitstar2=\n", "bitstar2=\nfastplanner=\n"),
+                            ["unknown_planner.cfg:32: [planner] fastplanner: unknown planner 'fastplanner'; "
+                             "expected one of:", "bitstar2"]),
+    "bad_mesh.cfg": (GOOD_CFG.replace("/wall_window.obj", "/no_such_world.obj"),
+                     ["bad_mesh.cfg:4: [problem] world: cannot read '", "no_such_world.obj'; expected the path of "
+                      "a mesh file"]),
+    "unreadable_mesh.cfg": (None, ["unreadable_mesh.cfg:3: [problem] robot: cannot use the robot mesh '",
+                                   "junk.stl': assimp cannot read it", "expected a readable mesh file"]),
+    "bad_parameter.cfg": (GOOD_CFG.replace("rrtconnect=\n", "rrtconnect=\nrrtconnect.rang=1\n"),
+                          ["bad_parameter.cfg:31: [planner] rrtconnect.rang: planner 'RRTConnect' has no parameter "
+                           "'rang'; expected one of:"]),
+    "bad_number.cfg": (GOOD_CFG.replace("time_limit=0.1", "time_limit=soon"),
+                       ["bad_number.cfg:26: [benchmark] time_limit: expected a positive number of seconds, got "
+                        "'soon'"]),
+}
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--runner", required=True)
@@ -46,6 +104,25 @@ def main():
         if r.returncode != 0:
             failures.append("good.yaml: expected success, got %d: %s" % (r.returncode, r.stderr))
         for name, (text, expected) in CASES.items():
+            path = os.path.join(tmp, name)
+            open(path, "w").write(text)
+            r = subprocess.run([args.runner, path, "--check"], capture_output=True, text=True)
+            if r.returncode != 2:
+                failures.append("%s: expected exit status 2, got %d" % (name, r.returncode))
+            for piece in expected:
+                if piece not in r.stderr:
+                    failures.append("%s: message lacks %r; stderr was: %s" % (name, piece, r.stderr.strip()))
+            print("%s -> %s" % (name, r.stderr.strip()))
+        good_cfg = os.path.join(tmp, "good.cfg")
+        open(good_cfg, "w").write(GOOD_CFG)
+        r = subprocess.run([args.runner, good_cfg, "--check"], capture_output=True, text=True)
+        if r.returncode != 0 or "good.cfg: ok (1 problems, 2 planners)" not in r.stdout:
+            failures.append("good.cfg: expected success, got %d: %s %s" % (r.returncode, r.stdout, r.stderr))
+        junk = os.path.join(tmp, "junk.stl")
+        open(junk, "w").write("solid? no, this is not a mesh\n")
+        for name, (text, expected) in CFG_CASES.items():
+            if text is None:
+                text = GOOD_CFG.replace(MESHES + "/robot_box.stl", junk)
             path = os.path.join(tmp, name)
             open(path, "w").write(text)
             r = subprocess.run([args.runner, path, "--check"], capture_output=True, text=True)

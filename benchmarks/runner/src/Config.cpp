@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "arcnav/benchmark/OmplAppConfig.h"
 #include "arcnav/benchmark/Planners.h"
 
 namespace arcnav
@@ -349,11 +350,14 @@ namespace arcnav
         {
             std::ifstream in(path);
             if (!in)
-                throw ConfigError(path + ": cannot open the configuration file; expected a readable YAML file");
+                throw ConfigError(path + ": cannot open the configuration file; expected a readable YAML file (or an "
+                                         "OMPL.app .cfg file)");
             std::stringstream text;
             text << in.rdbuf();
             const auto slash = path.find_last_of('/');
             const std::string baseDir = slash == std::string::npos ? "." : path.substr(0, slash);
+            if (isOmplAppConfigPath(path))
+                return parseOmplAppConfig(text.str(), path, baseDir);
             return parseProblemSet(text.str(), path, baseDir);
         }
     } // namespace benchmark

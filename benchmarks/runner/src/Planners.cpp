@@ -5,7 +5,26 @@
 #include <stdexcept>
 
 #include <ompl/geometric/planners/bitstar2/BITstar2.h>
+#include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/pdst/PDST.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/prm/SPARS.h>
+#include <ompl/geometric/planners/prm/SPARStwo.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/SORRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/stride/STRIDE.h>
 #include <ompl/geometric/planners/informedtrees/ABITstar.h>
 #include <ompl/geometric/planners/informedtrees/AITstar.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
@@ -92,6 +111,26 @@ namespace arcnav
                     {"InformedRRTstar", ompl<og::InformedRRTstar>()},
                     {"RRTstar", ompl<og::RRTstar>()},
                     {"BFMT", ompl<og::BFMT>()},
+                    // The other geometric planners of OMPL.app's ompl_benchmark, so that its .cfg files run unchanged.
+                    {"RRT", ompl<og::RRT>()},
+                    {"SORRTstar", ompl<og::SORRTstar>()},
+                    {"LazyRRT", ompl<og::LazyRRT>()},
+                    {"LBTRRT", ompl<og::LBTRRT>()},
+                    {"TRRT", ompl<og::TRRT>()},
+                    {"EST", ompl<og::EST>()},
+                    {"SBL", ompl<og::SBL>()},
+                    {"KPIECE1", ompl<og::KPIECE1>()},
+                    {"BKPIECE1", ompl<og::BKPIECE1>()},
+                    {"LBKPIECE1", ompl<og::LBKPIECE1>()},
+                    {"PRM", ompl<og::PRM>()},
+                    {"PRMstar", ompl<og::PRMstar>()},
+                    {"LazyPRM", ompl<og::LazyPRM>()},
+                    {"LazyPRMstar", ompl<og::LazyPRMstar>()},
+                    {"SPARS", ompl<og::SPARS>()},
+                    {"SPARStwo", ompl<og::SPARStwo>()},
+                    {"STRIDE", ompl<og::STRIDE>()},
+                    {"PDST", ompl<og::PDST>()},
+                    {"FMT", ompl<og::FMT>()},
 #ifdef ARCNAV_HAVE_EITSTAR
                     {"EITstar", ompl<og::EITstar>()},
 #else

@@ -1,5 +1,7 @@
 #include "arcnav/benchmark/ProblemFactory.h"
 
+#include "arcnav/benchmark/MeshProblem.h"
+
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -253,6 +255,8 @@ namespace arcnav
                     p = problems::makeDubinsBoxWorld(spec.seed, spec.turningRadius);
                 else if (spec.kind == "reeds_shepp_boxes")
                     p = makeReedsSheppBoxWorld(spec.seed, spec.turningRadius);
+                else if (spec.kind == "se3_mesh")
+                    p = makeMeshProblem(spec.mesh, spec.name);
                 else if (spec.kind == "grid_map")
                 {
                     std::ifstream in(spec.mapFile);

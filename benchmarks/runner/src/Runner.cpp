@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -16,6 +18,7 @@
 #include "arcnav/benchmark/ProblemFactory.h"
 
 namespace ob = ompl::base;
+namespace og = ompl::geometric;
 namespace ot = ompl::tools;
 
 namespace arcnav
@@ -39,6 +42,25 @@ namespace arcnav
                 std::ostringstream s;
                 s << std::setprecision(17) << v;
                 return s.str();
+            }
+
+            // "<out>/<problem>.<planner>.<run index | shortest>.path"; one state per line (for SE(3): x y z qx qy qz
+            // qw), as PathGeometric::printAsMatrix writes it and the OMPL.app GUI reads it.
+            std::string pathFileName(const ShardSelection &selection, const std::string &problem,
+                                     const std::string &planner, const std::string &which)
+            {
+                std::string name = planner;
+                if (name.rfind("geometric_", 0) == 0)
+                    name = name.substr(10);
+                return selection.outDir + "/" + problem + "." + name + "." + which + ".path";
+            }
+
+            void writePath(const og::PathGeometric &path, const std::string &file)
+            {
+                std::ofstream out(file);
+                if (!out)
+                    throw std::runtime_error("cannot write the path file '" + file + "'");
+                path.printAsMatrix(out);
             }
 
             void makeDirectories(const std::string &dir)
@@ -232,6 +254,48 @@ namespace arcnav
             return firstCost_;
         }
 
+        ob::PlannerPtr makeSetPlanner(const ProblemSet &set, const std::string &name, const ob::SpaceInformationPtr &si)
+        {
+            const auto type = set.plannerTypes.find(name);
+            const std::string registryName = type == set.plannerTypes.end() ? name : type->second;
+            const auto params = set.plannerParameters.find(name);
+            const auto where = set.parameterWhere.find(name);
+            ob::PlannerPtr planner;
+            try
+            {
+                if (where == set.parameterWhere.end())
+                    planner = makePlanner(registryName, si,
+                                          params == set.plannerParameters.end() ? std::map<std::string, std::string>{}
+                                                                                : params->second);
+                else
+                    planner = makePlanner(registryName, si);
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw ConfigError(set.file + ": planner_parameters." + name + ": " + e.what());
+            }
+            if (where != set.parameterWhere.end())
+            {
+                // One parameter at a time, so that a rejected one is reported where it was set (.cfg sets).
+                for (const auto &kv : params->second)
+                {
+                    try
+                    {
+                        makePlanner(registryName, si, {kv});
+                    }
+                    catch (const std::exception &e)
+                    {
+                        const auto at = where->second.find(kv.first);
+                        throw ConfigError((at == where->second.end() ? set.file : at->second) + ": " + e.what());
+                    }
+                }
+                planner = makePlanner(registryName, si, params->second);
+            }
+            if (type != set.plannerTypes.end())
+                planner->setName(name); // a .cfg's renamed or repeated instance
+            return planner;
+        }
+
         std::vector<std::string> runShard(const ProblemSet &set, const ShardSelection &selection,
                                           std::ostream &progress)
         {
@@ -254,20 +318,11 @@ namespace arcnav
                 b.addExperimentParameter("dimension", "INTEGER", std::to_string(problem.space()->getDimension()));
                 for (const auto &plannerName : selection.planners)
                 {
-                    auto params = set.plannerParameters.find(plannerName);
-                    try
-                    {
-                        b.addPlanner(makePlanner(plannerName, problem.si(),
-                                                 params == set.plannerParameters.end()
-                                                     ? std::map<std::string, std::string>{}
-                                                     : params->second));
-                    }
-                    catch (const std::invalid_argument &e)
-                    {
-                        throw ConfigError(set.file + ": planner_parameters." + plannerName + ": " + e.what());
-                    }
+                    b.addPlanner(makeSetPlanner(set, plannerName, problem.si()));
                 }
 
+                // save_paths (.cfg): every run's solution, or the shortest exact one of each planner.
+                std::map<std::string, std::pair<double, std::shared_ptr<og::PathGeometric>>> shortest;
                 FirstSolutionRecorder recorder;
                 std::map<std::string, unsigned int> runsDone;
                 std::map<std::string, unsigned int> solvedRuns;
@@ -310,6 +365,14 @@ namespace arcnav
                         run["run_index INTEGER"] = std::to_string(index);
                         if (exact)
                             ++solvedRuns[name];
+                        if (set.savePaths != "none" && pdef->getSolutionPath())
+                        {
+                            const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
+                            if (path && set.savePaths == "all")
+                                writePath(*path, pathFileName(selection, spec.name, name, std::to_string(index)));
+                            else if (path && exact && (!shortest.count(name) || bestCost < shortest[name].first))
+                                shortest[name] = {bestCost, std::make_shared<og::PathGeometric>(*path)};
+                        }
                         bar.update(++done, spec.name, name, index, solvedRuns[name], runsDone[name],
                                    runsDone[name] == runCount);
                     });
@@ -318,6 +381,8 @@ namespace arcnav
                                                set.memoryLimit, runCount, set.timeBetweenUpdates, false, false,
                                                set.simplify);
                 b.benchmark(request);
+                for (const auto &entry : shortest)
+                    writePath(*entry.second.second, pathFileName(selection, spec.name, entry.first, "shortest"));
                 const std::string file = logFileName(selection, spec.name);
                 if (!b.saveResultsToFile(file.c_str()))
                     throw std::runtime_error("cannot write the log file '" + file + "'");

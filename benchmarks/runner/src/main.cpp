@@ -27,17 +27,22 @@ int main(int argc, char **argv)
     bool check = false;
     bool quiet = false;
     bool verbose = false;
-    app.add_option("config", configPath, "problem-set configuration (YAML)")->required();
+    app.add_option("config", configPath, "problem-set configuration (YAML) or OMPL.app benchmark configuration (.cfg)")
+        ->required();
     app.add_option("--problem", selection.problems, "run only this problem (repeatable)");
     app.add_option("--planner", selection.planners, "run only this planner (repeatable)");
     app.add_option("--runs", runs, "run range A:B, runs A..B-1 (default 0:runs of the set)");
     app.add_option("--time", selection.timeLimit, "time limit per run in seconds (overrides the set)")
         ->check(CLI::PositiveNumber);
-    app.add_option("--out", selection.outDir, "output folder for the .log files")->capture_default_str();
+    app.add_option("--out", selection.outDir,
+                   "output folder for the .log files (default: the working directory; for a .cfg its 'output' or "
+                   "its folder)");
     app.add_option("--list-shards", listShards,
                    "print one line 'problem planner A:B' per shard of N runs and exit (input for GNU parallel, Slurm)");
     app.add_flag("--list", list, "print the problems, the planners and the planners this build lacks, and exit");
-    app.add_flag("--check", check, "validate the configuration and build every selected problem, then exit");
+    app.add_flag("--check", check,
+                 "validate the configuration, build every selected problem and planner (with its parameters), then "
+                 "exit");
     app.add_flag("--quiet", quiet, "no progress bar");
     app.add_flag("--verbose", verbose, "show OMPL's informational messages");
     CLI11_PARSE(app, argc, argv);
@@ -48,6 +53,8 @@ int main(int argc, char **argv)
         const ab::ProblemSet set = ab::loadProblemSet(configPath);
         if (!runs.empty())
             ab::parseRunRange(runs, selection.firstRun, selection.lastRun);
+        if (app.count("--out") == 0u && !set.defaultOutDir.empty())
+            selection.outDir = set.defaultOutDir; // a .cfg's `output`, or its folder (as ompl_benchmark)
         selection = ab::resolveSelection(set, selection);
         selection.progressBar = !quiet;
         for (const auto &name : quiet ? std::vector<std::string>{} : set.unavailablePlanners)
@@ -79,7 +86,11 @@ int main(int argc, char **argv)
             for (const auto &name : selection.problems)
                 for (const auto &spec : set.problems)
                     if (spec.name == name)
-                        ab::makeProblem(spec);
+                    {
+                        const auto problem = ab::makeProblem(spec);
+                        for (const auto &planner : selection.planners)
+                            ab::makeSetPlanner(set, planner, problem.si()); // rejects bad planner parameters
+                    }
             std::cout << set.file << ": ok (" << selection.problems.size() << " problems, " << selection.planners.size()
                       << " planners)\n";
             return 0;

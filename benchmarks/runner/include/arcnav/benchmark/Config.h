@@ -3,7 +3,9 @@
 #ifndef ARCNAV_BENCHMARK_CONFIG_H
 #define ARCNAV_BENCHMARK_CONFIG_H
 
+#include <array>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -21,13 +23,40 @@ namespace arcnav
             explicit ConfigError(const std::string &message) : std::runtime_error(message) {}
         };
 
+        /** \brief A rigid body (robot mesh) among obstacles (world mesh) in SE(3): the problem of an OMPL.app-style
+            .cfg file (see OmplAppConfig.h). Poses are positions plus axis-angle rotations, as OMPL.app writes them. */
+        struct MeshProblemSpec
+        {
+            /** \brief The robot's mesh file (resolved against the .cfg's folder). */
+            std::string robotMesh;
+            /** \brief The obstacles' mesh file (resolved); empty: no obstacles. */
+            std::string worldMesh;
+            /** \brief "file:line: [problem] robot" / "... world", for messages raised when the meshes are read. */
+            std::string robotWhere;
+            std::string worldWhere;
+            std::array<double, 3> startPosition{{0.0, 0.0, 0.0}};
+            /** \brief Rotation axis (x, y, z; need not be unit length) and angle in radians. */
+            std::array<double, 4> startAxisAngle{{0.0, 0.0, 1.0, 0.0}};
+            std::array<double, 3> goalPosition{{0.0, 0.0, 0.0}};
+            std::array<double, 4> goalAxisAngle{{0.0, 0.0, 1.0, 0.0}};
+            /** \brief Position bounds (volume.min/max.*); without them the bounding box of the world mesh and of
+                the start and goal positions, as OMPL.app does. */
+            bool hasVolume{false};
+            std::array<double, 3> volumeMin{{0.0, 0.0, 0.0}};
+            std::array<double, 3> volumeMax{{0.0, 0.0, 0.0}};
+            /** \brief Cost threshold of the path-length objective (objective.threshold); NaN: none (0). */
+            double objectiveThreshold{std::numeric_limits<double>::quiet_NaN()};
+            /** \brief Valid-state sampler: uniform, gaussian, obstacle_based or max_clearance. */
+            std::string sampler{"uniform"};
+        };
+
         /** \brief One problem of a set. Which of the optional fields matter depends on `kind`. */
         struct ProblemSpec
         {
             /** \brief Unique name within the set; becomes the experiment name in the log and the database. */
             std::string name;
             /** \brief random_boxes, wall_gap, start_enclosure, goal_enclosure, double_enclosure, se2_boxes,
-                se3_boxes, dubins_boxes, reeds_shepp_boxes or grid_map. */
+                se3_boxes, dubins_boxes, reeds_shepp_boxes or grid_map; se3_mesh for the problem of a .cfg file. */
             std::string kind;
             /** \brief Where the entry was read ("file:line"), for messages raised after parsing. */
             std::string where;
@@ -44,6 +73,8 @@ namespace arcnav
             std::string mapFile;
             /** \brief Seconds per run (the set's time_limit unless the problem overrides it). */
             double timeLimit{1.0};
+            /** \brief se3_mesh (the kind of a .cfg problem): the meshes, poses and bounds. */
+            MeshProblemSpec mesh;
         };
 
         /** \brief A whole configuration file. */
@@ -65,10 +96,23 @@ namespace arcnav
             std::vector<std::string> unavailablePlanners;
             /** \brief Planner name -> parameter name -> value, applied with Planner::params().setParam(). */
             std::map<std::string, std::map<std::string, std::string>> plannerParameters;
+            /** \brief Planner instance name -> registry name, for instances whose name (in the log and for
+                --planner) is not the registry's: a .cfg's renamed or repeated planners. Absent: the same. */
+            std::map<std::string, std::string> plannerTypes;
+            /** \brief Planner name -> parameter name -> where it was set ("file:line: [planner] key"), for messages
+                about a parameter a planner rejects (.cfg sets). */
+            std::map<std::string, std::map<std::string, std::string>> parameterWhere;
+            /** \brief Where the log goes when --out is not given ("" = the working directory). A .cfg's `output`
+                or, as in OMPL.app, the .cfg's folder. */
+            std::string defaultOutDir;
+            /** \brief Solution paths to write next to the log: none, all (every run's) or shortest (the shortest
+                exact solution of each planner), as OMPL.app's `save_paths`. */
+            std::string savePaths{"none"};
             std::vector<ProblemSpec> problems;
         };
 
-        /** \brief Reads and validates a configuration file. Throws ConfigError. */
+        /** \brief Reads and validates a configuration file: YAML, or an OMPL.app benchmark configuration when the
+            name ends in ".cfg" (see OmplAppConfig.h). Throws ConfigError. */
         ProblemSet loadProblemSet(const std::string &path);
 
         /** \brief Parses configuration text; `label` names it in messages and `baseDir` resolves relative paths. */

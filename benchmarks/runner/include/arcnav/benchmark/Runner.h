@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <ompl/base/Cost.h>
+#include <ompl/base/Planner.h>
 #include <ompl/base/ProblemDefinition.h>
 
 #include "arcnav/benchmark/Config.h"
@@ -79,6 +80,12 @@ namespace arcnav
             ompl::base::ReportIntermediateSolutionFn original_;
             bool haveOriginal_{false};
         };
+
+        /** \brief Makes the set's planner `name` (an instance name: its registry type from set.plannerTypes) with
+            the set's parameters for it, named `name` in the log. Throws ConfigError naming where a rejected
+            parameter was set. */
+        ompl::base::PlannerPtr makeSetPlanner(const ProblemSet &set, const std::string &name,
+                                              const ompl::base::SpaceInformationPtr &si);
 
         /** \brief Runs the selection, writes the logs into selection.outDir, draws a progress bar on `progress`
             (when selection.progressBar). Returns the paths of the logs written. */

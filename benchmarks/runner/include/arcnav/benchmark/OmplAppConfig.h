@@ -1,0 +1,48 @@
+// OMPL.app benchmark configurations (the INI files `ompl_benchmark` reads) as problem sets of the runner: one SE(3)
+// rigid-body problem ([problem]: robot and world meshes, start and goal poses in axis-angle form, volume,
+// objective), the request ([benchmark]: time_limit, mem_limit, run_count, save_paths, output) and the planners
+// ([planner]: one key per instance, e.g. `rrtconnect=`, `bitstar2=`, with `planner.param=value` keys after it).
+#ifndef ARCNAV_BENCHMARK_OMPLAPP_CONFIG_H
+#define ARCNAV_BENCHMARK_OMPLAPP_CONFIG_H
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "arcnav/benchmark/Config.h"
+
+namespace arcnav
+{
+    namespace benchmark
+    {
+        /** \brief One `key=value` line of an INI file, in file order. */
+        struct IniEntry
+        {
+            std::string section;
+            std::string key;
+            std::string value;
+            int line{0};
+        };
+
+        /** \brief Splits INI text into entries: `[section]` headers, `key = value` lines (spaces around both
+            trimmed), comments from `#` (anywhere, as boost::program_options, which OMPL.app uses) or a leading `;`.
+            Throws ConfigError ("label:line: ...") for a line that is neither, or a key before any section. */
+        std::vector<IniEntry> parseIni(const std::string &text, const std::string &label);
+
+        /** \brief Whether a configuration path names an OMPL.app configuration (it ends in ".cfg"). */
+        bool isOmplAppConfigPath(const std::string &path);
+
+        /** \brief OMPL.app's planner keys ([planner] section) -> the runner's planner names. `bitstar2` is 2BIT*
+            (BITstar2-mixed, or BITstar2-adaptive with `bitstar2.connection_strategy=adaptive`). */
+        const std::map<std::string, std::string> &omplAppPlannerKeys();
+
+        /** \brief Parses and validates an OMPL.app configuration into a set with one se3_mesh problem. `label`
+            names the file in messages ("label:line: [section] key: what; expected ..."), `baseDir` resolves the
+            mesh paths and `output`. Mesh files must exist; their content is read when the problem is built.
+            Planner parameters are checked when the planners are made (makeSetPlanner(), also by --check): making a
+            planner here would start OMPL's RNG before the runner seeds it. */
+        ProblemSet parseOmplAppConfig(const std::string &text, const std::string &label, const std::string &baseDir);
+    } // namespace benchmark
+} // namespace arcnav
+
+#endif // ARCNAV_BENCHMARK_OMPLAPP_CONFIG_H

@@ -1,0 +1,461 @@
+#include "arcnav/benchmark/OmplAppConfig.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+
+#include "arcnav/benchmark/Planners.h"
+
+namespace ob = ompl::base;
+
+namespace arcnav
+{
+    namespace benchmark
+    {
+        namespace
+        {
+            std::string trim(const std::string &s)
+            {
+                const auto first = s.find_first_not_of(" \t\r");
+                if (first == std::string::npos)
+                    return "";
+                const auto last = s.find_last_not_of(" \t\r");
+                return s.substr(first, last - first + 1);
+            }
+
+            std::string joined(const std::vector<std::string> &names)
+            {
+                std::string out;
+                for (const auto &n : names)
+                    out += (out.empty() ? "" : ", ") + n;
+                return out;
+            }
+
+            std::string resolvePath(const std::string &baseDir, const std::string &path)
+            {
+                if (path.empty() || path[0] == '/' || baseDir.empty())
+                    return path;
+                return baseDir + "/" + path;
+            }
+
+            const char *kNameCharacters = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.";
+
+            // The keys of one section (no repeats), with messages "label:line: [section] key: ...".
+            class Section
+            {
+            public:
+                Section(const std::string &label, std::string name) : label_(label), name_(std::move(name))
+                {
+                }
+
+                void add(const IniEntry &e, const std::vector<std::string> &allowed)
+                {
+                    if (std::find(allowed.begin(), allowed.end(), e.key) == allowed.end())
+                        fail(e, "unknown key; expected one of: " + joined(allowed));
+                    if (!entries_.emplace(e.key, e).second)
+                        fail(e, "given twice (first on line " + std::to_string(entries_.at(e.key).line) +
+                                    "); expected each key once");
+                }
+
+                [[noreturn]] void fail(const IniEntry &e, const std::string &what) const
+                {
+                    throw ConfigError(label_ + ":" + std::to_string(e.line) + ": [" + name_ + "] " + e.key + ": " +
+                                      what);
+                }
+
+                [[noreturn]] void missing(const std::string &key, const std::string &expected) const
+                {
+                    throw ConfigError(label_ + ": [" + name_ + "] " + key + ": missing key; expected " + expected);
+                }
+
+                const IniEntry *find(const std::string &key) const
+                {
+                    const auto it = entries_.find(key);
+                    return it == entries_.end() ? nullptr : &it->second;
+                }
+
+                std::string where(const std::string &key) const
+                {
+                    const IniEntry *e = find(key);
+                    return label_ + (e ? ":" + std::to_string(e->line) : "") + ": [" + name_ + "] " + key;
+                }
+
+                std::string string(const std::string &key, const std::string &expected, bool required,
+                                   const std::string &fallback = "") const
+                {
+                    const IniEntry *e = find(key);
+                    if (e == nullptr)
+                    {
+                        if (required)
+                            missing(key, expected);
+                        return fallback;
+                    }
+                    if (e->value.empty())
+                        fail(*e, "empty value; expected " + expected);
+                    return e->value;
+                }
+
+                double number(const std::string &key, const std::string &expected, bool required, double fallback = 0.0,
+                              double low = -HUGE_VAL, bool positive = false) const
+                {
+                    const IniEntry *e = find(key);
+                    if (e == nullptr)
+                    {
+                        if (required)
+                            missing(key, expected);
+                        return fallback;
+                    }
+                    char *end = nullptr;
+                    const double v = std::strtod(e->value.c_str(), &end);
+                    if (e->value.empty() || end != e->value.c_str() + e->value.size() || !std::isfinite(v) || v < low ||
+                        (positive && v <= 0.0))
+                        fail(*e, "expected " + expected + ", got '" + e->value + "'");
+                    return v;
+                }
+
+            private:
+                const std::string &label_;
+                std::string name_;
+                std::map<std::string, IniEntry> entries_;
+            };
+
+            std::vector<std::string> problemKeys()
+            {
+                std::vector<std::string> keys{"name",    "robot",  "world", "objective", "objective.threshold",
+                                              "sampler", "control"};
+                for (const char *end : {"start", "goal"})
+                {
+                    for (const char *c : {"x", "y", "z", "theta"})
+                        keys.push_back(std::string(end) + "." + c);
+                    for (const char *c : {"x", "y", "z"})
+                        keys.push_back(std::string(end) + ".axis." + c);
+                }
+                for (const char *bound : {"min", "max"})
+                    for (const char *c : {"x", "y", "z"})
+                        keys.push_back(std::string("volume.") + bound + "." + c);
+                return keys;
+            }
+
+            // The existing mesh file of a [problem] key (its content is read when the problem is built).
+            std::string meshPath(const Section &problem, const std::string &key, const std::string &baseDir,
+                                 bool required)
+            {
+                const std::string expected = "the path of a mesh file (STL, OBJ, DAE, PLY, ...; relative paths are "
+                                             "resolved against the .cfg's folder)";
+                const std::string file = problem.string(key, expected, required);
+                if (file.empty())
+                    return "";
+                const std::string path = resolvePath(baseDir, file);
+                std::ifstream in(path);
+                if (!in)
+                    problem.fail(*problem.find(key), "cannot read '" + path + "'; expected " + expected);
+                return path;
+            }
+
+            void readPose(const Section &problem, const std::string &end, std::array<double, 3> &position,
+                          std::array<double, 4> &axisAngle)
+            {
+                const std::string what = end == "start" ? "the start" : "the goal";
+                const char *axes[] = {"x", "y", "z"};
+                for (int i = 0; i < 3; ++i)
+                    position[i] = problem.number(end + "." + axes[i],
+                                                 "a number (" + what + " position's " + axes[i] +
+                                                     "; SE(3) rigid-body problems need " + end + ".x, .y, .z, " + end +
+                                                     ".theta and " + end + ".axis.x, .y, .z)",
+                                                 true);
+                for (int i = 0; i < 3; ++i)
+                    axisAngle[i] = problem.number(end + ".axis." + axes[i],
+                                                  "a number (the " + std::string(axes[i]) + " component of " + what +
+                                                      " rotation's axis; OMPL.app writes 3D orientations as axis "
+                                                      "and angle)",
+                                                  true);
+                axisAngle[3] =
+                    problem.number(end + ".theta", "a number (" + what + " rotation's angle in radians)", true);
+                const double norm =
+                    std::sqrt(axisAngle[0] * axisAngle[0] + axisAngle[1] * axisAngle[1] + axisAngle[2] * axisAngle[2]);
+                if (norm < 1e-9 && std::fabs(axisAngle[3]) > 1e-12)
+                    problem.fail(*problem.find(end + ".axis.x"),
+                                 "the rotation axis is zero; expected a non-zero axis for a non-zero " + end +
+                                     ".theta");
+            }
+
+            struct Instance
+            {
+                std::string key;  // OMPL.app's planner key, e.g. "bitstar2"
+                std::string type; // the runner's planner name
+                std::string name; // explicit `key.name`, or empty
+                int line{0};
+                std::vector<IniEntry> parameters;
+            };
+        } // namespace
+
+        std::vector<IniEntry> parseIni(const std::string &text, const std::string &label)
+        {
+            std::vector<IniEntry> entries;
+            std::string section;
+            std::size_t pos = 0;
+            int lineNumber = 0;
+            while (pos <= text.size())
+            {
+                const auto eol = text.find('\n', pos);
+                std::string line = text.substr(pos, eol == std::string::npos ? std::string::npos : eol - pos);
+                pos = eol == std::string::npos ? text.size() + 1 : eol + 1;
+                ++lineNumber;
+                const auto hash = line.find('#');
+                if (hash != std::string::npos)
+                    line.erase(hash);
+                line = trim(line);
+                if (line.empty() || line[0] == ';')
+                    continue;
+                const std::string where = label + ":" + std::to_string(lineNumber) + ": ";
+                if (line[0] == '[')
+                {
+                    if (line.back() != ']' || line.size() < 3)
+                        throw ConfigError(where + "malformed section header '" + line + "'; expected [name]");
+                    section = trim(line.substr(1, line.size() - 2));
+                    continue;
+                }
+                const auto eq = line.find('=');
+                if (eq == std::string::npos || trim(line.substr(0, eq)).empty())
+                    throw ConfigError(where + "'" + line +
+                                      "' is not a key=value line; expected key=value, [section] "
+                                      "or a # comment");
+                if (section.empty())
+                    throw ConfigError(where + "key '" + trim(line.substr(0, eq)) +
+                                      "' before any section; expected it under [problem], [benchmark] or [planner]");
+                entries.push_back({section, trim(line.substr(0, eq)), trim(line.substr(eq + 1)), lineNumber});
+            }
+            return entries;
+        }
+
+        bool isOmplAppConfigPath(const std::string &path)
+        {
+            return path.size() > 4 && path.compare(path.size() - 4, 4, ".cfg") == 0;
+        }
+
+        const std::map<std::string, std::string> &omplAppPlannerKeys()
+        {
+            static const std::map<std::string, std::string> keys{
+                {"bitstar2", "BITstar2-mixed"},
+                {"rrtconnect", "RRTConnect"},
+                {"rrt", "RRT"},
+                {"rrtstar", "RRTstar"},
+                {"informedrrtstar", "InformedRRTstar"},
+                {"sorrtstar", "SORRTstar"},
+                {"lazyrrt", "LazyRRT"},
+                {"lbtrrt", "LBTRRT"},
+                {"trrt", "TRRT"},
+                {"est", "EST"},
+                {"sbl", "SBL"},
+                {"kpiece", "KPIECE1"},
+                {"bkpiece", "BKPIECE1"},
+                {"lbkpiece", "LBKPIECE1"},
+                {"prm", "PRM"},
+                {"prmstar", "PRMstar"},
+                {"lazyprm", "LazyPRM"},
+                {"lazyprmstar", "LazyPRMstar"},
+                {"spars", "SPARS"},
+                {"spars2", "SPARStwo"},
+                {"stride", "STRIDE"},
+                {"pdst", "PDST"},
+                {"fmt", "FMT"},
+                {"bfmt", "BFMT"},
+                {"bitstar", "BITstar"},
+                {"abitstar", "ABITstar"},
+                {"aitstar", "AITstar"},
+                {"eitstar", "EITstar"},
+                {"blitstar", "BLITstar"},
+                {"aorrtc", "AORRTC"},
+            };
+            return keys;
+        }
+
+        ProblemSet parseOmplAppConfig(const std::string &text, const std::string &label, const std::string &baseDir)
+        {
+            const std::vector<IniEntry> entries = parseIni(text, label);
+            Section problem(label, "problem");
+            Section bench(label, "benchmark");
+            std::vector<Instance> instances;
+            const std::vector<std::string> pKeys = problemKeys();
+            const std::vector<std::string> bKeys{"time_limit", "mem_limit", "run_count", "save_paths", "output"};
+            std::vector<std::string> plannerKeys;
+            for (const auto &k : omplAppPlannerKeys())
+                plannerKeys.push_back(k.first);
+            bool sawPlanner = false;
+            for (const auto &e : entries)
+            {
+                if (e.section == "problem")
+                    problem.add(e, pKeys);
+                else if (e.section == "benchmark")
+                    bench.add(e, bKeys);
+                else if (e.section == "planner")
+                {
+                    sawPlanner = true;
+                    const std::string where = label + ":" + std::to_string(e.line) + ": [planner] " + e.key + ": ";
+                    const auto dot = e.key.find('.');
+                    const std::string head = e.key.substr(0, dot);
+                    if (head == "problem")
+                        throw ConfigError(where + "per-instance problem settings are not supported; expected only "
+                                                  "planner keys and planner.parameter keys in [planner]");
+                    const auto known = omplAppPlannerKeys().find(head);
+                    if (known == omplAppPlannerKeys().end())
+                        throw ConfigError(where + "unknown planner '" + head +
+                                          "'; expected one of: " + joined(plannerKeys));
+                    if (dot == std::string::npos)
+                    {
+                        instances.push_back({head, known->second, "", e.line, {}});
+                        continue;
+                    }
+                    // A parameter belongs to the latest instance of its planner.
+                    auto owner = std::find_if(instances.rbegin(), instances.rend(),
+                                              [&head](const Instance &i) { return i.key == head; });
+                    if (owner == instances.rend())
+                        throw ConfigError(where + "parameter of planner '" + head + "' before any '" + head +
+                                          "=' line; expected '" + head + "=' first");
+                    const std::string parameter = e.key.substr(dot + 1);
+                    if (parameter == "name")
+                    {
+                        if (e.value.empty() || e.value.find_first_not_of(kNameCharacters) != std::string::npos)
+                            throw ConfigError(where + "expected a name of letters, digits, '_', '-' or '.', got '" +
+                                              e.value + "'");
+                        owner->name = e.value;
+                    }
+                    else
+                    {
+                        if (head == "bitstar2" && parameter == "connection_strategy" && e.value == "adaptive")
+                            owner->type = "BITstar2-adaptive";
+                        owner->parameters.push_back(e);
+                    }
+                }
+                else
+                    throw ConfigError(label + ":" + std::to_string(e.line) + ": [" + e.section +
+                                      "]: unknown section; expected [problem], [benchmark] or [planner]");
+            }
+
+            ProblemSet set;
+            set.file = label;
+            // [problem]
+            ProblemSpec p;
+            p.kind = "se3_mesh";
+            p.where = label;
+            std::string name = problem.string("name", "an identifying name for the problem", true);
+            std::replace_if(
+                name.begin(), name.end(),
+                [](char c) { return std::string(kNameCharacters).find(c) == std::string::npos; }, '_');
+            p.name = name;
+            set.name = name;
+            if (const IniEntry *control = problem.find("control"))
+                problem.fail(*control, "kinodynamic planning ('" + control->value +
+                                           "') is not supported; expected a geometric rigid-body problem (no "
+                                           "'control' key)");
+            MeshProblemSpec &m = p.mesh;
+            m.robotMesh = meshPath(problem, "robot", baseDir, true);
+            m.robotWhere = problem.where("robot");
+            m.worldMesh = meshPath(problem, "world", baseDir, false);
+            m.worldWhere = problem.where("world");
+            readPose(problem, "start", m.startPosition, m.startAxisAngle);
+            readPose(problem, "goal", m.goalPosition, m.goalAxisAngle);
+            int volumeKeys = 0;
+            for (const char *bound : {"min", "max"})
+                for (const char *c : {"x", "y", "z"})
+                    volumeKeys += problem.find(std::string("volume.") + bound + "." + c) ? 1 : 0;
+            m.hasVolume = volumeKeys > 0;
+            if (m.hasVolume)
+            {
+                const char *axes[] = {"x", "y", "z"};
+                for (int i = 0; i < 3; ++i)
+                {
+                    const std::string lo = std::string("volume.min.") + axes[i];
+                    const std::string hi = std::string("volume.max.") + axes[i];
+                    const std::string expected = "a number (all six volume.min/max.x/y/z keys or none)";
+                    m.volumeMin[i] = problem.number(lo, expected, true);
+                    m.volumeMax[i] = problem.number(hi, expected, true);
+                    if (!(m.volumeMin[i] < m.volumeMax[i]))
+                        problem.fail(*problem.find(hi), "expected a number above " + lo + " = " +
+                                                            problem.find(lo)->value + ", got '" +
+                                                            problem.find(hi)->value + "'");
+                }
+            }
+            const std::string objective = problem.string("objective", "length", false, "length");
+            if (objective != "length")
+                problem.fail(*problem.find("objective"),
+                             "objective '" + objective +
+                                 "' is not supported; expected length (max_min_clearance and mechanical_work are "
+                                 "OMPL.app objectives this runner does not have)");
+            if (problem.find("objective.threshold"))
+                m.objectiveThreshold =
+                    problem.number("objective.threshold", "a non-negative number (a path length)", false, 0.0, 0.0);
+            m.sampler =
+                problem.string("sampler", "uniform, gaussian, obstacle_based or max_clearance", false, "uniform");
+            if (m.sampler != "uniform" && m.sampler != "gaussian" && m.sampler != "obstacle_based" &&
+                m.sampler != "max_clearance")
+                problem.fail(*problem.find("sampler"), "unknown sampler '" + m.sampler +
+                                                           "'; expected uniform, gaussian, obstacle_based or "
+                                                           "max_clearance");
+
+            // [benchmark]
+            set.timeLimit = bench.number("time_limit", "a positive number of seconds", true, 0.0, 0.0, true);
+            set.memoryLimit = bench.number("mem_limit", "a positive number of MB", true, 0.0, 0.0, true);
+            const double runs = bench.number("run_count", "a positive integer", true, 0.0, 1.0);
+            if (runs != std::floor(runs) || runs > 1e6)
+                bench.fail(*bench.find("run_count"),
+                           "expected a positive integer, got '" + bench.find("run_count")->value + "'");
+            set.runs = static_cast<unsigned int>(runs);
+            set.savePaths = bench.string("save_paths", "none, all or shortest", false, "none");
+            if (set.savePaths != "none" && set.savePaths != "all" && set.savePaths != "shortest")
+                bench.fail(*bench.find("save_paths"), "expected none, all or shortest, got '" + set.savePaths + "'");
+            // As ompl_benchmark: the log goes next to the .cfg unless `output` names a folder.
+            set.defaultOutDir = bench.find("output") ? resolvePath(baseDir, bench.string("output", "a folder", true))
+                                : baseDir.empty()    ? "."
+                                                     : baseDir;
+            p.timeLimit = set.timeLimit;
+            set.problems.push_back(p);
+
+            // [planner]
+            if (!sawPlanner || instances.empty())
+                throw ConfigError(label + ": [planner]: no planners; expected at least one planner key, e.g. "
+                                          "'rrtconnect=' or 'bitstar2='");
+            std::map<std::string, int> uses;
+            for (auto &instance : instances)
+            {
+                if (!isAvailablePlanner(instance.type))
+                {
+                    set.unavailablePlanners.push_back(instance.type);
+                    continue;
+                }
+                std::string instanceName = instance.name;
+                if (instanceName.empty())
+                {
+                    instanceName = instance.type;
+                    for (const auto &e : instance.parameters)
+                        if (instance.key == "bitstar2" && e.key == "bitstar2.connection_strategy")
+                            instanceName = "BITstar2-" + e.value;
+                    // Repeated planners without a name: BITstar2-mixed, BITstar2-mixed-2, ...
+                    const int n = ++uses[instanceName];
+                    if (n > 1)
+                        instanceName += "-" + std::to_string(n);
+                }
+                if (std::find(set.planners.begin(), set.planners.end(), instanceName) != set.planners.end())
+                    throw ConfigError(label + ":" + std::to_string(instance.line) + ": [planner] " + instance.key +
+                                      ": planner name '" + instanceName +
+                                      "' is used twice; expected distinct names (set " + instance.key + ".name=...)");
+                set.planners.push_back(instanceName);
+                if (instanceName != instance.type)
+                    set.plannerTypes[instanceName] = instance.type;
+                for (const auto &e : instance.parameters)
+                {
+                    const std::string parameter = e.key.substr(e.key.find('.') + 1);
+                    set.plannerParameters[instanceName][parameter] = e.value;
+                    set.parameterWhere[instanceName][parameter] =
+                        label + ":" + std::to_string(e.line) + ": [planner] " + e.key;
+                }
+            }
+            if (set.planners.empty())
+                throw ConfigError(label + ": [planner]: none of the planners is in this build's OMPL (" +
+                                  joined(set.unavailablePlanners) + ")");
+            return set;
+        }
+    } // namespace benchmark
+} // namespace arcnav

@@ -65,7 +65,9 @@ namespace arcnav
             class SteppedMotionValidator : public ob::MotionValidator
             {
             public:
-                explicit SteppedMotionValidator(const ob::SpaceInformationPtr &si) : ob::MotionValidator(si) {}
+                explicit SteppedMotionValidator(const ob::SpaceInformationPtr &si) : ob::MotionValidator(si)
+                {
+                }
 
                 bool checkMotion(const ob::State *s1, const ob::State *s2) const override
                 {

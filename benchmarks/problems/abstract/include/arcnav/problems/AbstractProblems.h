@@ -35,7 +35,10 @@ namespace arcnav
             std::vector<double> upper;
 
             /** \brief Number of dimensions. */
-            std::size_t dimension() const { return lower.size(); }
+            std::size_t dimension() const
+            {
+                return lower.size();
+            }
             /** \brief Whether the point x (dimension() values) lies in the box grown by margin on every side. */
             bool contains(const double *x, double margin = 0.0) const;
             /** \brief Whether the segment from a to b meets the box grown by margin on every side (exact). */
@@ -50,10 +53,22 @@ namespace arcnav
         public:
             BoxWorld(std::vector<double> lower, std::vector<double> upper, std::vector<AABox> boxes);
 
-            std::size_t dimension() const { return lower_.size(); }
-            const std::vector<AABox> &boxes() const { return boxes_; }
-            const std::vector<double> &lower() const { return lower_; }
-            const std::vector<double> &upper() const { return upper_; }
+            std::size_t dimension() const
+            {
+                return lower_.size();
+            }
+            const std::vector<AABox> &boxes() const
+            {
+                return boxes_;
+            }
+            const std::vector<double> &lower() const
+            {
+                return lower_;
+            }
+            const std::vector<double> &upper() const
+            {
+                return upper_;
+            }
 
             /** \brief Whether the position is outside every box grown by margin (bounds are not checked here). */
             bool isFree(const double *position, double margin = 0.0) const;
@@ -92,9 +107,18 @@ namespace arcnav
             /** \brief The optimal cost in the true world when known analytically, NaN otherwise. */
             double trueOptimalCost{std::numeric_limits<double>::quiet_NaN()};
 
-            const ompl::base::SpaceInformationPtr &si() const { return setup->getSpaceInformation(); }
-            const ompl::base::ProblemDefinitionPtr &pdef() const { return setup->getProblemDefinition(); }
-            const ompl::base::StateSpacePtr &space() const { return setup->getStateSpace(); }
+            const ompl::base::SpaceInformationPtr &si() const
+            {
+                return setup->getSpaceInformation();
+            }
+            const ompl::base::ProblemDefinitionPtr &pdef() const
+            {
+                return setup->getProblemDefinition();
+            }
+            const ompl::base::StateSpacePtr &space() const
+            {
+                return setup->getStateSpace();
+            }
 
             /** \brief Ground truth for one state: inside the bounds (within margin) and outside every true box. */
             bool validState(const ompl::base::State *state) const;

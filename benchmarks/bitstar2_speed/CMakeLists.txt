@@ -1,0 +1,10 @@
+# bitstar2_speed: the issue-2 speed benchmark (2BIT* against RRTConnect and BIT* on ompl::tools::Benchmark).
+#   bitstar2_speed [--runs N] [--time T] [--out DIR] [--seed S]
+# The abstract problems are a sibling folder without a parent CMakeLists.txt of their own: add them here.
+if(NOT TARGET arcnav_abstract_problems)
+    add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../problems/abstract ${PROJECT_BINARY_DIR}/benchmarks/problems/abstract)
+endif()
+
+add_executable(bitstar2_speed main.cpp)
+target_link_libraries(bitstar2_speed PRIVATE bitstar2::bitstar2 arcnav_abstract_problems)
+target_compile_options(bitstar2_speed PRIVATE -Wall -Wextra)

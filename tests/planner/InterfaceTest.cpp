@@ -1,0 +1,187 @@
+// 2BIT* as an OMPL planner: declared parameters and progress properties, the connection-strategy setting,
+// getPlannerData() with both trees, and reproducibility from OMPL's seed.
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <set>
+
+#include <sys/wait.h>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/util/Exception.h>
+
+#include "TestSupport.h"
+
+using namespace arcnav;
+namespace ob = ompl::base;
+using ob::PlannerStatus;
+
+namespace
+{
+    constexpr double kCap = 60.0; // seconds, safety only
+}
+
+TEST(BITstar2, DeclaresEveryParameter)
+{
+    const problems::Problem problem = problems::makeEmptyWorld(2u);
+    auto planner = test::makePlanner(problem);
+    EXPECT_EQ(planner->getName(), "BITstar2");
+    for (const std::string &name : test::expectedParameters())
+        EXPECT_TRUE(planner->params().hasParam(name)) << name;
+}
+
+TEST(BITstar2, ReportsEveryProgressProperty)
+{
+    const problems::Problem problem = problems::makeEmptyWorld(2u);
+    auto planner = test::makePlanner(problem);
+    const auto &properties = planner->getPlannerProgressProperties();
+    for (const std::string &name : test::expectedProgressProperties())
+        EXPECT_EQ(properties.count(name), 1u) << name;
+}
+
+TEST(BITstar2, ConnectionStrategyIsSetByParameterAndBySetter)
+{
+    const problems::Problem problem = problems::makeEmptyWorld(2u);
+    auto planner = test::makePlanner(problem);
+    for (const std::string &strategy : test::connectionStrategies())
+    {
+        ASSERT_TRUE(planner->params().setParam("connection_strategy", strategy)) << strategy;
+        EXPECT_EQ(planner->getConnectionStrategy(), strategy);
+    }
+    for (const std::string &strategy : test::connectionStrategies())
+    {
+        planner->setConnectionStrategy(strategy);
+        std::string value;
+        ASSERT_TRUE(planner->params().getParam("connection_strategy", value));
+        EXPECT_EQ(value, strategy);
+    }
+}
+
+TEST(BITstar2, UnknownConnectionStrategyThrows)
+{
+    const problems::Problem problem = problems::makeEmptyWorld(2u);
+    auto planner = test::makePlanner(problem);
+    planner->setConnectionStrategy("nearest");
+    EXPECT_THROW(planner->setConnectionStrategy("closest"), ompl::Exception);
+    EXPECT_EQ(planner->getConnectionStrategy(), "nearest");
+
+    // Through the parameter interface the name is rejected too: setParam() returns false or the exception passes
+    // through (OMPL's ParamSet only catches conversion errors); either way the setting is unchanged.
+    bool accepted = true;
+    try
+    {
+        accepted = planner->params().setParam("connection_strategy", "closest");
+    }
+    catch (const ompl::Exception &)
+    {
+        accepted = false;
+    }
+    EXPECT_FALSE(accepted);
+    EXPECT_EQ(planner->getConnectionStrategy(), "nearest");
+}
+
+TEST(BITstar2, PlannerDataContainsBothTrees)
+{
+    // Dubins (asymmetric), so that edge directions are meaningful.
+    const problems::Problem problem = problems::makeDubinsBoxWorld(1u);
+    auto planner = test::makePlanner(problem);
+    PlannerStatus status = planner->solve(test::firstSolutionOrCap(problem.pdef(), kCap));
+    ASSERT_EQ(PlannerStatus::StatusType(status), PlannerStatus::EXACT_SOLUTION) << status.asString();
+    status = planner->solve(test::either(test::evaluationLimit(200u), test::safetyCap(kCap)));
+    ASSERT_EQ(PlannerStatus::StatusType(status), PlannerStatus::EXACT_SOLUTION) << status.asString();
+
+    ob::PlannerData data(problem.si());
+    planner->getPlannerData(data);
+    ASSERT_GE(data.numStartVertices(), 1u);
+    ASSERT_GE(data.numGoalVertices(), 1u);
+    EXPECT_GT(data.numEdges(), 0u);
+
+    // Each tree has one edge per non-root vertex (an edge both trees share is exported once), so the edges must cover
+    // the bigger tree and at most both trees.
+    const double forward = test::progressDouble(*planner, "forward vertices INTEGER");
+    const double reverse = test::progressDouble(*planner, "reverse vertices INTEGER");
+    const double edges = data.numEdges();
+    const double forwardEdges = forward - data.numStartVertices();
+    const double reverseEdges = reverse - data.numGoalVertices();
+    EXPECT_GE(forward, 1.0);
+    EXPECT_GE(reverse, 1.0);
+    EXPECT_GE(static_cast<double>(data.numVertices()), std::max(forward, reverse));
+    EXPECT_GE(edges, std::max(forwardEdges, reverseEdges)) << forward << " forward, " << reverse << " reverse vertices";
+    EXPECT_LE(edges, forwardEdges + reverseEdges) << forward << " forward, " << reverse << " reverse vertices";
+
+    // The roots of both trees are connected to the graph.
+    auto degree = [&data](unsigned int v)
+    {
+        std::vector<unsigned int> out;
+        std::vector<unsigned int> in;
+        return data.getEdges(v, out) + data.getIncomingEdges(v, in);
+    };
+    unsigned int startEdges = 0u;
+    for (unsigned int i = 0; i < data.numStartVertices(); ++i)
+        startEdges += degree(data.getStartIndex(i));
+    unsigned int goalEdges = 0u;
+    for (unsigned int i = 0; i < data.numGoalVertices(); ++i)
+        goalEdges += degree(data.getGoalIndex(i));
+    EXPECT_GT(startEdges, 0u) << "no edge at a start vertex";
+    EXPECT_GT(goalEdges, 0u) << "no edge at a goal vertex";
+
+    // Every edge points from start to goal: it is a valid motion in its direction and weighs its cost.
+    const auto objective = problem.pdef()->getOptimizationObjective();
+    unsigned int checked = 0u;
+    for (unsigned int v = 0; v < data.numVertices(); ++v)
+    {
+        std::vector<unsigned int> out;
+        data.getEdges(v, out);
+        for (unsigned int w : out)
+        {
+            const ob::State *from = data.getVertex(v).getState();
+            const ob::State *to = data.getVertex(w).getState();
+            EXPECT_TRUE(problem.si()->checkMotion(from, to)) << "edge " << v << " -> " << w;
+            ob::Cost weight;
+            ASSERT_TRUE(data.getEdgeWeight(v, w, &weight));
+            const double cost = objective->motionCost(from, to).value();
+            EXPECT_NEAR(weight.value(), cost, 1e-6 * std::max(1.0, cost)) << "edge " << v << " -> " << w;
+            ++checked;
+        }
+    }
+    EXPECT_EQ(checked, data.numEdges());
+}
+
+namespace
+{
+    struct RunOutput
+    {
+        int exitCode{-1};
+        std::string text;
+    };
+
+    RunOutput runSeeded(unsigned int seed)
+    {
+        const std::string command = std::string(BITSTAR2_SEEDED_RUN) + " --seed " + std::to_string(seed);
+        RunOutput result;
+        FILE *pipe = popen(command.c_str(), "r");
+        if (pipe == nullptr)
+            return result;
+        std::array<char, 4096> buffer{};
+        std::size_t n = 0;
+        while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+            result.text.append(buffer.data(), n);
+        const int status = pclose(pipe);
+        result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        return result;
+    }
+} // namespace
+
+TEST(BITstar2, SameSeedGivesSameResult)
+{
+    // OMPL's seed can be set once per process, so each run is a process of its own.
+    const RunOutput first = runSeeded(42u);
+    const RunOutput second = runSeeded(42u);
+    const RunOutput other = runSeeded(43u);
+    ASSERT_EQ(first.exitCode, 0) << first.text;
+    ASSERT_EQ(second.exitCode, 0) << second.text;
+    ASSERT_EQ(other.exitCode, 0) << other.text;
+    EXPECT_NE(first.text.find("cost "), std::string::npos) << first.text;
+    EXPECT_EQ(first.text, second.text);
+    EXPECT_NE(first.text, other.text) << "a different seed gave the very same search";
+}

@@ -1,0 +1,66 @@
+// Progress properties are read from another thread while solve() runs, as ompl::tools::Benchmark does. Run under
+// ThreadSanitizer (ctest label tsan) this catches data races between the search and the readers.
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "TestSupport.h"
+
+using namespace arcnav;
+namespace ob = ompl::base;
+using ob::PlannerStatus;
+
+TEST(BITstar2, ProgressPropertiesCanBeReadWhileSolving)
+{
+    const problems::Problem problem = problems::makeRandomBoxWorld(4u, 2u);
+    auto planner = test::makePlanner(problem);
+    const ob::Planner::PlannerProgressProperties properties = planner->getPlannerProgressProperties();
+    ASSERT_FALSE(properties.empty());
+
+    std::atomic<bool> done{false};
+    std::atomic<std::size_t> passes{0u};
+    std::vector<std::string> unparsable;
+    std::vector<double> iterations;
+    std::vector<double> bestCosts;
+    std::thread reader(
+        [&]
+        {
+            while (!done.load())
+            {
+                for (const auto &property : properties)
+                {
+                    const std::string text = property.second();
+                    char *end = nullptr;
+                    const double value = std::strtod(text.c_str(), &end);
+                    if (end == text.c_str())
+                        unparsable.push_back(property.first + " = '" + text + "'");
+                    else if (property.first == "iterations INTEGER")
+                        iterations.push_back(value);
+                    else if (property.first == "best cost DOUBLE")
+                        bestCosts.push_back(value);
+                }
+                ++passes;
+            }
+        });
+
+    // Solve until there is a solution and the reader has overlapped with the search for a while.
+    const ob::ProblemDefinitionPtr pdef = problem.pdef();
+    const ob::PlannerTerminationCondition solvedAndRead([&passes, pdef]
+                                                        { return pdef->hasExactSolution() && passes.load() >= 200u; });
+    const PlannerStatus status = planner->solve(test::either(solvedAndRead, test::safetyCap(60.0)));
+    done = true;
+    reader.join();
+
+    EXPECT_EQ(PlannerStatus::StatusType(status), PlannerStatus::EXACT_SOLUTION) << status.asString();
+    EXPECT_GE(passes.load(), 1u);
+    EXPECT_TRUE(unparsable.empty()) << unparsable.front();
+    for (std::size_t i = 1; i < iterations.size(); ++i)
+        ASSERT_GE(iterations[i], iterations[i - 1]) << "iterations went down between two reads";
+    for (std::size_t i = 1; i < bestCosts.size(); ++i)
+        ASSERT_LE(bestCosts[i], bestCosts[i - 1]) << "best cost went up between two reads";
+    ASSERT_FALSE(bestCosts.empty());
+    EXPECT_TRUE(std::isfinite(test::progressDouble(*planner, "best cost DOUBLE")));
+}

@@ -64,6 +64,8 @@ namespace ompl
             // are sampled over time, never in a loop that ignores the termination condition.
             constexpr unsigned int INITIAL_GOAL_STATES = 10u;
             constexpr unsigned int GOAL_STATES_PER_BATCH = 5u;
+            // Goals with more states than this are sampled by rejection (see setup()).
+            constexpr unsigned int MAX_GOALS_FOR_DIRECT_SAMPLING = 10000u;
         } // namespace
 
         BITstar2::BITstar2(const base::SpaceInformationPtr &si, const std::string &name) : base::Planner(si, name)
@@ -146,17 +148,27 @@ namespace ompl
             symmetricMotions_ = si_->getStateSpace()->hasSymmetricInterpolate();
 
             // Informed sampling where the objective offers it, rejection sampling of the informed set otherwise.
+            // OMPL's direct path-length sampler enumerates every goal state in its constructor (one ellipse per
+            // start-goal pair), which never ends for a region with unboundedly many states: use rejection
+            // sampling for those too.
             const unsigned int maxCalls = std::numeric_limits<unsigned int>::max();
-            try
+            const auto *goal = dynamic_cast<const base::GoalSampleableRegion *>(pdef_->getGoal().get());
+            const bool countableGoal = goal != nullptr && goal->maxSampleCount() <= MAX_GOALS_FOR_DIRECT_SAMPLING;
+            sampler_.reset();
+            if (countableGoal)
             {
-                sampler_ = opt_->allocInformedStateSampler(pdef_, maxCalls);
+                try
+                {
+                    sampler_ = opt_->allocInformedStateSampler(pdef_, maxCalls);
+                }
+                catch (const ompl::Exception &e)
+                {
+                    OMPL_INFORM("%s: no direct informed sampler for this problem (%s); using rejection sampling.",
+                                getName().c_str(), e.what());
+                }
             }
-            catch (const ompl::Exception &e)
-            {
-                OMPL_INFORM("%s: no direct informed sampler for this problem (%s); using rejection sampling.",
-                            getName().c_str(), e.what());
+            if (!sampler_)
                 sampler_ = std::make_shared<base::RejectionInfSampler>(pdef_, maxCalls);
-            }
 
             auto distance = [this](const StatePtr &a, const StatePtr &b) { return si_->distance(a->raw(), b->raw()); };
             samplesNN_.reset(tools::SelfConfig::getDefaultNearestNeighbors<StatePtr>(this));

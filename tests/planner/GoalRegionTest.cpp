@@ -1,0 +1,96 @@
+// Goal regions with infinitely many states are sampled over time: the planner solves, the path ends in the region,
+// and the number of goal roots grows boundedly with the batches, never in a loop that ignores the termination
+// condition.
+#include <cmath>
+#include <limits>
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include "TestSupport.h"
+
+using namespace arcnav;
+namespace ob = ompl::base;
+
+namespace
+{
+    // A ball of goal states that can always be sampled again (maxSampleCount is unbounded).
+    class BallRegion : public ob::GoalSampleableRegion
+    {
+    public:
+        BallRegion(const ob::SpaceInformationPtr &si, std::vector<double> centre, double radius)
+            : ob::GoalSampleableRegion(si), centre_(std::move(centre)), radius_(radius)
+        {
+            setThreshold(radius);
+        }
+
+        double distanceGoal(const ob::State *state) const override
+        {
+            const double *x = state->as<ob::RealVectorStateSpace::StateType>()->values;
+            double d = 0.0;
+            for (std::size_t i = 0; i < centre_.size(); ++i)
+                d += (x[i] - centre_[i]) * (x[i] - centre_[i]);
+            // Distance to the ball (0 inside): an admissible cost-to-go for path length.
+            return std::max(0.0, std::sqrt(d) - radius_);
+        }
+
+        bool isSatisfied(const ob::State *state, double *distance) const override
+        {
+            const double d = distanceGoal(state);
+            if (distance != nullptr)
+                *distance = d;
+            return d <= 1e-12;
+        }
+
+        void sampleGoal(ob::State *state) const override
+        {
+            double *x = state->as<ob::RealVectorStateSpace::StateType>()->values;
+            // Uniform in the axis-aligned cube inscribed in the ball, so every sample is inside.
+            const double half = radius_ / std::sqrt(static_cast<double>(centre_.size()));
+            for (std::size_t i = 0; i < centre_.size(); ++i)
+                x[i] = centre_[i] + rng_.uniformReal(-half, half);
+            ++samples_;
+        }
+
+        unsigned int maxSampleCount() const override
+        {
+            return std::numeric_limits<unsigned int>::max();
+        }
+
+        std::size_t samples() const
+        {
+            return samples_;
+        }
+
+    private:
+        std::vector<double> centre_;
+        double radius_;
+        mutable ompl::RNG rng_;
+        mutable std::size_t samples_{0u};
+    };
+} // namespace
+
+TEST(BITstar2, GoalRegionWithInfinitelyManyStatesIsSampledOverTime)
+{
+    const problems::Problem problem = problems::makeWallGap(2u);
+    auto region = std::make_shared<BallRegion>(problem.si(), std::vector<double>{0.85, 0.85}, 0.08);
+    problem.pdef()->setGoal(region);
+
+    auto planner = test::makePlanner(problem);
+    // A fixed number of termination-condition evaluations: the solve must come back on its own.
+    const ob::PlannerStatus status = planner->solve(test::either(test::evaluationLimit(20000), test::safetyCap(60.0)));
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+
+    auto path = test::solutionPath(problem.pdef());
+    ASSERT_NE(path, nullptr);
+    EXPECT_TRUE(region->isSatisfied(path->getState(path->getStateCount() - 1u), nullptr));
+    EXPECT_TRUE(test::isValidSolution(problem, *path));
+
+    // Goal states are taken a few per batch, not in a loop: at most 10 before the first batch and 5 per batch.
+    ob::PlannerData data(problem.si());
+    planner->getPlannerData(data);
+    const double batches = test::progressDouble(*planner, "batches INTEGER");
+    EXPECT_GE(data.numGoalVertices(), 1u);
+    EXPECT_LE(static_cast<double>(data.numGoalVertices()), 10.0 + 5.0 * batches);
+    EXPECT_LE(static_cast<double>(region->samples()), 10.0 + 5.0 * batches);
+}

@@ -24,6 +24,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(OMPLTarget)
+include(Components)
 
 # The planner (depends on OMPL alone) and its install/export rules.
 add_subdirectory(src)

@@ -2,14 +2,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Every sub-folder with a CMakeLists.txt is one suite; each owns its own targets and ctest labels:
-#   planner  - the 2BIT* suites (run under ASan+UBSan by scripts/test.sh --sanitize)
-#   tsan     - the tests run under ThreadSanitizer
-#   world    - the OctoMap 3D-world layer
-#   stack    - the navigation stack demos
-file(GLOB _children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(SORT _children)
-foreach(_child ${_children})
-    if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${_child} AND _child MATCHES "${ARCNAV_COMPONENTS}" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_child}/CMakeLists.txt)
-        add_subdirectory(${_child})
-    endif()
-endforeach()
+#   planner     - the 2BIT* suites (also run under ASan + UBSan by scripts/test.sh)
+#   tsan        - the tests run under ThreadSanitizer
+#   install     - the downstream find_package and upstream-tree checks
+#   world       - the OctoMap 3D-world layer
+#   benchmarks  - the benchmark runner, statistics and report
+#   stack       - the navigation stack demos
+arcnav_add_components()

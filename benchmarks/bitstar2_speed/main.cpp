@@ -291,6 +291,20 @@ namespace
         }
     };
 
+    // 2BIT* under the same harness as its peers: RRTConnect has no progress properties and BIT*'s are off (above),
+    // so the Benchmark starts no collector thread for them. With its nine properties polled every millisecond, the
+    // collector thread alone added about 0.7-0.9 ms to 2BIT*'s first solution on the R^4 boxes (1.0-1.3 ms against
+    // 0.4 ms without, median of 30, load average 4-6 on two cores): measured here without it, like the others.
+    // Cost over time with progress properties is the runner's job (benchmarks/runner).
+    class PeerBITstar2 : public og::BITstar2
+    {
+    public:
+        PeerBITstar2(const ob::SpaceInformationPtr &si, const std::string &name) : og::BITstar2(si, name)
+        {
+            plannerProgressProperties_.clear();
+        }
+    };
+
     // Heap bytes in use (all arenas: main() limits malloc to one arena so that mallinfo2 sees every thread).
     double heapInUseMB()
     {
@@ -337,8 +351,8 @@ int main(int argc, char **argv)
         benchmark.addExperimentParameter("dimension", "INTEGER", std::to_string(si->getStateDimension()));
         benchmark.addExperimentParameter("boxes", "INTEGER", std::to_string(problem.world->boxes().size()));
 
-        auto mixed = std::make_shared<og::BITstar2>(si, "BITstar2-mixed");
-        auto adaptive = std::make_shared<og::BITstar2>(si, "BITstar2-adaptive");
+        auto mixed = std::make_shared<PeerBITstar2>(si, "BITstar2-mixed");
+        auto adaptive = std::make_shared<PeerBITstar2>(si, "BITstar2-adaptive");
         adaptive->setConnectionStrategy("adaptive");
         auto rrtConnect = std::make_shared<og::RRTConnect>(si);
         auto bitStar = std::make_shared<PeerBITstar>(si);
@@ -423,9 +437,10 @@ int main(int argc, char **argv)
         "(RRTConnect). 'memory' is the Benchmark's own field: in OMPL 1.5.2 the growth of the process's virtual size "
         "since the start of the problem's benchmark, so a planner inherits the growth of the planners run before it. "
         "'heap growth' is the heap in use at the end of a run minus at its start (mallinfo2 with one malloc arena): "
-        "what the planner holds at the time limit, plus, for planners with progress properties (the BITstar2 "
-        "variants), the run's 1 ms progress samples (about 1-2 MB per second). OMPL's BIT* runs without its progress "
-        "properties (they are not thread-safe in 1.5.2). The logs also hold 'planner_heap', the heap each planner's "
+        "what the planner holds at the time limit. No planner runs with progress properties here (RRTConnect has "
+        "none; OMPL's BIT* ones are not thread-safe in 1.5.2; 2BIT*'s are switched off so that the Benchmark's "
+        "collector thread slows none of them): every planner is measured under the same harness. The logs also hold "
+        "'planner_heap', the heap each planner's "
         "clear() frees after the run.\n";
     std::cout << notes;
     summary << notes;

@@ -64,6 +64,8 @@ namespace ompl
             // are sampled over time, never in a loop that ignores the termination condition.
             constexpr unsigned int INITIAL_GOAL_STATES = 10u;
             constexpr unsigned int GOAL_STATES_PER_BATCH = 5u;
+            // Samples in the first batch; the batches before the first solution double up to samples_per_batch.
+            constexpr unsigned int INITIAL_BATCH_SIZE = 10u;
             // Goals with more states than this are sampled by rejection (see setup()).
             constexpr unsigned int MAX_GOALS_FOR_DIRECT_SAMPLING = 10000u;
         } // namespace
@@ -390,7 +392,16 @@ namespace ompl
 
             // New samples from the informed set of the current solution (the whole space without one).
             base::State *sample = si_->allocState();
-            for (unsigned int i = 0u; i < samplesPerBatch_ && !ptc; ++i)
+            // Before the first solution the batches grow geometrically up to samples_per_batch (10, 20, 40, ...):
+            // the samples are uniform either way, but an easy problem is solved after a few of them.
+            unsigned int batchSize = samplesPerBatch_;
+            if (bestMeeting_ == nullptr)
+            {
+                const std::size_t doublings = std::min<std::size_t>(batches_.load() - 1u, 20u);
+                batchSize = static_cast<unsigned int>(
+                    std::min<std::size_t>(samplesPerBatch_, std::size_t{INITIAL_BATCH_SIZE} << doublings));
+            }
+            for (unsigned int i = 0u; i < batchSize && !ptc; ++i)
             {
                 if (!sampler_->sampleUniform(sample, bestCost_))
                     continue;

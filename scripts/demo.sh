@@ -5,4 +5,4 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$ROOT/scripts/install-deps.sh"
 "$ROOT/scripts/build.sh" "$ROOT/build" -DCMAKE_BUILD_TYPE=Release
-exec "$ROOT/build/demos/plan3d/arcnav_plan3d" "$@"
+exec "$ROOT/build/demos/cli/arcnav" demo "$@"

@@ -1,0 +1,94 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+// `arcnav demo`: the whole stack on a simulated robot (map at the EKF's pose, plan with 2BIT*, smooth, follow while a
+// person crosses; wait and replan), with a summary and the output folder. The work is in arcnav_nav.
+
+#include <iostream>
+#include <memory>
+
+#include "arcnav/Error.h"
+#include "arcnav/nav/Navigator.h"
+#include "Commands.h"
+
+namespace arcnav_cli
+{
+    void registerDemo(CLI::App &app)
+    {
+        struct Args
+        {
+            std::string world{"lab"}, goal, start, out{"arcnav_demo_out"};
+            bool shortMode{false}, quiet{false};
+            unsigned int seed{1};
+            double planTime{-1.0}, waitTimeout{3.0};
+        };
+        auto a = std::make_shared<Args>();
+        CLI::App *sub = app.add_subcommand(
+            "demo", "The navigation stack on a simulated robot: map, plan (2BIT*), smooth, follow, wait, replan");
+        sub->add_option("--world", a->world, "lab, corridor or a world YAML file (default lab)");
+        sub->add_option("--goal", a->goal, "Goal 'x,y' [m] (default: the world's)");
+        sub->add_option("--start", a->start, "Start 'x,y,yaw' (default: the world's)");
+        sub->add_option("--out", a->out, "Output folder (default arcnav_demo_out)");
+        sub->add_flag("--short", a->shortMode, "Quick CI mode: downscaled camera, shorter mapping drive");
+        sub->add_option("--seed", a->seed, "Seed of the simulator and the planner (default 1)");
+        sub->add_option("--plan-time", a->planTime, "Planning budget [s] (default 1.5 with --short, else 3)");
+        sub->add_option("--wait-timeout", a->waitTimeout, "Wait this long for a blocked path before replanning [s]");
+        sub->add_flag("--quiet", a->quiet, "No progress bars");
+        sub->callback(
+            [a]
+            {
+                arcnav::nav::DemoOptions o;
+                o.world = a->world;
+                if (!a->goal.empty())
+                {
+                    const auto v = parseNumbers(a->goal, "--goal");
+                    if (v.size() != 2)
+                        throw arcnav::Error("--goal", "values", "expected 2 numbers 'x,y'");
+                    o.hasGoal = true;
+                    o.goal = {v[0], v[1]};
+                }
+                if (!a->start.empty())
+                {
+                    const auto v = parseNumbers(a->start, "--start");
+                    if (v.size() != 3)
+                        throw arcnav::Error("--start", "values", "expected 3 numbers 'x,y,yaw'");
+                    o.hasStart = true;
+                    o.start = {v[0], v[1], v[2]};
+                }
+                o.outDir = a->out;
+                o.shortMode = a->shortMode;
+                o.seed = a->seed;
+                o.planTime = a->planTime;
+                o.waitTimeout = a->waitTimeout;
+                bool bar = false;
+                o.log = [&bar](const std::string &line)
+                {
+                    if (bar)
+                        std::cerr << '\n';
+                    bar = false;
+                    std::cerr << line << std::endl;
+                };
+                if (!a->quiet)
+                    o.progress = [&bar](const std::string &label, double f)
+                    {
+                        static std::string lastLabel;
+                        static int lastPercent = -1;
+                        const int percent = int(100 * std::min(1.0, std::max(0.0, f)));
+                        if (label == lastLabel && percent == lastPercent)
+                            return;
+                        if (bar && label != lastLabel)
+                            std::cerr << '\n';
+                        lastLabel = label;
+                        lastPercent = percent;
+                        bar = true;
+                        progress(label, f);
+                    };
+                const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(o);
+                if (bar)
+                    std::cerr << '\n';
+                std::cout << arcnav::nav::formatSummary(s) << std::flush;
+                if (s.collisions > 0)
+                    throw CLI::RuntimeError("arcnav demo: the robot collided with the world", 4);
+                if (!s.goalReached)
+                    throw CLI::RuntimeError("arcnav demo: the goal was not reached", 4);
+            });
+    }
+} // namespace arcnav_cli

@@ -1,0 +1,23 @@
+# arcnav_nav: the navigation stack's orchestration (when to map, plan, smooth, follow, wait, replan) and the two
+# experiments behind `arcnav demo` and `arcnav compare-2d`. Built on the 3D-world layer, 2BIT*, the simulator, the
+# EKF, the controller and (when built) the smoother.
+# demos/sim and demos/smoother come after this folder in the parent's (alphabetical) order, so they are checked by
+# folder and component filter here and by generator expressions below.
+if(NOT TARGET arcnav::world OR NOT TARGET bitstar2::bitstar2 OR NOT TARGET arcnav_ekf OR NOT TARGET arcnav_control
+   OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../sim/CMakeLists.txt OR NOT "sim" MATCHES "${ARCNAV_COMPONENTS}")
+    message(STATUS "demos/nav: needs arcnav_world, bitstar2, arcnav_sim, arcnav_ekf and arcnav_control; skipping")
+    return()
+endif()
+
+add_library(arcnav_nav STATIC
+    src/Navigator.cpp
+    src/Compare2d.cpp
+    src/Plots.cpp)
+add_library(arcnav::nav ALIAS arcnav_nav)
+target_include_directories(arcnav_nav PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(arcnav_nav PUBLIC arcnav::world arcnav_sim arcnav_ekf arcnav_control PRIVATE bitstar2::bitstar2)
+# Without the smoother (no CHOLMOD, or filtered out) the demo follows the planner's path and says so.
+target_link_libraries(arcnav_nav PRIVATE $<$<TARGET_EXISTS:arcnav_smoother>:arcnav_smoother>)
+target_compile_definitions(arcnav_nav PRIVATE $<$<TARGET_EXISTS:arcnav_smoother>:ARCNAV_NAV_HAVE_SMOOTHER=1>)
+target_compile_features(arcnav_nav PUBLIC cxx_std_17)
+target_compile_options(arcnav_nav PRIVATE -Wall -Wextra)

@@ -1,0 +1,130 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+
+#ifndef ARCNAV_NAV_NAVIGATOR_
+#define ARCNAV_NAV_NAVIGATOR_
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "arcnav/sim/World.h"
+#include "arcnav/world/Body.h"
+
+namespace arcnav
+{
+    namespace nav
+    {
+        /** \brief The robot as the stack sees it: a vertical cylinder (the simulator's body) with a depth camera. */
+        struct RobotModel
+        {
+            double radius{0.30};        ///< footprint radius of the true body [m]
+            double height{1.0};         ///< top of the true body [m]
+            double cameraForward{0.20}; ///< camera position ahead of base_link [m]
+            double cameraHeight{0.25};  ///< camera height (the 2D slice's sensor height) [m]
+            /** \brief The planning body: two spheres of radius 0.36 m on the axis at 0.42 m and 0.81 m. They cover the
+                cylinder of \e radius from 0.22 m to 1.0 m (every obstacle of the built-in worlds stands on the floor
+                and reaches above 0.22 m) and stay 6 cm above the floor voxels. The body is symmetric about its axis,
+                so its validity does not depend on the heading. */
+            Body planningBody() const;
+        };
+
+        /** \brief A line of progress or a logged decision. */
+        using LogFunction = std::function<void(const std::string &)>;
+        /** \brief A progress bar update: label, fraction in [0, 1]. */
+        using ProgressFunction = std::function<void(const std::string &, double)>;
+
+        /** \brief Options of runDemo(); every one has a default. */
+        struct DemoOptions
+        {
+            std::string world{"lab"};              ///< "lab", "corridor" or a world YAML file
+            bool hasGoal{false};                   ///< use \e goal instead of the world's default goal
+            Eigen::Vector2d goal{0.0, 0.0};        ///< goal position [m]
+            bool hasStart{false};                  ///< use \e start instead of the world's default start
+            Eigen::Vector3d start{0.0, 0.0, 0.0};  ///< start pose x, y, yaw
+            std::string outDir{"arcnav_demo_out"}; ///< output folder (created)
+            bool shortMode{false};                 ///< CI: downscaled camera, shorter mapping drive, shorter budgets
+            std::uint32_t seed{1};                 ///< simulator, sensor noise and planner seed
+            double planTime{-1.0};                 ///< planning budget [s]; < 0: 1.5 s (short) or 3 s
+            double waitTimeout{3.0};               ///< how long to wait for a blocked path before replanning [s]
+            double maxDriveTime{-1.0};             ///< give up following after this [s]; < 0: 60 s (short) or 150 s
+            LogFunction log;                       ///< decisions and phase lines (may be empty)
+            ProgressFunction progress;             ///< progress bars (may be empty)
+        };
+
+        /** \brief Everything the demo measured. */
+        struct DemoSummary
+        {
+            std::string world;
+            double ekfRmse{0.0}, odometryRmse{0.0}, ekfMaxError{0.0};
+            std::size_t mapLeaves{0}, mapMemoryBytes{0}, fieldMemoryBytes{0};
+            double firstSolutionSeconds{0.0}, firstCost{0.0}, finalCost{0.0};
+            double pathLength{0.0}, smoothedLength{0.0};
+            double minMapClearance{0.0};   ///< body vs map along the smoothed path (distance-field lower bound) [m]
+            double minWorldClearance{0.0}; ///< true static world vs the robot cylinder along the driven path [m]
+            bool smoothed{false};
+            std::size_t stretchesReverted{0};
+            double curvatureBefore{0.0}, curvatureAfter{0.0};
+            int collisions{0};     ///< entries of the true body into static geometry along the driven trajectory
+            int personContacts{0}; ///< entries into the moving person
+            int waits{0}, replans{0};
+            bool goalReached{false};
+            double mappingFrameMs{0.0}, fieldSeconds{0.0}, planSeconds{0.0}, smoothingMs{0.0}, controlStepUs{0.0};
+            int mappingFrames{0};
+            double simSeconds{0.0}, wallSeconds{0.0};
+            double peakMemoryMiB{0.0};
+            std::vector<std::string> decisions; ///< the logged decisions
+            std::vector<std::string> files;     ///< what was written
+        };
+
+        /** \brief The demo: map at the EKF's pose, plan with 2BIT*, smooth, follow with regulated pure pursuit while
+           the person crosses (wait, replan), write the outputs. Throws arcnav::Error naming the input on bad options.
+         */
+        DemoSummary runDemo(const DemoOptions &options);
+
+        /** \brief The summary as the lines `arcnav demo` prints. */
+        std::string formatSummary(const DemoSummary &summary);
+
+        /** \brief Options of runCompare2d(). */
+        struct Compare2dOptions
+        {
+            std::string outDir{"arcnav_compare2d_out"}; ///< output folder (created)
+            bool shortMode{false};                      ///< downscaled camera
+            std::uint32_t seed{1};                      ///< seed
+            double planTime{2.0};                       ///< budget per plan [s]
+            LogFunction log;                            ///< phase lines
+            ProgressFunction progress;                  ///< progress bars
+        };
+
+        /** \brief One plan of the comparison, checked against the true 3D world. */
+        struct PlanCheck
+        {
+            bool solved{false};
+            double length{0.0};
+            int collisionStretches{0};           ///< separate stretches of the path where the true body hits something
+            double collisionLength{0.0};         ///< metres of path in collision
+            std::vector<std::string> hitObjects; ///< names of the objects hit (ray casts at the body's rim)
+            std::vector<Eigen::Vector2d> path;
+            std::vector<Eigen::Vector2d> collisionPoints;
+        };
+
+        /** \brief The result of runCompare2d(). */
+        struct Compare2dResult
+        {
+            PlanCheck plan2d, plan3d;
+            Eigen::Vector2d start{0.0, 0.0}, goal{0.0, 0.0};
+            std::string png;
+        };
+
+        /** \brief The paper's claim: in the lab, plan on the 2D slice at sensor height (robot-radius inflation) and in
+            the 3D map, and count each path's collisions with the true 3D world. */
+        Compare2dResult runCompare2d(const Compare2dOptions &options);
+
+        /** \brief Load a simulator world: "lab", "corridor" or a YAML file. Throws arcnav::Error naming \e what. */
+        sim::World loadSimWorld(const std::string &name, const std::string &what = "--world");
+    } // namespace nav
+} // namespace arcnav
+
+#endif

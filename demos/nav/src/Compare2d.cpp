@@ -1,0 +1,190 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+// The paper's claim as an experiment: a 2D slice at sensor height misses the table tops that a 1 m tall robot hits;
+// planning in the 3D map does not.
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "arcnav/Error.h"
+#include "arcnav/mapping/MapIO.h"
+#include "arcnav/world/StateSpaces.h"
+#include "Internal.h"
+
+namespace arcnav
+{
+    namespace nav
+    {
+        using namespace detail;
+
+        namespace
+        {
+            /** The 2D checker: a state is free iff every slice cell within the robot's radius is known free. */
+            bool sliceFree(const Slice &slice, double x, double y, double radius)
+            {
+                const int reach = int(std::ceil(radius / slice.resolution)) + 1;
+                int cx, cy;
+                if (!slice.cellOf(x, y, cx, cy))
+                    return false;
+                for (int j = cy - reach; j <= cy + reach; ++j)
+                    for (int i = cx - reach; i <= cx + reach; ++i)
+                    {
+                        // Distance from (x, y) to the cell's nearest point.
+                        const double x0 = slice.origin.x() + i * slice.resolution;
+                        const double y0 = slice.origin.y() + j * slice.resolution;
+                        const double dx = std::max({x0 - x, 0.0, x - (x0 + slice.resolution)});
+                        const double dy = std::max({y0 - y, 0.0, y - (y0 + slice.resolution)});
+                        if (dx * dx + dy * dy > radius * radius)
+                            continue;
+                        if (i < 0 || j < 0 || i >= slice.width || j >= slice.height || slice.at(i, j) != 0)
+                            return false;
+                    }
+                return true;
+            }
+
+            /** Walk \e path every centimetre and check the true robot cylinder against the static world. */
+            PlanCheck checkPath(const std::vector<Eigen::Vector2d> &path, const sim::World &world,
+                                const RobotModel &model)
+            {
+                PlanCheck c;
+                c.solved = !path.empty();
+                c.path = path;
+                c.length = length(path);
+                std::set<std::string> hit;
+                bool inside = false;
+                for (std::size_t i = 1; i < path.size(); ++i)
+                {
+                    const Eigen::Vector2d a = path[i - 1], b = path[i];
+                    const int n = std::max(1, int(std::ceil((b - a).norm() / 0.01)));
+                    for (int k = 0; k < n; ++k)
+                    {
+                        const Eigen::Vector2d p = a + (b - a) * (double(k) / n);
+                        const bool collides = world.collides(p.x(), p.y(), model.radius, 0.02, model.height, 0.0);
+                        if (collides)
+                        {
+                            c.collisionLength += (b - a).norm() / n;
+                            c.collisionPoints.push_back(p);
+                            if (!inside)
+                                ++c.collisionStretches;
+                            // Name what is hit: horizontal rays from the axis to the rim at several heights.
+                            for (double z = 0.05; z <= model.height; z += 0.05)
+                                for (int d = 0; d < 32; ++d)
+                                {
+                                    const double th = 2.0 * M_PI * d / 32;
+                                    const sim::RayHit r = world.raycast(
+                                        Eigen::Vector3d(p.x(), p.y(), z),
+                                        Eigen::Vector3d(std::cos(th), std::sin(th), 0.0), 0.0, model.radius, 0.0);
+                                    if (r.hit())
+                                        hit.insert(r.object);
+                                }
+                        }
+                        inside = collides;
+                    }
+                }
+                c.hitObjects.assign(hit.begin(), hit.end());
+                return c;
+            }
+        } // namespace
+
+        Compare2dResult runCompare2d(const Compare2dOptions &o)
+        {
+            auto log = [&o](const std::string &line)
+            {
+                if (o.log)
+                    o.log(line);
+            };
+            if (!(o.planTime > 0))
+                throw Error("--plan-time", "value", "expected a positive number of seconds");
+            std::error_code ec;
+            std::filesystem::create_directories(o.outDir, ec);
+            if (ec || !std::filesystem::is_directory(o.outDir))
+                throw Error(o.outDir, "--out", "expected a folder that can be created (" + ec.message() + ")");
+            ompl::RNG::setSeed(o.seed);
+
+            // The lab without the person (the comparison is about static geometry), mapped by a drive along the
+            // free strip that sees table_c from both sides.
+            const sim::World world = staticCopy(sim::builtinWorld("lab"));
+            const RobotModel model;
+            Robot robot(model, {2.0, 1.8, 0.0}, o.seed, o.shortMode);
+            log("mapping the lab");
+            mappingDrive(robot, world, mappingScript(4.5, true), 0.2, o.progress);
+            if (o.progress)
+                o.progress("mapping", 1.0);
+
+            Compare2dResult result;
+            // Straight through under table_c (legs 1.1 m apart, the top at 0.75 m), between its two chairs.
+            result.start = {3.3, 4.0};
+            result.goal = {6.7, 4.0};
+            const Eigen::Vector3d start(result.start.x(), result.start.y(), 0.0);
+
+            SliceOptions band;
+            band.bandMin = model.cameraHeight - 0.05;
+            band.bandMax = model.cameraHeight + 0.05;
+            band.robotMin = 0.05;
+            band.robotMax = model.height;
+            const Slice slice = makeSlice(*robot.tree, band);
+            saveMap(*robot.tree, o.outDir + "/compare_2d_map.bt");
+
+            // 2D: SE(2) over the slice, free iff the inflated footprint covers only free cells.
+            auto space = std::make_shared<ompl::base::SE2StateSpace>();
+            ompl::base::RealVectorBounds bounds(2);
+            bounds.setLow(0, slice.origin.x());
+            bounds.setHigh(0, slice.origin.x() + slice.width * slice.resolution);
+            bounds.setLow(1, slice.origin.y());
+            bounds.setHigh(1, slice.origin.y() + slice.height * slice.resolution);
+            space->setBounds(bounds);
+            auto si2 = std::make_shared<ompl::base::SpaceInformation>(space);
+            si2->setStateValidityChecker(
+                [&slice, &model](const ompl::base::State *s)
+                {
+                    const auto *st = s->as<ompl::base::SE2StateSpace::StateType>();
+                    return sliceFree(slice, st->getX(), st->getY(), model.radius);
+                });
+            si2->setStateValidityCheckingResolution(0.5 * slice.resolution / space->getMaximumExtent());
+            si2->setup();
+            if (!sliceFree(slice, start.x(), start.y(), model.radius) ||
+                !sliceFree(slice, result.goal.x(), result.goal.y(), model.radius))
+                throw Error("compare-2d", "start/goal", "expected free cells in the 2D slice (mapping missed them)");
+            log("planning on the 2D slice at " + std::to_string(model.cameraHeight) + " m");
+            const PlanOutcome p2 = planSE2(si2, start, result.goal, o.planTime, o.progress);
+
+            log("planning in the 3D map");
+            WorldOptions options;
+            const World world3 = makeWorld(*robot.tree, model.planningBody(), SpaceKind::SE2, options);
+            const PlanOutcome p3 = planSE2(world3.si, start, result.goal, o.planTime, o.progress);
+
+            result.plan2d = checkPath(p2.path, world, model);
+            result.plan2d.solved = p2.solved;
+            result.plan3d = checkPath(p3.path, world, model);
+            result.plan3d.solved = p3.solved;
+
+            TopView view = makeTopView(slice, 4);
+            view.polyline(p2.path, 220, 40, 40, 2);
+            view.polyline(p3.path, 30, 80, 220, 2);
+            for (const auto &pt : result.plan2d.collisionPoints)
+            {
+                const Eigen::Vector2d px = view.pixel(pt);
+                view.image.disc(px.x(), px.y(), 2, 255, 0, 255);
+            }
+            // The table tops the slice cannot see, outlined in orange.
+            for (const auto &b : world.boxes)
+                if (b.center_world.z() - 0.5 * b.size.z() > model.cameraHeight + 0.05 &&
+                    b.center_world.z() - 0.5 * b.size.z() < model.height)
+                {
+                    const Eigen::Vector2d lo = b.center_world.head<2>() - 0.5 * b.size.head<2>();
+                    const Eigen::Vector2d hi = b.center_world.head<2>() + 0.5 * b.size.head<2>();
+                    view.polyline({lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}, lo}, 240, 150, 0, 1);
+                }
+            const Eigen::Vector2d s = view.pixel(result.start), g = view.pixel(result.goal);
+            view.image.disc(s.x(), s.y(), 5, 0, 160, 0);
+            view.image.disc(g.x(), g.y(), 5, 230, 90, 0);
+            result.png = o.outDir + "/compare_2d.png";
+            writePng(result.png, view.image);
+            return result;
+        }
+    } // namespace nav
+} // namespace arcnav

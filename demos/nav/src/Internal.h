@@ -1,0 +1,135 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+// The pieces the demo and the 2D-vs-3D comparison share: the EKF fed by simulator messages, the mapping drive, the
+// 2BIT* planning call, the true-world check, pictures.
+
+#ifndef ARCNAV_NAV_INTERNAL_
+#define ARCNAV_NAV_INTERNAL_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <ompl/base/SpaceInformation.h>
+#include <octomap/OcTree.h>
+
+#include "arcnav/ekf/Config.h"
+#include "arcnav/ekf/Estimator.h"
+#include "arcnav/ekf/SensorCsv.h"
+#include "arcnav/mapping/Image.h"
+#include "arcnav/mapping/Mapper.h"
+#include "arcnav/mapping/Slice.h"
+#include "arcnav/nav/Navigator.h"
+#include "arcnav/sim/DepthCamera.h"
+#include "arcnav/sim/DiffDriveSimulator.h"
+#include "arcnav/sim/DriveScript.h"
+
+namespace arcnav
+{
+    namespace nav
+    {
+        namespace detail
+        {
+            /** The EKF (robot_localization style, 2D mode) fed with the simulator's odometry and IMU messages, plus
+                the odometry-only dead reckoning for comparison. */
+            class EkfTracker
+            {
+            public:
+                EkfTracker(const sim::Pose2 &start);
+                /** Fuse the messages the simulator produced since the last call, in time order. */
+                void feed(std::vector<sim::OdometryMessage> odometry, std::vector<sim::ImuMessage> imu);
+                /** The estimate predicted to \e t (x, y, yaw) and its forward / yaw velocity. */
+                sim::Pose2 pose(double t) const;
+                double forwardSpeed() const;
+                double yawRate() const;
+                /** Record the estimate and the dead reckoning at \e t (TUM). */
+                void record(double t);
+                const std::vector<ekf::TumPose> &ekfTrajectory() const
+                {
+                    return ekf_;
+                }
+                const std::vector<ekf::TumPose> &odometryTrajectory() const
+                {
+                    return odom_;
+                }
+
+            private:
+                ekf::Estimator estimator_;
+                ekf::SensorConfig odomSensor_, imuSensor_;
+                double gravity_{9.80665};
+                double drX_, drY_, drYaw_, drT_{0.0};
+                std::vector<ekf::TumPose> ekf_, odom_;
+            };
+
+            /** A simulated robot with sensors, the EKF and the map: one "sense" step does what a robot's drivers and
+                mapping node do. */
+            struct Robot
+            {
+                RobotModel model;
+                sim::DiffDriveSimulator sim;
+                EkfTracker ekf;
+                sim::DepthCamera mapCamera, liveCamera;
+                std::shared_ptr<octomap::OcTree> tree;
+                std::unique_ptr<Mapper> mapper;
+                double mappingMs{0.0};
+                int mappingFrames{0};
+                bool clearedOnce{false};
+                sim::Pose2 lastCleared;
+
+                Robot(const RobotModel &m, const sim::Pose2 &start, std::uint32_t seed, bool downscaled);
+                /** Advance the simulator by \e dt holding \e command and fuse the new messages. */
+                void step(double dt, const sim::VelocityCommand &command);
+                /** The optical frame at the true pose (for rendering) and at the estimated pose (for mapping). */
+                Eigen::Isometry3d trueOptical() const;
+                Eigen::Isometry3d estimatedOptical() const;
+                /** Render a map frame at the true pose and insert it at the EKF's pose; the robot's own volume
+                    (unknown voxels inside its cylinder) is marked free. */
+                void mapFrame(const sim::World &world);
+            };
+
+            /** Drive \e script, inserting a map frame every \e framePeriod seconds. */
+            void mappingDrive(Robot &robot, const sim::World &world, const std::vector<sim::TimedCommand> &script,
+                              double framePeriod, const ProgressFunction &progress);
+
+            /** The scripted mapping drive: turn on the spot, drive \e forward metres, turn on the spot again. */
+            std::vector<sim::TimedCommand> mappingScript(double forward, bool secondTurn);
+
+            /** What one 2BIT* call gave. */
+            struct PlanOutcome
+            {
+                bool solved{false};
+                double firstSeconds{0.0}, firstCost{0.0}, finalCost{0.0}, seconds{0.0};
+                std::vector<Eigen::Vector2d> path; ///< interpolated every ~5 cm
+            };
+
+            /** Plan from (x, y, yaw) to (gx, gy) in \e si (SE(2)) with 2BIT*: first to the first solution (timed),
+                then on for the rest of \e budget. */
+            PlanOutcome planSE2(const ompl::base::SpaceInformationPtr &si, const Eigen::Vector3d &start,
+                                const Eigen::Vector2d &goal, double budget, const ProgressFunction &progress);
+
+            /** The static copy of a world (people removed). */
+            sim::World staticCopy(const sim::World &world);
+
+            /** Path length. */
+            double length(const std::vector<Eigen::Vector2d> &path);
+
+            /** A picture of \e slice (scaled) and a function mapping world (x, y) to its pixels. */
+            struct TopView
+            {
+                RgbImage image;
+                Slice slice;
+                int scale;
+                Eigen::Vector2d pixel(const Eigen::Vector2d &p_world) const;
+                void polyline(const std::vector<Eigen::Vector2d> &path, std::uint8_t r, std::uint8_t g, std::uint8_t b,
+                              int thickness);
+            };
+            TopView makeTopView(const Slice &slice, int scale);
+
+            /** The position error over time, EKF (blue) and odometry only (red); 0 at the bottom, grid every 0.1 m. */
+            RgbImage errorPlot(const std::vector<std::pair<double, double>> &ekfError,
+                               const std::vector<std::pair<double, double>> &odometryError);
+        } // namespace detail
+    }     // namespace nav
+} // namespace arcnav
+
+#endif

@@ -1,0 +1,903 @@
+/* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
+
+#include "arcnav/nav/Navigator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <map>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <sys/resource.h>
+
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/bitstar2/BITstar2.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "arcnav/Error.h"
+#include "arcnav/control/BlockageMonitor.h"
+#include "arcnav/control/LocalObstacleGrid.h"
+#include "arcnav/control/RegulatedPurePursuit.h"
+#include "arcnav/ekf/TrajectoryError.h"
+#include "arcnav/mapping/MapIO.h"
+#include "arcnav/sim/Trajectory.h"
+#include "arcnav/world/FclEngine.h"
+#include "arcnav/world/StateSpaces.h"
+#include "Internal.h"
+
+#ifdef ARCNAV_NAV_HAVE_SMOOTHER
+#include "arcnav/smoother/PathSmoother.h"
+#endif
+
+namespace arcnav
+{
+    namespace nav
+    {
+        using Clock = std::chrono::steady_clock;
+        static double secondsSince(Clock::time_point t0)
+        {
+            return std::chrono::duration<double>(Clock::now() - t0).count();
+        }
+
+        Body RobotModel::planningBody() const
+        {
+            // Each sphere of radius R covers the cylinder of radius r over +-sqrt(R^2 - r^2) = +-0.199 m of its centre.
+            return Body::sphereSet({{{0.0, 0.0, 0.42}, 0.36}, {{0.0, 0.0, 0.81}, 0.36}});
+        }
+
+        sim::World loadSimWorld(const std::string &name, const std::string &what)
+        {
+            try
+            {
+                for (const auto &builtin : sim::builtinWorldNames())
+                    if (name == builtin)
+                        return sim::builtinWorld(name);
+                if (!std::filesystem::exists(name))
+                    throw Error(what, "world",
+                                "expected 'lab', 'corridor' or an existing world YAML file, got '" + name + "'");
+                return sim::loadWorld(name);
+            }
+            catch (const sim::WorldError &e)
+            {
+                throw Error(what, "world file", e.what());
+            }
+        }
+
+        namespace detail
+        {
+            EkfTracker::EkfTracker(const sim::Pose2 &start) : drX_(start.x), drY_(start.y), drYaw_(start.yaw)
+            {
+                ekf::FilterParams params;
+                params.twoDMode = true;
+                params.smoothLaggedData = true;
+                params.historyLength = 1.0;
+                params.initialState(ekf::StateIndex(0)) = start.x;
+                params.initialState(ekf::StateIndex(1)) = start.y;
+                params.initialState(ekf::StateIndex(5)) = start.yaw;
+                estimator_ = ekf::Estimator(params);
+                // The planar config of doc/stack.md: odometry vx, vy, vyaw; the IMU's yaw rate and acceleration.
+                odomSensor_.name = "odom0";
+                odomSensor_.type = ekf::SensorType::Odometry;
+                odomSensor_.mask = {};
+                odomSensor_.mask[6] = odomSensor_.mask[7] = odomSensor_.mask[11] = true;
+                odomSensor_.twistRejectionThreshold = 5.0;
+                imuSensor_.name = "imu0";
+                imuSensor_.type = ekf::SensorType::Imu;
+                imuSensor_.mask = {};
+                imuSensor_.mask[11] = imuSensor_.mask[12] = imuSensor_.mask[13] = true;
+                imuSensor_.twistRejectionThreshold = 5.0;
+                imuSensor_.removeGravitationalAcceleration = true;
+            }
+
+            void EkfTracker::feed(std::vector<sim::OdometryMessage> odometry, std::vector<sim::ImuMessage> imu)
+            {
+                std::vector<ekf::Measurement> measurements;
+                for (const auto &m : odometry)
+                {
+                    ekf::OdometryTwist o;
+                    o.t = m.t;
+                    o.v_base = m.v_base;
+                    o.w_base = m.w_base;
+                    o.variance = m.variance;
+                    if (auto z = ekf::toMeasurement(o, odomSensor_, true))
+                        measurements.push_back(*z);
+                    // Dead reckoning (midpoint heading), what odometry alone reports.
+                    const double dt = m.t - drT_;
+                    drT_ = m.t;
+                    drYaw_ += 0.5 * m.w_base.z() * dt;
+                    drX_ += m.v_base.x() * dt * std::cos(drYaw_);
+                    drY_ += m.v_base.x() * dt * std::sin(drYaw_);
+                    drYaw_ += 0.5 * m.w_base.z() * dt;
+                }
+                const ekf::StateVector &x = estimator_.state();
+                for (const auto &m : imu)
+                {
+                    ekf::ImuSample s;
+                    s.t = m.t;
+                    s.q_world_imu = m.q_world_imu;
+                    s.w_imu = m.w_imu;
+                    s.a_imu = m.a_imu;
+                    s.varOrientation = m.varOrientation;
+                    s.varAngularVelocity = m.varAngularVelocity;
+                    s.varLinearAcceleration = m.varLinearAcceleration;
+                    for (auto &z :
+                         ekf::toMeasurements(s, imuSensor_, true, gravity_, Eigen::Vector3d(x(3), x(4), x(5))))
+                        measurements.push_back(z);
+                }
+                std::stable_sort(measurements.begin(), measurements.end(),
+                                 [](const ekf::Measurement &a, const ekf::Measurement &b) { return a.time < b.time; });
+                for (const auto &z : measurements)
+                    estimator_.addMeasurement(z);
+            }
+
+            sim::Pose2 EkfTracker::pose(double t) const
+            {
+                if (!estimator_.initialized())
+                    return {drX_, drY_, drYaw_};
+                const ekf::StateVector x = estimator_.predictedState(t);
+                return {x(0), x(1), x(5)};
+            }
+
+            double EkfTracker::forwardSpeed() const
+            {
+                return estimator_.initialized() ? estimator_.state()(6) : 0.0;
+            }
+
+            double EkfTracker::yawRate() const
+            {
+                return estimator_.initialized() ? estimator_.state()(11) : 0.0;
+            }
+
+            void EkfTracker::record(double t)
+            {
+                const sim::Pose2 p = pose(t);
+                ekf::TumPose e;
+                e.t = t;
+                e.p_world_base = Eigen::Vector3d(p.x, p.y, 0.0);
+                e.q_world_base = ekf::quaternionFromRollPitchYaw(0, 0, p.yaw);
+                ekf_.push_back(e);
+                ekf::TumPose o;
+                o.t = t;
+                o.p_world_base = Eigen::Vector3d(drX_, drY_, 0.0);
+                o.q_world_base = ekf::quaternionFromRollPitchYaw(0, 0, drYaw_);
+                odom_.push_back(o);
+            }
+
+            static sim::DepthCameraParams cameraParams(bool downscaled)
+            {
+                sim::DepthCameraParams p;
+                p.intrinsics = downscaled ? sim::CameraIntrinsics::d455Downscaled() : sim::CameraIntrinsics::d455();
+                return p;
+            }
+
+            Robot::Robot(const RobotModel &m, const sim::Pose2 &start, std::uint32_t seed, bool downscaled)
+                : model(m), sim(
+                                [&]
+                                {
+                                    sim::DiffDriveParams p;
+                                    p.bodyRadius = m.radius;
+                                    p.bodyHeight = m.height;
+                                    return p;
+                                }(),
+                                []
+                                {
+                                    // Wheel odometry with a systematic yaw-rate error (uneven wheel wear, slip in
+                                    // turns), as the EKF test drives use; the IMU's gyro corrects it.
+                                    sim::OdometryParams p;
+                                    p.yawRateBias = 0.02;
+                                    return p;
+                                }(),
+                                sim::ImuParams(), start, seed),
+                  ekf(start), mapCamera(cameraParams(downscaled)), liveCamera(cameraParams(true))
+            {
+                SensorModel sensor;
+                sensor.resolution = 0.05;
+                sensor.maxRange = mapCamera.params().maxRange;
+                tree = makeMap(sensor);
+                mapper = std::make_unique<Mapper>(*tree, sensor);
+            }
+
+            void Robot::step(double dt, const sim::VelocityCommand &command)
+            {
+                sim.advance(dt, command);
+                ekf.feed(sim.takeOdometry(), sim.takeImu());
+                ekf.record(sim.time());
+            }
+
+            static Eigen::Isometry3d baseTransform(const sim::Pose2 &p)
+            {
+                Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+                T.translation() = Eigen::Vector3d(p.x, p.y, 0.0);
+                T.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+                return T;
+            }
+
+            Eigen::Isometry3d Robot::trueOptical() const
+            {
+                return baseTransform(sim.pose()) * sim::cameraMount(model.cameraForward, 0.0, model.cameraHeight);
+            }
+
+            Eigen::Isometry3d Robot::estimatedOptical() const
+            {
+                return baseTransform(ekf.pose(sim.time())) *
+                       sim::cameraMount(model.cameraForward, 0.0, model.cameraHeight);
+            }
+
+            void Robot::mapFrame(const sim::World &world)
+            {
+                const sim::DepthImage frame = mapCamera.render(world, trueOptical(), sim.time());
+                const auto t0 = Clock::now();
+                // Full-resolution frames are mapped at every 2nd pixel and row (848x480 -> 424x240): pixel (u, v) of
+                // the subsampled image is pixel (2u, 2v) of the frame, so fx, fy, cx, cy halve exactly. At 5 cm
+                // voxels a 424-pixel row still puts several beams into every voxel within the 6 m range.
+                const int stride = frame.width > 424 ? 2 : 1;
+                DepthImage image;
+                image.width = frame.width / stride;
+                image.height = frame.height / stride;
+                image.metres.resize(std::size_t(image.width) * image.height);
+                for (int v = 0; v < image.height; ++v)
+                    for (int u = 0; u < image.width; ++u)
+                        image.metres[std::size_t(v) * image.width + u] = frame.at(u * stride, v * stride);
+                sim::CameraIntrinsics K = mapCamera.params().intrinsics;
+                K.fx /= stride;
+                K.fy /= stride;
+                K.cx /= stride;
+                K.cy /= stride;
+                // A pixel above the horizon without a return looked past everything within range (over the walls
+                // of a room without a ceiling): a max-range beam that clears free space, as costmaps' "infinite
+                // ray" clearing does. Below the horizon a missing return may be a too-close obstacle: left out.
+                const float far = float(2.0 * mapCamera.params().maxRange);
+                for (int v = 0; v < image.height && v < int(K.cy); ++v)
+                    for (int u = 0; u < image.width; ++u)
+                    {
+                        float &d = image.metres[std::size_t(v) * image.width + u];
+                        if (!std::isfinite(d) || d <= 0.0f)
+                            d = far;
+                    }
+                mapper->insertDepthImage(image, Intrinsics{K.fx, K.fy, K.cx, K.cy}, estimatedOptical());
+                // The robot stands here, so the unknown voxels of its own volume are free. Only unknown ones: a wrong
+                // estimate must not erase obstacles the camera has seen.
+                const sim::Pose2 p = ekf.pose(sim.time());
+                if (clearedOnce && std::hypot(p.x - lastCleared.x, p.y - lastCleared.y) < 0.02)
+                {
+                    mappingMs += 1e3 * secondsSince(t0);
+                    ++mappingFrames;
+                    return;
+                }
+                clearedOnce = true;
+                lastCleared = p;
+                const double res = tree->getResolution(), r = 0.36 + res;
+                for (double z = 0.5 * res + 0.05; z < 1.2; z += res)
+                    for (double dx = -r; dx <= r; dx += res)
+                        for (double dy = -r; dy <= r; dy += res)
+                        {
+                            if (dx * dx + dy * dy > r * r)
+                                continue;
+                            const octomap::point3d q(float(p.x + dx), float(p.y + dy), float(z));
+                            if (!tree->search(q))
+                                tree->updateNode(q, false);
+                        }
+                mappingMs += 1e3 * secondsSince(t0);
+                ++mappingFrames;
+            }
+
+            std::vector<sim::TimedCommand> mappingScript(double forward, bool secondTurn)
+            {
+                const double w = 1.0, v = 0.5;
+                std::vector<sim::TimedCommand> s;
+                s.push_back({2.0 * M_PI / w + 0.3, {0.0, w}});
+                s.push_back({0.5, {0.0, 0.0}});
+                s.push_back({forward / v, {v, 0.0}});
+                if (secondTurn)
+                    s.push_back({2.0 * M_PI / w + 0.3, {0.0, w}});
+                s.push_back({1.0, {0.0, 0.0}});
+                return s;
+            }
+
+            void mappingDrive(Robot &robot, const sim::World &world, const std::vector<sim::TimedCommand> &script,
+                              double framePeriod, const ProgressFunction &progress)
+            {
+                const double dt = 0.05;
+                double total = 0.0;
+                for (const auto &c : script)
+                    total += c.duration;
+                double nextFrame = robot.sim.time();
+                const double t0 = robot.sim.time();
+                robot.mapFrame(world);
+                nextFrame += framePeriod;
+                for (const auto &c : script)
+                {
+                    // Whole steps: the simulator advances in physics steps of 1 ms and ignores less.
+                    const int steps = std::max(1, int(std::lround(c.duration / dt)));
+                    for (int k = 0; k < steps; ++k)
+                    {
+                        robot.step(dt, c.command);
+                        if (robot.sim.time() >= nextFrame - 1e-9)
+                        {
+                            robot.mapFrame(world);
+                            nextFrame += framePeriod;
+                            if (progress)
+                                progress("mapping", (robot.sim.time() - t0) / total);
+                        }
+                    }
+                }
+            }
+
+            PlanOutcome planSE2(const ompl::base::SpaceInformationPtr &si, const Eigen::Vector3d &start,
+                                const Eigen::Vector2d &goal, double budget, const ProgressFunction &progress)
+            {
+                PlanOutcome out;
+                ompl::base::ScopedState<ompl::base::SE2StateSpace> s(si), g(si);
+                s->setXY(start.x(), start.y());
+                s->setYaw(start.z());
+                g->setXY(goal.x(), goal.y());
+                g->setYaw(std::atan2(goal.y() - start.y(), goal.x() - start.x()));
+                auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+                pdef->setStartAndGoalStates(s, g);
+                pdef->setOptimizationObjective(std::make_shared<ompl::base::PathLengthOptimizationObjective>(si));
+                auto planner = std::make_shared<ompl::geometric::BITstar2>(si);
+                planner->setProblemDefinition(pdef);
+                planner->setup();
+                const auto t0 = Clock::now();
+                auto timed = [&](double limit)
+                {
+                    return ompl::base::PlannerTerminationCondition(
+                        [t0, limit, &progress, budget]
+                        {
+                            const double t = secondsSince(t0);
+                            if (progress)
+                                progress("planning", t / budget);
+                            return t >= limit;
+                        });
+                };
+                planner->solve(ompl::base::plannerOrTerminationCondition(
+                    timed(budget), ompl::base::exactSolnPlannerTerminationCondition(pdef)));
+                if (!pdef->hasExactSolution())
+                {
+                    out.seconds = secondsSince(t0);
+                    return out;
+                }
+                out.solved = true;
+                out.firstSeconds = secondsSince(t0);
+                const auto objective = pdef->getOptimizationObjective();
+                out.firstCost = pdef->getSolutionPath()->cost(objective).value();
+                if (out.firstSeconds < budget)
+                    planner->solve(timed(budget));
+                out.seconds = secondsSince(t0);
+                auto path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+                out.finalCost = path.cost(objective).value();
+                path.interpolate(std::max<unsigned int>(path.getStateCount(), unsigned(path.length() / 0.05) + 2));
+                for (std::size_t i = 0; i < path.getStateCount(); ++i)
+                {
+                    const auto *st = path.getState(i)->as<ompl::base::SE2StateSpace::StateType>();
+                    out.path.emplace_back(st->getX(), st->getY());
+                }
+                return out;
+            }
+
+            sim::World staticCopy(const sim::World &world)
+            {
+                sim::World w = world;
+                w.people.clear();
+                return w;
+            }
+
+            double length(const std::vector<Eigen::Vector2d> &path)
+            {
+                double l = 0.0;
+                for (std::size_t i = 1; i < path.size(); ++i)
+                    l += (path[i] - path[i - 1]).norm();
+                return l;
+            }
+        } // namespace detail
+
+        using namespace detail;
+
+        namespace
+        {
+            struct WorldDefaults
+            {
+                sim::Pose2 start;
+                Eigen::Vector2d goal;
+            };
+
+            WorldDefaults defaultsFor(const std::string &name, const sim::World &world)
+            {
+                if (name == "lab")
+                    return {{2.0, 1.2, 0.0}, {7.4, 2.3}};
+                if (name == "corridor")
+                    return {{1.0, 1.0, 0.0}, {8.0, 1.2}};
+                const auto b = world.bounds();
+                return {{b.first.x() + 1.0, b.first.y() + 1.0, 0.0}, {b.first.x() + 4.0, b.first.y() + 1.0}};
+            }
+
+            /** The planning world of the current map (distance field rebuilt). */
+            World buildPlanningWorld(const octomap::OcTree &tree, const Body &body, const ProgressFunction &progress)
+            {
+                WorldOptions options;
+                options.engine = EngineKind::Fast;
+                options.unknown = UnknownPolicy::Occupied;
+                options.field.progress = [&progress](double f)
+                {
+                    if (progress)
+                        progress("distance field", f);
+                };
+                return makeWorld(tree, body, SpaceKind::SE2, options);
+            }
+
+            Eigen::Isometry3d bodyPose(double x, double y)
+            {
+                Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+                T.translation() = Eigen::Vector3d(x, y, 0.0);
+                return T;
+            }
+
+            control::Path toControlPath(const std::vector<Eigen::Vector2d> &points)
+            {
+                control::Path path;
+                for (std::size_t i = 0; i < points.size(); ++i)
+                {
+                    const Eigen::Vector2d d =
+                        i + 1 < points.size() ? points[i + 1] - points[i] : points[i] - points[i > 0 ? i - 1 : 0];
+                    path.push_back({points[i].x(), points[i].y(), std::atan2(d.y(), d.x())});
+                }
+                return path;
+            }
+
+            /** Plan + smooth on the current map: the one call the orchestration makes when it decides to (re)plan. */
+            struct PlanAndSmooth
+            {
+                PlanOutcome plan;
+                std::vector<Eigen::Vector2d> smoothed;
+                bool smoothedOk{false};
+                std::size_t reverted{0};
+                double curvatureBefore{0.0}, curvatureAfter{0.0};
+                double smoothMs{0.0}, fieldSeconds{0.0};
+                double minMapClearance{0.0};
+                std::size_t fieldBytes{0};
+            };
+
+            PlanAndSmooth planAndSmooth(const octomap::OcTree &tree, const Body &body, const sim::Pose2 &from,
+                                        const Eigen::Vector2d &goal, double budget, const ProgressFunction &progress,
+                                        const LogFunction &log)
+            {
+                PlanAndSmooth out;
+                const auto tf = Clock::now();
+                const World world = buildPlanningWorld(tree, body, progress);
+                out.fieldSeconds = secondsSince(tf);
+                out.fieldBytes = world.field ? world.field->memoryBytes() : 0;
+                if (!world.engine->isFree(bodyPose(goal.x(), goal.y())))
+                    throw Error("--goal", "position",
+                                "expected a free position in the mapped space (the robot's body at (" +
+                                    std::to_string(goal.x()) + ", " + std::to_string(goal.y()) +
+                                    ") is in collision with or outside the map)");
+                if (!world.engine->isFree(bodyPose(from.x, from.y)) && log)
+                    log("the start pose is not free in the map; 2BIT* will report no solution");
+                out.plan = planSE2(world.si, Eigen::Vector3d(from.x, from.y, from.yaw), goal, budget, progress);
+                if (!out.plan.solved)
+                    return out;
+                out.smoothed = out.plan.path;
+#ifdef ARCNAV_NAV_HAVE_SMOOTHER
+                {
+                    const auto ts = Clock::now();
+                    // The exact engine re-validates the smoothed path: FCL, every half voxel.
+                    const FclEngine exact(world.map, body, 0.0);
+                    const double step = 0.5 * world.map->resolution();
+                    smoother::DistanceFunction distance = [&world](const Eigen::Vector3d &p, Eigen::Vector3d *g)
+                    {
+                        const double h = 0.05;
+                        const double d = world.engine->clearance(bodyPose(p.x(), p.y()));
+                        if (g)
+                        {
+                            const double dx = world.engine->clearance(bodyPose(p.x() + h, p.y())) -
+                                              world.engine->clearance(bodyPose(p.x() - h, p.y()));
+                            const double dy = world.engine->clearance(bodyPose(p.x(), p.y() + h)) -
+                                              world.engine->clearance(bodyPose(p.x(), p.y() - h));
+                            *g = Eigen::Vector3d(dx / (2 * h), dy / (2 * h), 0.0);
+                        }
+                        return d;
+                    };
+                    smoother::SegmentValidator valid = [&](const Eigen::Vector3d &a, const Eigen::Vector3d &b)
+                    {
+                        const int n = std::max(1, int(std::ceil((b - a).norm() / step)));
+                        for (int i = 0; i <= n; ++i)
+                        {
+                            const Eigen::Vector3d p = a + (b - a) * (double(i) / n);
+                            if (!world.map->bounds().contains(
+                                    Eigen::Vector3d(p.x(), p.y(), world.map->bounds().center().z())) ||
+                                !exact.isFree(bodyPose(p.x(), p.y())))
+                                return false;
+                        }
+                        return true;
+                    };
+                    std::vector<Eigen::Vector3d> in;
+                    for (const auto &p : out.plan.path)
+                        in.emplace_back(p.x(), p.y(), 0.0);
+                    const smoother::PathSmoother smoother;
+                    const smoother::SmoothResult r = smoother.smooth(in, distance, valid);
+                    out.smoothed.clear();
+                    for (const auto &p : r.path)
+                        out.smoothed.emplace_back(p.x(), p.y());
+                    out.smoothedOk = true;
+                    out.reverted = r.stretches_reverted;
+                    if (r.input_invalid_segments > 0 && log)
+                        log("smoother: the exact check rejects " + std::to_string(r.input_invalid_segments) +
+                            " segments of the planner's path (kept unchanged)");
+                    out.curvatureBefore = r.curvature_before;
+                    out.curvatureAfter = r.curvature_after;
+                    out.smoothMs = 1e3 * secondsSince(ts);
+                }
+#else
+                if (log)
+                    log("note: arcnav_smoother is not part of this build; following the planner's path unsmoothed");
+#endif
+                // Minimum clearance of the body along the path, by FCL's exact distance (every ~10 cm).
+                const FclEngine exactClearance(world.map, body, 0.0);
+                out.minMapClearance = std::numeric_limits<double>::infinity();
+                for (std::size_t i = 0; i < out.smoothed.size(); i += 2)
+                    out.minMapClearance =
+                        std::min(out.minMapClearance,
+                                 exactClearance.clearance(bodyPose(out.smoothed[i].x(), out.smoothed[i].y())));
+                return out;
+            }
+
+            std::string fmt(double v, int precision = 2)
+            {
+                std::ostringstream s;
+                s << std::fixed << std::setprecision(precision) << v;
+                return s.str();
+            }
+
+            std::vector<ekf::TumPose> toTum(const std::vector<sim::StampedPose> &poses)
+            {
+                std::vector<ekf::TumPose> out;
+                for (const auto &p : poses)
+                {
+                    ekf::TumPose t;
+                    t.t = p.t;
+                    t.p_world_base = p.p_world_base;
+                    t.q_world_base = p.q_world_base;
+                    out.push_back(t);
+                }
+                return out;
+            }
+        } // namespace
+
+        DemoSummary runDemo(const DemoOptions &o)
+        {
+            const auto wall0 = Clock::now();
+            auto log = [&o](const std::string &line)
+            {
+                if (o.log)
+                    o.log(line);
+            };
+            // Check every option before the long work.
+            const sim::World world = loadSimWorld(o.world);
+            const WorldDefaults defaults = defaultsFor(o.world, world);
+            const sim::Pose2 start = o.hasStart ? sim::Pose2{o.start.x(), o.start.y(), o.start.z()} : defaults.start;
+            const Eigen::Vector2d goal = o.hasGoal ? o.goal : defaults.goal;
+            const auto bounds = world.bounds();
+            const RobotModel model;
+            auto inside = [&](double x, double y) {
+                return x >= bounds.first.x() && x <= bounds.second.x() && y >= bounds.first.y() &&
+                       y <= bounds.second.y();
+            };
+            if (!std::isfinite(goal.x()) || !std::isfinite(goal.y()) || !inside(goal.x(), goal.y()))
+                throw Error("--goal", "position",
+                            "expected a position inside the world's bounds [" + fmt(bounds.first.x()) + ", " +
+                                fmt(bounds.second.x()) + "] x [" + fmt(bounds.first.y()) + ", " +
+                                fmt(bounds.second.y()) + "]");
+            const sim::World staticWorld = staticCopy(world);
+            if (!inside(start.x, start.y) ||
+                staticWorld.collides(start.x, start.y, model.radius, 0.02, model.height, 0.0))
+                throw Error("--start", "pose",
+                            "expected a free pose inside the world for the robot (radius " + fmt(model.radius) + " m)");
+            if (staticWorld.collides(goal.x(), goal.y(), model.radius, 0.02, model.height, 0.0))
+                throw Error("--goal", "position",
+                            "expected a position where the robot (radius " + fmt(model.radius) +
+                                " m) does not touch an obstacle of the world");
+            const double planTime = o.planTime > 0 ? o.planTime : (o.shortMode ? 1.5 : 3.0);
+            const double maxDrive = o.maxDriveTime > 0 ? o.maxDriveTime : (o.shortMode ? 60.0 : 150.0);
+            if (!(o.waitTimeout > 0))
+                throw Error("--wait-timeout", "value", "expected a positive number of seconds");
+            std::error_code ec;
+            std::filesystem::create_directories(o.outDir, ec);
+            if (ec || !std::filesystem::is_directory(o.outDir))
+                throw Error(o.outDir, "--out", "expected a folder that can be created (" + ec.message() + ")");
+            ompl::RNG::setSeed(o.seed);
+
+            DemoSummary summary;
+            summary.world = o.world;
+            auto decide = [&](double t, const std::string &what)
+            {
+                const std::string line = fmt(t) + " s: " + what;
+                summary.decisions.push_back(line);
+                log("decision: " + line);
+            };
+
+            // 1. Map: a scripted drive, depth frames inserted at the EKF's pose.
+            Robot robot(model, start, o.seed, o.shortMode);
+            log("mapping the " + world.name + " world (" + std::to_string(robot.mapCamera.params().intrinsics.width) +
+                "x" + std::to_string(robot.mapCamera.params().intrinsics.height) + " depth frames at the EKF pose)");
+            mappingDrive(robot, world, mappingScript(2.5, true), o.shortMode ? 0.25 : 0.2, o.progress);
+            if (o.progress)
+                o.progress("mapping", 1.0);
+            decide(robot.sim.time(),
+                   "mapping drive done (" + std::to_string(robot.mappingFrames) + " frames), planning");
+
+            // The map as mapped, before planning (so that a failed plan leaves something to look at).
+            {
+                saveMap(*robot.tree, o.outDir + "/map_after_mapping.bt");
+                SliceOptions band;
+                band.bandMin = model.cameraHeight - 0.05;
+                band.bandMax = model.cameraHeight + 0.05;
+                band.robotMin = 0.05;
+                band.robotMax = model.height;
+                writePng(o.outDir + "/slice_after_mapping.png", renderSlice(makeSlice(*robot.tree, band), 4));
+            }
+
+            // 2. Plan and smooth.
+            const Body body = model.planningBody();
+            double planSeconds = 0.0, smoothMs = 0.0, fieldSeconds = 0.0;
+            int plans = 0, smoothings = 0;
+            auto plan = [&](const sim::Pose2 &from)
+            {
+                PlanAndSmooth r = planAndSmooth(*robot.tree, body, from, goal, planTime, o.progress, log);
+                planSeconds += r.plan.seconds;
+                fieldSeconds += r.fieldSeconds;
+                ++plans;
+                if (r.smoothedOk)
+                {
+                    smoothMs += r.smoothMs;
+                    ++smoothings;
+                }
+                return r;
+            };
+            PlanAndSmooth first = plan(robot.ekf.pose(robot.sim.time()));
+            if (!first.plan.solved)
+                throw Error("--goal", "plan",
+                            "expected a reachable goal: 2BIT* found no path in " + fmt(planTime) +
+                                " s on the mapped world");
+            summary.firstSolutionSeconds = first.plan.firstSeconds;
+            summary.firstCost = first.plan.firstCost;
+            summary.finalCost = first.plan.finalCost;
+            summary.pathLength = length(first.plan.path);
+            summary.smoothedLength = length(first.smoothed);
+            summary.smoothed = first.smoothedOk;
+            summary.stretchesReverted = first.reverted;
+            summary.curvatureBefore = first.curvatureBefore;
+            summary.curvatureAfter = first.curvatureAfter;
+            summary.minMapClearance = first.minMapClearance;
+            summary.fieldMemoryBytes = first.fieldBytes;
+            decide(robot.sim.time(), "path found (first after " + fmt(first.plan.firstSeconds, 3) + " s, cost " +
+                                         fmt(first.plan.finalCost) + " m), following");
+            const std::vector<Eigen::Vector2d> plannedPath = first.plan.path, smoothedPath = first.smoothed;
+            std::vector<std::vector<Eigen::Vector2d>> replannedPaths;
+
+            // 3. Follow; the orchestration decides when to wait and when to replan.
+            control::RegulatedPurePursuitParams rpp;
+            rpp.footprint_radius = model.radius;
+            control::LocalObstacleGrid live;
+            control::RegulatedPurePursuit follower(rpp, live.clearanceFunction());
+            follower.setPath(toControlPath(smoothedPath));
+            control::BlockageMonitor monitor(o.waitTimeout);
+            const double dt = 0.05, livePeriod = 0.1, mapPeriod = o.shortMode ? 1.0 : 0.5;
+            const double t0 = robot.sim.time();
+            double nextLive = t0, nextMap = t0 + mapPeriod, controlSeconds = 0.0;
+            int controlSteps = 0;
+            bool inCollision = false, inPerson = false;
+            summary.minWorldClearance = std::numeric_limits<double>::infinity();
+            sim::VelocityCommand command;
+            const double initialLength = summary.smoothedLength;
+            control::NavigationAction lastAction = control::NavigationAction::Continue;
+            while (robot.sim.time() - t0 < maxDrive)
+            {
+                const double t = robot.sim.time();
+                if (t >= nextLive - 1e-9)
+                {
+                    const sim::DepthImage frame = robot.liveCamera.render(world, robot.trueOptical(), t);
+                    const auto &K = robot.liveCamera.params().intrinsics;
+                    live.clear();
+                    live.addDepthImage(frame.depth.data(), frame.width, frame.height, K.fx, K.fy, K.cx, K.cy,
+                                       robot.estimatedOptical());
+                    nextLive += livePeriod;
+                }
+                if (t >= nextMap - 1e-9)
+                {
+                    robot.mapFrame(world); // map along the way: the replan sees what changed
+                    nextMap += mapPeriod;
+                }
+                const auto tc = Clock::now();
+                const sim::Pose2 p = robot.ekf.pose(t);
+                const control::FollowResult step =
+                    follower.computeVelocity({p.x, p.y, p.yaw}, {robot.ekf.forwardSpeed(), robot.ekf.yawRate()}, dt);
+                const control::NavigationAction action = monitor.update(t, step.status);
+                controlSeconds += secondsSince(tc);
+                ++controlSteps;
+                if (action != lastAction)
+                {
+                    if (action == control::NavigationAction::Wait)
+                        decide(t, "path ahead blocked in the live depth frame (clearance " + fmt(step.clearance) +
+                                      " m): stop and wait up to " + fmt(o.waitTimeout, 1) + " s");
+                    else if (action == control::NavigationAction::Continue &&
+                             lastAction == control::NavigationAction::Wait)
+                        decide(t, "path ahead clear again: continue");
+                    lastAction = action;
+                }
+                if (action == control::NavigationAction::Done)
+                {
+                    decide(t, "goal reached (" + fmt((Eigen::Vector2d(p.x, p.y) - goal).norm(), 3) + " m from it)");
+                    summary.goalReached = true;
+                    break;
+                }
+                if (action == control::NavigationAction::Replan)
+                {
+                    decide(t, "blocked for " + fmt(o.waitTimeout, 1) + " s: replan on the updated map");
+                    robot.mapFrame(world);
+                    PlanAndSmooth r = plan(p);
+                    if (r.plan.solved)
+                    {
+                        follower.setPath(toControlPath(r.smoothed));
+                        replannedPaths.push_back(r.smoothed);
+                        decide(robot.sim.time(), "new path (" + fmt(length(r.smoothed)) + " m), following");
+                    }
+                    else
+                        decide(robot.sim.time(), "no path on the updated map: keep waiting");
+                    monitor.resetAfterReplan();
+                    lastAction = control::NavigationAction::Continue;
+                }
+                command = action == control::NavigationAction::Continue
+                              ? sim::VelocityCommand{step.command.v, step.command.w}
+                              : sim::VelocityCommand{0.0, 0.0};
+                robot.step(dt, command);
+                // The true body against the true world: static geometry and the person, separately.
+                const sim::Pose2 truth = robot.sim.pose();
+                const double c = staticWorld.clearance(truth.x, truth.y, 0.02, model.height, 0.0);
+                summary.minWorldClearance = std::min(summary.minWorldClearance, c - model.radius);
+                const bool hit = c < model.radius;
+                if (hit && !inCollision)
+                {
+                    ++summary.collisions;
+                    decide(robot.sim.time(), "COLLISION with the static world");
+                }
+                inCollision = hit;
+                const bool touch =
+                    world.collides(truth.x, truth.y, model.radius, 0.02, model.height, robot.sim.time()) && !hit;
+                if (touch && !inPerson)
+                {
+                    ++summary.personContacts;
+                    decide(robot.sim.time(), "contact with the crossing person (status " +
+                                                 std::string(control::toString(step.status)) + ")");
+                }
+                inPerson = touch;
+                if (o.progress && controlSteps % 10 == 0)
+                    o.progress("driving", initialLength > 0 ? 1.0 - step.remaining / initialLength : 0.0);
+            }
+            if (o.progress)
+                o.progress("driving", 1.0);
+            if (!summary.goalReached)
+                decide(robot.sim.time(), "gave up: goal not reached within " + fmt(maxDrive, 0) + " s");
+            summary.waits = monitor.waits();
+            summary.replans = monitor.replans();
+            summary.simSeconds = robot.sim.time();
+            summary.mappingFrames = robot.mappingFrames;
+            summary.mappingFrameMs = robot.mappingFrames ? robot.mappingMs / robot.mappingFrames : 0.0;
+            summary.fieldSeconds = plans ? fieldSeconds / plans : 0.0;
+            summary.planSeconds = plans ? planSeconds / plans : 0.0;
+            summary.smoothingMs = smoothings ? smoothMs / smoothings : 0.0;
+            summary.controlStepUs = controlSteps ? 1e6 * controlSeconds / controlSteps : 0.0;
+
+            // 4. Accuracy and outputs.
+            const std::vector<ekf::TumPose> truth = toTum(robot.sim.groundTruth());
+            const ekf::TrajectoryError ekfError = ekf::compareTrajectories(robot.ekf.ekfTrajectory(), truth);
+            const ekf::TrajectoryError odomError = ekf::compareTrajectories(robot.ekf.odometryTrajectory(), truth);
+            summary.ekfRmse = ekfError.positionRmse;
+            summary.ekfMaxError = ekfError.positionMax;
+            summary.odometryRmse = odomError.positionRmse;
+            const MapInfo info = mapInfo(*robot.tree);
+            summary.mapLeaves = info.leaves;
+            summary.mapMemoryBytes = info.memoryBytes;
+
+            const std::string out = o.outDir + "/";
+            auto wrote = [&](const std::string &name) { summary.files.push_back(out + name); };
+            saveMap(*robot.tree, out + "map.bt");
+            wrote("map.bt");
+            SliceOptions band;
+            band.bandMin = model.cameraHeight - 0.05;
+            band.bandMax = model.cameraHeight + 0.05;
+            band.robotMin = 0.05;
+            band.robotMax = model.height;
+            const Slice slice = makeSlice(*robot.tree, band);
+            writeMapServer(slice, out + "slice.yaml");
+            wrote("slice.yaml");
+            wrote("slice.pgm");
+            sim::writeTumTrajectory(out + "ground_truth.tum", robot.sim.groundTruth());
+            wrote("ground_truth.tum");
+            ekf::writeTum(out + "ekf.tum", robot.ekf.ekfTrajectory());
+            wrote("ekf.tum");
+            ekf::writeTum(out + "odometry.tum", robot.ekf.odometryTrajectory());
+            wrote("odometry.tum");
+
+            TopView view = makeTopView(slice, 4);
+            std::vector<Eigen::Vector2d> driven, estimated;
+            for (const auto &p : truth)
+                driven.emplace_back(p.p_world_base.x(), p.p_world_base.y());
+            for (const auto &p : robot.ekf.ekfTrajectory())
+                estimated.emplace_back(p.p_world_base.x(), p.p_world_base.y());
+            view.polyline(plannedPath, 60, 90, 230, 2);  // planned: blue
+            view.polyline(smoothedPath, 20, 170, 60, 2); // smoothed: green
+            for (const auto &r : replannedPaths)
+                view.polyline(r, 150, 60, 200, 2);    // replanned: purple
+            view.polyline(driven, 230, 120, 0, 1);    // driven (truth): orange
+            view.polyline(estimated, 0, 190, 200, 1); // EKF: cyan
+            const Eigen::Vector2d s = view.pixel({start.x, start.y}), g = view.pixel(goal);
+            view.image.disc(s.x(), s.y(), 5, 0, 160, 0);
+            view.image.disc(g.x(), g.y(), 5, 230, 90, 0);
+            writePng(out + "top_view.png", view.image);
+            wrote("top_view.png");
+            std::vector<std::pair<double, double>> e1, e2;
+            for (const auto &e : ekfError.errors)
+                e1.emplace_back(e.t, e.position);
+            for (const auto &e : odomError.errors)
+                e2.emplace_back(e.t, e.position);
+            writePng(out + "ekf_error.png", errorPlot(e1, e2));
+            wrote("ekf_error.png");
+            {
+                std::ofstream f(out + "decisions.log");
+                for (const auto &d : summary.decisions)
+                    f << d << '\n';
+                for (const auto &d : monitor.log())
+                    f << "monitor: " << d << '\n';
+            }
+            wrote("decisions.log");
+
+            rusage usage{};
+            getrusage(RUSAGE_SELF, &usage);
+            summary.peakMemoryMiB = usage.ru_maxrss / 1024.0;
+            summary.wallSeconds = secondsSince(wall0);
+            return summary;
+        }
+
+        std::string formatSummary(const DemoSummary &s)
+        {
+            std::ostringstream o;
+            o << "arcnav demo summary (" << s.world << ")\n";
+            o << "  EKF position RMSE        " << fmt(s.ekfRmse, 3) << " m (max " << fmt(s.ekfMaxError, 3)
+              << " m); odometry only " << fmt(s.odometryRmse, 3) << " m\n";
+            o << "  map                      " << s.mapLeaves << " leaves, " << fmt(s.mapMemoryBytes / 1048576.0)
+              << " MiB octree, " << fmt(s.fieldMemoryBytes / 1048576.0) << " MiB distance field\n";
+            o << "  planning (2BIT*, SE2)    first solution after " << fmt(s.firstSolutionSeconds, 3) << " s, cost "
+              << fmt(s.firstCost) << " m; final cost " << fmt(s.finalCost) << " m\n";
+            o << "  path                     planned " << fmt(s.pathLength) << " m, smoothed " << fmt(s.smoothedLength)
+              << " m"
+              << (s.smoothed ? " (curvature " + fmt(s.curvatureBefore, 3) + " -> " + fmt(s.curvatureAfter, 3) + ", " +
+                                   std::to_string(s.stretchesReverted) + " stretches reverted)"
+                             : " (smoother not built: unsmoothed)")
+              << "\n";
+            o << "  minimum clearance        " << fmt(s.minMapClearance, 3) << " m (body vs map, smoothed path); "
+              << fmt(s.minWorldClearance, 3) << " m (true world vs robot, driven)\n";
+            o << "  collisions (true world)  " << s.collisions << " static, " << s.personContacts
+              << " person contacts\n";
+            o << "  waits / replans          " << s.waits << " / " << s.replans << "\n";
+            o << "  goal reached             " << (s.goalReached ? "yes" : "NO") << "\n";
+            o << "  timings                  mapping " << fmt(s.mappingFrameMs) << " ms/frame (" << s.mappingFrames
+              << " frames), distance field " << fmt(s.fieldSeconds, 3) << " s, plan " << fmt(s.planSeconds, 3)
+              << " s, smoothing " << fmt(s.smoothingMs) << " ms, control step " << fmt(s.controlStepUs, 1) << " us\n";
+            o << "  real time                " << fmt(s.simSeconds, 1) << " s simulated in " << fmt(s.wallSeconds, 1)
+              << " s wall: " << (s.wallSeconds < s.simSeconds ? "faster" : "SLOWER") << " than real time ("
+              << fmt(s.simSeconds / std::max(1e-9, s.wallSeconds), 1) << "x)\n";
+            o << "  peak memory              " << fmt(s.peakMemoryMiB, 1) << " MiB\n";
+            o << "  files                   ";
+            for (const auto &f : s.files)
+                o << " " << f;
+            o << "\n";
+            return o.str();
+        }
+    } // namespace nav
+} // namespace arcnav

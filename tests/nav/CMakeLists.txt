@@ -1,0 +1,13 @@
+# The navigation stack end to end (`arcnav demo --short`, `arcnav compare-2d`) and its bad-input errors; label "stack".
+if(NOT TARGET arcnav_nav OR NOT TARGET arcnav_cli)
+    message(STATUS "tests/nav: arcnav_nav or the arcnav CLI not built; skipping")
+    return()
+endif()
+add_executable(nav_tests nav_demo_test.cpp)
+target_link_libraries(nav_tests PRIVATE arcnav_nav GTest::gtest GTest::gtest_main)
+target_compile_options(nav_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(nav_tests PRIVATE ARCNAV_NAV_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+                                             ARCNAV_CLI="$<TARGET_FILE:arcnav_cli>")
+add_dependencies(nav_tests arcnav_cli)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+gtest_discover_tests(nav_tests PROPERTIES LABELS stack TIMEOUT 120 DISCOVERY_TIMEOUT 30)

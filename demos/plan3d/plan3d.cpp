@@ -41,12 +41,12 @@ namespace
     std::vector<Box> makeWorld()
     {
         return {
-            {{4.9, 0.0, 0.0}, {5.1, 2.5, 3.0}},  // wall, left of the doorway
-            {{4.9, 3.5, 0.0}, {5.1, 6.0, 3.0}},  // wall, right of the doorway
-            {{4.9, 2.5, 2.2}, {5.1, 3.5, 3.0}},  // lintel above the doorway
-            {{1.5, 1.5, 0.7}, {3.5, 4.5, 0.8}},  // table top
-            {{7.0, 0.0, 0.0}, {7.5, 4.0, 2.0}},  // shelf
-            {{8.0, 4.5, 0.0}, {8.6, 5.1, 3.0}},  // pillar
+            {{4.9, 0.0, 0.0}, {5.1, 2.5, 3.0}}, // wall, left of the doorway
+            {{4.9, 3.5, 0.0}, {5.1, 6.0, 3.0}}, // wall, right of the doorway
+            {{4.9, 2.5, 2.2}, {5.1, 3.5, 3.0}}, // lintel above the doorway
+            {{1.5, 1.5, 0.7}, {3.5, 4.5, 0.8}}, // table top
+            {{7.0, 0.0, 0.0}, {7.5, 4.0, 2.0}}, // shelf
+            {{8.0, 4.5, 0.0}, {8.6, 5.1, 3.0}}, // pillar
         };
     }
 
@@ -64,7 +64,8 @@ namespace
         for (int i = 1; i < argc; ++i)
         {
             const std::string arg = argv[i];
-            auto value = [&]() -> std::string {
+            auto value = [&]() -> std::string
+            {
                 if (i + 1 >= argc)
                     throw std::invalid_argument("option " + arg + " needs a value");
                 return argv[++i];
@@ -90,7 +91,7 @@ namespace
             throw std::invalid_argument("--time must be positive");
         return options;
     }
-}  // namespace
+} // namespace
 
 int main(int argc, char **argv)
 {
@@ -118,18 +119,20 @@ int main(int argc, char **argv)
     space->setBounds(bounds);
 
     og::SimpleSetup setup(space);
-    setup.setStateValidityChecker([&](const ob::State *state) {
-        const double *p = state->as<ob::RealVectorStateSpace::StateType>()->values;
-        for (const Box &box : world)
-            if (box.contains(p, robotRadius))
-                return false;
-        return true;
-    });
+    setup.setStateValidityChecker(
+        [&](const ob::State *state)
+        {
+            const double *p = state->as<ob::RealVectorStateSpace::StateType>()->values;
+            for (const Box &box : world)
+                if (box.contains(p, robotRadius))
+                    return false;
+            return true;
+        });
     setup.getSpaceInformation()->setStateValidityCheckingResolution(0.005);
 
     ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
-    start[0] = 0.5, start[1] = 3.0, start[2] = 0.3;  // under the table's far side
-    goal[0] = 9.5, goal[1] = 1.0, goal[2] = 2.5;     // high up behind the shelf
+    start[0] = 0.5, start[1] = 3.0, start[2] = 0.3; // under the table's far side
+    goal[0] = 9.5, goal[1] = 1.0, goal[2] = 2.5;    // high up behind the shelf
     setup.setStartAndGoalStates(start, goal);
     setup.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(setup.getSpaceInformation()));
 
@@ -149,7 +152,8 @@ int main(int argc, char **argv)
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<std::pair<double, double>> progress;
     setup.getProblemDefinition()->setIntermediateSolutionCallback(
-        [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost cost) {
+        [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost cost)
+        {
             const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             progress.emplace_back(t, cost.value());
         });

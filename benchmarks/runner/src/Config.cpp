@@ -57,9 +57,15 @@ namespace arcnav
                     return mark.line >= 0 ? label_ + ":" + std::to_string(mark.line + 1) : label_;
                 }
 
-                bool has(const std::string &field) const { return static_cast<bool>(node_[field]); }
+                bool has(const std::string &field) const
+                {
+                    return static_cast<bool>(node_[field]);
+                }
 
-                YAML::Node get(const std::string &field) const { return node_[field]; }
+                YAML::Node get(const std::string &field) const
+                {
+                    return node_[field];
+                }
 
                 YAML::Node require(const std::string &field, const std::string &expected) const
                 {

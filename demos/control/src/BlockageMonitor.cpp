@@ -20,14 +20,14 @@ namespace arcnav
         {
             switch (action)
             {
-            case NavigationAction::Continue:
-                return "continue";
-            case NavigationAction::Wait:
-                return "wait";
-            case NavigationAction::Replan:
-                return "replan";
-            case NavigationAction::Done:
-                return "done";
+                case NavigationAction::Continue:
+                    return "continue";
+                case NavigationAction::Wait:
+                    return "wait";
+                case NavigationAction::Replan:
+                    return "replan";
+                case NavigationAction::Done:
+                    return "done";
             }
             return "?";
         }

@@ -19,16 +19,16 @@ namespace arcnav
         {
             switch (status)
             {
-            case FollowStatus::NoPath:
-                return "no-path";
-            case FollowStatus::Following:
-                return "following";
-            case FollowStatus::RotatingToHeading:
-                return "rotating-to-heading";
-            case FollowStatus::Blocked:
-                return "blocked";
-            case FollowStatus::GoalReached:
-                return "goal-reached";
+                case FollowStatus::NoPath:
+                    return "no-path";
+                case FollowStatus::Following:
+                    return "following";
+                case FollowStatus::RotatingToHeading:
+                    return "rotating-to-heading";
+                case FollowStatus::Blocked:
+                    return "blocked";
+                case FollowStatus::GoalReached:
+                    return "goal-reached";
             }
             return "?";
         }

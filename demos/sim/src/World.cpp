@@ -132,20 +132,20 @@ namespace arcnav
             hit.t = nearestHit(*this, o, d, tMin, tMax, time, kind, index);
             switch (kind)
             {
-            case HitKind::None:
-                break;
-            case HitKind::Floor:
-                hit.object = "floor";
-                break;
-            case HitKind::Box:
-                hit.object = boxes[index].name;
-                break;
-            case HitKind::Cylinder:
-                hit.object = cylinders[index].name;
-                break;
-            case HitKind::Person:
-                hit.object = people[index].name;
-                break;
+                case HitKind::None:
+                    break;
+                case HitKind::Floor:
+                    hit.object = "floor";
+                    break;
+                case HitKind::Box:
+                    hit.object = boxes[index].name;
+                    break;
+                case HitKind::Cylinder:
+                    hit.object = cylinders[index].name;
+                    break;
+                case HitKind::Person:
+                    hit.object = people[index].name;
+                    break;
             }
             return hit;
         }

@@ -20,7 +20,9 @@ namespace arcnav
         class ConfigError : public std::runtime_error
         {
         public:
-            explicit ConfigError(const std::string &message) : std::runtime_error(message) {}
+            explicit ConfigError(const std::string &message) : std::runtime_error(message)
+            {
+            }
         };
 
         /** \brief A rigid body (robot mesh) among obstacles (world mesh) in SE(3): the problem of an OMPL.app-style

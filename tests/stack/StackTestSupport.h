@@ -5,6 +5,7 @@
 #include "arcnav/ekf/OfflineFusion.h"
 #include "arcnav/sim/DiffDriveSimulator.h"
 #include "arcnav/sim/DriveScript.h"
+#include "arcnav/sim/EkfInput.h"
 
 #include <cmath>
 #include <fstream>
@@ -24,28 +25,7 @@ namespace stacktest
         out << text;
     }
 
-    inline arcnav::ekf::OdometryTwist toEkf(const arcnav::sim::OdometryMessage &m)
-    {
-        arcnav::ekf::OdometryTwist o;
-        o.t = m.t;
-        o.v_base = m.v_base;
-        o.w_base = m.w_base;
-        o.variance = m.variance;
-        return o;
-    }
-
-    inline arcnav::ekf::ImuSample toEkf(const arcnav::sim::ImuMessage &m)
-    {
-        arcnav::ekf::ImuSample s;
-        s.t = m.t;
-        s.q_world_imu = m.q_world_imu;
-        s.w_imu = m.w_imu;
-        s.a_imu = m.a_imu;
-        s.varOrientation = m.varOrientation;
-        s.varAngularVelocity = m.varAngularVelocity;
-        s.varLinearAcceleration = m.varLinearAcceleration;
-        return s;
-    }
+    using arcnav::sim::toEkf;
 
     /** A recorded simulated drive. */
     struct Drive

@@ -1,6 +1,7 @@
 /* Authors: ARC Nav authors. BSD licence, see the repository's LICENSE. */
 
 #include "arcnav/nav/Navigator.h"
+#include "arcnav/sim/EkfInput.h"
 
 #include <algorithm>
 #include <chrono>
@@ -100,12 +101,7 @@ namespace arcnav
                 std::vector<ekf::Measurement> measurements;
                 for (const auto &m : odometry)
                 {
-                    ekf::OdometryTwist o;
-                    o.t = m.t;
-                    o.v_base = m.v_base;
-                    o.w_base = m.w_base;
-                    o.variance = m.variance;
-                    if (auto z = ekf::toMeasurement(o, odomSensor_, true))
+                    if (auto z = ekf::toMeasurement(sim::toEkf(m), odomSensor_, true))
                         measurements.push_back(*z);
                     // Dead reckoning (midpoint heading), what odometry alone reports.
                     const double dt = m.t - drT_;
@@ -118,16 +114,8 @@ namespace arcnav
                 const ekf::StateVector &x = estimator_.state();
                 for (const auto &m : imu)
                 {
-                    ekf::ImuSample s;
-                    s.t = m.t;
-                    s.q_world_imu = m.q_world_imu;
-                    s.w_imu = m.w_imu;
-                    s.a_imu = m.a_imu;
-                    s.varOrientation = m.varOrientation;
-                    s.varAngularVelocity = m.varAngularVelocity;
-                    s.varLinearAcceleration = m.varLinearAcceleration;
-                    for (auto &z :
-                         ekf::toMeasurements(s, imuSensor_, true, gravity_, Eigen::Vector3d(x(3), x(4), x(5))))
+                    for (auto &z : ekf::toMeasurements(sim::toEkf(m), imuSensor_, true, gravity_,
+                                                       Eigen::Vector3d(x(3), x(4), x(5))))
                         measurements.push_back(z);
                 }
                 std::stable_sort(measurements.begin(), measurements.end(),

@@ -4,6 +4,7 @@
 #include "arcnav/sim/DepthCamera.h"
 #include "arcnav/sim/DepthPng.h"
 #include "arcnav/sim/DriveScript.h"
+#include "arcnav/sim/EkfInput.h"
 #include "arcnav/sim/World.h"
 
 #include <CLI/CLI.hpp>
@@ -16,28 +17,6 @@
 
 namespace
 {
-    arcnav::ekf::OdometryTwist toCsv(const arcnav::sim::OdometryMessage &m)
-    {
-        arcnav::ekf::OdometryTwist o;
-        o.t = m.t;
-        o.v_base = m.v_base;
-        o.w_base = m.w_base;
-        o.variance = m.variance;
-        return o;
-    }
-
-    arcnav::ekf::ImuSample toCsv(const arcnav::sim::ImuMessage &m)
-    {
-        arcnav::ekf::ImuSample s;
-        s.t = m.t;
-        s.q_world_imu = m.q_world_imu;
-        s.w_imu = m.w_imu;
-        s.a_imu = m.a_imu;
-        s.varOrientation = m.varOrientation;
-        s.varAngularVelocity = m.varAngularVelocity;
-        s.varLinearAcceleration = m.varLinearAcceleration;
-        return s;
-    }
 } // namespace
 
 int main(int argc, char **argv)
@@ -128,9 +107,9 @@ int main(int argc, char **argv)
                         std::fprintf(stderr, "  t = %6.1f / %.1f s, %d depth frame(s)\n", elapsed, total, frames);
                 }
                 for (const auto &m : robot.takeOdometry())
-                    odometryLog.push_back(toCsv(m));
+                    odometryLog.push_back(arcnav::sim::toEkf(m));
                 for (const auto &m : robot.takeImu())
-                    imuLog.push_back(toCsv(m));
+                    imuLog.push_back(arcnav::sim::toEkf(m));
             }
         arcnav::ekf::writeOdometryCsv(outDir + "/odom.csv", odometryLog);
         arcnav::ekf::writeImuCsv(outDir + "/imu.csv", imuLog);

@@ -192,6 +192,7 @@ namespace ompl
             void addRoot(StatePtr state, Direction direction);
             void connect(StatePtr parent, StatePtr child, Direction direction, const base::Cost &edgeCost);
             void updateDescendantCosts(StatePtr state, Direction direction);
+            void updateApproximateSolution(StatePtr forwardVertex);
             void queueExpansion(StatePtr state, Direction direction);
             void expand(StatePtr state, Direction direction);
             void queueEdge(StatePtr parent, StatePtr child, Direction direction);

@@ -201,8 +201,7 @@ namespace ompl
         void BITstar2::clearQuery()
         {
             // Samples of an informed set belong to one query: forgetting the query forgets the graph.
-            Planner::clearQuery();
-            resetSearch();
+            clear();
         }
 
         void BITstar2::resetSearch()
@@ -590,16 +589,8 @@ namespace ompl
             roots_[index(direction)].push_back(state);
             pendingRoots_.emplace_back(state, direction);
             ++numVertices_[index(direction)];
-            if (direction == Direction::FORWARD && findApproximate_)
-            {
-                double distance = std::numeric_limits<double>::infinity();
-                pdef_->getGoal()->isSatisfied(state->raw(), &distance);
-                if (distance < approximateDistance_)
-                {
-                    approximateDistance_ = distance;
-                    approximateState_ = state;
-                }
-            }
+            if (direction == Direction::FORWARD)
+                updateApproximateSolution(state);
             if (state->inTree(opposite(direction)))
             {
                 state->isMeeting = true;
@@ -636,15 +627,21 @@ namespace ompl
             updateDescendantCosts(child, direction);
             solutionsDirty_ = solutionsDirty_ || !changedMeetings_.empty();
 
-            if (direction == Direction::FORWARD && findApproximate_)
+            if (direction == Direction::FORWARD)
+                updateApproximateSolution(child);
+        }
+
+        void BITstar2::updateApproximateSolution(StatePtr forwardVertex)
+        {
+            // Only when asked for: the goal distance costs a call per new forward vertex.
+            if (!findApproximate_)
+                return;
+            double distance = std::numeric_limits<double>::infinity();
+            pdef_->getGoal()->isSatisfied(forwardVertex->raw(), &distance);
+            if (distance < approximateDistance_)
             {
-                double distance = std::numeric_limits<double>::infinity();
-                pdef_->getGoal()->isSatisfied(child->raw(), &distance);
-                if (distance < approximateDistance_)
-                {
-                    approximateDistance_ = distance;
-                    approximateState_ = child;
-                }
+                approximateDistance_ = distance;
+                approximateState_ = forwardVertex;
             }
         }
 
@@ -704,7 +701,7 @@ namespace ompl
         const std::vector<BITstar2::StatePtr> &BITstar2::neighbours(StatePtr state)
         {
             // Samples are only added at the start of a batch, so a state's neighbours are cached per batch.
-            if (state->neighboursBatch != batches_.load() || state->neighbours.empty())
+            if (state->neighboursBatch != batches_.load())
             {
                 state->neighbours.clear();
                 if (useKNearest_)
@@ -810,6 +807,7 @@ namespace ompl
             {
                 // Cached neighbour lists may name removed states.
                 std::vector<StatePtr>().swap(state->neighbours);
+                state->neighboursBatch = std::numeric_limits<std::size_t>::max();
                 all.push_back(state.get());
             }
             samplesNN_->clear();

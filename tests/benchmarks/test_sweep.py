@@ -70,7 +70,9 @@ def main():
             check(first >= best - 1e-9, "%s %s run %d: first cost %g below the final %g"
                   % (problem, planner, index, first, best))
             if planner == "geometric_RRTConnect":
-                check(from_cb == 0 and tfs == time, "RRTConnect's first solution should be its solve time")
+                # Timed from the start of its solve() to its return, which the Benchmark's own clock encloses.
+                check(from_cb == 0 and 0.0 < tfs <= time, "RRTConnect's first solution (%g s) should be the "
+                      "duration of its solve(), within the run's %g s" % (tfs, time))
             if planner.startswith("geometric_BITstar2"):
                 check(from_cb == 1, "2BIT* reports intermediate solutions; the callback was not called")
     check(set(groups) == {(a, b) for a in PROBLEMS for b in PLANNERS}, "problem x planner pairs %s" % sorted(groups))

@@ -1,6 +1,7 @@
 #include "arcnav/benchmark/Planners.h"
 
 #include <algorithm>
+#include <atomic>
 #include <functional>
 #include <stdexcept>
 
@@ -64,16 +65,22 @@ namespace arcnav
                 Factory make; // empty when this build's OMPL lacks the planner
             };
 
-            // OMPL 1.5.2's BIT* (and ABIT*) progress properties other than the best cost read containers that the
-            // planner modifies while the benchmark's thread samples them every millisecond: the runner crashed in
-            // BITstar::ImplicitGraph::numSamples(). For OMPL's planners, keep only the plain scalar properties
-            // (best cost, iterations, batches); 2BIT*'s properties are atomics and stay as they are.
-            template <class PlannerT>
-            class ScalarProgress : public PlannerT
+            std::atomic<solve_clock::Clock::rep> solveStart{0};
+            std::atomic<solve_clock::Clock::rep> solveEnd{0};
+
+            // Every planner the runner makes: PlannerT whose solve() marks the solve clock. With ScalarOnly, only
+            // the plain scalar progress properties are kept (best cost, iterations, batches): OMPL 1.5.2's BIT* (and
+            // ABIT*) progress properties other than the best cost read containers that the planner modifies while
+            // the benchmark's thread samples them every millisecond (the runner crashed in
+            // BITstar::ImplicitGraph::numSamples()). 2BIT*'s properties are atomics and stay as they are.
+            template <class PlannerT, bool ScalarOnly>
+            class Timed : public PlannerT
             {
             public:
-                explicit ScalarProgress(const ob::SpaceInformationPtr &si) : PlannerT(si)
+                explicit Timed(const ob::SpaceInformationPtr &si) : PlannerT(si)
                 {
+                    if (!ScalarOnly)
+                        return;
                     auto &properties = ob::Planner::plannerProgressProperties_;
                     for (auto it = properties.begin(); it != properties.end();)
                     {
@@ -84,17 +91,26 @@ namespace arcnav
                             it = properties.erase(it);
                     }
                 }
+
+                using PlannerT::solve;
+                ob::PlannerStatus solve(const ob::PlannerTerminationCondition &ptc) override
+                {
+                    solveStart = solve_clock::Clock::now().time_since_epoch().count();
+                    const ob::PlannerStatus status = PlannerT::solve(ptc);
+                    solveEnd = solve_clock::Clock::now().time_since_epoch().count();
+                    return status;
+                }
             };
 
             template <class PlannerT>
             Factory ompl()
             {
-                return [](const ob::SpaceInformationPtr &si) { return std::make_shared<ScalarProgress<PlannerT>>(si); };
+                return [](const ob::SpaceInformationPtr &si) { return std::make_shared<Timed<PlannerT, true>>(si); };
             }
 
             ob::PlannerPtr bitstar2(const ob::SpaceInformationPtr &si, const std::string &strategy)
             {
-                auto planner = std::make_shared<og::BITstar2>(si);
+                auto planner = std::make_shared<Timed<og::BITstar2, false>>(si);
                 planner->setConnectionStrategy(strategy);
                 return planner;
             }
@@ -158,6 +174,25 @@ namespace arcnav
                 return nullptr;
             }
         } // namespace
+
+        namespace solve_clock
+        {
+            void reset()
+            {
+                solveStart = 0;
+                solveEnd = 0;
+            }
+
+            Clock::time_point started()
+            {
+                return Clock::time_point(Clock::duration(solveStart.load()));
+            }
+
+            Clock::time_point ended()
+            {
+                return Clock::time_point(Clock::duration(solveEnd.load()));
+            }
+        } // namespace solve_clock
 
         const std::vector<std::string> &knownPlanners()
         {

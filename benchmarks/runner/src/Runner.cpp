@@ -216,7 +216,7 @@ namespace arcnav
                 haveOriginal_ = true;
             }
             calls_ = 0u;
-            firstTime_ = std::numeric_limits<double>::infinity();
+            solve_clock::reset();
             firstCost_ = std::numeric_limits<double>::infinity();
             start_ = std::chrono::steady_clock::now();
             pdef->setIntermediateSolutionCallback(
@@ -227,7 +227,7 @@ namespace arcnav
                         std::lock_guard<std::mutex> guard(mutex_);
                         if (calls_++ == 0u)
                         {
-                            firstTime_ = std::chrono::duration<double>(now - start_).count();
+                            firstCallAt_ = now;
                             firstCost_ = cost.value();
                         }
                     }
@@ -245,7 +245,20 @@ namespace arcnav
         double FirstSolutionRecorder::firstCallTime() const
         {
             std::lock_guard<std::mutex> lock(mutex_);
-            return firstTime_;
+            if (calls_ == 0u)
+                return std::numeric_limits<double>::infinity();
+            const auto solveStart = solve_clock::started();
+            const auto origin = solveStart == solve_clock::Clock::time_point{} ? start_ : solveStart;
+            return std::chrono::duration<double>(firstCallAt_ - origin).count();
+        }
+
+        double FirstSolutionRecorder::solveDuration()
+        {
+            const auto started = solve_clock::started();
+            const auto ended = solve_clock::ended();
+            if (started == solve_clock::Clock::time_point{} || ended < started)
+                return std::numeric_limits<double>::quiet_NaN();
+            return std::chrono::duration<double>(ended - started).count();
         }
 
         double FirstSolutionRecorder::firstCallCost() const
@@ -342,9 +355,13 @@ namespace arcnav
                         double firstCost = inf;
                         if (exact)
                         {
-                            // Planners that report intermediate solutions are timed at the first report; the others
-                            // (RRTConnect, BFMT*, ...) stop at their first solution, so their solve time is it.
-                            firstTime = fromCallback ? recorder.firstCallTime() : std::stod(run["time REAL"]);
+                            // Both from the start of solve(): planners that report intermediate solutions are timed at
+                            // the first report; the others (RRTConnect, BFMT*, ...) stop at their first solution, so
+                            // the duration of their solve() is it.
+                            const double solveTime = FirstSolutionRecorder::solveDuration();
+                            firstTime = fromCallback        ? recorder.firstCallTime()
+                                        : std::isnan(solveTime) ? std::stod(run["time REAL"])
+                                                                : solveTime;
                             firstCost = fromCallback ? recorder.firstCallCost() : bestCost;
                         }
                         // The benchmark copies each progress property's last value into the run, so planners

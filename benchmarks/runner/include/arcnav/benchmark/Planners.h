@@ -2,6 +2,7 @@
 #ifndef ARCNAV_BENCHMARK_PLANNERS_H
 #define ARCNAV_BENCHMARK_PLANNERS_H
 
+#include <chrono>
 #include <map>
 #include <string>
 #include <vector>
@@ -12,6 +13,23 @@ namespace arcnav
 {
     namespace benchmark
     {
+        /** \brief When the latest solve() of a planner made by makePlanner() started and ended (steady clock).
+            Every planner the runner makes is wrapped so that its solve() marks these: the time to first solution is
+            then measured from the same instant for every planner, the start of its solve(). (The Benchmark calls
+            solve() in a thread it starts for the run: timing from the pre-run event would charge the thread start to
+            planners that report intermediate solutions only, since the others are timed by the Benchmark's own clock,
+            which starts in that thread.) One benchmark at a time per process. */
+        namespace solve_clock
+        {
+            using Clock = std::chrono::steady_clock;
+            /** \brief Forget the last solve (the pre-run event). */
+            void reset();
+            /** \brief Start of the latest solve(); Clock::time_point{} if none since reset(). */
+            Clock::time_point started();
+            /** \brief End of the latest solve(); Clock::time_point{} if it has not returned since reset(). */
+            Clock::time_point ended();
+        } // namespace solve_clock
+
         /** \brief Every planner name the runner knows, available in this build or not. */
         const std::vector<std::string> &knownPlanners();
 

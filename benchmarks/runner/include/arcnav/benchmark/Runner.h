@@ -56,9 +56,10 @@ namespace arcnav
 
         /** \brief Records the first exact solution of a run, the same way for every planner: the pre-run event
             calls start(), which wraps the problem definition's intermediate-solution callback (the wrapper
-            forwards to the callback that was there before); the first call's time after start() is the time to
-            first solution. The post-run event calls finish(): planners that never called the callback but solved
-            exactly get their solve time instead. */
+            forwards to the callback that was there before); the time of the first call after start(), measured from
+            the start of the planner's solve() (solve_clock), is the time to first solution. The post-run event reads
+            it; planners that never call the callback but solved exactly (they stop at their first solution) get the
+            duration of their solve() instead. */
         class FirstSolutionRecorder
         {
         public:
@@ -66,8 +67,12 @@ namespace arcnav
             void start(const ompl::base::ProblemDefinitionPtr &pdef);
             /** \brief Number of callback calls since start(). */
             unsigned int calls() const;
-            /** \brief Seconds from start() to the first callback call, infinity if there was none. */
+            /** \brief Seconds from the start of the run's solve() (from start() for a planner that makeSetPlanner()
+                did not make) to the first callback call, infinity if there was none. */
             double firstCallTime() const;
+            /** \brief Seconds the run's solve() took (solve_clock); NaN for a planner that makePlanner() did not make
+                or before solve() returned. */
+            static double solveDuration();
             /** \brief Cost passed to the first callback call, infinity if there was none. */
             double firstCallCost() const;
 
@@ -75,7 +80,7 @@ namespace arcnav
             mutable std::mutex mutex_;
             std::chrono::steady_clock::time_point start_{};
             unsigned int calls_{0u};
-            double firstTime_{std::numeric_limits<double>::infinity()};
+            std::chrono::steady_clock::time_point firstCallAt_{};
             double firstCost_{std::numeric_limits<double>::infinity()};
             ompl::base::ReportIntermediateSolutionFn original_;
             bool haveOriginal_{false};

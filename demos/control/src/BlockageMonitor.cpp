@@ -1,6 +1,9 @@
 #include "arcnav/control/BlockageMonitor.h"
 
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 namespace arcnav
 {
@@ -32,18 +35,36 @@ namespace arcnav
             return "?";
         }
 
+        BlockageMonitor::BlockageMonitor(double waitTimeout, double resumeDelay)
+            : waitTimeout_(waitTimeout), resumeDelay_(resumeDelay)
+        {
+            if (!std::isfinite(waitTimeout) || waitTimeout < 0.0)
+                throw std::invalid_argument("BlockageMonitor: waitTimeout must be a finite number >= 0 [s], got " +
+                                            std::to_string(waitTimeout));
+            if (!std::isfinite(resumeDelay) || resumeDelay < 0.0)
+                throw std::invalid_argument("BlockageMonitor: resumeDelay must be a finite number >= 0 [s], got " +
+                                            std::to_string(resumeDelay));
+        }
+
         NavigationAction BlockageMonitor::update(double t, FollowStatus status)
         {
             if (status == FollowStatus::GoalReached)
                 return NavigationAction::Done;
             if (status != FollowStatus::Blocked)
             {
-                if (blocked_)
-                    log_.push_back(stamp(t, "path clear again after waiting", t - blockedSince_));
+                if (!blocked_)
+                    return NavigationAction::Continue;
+                if (clearSince_ < 0.0)
+                    clearSince_ = t;
+                if (t - clearSince_ + 1e-9 < resumeDelay_)
+                    return NavigationAction::Wait; // clear, but not for long enough yet: hold still
+                log_.push_back(stamp(t, "path clear again after waiting", t - blockedSince_));
                 blocked_ = false;
                 replanRequested_ = false;
+                clearSince_ = -1.0;
                 return NavigationAction::Continue;
             }
+            clearSince_ = -1.0;
             if (!blocked_)
             {
                 blocked_ = true;
@@ -65,6 +86,7 @@ namespace arcnav
         {
             blocked_ = false;
             replanRequested_ = false;
+            clearSince_ = -1.0;
         }
     } // namespace control
 } // namespace arcnav

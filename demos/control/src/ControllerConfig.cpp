@@ -33,6 +33,7 @@ namespace arcnav
                 {"rotate_to_heading_min_angle", &p.rotate_to_heading_min_angle},
                 {"max_allowed_time_to_collision_up_to_carrot", &p.max_allowed_time_to_collision_up_to_carrot},
                 {"footprint_radius", &p.footprint_radius},
+                {"collision_release_margin", &p.collision_release_margin},
                 {"xy_goal_tolerance", &p.xy_goal_tolerance},
                 {"yaw_goal_tolerance", &p.yaw_goal_tolerance}};
             const std::map<std::string, bool *> booleans = {
@@ -41,6 +42,7 @@ namespace arcnav
                 {"use_cost_regulated_linear_velocity_scaling", &p.use_cost_regulated_linear_velocity_scaling},
                 {"use_rotate_to_heading", &p.use_rotate_to_heading},
                 {"use_collision_detection", &p.use_collision_detection},
+                {"collision_check_along_path", &p.collision_check_along_path},
                 {"align_to_goal_heading", &p.align_to_goal_heading}};
 
             YAML::Node root;

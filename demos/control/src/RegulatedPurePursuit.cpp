@@ -43,6 +43,7 @@ namespace arcnav
         {
             path_ = path;
             progressSegment_ = 0;
+            blocked_ = false;
         }
 
         double RegulatedPurePursuit::limitAcceleration(double target, double current, double maxAccel, double dt) const
@@ -52,7 +53,7 @@ namespace arcnav
             return std::clamp(target, current - maxAccel * dt, current + maxAccel * dt);
         }
 
-        bool RegulatedPurePursuit::arcCollides(const Pose2D &pose, double v, double w, double horizon,
+        bool RegulatedPurePursuit::arcCollides(const Pose2D &pose, double v, double w, double horizon, double radius,
                                                double &minClearance) const
         {
             if (!clearance_ || v <= 0.0)
@@ -77,8 +78,34 @@ namespace arcnav
                 }
                 const double c = clearance_(x, y);
                 minClearance = std::min(minClearance, c);
-                if (c < params_.footprint_radius)
+                if (c < radius)
                     return true;
+            }
+            return false;
+        }
+
+        bool RegulatedPurePursuit::pathCollides(const PathPoint &from, double distance, double radius,
+                                                double &minClearance) const
+        {
+            if (!clearance_)
+                return false;
+            const double step = 0.25 * params_.footprint_radius;
+            Eigen::Vector2d a = from.p_world;
+            double walked = 0.0, next = step;
+            for (std::size_t i = from.segment; i + 1 < path_.size() && next <= distance + 1e-9; ++i)
+            {
+                const Eigen::Vector2d b(path_[i + 1].x, path_[i + 1].y);
+                const double l = (b - a).norm();
+                for (; next <= walked + l + 1e-12 && next <= distance + 1e-9; next += step)
+                {
+                    const Eigen::Vector2d q = l > 0.0 ? Eigen::Vector2d(a + (b - a) * ((next - walked) / l)) : b;
+                    const double c = clearance_(q.x(), q.y());
+                    minClearance = std::min(minClearance, c);
+                    if (c < radius)
+                        return true;
+                }
+                walked += l;
+                a = b;
             }
             return false;
         }
@@ -87,6 +114,8 @@ namespace arcnav
                                                            double dt)
         {
             FollowResult result;
+            const bool wasBlocked = blocked_;
+            blocked_ = false;
             if (path_.empty())
                 return result;
             const RegulatedPurePursuitParams &p = params_;
@@ -191,10 +220,16 @@ namespace arcnav
             }
 
             // Collision ahead along the arc we would drive (checked at the regulated, not the ramped, speed).
-            if (p.use_collision_detection &&
-                arcCollides(pose, v, v * result.curvature, p.max_allowed_time_to_collision_up_to_carrot,
-                            result.clearance))
+            const double radius = p.footprint_radius + (wasBlocked ? p.collision_release_margin : 0.0);
+            const double horizon = p.max_allowed_time_to_collision_up_to_carrot;
+            const bool collides =
+                p.collision_check_along_path
+                    ? pathCollides(closest, std::max(p.desired_linear_vel * horizon, p.footprint_radius), radius,
+                                   result.clearance)
+                    : arcCollides(pose, v, v * result.curvature, horizon, radius, result.clearance);
+            if (p.use_collision_detection && collides)
             {
+                blocked_ = true;
                 result.status = FollowStatus::Blocked;
                 result.reason =
                     "collision ahead within " + std::to_string(p.max_allowed_time_to_collision_up_to_carrot) + " s";

@@ -22,15 +22,16 @@ namespace arcnav
         /** \brief Name of an action, for logs. */
         const char *toString(NavigationAction action);
 
-        /** \brief The stop-wait-replan rule in one place: a follower reporting Blocked starts a wait; a wait longer
-            than waitTimeout asks for a replan (once per blockage); every change is logged with its time. */
+        /** \brief The stop-wait-replan rule in one place: a follower reporting Blocked starts a wait; the wait ends
+            when the way has been clear for resumeDelay (a person stepping out of the way is not followed by the robot
+            at once, and a blockage that flickers with the follower's speed-dependent look-ahead stays one wait); a
+            wait longer than waitTimeout asks for a replan (once per blockage); every change is logged with its time.
+         */
         class BlockageMonitor
         {
         public:
-            /** \brief \a waitTimeout in seconds. */
-            explicit BlockageMonitor(double waitTimeout = 5.0) : waitTimeout_(waitTimeout)
-            {
-            }
+            /** \brief \a waitTimeout and \a resumeDelay in seconds, both >= 0 (else std::invalid_argument). */
+            explicit BlockageMonitor(double waitTimeout = 5.0, double resumeDelay = 0.5);
 
             /** \brief Feeds the follower's status at time \a t [s]; returns what to do. */
             NavigationAction update(double t, FollowStatus status);
@@ -54,11 +55,19 @@ namespace arcnav
                 return log_;
             }
 
+            /** \brief The wait timeout [s]. */
+            double waitTimeout() const
+            {
+                return waitTimeout_;
+            }
+
         private:
             double waitTimeout_;
-            bool blocked_ = false;
-            bool replanRequested_ = false;
-            double blockedSince_ = 0.0;
+            double resumeDelay_;
+            bool blocked_ = false;         ///< in a wait (blocked, or clear for less than resumeDelay)
+            bool replanRequested_ = false; ///< this wait has asked for its replan
+            double blockedSince_ = 0.0;    ///< start of the wait
+            double clearSince_ = -1.0;     ///< start of the current clear stretch inside a wait (< 0: blocked now)
             int waits_ = 0;
             int replans_ = 0;
             std::vector<std::string> log_;

@@ -41,9 +41,19 @@ namespace arcnav
             bool use_collision_detection = true;        ///< stop when the arc ahead hits an obstacle
             double max_allowed_time_to_collision_up_to_carrot = 1.0; ///< collision horizon [s]
             double footprint_radius = 0.3;                           ///< robot radius for the collision check [m]
-            double xy_goal_tolerance = 0.1;                          ///< [m]
-            double yaw_goal_tolerance = 0.25;                        ///< [rad]
-            bool align_to_goal_heading = false;                      ///< turn to the goal pose's yaw at the end
+            /** \brief Hysteresis of the collision check [m]: after a Blocked step the arc must clear the obstacles by
+                footprint_radius + this before the robot moves again, so an obstacle at the edge of the check does
+                not make it creep forward in stop-and-go steps (not in Nav2; 0 = off). */
+            double collision_release_margin = 0.0;
+            /** \brief Check the path ahead instead of the constant-twist arc (not in Nav2): from the robot's
+                projection on the path over desired_linear_vel * max_allowed_time_to_collision_up_to_carrot (at least
+                footprint_radius). The arc extrapolates the current curvature, which swings while the robot stops and
+                starts (the lookahead shrinks with the speed), so it can sweep over an obstacle beside a path that
+                does not; the path is where the robot is going. */
+            bool collision_check_along_path = false;
+            double xy_goal_tolerance = 0.1;     ///< [m]
+            double yaw_goal_tolerance = 0.25;   ///< [rad]
+            bool align_to_goal_heading = false; ///< turn to the goal pose's yaw at the end
         };
 
         /** \brief Regulated pure pursuit (Macenski et al., 2023): a pure-pursuit carrot at a speed-scaled lookahead;
@@ -72,12 +82,15 @@ namespace arcnav
 
         private:
             double limitAcceleration(double target, double current, double maxAccel, double dt) const;
-            bool arcCollides(const Pose2D &pose, double v, double w, double horizon, double &minClearance) const;
+            bool arcCollides(const Pose2D &pose, double v, double w, double horizon, double radius,
+                             double &minClearance) const;
+            bool pathCollides(const PathPoint &from, double distance, double radius, double &minClearance) const;
 
             RegulatedPurePursuitParams params_;
             ClearanceFunction clearance_;
             Path path_;
             std::size_t progressSegment_ = 0; // the robot has passed the vertices before this segment
+            bool blocked_ = false;            // the last step was Blocked (the release margin applies)
         };
 
         /** \brief Reads RegulatedPurePursuitParams from YAML text (the keys above; a Nav2 `FollowPath:` map or a

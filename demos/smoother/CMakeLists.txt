@@ -9,7 +9,8 @@ if(NOT CHOLMOD_LIBRARY OR NOT CHOLMOD_INCLUDE_DIR)
 endif()
 
 add_library(arcnav_smoother STATIC
-    src/PathSmoother.cpp)
+    src/PathSmoother.cpp
+    src/DistanceGrid2D.cpp)
 add_library(arcnav::smoother ALIAS arcnav_smoother)
 target_include_directories(arcnav_smoother PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(arcnav_smoother PRIVATE ${CHOLMOD_INCLUDE_DIR})

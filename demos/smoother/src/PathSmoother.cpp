@@ -541,4 +541,45 @@ namespace arcnav::smoother
         }
         return result;
     }
+
+    PathShape measureShape(const std::vector<Eigen::Vector3d> &path, double step)
+    {
+        if (!(step > 0.0) || !std::isfinite(step))
+        {
+            throw std::invalid_argument("measureShape: step must be a finite number > 0 [m], got " +
+                                        std::to_string(step));
+        }
+        PathShape shape;
+        // Points every `step` of arc length (the last one at the end).
+        std::vector<Eigen::Vector3d> points;
+        double carried = 0.0; // arc length since the last emitted point
+        for (std::size_t i = 0; i + 1 < path.size(); ++i)
+        {
+            const Eigen::Vector3d a = path[i], b = path[i + 1];
+            const double l = (b - a).norm();
+            if (points.empty())
+                points.push_back(a);
+            shape.length += l;
+            double s = step - carried;
+            while (s <= l + 1e-12)
+            {
+                points.push_back(a + (b - a) * (s / l));
+                s += step;
+            }
+            carried = l - (s - step);
+        }
+        if (points.empty() || (path.size() > 1 && (points.back() - path.back()).norm() > 1e-9))
+            points.push_back(path.empty() ? Eigen::Vector3d::Zero() : path.back());
+        for (std::size_t i = 1; i + 1 < points.size(); ++i)
+        {
+            const Eigen::Vector3d u = points[i] - points[i - 1], v = points[i + 1] - points[i];
+            if (u.norm() < 1e-9 || v.norm() < 1e-9)
+                continue;
+            const double angle = std::acos(std::clamp(u.normalized().dot(v.normalized()), -1.0, 1.0));
+            shape.total_turning += angle;
+            shape.max_curvature = std::max(shape.max_curvature, angle / step);
+            shape.squared_curvature += angle * angle / step;
+        }
+        return shape;
+    }
 } // namespace arcnav::smoother

@@ -39,6 +39,21 @@ namespace arcnav::smoother
         std::size_t input_invalid_segments{0};
     };
 
+    /** @brief The shape of a path measured on a uniform resampling, so that paths with different point spacings
+     * (the planner's few vertices, the smoother's dense points) compare. */
+    struct PathShape
+    {
+        double length{0.0};        ///< [m]
+        double total_turning{0.0}; ///< sum of |turning angle| [rad]
+        double max_curvature{0.0}; ///< largest turning angle / step [1/m] (a corner of the planner's path shows up as
+                                   ///< angle / step)
+        double squared_curvature{0.0}; ///< integral of curvature^2 over the length, sum (angle / step)^2 * step [1/m]
+    };
+
+    /** @brief PathShape of @p path resampled every @p step metres along its length (step > 0, else
+     * std::invalid_argument). Paths shorter than two steps have no turning. */
+    PathShape measureShape(const std::vector<Eigen::Vector3d> &path, double step = 0.1);
+
     /** distance(p, gradient): distance [m] from p to the nearest obstacle (e.g. the distance field), and its gradient
      * if gradient != nullptr. */
     using DistanceFunction = std::function<double(const Eigen::Vector3d &, Eigen::Vector3d *)>;

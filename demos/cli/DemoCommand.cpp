@@ -18,7 +18,7 @@ namespace arcnav_cli
             std::string world{"lab"}, goal, start, out{"arcnav_demo_out"};
             bool shortMode{false}, quiet{false};
             unsigned int seed{1};
-            double planTime{-1.0}, waitTimeout{3.0};
+            double planTime{-1.0}, waitTimeout{3.0}, personStop{-1.0};
         };
         auto a = std::make_shared<Args>();
         CLI::App *sub = app.add_subcommand(
@@ -31,6 +31,9 @@ namespace arcnav_cli
         sub->add_option("--seed", a->seed, "Seed of the simulator and the planner (default 1)");
         sub->add_option("--plan-time", a->planTime, "Planning budget [s] (default 1.5 with --short, else 3)");
         sub->add_option("--wait-timeout", a->waitTimeout, "Wait this long for a blocked path before replanning [s]");
+        sub->add_option("--person-stop", a->personStop,
+                        "The person stops where its route crosses the planned path for this long [s] (inf: stays; "
+                        "default: walks on)");
         sub->add_flag("--quiet", a->quiet, "No progress bars");
         sub->callback(
             [a]
@@ -58,6 +61,7 @@ namespace arcnav_cli
                 o.seed = a->seed;
                 o.planTime = a->planTime;
                 o.waitTimeout = a->waitTimeout;
+                o.personStop = a->personStop;
                 bool bar = false;
                 o.log = [&bar](const std::string &line)
                 {

@@ -99,7 +99,8 @@ namespace arcnav
             {
                 bool solved{false};
                 double firstSeconds{0.0}, firstCost{0.0}, finalCost{0.0}, seconds{0.0};
-                std::vector<Eigen::Vector2d> path; ///< interpolated every ~5 cm
+                std::vector<Eigen::Vector2d> path;     ///< interpolated every ~5 cm
+                std::vector<Eigen::Vector2d> vertices; ///< the planner's states (its straight segments' ends)
             };
 
             /** Plan from (x, y, yaw) to (gx, gy) in \e si (SE(2)) with 2BIT*: first to the first solution (timed),

@@ -33,6 +33,7 @@
 #include "Internal.h"
 
 #ifdef ARCNAV_NAV_HAVE_SMOOTHER
+#include "arcnav/smoother/DistanceGrid2D.h"
 #include "arcnav/smoother/PathSmoother.h"
 #endif
 
@@ -360,6 +361,11 @@ namespace arcnav
                 out.seconds = secondsSince(t0);
                 auto path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
                 out.finalCost = path.cost(objective).value();
+                for (std::size_t i = 0; i < path.getStateCount(); ++i)
+                {
+                    const auto *st = path.getState(i)->as<ompl::base::SE2StateSpace::StateType>();
+                    out.vertices.emplace_back(st->getX(), st->getY());
+                }
                 path.interpolate(std::max<unsigned int>(path.getStateCount(), unsigned(path.length() / 0.05) + 2));
                 for (std::size_t i = 0; i < path.getStateCount(); ++i)
                 {
@@ -398,7 +404,7 @@ namespace arcnav
             WorldDefaults defaultsFor(const std::string &name, const sim::World &world)
             {
                 if (name == "lab")
-                    return {{2.0, 1.2, 0.0}, {7.4, 2.3}};
+                    return {{2.0, 1.2, 0.0}, {7.0, 4.2}};
                 if (name == "corridor")
                     return {{1.0, 1.0, 0.0}, {8.0, 1.2}};
                 const auto b = world.bounds();
@@ -446,16 +452,19 @@ namespace arcnav
                 bool smoothedOk{false};
                 std::size_t reverted{0};
                 double curvatureBefore{0.0}, curvatureAfter{0.0};
+                double maxCurvatureBefore{0.0}, maxCurvatureAfter{0.0}, turningBefore{0.0}, turningAfter{0.0};
                 double smoothMs{0.0}, fieldSeconds{0.0};
                 double minMapClearance{0.0};
+                double minBandClearance{-1.0}; ///< robot edge to the mapped obstacles of its height band (< 0: none)
                 std::size_t fieldBytes{0};
             };
 
-            PlanAndSmooth planAndSmooth(const octomap::OcTree &tree, const Body &body, const sim::Pose2 &from,
+            PlanAndSmooth planAndSmooth(const octomap::OcTree &tree, const RobotModel &model, const sim::Pose2 &from,
                                         const Eigen::Vector2d &goal, double budget, const ProgressFunction &progress,
                                         const LogFunction &log)
             {
                 PlanAndSmooth out;
+                const Body body = model.planningBody();
                 const auto tf = Clock::now();
                 const World world = buildPlanningWorld(tree, body, progress);
                 out.fieldSeconds = secondsSince(tf);
@@ -477,20 +486,20 @@ namespace arcnav
                     // The exact engine re-validates the smoothed path: FCL, every half voxel.
                     const FclEngine exact(world.map, body, 0.0);
                     const double step = 0.5 * world.map->resolution();
-                    smoother::DistanceFunction distance = [&world](const Eigen::Vector3d &p, Eigen::Vector3d *g)
-                    {
-                        const double h = 0.05;
-                        const double d = world.engine->clearance(bodyPose(p.x(), p.y()));
-                        if (g)
-                        {
-                            const double dx = world.engine->clearance(bodyPose(p.x() + h, p.y())) -
-                                              world.engine->clearance(bodyPose(p.x() - h, p.y()));
-                            const double dy = world.engine->clearance(bodyPose(p.x(), p.y() + h)) -
-                                              world.engine->clearance(bodyPose(p.x(), p.y() - h));
-                            *g = Eigen::Vector3d(dx / (2 * h), dy / (2 * h), 0.0);
-                        }
-                        return d;
-                    };
+                    // The smoother's distance: the robot's horizontal clearance from the map's obstacles in its height
+                    // band (a slice from just above the floor voxels to its top, unknown counted as occupied, like
+                    // the planner does). The body's 3D clearance would be the 6 cm to the floor everywhere, with no
+                    // horizontal gradient to push the path away from anything.
+                    SliceOptions band;
+                    band.bandMin = 0.1;
+                    band.bandMax = model.height;
+                    const Slice slice = makeSlice(tree, band);
+                    std::vector<bool> occupied(slice.cells.size());
+                    for (std::size_t i = 0; i < occupied.size(); ++i)
+                        occupied[i] = slice.cells[i] != 0;
+                    const smoother::DistanceGrid2D grid(slice.origin, slice.resolution, slice.width, slice.height,
+                                                        occupied, model.radius);
+                    const smoother::DistanceFunction distance = grid.function();
                     smoother::SegmentValidator valid = [&](const Eigen::Vector3d &a, const Eigen::Vector3d &b)
                     {
                         const int n = std::max(1, int(std::ceil((b - a).norm() / step)));
@@ -504,11 +513,24 @@ namespace arcnav
                         }
                         return true;
                     };
+                    // The planner's own vertices, resampled every 0.15 m by the smoother: with the display path's 5 cm
+                    // points the anchor term would hold each point and the smoothness term reach only ~0.2 m.
                     std::vector<Eigen::Vector3d> in;
-                    for (const auto &p : out.plan.path)
+                    for (const auto &p : out.plan.vertices)
                         in.emplace_back(p.x(), p.y(), 0.0);
-                    const smoother::PathSmoother smoother;
+                    smoother::SmootherOptions options;
+                    options.max_step = 0.15;
+                    const smoother::PathSmoother smoother(options);
                     const smoother::SmoothResult r = smoother.smooth(in, distance, valid);
+                    const smoother::PathShape before = smoother::measureShape(in),
+                                              after = smoother::measureShape(r.path);
+                    out.maxCurvatureBefore = before.max_curvature;
+                    out.maxCurvatureAfter = after.max_curvature;
+                    out.turningBefore = before.total_turning;
+                    out.turningAfter = after.total_turning;
+                    out.minBandClearance = std::numeric_limits<double>::infinity();
+                    for (const auto &q : r.path)
+                        out.minBandClearance = std::min(out.minBandClearance, grid.distance(q.head<2>()));
                     out.smoothed.clear();
                     for (const auto &p : r.path)
                         out.smoothed.emplace_back(p.x(), p.y());
@@ -542,6 +564,60 @@ namespace arcnav
                 return s.str();
             }
 
+            /** Where the segment a0-a1 meets b0-b1: the fractions along each, or false. */
+            bool intersect(const Eigen::Vector2d &a0, const Eigen::Vector2d &a1, const Eigen::Vector2d &b0,
+                           const Eigen::Vector2d &b1, double &ta, double &tb)
+            {
+                const Eigen::Vector2d da = a1 - a0, db = b1 - b0, d0 = b0 - a0;
+                const double cross = da.x() * db.y() - da.y() * db.x();
+                if (std::abs(cross) < 1e-12)
+                    return false;
+                ta = (d0.x() * db.y() - d0.y() * db.x()) / cross;
+                tb = (d0.x() * da.y() - d0.y() * da.x()) / cross;
+                return ta >= 0.0 && ta <= 1.0 && tb >= 0.0 && tb <= 1.0;
+            }
+
+            /** Finds where the person's route first crosses \e path, ahead of where the person is at \e now, and
+                (with \e stop >= 0) makes it stand there for \e stop seconds. Changing the stop point ahead of the
+                person leaves its motion up to now as it was. */
+            template <typename Decide>
+            void scheduleCrossing(sim::CrossingPerson &person, const std::vector<Eigen::Vector2d> &path, double now,
+                                  double stop, DemoSummary &summary, Decide &&decide)
+            {
+                const double routeLength = (person.end_world - person.start_world).norm();
+                if (routeLength <= 0.0)
+                    return;
+                const double walked = person.distanceWalked(now);
+                double along = 0.0;
+                for (std::size_t i = 1; i < path.size(); ++i)
+                {
+                    double tPath = 0.0, tRoute = 0.0;
+                    const double segment = (path[i] - path[i - 1]).norm();
+                    // First pass only: that is the pass stopAtFraction applies to.
+                    if (intersect(path[i - 1], path[i], person.start_world, person.end_world, tPath, tRoute) &&
+                        tRoute * routeLength > walked)
+                    {
+                        summary.personCrossesPath = true;
+                        summary.personCrossing = path[i - 1] + tPath * (path[i] - path[i - 1]);
+                        summary.personCrossingAlong = along + tPath * segment;
+                        std::string what = "the person's route crosses the path " + fmt(summary.personCrossingAlong) +
+                                           " m ahead, at (" + fmt(summary.personCrossing.x()) + ", " +
+                                           fmt(summary.personCrossing.y()) + ")";
+                        if (stop >= 0.0)
+                        {
+                            person.stopAtFraction = tRoute;
+                            person.stopDuration = stop;
+                            what += std::isinf(stop) ? "; it will stop there and stay"
+                                                     : "; it will stop there for " + fmt(stop, 1) + " s";
+                        }
+                        decide(now, "scenario: " + what);
+                        return;
+                    }
+                    along += segment;
+                }
+                decide(now, "scenario: the person's route does not cross the path ahead of the person");
+            }
+
             std::vector<ekf::TumPose> toTum(const std::vector<sim::StampedPose> &poses)
             {
                 std::vector<ekf::TumPose> out;
@@ -566,7 +642,7 @@ namespace arcnav
                     o.log(line);
             };
             // Check every option before the long work.
-            const sim::World world = loadSimWorld(o.world);
+            sim::World world = loadSimWorld(o.world);
             const WorldDefaults defaults = defaultsFor(o.world, world);
             const sim::Pose2 start = o.hasStart ? sim::Pose2{o.start.x(), o.start.y(), o.start.z()} : defaults.start;
             const Eigen::Vector2d goal = o.hasGoal ? o.goal : defaults.goal;
@@ -592,8 +668,10 @@ namespace arcnav
                                 " m) does not touch an obstacle of the world");
             const double planTime = o.planTime > 0 ? o.planTime : (o.shortMode ? 1.5 : 3.0);
             const double maxDrive = o.maxDriveTime > 0 ? o.maxDriveTime : (o.shortMode ? 60.0 : 150.0);
-            if (!(o.waitTimeout > 0))
+            if (!(o.waitTimeout > 0) || !std::isfinite(o.waitTimeout))
                 throw Error("--wait-timeout", "value", "expected a positive number of seconds");
+            if (std::isnan(o.personStop))
+                throw Error("--person-stop", "value", "expected a number of seconds (< 0: no stop, inf: stays)");
             std::error_code ec;
             std::filesystem::create_directories(o.outDir, ec);
             if (ec || !std::filesystem::is_directory(o.outDir))
@@ -631,12 +709,11 @@ namespace arcnav
             }
 
             // 2. Plan and smooth.
-            const Body body = model.planningBody();
             double planSeconds = 0.0, smoothMs = 0.0, fieldSeconds = 0.0;
             int plans = 0, smoothings = 0;
             auto plan = [&](const sim::Pose2 &from)
             {
-                PlanAndSmooth r = planAndSmooth(*robot.tree, body, from, goal, planTime, o.progress, log);
+                PlanAndSmooth r = planAndSmooth(*robot.tree, model, from, goal, planTime, o.progress, log);
                 planSeconds += r.plan.seconds;
                 fieldSeconds += r.fieldSeconds;
                 ++plans;
@@ -661,16 +738,28 @@ namespace arcnav
             summary.stretchesReverted = first.reverted;
             summary.curvatureBefore = first.curvatureBefore;
             summary.curvatureAfter = first.curvatureAfter;
+            summary.maxCurvatureBefore = first.maxCurvatureBefore;
+            summary.maxCurvatureAfter = first.maxCurvatureAfter;
+            summary.turningBefore = first.turningBefore;
+            summary.turningAfter = first.turningAfter;
             summary.minMapClearance = first.minMapClearance;
+            summary.minBandClearance = first.minBandClearance;
             summary.fieldMemoryBytes = first.fieldBytes;
             decide(robot.sim.time(), "path found (first after " + fmt(first.plan.firstSeconds, 3) + " s, cost " +
                                          fmt(first.plan.finalCost) + " m), following");
             const std::vector<Eigen::Vector2d> plannedPath = first.plan.path, smoothedPath = first.smoothed;
+            if (!world.people.empty())
+                scheduleCrossing(world.people.front(), smoothedPath, robot.sim.time(), o.personStop, summary, decide);
             std::vector<std::vector<Eigen::Vector2d>> replannedPaths;
 
             // 3. Follow; the orchestration decides when to wait and when to replan.
             control::RegulatedPurePursuitParams rpp;
             rpp.footprint_radius = model.radius;
+            // People cross at up to ~1 m/s: check the path 2 s (1 m at cruise speed) ahead, whatever the current
+            // speed, and move again only once it clears them by 10 cm more than it must.
+            rpp.max_allowed_time_to_collision_up_to_carrot = 2.0;
+            rpp.collision_check_along_path = true;
+            rpp.collision_release_margin = 0.1;
             control::LocalObstacleGrid live;
             control::RegulatedPurePursuit follower(rpp, live.clearanceFunction());
             follower.setPath(toControlPath(smoothedPath));
@@ -824,6 +913,11 @@ namespace arcnav
                 view.polyline(r, 150, 60, 200, 2);    // replanned: purple
             view.polyline(driven, 230, 120, 0, 1);    // driven (truth): orange
             view.polyline(estimated, 0, 190, 200, 1); // EKF: cyan
+            if (summary.personCrossesPath)
+            {
+                const Eigen::Vector2d c = view.pixel(summary.personCrossing);
+                view.image.disc(c.x(), c.y(), 4, 200, 0, 200); // where the person's route crosses the path: magenta
+            }
             const Eigen::Vector2d s = view.pixel({start.x, start.y}), g = view.pixel(goal);
             view.image.disc(s.x(), s.y(), 5, 0, 160, 0);
             view.image.disc(g.x(), g.y(), 5, 230, 90, 0);
@@ -864,12 +958,18 @@ namespace arcnav
               << fmt(s.firstCost) << " m; final cost " << fmt(s.finalCost) << " m\n";
             o << "  path                     planned " << fmt(s.pathLength) << " m, smoothed " << fmt(s.smoothedLength)
               << " m"
-              << (s.smoothed ? " (curvature " + fmt(s.curvatureBefore, 3) + " -> " + fmt(s.curvatureAfter, 3) + ", " +
-                                   std::to_string(s.stretchesReverted) + " stretches reverted)"
+              << (s.smoothed ? " (" + std::to_string(s.stretchesReverted) + " stretches reverted)"
                              : " (smoother not built: unsmoothed)")
               << "\n";
-            o << "  minimum clearance        " << fmt(s.minMapClearance, 3) << " m (body vs map, smoothed path); "
-              << fmt(s.minWorldClearance, 3) << " m (true world vs robot, driven)\n";
+            if (s.smoothed)
+                o << "  smoothing (0.1 m steps)  max curvature " << fmt(s.maxCurvatureBefore) << " -> "
+                  << fmt(s.maxCurvatureAfter) << " 1/m, total turning " << fmt(s.turningBefore) << " -> "
+                  << fmt(s.turningAfter) << " rad\n";
+            o << "  minimum clearance        ";
+            if (s.minBandClearance >= 0.0)
+                o << fmt(s.minBandClearance, 3) << " m (robot vs mapped obstacles, smoothed path); ";
+            o << fmt(s.minMapClearance, 3) << " m (planning body vs map incl. floor); " << fmt(s.minWorldClearance, 3)
+              << " m (true world vs robot, driven)\n";
             o << "  collisions (true world)  " << s.collisions << " static, " << s.personContacts
               << " person contacts\n";
             o << "  waits / replans          " << s.waits << " / " << s.replans << "\n";

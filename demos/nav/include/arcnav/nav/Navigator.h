@@ -49,9 +49,13 @@ namespace arcnav
             std::uint32_t seed{1};                 ///< simulator, sensor noise and planner seed
             double planTime{-1.0};                 ///< planning budget [s]; < 0: 1.5 s (short) or 3 s
             double waitTimeout{3.0};               ///< how long to wait for a blocked path before replanning [s]
-            double maxDriveTime{-1.0};             ///< give up following after this [s]; < 0: 60 s (short) or 150 s
-            LogFunction log;                       ///< decisions and phase lines (may be empty)
-            ProgressFunction progress;             ///< progress bars (may be empty)
+            /** \brief The crossing person (the world's first) stops where its route crosses the first planned path
+                for this long [s], if it has not passed that point yet; < 0: it walks on as the world file says;
+                infinity: it stays there for good (the robot waits, then replans around it). */
+            double personStop{-1.0};
+            double maxDriveTime{-1.0}; ///< give up following after this [s]; < 0: 60 s (short) or 150 s
+            LogFunction log;           ///< decisions and phase lines (may be empty)
+            ProgressFunction progress; ///< progress bars (may be empty)
         };
 
         /** \brief Everything the demo measured. */
@@ -62,14 +66,21 @@ namespace arcnav
             std::size_t mapLeaves{0}, mapMemoryBytes{0}, fieldMemoryBytes{0};
             double firstSolutionSeconds{0.0}, firstCost{0.0}, finalCost{0.0};
             double pathLength{0.0}, smoothedLength{0.0};
-            double minMapClearance{0.0};   ///< body vs map along the smoothed path (distance-field lower bound) [m]
+            double minMapClearance{0.0};   ///< planning body vs map (floor included) along the smoothed path [m]
+            double minBandClearance{-1.0}; ///< robot edge vs the mapped obstacles of its height band [m] (< 0: n/a)
             double minWorldClearance{0.0}; ///< true static world vs the robot cylinder along the driven path [m]
             bool smoothed{false};
             std::size_t stretchesReverted{0};
-            double curvatureBefore{0.0}, curvatureAfter{0.0};
+            double curvatureBefore{0.0}, curvatureAfter{0.0}; ///< the smoother's sums of squared turning angles
+            /** Shape of the planner's and the smoothed path, both resampled every 0.1 m: largest curvature [1/m] and
+                total turning [rad]. */
+            double maxCurvatureBefore{0.0}, maxCurvatureAfter{0.0}, turningBefore{0.0}, turningAfter{0.0};
             int collisions{0};     ///< entries of the true body into static geometry along the driven trajectory
             int personContacts{0}; ///< entries into the moving person
             int waits{0}, replans{0};
+            bool personCrossesPath{false};            ///< the person's route crosses the first planned path ahead
+            Eigen::Vector2d personCrossing{0.0, 0.0}; ///< where [m]
+            double personCrossingAlong{0.0};          ///< how far along the planned path [m]
             bool goalReached{false};
             double mappingFrameMs{0.0}, fieldSeconds{0.0}, planSeconds{0.0}, smoothingMs{0.0}, controlStepUs{0.0};
             int mappingFrames{0};

@@ -1,3 +1,4 @@
+#include "arcnav/smoother/DistanceGrid2D.h"
 #include "arcnav/smoother/PathSmoother.h"
 
 #include <gtest/gtest.h>
@@ -518,4 +519,141 @@ TEST(PathSmoother, BadOptionsThrowWithAMessageNamingTheField)
     {
         EXPECT_NE(std::string(error.what()).find("max_step"), std::string::npos);
     }
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// The 2D distance grid, the shape measure, and the demo's use of both.
+
+using arcnav::smoother::DistanceGrid2D;
+using arcnav::smoother::measureShape;
+using arcnav::smoother::PathShape;
+
+namespace
+{
+    /** A grid of \e resolution over [x0, x1] x [y0, y1] whose cells with a centre inside \e box are occupied. */
+    DistanceGrid2D rasterised(const Box &box, double x0, double y0, double x1, double y1, double resolution,
+                              double offset)
+    {
+        const int w = int(std::lround((x1 - x0) / resolution)), h = int(std::lround((y1 - y0) / resolution));
+        std::vector<bool> occupied(std::size_t(w) * h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+            {
+                const Eigen::Vector3d c(x0 + (x + 0.5) * resolution, y0 + (y + 0.5) * resolution, 0.0);
+                occupied[std::size_t(y) * w + x] = box.distance(c, nullptr) <= 0.0;
+            }
+        return DistanceGrid2D(Eigen::Vector2d(x0, y0), resolution, w, h, occupied, offset);
+    }
+} // namespace
+
+TEST(DistanceGrid2D, MatchesTheEuclideanDistanceOfTheOccupiedCells)
+{
+    const Box box{Eigen::Vector3d(5.0, 3.0, 0.0), Eigen::Vector3d(0.6, 0.4, 10.0)};
+    const double res = 0.05;
+    const DistanceGrid2D grid = rasterised(box, 2.0, 0.0, 8.0, 6.0, res, 0.0);
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> x(2.2, 7.8), y(0.2, 5.8);
+    for (int i = 0; i < 500; ++i)
+    {
+        const Eigen::Vector3d p(x(rng), y(rng), 0.0);
+        const double exact = std::max(0.0, box.distance(p, nullptr));
+        // Occupied cell centres lie up to half a cell inside the box; interpolation adds up to a cell.
+        EXPECT_NEAR(grid.distance(p.head<2>()), exact, 1.5 * res) << p.transpose();
+    }
+    // The gradient points away from the box, with unit length away from it.
+    Eigen::Vector2d g;
+    const double d = grid.distance(Eigen::Vector2d(5.0, 4.2), &g);
+    EXPECT_NEAR(d, 0.8, 0.06);
+    EXPECT_GT(g.y(), 0.9);
+    EXPECT_NEAR(g.norm(), 1.0, 0.1);
+    // The offset is subtracted (the body's radius: the value is then the body's clearance).
+    const DistanceGrid2D offset = rasterised(box, 2.0, 0.0, 8.0, 6.0, res, 0.3);
+    EXPECT_NEAR(offset.distance(Eigen::Vector2d(5.0, 4.2)), d - 0.3, 1e-12);
+    // Beyond the grid the distance keeps growing.
+    EXPECT_GT(grid.distance(Eigen::Vector2d(12.0, 3.0)), grid.distance(Eigen::Vector2d(7.9, 3.0)));
+}
+
+TEST(DistanceGrid2D, EmptyGridIsFarEverywhereAndBadArgumentsThrow)
+{
+    const DistanceGrid2D empty(Eigen::Vector2d(0, 0), 0.1, 4, 3, std::vector<bool>(12, false));
+    EXPECT_TRUE(std::isinf(empty.distance(Eigen::Vector2d(0.2, 0.2))));
+    EXPECT_TRUE(std::isinf(empty.cellDistance(1, 1)));
+    auto message = [](auto &&make)
+    {
+        try
+        {
+            make();
+        }
+        catch (const std::invalid_argument &e)
+        {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(
+        message([] { DistanceGrid2D(Eigen::Vector2d(0, 0), 0.0, 4, 3, std::vector<bool>(12)); }).find("resolution"),
+        std::string::npos);
+    EXPECT_NE(message([] { DistanceGrid2D(Eigen::Vector2d(0, 0), 0.1, 4, 3, std::vector<bool>(11)); })
+                  .find("occupied must have width * height = 12 entries, got 11"),
+              std::string::npos);
+    EXPECT_NE(message([] { DistanceGrid2D(Eigen::Vector2d(0, 0), 0.1, 0, 3, std::vector<bool>()); }).find("width"),
+              std::string::npos);
+}
+
+TEST(PathShape, ArcAndStraightLine)
+{
+    Path arc;
+    const double r = 2.0;
+    for (int i = 0; i <= 400; ++i)
+    {
+        const double a = 0.5 * M_PI * i / 400.0;
+        arc.emplace_back(r * std::cos(a), r * std::sin(a), 0.0);
+    }
+    const PathShape s = measureShape(arc, 0.1);
+    EXPECT_NEAR(s.length, 0.5 * M_PI * r, 1e-3);
+    EXPECT_NEAR(s.total_turning, 0.5 * M_PI, 0.06);
+    EXPECT_NEAR(s.max_curvature, 1.0 / r, 0.03);
+    const PathShape line = measureShape({{0, 0, 0}, {1, 1, 0}, {3, 3, 0}}, 0.1);
+    EXPECT_NEAR(line.total_turning, 0.0, 1e-6);
+    EXPECT_NEAR(line.max_curvature, 0.0, 1e-5);
+    // A corner of 90 degrees is one turn of pi/2 on the resampling: angle / step.
+    const PathShape corner = measureShape({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, 0.1);
+    EXPECT_NEAR(corner.max_curvature, 0.5 * M_PI / 0.1, 1e-6);
+    EXPECT_THROW(measureShape(arc, 0.0), std::invalid_argument);
+}
+
+// The demo's case (arcnav demo, lab): the planner's few vertices around the corner of a table with its chair, the
+// clearance from the 2D distance grid of the robot's height band, resampled to 0.15 m, re-checked exactly.
+TEST(PathSmoother, DemoLikePathAroundATableCornerGetsLowerCurvatureAndStaysValid)
+{
+    const Box table{Eigen::Vector3d(5.0, 3.74, 0.0), Eigen::Vector3d(0.6, 0.86, 10.0)}; // table_c + chair_c_south
+    const double radius = 0.30;
+    const DistanceGrid2D grid = rasterised(table, 2.0, 0.0, 9.0, 6.0, 0.05, radius);
+    const SegmentValidator valid = boxValidator(table, radius);
+    const Path planned = {{3.5, 2.3, 0.0}, {6.05, 2.5, 0.0}, {6.6, 3.3, 0.0}, {7.0, 4.4, 0.0}};
+    ASSERT_TRUE(allSegmentsValid(planned, valid));
+    SmootherOptions options;
+    options.max_step = 0.15;
+    const SmoothResult r = PathSmoother(options).smooth(planned, grid.function(), valid);
+    EXPECT_TRUE(allSegmentsValid(r.path, valid));
+    EXPECT_EQ(r.input_invalid_segments, 0u);
+    EXPECT_EQ(r.path.front(), planned.front());
+    EXPECT_EQ(r.path.back(), planned.back());
+    const PathShape before = measureShape(planned), after = measureShape(r.path);
+    EXPECT_LT(after.max_curvature, 0.5 * before.max_curvature) << before.max_curvature << " -> " << after.max_curvature;
+    EXPECT_LT(after.squared_curvature, before.squared_curvature)
+        << before.squared_curvature << " -> " << after.squared_curvature;
+    // Visibly changed: the points moved by centimetres, not micrometres.
+    double moved = 0.0;
+    for (const auto &p : r.path)
+    {
+        double nearest = INFINITY;
+        for (std::size_t i = 0; i + 1 < planned.size(); ++i)
+            nearest = std::min(nearest, segmentPointDistance(planned[i], planned[i + 1], p));
+        moved = std::max(moved, nearest);
+    }
+    EXPECT_GT(moved, 0.05);
+    // Without resampling (the 4 vertices alone) two interior points can barely move: the resampling is what works.
+    const SmoothResult sparse = PathSmoother().smooth(planned, grid.function(), valid);
+    EXPECT_GT(measureShape(sparse.path).max_curvature, after.max_curvature);
 }

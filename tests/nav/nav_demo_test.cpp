@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -47,8 +48,24 @@ TEST(NavDemo, ShortRunReachesTheGoalWithoutCollisionsAndWritesEveryFile)
     std::string out, err;
     const int code = runCli("demo --short --quiet --out " + dir, out, err);
     ASSERT_EQ(code, 0) << out << err;
-    EXPECT_NE(out.find("collisions (true world)  0 static"), std::string::npos) << out;
+    EXPECT_NE(out.find("collisions (true world)  0 static, 0 person contacts"), std::string::npos) << out;
     EXPECT_NE(out.find("goal reached             yes"), std::string::npos) << out;
+    // The person crosses the planned path ahead of the robot: it stops, waits and goes on (no replan needed).
+    const std::size_t waits = out.find("waits / replans          ");
+    ASSERT_NE(waits, std::string::npos) << out;
+    EXPECT_GE(std::stoi(out.substr(waits + 25)), 1) << out;
+    const std::string decisions = readAll(dir + "/decisions.log");
+    EXPECT_NE(decisions.find("scenario: the person's route crosses the path"), std::string::npos) << decisions;
+    const std::size_t wait = decisions.find("stop and wait up to"), resume = decisions.find("clear again: continue");
+    ASSERT_NE(wait, std::string::npos) << decisions;
+    ASSERT_NE(resume, std::string::npos) << decisions;
+    EXPECT_LT(wait, resume);
+    // The smoother visibly smooths the planned path.
+    const std::size_t shape = out.find("max curvature ");
+    ASSERT_NE(shape, std::string::npos) << out;
+    const double before = std::stod(out.substr(shape + 14));
+    const double after = std::stod(out.substr(out.find("-> ", shape) + 3));
+    EXPECT_LT(after, before) << out;
     for (const char *name : {"map.bt", "slice.yaml", "slice.pgm", "ground_truth.tum", "ekf.tum", "odometry.tum",
                              "top_view.png", "ekf_error.png", "decisions.log"})
     {
@@ -68,6 +85,35 @@ TEST(NavDemo, ShortRunReachesTheGoalWithoutCollisionsAndWritesEveryFile)
     EXPECT_LT(ekfRmse, 0.2);
     EXPECT_LT(ekfRmse, odomRmse);
     EXPECT_NE(readAll(dir + "/slice.yaml").find("slice.pgm"), std::string::npos);
+}
+
+TEST(NavDemo, PersonWhoStopsOnThePathMakesTheRobotWaitThenReplanAndReachTheGoal)
+{
+    arcnav::nav::DemoOptions options;
+    options.shortMode = true;
+    options.outDir = tmp("demo_person_stays");
+    options.personStop = std::numeric_limits<double>::infinity(); // stands where its route crosses the path, for good
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(options);
+    ASSERT_TRUE(s.personCrossesPath);
+    EXPECT_TRUE(s.goalReached);
+    EXPECT_EQ(s.collisions, 0);
+    EXPECT_EQ(s.personContacts, 0); // stopped before the person, and the new path goes round it
+    EXPECT_GE(s.waits, 1);
+    EXPECT_GE(s.replans, 1);
+    // In this order: the wait, the timeout's replan, the new path, the goal.
+    auto find = [&s](const std::string &what, std::size_t from)
+    {
+        for (std::size_t i = from; i < s.decisions.size(); ++i)
+            if (s.decisions[i].find(what) != std::string::npos)
+                return i;
+        return s.decisions.size();
+    };
+    const std::size_t wait = find("stop and wait up to", 0), replan = find("replan on the updated map", wait),
+                      newPath = find("new path", replan), goal = find("goal reached", newPath);
+    ASSERT_LT(goal, s.decisions.size()) << ::testing::PrintToString(s.decisions);
+    // It waited the whole timeout (3 s) before replanning: the decision lines start with the time.
+    EXPECT_GE(std::stod(s.decisions[replan]) - std::stod(s.decisions[wait]), options.waitTimeout - 1e-6);
+    EXPECT_EQ(find("path ahead clear again", wait), s.decisions.size()) << "the person never left";
 }
 
 TEST(NavDemo, BadOptionsExitNonZeroNamingTheInput)
@@ -94,6 +140,9 @@ TEST(NavDemo, BadOptionsExitNonZeroNamingTheInput)
 
     EXPECT_NE(runCli("demo --short --wait-timeout -1 --out " + tmp("bad"), out, err), 0);
     EXPECT_NE(err.find("--wait-timeout"), std::string::npos) << err;
+
+    EXPECT_NE(runCli("demo --short --person-stop nan --out " + tmp("bad"), out, err), 0);
+    EXPECT_NE(err.find("--person-stop"), std::string::npos) << err;
 }
 
 TEST(NavDemo, BadWorldFileNamesTheFileAndField)

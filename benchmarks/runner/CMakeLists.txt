@@ -10,6 +10,12 @@ if(NOT TARGET arcnav_abstract_problems)
     add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../problems/abstract ${PROJECT_BINARY_DIR}/benchmarks/problems/abstract)
 endif()
 
+# The 3D-map problems (octomap, sim_world kinds) need the 3D-world layer; without it the runner reports them as
+# unavailable.
+if(TARGET arcnav::world AND NOT TARGET arcnav_map_problems)
+    add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../problems/maps ${PROJECT_BINARY_DIR}/benchmarks/problems/maps)
+endif()
+
 add_library(arcnav_benchmark_core STATIC
     src/Config.cpp
     src/MeshProblem.cpp
@@ -20,6 +26,10 @@ add_library(arcnav_benchmark_core STATIC
 target_include_directories(arcnav_benchmark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arcnav_benchmark_core PUBLIC arcnav_abstract_problems bitstar2::bitstar2 arcnav::ompl fcl
     PRIVATE yaml-cpp assimp::assimp)
+if(TARGET arcnav_map_problems)
+    target_link_libraries(arcnav_benchmark_core PRIVATE arcnav_map_problems)
+    target_compile_definitions(arcnav_benchmark_core PRIVATE ARCNAV_HAVE_MAP_PROBLEMS)
+endif()
 target_compile_features(arcnav_benchmark_core PUBLIC cxx_std_17)
 target_compile_options(arcnav_benchmark_core PRIVATE -Wall -Wextra)
 

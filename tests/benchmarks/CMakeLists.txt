@@ -24,6 +24,15 @@ target_compile_definitions(benchmark_cfg_test PRIVATE ARCNAV_SOURCE_DIR="${PROJE
 target_compile_options(benchmark_cfg_test PRIVATE -Wall -Wextra)
 gtest_discover_tests(benchmark_cfg_test TEST_PREFIX "benchmarks." PROPERTIES LABELS benchmarks)
 
+# The 3D-map problems (when the runner has them: the 3D-world layer is built).
+if(TARGET arcnav_map_problems)
+    add_executable(benchmark_map_test MapProblemTest.cpp)
+    target_link_libraries(benchmark_map_test PRIVATE arcnav_benchmark_core arcnav_map_problems GTest::gtest_main)
+    target_compile_definitions(benchmark_map_test PRIVATE ARCNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_compile_options(benchmark_map_test PRIVATE -Wall -Wextra)
+    gtest_discover_tests(benchmark_map_test TEST_PREFIX "benchmarks." PROPERTIES LABELS benchmarks)
+endif()
+
 add_test(NAME benchmarks.report_statistics
     COMMAND ${ARCNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_benchstats.py)
 add_test(NAME benchmarks.malformed_configs

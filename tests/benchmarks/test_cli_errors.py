@@ -33,6 +33,34 @@ CASES = {
                                                           "a list of problems"]),
 }
 
+# The 3D-map kinds (octomap, sim_world): errors found when reading, and ones found when building (--check).
+LAB = GOOD.replace("    kind: wall_gap\n    dimension: 2\n",
+                   "    kind: sim_world\n    world: lab\n    resolution: 0.1\n    robot: \"sphere:0.2\"\n"
+                   "    space: r3\n    start: [1.5, 1.5, 1.0]\n    goal: [8.5, 6.5, 1.0]\n")
+MAP_CASES = {
+    "map_missing_goal.yaml": (LAB.replace("    goal: [8.5, 6.5, 1.0]\n", ""),
+                              ["map_missing_goal.yaml:6: problems[0].goal: missing field; expected a list [x, y, z] "
+                               "(space r3)"]),
+    "map_bad_start.yaml": (LAB.replace("start: [1.5, 1.5, 1.0]", "start: [1.5, 1.5]"),
+                           ["map_bad_start.yaml:12: problems[0].start: expected a list of 3 numbers [x, y, z] for "
+                            "space r3, got a list"]),
+    "map_bad_space.yaml": (LAB.replace("space: r3", "space: se4"),
+                           ["map_bad_space.yaml:11: problems[0].space: expected one of: r3, se2, se3, got 'se4'"]),
+    "map_bad_file.yaml": (LAB.replace("kind: sim_world\n    world: lab\n    resolution: 0.1",
+                                      "kind: octomap\n    map: maps/missing.bt"),
+                          ["map_bad_file.yaml:8: problems[0].map: cannot read '", "maps/missing.bt'; expected an "
+                           "existing, readable .bt or .ot file"]),
+    "map_bad_world.yaml": (LAB.replace("world: lab", "world: kitchen"),
+                           ["map_bad_world.yaml:8: problems[0].world: cannot read '", "kitchen'; expected 'lab', "
+                            "'corridor' or an existing world YAML file"]),
+    # Found when the problem is built: a body the 3D-world layer rejects, a start inside a table.
+    "map_bad_robot.yaml": (LAB.replace("sphere:0.2", "sphere:-1"),
+                           ["map_bad_robot.yaml:6: problem 'wall' (kind sim_world): robot:"]),
+    "map_start_in_table.yaml": (LAB.replace("start: [1.5, 1.5, 1.0]", "start: [2.5, 6.0, 0.7]"),
+                                ["map_start_in_table.yaml:6: problem 'wall' (kind sim_world): start: expected a "
+                                 "collision-free pose; the sphere"]),
+}
+CASES.update(MAP_CASES)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 MESHES = os.path.normpath(os.path.join(HERE, "..", "..", "benchmarks", "problems", "meshes"))

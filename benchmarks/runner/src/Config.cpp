@@ -1,6 +1,7 @@
 #include "arcnav/benchmark/Config.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -171,6 +172,10 @@ namespace arcnav
                     {"dubins_boxes", {"seed", "turning_radius"}},
                     {"reeds_shepp_boxes", {"seed", "turning_radius"}},
                     {"grid_map", {"map_file"}},
+                    {"octomap", {"map", "robot", "space", "height", "engine", "unknown", "margin", "start", "goal"}},
+                    {"sim_world",
+                     {"world", "resolution", "robot", "space", "height", "engine", "unknown", "margin", "start",
+                      "goal"}},
                 };
                 return fields;
             }
@@ -185,6 +190,71 @@ namespace arcnav
                 if (path.empty() || path[0] == '/' || baseDir.empty())
                     return path;
                 return baseDir + "/" + path;
+            }
+
+            // The fields of the 3D-map kinds (octomap, sim_world). The robot description is checked when the problem
+            // is built (by the 3D-world layer; --check builds every problem).
+            void readMap(const Reader &r, const std::string &baseDir, ProblemSpec &p)
+            {
+                auto &m = p.map;
+                auto choice =
+                    [&r](const char *field, const std::vector<std::string> &values, const std::string &fallback)
+                {
+                    const std::string v = r.string(field, "one of: " + joined(values), false, fallback);
+                    if (std::find(values.begin(), values.end(), v) == values.end())
+                        r.fail(r.get(field), field, "expected one of: " + joined(values) + ", got '" + v + "'");
+                    return v;
+                };
+                if (p.kind == "octomap")
+                {
+                    m.file = resolvePath(baseDir, r.string("map", "the path of an OctoMap file (.bt or .ot)", true));
+                    if (!std::ifstream(m.file))
+                        r.fail(r.get("map"), "map",
+                               "cannot read '" + m.file +
+                                   "'; expected an existing, readable .bt or .ot file (relative paths are resolved "
+                                   "against the config's folder)");
+                }
+                else
+                {
+                    m.world = r.string("world", "'lab', 'corridor' or the path of a simulator world YAML file", true);
+                    if (m.world != "lab" && m.world != "corridor")
+                    {
+                        m.world = resolvePath(baseDir, m.world);
+                        if (!std::ifstream(m.world))
+                            r.fail(r.get("world"), "world",
+                                   "cannot read '" + m.world +
+                                       "'; expected 'lab', 'corridor' or an existing world YAML file (relative paths "
+                                       "are resolved against the config's folder)");
+                    }
+                    m.resolution = r.number("resolution", 0.01, 1.0, false, 0.05);
+                }
+                m.robot = r.string("robot", "a body description (point, sphere:R, box:SX,SY,SZ, mesh:FILE, ...)", true);
+                if (m.robot.rfind("mesh:", 0) == 0)
+                    m.robot = "mesh:" + resolvePath(baseDir, m.robot.substr(5));
+                m.space = choice("space", {"r3", "se2", "se3"}, "r3");
+                m.height = r.number("height", -1e6, 1e6, false, 0.0);
+                m.engine = choice("engine", {"fast", "exact"}, "fast");
+                m.unknown = choice("unknown", {"occupied", "free"}, "occupied");
+                m.margin = r.number("margin", 0.0, 10.0, false, 0.0);
+                const std::size_t count = m.space == "se3" ? 7u : 3u;
+                const std::string expected = m.space == "r3"    ? "[x, y, z]"
+                                             : m.space == "se2" ? "[x, y, yaw]"
+                                                                : "[x, y, z, qx, qy, qz, qw]";
+                for (const char *field : {"start", "goal"})
+                {
+                    const YAML::Node n = r.require(field, "a list " + expected + " (space " + m.space + ")");
+                    std::vector<double> values;
+                    double v = 0.0;
+                    if (n.IsSequence())
+                        for (const auto &item : n)
+                            if (item.IsScalar() && YAML::convert<double>::decode(item, v) && std::isfinite(v))
+                                values.push_back(v);
+                    if (!n.IsSequence() || values.size() != n.size() || values.size() != count)
+                        r.fail(n, field,
+                               "expected a list of " + std::to_string(count) + " numbers " + expected + " for space " +
+                                   m.space + ", got " + Reader::text(n));
+                    (std::string(field) == "start" ? m.start : m.goal) = values;
+                }
             }
 
             ProblemSpec readProblem(const std::string &label, const std::string &baseDir, const YAML::Node &node,
@@ -247,6 +317,8 @@ namespace arcnav
                                    "'; expected an existing, readable ASCII map file "
                                    "(relative paths are resolved against the config's folder)");
                 }
+                if (uses("robot"))
+                    readMap(r, baseDir, p);
                 return p;
             }
         } // namespace

@@ -2,6 +2,11 @@
 
 #include "arcnav/benchmark/MeshProblem.h"
 
+#ifdef ARCNAV_HAVE_MAP_PROBLEMS
+#include <arcnav/mapping/MapIO.h>
+#include <arcnav/problems/MapProblems.h>
+#endif
+
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -222,6 +227,35 @@ namespace arcnav
             return p;
         }
 
+        namespace
+        {
+            problems::Problem makeMap3dProblem(const ProblemSpec &spec)
+            {
+#ifdef ARCNAV_HAVE_MAP_PROBLEMS
+                const auto &m = spec.map;
+                std::shared_ptr<octomap::OcTree> tree;
+                if (spec.kind == "octomap")
+                    tree = loadMap(m.file); // throws arcnav::Error naming the file
+                else
+                    tree = problems::voxelizeWorld(problems::loadSimWorld(m.world), m.resolution);
+                problems::MapProblemOptions options;
+                options.robot = m.robot;
+                options.space = m.space;
+                options.height = m.height;
+                options.engine = m.engine;
+                options.unknown = m.unknown;
+                options.margin = m.margin;
+                options.start = m.start;
+                options.goal = m.goal;
+                return problems::makeMapProblem(*tree, options, spec.name);
+#else
+                throw std::invalid_argument(
+                    "this runner was built without the 3D-world layer (ARCNAV_BUILD_WORLD=OFF), "
+                    "which the kinds octomap and sim_world need; rebuild with it");
+#endif
+            }
+        } // namespace
+
         problems::Problem makeProblem(const ProblemSpec &spec)
         {
             auto fail = [&spec](const std::string &what) -> ConfigError
@@ -280,6 +314,8 @@ namespace arcnav
                         throw fail("map_file '" + spec.mapFile + "': " + e.what());
                     }
                 }
+                else if (spec.kind == "octomap" || spec.kind == "sim_world")
+                    p = makeMap3dProblem(spec);
                 else
                     throw fail("unknown problem kind; expected one of the kinds the runner lists with --list");
             }

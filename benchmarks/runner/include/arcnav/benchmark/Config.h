@@ -58,7 +58,8 @@ namespace arcnav
             /** \brief Unique name within the set; becomes the experiment name in the log and the database. */
             std::string name;
             /** \brief random_boxes, wall_gap, start_enclosure, goal_enclosure, double_enclosure, se2_boxes,
-                se3_boxes, dubins_boxes, reeds_shepp_boxes or grid_map; se3_mesh for the problem of a .cfg file. */
+                se3_boxes, dubins_boxes, reeds_shepp_boxes, grid_map, octomap or sim_world; se3_mesh for the problem of
+               a .cfg file. */
             std::string kind;
             /** \brief Where the entry was read ("file:line"), for messages raised after parsing. */
             std::string where;
@@ -77,6 +78,26 @@ namespace arcnav
             double timeLimit{1.0};
             /** \brief se3_mesh (the kind of a .cfg problem): the meshes, poses and bounds. */
             MeshProblemSpec mesh;
+            /** \brief octomap and sim_world (3D maps through the 3D-world layer). */
+            struct Map
+            {
+                /** \brief octomap: the map file (.bt/.ot), resolved against the config's folder. */
+                std::string file;
+                /** \brief sim_world: a built-in simulator world ("lab", "corridor") or a world YAML file. */
+                std::string world;
+                /** \brief sim_world: voxel size of the voxelized world (m). */
+                double resolution{0.05};
+                /** \brief The robot (arcnav::Body description), space, body height (se2), engine, unknown policy,
+                    margin, start and goal, as for `arcnav plan`. */
+                std::string robot{"sphere:0.2"};
+                std::string space{"r3"};
+                double height{0.0};
+                std::string engine{"fast"};
+                std::string unknown{"occupied"};
+                double margin{0.0};
+                std::vector<double> start;
+                std::vector<double> goal;
+            } map;
         };
 
         /** \brief A whole configuration file. */

@@ -361,3 +361,104 @@ TEST(RegulatedPurePursuit, PersonWhoStaysInTheWayMakesTheMonitorAskForAReplanAft
     const std::size_t w = static_cast<std::size_t>(firstWait - d.actions.begin());
     EXPECT_NEAR(d.run.samples[i].t - d.run.samples[w].t, 3.0, 0.051);
 }
+
+TEST(BlockageMonitor, AFlickeringBlockageIsOneWaitAndTheRobotResumesOnlyAfterTheResumeDelay)
+{
+    using control::FollowStatus;
+    using control::NavigationAction;
+    control::BlockageMonitor monitor(3.0, 0.5);
+    EXPECT_EQ(monitor.update(0.0, FollowStatus::Following), NavigationAction::Continue);
+    EXPECT_EQ(monitor.update(1.0, FollowStatus::Blocked), NavigationAction::Wait);
+    // Clear for 0.2 s, blocked again: still the same wait, and the robot holds still meanwhile.
+    EXPECT_EQ(monitor.update(1.1, FollowStatus::Following), NavigationAction::Wait);
+    EXPECT_EQ(monitor.update(1.3, FollowStatus::Following), NavigationAction::Wait);
+    EXPECT_EQ(monitor.update(1.4, FollowStatus::Blocked), NavigationAction::Wait);
+    EXPECT_EQ(monitor.waits(), 1);
+    // Clear for 0.5 s: go on.
+    EXPECT_EQ(monitor.update(1.5, FollowStatus::Following), NavigationAction::Wait);
+    EXPECT_EQ(monitor.update(1.8, FollowStatus::Following), NavigationAction::Wait);
+    EXPECT_EQ(monitor.update(2.0, FollowStatus::Following), NavigationAction::Continue);
+    EXPECT_EQ(monitor.waits(), 1);
+    EXPECT_EQ(monitor.replans(), 0);
+    // The timeout counts from the first blocked step of a wait, through short clear spells.
+    EXPECT_EQ(monitor.update(5.0, FollowStatus::Blocked), NavigationAction::Wait);
+    EXPECT_EQ(monitor.update(6.0, FollowStatus::Following), NavigationAction::Wait);
+    EXPECT_EQ(monitor.update(6.2, FollowStatus::Blocked), NavigationAction::Wait);
+    EXPECT_EQ(monitor.update(8.0, FollowStatus::Blocked), NavigationAction::Replan);
+    EXPECT_EQ(monitor.waits(), 2);
+    EXPECT_EQ(monitor.replans(), 1);
+    EXPECT_THROW(control::BlockageMonitor(3.0, -0.1), std::invalid_argument);
+    EXPECT_THROW(control::BlockageMonitor(NAN), std::invalid_argument);
+}
+
+namespace
+{
+    /** A straight path along y = 0 with a bend: from x = 2 it turns left onto the line y = x - 2. */
+    control::Path bentPath()
+    {
+        control::Path path;
+        for (double x = 0.0; x < 2.0; x += 0.05)
+            path.push_back({x, 0.0, 0.0});
+        for (double s = 0.0; s <= 3.0 + 1e-9; s += 0.05)
+            path.push_back({2.0 + s / std::sqrt(2.0), s / std::sqrt(2.0), M_PI / 4});
+        return path;
+    }
+} // namespace
+
+TEST(RegulatedPurePursuit, PathCheckSeesAnObstacleOnThePathAtAnySpeedAndPassesOneBesideIt)
+{
+    // A post on the path 0.9 m ahead of a robot at rest: the arc check at the approach-free cruise speed reaches
+    // 0.5 m (1 s) and misses it; the path check looks desired_linear_vel * 2 s = 1 m along the path and sees it.
+    auto postAt = [](double x, double y)
+    { return [x, y](double px, double py) { return std::max(0.0, std::hypot(px - x, py - y) - 0.1); }; };
+    control::RegulatedPurePursuitParams arc;
+    control::RegulatedPurePursuitParams along = arc;
+    along.collision_check_along_path = true;
+    along.max_allowed_time_to_collision_up_to_carrot = 2.0;
+    const control::Path path = bentPath();
+    {
+        control::RegulatedPurePursuit follower(arc, postAt(1.3, 0.0));
+        follower.setPath(path);
+        EXPECT_NE(follower.computeVelocity({0.0, 0.0, 0.0}, {0.0, 0.0}, 0.05).status, control::FollowStatus::Blocked);
+    }
+    {
+        control::RegulatedPurePursuit follower(along, postAt(1.3, 0.0));
+        follower.setPath(path);
+        EXPECT_EQ(follower.computeVelocity({0.0, 0.0, 0.0}, {0.0, 0.0}, 0.05).status, control::FollowStatus::Blocked);
+        // ... and still while the robot stops (the path check does not shrink with the speed).
+        EXPECT_EQ(follower.computeVelocity({0.0, 0.0, 0.0}, {0.5, 0.0}, 0.05).status, control::FollowStatus::Blocked);
+    }
+    // A post 0.45 m beside the path after the bend, straight ahead of the robot's heading before it: the path
+    // check passes it (the robot turns before it gets there).
+    {
+        control::RegulatedPurePursuit follower(along, postAt(2.7, 0.0));
+        follower.setPath(path);
+        EXPECT_NE(follower.computeVelocity({1.9, 0.0, 0.0}, {0.5, 0.0}, 0.05).status, control::FollowStatus::Blocked);
+    }
+}
+
+TEST(RegulatedPurePursuit, ReleaseMarginKeepsTheRobotStoppedUntilTheObstacleIsClearlyOutOfTheWay)
+{
+    double postY = 0.0;
+    const control::ClearanceFunction post = [&postY](double px, double py)
+    { return std::max(0.0, std::hypot(px - 0.8, py - postY) - 0.1); };
+    control::RegulatedPurePursuitParams params;
+    params.collision_check_along_path = true;
+    params.max_allowed_time_to_collision_up_to_carrot = 2.0; // 1 m along the path
+    params.collision_release_margin = 0.1;
+    control::RegulatedPurePursuit follower(params, post);
+    follower.setPath(bentPath());
+    EXPECT_EQ(follower.computeVelocity({0.0, 0.0, 0.0}, {0.0, 0.0}, 0.05).status, control::FollowStatus::Blocked);
+    // 0.45 m off the path the post clears the footprint (0.3 + 0.1 post radius) but not the release margin.
+    postY = 0.45;
+    EXPECT_EQ(follower.computeVelocity({0.0, 0.0, 0.0}, {0.0, 0.0}, 0.05).status, control::FollowStatus::Blocked);
+    postY = 0.55;
+    EXPECT_EQ(follower.computeVelocity({0.0, 0.0, 0.0}, {0.0, 0.0}, 0.05).status, control::FollowStatus::Following);
+    // Once moving, the plain footprint applies again.
+    postY = 0.45;
+    EXPECT_EQ(follower.computeVelocity({0.0, 0.0, 0.0}, {0.0, 0.0}, 0.05).status, control::FollowStatus::Following);
+    EXPECT_EQ(control::parseRegulatedPurePursuitParams("collision_release_margin: 0.2\ncollision_check_along_path: "
+                                                       "true\n")
+                  .collision_release_margin,
+              0.2);
+}

@@ -18,6 +18,7 @@ namespace arcnav_cli
             std::string world{"lab"}, goal, start, out{"arcnav_demo_out"};
             bool shortMode{false}, quiet{false};
             unsigned int seed{1};
+            int mapStride{1};
             double planTime{-1.0}, waitTimeout{3.0}, personStop{-1.0};
         };
         auto a = std::make_shared<Args>();
@@ -34,6 +35,8 @@ namespace arcnav_cli
         sub->add_option("--person-stop", a->personStop,
                         "The person stops where its route crosses the planned path for this long [s] (inf: stays; "
                         "default: walks on)");
+        sub->add_option("--map-stride", a->mapStride,
+                        "Map every n-th pixel and row of each depth frame (default 1: every pixel)");
         sub->add_flag("--quiet", a->quiet, "No progress bars");
         sub->callback(
             [a]
@@ -62,6 +65,7 @@ namespace arcnav_cli
                 o.planTime = a->planTime;
                 o.waitTimeout = a->waitTimeout;
                 o.personStop = a->personStop;
+                o.mapStride = a->mapStride;
                 bool bar = false;
                 o.log = [&bar](const std::string &line)
                 {

@@ -71,8 +71,11 @@ namespace arcnav
                 sim::DepthCamera mapCamera, liveCamera;
                 std::shared_ptr<octomap::OcTree> tree;
                 std::unique_ptr<Mapper> mapper;
+                int mapStride{1};   ///< insert every n-th pixel and row of a map frame
+                int clearStride{1}; ///< cast the max-range clearing beams at every n-th pixel and row
                 double mappingMs{0.0};
                 int mappingFrames{0};
+                std::size_t mappedPixels{0}, mappedBeams{0}; ///< pixels looked at, beams cast (after discretising)
                 bool clearedOnce{false};
                 sim::Pose2 lastCleared;
 

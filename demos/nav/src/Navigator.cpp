@@ -222,34 +222,42 @@ namespace arcnav
             {
                 const sim::DepthImage frame = mapCamera.render(world, trueOptical(), sim.time());
                 const auto t0 = Clock::now();
-                // Full-resolution frames are mapped at every 2nd pixel and row (848x480 -> 424x240): pixel (u, v) of
-                // the subsampled image is pixel (2u, 2v) of the frame, so fx, fy, cx, cy halve exactly. At 5 cm
-                // voxels a 424-pixel row still puts several beams into every voxel within the 6 m range.
-                const int stride = frame.width > 424 ? 2 : 1;
-                DepthImage image;
-                image.width = frame.width / stride;
-                image.height = frame.height / stride;
-                image.metres.resize(std::size_t(image.width) * image.height);
-                for (int v = 0; v < image.height; ++v)
-                    for (int u = 0; u < image.width; ++u)
-                        image.metres[std::size_t(v) * image.width + u] = frame.at(u * stride, v * stride);
-                sim::CameraIntrinsics K = mapCamera.params().intrinsics;
-                K.fx /= stride;
-                K.fy /= stride;
-                K.cx /= stride;
-                K.cy /= stride;
-                // A pixel above the horizon without a return looked past everything within range (over the walls
-                // of a room without a ceiling): a max-range beam that clears free space, as costmaps' "infinite
-                // ray" clearing does. Below the horizon a missing return may be a too-close obstacle: left out.
-                const float far = float(2.0 * mapCamera.params().maxRange);
-                for (int v = 0; v < image.height && v < int(K.cy); ++v)
-                    for (int u = 0; u < image.width; ++u)
+                // Every pixel with a return (with mapStride n > 1: every n-th pixel and row), along the camera's
+                // own pixel rays. A pixel above the horizon without a return looked past everything within range
+                // (over the walls of a room without a ceiling): a max-range beam that clears free space, as
+                // costmaps' "infinite ray" clearing does; those synthetic beams are cast at every clearStride-th
+                // pixel and row (full resolution: every 2nd, 2.8 cm apart at the 6 m range, still several per 5 cm
+                // voxel). Below the horizon a missing return may be a too-close obstacle: left out.
+                const int stride = std::max(1, mapStride), clear = std::max(stride, clearStride);
+                const double far = 2.0 * mapCamera.params().maxRange, horizon = mapCamera.params().intrinsics.cy;
+                // Returns are discretised to their end voxel first, as OctoMap's insertPointCloud(..., discretize =
+                // true) does: the hundreds of pixels that end in the same 5 cm floor voxel near the robot cast one
+                // beam (to the voxel's centre) instead of hundreds of nearly identical ones.
+                const Eigen::Isometry3d T_world_optical = estimatedOptical(),
+                                        T_optical_world = T_world_optical.inverse();
+                octomap::KeySet ends;
+                PointCloud points;
+                for (int v = 0; v < frame.height; v += stride)
+                    for (int u = 0; u < frame.width; u += stride)
                     {
-                        float &d = image.metres[std::size_t(v) * image.width + u];
-                        if (!std::isfinite(d) || d <= 0.0f)
-                            d = far;
+                        const float d = frame.at(u, v);
+                        ++mappedPixels;
+                        if (std::isfinite(d) && d > 0.0f)
+                        {
+                            const Eigen::Vector3d p_world = T_world_optical * (mapCamera.ray_optical(u, v) * double(d));
+                            const octomap::OcTreeKey key = tree->coordToKey(
+                                octomap::point3d(float(p_world.x()), float(p_world.y()), float(p_world.z())));
+                            if (ends.insert(key).second)
+                            {
+                                const octomap::point3d c = tree->keyToCoord(key);
+                                points.push_back(T_optical_world * Eigen::Vector3d(c.x(), c.y(), c.z()));
+                            }
+                        }
+                        else if (v + 0.5 < horizon && u % clear == 0 && v % clear == 0)
+                            points.push_back(mapCamera.ray_optical(u, v) * far);
                     }
-                mapper->insertDepthImage(image, Intrinsics{K.fx, K.fy, K.cx, K.cy}, estimatedOptical());
+                mappedBeams += points.size();
+                mapper->insertPointCloud(points, T_world_optical);
                 // The robot stands here, so the unknown voxels of its own volume are free. Only unknown ones: a wrong
                 // estimate must not erase obstacles the camera has seen.
                 const sim::Pose2 p = ekf.pose(sim.time());
@@ -670,6 +678,8 @@ namespace arcnav
             const double maxDrive = o.maxDriveTime > 0 ? o.maxDriveTime : (o.shortMode ? 60.0 : 150.0);
             if (!(o.waitTimeout > 0) || !std::isfinite(o.waitTimeout))
                 throw Error("--wait-timeout", "value", "expected a positive number of seconds");
+            if (o.mapStride < 1)
+                throw Error("--map-stride", "value", "expected an integer >= 1 (1: every pixel)");
             if (std::isnan(o.personStop))
                 throw Error("--person-stop", "value", "expected a number of seconds (< 0: no stop, inf: stays)");
             std::error_code ec;
@@ -689,6 +699,8 @@ namespace arcnav
 
             // 1. Map: a scripted drive, depth frames inserted at the EKF's pose.
             Robot robot(model, start, o.seed, o.shortMode);
+            robot.mapStride = o.mapStride;
+            robot.clearStride = o.shortMode ? 1 : 2;
             log("mapping the " + world.name + " world (" + std::to_string(robot.mapCamera.params().intrinsics.width) +
                 "x" + std::to_string(robot.mapCamera.params().intrinsics.height) + " depth frames at the EKF pose)");
             mappingDrive(robot, world, mappingScript(2.5, true), o.shortMode ? 0.25 : 0.2, o.progress);
@@ -764,7 +776,7 @@ namespace arcnav
             control::RegulatedPurePursuit follower(rpp, live.clearanceFunction());
             follower.setPath(toControlPath(smoothedPath));
             control::BlockageMonitor monitor(o.waitTimeout);
-            const double dt = 0.05, livePeriod = 0.1, mapPeriod = o.shortMode ? 1.0 : 0.5;
+            const double dt = 0.05, livePeriod = 0.1, mapPeriod = 1.0;
             const double t0 = robot.sim.time();
             double nextLive = t0, nextMap = t0 + mapPeriod, controlSeconds = 0.0;
             int controlSteps = 0;
@@ -865,6 +877,11 @@ namespace arcnav
             summary.simSeconds = robot.sim.time();
             summary.mappingFrames = robot.mappingFrames;
             summary.mappingFrameMs = robot.mappingFrames ? robot.mappingMs / robot.mappingFrames : 0.0;
+            summary.mapWidth = robot.mapCamera.params().intrinsics.width;
+            summary.mapHeight = robot.mapCamera.params().intrinsics.height;
+            summary.mapStride = robot.mapStride;
+            summary.pixelsPerFrame = robot.mappingFrames ? double(robot.mappedPixels) / robot.mappingFrames : 0.0;
+            summary.beamsPerFrame = robot.mappingFrames ? double(robot.mappedBeams) / robot.mappingFrames : 0.0;
             summary.fieldSeconds = plans ? fieldSeconds / plans : 0.0;
             summary.planSeconds = plans ? planSeconds / plans : 0.0;
             summary.smoothingMs = smoothings ? smoothMs / smoothings : 0.0;
@@ -974,6 +991,10 @@ namespace arcnav
               << " person contacts\n";
             o << "  waits / replans          " << s.waits << " / " << s.replans << "\n";
             o << "  goal reached             " << (s.goalReached ? "yes" : "NO") << "\n";
+            o << "  mapping                  " << s.mapWidth << "x" << s.mapHeight << " frames, "
+              << (s.mapStride == 1 ? std::string("every pixel") : "every " + std::to_string(s.mapStride) + ". pixel")
+              << " (" << fmt(s.pixelsPerFrame, 0) << " per frame, " << fmt(s.beamsPerFrame, 0)
+              << " beams after discretising), " << fmt(s.mappingFrameMs, 1) << " ms per frame\n";
             o << "  timings                  mapping " << fmt(s.mappingFrameMs) << " ms/frame (" << s.mappingFrames
               << " frames), distance field " << fmt(s.fieldSeconds, 3) << " s, plan " << fmt(s.planSeconds, 3)
               << " s, smoothing " << fmt(s.smoothingMs) << " ms, control step " << fmt(s.controlStepUs, 1) << " us\n";

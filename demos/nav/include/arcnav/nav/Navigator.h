@@ -49,6 +49,7 @@ namespace arcnav
             std::uint32_t seed{1};                 ///< simulator, sensor noise and planner seed
             double planTime{-1.0};                 ///< planning budget [s]; < 0: 1.5 s (short) or 3 s
             double waitTimeout{3.0};               ///< how long to wait for a blocked path before replanning [s]
+            int mapStride{1};                      ///< map every n-th pixel and row of a depth frame (1: every one)
             /** \brief The crossing person (the world's first) stops where its route crosses the first planned path
                 for this long [s], if it has not passed that point yet; < 0: it walks on as the world file says;
                 infinity: it stays there for good (the robot waits, then replans around it). */
@@ -84,6 +85,8 @@ namespace arcnav
             bool goalReached{false};
             double mappingFrameMs{0.0}, fieldSeconds{0.0}, planSeconds{0.0}, smoothingMs{0.0}, controlStepUs{0.0};
             int mappingFrames{0};
+            int mapWidth{0}, mapHeight{0}, mapStride{1};    ///< map frames and the pixel stride they were mapped at
+            double pixelsPerFrame{0.0}, beamsPerFrame{0.0}; ///< pixels mapped, beams cast (after discretising)
             double simSeconds{0.0}, wallSeconds{0.0};
             double peakMemoryMiB{0.0};
             std::vector<std::string> decisions; ///< the logged decisions

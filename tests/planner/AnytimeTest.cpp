@@ -131,6 +131,37 @@ TEST(BITstar2, ClearThenSolveWorks)
     }
 }
 
+// clear() keeps the planner set up (sampler and nearest-neighbour structures); a query changed in place (a start
+// moved, not a new problem definition) is then planned from the new start, to the new optimum. (In an empty world
+// the start-goal edge is found without informed samples, so this does not show that the sampler was remade; solve()
+// remakes it whenever the start or goal states differ from the ones it was made for.)
+TEST(BITstar2, StartMovedInPlaceAfterClearIsPlannedFrom)
+{
+    const problems::Problem problem = problems::makeEmptyWorld(2u); // start (0.1, 0.1), goal (0.9, 0.9)
+    auto planner = test::makePlanner(problem);
+    const ob::ProblemDefinitionPtr pdef = problem.pdef();
+    ASSERT_EQ(
+        PlannerStatus::StatusType(planner->solve(test::either(test::evaluationLimit(2000u), test::safetyCap(kCap)))),
+        PlannerStatus::EXACT_SOLUTION);
+
+    ob::ScopedState<> start(problem.space());
+    start[0] = 0.9;
+    start[1] = 0.1;
+    pdef->clearStartStates();
+    pdef->addStartState(start);
+    pdef->clearSolutionPaths();
+    planner->clear();
+    ASSERT_EQ(
+        PlannerStatus::StatusType(planner->solve(test::either(test::evaluationLimit(2000u), test::safetyCap(kCap)))),
+        PlannerStatus::EXACT_SOLUTION);
+    auto path = test::solutionPath(pdef);
+    ASSERT_NE(path, nullptr);
+    EXPECT_TRUE(test::isValidSolution(problem, *path, pdef));
+    EXPECT_LT(problem.space()->distance(path->getState(0), start.get()), 1e-12);
+    // The optimum is now the straight segment of length 0.8 (it was 0.8 sqrt 2).
+    EXPECT_LT(path->length(), 0.8 * 1.01);
+}
+
 TEST(BITstar2, TwoHundredSolvesWithChangingProblemsKeepMemoryBounded)
 {
     // One planner, 200 problem definitions with random start and goal on either side of a wall with a gap (always

@@ -177,6 +177,8 @@ namespace ompl
 
             // The steps of solve().
             bool ensureSetup();
+            void allocateSampler();
+            std::vector<double> querySignature() const;
             base::PlannerStatus ensureStartAndGoalStates(const base::PlannerTerminationCondition &ptc);
             void addNewGoalStates(unsigned int maxNew);
             void iterate(const base::PlannerTerminationCondition &ptc);
@@ -230,6 +232,10 @@ namespace ompl
             // Problem.
             base::OptimizationObjectivePtr opt_;
             base::InformedSamplerPtr sampler_;
+            // The query the sampler was made for (informed samplers keep the start and goal states they were made
+            // with): clear() keeps the sampler, solve() makes a new one when the query changed.
+            const base::Goal *samplerGoal_{nullptr};
+            std::vector<double> samplerQuery_;
             RNG rng_;
 
             // Graph: every sample is one State that may be a vertex of either tree, of both, or of neither.

@@ -40,6 +40,8 @@
 #include <cmath>
 
 #include "ompl/base/goals/GoalSampleableRegion.h"
+#include "ompl/base/goals/GoalState.h"
+#include "ompl/base/goals/GoalStates.h"
 #include "ompl/base/objectives/PathLengthOptimizationObjective.h"
 #include "ompl/base/samplers/informed/RejectionInfSampler.h"
 #include "ompl/tools/config/SelfConfig.h"
@@ -149,6 +151,21 @@ namespace ompl
             queue_.setObjective(opt_);
             symmetricMotions_ = si_->getStateSpace()->hasSymmetricInterpolate();
 
+            allocateSampler();
+
+            auto distance = [this](const StatePtr &a, const StatePtr &b) { return si_->distance(a->raw(), b->raw()); };
+            samplesNN_.reset(tools::SelfConfig::getDefaultNearestNeighbors<StatePtr>(this));
+            samplesNN_->setDistanceFunction(distance);
+            for (auto &nn : treeNN_)
+            {
+                nn.reset(tools::SelfConfig::getDefaultNearestNeighbors<StatePtr>(this));
+                nn->setDistanceFunction(distance);
+            }
+            resetSearch();
+        }
+
+        void BITstar2::allocateSampler()
+        {
             // Informed sampling where the objective offers it, rejection sampling of the informed set otherwise.
             // OMPL's direct path-length sampler enumerates every goal state in its constructor (one ellipse per
             // start-goal pair), which never ends for a region with unboundedly many states: use rejection
@@ -172,15 +189,32 @@ namespace ompl
             if (!sampler_)
                 sampler_ = std::make_shared<base::RejectionInfSampler>(pdef_, maxCalls);
 
-            auto distance = [this](const StatePtr &a, const StatePtr &b) { return si_->distance(a->raw(), b->raw()); };
-            samplesNN_.reset(tools::SelfConfig::getDefaultNearestNeighbors<StatePtr>(this));
-            samplesNN_->setDistanceFunction(distance);
-            for (auto &nn : treeNN_)
+            samplerGoal_ = pdef_->getGoal().get();
+            samplerQuery_ = querySignature();
+        }
+
+        std::vector<double> BITstar2::querySignature() const
+        {
+            // The start states and, for goals made of states, the goal states: what an informed sampler is made of.
+            std::vector<double> signature;
+            std::vector<double> reals;
+            auto append = [&](const base::State *state)
             {
-                nn.reset(tools::SelfConfig::getDefaultNearestNeighbors<StatePtr>(this));
-                nn->setDistanceFunction(distance);
+                si_->getStateSpace()->copyToReals(reals, state);
+                signature.insert(signature.end(), reals.begin(), reals.end());
+            };
+            signature.push_back(static_cast<double>(pdef_->getStartStateCount()));
+            for (unsigned int i = 0u; i < pdef_->getStartStateCount(); ++i)
+                append(pdef_->getStartState(i));
+            if (const auto *goal = dynamic_cast<const base::GoalState *>(pdef_->getGoal().get()))
+                append(goal->getState());
+            else if (const auto *goals = dynamic_cast<const base::GoalStates *>(pdef_->getGoal().get()))
+            {
+                signature.push_back(static_cast<double>(goals->getStateCount()));
+                for (std::size_t i = 0u; i < goals->getStateCount(); ++i)
+                    append(goals->getState(static_cast<unsigned int>(i)));
             }
-            resetSearch();
+            return signature;
         }
 
         void BITstar2::setProblemDefinition(const base::ProblemDefinitionPtr &pdef)
@@ -192,10 +226,11 @@ namespace ompl
 
         void BITstar2::clear()
         {
+            // The planner stays set up (its sampler and nearest-neighbour structures are kept, emptied): solve()
+            // checks whether the query changed.
             Planner::clear();
             resetSearch();
             strategy_.reset();
-            setup_ = false;
         }
 
         void BITstar2::clearQuery()
@@ -263,6 +298,8 @@ namespace ompl
             if (!ensureSetup())
                 return base::PlannerStatus::ABORT;
             checkValidity();
+            if (samplerGoal_ != pdef_->getGoal().get() || querySignature() != samplerQuery_)
+                allocateSampler();
             if (dynamic_cast<base::GoalSampleableRegion *>(pdef_->getGoal().get()) == nullptr)
             {
                 OMPL_ERROR("%s: the goal must be a GoalSampleableRegion (the reverse tree grows from goal states).",
@@ -375,8 +412,6 @@ namespace ompl
         {
             ++batches_;
             queue_.clear();
-            if (batches_ > 1u)
-                addNewGoalStates(GOAL_STATES_PER_BATCH);
 
             // Prune when the solution improved enough since the last prune.
             if (usePruning_ && bestMeeting_ != nullptr)
@@ -388,6 +423,11 @@ namespace ompl
                 if (firstPrune || change > pruneFraction_)
                     prune();
             }
+
+            // The states of this batch are appended from here on: new goal states, then new samples.
+            const std::size_t firstNew = states_.size();
+            if (batches_ > 1u)
+                addNewGoalStates(GOAL_STATES_PER_BATCH);
 
             // New samples from the informed set of the current solution (the whole space without one).
             base::State *sample = si_->allocState();
@@ -429,8 +469,9 @@ namespace ompl
                     for (StatePtr vertex : treeVertices_[index(d)])
                         queueExpansion(vertex, d);
             }
-            for (const auto &state : states_)
+            for (std::size_t i = rewireAll ? 0u : firstNew; i < states_.size(); ++i)
             {
+                const auto &state = states_[i];
                 if (state->batchAdded != batches_.load() && !rewireAll)
                     continue;
                 const base::Cost key = opt_->combineCosts(state->costToComeHeuristic, state->costToGoHeuristic);

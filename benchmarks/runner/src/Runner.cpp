@@ -9,9 +9,6 @@
 #include <stdexcept>
 #include <sys/stat.h>
 #include <unistd.h>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
@@ -210,18 +207,6 @@ namespace arcnav
             return lines;
         }
 
-        void settleHeap()
-        {
-#ifdef __GLIBC__
-            // The planner's clear() has just freed the previous run's graph, often as hundreds of thousands of small
-            // blocks. glibc merges such freed blocks lazily, at the next large allocation: that would be inside the
-            // next solve(), charging milliseconds to whichever planner allocates first (measured: 2-12 ms on the
-            // first solution of a run that followed a 0.3 s run). Merging them here, outside the timed part, gives
-            // every run of every planner the same start.
-            malloc_trim(0);
-#endif
-        }
-
         void FirstSolutionRecorder::start(const ob::ProblemDefinitionPtr &pdef)
         {
             std::lock_guard<std::mutex> lock(mutex_);
@@ -354,12 +339,7 @@ namespace arcnav
                 FirstSolutionRecorder recorder;
                 std::map<std::string, unsigned int> runsDone;
                 std::map<std::string, unsigned int> solvedRuns;
-                b.setPreRunEvent(
-                    [&recorder, &pdef](const ob::PlannerPtr &)
-                    {
-                        settleHeap();
-                        recorder.start(pdef);
-                    });
+                b.setPreRunEvent([&recorder, &pdef](const ob::PlannerPtr &) { recorder.start(pdef); });
                 b.setPostRunEvent(
                     [&](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run)
                     {

@@ -86,10 +86,6 @@ namespace arcnav
             bool haveOriginal_{false};
         };
 
-        /** \brief Returns the memory the previous run freed to a settled state (glibc: malloc_trim), so that no run
-            pays inside its timed part for the heap bookkeeping of the run before it. Called by the pre-run event. */
-        void settleHeap();
-
         /** \brief Makes the set's planner `name` (an instance name: its registry type from set.plannerTypes) with
             the set's parameters for it, named `name` in the log. Throws ConfigError naming where a rejected
             parameter was set. */

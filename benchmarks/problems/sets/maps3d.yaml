@@ -28,7 +28,7 @@ problems:
     engine: exact
     start: [-5.4, -0.8, 1.0, 0, 0, 0, 1]
     goal: [16.6, -3.2, 1.0, 0, 0, 0.7071068, 0.7071068]
-    time_limit: 3
+    time_limit: 2
   # The lab's south-west corner to its north-east corner, around the tables (a 2D slice at sensor height would let
   # the robot under them).
   - name: lab_ground
@@ -39,7 +39,7 @@ problems:
     height: 0.55
     start: [1.5, 1.5, 0.0]
     goal: [9.0, 7.2, 3.14159265]
-    time_limit: 1.5
+    time_limit: 1
   # A flying sphere from high in the south-east corner, behind the pillar, down under table_a (between its legs,
   # below its 75 cm top): the end of the path is 3D.
   - name: lab_aerial

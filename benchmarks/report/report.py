@@ -170,37 +170,70 @@ def plots(name, grid, stats, out_dir, confidence):
     return files
 
 
+def verdicts(stats, variant):
+    """The headline criteria for one 2BIT* variant on one problem: (key, text, value, met) tuples. key names the
+    criterion in the overview table; value is a ratio (success: our rate) or NaN when undefined."""
+    out = []
+    s = stats[variant]
+    peers = [n for n in stats if not n.startswith(OURS_PREFIX)]
+    if peers:
+        best_peer = max(stats[p]["final_success"] for p in peers)
+        out.append(("success", "success %s %% vs best peer %s %%" % (
+            fmt(100 * s["final_success"], 3), fmt(100 * best_peer, 3)), s["final_success"],
+            s["final_success"] >= best_peer))
+    for p, factor in HEADLINE_TIME_PEERS.items():
+        if p in stats:
+            r = bs.ratio(s["tfs"][0], stats[p]["tfs"][0])
+            out.append(("t1/" + p, "median time to first solution %s x %s's (target <= %g x)" % (fmt(r, 3), p, factor),
+                        r, not math.isnan(r) and r <= factor))
+    for p in HEADLINE_STRICT_TIME_PEERS:
+        if p in stats:
+            r = bs.ratio(s["tfs"][0], stats[p]["tfs"][0])
+            out.append(("t1/" + p, "median time to first solution %s x %s's (target < 1 x)" % (fmt(r, 3), p), r,
+                        not math.isnan(r) and r < 1.0))
+    for p in HEADLINE_COST_PEERS:
+        if p in stats:
+            worst = max(cost_ratios(s, stats[p]), default=float("nan"))
+            out.append(("cost/" + p, "worst median-cost ratio to %s over the marks %s of the time limit: %s" % (
+                p, ", ".join("%g" % f for f in COST_MARKS), fmt(worst, 3)), worst, not math.isnan(worst) and worst <= 1.0))
+    return out
+
+
 def headline(name, stats):
     """Plain verdicts of the product's headline for each 2BIT* variant on one problem."""
     lines = []
-    ours = [n for n in stats if n.startswith(OURS_PREFIX)]
-    peers = [n for n in stats if not n.startswith(OURS_PREFIX)]
-    for v in sorted(ours):
-        s = stats[v]
-        best_peer = max([stats[p]["final_success"] for p in peers], default=float("nan"))
-        if peers:
-            ok = s["final_success"] >= best_peer
-            lines.append("- %s: success %s %% vs best peer %s %%: %s" % (
-                v, fmt(100 * s["final_success"], 3), fmt(100 * best_peer, 3), "met" if ok else "**SHORT**"))
-        for p, factor in HEADLINE_TIME_PEERS.items():
-            if p in stats:
-                r = bs.ratio(s["tfs"][0], stats[p]["tfs"][0])
-                ok = not math.isnan(r) and r <= factor
-                lines.append("- %s: median time to first solution %s x %s's (target <= %g x): %s" % (
-                    v, fmt(r, 3), p, factor, "met" if ok else "**SHORT**"))
-        for p in HEADLINE_STRICT_TIME_PEERS:
-            if p in stats:
-                r = bs.ratio(s["tfs"][0], stats[p]["tfs"][0])
-                ok = not math.isnan(r) and r < 1.0
-                lines.append("- %s: median time to first solution %s x %s's (target < 1 x): %s" % (
-                    v, fmt(r, 3), p, "met" if ok else "**SHORT**"))
-        for p in HEADLINE_COST_PEERS:
-            if p in stats:
-                worst = max(cost_ratios(s, stats[p]), default=float("nan"))
-                ok = not math.isnan(worst) and worst <= 1.0
-                lines.append("- %s: worst median-cost ratio to %s over the marks %s of the time limit: %s: %s" % (
-                    v, p, ", ".join("%g" % f for f in COST_MARKS), fmt(worst, 3), "met" if ok else "**SHORT**"))
+    for v in sorted(n for n in stats if n.startswith(OURS_PREFIX)):
+        for _, text, _, ok in verdicts(stats, v):
+            lines.append("- %s: %s: %s" % (v, text, "met" if ok else "**SHORT**"))
     return lines
+
+
+OVERVIEW_KEYS = ["success"] + ["t1/" + p for p in HEADLINE_TIME_PEERS] + ["t1/" + p for p in HEADLINE_STRICT_TIME_PEERS] + \
+    ["cost/" + p for p in HEADLINE_COST_PEERS]
+
+
+def overview(analysed):
+    """One row per problem and 2BIT* variant: each headline criterion's value, bold when it falls short."""
+    rows = ["| problem | 2BIT* | " + " | ".join(OVERVIEW_KEYS) + " | met |",
+            "| --- | --- | " + " | ".join("---:" for _ in OVERVIEW_KEYS) + " | ---: |"]
+    met = total = 0
+    for name, stats in analysed:
+        for v in sorted(n for n in stats if n.startswith(OURS_PREFIX)):
+            got = {key: (value, ok) for key, _, value, ok in verdicts(stats, v)}
+            cells = []
+            for key in OVERVIEW_KEYS:
+                if key not in got:
+                    cells.append("")
+                    continue
+                value, ok = got[key]
+                text = (fmt(100 * value, 3) + " %") if key == "success" else fmt(value, 3)
+                cells.append(text if ok else "**%s**" % text)
+                met += ok
+                total += 1
+            n_ok = sum(1 for key in OVERVIEW_KEYS if key in got and got[key][1])
+            n_all = sum(1 for key in OVERVIEW_KEYS if key in got)
+            rows.append("| %s | %s | %s | %d/%d |" % (name, v, " | ".join(cells), n_ok, n_all))
+    return rows, met, total
 
 
 def cost_ratios(a, b):
@@ -248,8 +281,16 @@ def main(argv=None):
           "Database `%s`. Medians with %g %% nonparametric (order-statistic) confidence intervals; "
           "a run without an exact solution counts as infinite cost and as not solved; n/a: undefined "
           "(too few runs for the interval, or both medians infinite)." % (args.database, 100 * args.confidence), ""]
-    for name in sorted(problems):
-        grid, stats = analyse(problems[name], args.confidence, args.points)
+    analysed = [(name,) + analyse(problems[name], args.confidence, args.points) for name in sorted(problems)]
+    rows, met, total = overview([(name, stats) for name, _, stats in analysed])
+    if total:
+        md += ["## Headline overview", "",
+               "Per problem and 2BIT* variant: its success rate (target: at least the best peer's), its median time to "
+               "first solution as a ratio to RRTConnect's (target <= 1) and to AIT*'s and BIT*'s (target < 1), and the "
+               "worst ratio of its median cost to BIT*'s and AIT*'s over the marks %s of the time limit (target <= 1). "
+               "Bold: short of the target. %d of %d checks met." % (", ".join("%g" % f for f in COST_MARKS), met, total),
+               ""] + rows + [""]
+    for name, grid, stats in analysed:
         md += ["## %s" % name, "", "Time limit %s s." % fmt(problems[name]["timelimit"]), "",
                "| planner | runs | success | median time to first solution [s] | CI | median final cost | CI |",
                "| --- | ---: | ---: | ---: | --- | ---: | --- |"]

@@ -33,6 +33,7 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--runner", required=True)
     parser.add_argument("--work", required=True)
+    parser.add_argument("--maps", action="store_true", help="also run the 3D-map part (runner built with them)")
     args = parser.parse_args()
     config = os.path.join(HERE, "configs", "tiny.yaml")
     shutil.rmtree(args.work, ignore_errors=True)
@@ -115,7 +116,32 @@ def main():
             check(line and line[0].split("|")[4].strip() == expected,
                   "%s %s: summary says %s, the database's median is %s" % (problem, label,
                                                                             line[0] if line else "nothing", expected))
+    if args.maps:
+        maps_sweep(args)
     print("tiny sweep: OK")
+
+
+def maps_sweep(args):
+    """A 3D-map problem (the voxelized lab) through the runner: its log loads, with the kind and the runs."""
+    logs = os.path.join(args.work, "map_logs")
+    run([args.runner, os.path.join(HERE, "configs", "tiny_maps.yaml"), "--out", logs, "--quiet"])
+    db = os.path.join(args.work, "tiny_maps.db")
+    run([os.path.join(ROOT, "benchmarks", "shard", "merge.sh"), "-o", db, logs])
+    conn = sqlite3.connect(db)
+    experiments = conn.execute("SELECT name, runcount FROM experiments").fetchall()
+    check(experiments == [("lab_aerial_coarse", 2)], "map experiments %s" % experiments)
+    kinds = [v for (v,) in conn.execute("SELECT kind FROM experiments")]
+    check(kinds == ["sim_world"], "map experiment kind %s" % kinds)
+    rows = conn.execute("""SELECT p.name, r.solved, r.time_first_solution, r.best_cost FROM runs r
+                           JOIN plannerConfigs p ON p.id = r.plannerid""").fetchall()
+    check(len(rows) == 4, "expected 4 map runs, got %d" % len(rows))
+    for planner, solved, tfs, best in rows:
+        if planner == "geometric_RRTConnect":
+            check(solved == 1 and tfs is not None, "RRTConnect did not solve the lab problem: %s" % (rows,))
+        if tfs is not None:
+            # Start (9, 0.6, 1.5) to goal (2.5, 6, 0.4): no path is shorter than the straight segment.
+            check(best >= math.dist((9.0, 0.6, 1.5), (2.5, 6.0, 0.4)) - 1e-9, "cost %g below the distance" % best)
+    print("map sweep: OK")
 
 
 if __name__ == "__main__":

@@ -16,7 +16,7 @@ namespace arcnav_cli
         struct Args
         {
             std::string world{"lab"}, goal, start, out{"arcnav_demo_out"};
-            bool shortMode{false}, quiet{false};
+            bool shortMode{false}, quiet{false}, aerial{false};
             unsigned int seed{1};
             int mapStride{1};
             double planTime{-1.0}, waitTimeout{3.0}, personStop{-1.0};
@@ -37,6 +37,8 @@ namespace arcnav_cli
                         "default: walks on)");
         sub->add_option("--map-stride", a->mapStride,
                         "Map every n-th pixel and row of each depth frame (default 1: every pixel)");
+        sub->add_flag("--aerial", a->aerial,
+                      "The aerial variant: a flying robot (sphere, R^3) plans over table_c in the ground robot's map");
         sub->add_flag("--quiet", a->quiet, "No progress bars");
         sub->callback(
             [a]
@@ -89,6 +91,23 @@ namespace arcnav_cli
                         bar = true;
                         progress(label, f);
                     };
+                if (a->aerial)
+                {
+                    arcnav::nav::AerialOptions air;
+                    air.outDir = a->out == "arcnav_demo_out" ? std::string("arcnav_aerial_out") : a->out;
+                    air.shortMode = a->shortMode;
+                    air.seed = a->seed;
+                    air.planTime = a->planTime;
+                    air.log = o.log;
+                    air.progress = o.progress;
+                    const arcnav::nav::AerialSummary s = arcnav::nav::runAerialDemo(air);
+                    if (bar)
+                        std::cerr << '\n';
+                    std::cout << arcnav::nav::formatAerialSummary(s) << std::flush;
+                    if (!s.solved || s.collisions > 0)
+                        throw CLI::RuntimeError("arcnav demo --aerial: no valid flight", 4);
+                    return;
+                }
                 const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(o);
                 if (bar)
                     std::cerr << '\n';

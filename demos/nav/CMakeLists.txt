@@ -12,6 +12,7 @@ endif()
 add_library(arcnav_nav STATIC
     src/Navigator.cpp
     src/Compare2d.cpp
+    src/Aerial.cpp
     src/Plots.cpp)
 add_library(arcnav::nav ALIAS arcnav_nav)
 target_include_directories(arcnav_nav PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

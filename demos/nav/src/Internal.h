@@ -10,7 +10,9 @@
 #include <vector>
 
 #include <Eigen/Geometry>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <octomap/OcTree.h>
 
 #include "arcnav/ekf/Config.h"
@@ -106,6 +108,20 @@ namespace arcnav
                 std::vector<Eigen::Vector2d> vertices; ///< the planner's states (its straight segments' ends)
             };
 
+            /** What one timed 2BIT* call gave, in any state space. */
+            struct TimedSolve
+            {
+                bool solved{false};
+                double firstSeconds{0.0}, firstCost{0.0}, finalCost{0.0}, seconds{0.0};
+                std::shared_ptr<ompl::geometric::PathGeometric> path; ///< the planner's states (null: unsolved)
+            };
+
+            /** 2BIT* (path length) from \e start to \e goal: first to the first exact solution (timed), then on for
+                the rest of \e budget seconds. */
+            TimedSolve solveTimed(const ompl::base::SpaceInformationPtr &si, const ompl::base::ScopedState<> &start,
+                                  const ompl::base::ScopedState<> &goal, double budget,
+                                  const ProgressFunction &progress);
+
             /** Plan from (x, y, yaw) to (gx, gy) in \e si (SE(2)) with 2BIT*: first to the first solution (timed),
                 then on for the rest of \e budget. */
             PlanOutcome planSE2(const ompl::base::SpaceInformationPtr &si, const Eigen::Vector3d &start,
@@ -113,6 +129,9 @@ namespace arcnav
 
             /** The static copy of a world (people removed). */
             sim::World staticCopy(const sim::World &world);
+
+            /** \e v with \e precision decimals. */
+            std::string fmt(double v, int precision = 2);
 
             /** Path length. */
             double length(const std::vector<Eigen::Vector2d> &path);

@@ -326,17 +326,13 @@ namespace arcnav
                 }
             }
 
-            PlanOutcome planSE2(const ompl::base::SpaceInformationPtr &si, const Eigen::Vector3d &start,
-                                const Eigen::Vector2d &goal, double budget, const ProgressFunction &progress)
+            TimedSolve solveTimed(const ompl::base::SpaceInformationPtr &si, const ompl::base::ScopedState<> &start,
+                                  const ompl::base::ScopedState<> &goal, double budget,
+                                  const ProgressFunction &progress)
             {
-                PlanOutcome out;
-                ompl::base::ScopedState<ompl::base::SE2StateSpace> s(si), g(si);
-                s->setXY(start.x(), start.y());
-                s->setYaw(start.z());
-                g->setXY(goal.x(), goal.y());
-                g->setYaw(std::atan2(goal.y() - start.y(), goal.x() - start.x()));
+                TimedSolve out;
                 auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-                pdef->setStartAndGoalStates(s, g);
+                pdef->setStartAndGoalStates(start, goal);
                 pdef->setOptimizationObjective(std::make_shared<ompl::base::PathLengthOptimizationObjective>(si));
                 auto planner = std::make_shared<ompl::geometric::BITstar2>(si);
                 planner->setProblemDefinition(pdef);
@@ -367,19 +363,40 @@ namespace arcnav
                 if (out.firstSeconds < budget)
                     planner->solve(timed(budget));
                 out.seconds = secondsSince(t0);
-                auto path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-                out.finalCost = path.cost(objective).value();
-                for (std::size_t i = 0; i < path.getStateCount(); ++i)
+                out.path = std::make_shared<ompl::geometric::PathGeometric>(
+                    *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
+                out.finalCost = out.path->cost(objective).value();
+                return out;
+            }
+
+            PlanOutcome planSE2(const ompl::base::SpaceInformationPtr &si, const Eigen::Vector3d &start,
+                                const Eigen::Vector2d &goal, double budget, const ProgressFunction &progress)
+            {
+                ompl::base::ScopedState<ompl::base::SE2StateSpace> s(si), g(si);
+                s->setXY(start.x(), start.y());
+                s->setYaw(start.z());
+                g->setXY(goal.x(), goal.y());
+                g->setYaw(std::atan2(goal.y() - start.y(), goal.x() - start.x()));
+                const TimedSolve r = solveTimed(si, s, g, budget, progress);
+                PlanOutcome out;
+                out.solved = r.solved;
+                out.firstSeconds = r.firstSeconds;
+                out.firstCost = r.firstCost;
+                out.finalCost = r.finalCost;
+                out.seconds = r.seconds;
+                if (!r.solved)
+                    return out;
+                auto xy = [](const ompl::base::State *state)
                 {
-                    const auto *st = path.getState(i)->as<ompl::base::SE2StateSpace::StateType>();
-                    out.vertices.emplace_back(st->getX(), st->getY());
-                }
+                    const auto *st = state->as<ompl::base::SE2StateSpace::StateType>();
+                    return Eigen::Vector2d(st->getX(), st->getY());
+                };
+                ompl::geometric::PathGeometric path = *r.path;
+                for (std::size_t i = 0; i < path.getStateCount(); ++i)
+                    out.vertices.push_back(xy(path.getState(i)));
                 path.interpolate(std::max<unsigned int>(path.getStateCount(), unsigned(path.length() / 0.05) + 2));
                 for (std::size_t i = 0; i < path.getStateCount(); ++i)
-                {
-                    const auto *st = path.getState(i)->as<ompl::base::SE2StateSpace::StateType>();
-                    out.path.emplace_back(st->getX(), st->getY());
-                }
+                    out.path.push_back(xy(path.getState(i)));
                 return out;
             }
 
@@ -563,13 +580,6 @@ namespace arcnav
                         std::min(out.minMapClearance,
                                  exactClearance.clearance(bodyPose(out.smoothed[i].x(), out.smoothed[i].y())));
                 return out;
-            }
-
-            std::string fmt(double v, int precision = 2)
-            {
-                std::ostringstream s;
-                s << std::fixed << std::setprecision(precision) << v;
-                return s.str();
             }
 
             /** Where the segment a0-a1 meets b0-b1: the fractions along each, or false. */

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "Internal.h"
 
@@ -12,6 +14,13 @@ namespace arcnav
     {
         namespace detail
         {
+            std::string fmt(double v, int precision)
+            {
+                std::ostringstream s;
+                s << std::fixed << std::setprecision(precision) << v;
+                return s.str();
+            }
+
             Eigen::Vector2d TopView::pixel(const Eigen::Vector2d &p_world) const
             {
                 const double cx = (p_world.x() - slice.origin.x()) / slice.resolution;

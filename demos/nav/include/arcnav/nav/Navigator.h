@@ -136,6 +136,47 @@ namespace arcnav
             the 3D map, and count each path's collisions with the true 3D world. */
         Compare2dResult runCompare2d(const Compare2dOptions &options);
 
+        /** \brief Options of runAerialDemo(). */
+        struct AerialOptions
+        {
+            std::string outDir{"arcnav_aerial_out"}; ///< output folder (created)
+            bool shortMode{false};                   ///< downscaled camera for the mapping drive
+            std::uint32_t seed{1};                   ///< simulator and planner seed
+            double planTime{-1.0};                   ///< budget per plan [s]; < 0: 1.5 s (short) or 3 s
+            Eigen::Vector3d start{5.0, 2.3, 1.0};    ///< south of table_c [m]
+            Eigen::Vector3d goal{4.6, 6.2, 0.5};     ///< north of it, beyond its chairs, low [m]
+            double radius{0.2};                      ///< the flying robot's sphere [m]
+            LogFunction log;                         ///< phase lines
+            ProgressFunction progress;               ///< progress bars
+        };
+
+        /** \brief What runAerialDemo() measured. */
+        struct AerialSummary
+        {
+            Eigen::Vector3d start{0.0, 0.0, 0.0}, goal{0.0, 0.0, 0.0};
+            double radius{0.0};
+            bool solved{false};
+            double firstSeconds{0.0}, finalCost{0.0};
+            std::vector<Eigen::Vector3d> path; ///< every 2 cm
+            double length{0.0}, maxHeight{0.0};
+            int collisions{0};                 ///< path points whose sphere meets the true static world (must be 0)
+            double minTrueClearance{0.0};      ///< sphere vs the true world (floor included) [m]
+            std::vector<std::string> flewOver; ///< static objects under the path (not the walls)
+            bool groundSolved{false};
+            double groundLength{0.0};                ///< the ground robot's plan between the same (x, y)
+            std::vector<Eigen::Vector2d> groundPath; ///< every ~5 cm
+            double wallSeconds{0.0};
+            std::vector<std::string> files;
+        };
+
+        /** \brief The aerial variant: the ground robot maps the lab; a flying robot (a sphere) plans with 2BIT* in
+            R^3 through that 3D map, over table_c; the path is checked against the true world and compared with the
+            ground robot's plan between the same points. Throws arcnav::Error naming the input on bad options. */
+        AerialSummary runAerialDemo(const AerialOptions &options);
+
+        /** \brief The aerial summary as `arcnav demo --aerial` prints it. */
+        std::string formatAerialSummary(const AerialSummary &summary);
+
         /** \brief Load a simulator world: "lab", "corridor" or a YAML file. Throws arcnav::Error naming \e what. */
         sim::World loadSimWorld(const std::string &name, const std::string &what = "--world");
     } // namespace nav

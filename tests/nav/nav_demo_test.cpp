@@ -1,6 +1,7 @@
 // The demo end to end in its short CI mode, and the errors of bad options and configs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -114,6 +115,31 @@ TEST(NavDemo, PersonWhoStopsOnThePathMakesTheRobotWaitThenReplanAndReachTheGoal)
     // It waited the whole timeout (3 s) before replanning: the decision lines start with the time.
     EXPECT_GE(std::stod(s.decisions[replan]) - std::stod(s.decisions[wait]), options.waitTimeout - 1e-6);
     EXPECT_EQ(find("path ahead clear again", wait), s.decisions.size()) << "the person never left";
+}
+
+TEST(NavDemo, AerialPathIsValidInTheTrue3DWorldAndFliesOverTheTableTheGroundRobotGoesAround)
+{
+    arcnav::nav::AerialOptions options;
+    options.shortMode = true;
+    options.outDir = tmp("demo_aerial");
+    const arcnav::nav::AerialSummary s = arcnav::nav::runAerialDemo(options);
+    ASSERT_TRUE(s.solved);
+    ASSERT_GT(s.path.size(), 10u);
+    // Valid in the true 3D world (exact sphere-to-geometry distance every 2 cm, the floor included).
+    EXPECT_EQ(s.collisions, 0);
+    EXPECT_GE(s.minTrueClearance, 0.0);
+    // It uses height: over the table top (0.75 m) with its whole body, where the ground robot cannot go.
+    EXPECT_GT(s.maxHeight, arcnav::sim::LabDimensions::TABLE_HEIGHT + s.radius);
+    EXPECT_NE(std::find(s.flewOver.begin(), s.flewOver.end(), "table_c.top"), s.flewOver.end())
+        << ::testing::PrintToString(s.flewOver);
+    ASSERT_TRUE(s.groundSolved);
+    EXPECT_GT(s.groundLength, s.length); // the ground robot goes round the table and its chairs
+    double groundOverTable = 0.0;        // ... and never under the table top: not one point inside its footprint
+    for (const auto &p : s.groundPath)
+        groundOverTable += std::abs(p.x() - 5.0) < 0.6 && std::abs(p.y() - 4.0) < 0.6 ? 1.0 : 0.0;
+    EXPECT_EQ(groundOverTable, 0.0);
+    for (const auto &f : s.files)
+        EXPECT_GT(std::filesystem::file_size(f), 0u) << f;
 }
 
 TEST(NavDemo, BadOptionsExitNonZeroNamingTheInput)

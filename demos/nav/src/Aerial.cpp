@@ -219,9 +219,7 @@ namespace arcnav
                     csv << p.x() << ',' << p.y() << ',' << p.z() << '\n';
             }
             out.files.push_back(dir + "aerial_path.csv");
-            SliceOptions band;
-            band.bandMin = 0.1;
-            band.bandMax = model.height;
+            const SliceOptions band = bodyBand(model);
             TopView view = makeTopView(makeSlice(*robot.tree, band), 4);
             view.polyline(out.groundPath, 60, 90, 230, 2); // the ground robot: blue
             for (std::size_t i = 1; i < out.path.size(); ++i)
@@ -263,10 +261,7 @@ namespace arcnav
             o << "  ground robot (SE2)       "
               << (s.groundSolved ? "length " + fmt(s.groundLength) + " m (around)" : std::string("no path")) << "\n";
             o << "  wall time                " << fmt(s.wallSeconds, 1) << " s\n";
-            o << "  files                   ";
-            for (const auto &f : s.files)
-                o << " " << f;
-            o << "\n";
+            o << "  files                   " << fileList(s.files) << "\n";
             return o.str();
         }
     } // namespace nav

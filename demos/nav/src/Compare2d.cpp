@@ -121,11 +121,7 @@ namespace arcnav
             result.goal = {6.7, 4.0};
             const Eigen::Vector3d start(result.start.x(), result.start.y(), 0.0);
 
-            SliceOptions band;
-            band.bandMin = model.cameraHeight - 0.05;
-            band.bandMax = model.cameraHeight + 0.05;
-            band.robotMin = 0.05;
-            band.robotMax = model.height;
+            const SliceOptions band = sensorBand(model);
             const Slice slice = makeSlice(*robot.tree, band);
             saveMap(*robot.tree, o.outDir + "/compare_2d_map.bt");
 

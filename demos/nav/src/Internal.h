@@ -130,6 +130,16 @@ namespace arcnav
             /** The static copy of a world (people removed). */
             sim::World staticCopy(const sim::World &world);
 
+            /** The 2D slice at the depth sensor's height (band +-5 cm; missed voxels reported over the robot's
+                height): the map a 2D stack would see. */
+            SliceOptions sensorBand(const RobotModel &model);
+            /** The robot's own height band, from just above the floor voxels (0.1 m) to its top: every obstacle the
+                body can hit, projected to 2D. */
+            SliceOptions bodyBand(const RobotModel &model);
+
+            /** " a b c": the file list of a summary's last line. */
+            std::string fileList(const std::vector<std::string> &files);
+
             /** \e v with \e precision decimals. */
             std::string fmt(double v, int precision = 2);
 

@@ -515,9 +515,7 @@ namespace arcnav
                     // band (a slice from just above the floor voxels to its top, unknown counted as occupied, like
                     // the planner does). The body's 3D clearance would be the 6 cm to the floor everywhere, with no
                     // horizontal gradient to push the path away from anything.
-                    SliceOptions band;
-                    band.bandMin = 0.1;
-                    band.bandMax = model.height;
+                    const SliceOptions band = bodyBand(model);
                     const Slice slice = makeSlice(tree, band);
                     std::vector<bool> occupied(slice.cells.size());
                     for (std::size_t i = 0; i < occupied.size(); ++i)
@@ -722,11 +720,7 @@ namespace arcnav
             // The map as mapped, before planning (so that a failed plan leaves something to look at).
             {
                 saveMap(*robot.tree, o.outDir + "/map_after_mapping.bt");
-                SliceOptions band;
-                band.bandMin = model.cameraHeight - 0.05;
-                band.bandMax = model.cameraHeight + 0.05;
-                band.robotMin = 0.05;
-                band.robotMax = model.height;
+                const SliceOptions band = sensorBand(model);
                 writePng(o.outDir + "/slice_after_mapping.png", renderSlice(makeSlice(*robot.tree, band), 4));
             }
 
@@ -912,11 +906,7 @@ namespace arcnav
             auto wrote = [&](const std::string &name) { summary.files.push_back(out + name); };
             saveMap(*robot.tree, out + "map.bt");
             wrote("map.bt");
-            SliceOptions band;
-            band.bandMin = model.cameraHeight - 0.05;
-            band.bandMax = model.cameraHeight + 0.05;
-            band.robotMin = 0.05;
-            band.robotMax = model.height;
+            const SliceOptions band = sensorBand(model);
             const Slice slice = makeSlice(*robot.tree, band);
             writeMapServer(slice, out + "slice.yaml");
             wrote("slice.yaml");
@@ -1005,17 +995,14 @@ namespace arcnav
               << (s.mapStride == 1 ? std::string("every pixel") : "every " + std::to_string(s.mapStride) + ". pixel")
               << " (" << fmt(s.pixelsPerFrame, 0) << " per frame, " << fmt(s.beamsPerFrame, 0)
               << " beams after discretising), " << fmt(s.mappingFrameMs, 1) << " ms per frame\n";
-            o << "  timings                  mapping " << fmt(s.mappingFrameMs) << " ms/frame (" << s.mappingFrames
-              << " frames), distance field " << fmt(s.fieldSeconds, 3) << " s, plan " << fmt(s.planSeconds, 3)
-              << " s, smoothing " << fmt(s.smoothingMs) << " ms, control step " << fmt(s.controlStepUs, 1) << " us\n";
+            o << "  timings                  " << s.mappingFrames << " map frames, distance field "
+              << fmt(s.fieldSeconds, 3) << " s, plan " << fmt(s.planSeconds, 3) << " s, smoothing "
+              << fmt(s.smoothingMs) << " ms, control step " << fmt(s.controlStepUs, 1) << " us\n";
             o << "  real time                " << fmt(s.simSeconds, 1) << " s simulated in " << fmt(s.wallSeconds, 1)
               << " s wall: " << (s.wallSeconds < s.simSeconds ? "faster" : "SLOWER") << " than real time ("
               << fmt(s.simSeconds / std::max(1e-9, s.wallSeconds), 1) << "x)\n";
             o << "  peak memory              " << fmt(s.peakMemoryMiB, 1) << " MiB\n";
-            o << "  files                   ";
-            for (const auto &f : s.files)
-                o << " " << f;
-            o << "\n";
+            o << "  files                   " << fileList(s.files) << "\n";
             return o.str();
         }
     } // namespace nav

@@ -14,6 +14,32 @@ namespace arcnav
     {
         namespace detail
         {
+            SliceOptions sensorBand(const RobotModel &model)
+            {
+                SliceOptions band;
+                band.bandMin = model.cameraHeight - 0.05;
+                band.bandMax = model.cameraHeight + 0.05;
+                band.robotMin = 0.05;
+                band.robotMax = model.height;
+                return band;
+            }
+
+            SliceOptions bodyBand(const RobotModel &model)
+            {
+                SliceOptions band;
+                band.bandMin = 0.1;
+                band.bandMax = model.height;
+                return band;
+            }
+
+            std::string fileList(const std::vector<std::string> &files)
+            {
+                std::string line;
+                for (const auto &f : files)
+                    line += " " + f;
+                return line;
+            }
+
             std::string fmt(double v, int precision)
             {
                 std::ostringstream s;

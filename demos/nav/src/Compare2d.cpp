@@ -110,6 +110,7 @@ namespace arcnav
             const sim::World world = staticCopy(sim::builtinWorld("lab"));
             const RobotModel model;
             Robot robot(model, {2.0, 1.8, 0.0}, o.seed, o.shortMode);
+            robot.clearStride = o.shortMode ? 1 : 2; // as in the demo
             log("mapping the lab");
             mappingDrive(robot, world, mappingScript(4.5, true), 0.2, o.progress);
             if (o.progress)

@@ -4,6 +4,7 @@
 
 #include <iostream>
 #include <memory>
+#include <tuple>
 
 #include "arcnav/Error.h"
 #include "arcnav/nav/Navigator.h"
@@ -15,7 +16,8 @@ namespace arcnav_cli
     {
         struct Args
         {
-            std::string world{"lab"}, goal, start, out{"arcnav_demo_out"};
+            std::string world{"lab"}, goal, start, out{"arcnav_demo_out"}, aerialStart, aerialGoal;
+            double aerialRadius{0.2};
             bool shortMode{false}, quiet{false}, aerial{false};
             unsigned int seed{1};
             int mapStride{1};
@@ -39,6 +41,9 @@ namespace arcnav_cli
                         "Map every n-th pixel and row of each depth frame (default 1: every pixel)");
         sub->add_flag("--aerial", a->aerial,
                       "The aerial variant: a flying robot (sphere, R^3) plans over table_c in the ground robot's map");
+        sub->add_option("--aerial-start", a->aerialStart, "With --aerial: start 'x,y,z' [m] (default 5,2.3,1)");
+        sub->add_option("--aerial-goal", a->aerialGoal, "With --aerial: goal 'x,y,z' [m] (default 4.6,6.2,0.5)");
+        sub->add_option("--aerial-radius", a->aerialRadius, "With --aerial: the flying robot's radius [m] (0.2)");
         sub->add_flag("--quiet", a->quiet, "No progress bars");
         sub->callback(
             [a]
@@ -100,6 +105,17 @@ namespace arcnav_cli
                     air.planTime = a->planTime;
                     air.log = o.log;
                     air.progress = o.progress;
+                    air.radius = a->aerialRadius;
+                    for (auto [text, target, name] : {std::make_tuple(&a->aerialStart, &air.start, "--aerial-start"),
+                                                      std::make_tuple(&a->aerialGoal, &air.goal, "--aerial-goal")})
+                    {
+                        if (text->empty())
+                            continue;
+                        const auto v = parseNumbers(*text, name);
+                        if (v.size() != 3)
+                            throw arcnav::Error(name, "values", "expected 3 numbers 'x,y,z'");
+                        *target = Eigen::Vector3d(v[0], v[1], v[2]);
+                    }
                     const arcnav::nav::AerialSummary s = arcnav::nav::runAerialDemo(air);
                     if (bar)
                         std::cerr << '\n';

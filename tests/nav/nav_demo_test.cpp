@@ -169,6 +169,16 @@ TEST(NavDemo, BadOptionsExitNonZeroNamingTheInput)
 
     EXPECT_NE(runCli("demo --short --person-stop nan --out " + tmp("bad"), out, err), 0);
     EXPECT_NE(err.find("--person-stop"), std::string::npos) << err;
+
+    EXPECT_NE(runCli("demo --short --map-stride 0 --out " + tmp("bad"), out, err), 0);
+    EXPECT_NE(err.find("--map-stride"), std::string::npos) << err;
+
+    EXPECT_NE(runCli("demo --aerial --short --aerial-goal 1,2 --out " + tmp("bad"), out, err), 0);
+    EXPECT_NE(err.find("--aerial-goal"), std::string::npos) << err;
+
+    // Inside table_c's top.
+    EXPECT_NE(runCli("demo --aerial --short --aerial-goal 5,4,0.75 --out " + tmp("bad"), out, err), 0);
+    EXPECT_NE(err.find("--aerial-goal"), std::string::npos) << err;
 }
 
 TEST(NavDemo, BadWorldFileNamesTheFileAndField)

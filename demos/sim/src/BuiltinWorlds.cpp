@@ -30,7 +30,10 @@ people:
 )";
 
             // The corridor: 20 m x 2 m (inside x in [0, 20], y in [0, 2]) with a cabinet, a bench whose seat is
-            // above sensor height, and a pillar; a person walks the length of it.
+            // above sensor height, and a pillar; a person walks the length of it from t = 60 s, after `arcnav demo
+            // --world corridor` has reached its goal (walking from t = 2 s, the person crossed the robot's mapping
+            // drive head-on: it touched the robot and left occupied voxels round the default goal, so planning
+            // failed).
             const char *const CORRIDOR_YAML = R"(name: corridor
 floor: true
 objects:
@@ -39,7 +42,7 @@ objects:
   - {type: table, name: bench, center: [12.0, 1.75], size: [1.2, 0.4], height: 0.5}
   - {type: cylinder, name: pillar, center: [16.0, 0.2], radius: 0.15, height: 2.5}
 people:
-  - {name: person, start: [19.0, 1.0], end: [1.0, 1.0], speed: 1.0, start_time: 2.0, ping_pong: true}
+  - {name: person, start: [19.0, 1.0], end: [1.0, 1.0], speed: 1.0, start_time: 60.0, ping_pong: true}
 )";
         } // namespace
 

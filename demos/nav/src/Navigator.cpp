@@ -57,13 +57,12 @@ namespace arcnav
         {
             try
             {
-                for (const auto &builtin : sim::builtinWorldNames())
-                    if (name == builtin)
-                        return sim::builtinWorld(name);
-                if (!std::filesystem::exists(name))
+                const auto builtins = sim::builtinWorldNames();
+                if (std::find(builtins.begin(), builtins.end(), name) == builtins.end() &&
+                    !std::filesystem::exists(name))
                     throw Error(what, "world",
                                 "expected 'lab', 'corridor' or an existing world YAML file, got '" + name + "'");
-                return sim::loadWorld(name);
+                return sim::namedWorld(name);
             }
             catch (const sim::WorldError &e)
             {

@@ -46,8 +46,7 @@ int main(int argc, char **argv)
     try
     {
         namespace sim = arcnav::sim;
-        const bool builtin = worldName == "lab" || worldName == "corridor";
-        const sim::World world = builtin ? sim::builtinWorld(worldName) : sim::loadWorld(worldName);
+        const sim::World world = sim::namedWorld(worldName);
         // Loops known to be free in the built-in worlds.
         if (start.empty())
             start = worldName == "corridor" ? std::vector<double>{1.0, 0.6, 0.0} : std::vector<double>{2.0, 1.2, 0.0};

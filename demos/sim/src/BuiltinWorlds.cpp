@@ -64,5 +64,13 @@ people:
         {
             return parseWorld(builtinWorldYaml(name), "<built-in " + name + ">");
         }
+
+        World namedWorld(const std::string &nameOrPath)
+        {
+            for (const auto &name : builtinWorldNames())
+                if (name == nameOrPath)
+                    return builtinWorld(name);
+            return loadWorld(nameOrPath);
+        }
     } // namespace sim
 } // namespace arcnav

@@ -100,6 +100,9 @@ namespace arcnav
         World builtinWorld(const std::string &name);
         /** \brief Names of the built-in worlds. */
         std::vector<std::string> builtinWorldNames();
+        /** \brief A built-in world by name ("lab", "corridor"), else the world YAML file at \a nameOrPath. Throws
+            WorldError naming the file and field (a missing file included). */
+        World namedWorld(const std::string &nameOrPath);
 
         /** \brief Geometry of the built-in lab that tests and demos rely on. */
         struct LabDimensions

@@ -23,7 +23,9 @@ add_library(arcnav_benchmark_core STATIC
     src/Planners.cpp
     src/ProblemFactory.cpp
     src/Runner.cpp)
-target_include_directories(arcnav_benchmark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# MapProblemOptions.h (dependency-free) is read by the configuration reader with or without the 3D-world layer.
+target_include_directories(arcnav_benchmark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+    ${CMAKE_CURRENT_SOURCE_DIR}/../problems/maps/include)
 target_link_libraries(arcnav_benchmark_core PUBLIC arcnav_abstract_problems bitstar2::bitstar2 arcnav::ompl fcl
     PRIVATE yaml-cpp assimp::assimp)
 if(TARGET arcnav_map_problems)

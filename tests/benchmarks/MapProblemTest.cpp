@@ -70,12 +70,12 @@ TEST(MapProblems, VoxelizedWorldIsKnownEverywhereAndOccupiedExactlyNearTheObject
 
 TEST(MapProblems, VoxelizedLabHasTableTopsAboveFreeSpace)
 {
-    const auto tree = ap::voxelizeWorld(ap::loadSimWorld("lab"), 0.05);
+    const auto tree = ap::voxelizeWorld(arcnav::sim::namedWorld("lab"), 0.05);
     EXPECT_EQ(occupancy(*tree, 2.5, 6.0, 0.73), 1);  // table_a's top (0.75 m)
     EXPECT_EQ(occupancy(*tree, 2.5, 6.0, 0.40), 0);  // under it, between its legs
     EXPECT_EQ(occupancy(*tree, 4.0, 2.0, 1.00), 0);  // the free strip
     EXPECT_EQ(occupancy(*tree, 10.02, 4.0, 1.0), 1); // the east wall
-    EXPECT_THROW(ap::loadSimWorld("kitchen"), std::runtime_error);
+    EXPECT_THROW(arcnav::sim::namedWorld("kitchen"), std::runtime_error);
 }
 
 TEST(MapProblems, BadOptionsNameTheOption)
@@ -152,9 +152,9 @@ TEST(MapProblems, LabGroundPathIsCollisionFreeInTheTrueWorld)
     auto path = *problem.pdef()->getSolutionPath()->as<ompl::geometric::PathGeometric>();
     path.interpolate(static_cast<unsigned int>(std::ceil(path.length() / 0.02)));
 
-    arcnav::sim::World truth = ap::loadSimWorld("lab");
-    truth.people.clear();                   // not in the static map
-    const double height = spec->map.height; // body frame height; the box is 0.5 x 0.4 x 0.8 about it
+    arcnav::sim::World truth = arcnav::sim::namedWorld("lab");
+    truth.people.clear();                           // not in the static map
+    const double height = spec->map.options.height; // body frame height; the box is 0.5 x 0.4 x 0.8 about it
     unsigned int points = 0u;
     for (std::size_t i = 0; i < path.getStateCount(); ++i)
     {

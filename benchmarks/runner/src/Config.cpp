@@ -197,6 +197,7 @@ namespace arcnav
             void readMap(const Reader &r, const std::string &baseDir, ProblemSpec &p)
             {
                 auto &m = p.map;
+                auto &o = m.options;
                 auto choice =
                     [&r](const char *field, const std::vector<std::string> &values, const std::string &fallback)
                 {
@@ -228,21 +229,21 @@ namespace arcnav
                     }
                     m.resolution = r.number("resolution", 0.01, 1.0, false, 0.05);
                 }
-                m.robot = r.string("robot", "a body description (point, sphere:R, box:SX,SY,SZ, mesh:FILE, ...)", true);
-                if (m.robot.rfind("mesh:", 0) == 0)
-                    m.robot = "mesh:" + resolvePath(baseDir, m.robot.substr(5));
-                m.space = choice("space", {"r3", "se2", "se3"}, "r3");
-                m.height = r.number("height", -1e6, 1e6, false, 0.0);
-                m.engine = choice("engine", {"fast", "exact"}, "fast");
-                m.unknown = choice("unknown", {"occupied", "free"}, "occupied");
-                m.margin = r.number("margin", 0.0, 10.0, false, 0.0);
-                const std::size_t count = m.space == "se3" ? 7u : 3u;
-                const std::string expected = m.space == "r3"    ? "[x, y, z]"
-                                             : m.space == "se2" ? "[x, y, yaw]"
+                o.robot = r.string("robot", "a body description (point, sphere:R, box:SX,SY,SZ, mesh:FILE, ...)", true);
+                if (o.robot.rfind("mesh:", 0) == 0)
+                    o.robot = "mesh:" + resolvePath(baseDir, o.robot.substr(5));
+                o.space = choice("space", {"r3", "se2", "se3"}, "r3");
+                o.height = r.number("height", -1e6, 1e6, false, 0.0);
+                o.engine = choice("engine", {"fast", "exact"}, "fast");
+                o.unknown = choice("unknown", {"occupied", "free"}, "occupied");
+                o.margin = r.number("margin", 0.0, 10.0, false, 0.0);
+                const std::size_t count = o.space == "se3" ? 7u : 3u;
+                const std::string expected = o.space == "r3"    ? "[x, y, z]"
+                                             : o.space == "se2" ? "[x, y, yaw]"
                                                                 : "[x, y, z, qx, qy, qz, qw]";
                 for (const char *field : {"start", "goal"})
                 {
-                    const YAML::Node n = r.require(field, "a list " + expected + " (space " + m.space + ")");
+                    const YAML::Node n = r.require(field, "a list " + expected + " (space " + o.space + ")");
                     std::vector<double> values;
                     double v = 0.0;
                     if (n.IsSequence())
@@ -252,8 +253,8 @@ namespace arcnav
                     if (!n.IsSequence() || values.size() != n.size() || values.size() != count)
                         r.fail(n, field,
                                "expected a list of " + std::to_string(count) + " numbers " + expected + " for space " +
-                                   m.space + ", got " + Reader::text(n));
-                    (std::string(field) == "start" ? m.start : m.goal) = values;
+                                   o.space + ", got " + Reader::text(n));
+                    (std::string(field) == "start" ? o.start : o.goal) = values;
                 }
             }
 

@@ -237,17 +237,8 @@ namespace arcnav
                 if (spec.kind == "octomap")
                     tree = loadMap(m.file); // throws arcnav::Error naming the file
                 else
-                    tree = problems::voxelizeWorld(problems::loadSimWorld(m.world), m.resolution);
-                problems::MapProblemOptions options;
-                options.robot = m.robot;
-                options.space = m.space;
-                options.height = m.height;
-                options.engine = m.engine;
-                options.unknown = m.unknown;
-                options.margin = m.margin;
-                options.start = m.start;
-                options.goal = m.goal;
-                return problems::makeMapProblem(*tree, options, spec.name);
+                    tree = problems::voxelizeWorld(sim::namedWorld(m.world), m.resolution);
+                return problems::makeMapProblem(*tree, m.options, spec.name);
 #else
                 throw std::invalid_argument(
                     "this runner was built without the 3D-world layer (ARCNAV_BUILD_WORLD=OFF), "

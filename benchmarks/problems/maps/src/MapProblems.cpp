@@ -57,14 +57,6 @@ namespace arcnav
             return tree;
         }
 
-        sim::World loadSimWorld(const std::string &nameOrPath)
-        {
-            for (const auto &name : sim::builtinWorldNames())
-                if (name == nameOrPath)
-                    return sim::builtinWorld(name);
-            return sim::loadWorld(nameOrPath);
-        }
-
         Problem makeMapProblem(const octomap::OcTree &map, const MapProblemOptions &options, const std::string &name)
         {
             WorldOptions worldOptions;

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <arcnav/problems/MapProblemOptions.h>
+
 namespace arcnav
 {
     namespace benchmark
@@ -87,16 +89,8 @@ namespace arcnav
                 std::string world;
                 /** \brief sim_world: voxel size of the voxelized world (m). */
                 double resolution{0.05};
-                /** \brief The robot (arcnav::Body description), space, body height (se2), engine, unknown policy,
-                    margin, start and goal, as for `arcnav plan`. */
-                std::string robot{"sphere:0.2"};
-                std::string space{"r3"};
-                double height{0.0};
-                std::string engine{"fast"};
-                std::string unknown{"occupied"};
-                double margin{0.0};
-                std::vector<double> start;
-                std::vector<double> goal;
+                /** \brief The robot, space, engine, start and goal, as for `arcnav plan`. */
+                problems::MapProblemOptions options;
             } map;
         };
 

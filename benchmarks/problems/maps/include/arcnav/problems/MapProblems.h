@@ -12,41 +12,18 @@
 #include <arcnav/sim/World.h>
 
 #include "arcnav/problems/AbstractProblems.h"
+#include "arcnav/problems/MapProblemOptions.h"
 
 namespace arcnav
 {
     namespace problems
     {
-        /** \brief How a robot plans in a map. Strings use the `arcnav plan` command's vocabulary. */
-        struct MapProblemOptions
-        {
-            /** \brief Body description (arcnav::Body::parse): "sphere:0.2", "box:0.4,0.25,0.2", "mesh:FILE", ... */
-            std::string robot{"sphere:0.2"};
-            /** \brief "r3", "se2" (at `height`) or "se3". */
-            std::string space{"r3"};
-            /** \brief Height of the body frame for se2 (m). */
-            double height{0.0};
-            /** \brief "fast" (distance field) or "exact" (FCL). */
-            std::string engine{"fast"};
-            /** \brief Unknown space: "occupied" or "free". */
-            std::string unknown{"occupied"};
-            /** \brief Extra distance kept from obstacles (m). */
-            double margin{0.0};
-            /** \brief Start and goal: x y z (r3), x y yaw (se2) or x y z qx qy qz qw (se3). */
-            std::vector<double> start;
-            std::vector<double> goal;
-        };
-
         /** \brief The static objects of a simulator world (boxes, cylinders, the floor; not its people) as a fully
             known OcTree at `resolution`: every voxel of the world's bounds (z from 0) is occupied when an object
             may overlap it (conservatively: an object within half the voxel's horizontal diagonal of its centre
             column, in the voxel's height range) and free otherwise; with a floor, a layer of occupied voxels lies
             just below z = 0. Throws std::invalid_argument for a resolution outside [0.01, 1] m or an empty world. */
         std::shared_ptr<octomap::OcTree> voxelizeWorld(const sim::World &world, double resolution);
-
-        /** \brief A built-in simulator world ("lab", "corridor") or a world YAML file (demos/sim's format). Throws
-            sim::WorldError naming the file and field. */
-        sim::World loadSimWorld(const std::string &nameOrPath);
 
         /** \brief The problem of planning `options.robot` from `options.start` to `options.goal` in `map` (bounds:
             the map's known voxels), path length objective. The returned problem has no BoxWorld (world is null):

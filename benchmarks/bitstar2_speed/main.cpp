@@ -43,6 +43,7 @@
 #include <ompl/geometric/planners/bitstar2/BITstar2.h>
 
 #include "arcnav/problems/AbstractProblems.h"
+#include <arcnav/benchmark/Allocator.h>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -322,21 +323,9 @@ namespace
     };
 } // namespace
 
-// glibc keeps small freed blocks in "fast bins" and merges them only at the next large allocation. A planner's
-// clear() frees its whole graph (often 10^5-10^6 small blocks, in the arena of the thread the Benchmark ran it in),
-// so the next run's thread, reusing that arena, paid for merging them inside its timed solve(): measured 15-55 ms
-// on the first solution of runs that followed a 1 s run, against 0.2-0.7 ms with fast bins off. Off, freed blocks
-// merge when freed (in clear(), outside the timed part), for every planner alike.
-static void arcnav_benchmark_allocator_setup()
-{
-#ifdef __GLIBC__
-    mallopt(M_MXFAST, 0);
-#endif
-}
-
 int main(int argc, char **argv)
 {
-    arcnav_benchmark_allocator_setup();
+    arcnav::benchmark::setUpAllocator();
     const Options options = parse(argc, argv);
     // One malloc arena for all threads, so that mallinfo2() accounts for the solver thread's allocations too.
     mallopt(M_ARENA_MAX, 1);

@@ -1,9 +1,6 @@
 // arcnav_benchmark: runs a problem set (or one shard of it) with ompl::tools::Benchmark and writes OMPL .log
 // files for ompl_benchmark_statistics. See doc/benchmarks.md.
 #include <iostream>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 
 #include <CLI/CLI.hpp>
 
@@ -11,6 +8,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "arcnav/benchmark/Allocator.h"
 #include "arcnav/benchmark/Config.h"
 #include "arcnav/benchmark/Planners.h"
 #include "arcnav/benchmark/ProblemFactory.h"
@@ -18,21 +16,9 @@
 
 namespace ab = arcnav::benchmark;
 
-// glibc keeps small freed blocks in "fast bins" and merges them only at the next large allocation. A planner's
-// clear() frees its whole graph (often 10^5-10^6 small blocks, in the arena of the thread the Benchmark ran it in),
-// so the next run's thread, reusing that arena, paid for merging them inside its timed solve(): measured 15-55 ms
-// on the first solution of runs that followed a 1 s run, against 0.2-0.7 ms with fast bins off. Off, freed blocks
-// merge when freed (in clear(), outside the timed part), for every planner alike.
-static void arcnav_benchmark_allocator_setup()
-{
-#ifdef __GLIBC__
-    mallopt(M_MXFAST, 0);
-#endif
-}
-
 int main(int argc, char **argv)
 {
-    arcnav_benchmark_allocator_setup();
+    arcnav::benchmark::setUpAllocator();
     CLI::App app{"Benchmarks planners on a YAML problem set with ompl::tools::Benchmark; writes OMPL .log files "
                  "(one per problem) that ompl_benchmark_statistics loads into an SQLite database."};
     std::string configPath;

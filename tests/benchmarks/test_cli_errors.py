@@ -120,6 +120,20 @@ CFG_CASES = {
 }
 
 
+def expect_config_error(runner, tmp, name, text, expected, failures):
+    """Writes `text` to tmp/name; `runner name --check` must exit with 2 and a message containing every piece of
+    `expected`."""
+    path = os.path.join(tmp, name)
+    open(path, "w").write(text)
+    r = subprocess.run([runner, path, "--check"], capture_output=True, text=True)
+    if r.returncode != 2:
+        failures.append("%s: expected exit status 2, got %d" % (name, r.returncode))
+    for piece in expected:
+        if piece not in r.stderr:
+            failures.append("%s: message lacks %r; stderr was: %s" % (name, piece, r.stderr.strip()))
+    print("%s -> %s" % (name, r.stderr.strip()))
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--runner", required=True)
@@ -132,15 +146,7 @@ def main():
         if r.returncode != 0:
             failures.append("good.yaml: expected success, got %d: %s" % (r.returncode, r.stderr))
         for name, (text, expected) in CASES.items():
-            path = os.path.join(tmp, name)
-            open(path, "w").write(text)
-            r = subprocess.run([args.runner, path, "--check"], capture_output=True, text=True)
-            if r.returncode != 2:
-                failures.append("%s: expected exit status 2, got %d" % (name, r.returncode))
-            for piece in expected:
-                if piece not in r.stderr:
-                    failures.append("%s: message lacks %r; stderr was: %s" % (name, piece, r.stderr.strip()))
-            print("%s -> %s" % (name, r.stderr.strip()))
+            expect_config_error(args.runner, tmp, name, text, expected, failures)
         good_cfg = os.path.join(tmp, "good.cfg")
         open(good_cfg, "w").write(GOOD_CFG)
         r = subprocess.run([args.runner, good_cfg, "--check"], capture_output=True, text=True)
@@ -151,15 +157,7 @@ def main():
         for name, (text, expected) in CFG_CASES.items():
             if text is None:
                 text = GOOD_CFG.replace(MESHES + "/robot_box.stl", junk)
-            path = os.path.join(tmp, name)
-            open(path, "w").write(text)
-            r = subprocess.run([args.runner, path, "--check"], capture_output=True, text=True)
-            if r.returncode != 2:
-                failures.append("%s: expected exit status 2, got %d" % (name, r.returncode))
-            for piece in expected:
-                if piece not in r.stderr:
-                    failures.append("%s: message lacks %r; stderr was: %s" % (name, piece, r.stderr.strip()))
-            print("%s -> %s" % (name, r.stderr.strip()))
+            expect_config_error(args.runner, tmp, name, text, expected, failures)
         for extra, piece in ((["--runs", "4:2"], "expected A < B"), (["--planner", "BITstar"], "--planner 'BITstar' "
                                                                      "is not among the set's planners")):
             r = subprocess.run([args.runner, good, "--check"] + extra, capture_output=True, text=True)

@@ -35,12 +35,14 @@ endif()
 
 add_test(NAME benchmarks.report_statistics
     COMMAND ${ARCNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_benchstats.py)
-add_test(NAME benchmarks.malformed_configs
-    COMMAND ${ARCNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_errors.py --runner $<TARGET_FILE:arcnav_benchmark>)
+
 set(_maps_flag)
 if(TARGET arcnav_map_problems)
     set(_maps_flag --maps)
 endif()
+add_test(NAME benchmarks.malformed_configs
+    COMMAND ${ARCNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_errors.py --runner $<TARGET_FILE:arcnav_benchmark>
+            ${_maps_flag})
 add_test(NAME benchmarks.tiny_sweep
     COMMAND ${ARCNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.py --runner $<TARGET_FILE:arcnav_benchmark>
             --work ${CMAKE_CURRENT_BINARY_DIR}/tiny_sweep ${_maps_flag})

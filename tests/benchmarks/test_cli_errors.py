@@ -53,7 +53,10 @@ MAP_CASES = {
     "map_bad_world.yaml": (LAB.replace("world: lab", "world: kitchen"),
                            ["map_bad_world.yaml:8: problems[0].world: cannot read '", "kitchen'; expected 'lab', "
                             "'corridor' or an existing world YAML file"]),
-    # Found when the problem is built: a body the 3D-world layer rejects, a start inside a table.
+}
+# Found when the problem is built (needs a runner with the 3D-world layer, --maps): a body the 3D-world layer
+# rejects, a start inside a table.
+MAP_BUILD_CASES = {
     "map_bad_robot.yaml": (LAB.replace("sphere:0.2", "sphere:-1"),
                            ["map_bad_robot.yaml:6: problem 'wall' (kind sim_world): robot:"]),
     "map_start_in_table.yaml": (LAB.replace("start: [1.5, 1.5, 1.0]", "start: [2.5, 6.0, 0.7]"),
@@ -137,7 +140,13 @@ def expect_config_error(runner, tmp, name, text, expected, failures):
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--runner", required=True)
+    parser.add_argument("--maps", action="store_true", help="the runner has the 3D-map problems")
     args = parser.parse_args()
+    if args.maps:
+        CASES.update(MAP_BUILD_CASES)
+    else:
+        CASES.update({name: (text, ["this runner was built without the 3D-world layer"])
+                      for name, (text, _) in MAP_BUILD_CASES.items()})
     failures = []
     with tempfile.TemporaryDirectory() as tmp:
         good = os.path.join(tmp, "good.yaml")

@@ -131,6 +131,11 @@ namespace arcnav_cli
             ->check(CLI::PositiveNumber);
         sub->add_option("--max-range", o->model.maxRange, "Beam range cap (m); negative: unlimited")
             ->capture_default_str();
+        sub->add_option("--ground-filter", o->model.groundFilterDistance,
+                        "Returns within this distance (m) of the floor plane only clear space; negative: off")
+            ->capture_default_str();
+        sub->add_option("--ground-height", o->model.groundHeight, "Height (m) of the floor plane of --ground-filter")
+            ->capture_default_str();
         sub->add_option("--prob-hit", o->model.probHit, "Sensor model hit probability")
             ->capture_default_str()
             ->check(CLI::Range(0.5, 1.0));

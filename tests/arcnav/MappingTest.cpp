@@ -2,6 +2,7 @@
 
 // Mapping from depth images, clouds and scan graphs; map and cloud I/O.
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -171,6 +172,68 @@ TEST(Mapping, MapperBuildsTheSameMapAsOctomapInsertPointCloud)
     EXPECT_NEAR(double(occupiedOurs), double(occupiedPlain), 0.01 * occupiedPlain);
     EXPECT_NEAR(double(freeOurs), double(freePlain), 0.01 * freePlain);
     EXPECT_LE(mismatched, (occupiedPlain + freePlain) / 100);
+}
+
+TEST(Mapping, GroundFilterKeepsTheFloorAndLowReturnsOutOfTheObstacles)
+{
+    // Returns on a floor at z = 0 (exactly on a voxel boundary, so half of them round into the layer above it),
+    // a 3 cm strip (within the filter's 5 cm) and a 40 cm box face, from a sensor at 0.25 m.
+    const octomap::point3d origin(0.0f, 0.0f, 0.25f);
+    PointCloud points;
+    for (double x = 0.5; x <= 3.0; x += 0.01)
+        for (double y = -0.5; y <= 0.5; y += 0.05)
+            points.emplace_back(x, y, (int(x * 100) % 2 == 0 ? 1e-4 : -1e-4));
+    for (double y = -0.5; y <= 0.5; y += 0.01)
+    {
+        points.emplace_back(1.5, y, 0.03);
+        for (double z = 0.06; z <= 0.4; z += 0.01)
+            points.emplace_back(4.0, y, z);
+    }
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(origin.x(), origin.y(), origin.z());
+    PointCloud sensorFrame;
+    for (const auto &p : points)
+        sensorFrame.push_back(T.inverse() * p);
+
+    SensorModel model;
+    auto plain = makeMap(model);
+    const InsertStats plainStats = Mapper(*plain, model).insertPointCloud(sensorFrame, T);
+    model.groundFilterDistance = 0.05;
+    auto filtered = makeMap(model);
+    const InsertStats stats = Mapper(*filtered, model).insertPointCloud(sensorFrame, T);
+
+    EXPECT_EQ(plainStats.groundBeams, 0u);
+    EXPECT_GT(stats.groundBeams, 5000u);
+    EXPECT_LT(stats.groundBeams, points.size()); // the box's returns are not the floor
+    auto floorVoxels = [](const octomap::OcTree &tree)
+    {
+        std::size_t n = 0;
+        for (double x = 0.525; x < 3.0; x += 0.05)
+            for (double y = -0.475; y < 0.5; y += 0.05)
+                for (double z : {-0.025, 0.025})
+                    n += occupied(tree, x, y, z);
+        return n;
+    };
+    EXPECT_GT(floorVoxels(*plain), 200u); // without the filter the floor is an obstacle, in both layers
+    EXPECT_EQ(floorVoxels(*filtered), 0u);
+    // The layer above the floor is cleared by the beams to farther floor returns.
+    EXPECT_TRUE(known(*filtered, 1.0, 0.0, 0.025));
+    EXPECT_FALSE(occupied(*filtered, 1.0, 0.0, 0.025));
+    EXPECT_TRUE(occupied(*plain, 1.5, 0.0, 0.03));
+    EXPECT_FALSE(occupied(*filtered, 1.5, 0.0, 0.03));
+    for (double z : {0.125, 0.225, 0.375})
+        EXPECT_TRUE(occupied(*filtered, 4.0, 0.0, z)) << z;
+    EXPECT_TRUE(occupied(*filtered, 4.0, 0.0, 0.075)) << "a return at 6 cm is above the 5 cm filter";
+
+    // A raised floor: the plane moves with groundHeight.
+    model.groundHeight = 0.4;
+    auto raised = makeMap(model);
+    Mapper(*raised, model).insertPointCloud(sensorFrame, T);
+    EXPECT_GT(floorVoxels(*raised), 200u);
+    EXPECT_FALSE(occupied(*raised, 4.0, 0.0, 0.375));
+
+    model.groundFilterDistance = std::nan("");
+    EXPECT_THROW(makeMap(model), Error);
 }
 
 TEST(Mapping, CastRayVisitsTheVoxelsOfComputeRayKeys)

@@ -29,6 +29,9 @@ namespace arcnav
         check(occupancyThreshold > 0.0 && occupancyThreshold < 1.0, "occupancyThreshold",
               "expected a probability in (0, 1)");
         check(std::isfinite(maxRange), "maxRange", "expected a finite range in metres (negative: unlimited)");
+        check(std::isfinite(groundFilterDistance), "groundFilterDistance",
+              "expected a finite distance in metres (negative: no ground filter)");
+        check(std::isfinite(groundHeight), "groundHeight", "expected a finite floor height in metres");
     }
 
     std::shared_ptr<octomap::OcTree> makeMap(const SensorModel &model)
@@ -229,6 +232,7 @@ namespace arcnav
         free_.clear();
         occupied_.clear();
         const double maxRange = model_.maxRange;
+        const bool filterGround = model_.groundFilterDistance >= 0.0;
 
         // End points of the beams: the point itself, or the point at max range along a longer beam.
         std::vector<octomap::point3d> ends(points.size());
@@ -243,7 +247,8 @@ namespace arcnav
             if (maxRange < 0.0 || (p - origin).norm() <= maxRange)
             {
                 ends[i] = p;
-                hit[i] = true;
+                hit[i] = !(filterGround && std::abs(p.z() - model_.groundHeight) <= model_.groundFilterDistance);
+                stats.groundBeams += hit[i] ? 0 : 1;
             }
             else
             {

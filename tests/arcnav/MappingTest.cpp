@@ -216,7 +216,13 @@ TEST(Mapping, GroundFilterKeepsTheFloorAndLowReturnsOutOfTheObstacles)
     };
     EXPECT_GT(floorVoxels(*plain), 200u); // without the filter the floor is an obstacle, in both layers
     EXPECT_EQ(floorVoxels(*filtered), 0u);
-    // The layer above the floor is cleared by the beams to farther floor returns.
+    // Every floor voxel with a return, in both layers, is known free (also the end voxels no other beam crosses).
+    for (double x = 0.525; x < 3.0; x += 0.05)
+        for (double y = -0.475; y < 0.5; y += 0.05)
+        {
+            const bool either = known(*filtered, x, y, -0.025) || known(*filtered, x, y, 0.025);
+            ASSERT_TRUE(either) << x << " " << y;
+        }
     EXPECT_TRUE(known(*filtered, 1.0, 0.0, 0.025));
     EXPECT_FALSE(occupied(*filtered, 1.0, 0.0, 0.025));
     EXPECT_TRUE(occupied(*plain, 1.5, 0.0, 0.03));

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -115,6 +116,61 @@ TEST(NavDemo, PersonWhoStopsOnThePathMakesTheRobotWaitThenReplanAndReachTheGoal)
     // It waited the whole timeout (3 s) before replanning: the decision lines start with the time.
     EXPECT_GE(std::stod(s.decisions[replan]) - std::stod(s.decisions[wait]), options.waitTimeout - 1e-6);
     EXPECT_EQ(find("path ahead clear again", wait), s.decisions.size()) << "the person never left";
+}
+
+TEST(NavDemo, CorridorRunReachesItsGoalAndTheFloorIsNoObstacle)
+{
+    arcnav::nav::DemoOptions options;
+    options.world = "corridor";
+    options.shortMode = true;
+    options.outDir = tmp("demo_corridor");
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(options);
+    EXPECT_TRUE(s.goalReached) << ::testing::PrintToString(s.decisions);
+    EXPECT_EQ(s.collisions, 0);
+    EXPECT_EQ(s.personContacts, 0);
+    // The ground filter: no occupied voxel in the layer just above the floor (the floor at z = 0 lies on a voxel
+    // boundary), while the walls are in the map.
+    const auto tree = arcnav::loadMap(options.outDir + "/map.bt");
+    std::size_t floorLayer = 0, wall = 0;
+    for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it)
+        if (tree->isNodeOccupied(*it))
+        {
+            floorLayer += it.getZ() - 0.5 * it.getSize() > -1e-6 && it.getZ() < 0.05;
+            wall += std::abs(it.getY() - 2.0) < 0.1 && it.getZ() > 0.3;
+        }
+    EXPECT_EQ(floorLayer, 0u);
+    EXPECT_GT(wall, 100u);
+}
+
+TEST(NavDemo, MappingDriveStopsWhereTheMapEndsTheFreeSpaceAhead)
+{
+    // The goal is across the corridor, so the mapping drive heads at the wall 1 m away: it may drive only as far
+    // as the robot (0.3 m) and the 0.15 m margin stay in space the map shows free (to within a 5 cm cell).
+    arcnav::nav::DemoOptions options;
+    options.world = "corridor";
+    options.shortMode = true;
+    options.hasStart = true;
+    options.start = Eigen::Vector3d(2.0, 1.0, 0.0);
+    options.hasGoal = true;
+    options.goal = Eigen::Vector2d(2.6, 1.4);
+    options.outDir = tmp("demo_corridor_wall");
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(options);
+    std::string drive;
+    for (const auto &d : s.decisions)
+        if (d.find("mapping drive done") != std::string::npos)
+            drive = d;
+    ASSERT_NE(drive.find("as far as the map showed free"), std::string::npos) << drive;
+    const double ahead = std::stod(drive.substr(drive.find("frames; ") + 8));
+    EXPECT_GT(ahead, 0.0) << drive;
+    // The wall's inner face is at y = 2, 1 m to the side; the heading to the goal is atan2(0.4, 0.6).
+    EXPECT_LE(ahead * std::sin(std::atan2(0.4, 0.6)), 1.0 - 0.3 - 0.15 + 0.05 + 1e-9) << drive;
+    // The true robot kept its radius from the wall all the way, and then reached the goal.
+    double closest = 1e9;
+    for (const auto &p : arcnav::ekf::readTum(options.outDir + "/ground_truth.tum"))
+        closest = std::min(closest, 2.0 - p.p_world_base.y());
+    EXPECT_GT(closest, 0.3);
+    EXPECT_TRUE(s.goalReached) << ::testing::PrintToString(s.decisions);
+    EXPECT_EQ(s.collisions, 0);
 }
 
 TEST(NavDemo, AerialPathIsValidInTheTrue3DWorldAndFliesOverTheTableTheGroundRobotGoesAround)

@@ -137,7 +137,7 @@ namespace arcnav
             Robot robot(model, {2.0, 1.2, 0.0}, o.seed, o.shortMode);
             robot.clearStride = o.shortMode ? 1 : 2;
             log("mapping the lab with the ground robot");
-            mappingDrive(robot, world, mappingScript(2.5, true), o.shortMode ? 0.25 : 0.2, o.progress);
+            mappingDrive(robot, world, MappingDrive{0.3, 2.5, true, 0.3}, o.shortMode ? 0.25 : 0.2, o.progress);
             if (o.progress)
                 o.progress("mapping", 1.0);
 

@@ -112,7 +112,7 @@ namespace arcnav
             Robot robot(model, {2.0, 1.8, 0.0}, o.seed, o.shortMode);
             robot.clearStride = o.shortMode ? 1 : 2; // as in the demo
             log("mapping the lab");
-            mappingDrive(robot, world, mappingScript(4.5, true), 0.2, o.progress);
+            mappingDrive(robot, world, MappingDrive{0.3, 4.5, true, 0.3}, 0.2, o.progress);
             if (o.progress)
                 o.progress("mapping", 1.0);
 

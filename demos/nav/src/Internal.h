@@ -92,13 +92,22 @@ namespace arcnav
                 void mapFrame(const sim::World &world);
             };
 
-            /** Drive \e script, inserting a map frame every \e framePeriod seconds. */
-            void mappingDrive(Robot &robot, const sim::World &world, const std::vector<sim::TimedCommand> &script,
-                              double framePeriod, const ProgressFunction &progress);
-
-            /** The scripted mapping drive: turn on the spot, drive \e forward metres, turn on the spot again. */
-            std::vector<sim::TimedCommand> mappingScript(double forward, bool secondTurn);
-
+            /** A scripted mapping drive: turn on the spot a full circle and \e heading more, drive ahead up to
+                \e forward metres, turn a full circle and \e lastTurn more. */
+            struct MappingDrive
+            {
+                double heading{0.0}; ///< [rad], relative to the start heading
+                double forward{2.5}; ///< [m]
+                bool secondTurn{true};
+                double lastTurn{0.0}; ///< [rad]
+            };
+            /** How far (m, at most \e wanted) the robot can drive straight ahead with its footprint plus \e margin
+                over free cells of the current map's body-band slice (unknown counts as blocked). */
+            double freeAhead(const Robot &robot, double wanted, double margin);
+            /** Drive \e drive, inserting a map frame every \e framePeriod seconds; the straight leg goes no farther
+                than freeAhead() after the first turn. Returns the metres driven ahead. */
+            double mappingDrive(Robot &robot, const sim::World &world, const MappingDrive &drive, double framePeriod,
+                                const ProgressFunction &progress);
             /** What one 2BIT* call gave. */
             struct PlanOutcome
             {

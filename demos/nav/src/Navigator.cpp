@@ -187,6 +187,10 @@ namespace arcnav
                 SensorModel sensor;
                 sensor.resolution = 0.05;
                 sensor.maxRange = mapCamera.params().maxRange;
+                // The floor the robot drives on is not an obstacle (a floor exactly on a voxel boundary puts half
+                // its returns in the layer above it); one voxel of tolerance.
+                sensor.groundFilterDistance = sensor.resolution;
+                sensor.groundHeight = RobotModel::floorHeight;
                 tree = makeMap(sensor);
                 mapper = std::make_unique<Mapper>(*tree, sensor);
             }
@@ -222,18 +226,28 @@ namespace arcnav
                 const sim::DepthImage frame = mapCamera.render(world, trueOptical(), sim.time());
                 const auto t0 = Clock::now();
                 // Every pixel with a return (with mapStride n > 1: every n-th pixel and row), along the camera's
-                // own pixel rays. A pixel above the horizon without a return looked past everything within range
-                // (over the walls of a room without a ceiling): a max-range beam that clears free space, as
-                // costmaps' "infinite ray" clearing does; those synthetic beams are cast at every clearStride-th
-                // pixel and row (full resolution: every 2nd, 2.8 cm apart at the 6 m range, still several per 5 cm
-                // voxel). Below the horizon a missing return may be a too-close obstacle: left out.
+                // own pixel rays. A pixel without a return whose ray does not meet the floor within the camera's
+                // range looked past everything within range (over the walls of a room without a ceiling, or down a
+                // corridor whose end is out of range, just above the floor): a max-range beam that clears free
+                // space, as costmaps' "infinite ray" clearing does; those synthetic beams are cast at every
+                // clearStride-th pixel and row (full resolution: every 2nd, 2.8 cm apart at the 6 m range, still
+                // several per 5 cm voxel). Without them the layer just below the camera would stay unknown beyond
+                // a few metres (the floor returns that cross it end within 2.4 m). A missing return on a ray that
+                // meets the floor within range must be a too-close obstacle (or a dark surface): left out.
                 const int stride = std::max(1, mapStride), clear = std::max(stride, clearStride);
-                const double far = 2.0 * mapCamera.params().maxRange, horizon = mapCamera.params().intrinsics.cy;
+                const double range = mapCamera.params().maxRange, far = 2.0 * range;
                 // Returns are discretised to their end voxel first, as OctoMap's insertPointCloud(..., discretize =
                 // true) does: the hundreds of pixels that end in the same 5 cm floor voxel near the robot cast one
                 // beam (to the voxel's centre) instead of hundreds of nearly identical ones.
                 const Eigen::Isometry3d T_world_optical = estimatedOptical(),
                                         T_optical_world = T_world_optical.inverse();
+                // Depth (the camera's range is along the optical axis) at which a pixel's ray meets the floor.
+                const double above = T_world_optical.translation().z() - RobotModel::floorHeight;
+                auto meetsFloorWithinRange = [&](int u, int v)
+                {
+                    const double dz = (T_world_optical.linear() * mapCamera.ray_optical(u, v)).z();
+                    return dz < 0.0 && above / -dz <= range;
+                };
                 octomap::KeySet ends;
                 PointCloud points;
                 for (int v = 0; v < frame.height; v += stride)
@@ -252,7 +266,7 @@ namespace arcnav
                                 points.push_back(T_optical_world * Eigen::Vector3d(c.x(), c.y(), c.z()));
                             }
                         }
-                        else if (v + 0.5 < horizon && u % clear == 0 && v % clear == 0)
+                        else if (u % clear == 0 && v % clear == 0 && !meetsFloorWithinRange(u, v))
                             points.push_back(mapCamera.ray_optical(u, v) * far);
                     }
                 mappedBeams += points.size();
@@ -283,46 +297,73 @@ namespace arcnav
                 ++mappingFrames;
             }
 
-            std::vector<sim::TimedCommand> mappingScript(double forward, bool secondTurn)
+            double freeAhead(const Robot &robot, double wanted, double margin)
             {
-                const double w = 1.0, v = 0.5;
-                std::vector<sim::TimedCommand> s;
-                s.push_back({2.0 * M_PI / w + 0.3, {0.0, w}});
-                s.push_back({0.5, {0.0, 0.0}});
-                s.push_back({forward / v, {v, 0.0}});
-                if (secondTurn)
-                    s.push_back({2.0 * M_PI / w + 0.3, {0.0, w}});
-                s.push_back({1.0, {0.0, 0.0}});
-                return s;
+                const sim::Pose2 p = robot.ekf.pose(robot.sim.time());
+                const Slice slice = makeSlice(*robot.tree, bodyBand(robot.model));
+                const double r = robot.model.radius + margin, step = slice.resolution;
+                const Eigen::Vector2d at(p.x, p.y), ahead(std::cos(p.yaw), std::sin(p.yaw));
+                // The disc must be free at every step: unknown counts as blocked. The robot's own disc is free
+                // (mapFrame marks it), so the walk starts one step out.
+                auto discFree = [&](const Eigen::Vector2d &c)
+                {
+                    for (double dx = -r; dx <= r; dx += 0.5 * step)
+                        for (double dy = -r; dy <= r; dy += 0.5 * step)
+                        {
+                            int cx = 0, cy = 0;
+                            if (dx * dx + dy * dy > r * r)
+                                continue;
+                            if (!slice.cellOf(c.x() + dx, c.y() + dy, cx, cy) || slice.at(cx, cy) != 0)
+                                return false;
+                        }
+                    return true;
+                };
+                double free = 0.0;
+                for (double s = step; s <= wanted + 1e-9; s += step)
+                {
+                    if (!discFree(at + s * ahead))
+                        break;
+                    free = s;
+                }
+                return free;
             }
 
-            void mappingDrive(Robot &robot, const sim::World &world, const std::vector<sim::TimedCommand> &script,
-                              double framePeriod, const ProgressFunction &progress)
+            double mappingDrive(Robot &robot, const sim::World &world, const MappingDrive &drive, double framePeriod,
+                                const ProgressFunction &progress)
             {
-                const double dt = 0.05;
-                double total = 0.0;
-                for (const auto &c : script)
-                    total += c.duration;
+                const double dt = 0.05, w = 1.0, v = 0.5;
+                const double firstTurn = (2.0 * M_PI + drive.heading) / w, lastTurn = (2.0 * M_PI + drive.lastTurn) / w;
+                const double total = firstTurn + 0.5 + drive.forward / v + (drive.secondTurn ? lastTurn : 0.0) + 1.0;
                 double nextFrame = robot.sim.time();
                 const double t0 = robot.sim.time();
                 robot.mapFrame(world);
                 nextFrame += framePeriod;
-                for (const auto &c : script)
+                auto run = [&](double duration, const sim::VelocityCommand &command)
                 {
                     // Whole steps: the simulator advances in physics steps of 1 ms and ignores less.
-                    const int steps = std::max(1, int(std::lround(c.duration / dt)));
+                    const int steps = std::max(1, int(std::lround(duration / dt)));
                     for (int k = 0; k < steps; ++k)
                     {
-                        robot.step(dt, c.command);
+                        robot.step(dt, command);
                         if (robot.sim.time() >= nextFrame - 1e-9)
                         {
                             robot.mapFrame(world);
                             nextFrame += framePeriod;
                             if (progress)
-                                progress("mapping", (robot.sim.time() - t0) / total);
+                                progress("mapping", std::min(1.0, (robot.sim.time() - t0) / total));
                         }
                     }
-                }
+                };
+                run(firstTurn, {0.0, w});
+                run(0.5, {0.0, 0.0});
+                // Ahead only as far as the map seen from here shows free for the robot and a margin.
+                const double forward = freeAhead(robot, drive.forward, 0.15);
+                if (forward > 0.0)
+                    run(forward / v, {v, 0.0});
+                if (drive.secondTurn)
+                    run(lastTurn, {0.0, w});
+                run(1.0, {0.0, 0.0});
+                return forward;
             }
 
             TimedSolve solveTimed(const ompl::base::SpaceInformationPtr &si, const ompl::base::ScopedState<> &start,
@@ -435,6 +476,22 @@ namespace arcnav
                 return {{b.first.x() + 1.0, b.first.y() + 1.0, 0.0}, {b.first.x() + 4.0, b.first.y() + 1.0}};
             }
 
+            /** The mapping drive: the lab's heads 0.3 rad left, into the room (the drive its results were measured
+                with); any other world's towards the goal, so that the goal comes within the camera's range. */
+            MappingDrive mappingDriveFor(const std::string &name, const sim::Pose2 &start, const Eigen::Vector2d &goal)
+            {
+                MappingDrive drive;
+                drive.forward = 2.5;
+                if (name == "lab")
+                {
+                    drive.heading = drive.lastTurn = 0.3;
+                    return drive;
+                }
+                drive.heading =
+                    std::remainder(std::atan2(goal.y() - start.y, goal.x() - start.x) - start.yaw, 2.0 * M_PI);
+                return drive;
+            }
+
             /** The planning world of the current map (distance field rebuilt). */
             World buildPlanningWorld(const octomap::OcTree &tree, const Body &body, const ProgressFunction &progress)
             {
@@ -499,7 +556,8 @@ namespace arcnav
                                     std::to_string(goal.x()) + ", " + std::to_string(goal.y()) +
                                     ") is in collision with or outside the map)");
                 if (!world.engine->isFree(bodyPose(from.x, from.y)) && log)
-                    log("the start pose is not free in the map; 2BIT* will report no solution");
+                    log("the start pose (" + fmt(from.x) + ", " + fmt(from.y) +
+                        ") is not free in the map; 2BIT* will report no solution");
                 out.plan = planSE2(world.si, Eigen::Vector3d(from.x, from.y, from.yaw), goal, budget, progress);
                 if (!out.plan.solved)
                     return out;
@@ -710,11 +768,16 @@ namespace arcnav
             robot.clearStride = o.shortMode ? 1 : 2;
             log("mapping the " + world.name + " world (" + std::to_string(robot.mapCamera.params().intrinsics.width) +
                 "x" + std::to_string(robot.mapCamera.params().intrinsics.height) + " depth frames at the EKF pose)");
-            mappingDrive(robot, world, mappingScript(2.5, true), o.shortMode ? 0.25 : 0.2, o.progress);
+            const MappingDrive drive = mappingDriveFor(o.world, start, goal);
+            const double ahead = mappingDrive(robot, world, drive, o.shortMode ? 0.25 : 0.2, o.progress);
             if (o.progress)
                 o.progress("mapping", 1.0);
             decide(robot.sim.time(),
-                   "mapping drive done (" + std::to_string(robot.mappingFrames) + " frames), planning");
+                   "mapping drive done (" + std::to_string(robot.mappingFrames) + " frames; " + fmt(ahead) +
+                       " m ahead" +
+                       (ahead < drive.forward - 1e-9 ? " of " + fmt(drive.forward) + ", as far as the map showed free"
+                                                     : "") +
+                       "), planning");
 
             // The map as mapped, before planning (so that a failed plan leaves something to look at).
             {

@@ -236,7 +236,7 @@ namespace arcnav
 
         // End points of the beams: the point itself, or the point at max range along a longer beam.
         std::vector<octomap::point3d> ends(points.size());
-        std::vector<bool> hit(points.size());
+        std::vector<bool> hit(points.size()), ground(points.size());
         octomap::OcTreeKey lo, hi, key;
         if (!tree_.coordToKeyChecked(origin, lo))
             throw Error("point cloud", "sensor origin", "expected a sensor origin inside the map's addressable cube");
@@ -247,8 +247,9 @@ namespace arcnav
             if (maxRange < 0.0 || (p - origin).norm() <= maxRange)
             {
                 ends[i] = p;
-                hit[i] = !(filterGround && std::abs(p.z() - model_.groundHeight) <= model_.groundFilterDistance);
-                stats.groundBeams += hit[i] ? 0 : 1;
+                ground[i] = filterGround && std::abs(p.z() - model_.groundHeight) <= model_.groundFilterDistance;
+                hit[i] = !ground[i];
+                stats.groundBeams += ground[i] ? 1 : 0;
             }
             else
             {
@@ -295,7 +296,22 @@ namespace arcnav
                             if (freeSet.insert(k).second)
                                 free_.push_back(k);
                         });
-            if (hit[i] && tree_.coordToKeyChecked(ends[i], key))
+            if (ground[i] && tree_.coordToKeyChecked(ends[i], key))
+            {
+                // A floor return: its end voxel is seen free too (unless another beam hits an obstacle there).
+                if (dense)
+                {
+                    std::uint8_t &c = scratch_[index(key)];
+                    if (c == 0)
+                    {
+                        c = 1;
+                        free_.push_back(key);
+                    }
+                }
+                else if (freeSet.insert(key).second)
+                    free_.push_back(key);
+            }
+            else if (hit[i] && tree_.coordToKeyChecked(ends[i], key))
             {
                 if (dense)
                 {

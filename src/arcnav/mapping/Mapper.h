@@ -34,11 +34,13 @@ namespace arcnav
         double occupancyThreshold{0.5};
         /** \brief Beams longer than this (m) mark free space up to it and no hit; negative: unlimited. */
         double maxRange{-1.0};
-        /** \brief Ground filter, as octomap_server's filter_ground with a known floor plane: a return within this
-            distance (m) of the horizontal plane z = groundHeight (world frame) clears the voxels along its beam but
-            does not mark its end voxel occupied, so the floor a ground robot drives on is not an obstacle (and a
-            floor return that rounds into the voxel layer above the floor does not block the robot). Negative: off
-            (the default; every return is an obstacle). */
+        /** \brief Ground filter, after octomap_server's filter_ground with a known floor plane: a return within
+            this distance (m) of the horizontal plane z = groundHeight (world frame) is floor, not obstacle: it
+            clears the voxels along its beam and its end voxel, so the floor a ground robot drives on is known free
+            space (a floor return that rounds into the voxel layer above the floor does not block the robot, and
+            with unknown space taken as occupied the floor is not unknown either; octomap_server leaves the end
+            voxel unknown). An obstacle another beam hits in the same scan stays occupied. Negative: off (the
+            default; every return is an obstacle). */
         double groundFilterDistance{-1.0};
         /** \brief Height (m, world frame) of the floor plane the ground filter uses. */
         double groundHeight{0.0};
@@ -99,7 +101,7 @@ namespace arcnav
         The result is the same map OcTree::insertPointCloud() (not discretised) builds: each beam clears the
         voxels it traverses (OctoMap's own ray keys) and marks its end voxel occupied, beams longer than the max
         range clear up to it; a voxel is updated once per scan and occupied wins over free. With the ground filter
-        on, returns on the floor plane clear their beam and mark nothing occupied. It is faster because
+        on, returns on the floor plane clear their beam and end voxel and mark nothing occupied. It is faster because
         distinct voxels are found with a dense scratch grid around the sensor instead of a hash set, and the
         updates are lazy, with inner nodes recomputed once per scan. */
     class Mapper

@@ -24,6 +24,8 @@ namespace arcnav
             double height{1.0};         ///< top of the true body [m]
             double cameraForward{0.20}; ///< camera position ahead of base_link [m]
             double cameraHeight{0.25};  ///< camera height (the 2D slice's sensor height) [m]
+            /** \brief Height of the floor in the odometry frame [m]: the mapper's ground filter plane. */
+            static constexpr double floorHeight = 0.0;
             /** \brief The planning body: two spheres of radius 0.36 m on the axis at 0.42 m and 0.81 m. They cover the
                 cylinder of \e radius from 0.22 m to 1.0 m (every obstacle of the built-in worlds stands on the floor
                 and reaches above 0.22 m) and stay 6 cm above the floor voxels. The body is symmetric about its axis,

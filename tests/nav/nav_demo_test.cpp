@@ -142,6 +142,25 @@ TEST(NavDemo, CorridorRunReachesItsGoalAndTheFloorIsNoObstacle)
     EXPECT_GT(wall, 100u);
 }
 
+TEST(NavDemo, GoalBeyondTheMappedSpaceIsReachedThroughWaypointsThatMapOnTheWay)
+{
+    // 13 m from the start, out of the camera's 6 m range after the mapping drive: the robot heads for the mapped
+    // free pose nearest the goal, looks around there, and plans on.
+    arcnav::nav::DemoOptions options;
+    options.world = "corridor";
+    options.shortMode = true;
+    options.hasGoal = true;
+    options.goal = Eigen::Vector2d(14.0, 1.0);
+    options.outDir = tmp("demo_corridor_far");
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(options);
+    const std::string all = ::testing::PrintToString(s.decisions);
+    EXPECT_NE(all.find("the goal is not free in the mapped space"), std::string::npos) << all;
+    EXPECT_NE(all.find("waypoint reached"), std::string::npos) << all;
+    EXPECT_TRUE(s.goalReached) << all;
+    EXPECT_EQ(s.collisions, 0);
+    EXPECT_GT(s.minWorldClearance, 0.0);
+}
+
 TEST(NavDemo, MappingDriveStopsWhereTheMapEndsTheFreeSpaceAhead)
 {
     // The goal is across the corridor, so the mapping drive heads at the wall 1 m away: it may drive only as far

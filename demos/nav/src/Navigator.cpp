@@ -540,21 +540,12 @@ namespace arcnav
                 std::size_t fieldBytes{0};
             };
 
-            PlanAndSmooth planAndSmooth(const octomap::OcTree &tree, const RobotModel &model, const sim::Pose2 &from,
-                                        const Eigen::Vector2d &goal, double budget, const ProgressFunction &progress,
-                                        const LogFunction &log)
+            PlanAndSmooth planAndSmooth(const World &world, const octomap::OcTree &tree, const RobotModel &model,
+                                        const sim::Pose2 &from, const Eigen::Vector2d &goal, double budget,
+                                        const ProgressFunction &progress, const LogFunction &log)
             {
                 PlanAndSmooth out;
                 const Body body = model.planningBody();
-                const auto tf = Clock::now();
-                const World world = buildPlanningWorld(tree, body, progress);
-                out.fieldSeconds = secondsSince(tf);
-                out.fieldBytes = world.field ? world.field->memoryBytes() : 0;
-                if (!world.engine->isFree(bodyPose(goal.x(), goal.y())))
-                    throw Error("--goal", "position",
-                                "expected a free position in the mapped space (the robot's body at (" +
-                                    std::to_string(goal.x()) + ", " + std::to_string(goal.y()) +
-                                    ") is in collision with or outside the map)");
                 if (!world.engine->isFree(bodyPose(from.x, from.y)) && log)
                     log("the start pose (" + fmt(from.x) + ", " + fmt(from.y) +
                         ") is not free in the map; 2BIT* will report no solution");
@@ -634,6 +625,37 @@ namespace arcnav
                     out.minMapClearance =
                         std::min(out.minMapClearance,
                                  exactClearance.clearance(bodyPose(out.smoothed[i].x(), out.smoothed[i].y())));
+                return out;
+            }
+
+            /** Free poses of the planning body nearer than \e within to \e goal, nearest first, on a grid of the
+                map's resolution over the map's bounds, at least 0.5 m apart; at most three. */
+            std::vector<Eigen::Vector2d> waypointsTowards(const World &world, double resolution,
+                                                          const Eigen::Vector2d &goal, double within)
+            {
+                std::vector<std::pair<double, Eigen::Vector2d>> candidates;
+                const auto &b = world.map->bounds();
+                for (double x = b.min().x() + 0.5 * resolution; x < b.max().x(); x += resolution)
+                    for (double y = b.min().y() + 0.5 * resolution; y < b.max().y(); y += resolution)
+                    {
+                        const Eigen::Vector2d c(x, y);
+                        const double d = (c - goal).norm();
+                        if (d < within)
+                            candidates.emplace_back(d, c);
+                    }
+                std::sort(candidates.begin(), candidates.end(),
+                          [](const auto &a, const auto &b) { return a.first < b.first; });
+                std::vector<Eigen::Vector2d> out;
+                for (const auto &c : candidates)
+                {
+                    bool apart = true;
+                    for (const auto &w : out)
+                        apart = apart && (w - c.second).norm() >= 0.5;
+                    if (apart && world.engine->isFree(bodyPose(c.second.x(), c.second.y())))
+                        out.push_back(c.second);
+                    if (out.size() == 3)
+                        break;
+                }
                 return out;
             }
 
@@ -769,7 +791,8 @@ namespace arcnav
             log("mapping the " + world.name + " world (" + std::to_string(robot.mapCamera.params().intrinsics.width) +
                 "x" + std::to_string(robot.mapCamera.params().intrinsics.height) + " depth frames at the EKF pose)");
             const MappingDrive drive = mappingDriveFor(o.world, start, goal);
-            const double ahead = mappingDrive(robot, world, drive, o.shortMode ? 0.25 : 0.2, o.progress);
+            const double framePeriod = o.shortMode ? 0.25 : 0.2;
+            const double ahead = mappingDrive(robot, world, drive, framePeriod, o.progress);
             if (o.progress)
                 o.progress("mapping", 1.0);
             decide(robot.sim.time(),
@@ -789,24 +812,67 @@ namespace arcnav
             // 2. Plan and smooth.
             double planSeconds = 0.0, smoothMs = 0.0, fieldSeconds = 0.0;
             int plans = 0, smoothings = 0;
-            auto plan = [&](const sim::Pose2 &from)
+            // A leg: to the goal if the map has it free and a path to it; otherwise to the mapped free pose nearest
+            // the goal that 2BIT* reaches (at least half a metre nearer than the robot), to map on from there.
+            Eigen::Vector2d target = goal;
+            auto plan = [&](const sim::Pose2 &from) -> PlanAndSmooth
             {
-                PlanAndSmooth r = planAndSmooth(*robot.tree, model, from, goal, planTime, o.progress, log);
-                planSeconds += r.plan.seconds;
-                fieldSeconds += r.fieldSeconds;
-                ++plans;
-                if (r.smoothedOk)
+                const Body body = model.planningBody();
+                const auto tf = Clock::now();
+                const World planning = buildPlanningWorld(*robot.tree, body, o.progress);
+                const double fieldTime = secondsSince(tf);
+                fieldSeconds += fieldTime;
+                auto attempt = [&](const Eigen::Vector2d &to)
                 {
-                    smoothMs += r.smoothMs;
-                    ++smoothings;
+                    PlanAndSmooth r = planAndSmooth(planning, *robot.tree, model, from, to, planTime, o.progress, log);
+                    r.fieldSeconds = fieldTime;
+                    r.fieldBytes = planning.field ? planning.field->memoryBytes() : 0;
+                    planSeconds += r.plan.seconds;
+                    ++plans;
+                    if (r.smoothedOk)
+                    {
+                        smoothMs += r.smoothMs;
+                        ++smoothings;
+                    }
+                    return r;
+                };
+                const bool goalFree = planning.engine->isFree(bodyPose(goal.x(), goal.y()));
+                if (goalFree)
+                {
+                    PlanAndSmooth r = attempt(goal);
+                    if (r.plan.solved)
+                    {
+                        target = goal;
+                        return r;
+                    }
                 }
+                const double now = (Eigen::Vector2d(from.x, from.y) - goal).norm();
+                PlanAndSmooth r;
+                for (const Eigen::Vector2d &w :
+                     waypointsTowards(planning, robot.tree->getResolution(), goal, now - 0.5))
+                {
+                    r = attempt(w);
+                    if (r.plan.solved)
+                    {
+                        target = w;
+                        decide(robot.sim.time(),
+                               std::string(goalFree ? "no path to the goal in the mapped space"
+                                                    : "the goal is not free in the mapped space (unknown or "
+                                                      "occupied)") +
+                                   ": heading for (" + fmt(w.x()) + ", " + fmt(w.y()) + "), " + fmt((w - goal).norm()) +
+                                   " m from it, to map on from there");
+                        return r;
+                    }
+                }
+                r.plan.solved = false;
                 return r;
             };
             PlanAndSmooth first = plan(robot.ekf.pose(robot.sim.time()));
             if (!first.plan.solved)
                 throw Error("--goal", "plan",
-                            "expected a reachable goal: 2BIT* found no path in " + fmt(planTime) +
-                                " s on the mapped world");
+                            "expected a goal reachable in the mapped space, or a mapped free pose nearer to it: "
+                            "2BIT* found no path (" +
+                                fmt(planTime) + " s per try) on the map after the mapping drive");
             summary.firstSolutionSeconds = first.plan.firstSeconds;
             summary.firstCost = first.plan.firstCost;
             summary.finalCost = first.plan.finalCost;
@@ -884,6 +950,24 @@ namespace arcnav
                              lastAction == control::NavigationAction::Wait)
                         decide(t, "path ahead clear again: continue");
                     lastAction = action;
+                }
+                if (action == control::NavigationAction::Done && target != goal)
+                {
+                    // A waypoint: look around, then the next leg.
+                    decide(t, "waypoint reached: turn on the spot to map, then plan on");
+                    mappingDrive(robot, world, MappingDrive{0.0, 0.0, false, 0.0}, framePeriod, {});
+                    PlanAndSmooth r = plan(robot.ekf.pose(robot.sim.time()));
+                    if (!r.plan.solved)
+                    {
+                        decide(robot.sim.time(), "gave up: no path to the goal, or to a mapped free pose nearer to it");
+                        break;
+                    }
+                    follower.setPath(toControlPath(r.smoothed));
+                    replannedPaths.push_back(r.smoothed);
+                    monitor.resetAfterReplan();
+                    lastAction = control::NavigationAction::Continue;
+                    decide(robot.sim.time(), "new path (" + fmt(length(r.smoothed)) + " m), following");
+                    continue;
                 }
                 if (action == control::NavigationAction::Done)
                 {

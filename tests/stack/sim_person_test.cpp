@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 using namespace arcnav::sim;
 
 namespace
@@ -70,7 +72,7 @@ TEST(CrossingPerson, DepthCameraSeesThePersonWhereTheyAre)
     EXPECT_NEAR(crossingNow.at(106, 60), 3.0 - p.radius, 1e-3);
     // At t = 0 they stand at (3, -2), off to the right (optical +x is world -y): the centre sees nothing.
     const DepthImage before = camera.render(world, T_world_optical, 0.0);
-    EXPECT_TRUE(std::isnan(before.at(106, 60)));
+    EXPECT_EQ(before.at(106, 60), std::numeric_limits<float>::infinity());
     // ... and the world's clearance follows them too.
     EXPECT_NEAR(world.clearance(2.0, 0.0, 0.0, 1.0, 5.0), 1.0 - p.radius, 1e-9);
 }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 using namespace arcnav::sim;
 
 namespace
@@ -53,11 +55,26 @@ TEST(DepthCamera, SeesABoxAtTheDistanceGeometrySays)
     EXPECT_NEAR(image.at(60, 70), 2.0, 1e-5);
     // The face spans y in [-1, 1]: its edge is at u = cx + fx * 1 / 2 = 106 + 53.
     EXPECT_NEAR(image.at(158, 60), 2.0, 1e-5);
-    EXPECT_TRUE(std::isnan(image.at(160, 60))); // past the edge: nothing (no floor, no walls)
+    EXPECT_EQ(image.at(160, 60), std::numeric_limits<float>::infinity()); // past the edge: nothing (no floor, no walls)
     // The box top is at z = 1: 0.75 m above the camera, i.e. 0.375 rad-ish up; rows above it see nothing.
     const int vTop = static_cast<int>(60 - 106.25 * 0.75 / 2.0);
     EXPECT_NEAR(image.at(106, vTop + 2), 2.0, 1e-5);
-    EXPECT_TRUE(std::isnan(image.at(106, vTop - 2)));
+    EXPECT_EQ(image.at(106, vTop - 2), std::numeric_limits<float>::infinity());
+}
+
+TEST(DepthCamera, NoReturnSaysWhyAsRep117Does)
+{
+    DepthCameraParams params;
+    params.intrinsics = CameraIntrinsics::d455Downscaled();
+    const DepthCamera camera(params);
+    const Eigen::Isometry3d T_world_optical = cameraMount(0.0, 0.0, 0.25);
+    // Closer than the 0.4 m minimum range: -inf; nothing within range: +inf; raw mode: 0 for both.
+    EXPECT_EQ(camera.render(oneBox(0.2), T_world_optical).at(106, 60), -std::numeric_limits<float>::infinity());
+    EXPECT_EQ(camera.render(oneBox(7.0), T_world_optical).at(106, 60), std::numeric_limits<float>::infinity());
+    params.invalidAsZero = true;
+    const DepthCamera raw(params);
+    EXPECT_EQ(raw.render(oneBox(0.2), T_world_optical).at(106, 60), 0.0f);
+    EXPECT_EQ(raw.render(oneBox(7.0), T_world_optical).at(106, 60), 0.0f);
 }
 
 TEST(DepthCamera, SeesTheFloorAndHonoursRangeLimitsAndIntrinsics)
@@ -204,7 +221,7 @@ TEST(DepthCamera, TiledRenderingEqualsOneRayPerPixelAgainstEverything)
                 const Eigen::Vector3d d = T_world_optical.linear() * camera.ray_optical(u, v);
                 const double t = lab.raycastDistance(T_world_optical.translation(), d, 0.0, params.maxRange, p[3]);
                 const bool hit = t >= params.minRange && t <= params.maxRange;
-                ASSERT_EQ(hit, !std::isnan(image.at(u, v)))
+                ASSERT_EQ(hit, std::isfinite(image.at(u, v)))
                     << "pose " << p[0] << "," << p[1] << " pixel " << u << "," << v;
                 if (hit)
                 {

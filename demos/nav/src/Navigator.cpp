@@ -226,28 +226,21 @@ namespace arcnav
                 const sim::DepthImage frame = mapCamera.render(world, trueOptical(), sim.time());
                 const auto t0 = Clock::now();
                 // Every pixel with a return (with mapStride n > 1: every n-th pixel and row), along the camera's
-                // own pixel rays. A pixel without a return whose ray does not meet the floor within the camera's
-                // range looked past everything within range (over the walls of a room without a ceiling, or down a
-                // corridor whose end is out of range, just above the floor): a max-range beam that clears free
-                // space, as costmaps' "infinite ray" clearing does; those synthetic beams are cast at every
-                // clearStride-th pixel and row (full resolution: every 2nd, 2.8 cm apart at the 6 m range, still
-                // several per 5 cm voxel). Without them the layer just below the camera would stay unknown beyond
-                // a few metres (the floor returns that cross it end within 2.4 m). A missing return on a ray that
-                // meets the floor within range must be a too-close obstacle (or a dark surface): left out.
+                // own pixel rays. A pixel that reports nothing within range (+inf, REP 117) is a max-range beam
+                // that clears free space, as costmaps' "infinite ray" clearing does: over the walls of a room
+                // without a ceiling, or down a corridor whose end is out of range just above the floor (without
+                // them the layer just below the camera would stay unknown beyond 2.4 m, where the floor returns
+                // that cross it end). Those synthetic beams are cast at every clearStride-th pixel and row (full
+                // resolution: every 2nd, 2.8 cm apart at the 6 m range, still several per 5 cm voxel). Any other
+                // missing return (-inf: closer than the minimum range, NaN or 0: no reading) clears nothing: the
+                // obstacle may be right in front of the camera.
                 const int stride = std::max(1, mapStride), clear = std::max(stride, clearStride);
-                const double range = mapCamera.params().maxRange, far = 2.0 * range;
+                const double far = 2.0 * mapCamera.params().maxRange;
                 // Returns are discretised to their end voxel first, as OctoMap's insertPointCloud(..., discretize =
                 // true) does: the hundreds of pixels that end in the same 5 cm floor voxel near the robot cast one
                 // beam (to the voxel's centre) instead of hundreds of nearly identical ones.
                 const Eigen::Isometry3d T_world_optical = estimatedOptical(),
                                         T_optical_world = T_world_optical.inverse();
-                // Depth (the camera's range is along the optical axis) at which a pixel's ray meets the floor.
-                const double above = T_world_optical.translation().z() - RobotModel::floorHeight;
-                auto meetsFloorWithinRange = [&](int u, int v)
-                {
-                    const double dz = (T_world_optical.linear() * mapCamera.ray_optical(u, v)).z();
-                    return dz < 0.0 && above / -dz <= range;
-                };
                 octomap::KeySet ends;
                 PointCloud points;
                 for (int v = 0; v < frame.height; v += stride)
@@ -266,7 +259,7 @@ namespace arcnav
                                 points.push_back(T_optical_world * Eigen::Vector3d(c.x(), c.y(), c.z()));
                             }
                         }
-                        else if (u % clear == 0 && v % clear == 0 && !meetsFloorWithinRange(u, v))
+                        else if (d == std::numeric_limits<float>::infinity() && u % clear == 0 && v % clear == 0)
                             points.push_back(mapCamera.ray_optical(u, v) * far);
                     }
                 mappedBeams += points.size();

@@ -144,7 +144,10 @@ namespace arcnav
             image.height = k.height;
             image.time = time;
             image.depth.assign(static_cast<std::size_t>(k.width) * k.height, 0.0f);
-            const float invalid = params_.invalidAsZero ? 0.0f : std::numeric_limits<float>::quiet_NaN();
+            // No return, as REP 117 encodes it: +inf when nothing is within range, -inf when the nearest surface
+            // is closer than the minimum range; 0 for both with invalidAsZero (a raw 16-bit depth image).
+            const float nothing = params_.invalidAsZero ? 0.0f : std::numeric_limits<float>::infinity();
+            const float tooClose = params_.invalidAsZero ? 0.0f : -std::numeric_limits<float>::infinity();
 
             // People move: place them once for this frame, as cylinders.
             std::vector<Cylinder> cylinders = world.cylinders;
@@ -193,7 +196,7 @@ namespace arcnav
                             // The ray has z = 1 in the optical frame, so its parameter at the hit is the depth.
                             const Eigen::Vector3d d_world = R * ray_optical(u, v);
                             const double depthHit = tile.raycastDistance(origin, d_world, 0.0, params_.maxRange);
-                            float value = invalid;
+                            float value = depthHit < params_.minRange ? tooClose : nothing;
                             if (depthHit >= params_.minRange && depthHit <= params_.maxRange)
                             {
                                 double depth = depthHit;

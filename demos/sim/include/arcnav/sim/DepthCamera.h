@@ -39,10 +39,12 @@ namespace arcnav
             double minRange = 0.4;         ///< closer returns are invalid [m] (depth, i.e. along the optical axis)
             double maxRange = 6.0;         ///< farther returns are invalid [m]
             double noiseCoefficient = 0.0; ///< depth noise stddev = this * depth^2 [1/m] (D455: about 0.002)
-            bool invalidAsZero = false;    ///< write 0 instead of NaN for "no return"
+            bool invalidAsZero = false;    ///< write 0 for both kinds of "no return" (a raw 16-bit depth image)
         };
 
-        /** \brief A float depth image, row-major, metres along the optical axis (z), NaN or 0 for no return. */
+        /** \brief A float depth image, row-major, metres along the optical axis (z). No return as REP 117 has it:
+            +inf when nothing is within maxRange, -inf when the surface is closer than minRange (0 for both with
+            DepthCameraParams::invalidAsZero). */
         struct DepthImage
         {
             int width = 0;            ///< [px]

@@ -6,6 +6,7 @@
 #include <random>
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
 #include <ompl/util/String.h>
@@ -234,4 +235,27 @@ TEST(BITstar2, TwoHundredSolvesWithChangingProblemsKeepMemoryBounded)
     std::cout << "RSS growth over " << kSolves - kWarmUp << " solves after warm-up: " << growthMB << " MB\n";
     EXPECT_LT(growthMB, boundMB) << "RSS after warm-up " << rssAfterWarmUp / (1024 * 1024) << " MB, at end "
                                  << rssAtEnd / (1024 * 1024) << " MB";
+}
+
+TEST(BITstar2, StopsOnceTheSolutionCostsNoMoreThanTheHeuristicAllows)
+{
+    // An empty square: the straight edge from start to goal is optimal (its cost is the admissible cost-to-go of the
+    // start), so solve() returns with it instead of sampling batch after batch until the termination condition.
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2u);
+    space->setBounds(0.0, 1.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    si->setup();
+    ob::ScopedState<> start(space), goal(space);
+    start[0] = start[1] = 0.1;
+    goal[0] = goal[1] = 0.9;
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(start, goal);
+    pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+    ompl::geometric::BITstar2 planner(si);
+    planner.setProblemDefinition(pdef);
+    planner.setup();
+    ASSERT_EQ(planner.solve(test::safetyCap(kCap)), PlannerStatus::EXACT_SOLUTION);
+    EXPECT_NEAR(test::solutionCost(pdef), std::sqrt(2.0) * 0.8, 1e-12);
+    EXPECT_LE(test::progressDouble(planner, "batches INTEGER"), 2.0);
 }

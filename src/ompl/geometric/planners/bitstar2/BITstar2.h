@@ -191,6 +191,7 @@ namespace ompl
             void resetSearch();
             StatePtr addState(const base::State *state);
             void updateHeuristics(StatePtr state) const;
+            base::Cost bestPossibleCost() const;
             void addRoot(StatePtr state, Direction direction);
             void connect(StatePtr parent, StatePtr child, Direction direction, const base::Cost &edgeCost);
             void updateDescendantCosts(StatePtr state, Direction direction);

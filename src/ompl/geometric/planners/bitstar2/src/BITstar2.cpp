@@ -318,7 +318,7 @@ namespace ompl
             newSolution_ = false;
             while (!ptc && !(stopOnImprovement_ && newSolution_))
             {
-                if (bestMeeting_ != nullptr && opt_->isSatisfied(bestCost_))
+                if (bestMeeting_ != nullptr && (opt_->isSatisfied(bestCost_) || !better(bestPossibleCost(), bestCost_)))
                     break;
                 iterate(ptc);
             }
@@ -603,6 +603,16 @@ namespace ompl
             updateHeuristics(added);
             samplesNN_->add(added);
             return added;
+        }
+
+        base::Cost BITstar2::bestPossibleCost() const
+        {
+            // The admissible cost-to-go of the best start: no path to the goal can cost less, so a solution that
+            // costs no more (the straight edge to a goal state) cannot be improved and the time left is not spent.
+            base::Cost bound = opt_->infiniteCost();
+            for (StatePtr start : roots_[index(Direction::FORWARD)])
+                bound = opt_->betterCost(bound, start->costToGoHeuristic);
+            return bound;
         }
 
         void BITstar2::updateHeuristics(StatePtr state) const

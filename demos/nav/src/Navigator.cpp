@@ -1003,9 +1003,15 @@ namespace arcnav
                     world.collides(truth.x, truth.y, model.radius, 0.02, model.height, robot.sim.time()) && !hit;
                 if (touch && !inPerson)
                 {
+                    // Whether the robot drove into the person or stood while the person walked into it.
+                    const double speed = std::abs(robot.sim.velocity().v);
                     ++summary.personContacts;
-                    decide(robot.sim.time(), "contact with the crossing person (status " +
-                                                 std::string(control::toString(step.status)) + ")");
+                    if (speed < 0.05)
+                        ++summary.personContactsStanding;
+                    decide(robot.sim.time(),
+                           "contact with the crossing person (robot " +
+                               (speed < 0.05 ? std::string("standing") : "at " + fmt(speed) + " m/s") + ", status " +
+                               std::string(control::toString(step.status)) + ")");
                 }
                 inPerson = touch;
                 if (o.progress && controlSteps % 10 == 0)
@@ -1126,8 +1132,10 @@ namespace arcnav
                 o << fmt(s.minBandClearance, 3) << " m (robot vs mapped obstacles, smoothed path); ";
             o << fmt(s.minMapClearance, 3) << " m (planning body vs map incl. floor); " << fmt(s.minWorldClearance, 3)
               << " m (true world vs robot, driven)\n";
-            o << "  collisions (true world)  " << s.collisions << " static, " << s.personContacts
-              << " person contacts\n";
+            o << "  collisions (true world)  " << s.collisions << " static, " << s.personContacts << " person contacts";
+            if (s.personContactsStanding > 0)
+                o << " (" << s.personContactsStanding << " while the robot stood: the person walked into it)";
+            o << "\n";
             o << "  waits / replans          " << s.waits << " / " << s.replans << "\n";
             o << "  goal reached             " << (s.goalReached ? "yes" : "NO") << "\n";
             o << "  mapping                  " << s.mapWidth << "x" << s.mapHeight << " frames, "

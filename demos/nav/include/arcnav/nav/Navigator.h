@@ -80,6 +80,7 @@ namespace arcnav
             double maxCurvatureBefore{0.0}, maxCurvatureAfter{0.0}, turningBefore{0.0}, turningAfter{0.0};
             int collisions{0};     ///< entries of the true body into static geometry along the driven trajectory
             int personContacts{0}; ///< entries into the moving person
+            int personContactsStanding{0}; ///< of those, while the robot stood (below 5 cm/s): the person walked in
             int waits{0}, replans{0};
             bool personCrossesPath{false};            ///< the person's route crosses the first planned path ahead
             Eigen::Vector2d personCrossing{0.0, 0.0}; ///< where [m]

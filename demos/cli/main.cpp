@@ -4,6 +4,9 @@
 // in Commands.h; errors in user input are arcnav::Error, printed with the subcommand's name, exit code 1.
 
 #include <cmath>
+#include <mutex>
+
+#include <unistd.h>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -38,10 +41,27 @@ namespace arcnav_cli
 
     void progress(const std::string &label, double fraction)
     {
+        // Callers report as often as they like (2BIT*'s termination condition, every few microseconds): the bar is
+        // redrawn only when what it shows changes. Into a file or pipe, one line per label and 10 % step, no \r.
+        static std::mutex mutex;
+        static std::string shownLabel;
+        static int shownPercent = -1;
+        static const bool terminal = isatty(STDERR_FILENO) != 0;
         fraction = std::min(1.0, std::max(0.0, fraction));
+        const int percent = int(std::lround(100 * fraction));
+        const std::lock_guard<std::mutex> lock(mutex);
+        const bool newLabel = label != shownLabel;
+        if (!newLabel && (terminal ? percent == shownPercent : percent / 10 == shownPercent / 10))
+            return;
+        shownLabel = label;
+        shownPercent = percent;
         const int width = 30, filled = int(std::lround(fraction * width));
-        std::cerr << '\r' << label << " [" << std::string(filled, '#') << std::string(width - filled, ' ') << "] "
-                  << int(std::lround(100 * fraction)) << '%' << (fraction >= 1.0 ? "\n" : "") << std::flush;
+        const std::string bar = label + " [" + std::string(filled, '#') + std::string(width - filled, ' ') + "] " +
+                                std::to_string(percent) + '%';
+        if (terminal)
+            std::cerr << '\r' << bar << (fraction >= 1.0 ? "\n" : "") << std::flush;
+        else
+            std::cerr << bar << '\n' << std::flush;
     }
 } // namespace arcnav_cli
 

@@ -146,7 +146,7 @@ namespace arcnav
             if (!sliceFree(slice, start.x(), start.y(), model.radius) ||
                 !sliceFree(slice, result.goal.x(), result.goal.y(), model.radius))
                 throw Error("compare-2d", "start/goal", "expected free cells in the 2D slice (mapping missed them)");
-            log("planning on the 2D slice at " + std::to_string(model.cameraHeight) + " m");
+            log("planning on the 2D slice at " + fmt(model.cameraHeight) + " m");
             const PlanOutcome p2 = planSE2(si2, start, result.goal, o.planTime, o.progress);
 
             log("planning in the 3D map");

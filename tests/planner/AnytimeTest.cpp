@@ -1,9 +1,11 @@
 // 2BIT* as an anytime, re-entrant planner: converges to a known optimum, reports the cost it publishes, never
 // returns a worse path on a repeated solve(), works after clear(), and survives many solves with changing problem
 // definitions without growing memory.
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <random>
+#include <tuple>
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -239,23 +241,35 @@ TEST(BITstar2, TwoHundredSolvesWithChangingProblemsKeepMemoryBounded)
 
 TEST(BITstar2, StopsOnceTheSolutionCostsNoMoreThanTheHeuristicAllows)
 {
-    // An empty square: the straight edge from start to goal is optimal (its cost is the admissible cost-to-go of the
-    // start), so solve() returns with it instead of sampling batch after batch until the termination condition.
-    auto space = std::make_shared<ob::RealVectorStateSpace>(2u);
-    space->setBounds(0.0, 1.0);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker([](const ob::State *) { return true; });
-    si->setup();
-    ob::ScopedState<> start(space), goal(space);
-    start[0] = start[1] = 0.1;
-    goal[0] = goal[1] = 0.9;
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    pdef->setStartAndGoalStates(start, goal);
-    pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
-    ompl::geometric::BITstar2 planner(si);
-    planner.setProblemDefinition(pdef);
-    planner.setup();
-    ASSERT_EQ(planner.solve(test::safetyCap(kCap)), PlannerStatus::EXACT_SOLUTION);
-    EXPECT_NEAR(test::solutionCost(pdef), std::sqrt(2.0) * 0.8, 1e-12);
-    EXPECT_LE(test::progressDouble(planner, "batches INTEGER"), 2.0);
+    // An empty square: the straight edge from start to goal is optimal (no solution can cost less than the
+    // heuristic from the start to the goal state), so solve() returns with it instead of sampling batch after batch
+    // until the termination condition. With and without a goal threshold, for lengths with different rounding.
+    for (const auto &[from, to, threshold] :
+         {std::tuple<std::array<double, 2>, std::array<double, 2>, double>{{0.1, 0.1}, {0.9, 0.9}, 0.0},
+          {{0.1, 0.2}, {0.85, 0.63}, 0.0},
+          {{0.1, 0.2}, {0.85, 0.63}, 0.05}})
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(2u);
+        space->setBounds(0.0, 1.0);
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        si->setStateValidityChecker([](const ob::State *) { return true; });
+        si->setup();
+        ob::ScopedState<> start(space), goal(space);
+        start[0] = from[0];
+        start[1] = from[1];
+        goal[0] = to[0];
+        goal[1] = to[1];
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+        if (threshold > 0.0)
+            pdef->setStartAndGoalStates(start, goal, threshold);
+        else
+            pdef->setStartAndGoalStates(start, goal);
+        pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+        ompl::geometric::BITstar2 planner(si);
+        planner.setProblemDefinition(pdef);
+        planner.setup();
+        ASSERT_EQ(planner.solve(test::safetyCap(kCap)), PlannerStatus::EXACT_SOLUTION);
+        EXPECT_NEAR(test::solutionCost(pdef), std::hypot(to[0] - from[0], to[1] - from[1]), 1e-12);
+        EXPECT_LE(test::progressDouble(planner, "batches INTEGER"), 2.0) << "threshold " << threshold;
+    }
 }

@@ -191,7 +191,7 @@ namespace ompl
             void resetSearch();
             StatePtr addState(const base::State *state);
             void updateHeuristics(StatePtr state) const;
-            base::Cost bestPossibleCost() const;
+            bool isOptimal(const base::Cost &cost);
             void addRoot(StatePtr state, Direction direction);
             void connect(StatePtr parent, StatePtr child, Direction direction, const base::Cost &edgeCost);
             void updateDescendantCosts(StatePtr state, Direction direction);
@@ -258,6 +258,8 @@ namespace ompl
             base::Cost bestCost_{std::numeric_limits<double>::infinity()};
             base::Cost prunedCost_{std::numeric_limits<double>::infinity()};
             base::Cost publishedCost_{std::numeric_limits<double>::infinity()};
+            base::Cost lowerBound_{std::numeric_limits<double>::infinity()}; // see isOptimal()
+            bool lowerBoundStale_{true}, lowerBoundAllGoals_{false};
             StatePtr bestMeeting_{nullptr};
             bool rewiringPending_{false};
             bool solutionsDirty_{false};

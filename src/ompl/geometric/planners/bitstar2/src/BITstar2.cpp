@@ -241,6 +241,7 @@ namespace ompl
 
         void BITstar2::resetSearch()
         {
+            lowerBoundStale_ = true;
             queue_.clear();
             for (auto d : {Direction::FORWARD, Direction::REVERSE})
             {
@@ -318,7 +319,7 @@ namespace ompl
             newSolution_ = false;
             while (!ptc && !(stopOnImprovement_ && newSolution_))
             {
-                if (bestMeeting_ != nullptr && (opt_->isSatisfied(bestCost_) || !better(bestPossibleCost(), bestCost_)))
+                if (bestMeeting_ != nullptr && (opt_->isSatisfied(bestCost_) || isOptimal(bestCost_)))
                     break;
                 iterate(ptc);
             }
@@ -605,14 +606,32 @@ namespace ompl
             return added;
         }
 
-        base::Cost BITstar2::bestPossibleCost() const
+        bool BITstar2::isOptimal(const base::Cost &cost)
         {
-            // The admissible cost-to-go of the best start: no path to the goal can cost less, so a solution that
-            // costs no more (the straight edge to a goal state) cannot be improved and the time left is not spent.
-            base::Cost bound = opt_->infiniteCost();
-            for (StatePtr start : roots_[index(Direction::FORWARD)])
-                bound = opt_->betterCost(bound, start->costToGoHeuristic);
-            return bound;
+            // A lower bound on every solution: once the goal has no more states to give, every solution ends at a
+            // goal root, so the best start-to-goal-root heuristic; otherwise the best start's admissible cost-to-go
+            // to the goal region. A solution that costs no more (the straight edge), to within rounding, cannot be
+            // improved, and the time left is not spent. Recomputed only when the roots changed.
+            const bool allGoals = !pis_.haveMoreGoalStates();
+            if (lowerBoundStale_ || allGoals != lowerBoundAllGoals_)
+            {
+                lowerBound_ = opt_->infiniteCost();
+                for (StatePtr start : roots_[index(Direction::FORWARD)])
+                {
+                    if (!allGoals)
+                        lowerBound_ = opt_->betterCost(lowerBound_, start->costToGoHeuristic);
+                    else
+                        for (StatePtr goal : roots_[index(Direction::REVERSE)])
+                            lowerBound_ =
+                                opt_->betterCost(lowerBound_, opt_->motionCostHeuristic(start->raw(), goal->raw()));
+                }
+                lowerBoundStale_ = false;
+                lowerBoundAllGoals_ = allGoals;
+            }
+            if (!opt_->isFinite(lowerBound_))
+                return false;
+            const base::Cost slack(1e-9 * std::max(1.0, std::abs(lowerBound_.value())));
+            return !better(opt_->combineCosts(lowerBound_, slack), cost);
         }
 
         void BITstar2::updateHeuristics(StatePtr state) const
@@ -628,6 +647,7 @@ namespace ompl
 
         void BITstar2::addRoot(StatePtr state, Direction direction)
         {
+            lowerBoundStale_ = true;
             bitstar2::TreeVertex &vertex = state->vertex(direction);
             vertex.inTree = true;
             vertex.isRoot = true;

@@ -1,12 +1,14 @@
-# arcnav_sim: YAML worlds of boxes and cylinders, a differential-drive robot with wheel encoders and an IMU, a
-# ray-cast depth camera and a crossing person. Depends on Eigen and yaml-cpp only.
+# arcnav_sim: YAML worlds of boxes, cylinders and meshes, a differential-drive robot with wheel encoders and an IMU,
+# a ray-cast depth camera and a crossing person. Depends on Eigen, yaml-cpp, libpng and assimp (mesh files).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(assimp REQUIRED)
 find_package(PNG REQUIRED)
 
 add_library(arcnav_sim STATIC
     src/World.cpp
     src/WorldYaml.cpp
+    src/MeshFile.cpp
     src/BuiltinWorlds.cpp
     src/Person.cpp
     src/DiffDriveSimulator.cpp
@@ -16,7 +18,7 @@ add_library(arcnav_sim STATIC
     src/DepthPng.cpp)
 add_library(arcnav::sim ALIAS arcnav_sim)
 target_include_directories(arcnav_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcnav_sim PUBLIC Eigen3::Eigen PRIVATE yaml-cpp PNG::PNG)
+target_link_libraries(arcnav_sim PUBLIC Eigen3::Eigen PRIVATE yaml-cpp PNG::PNG assimp::assimp)
 target_compile_features(arcnav_sim PUBLIC cxx_std_17)
 target_compile_options(arcnav_sim PRIVATE -Wall -Wextra)
 set_target_properties(arcnav_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -159,6 +160,52 @@ TEST(NavDemo, GoalBeyondTheMappedSpaceIsReachedThroughWaypointsThatMapOnTheWay)
     EXPECT_TRUE(s.goalReached) << all;
     EXPECT_EQ(s.collisions, 0);
     EXPECT_GT(s.minWorldClearance, 0.0);
+}
+
+TEST(NavDemo, WorldFileWithAMeshObstacleIsMappedAndPassedWithoutContact)
+{
+    // A room with a 0.6 m crate given as an STL mesh beside the straight line from the default start (bounds + 1 m)
+    // to the default goal (4 m further along x): the robot passes it, 0.3 m from its edge.
+    const std::string dir = tmp("mesh_world");
+    std::filesystem::create_directories(dir);
+    {
+        std::ofstream stl(dir + "/crate.stl");
+        const int quads[6][4][3] = {
+            {{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}, {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
+            {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}, {{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}},
+            {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}};
+        stl << "solid crate\n";
+        for (const auto &q : quads)
+            for (const auto &tri : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}})
+            {
+                stl << "facet normal 0 0 0\nouter loop\n";
+                for (int i : tri)
+                    stl << "vertex " << q[i][0] << " " << q[i][1] << " " << q[i][2] << "\n";
+                stl << "endloop\nendfacet\n";
+            }
+        stl << "endsolid crate\n";
+    }
+    {
+        std::ofstream yaml(dir + "/world.yaml");
+        yaml << "name: crate_room\nobjects:\n"
+                "  - {type: room, min: [0, 0], max: [6, 3], height: 2.0}\n"
+                "  - {type: mesh, name: crate, file: crate.stl, position: [2.1, 1.5, 0], scale: 0.6}\n";
+    }
+    arcnav::nav::DemoOptions options;
+    options.world = dir + "/world.yaml";
+    options.shortMode = true;
+    options.outDir = dir + "/out";
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(options);
+    EXPECT_TRUE(s.goalReached) << ::testing::PrintToString(s.decisions);
+    EXPECT_EQ(s.collisions, 0);
+    EXPECT_GT(s.minWorldClearance, 0.0);
+    // The crate is in the map: occupied voxels inside its footprint, above the floor filter.
+    const auto tree = arcnav::loadMap(options.outDir + "/map.bt");
+    std::size_t crate = 0;
+    for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it)
+        crate += tree->isNodeOccupied(*it) && it.getX() > 2.05 && it.getX() < 2.75 && it.getY() > 1.45 &&
+                 it.getY() < 2.15 && it.getZ() > 0.1 && it.getZ() < 0.65;
+    EXPECT_GT(crate, 20u);
 }
 
 TEST(NavDemo, MappingDriveStopsWhereTheMapEndsTheFreeSpaceAhead)

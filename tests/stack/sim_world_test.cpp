@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <filesystem>
 #include <limits>
 
 using namespace arcnav::sim;
@@ -231,4 +234,129 @@ TEST(DepthCamera, TiledRenderingEqualsOneRayPerPixelAgainstEverything)
             }
     }
     EXPECT_GT(valid, 6 * 212 * 120 / 2);
+}
+
+namespace
+{
+    /** An ASCII STL of the unit cube [0, 1]^3: 12 triangles, outward normals. */
+    std::string unitCubeStl()
+    {
+        const int quads[6][4][3] = {
+            {{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}, {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
+            {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}, {{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}},
+            {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}};
+        std::string s = "solid cube\n";
+        auto vertex = [](const int *v) {
+            return "      vertex " + std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]) +
+                   "\n";
+        };
+        for (const auto &q : quads)
+            for (const auto &tri : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}})
+            {
+                s += "  facet normal 0 0 0\n    outer loop\n";
+                for (int i : tri)
+                    s += vertex(q[i]);
+                s += "    endloop\n  endfacet\n";
+            }
+        return s + "endsolid cube\n";
+    }
+
+    /** A world file next to cube.stl holding the cube as a mesh, placed by \a placement (YAML keys). */
+    World cubeMeshWorld(const std::string &placement)
+    {
+        std::filesystem::create_directories(stacktest::tmpPath("mesh"));
+        stacktest::writeFile(stacktest::tmpPath("mesh/cube.stl"), unitCubeStl());
+        const std::string world = stacktest::tmpPath("mesh/world.yaml");
+        stacktest::writeFile(world, "floor: false\nobjects:\n  - {type: mesh, name: crate, file: cube.stl, " +
+                                        placement + "}\n");
+        return loadWorld(world);
+    }
+} // namespace
+
+TEST(MeshObjects, ACubeMeshLooksAndCollidesLikeTheSameBox)
+{
+    // The unit cube scaled by 0.8, turned by 0.5 rad and moved: the box of the same size, yaw and place.
+    const World mesh = cubeMeshWorld("position: [2.0, -0.3, 0.1], yaw: 0.5, scale: 0.8");
+    ASSERT_EQ(mesh.meshes.size(), 1u);
+    EXPECT_EQ(mesh.meshes[0].triangles.size(), 12u);
+    World box;
+    box.floor = false;
+    Box b;
+    b.size = Eigen::Vector3d::Constant(0.8);
+    b.yaw = 0.5;
+    const Eigen::Vector2d half(0.4 * std::cos(0.5) - 0.4 * std::sin(0.5), 0.4 * std::sin(0.5) + 0.4 * std::cos(0.5));
+    b.center_world = Eigen::Vector3d(2.0 + half.x(), -0.3 + half.y(), 0.5);
+    box.boxes.push_back(b);
+
+    // The depth camera: the same image, pixel for pixel.
+    DepthCameraParams params;
+    params.intrinsics = CameraIntrinsics::d455Downscaled();
+    const DepthCamera camera(params);
+    const Eigen::Isometry3d T = cameraMount(0.0, 0.1, 0.5);
+    const DepthImage a = camera.render(mesh, T), c = camera.render(box, T);
+    int seen = 0;
+    for (int v = 0; v < a.height; ++v)
+        for (int u = 0; u < a.width; ++u)
+        {
+            const float x = a.at(u, v), y = c.at(u, v);
+            if (std::isfinite(y))
+            {
+                ++seen;
+                ASSERT_NEAR(x, y, 1e-5) << u << "," << v;
+            }
+            else
+                ASSERT_EQ(x, y) << u << "," << v;
+        }
+    EXPECT_GT(seen, 1000);
+    EXPECT_EQ(mesh.raycast({0.0, 0.1, 0.5}, {1.0, 0.0, 0.0}, 0.0, 10.0).object, "crate");
+
+    // Clearance and collisions over a grid of places and height bands, inside the solid included.
+    for (double x = 1.0; x <= 4.0; x += 0.17)
+        for (double y = -1.5; y <= 1.5; y += 0.17)
+            for (const auto &band : {std::pair<double, double>{0.0, 1.0}, {0.5, 0.6}, {0.85, 2.0}, {0.95, 2.0}})
+            {
+                const double expected = box.clearance(x, y, band.first, band.second);
+                if (std::isinf(expected))
+                {
+                    ASSERT_TRUE(std::isinf(mesh.clearance(x, y, band.first, band.second)));
+                    continue;
+                }
+                ASSERT_NEAR(mesh.clearance(x, y, band.first, band.second), expected, 1e-9)
+                    << x << "," << y << " band " << band.first << "-" << band.second;
+            }
+    EXPECT_EQ(mesh.clearance(2.3, 0.2, 0.2, 0.3), 0.0); // inside, no surface in the band above the point
+    EXPECT_TRUE(std::isinf(mesh.clearance(2.3, 0.2, 1.0, 2.0)));
+    const auto [lo, hi] = mesh.bounds();
+    const auto [blo, bhi] = box.bounds();
+    EXPECT_LT((lo - blo).norm() + (hi - bhi).norm(), 1e-9) << lo.transpose() << " / " << blo.transpose();
+}
+
+TEST(MeshObjects, BadMeshEntriesNameTheFieldAndTheFile)
+{
+    std::filesystem::create_directories(stacktest::tmpPath("mesh"));
+    stacktest::writeFile(stacktest::tmpPath("mesh/not_a_mesh.stl"), "this is not a mesh\n");
+    const std::string cases[][2] = {
+        {"objects:\n  - {type: mesh, file: no_such.stl}\n", "objects[0].file"},
+        {"objects:\n  - {type: mesh}\n", "objects[0].file"},
+        {"objects:\n  - {type: mesh, file: not_a_mesh.stl}\n", "objects[0].file"},
+        {"objects:\n  - {type: mesh, file: cube.stl, scale: 0}\n", "objects[0].scale"},
+        {"objects:\n  - {type: mesh, file: cube.stl, size: 1}\n", "objects[0].size"},
+    };
+    stacktest::writeFile(stacktest::tmpPath("mesh/cube.stl"), unitCubeStl());
+    for (const auto &c : cases)
+    {
+        const std::string path = stacktest::tmpPath("mesh/bad.yaml");
+        stacktest::writeFile(path, c[0]);
+        try
+        {
+            loadWorld(path);
+            ADD_FAILURE() << "no error for " << c[0];
+        }
+        catch (const WorldError &e)
+        {
+            const std::string what = e.what();
+            EXPECT_NE(what.find(path), std::string::npos) << what;
+            EXPECT_NE(what.find(c[1]), std::string::npos) << what;
+        }
+    }
 }

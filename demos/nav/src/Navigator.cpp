@@ -621,30 +621,58 @@ namespace arcnav
                 return out;
             }
 
-            /** Free poses of the planning body nearer than \e within to \e goal, nearest first, on a grid of the
-                map's resolution over the map's bounds, at least 0.5 m apart; at most three. */
+            /** Poses nearer than \e within to \e goal that the robot can reach from \e from through free space of
+                the planning world, nearest the goal first, at least 0.5 m apart; at most three. Reachability is a
+                breadth-first search over a grid of \e resolution on the map's bounds, between 4-neighbours where
+                the planning body is free (a coarse check, so that 2BIT* is asked only for poses it can reach). */
             std::vector<Eigen::Vector2d> waypointsTowards(const World &world, double resolution,
-                                                          const Eigen::Vector2d &goal, double within)
+                                                          const Eigen::Vector2d &from, const Eigen::Vector2d &goal,
+                                                          double within)
             {
-                std::vector<std::pair<double, Eigen::Vector2d>> candidates;
                 const auto &b = world.map->bounds();
-                for (double x = b.min().x() + 0.5 * resolution; x < b.max().x(); x += resolution)
-                    for (double y = b.min().y() + 0.5 * resolution; y < b.max().y(); y += resolution)
+                const int nx = std::max(1, int(std::floor((b.max().x() - b.min().x()) / resolution)));
+                const int ny = std::max(1, int(std::floor((b.max().y() - b.min().y()) / resolution)));
+                auto centre = [&](int i, int j)
+                { return Eigen::Vector2d(b.min().x() + (i + 0.5) * resolution, b.min().y() + (j + 0.5) * resolution); };
+                const int si = int(std::floor((from.x() - b.min().x()) / resolution)),
+                          sj = int(std::floor((from.y() - b.min().y()) / resolution));
+                if (si < 0 || sj < 0 || si >= nx || sj >= ny)
+                    return {};
+                // 0 unvisited, 1 reached, 2 blocked.
+                std::vector<std::uint8_t> state(std::size_t(nx) * ny, 0);
+                std::vector<std::pair<int, int>> frontier{{si, sj}};
+                state[std::size_t(sj) * nx + si] = 1; // the robot stands there
+                std::vector<std::pair<double, Eigen::Vector2d>> candidates;
+                for (std::size_t k = 0; k < frontier.size(); ++k)
+                {
+                    const auto [i, j] = frontier[k];
+                    const Eigen::Vector2d c = centre(i, j);
+                    const double d = (c - goal).norm();
+                    if (d < within)
+                        candidates.emplace_back(d, c);
+                    for (const auto &[di, dj] : {std::pair<int, int>{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
                     {
-                        const Eigen::Vector2d c(x, y);
-                        const double d = (c - goal).norm();
-                        if (d < within)
-                            candidates.emplace_back(d, c);
+                        const int ni = i + di, nj = j + dj;
+                        if (ni < 0 || nj < 0 || ni >= nx || nj >= ny)
+                            continue;
+                        std::uint8_t &st = state[std::size_t(nj) * nx + ni];
+                        if (st != 0)
+                            continue;
+                        const Eigen::Vector2d n = centre(ni, nj);
+                        st = world.engine->isFree(bodyPose(n.x(), n.y())) ? 1 : 2;
+                        if (st == 1)
+                            frontier.emplace_back(ni, nj);
                     }
+                }
                 std::sort(candidates.begin(), candidates.end(),
-                          [](const auto &a, const auto &b) { return a.first < b.first; });
+                          [](const auto &x, const auto &y) { return x.first < y.first; });
                 std::vector<Eigen::Vector2d> out;
                 for (const auto &c : candidates)
                 {
                     bool apart = true;
                     for (const auto &w : out)
                         apart = apart && (w - c.second).norm() >= 0.5;
-                    if (apart && world.engine->isFree(bodyPose(c.second.x(), c.second.y())))
+                    if (apart)
                         out.push_back(c.second);
                     if (out.size() == 3)
                         break;
@@ -795,6 +823,25 @@ namespace arcnav
                                                      : "") +
                        "), planning");
 
+            // The scripted drive is checked like the followed one: the true body against the static world.
+            double mappingClearance = std::numeric_limits<double>::infinity();
+            {
+                bool inside = false;
+                for (const auto &p : robot.sim.groundTruth())
+                {
+                    const double c =
+                        staticWorld.clearance(p.p_world_base.x(), p.p_world_base.y(), 0.02, model.height, 0.0);
+                    mappingClearance = std::min(mappingClearance, c - model.radius);
+                    const bool hit = c < model.radius;
+                    if (hit && !inside)
+                    {
+                        ++summary.collisions;
+                        decide(p.t, "COLLISION with the static world during the mapping drive");
+                    }
+                    inside = hit;
+                }
+            }
+
             // The map as mapped, before planning (so that a failed plan leaves something to look at).
             {
                 saveMap(*robot.tree, o.outDir + "/map_after_mapping.bt");
@@ -841,8 +888,8 @@ namespace arcnav
                 }
                 const double now = (Eigen::Vector2d(from.x, from.y) - goal).norm();
                 PlanAndSmooth r;
-                for (const Eigen::Vector2d &w :
-                     waypointsTowards(planning, robot.tree->getResolution(), goal, now - 0.5))
+                for (const Eigen::Vector2d &w : waypointsTowards(planning, robot.tree->getResolution(),
+                                                                 Eigen::Vector2d(from.x, from.y), goal, now - 0.5))
                 {
                     r = attempt(w);
                     if (r.plan.solved)
@@ -906,7 +953,7 @@ namespace arcnav
             double nextLive = t0, nextMap = t0 + mapPeriod, controlSeconds = 0.0;
             int controlSteps = 0;
             bool inCollision = false, inPerson = false;
-            summary.minWorldClearance = std::numeric_limits<double>::infinity();
+            summary.minWorldClearance = mappingClearance;
             sim::VelocityCommand command;
             const double initialLength = summary.smoothedLength;
             control::NavigationAction lastAction = control::NavigationAction::Continue;

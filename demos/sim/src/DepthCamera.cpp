@@ -70,7 +70,8 @@ namespace arcnav
 
             /** Conservative image footprint of the convex hull of \a corners_world; false when it cannot be seen
                 (behind the camera, beyond max range or outside the image). */
-            bool footprint(const std::array<Eigen::Vector3d, 8> &corners_world,
+            template <std::size_t N>
+            bool footprint(const std::array<Eigen::Vector3d, N> &corners_world,
                            const Eigen::Isometry3d &T_optical_world, const CameraIntrinsics &k, double maxRange,
                            PixelRect &rect)
             {
@@ -171,6 +172,13 @@ namespace arcnav
             for (std::size_t i = 0; i < cylinders.size(); ++i)
                 if (footprint(corners(cylinders[i]), T_optical_world, k, params_.maxRange, rect))
                     cylinderRects.emplace_back(rect, i);
+            // A mesh's triangles are primitives of their own: a tile tests only the few that cover it.
+            std::vector<std::pair<PixelRect, const Triangle *>> triangleRects;
+            for (const Mesh &m : world.meshes)
+                for (const Triangle &t : m.triangles)
+                    if (footprint(std::array<Eigen::Vector3d, 3>{t.a, t.b, t.c}, T_optical_world, k, params_.maxRange,
+                                  rect))
+                        triangleRects.emplace_back(rect, &t);
 
             std::mt19937 rng(seed);
             std::normal_distribution<double> normal(0.0, 1.0);
@@ -190,6 +198,15 @@ namespace arcnav
                     for (const auto &[r, i] : cylinderRects)
                         if (r.overlaps(tileRect))
                             tile.cylinders.push_back(cylinders[i]);
+                    tile.meshes.resize(1);
+                    tile.meshes[0].triangles.clear();
+                    for (const auto &[r, t] : triangleRects)
+                        if (r.overlaps(tileRect))
+                            tile.meshes[0].triangles.push_back(*t);
+                    if (tile.meshes[0].triangles.empty())
+                        tile.meshes.clear();
+                    else
+                        tile.meshes[0].updateBounds();
                     for (int v = tileRect.v0; v < tileRect.v1; ++v)
                         for (int u = tileRect.u0; u < tileRect.u1; ++u)
                         {

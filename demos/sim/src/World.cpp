@@ -1,7 +1,10 @@
 #include "arcnav/sim/World.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+
+#include <Eigen/Geometry>
 
 namespace arcnav
 {
@@ -67,7 +70,119 @@ namespace arcnav
             {
                 return aMin <= bMax && bMin <= aMax;
             }
+
+            /** Ray parameter of the hit with a triangle (either side; Moller-Trumbore), or INF. */
+            double rayTriangle(const Triangle &tri, const Eigen::Vector3d &o, const Eigen::Vector3d &d, double tMin,
+                               double tMax)
+            {
+                const Eigen::Vector3d e1 = tri.b - tri.a, e2 = tri.c - tri.a, p = d.cross(e2);
+                const double det = e1.dot(p);
+                if (std::abs(det) < 1e-15)
+                    return INF;
+                const double inv = 1.0 / det;
+                const Eigen::Vector3d s = o - tri.a;
+                const double u = s.dot(p) * inv;
+                if (u < 0.0 || u > 1.0)
+                    return INF;
+                const Eigen::Vector3d q = s.cross(e1);
+                const double v = d.dot(q) * inv;
+                if (v < 0.0 || u + v > 1.0)
+                    return INF;
+                const double t = e2.dot(q) * inv;
+                return t >= tMin && t <= tMax ? t : INF;
+            }
+
+            /** Nearest hit of the ray with the mesh's triangles (its bounds tested first), or INF. */
+            double rayMesh(const Mesh &m, const Eigen::Vector3d &o, const Eigen::Vector3d &d, double tMin, double tMax)
+            {
+                double tNear = tMin, tFar = tMax;
+                for (int i = 0; i < 3; ++i)
+                    if (!slab(o(i), d(i), m.lo(i), m.hi(i), tNear, tFar))
+                        return INF;
+                double best = INF;
+                for (const Triangle &tri : m.triangles)
+                    best = std::min(best, rayTriangle(tri, o, d, tMin, std::min(best, tMax)));
+                return best;
+            }
+
+            /** Distance from q to the segment a-b, in the plane. */
+            double segmentDistance(const Eigen::Vector2d &q, const Eigen::Vector2d &a, const Eigen::Vector2d &b)
+            {
+                const Eigen::Vector2d ab = b - a;
+                const double l2 = ab.squaredNorm();
+                const double t = l2 > 0.0 ? std::clamp((q - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+                return (a + t * ab - q).norm();
+            }
+
+            /** Horizontal distance from (x, y) to the part of \a tri inside the height band [zMin, zMax] (the
+                triangle clipped to the band, projected down): 0 when (x, y) lies under it; INF when it misses
+                the band. */
+            double bandDistance(const Triangle &tri, double x, double y, double zMin, double zMax)
+            {
+                // Sutherland-Hodgman against z >= zMin, then z <= zMax: at most 5 vertices.
+                std::array<Eigen::Vector3d, 8> poly{tri.a, tri.b, tri.c}, clipped;
+                int n = 3;
+                auto clip = [&](double level, bool keepAbove)
+                {
+                    int m = 0;
+                    for (int i = 0; i < n; ++i)
+                    {
+                        const Eigen::Vector3d &p = poly[i], &q = poly[(i + 1) % n];
+                        const bool pIn = keepAbove ? p.z() >= level : p.z() <= level;
+                        const bool qIn = keepAbove ? q.z() >= level : q.z() <= level;
+                        if (pIn)
+                            clipped[m++] = p;
+                        if (pIn != qIn)
+                            clipped[m++] = p + (q - p) * ((level - p.z()) / (q.z() - p.z()));
+                    }
+                    n = m;
+                    poly = clipped;
+                };
+                clip(zMin, true);
+                if (n > 0)
+                    clip(zMax, false);
+                if (n == 0)
+                    return INF;
+                const Eigen::Vector2d q(x, y);
+                double best = INF, area = 0.0;
+                bool left = true, right = true;
+                for (int i = 0; i < n; ++i)
+                {
+                    const Eigen::Vector2d a = poly[i].head<2>(), b = poly[(i + 1) % n].head<2>();
+                    best = std::min(best, segmentDistance(q, a, b));
+                    const double cross = (b - a).x() * (q - a).y() - (b - a).y() * (q - a).x();
+                    left = left && cross >= 0.0;
+                    right = right && cross <= 0.0;
+                    area += a.x() * b.y() - a.y() * b.x();
+                }
+                return std::abs(area) > 1e-18 && (left || right) ? 0.0 : best;
+            }
+
+            /** Whether \a p is inside the closed surface: an odd number of crossings along a fixed ray. */
+            bool insideMesh(const Mesh &m, const Eigen::Vector3d &p)
+            {
+                if ((p.array() < m.lo.array()).any() || (p.array() > m.hi.array()).any())
+                    return false;
+                // An irrational-looking direction, so that the ray almost surely meets no edge or vertex exactly.
+                const Eigen::Vector3d d = Eigen::Vector3d(1.0, 0.3713, 0.1173).normalized();
+                int crossings = 0;
+                for (const Triangle &tri : m.triangles)
+                    crossings += rayTriangle(tri, p, d, 0.0, INF) < INF ? 1 : 0;
+                return crossings % 2 == 1;
+            }
         } // namespace
+
+        void Mesh::updateBounds()
+        {
+            lo = Eigen::Vector3d::Constant(INF);
+            hi = Eigen::Vector3d::Constant(-INF);
+            for (const Triangle &t : triangles)
+                for (const Eigen::Vector3d *v : {&t.a, &t.b, &t.c})
+                {
+                    lo = lo.cwiseMin(*v);
+                    hi = hi.cwiseMax(*v);
+                }
+        }
 
         WorldError::WorldError(const std::string &file, const std::string &field, const std::string &expected,
                                const std::string &got)
@@ -84,6 +199,7 @@ namespace arcnav
                 Floor,
                 Box,
                 Cylinder,
+                Mesh,
                 Person
             };
 
@@ -113,6 +229,8 @@ namespace arcnav
                     consider(rayCylinder(c.center_world, c.zMin, c.zMin + c.height, c.radius, o, d, tMin, best),
                              HitKind::Cylinder, i);
                 }
+                for (std::size_t i = 0; i < w.meshes.size(); ++i)
+                    consider(rayMesh(w.meshes[i], o, d, tMin, best), HitKind::Mesh, i);
                 for (std::size_t i = 0; i < w.people.size(); ++i)
                 {
                     const CrossingPerson &p = w.people[i];
@@ -142,6 +260,9 @@ namespace arcnav
                     break;
                 case HitKind::Cylinder:
                     hit.object = cylinders[index].name;
+                    break;
+                case HitKind::Mesh:
+                    hit.object = meshes[index].name;
                     break;
                 case HitKind::Person:
                     hit.object = people[index].name;
@@ -180,6 +301,22 @@ namespace arcnav
             for (const CrossingPerson &p : people)
                 if (overlaps(0.0, p.height, zMin, zMax))
                     circle(p.position(time), p.radius);
+            for (const Mesh &m : meshes)
+            {
+                if (!overlaps(m.lo.z(), m.hi.z(), zMin, zMax))
+                    continue;
+                // Its bounds' footprint is no farther than any of its triangles.
+                const double bx = std::max({m.lo.x() - x, x - m.hi.x(), 0.0}),
+                             by = std::max({m.lo.y() - y, y - m.hi.y(), 0.0});
+                if (std::hypot(bx, by) >= best)
+                    continue;
+                for (const Triangle &tri : m.triangles)
+                    best = std::min(best, bandDistance(tri, x, y, zMin, zMax));
+                // No surface over (x, y) in the band: the vertical line may still run inside the solid.
+                if (best > 0.0 &&
+                    insideMesh(m, Eigen::Vector3d(x, y, 0.5 * (std::max(zMin, m.lo.z()) + std::min(zMax, m.hi.z())))))
+                    best = 0.0;
+            }
             return best;
         }
 
@@ -201,7 +338,12 @@ namespace arcnav
                 hi = hi.cwiseMax(Eigen::Vector3d(cyl.center_world.x() + cyl.radius, cyl.center_world.y() + cyl.radius,
                                                  cyl.zMin + cyl.height));
             }
-            if (boxes.empty() && cylinders.empty())
+            for (const Mesh &m : meshes)
+            {
+                lo = lo.cwiseMin(m.lo);
+                hi = hi.cwiseMax(m.hi);
+            }
+            if (boxes.empty() && cylinders.empty() && meshes.empty())
                 lo = hi = Eigen::Vector3d::Zero();
             return {lo, hi};
         }

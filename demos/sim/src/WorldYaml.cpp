@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -247,12 +248,24 @@ namespace arcnav
                     f.finish("a room (type, name, min [x,y], max [x,y], height, thickness)");
                 }
                 else if (type == "mesh")
-                    throw WorldError(file, f.field("type"),
-                                     "box, cylinder, table, chair or room (meshes are not "
-                                     "supported yet)",
-                                     "'mesh'");
+                {
+                    // A relative path is relative to the world file's folder (to the working directory for YAML
+                    // text that is not a file).
+                    const std::string meshFile = f.string("file", "");
+                    if (meshFile.empty())
+                        throw WorldError(file, f.field("file"), "the path of a mesh file", "nothing");
+                    std::filesystem::path meshPath(meshFile);
+                    if (meshPath.is_relative() && std::filesystem::exists(file))
+                        meshPath = std::filesystem::path(file).parent_path() / meshPath;
+                    const Eigen::Vector3d position = f.vector("position", 3, false, Eigen::Vector3d::Zero());
+                    const double scale = f.number("scale", 1.0, false, 0.0, true);
+                    world.meshes.push_back(
+                        loadMesh(meshPath.string(), name, scale, yaw, position, file, f.field("file")));
+                    f.finish("a mesh (type, name, file, position [x,y,z], yaw, scale)");
+                }
                 else
-                    throw WorldError(file, f.field("type"), "box, cylinder, table, chair or room", "'" + type + "'");
+                    throw WorldError(file, f.field("type"), "box, cylinder, table, chair, room or mesh",
+                                     "'" + type + "'");
             }
 
             CrossingPerson parsePerson(const YAML::Node &node, const std::string &file, const std::string &path)

@@ -23,8 +23,8 @@ namespace arcnav
             if (!(resolution >= 0.01 && resolution <= 1.0))
                 throw std::invalid_argument("resolution: expected a voxel size in [0.01, 1] m, got " +
                                             std::to_string(resolution));
-            if (world.boxes.empty() && world.cylinders.empty())
-                throw std::invalid_argument("world '" + world.name + "': expected at least one box or cylinder");
+            if (world.boxes.empty() && world.cylinders.empty() && world.meshes.empty())
+                throw std::invalid_argument("world '" + world.name + "': expected at least one box, cylinder or mesh");
             sim::World solids = world;
             solids.people.clear(); // moving obstacles are not part of a static map
             const auto [lo, hi] = solids.bounds();

@@ -38,8 +38,9 @@ namespace arcnav
                 cells_.clear();
             }
 
-            /** \brief Adds the returns of a depth image: \a depth row-major, metres along the optical axis, NaN or
-                <= 0 for no return; pinhole intrinsics; the optical frame (x right, y down, z forward) in the world. */
+            /** \brief Adds the returns of a depth image: \a depth row-major, metres along the optical axis, any value
+                that is not finite and positive meaning no return (NaN, 0, REP 117's +-inf); pinhole intrinsics; the
+                optical frame (x right, y down, z forward) in the world. */
             void addDepthImage(const float *depth, int width, int height, double fx, double fy, double cx, double cy,
                                const Eigen::Isometry3d &T_world_optical);
 

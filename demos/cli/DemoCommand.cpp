@@ -26,25 +26,37 @@ namespace arcnav_cli
         auto a = std::make_shared<Args>();
         CLI::App *sub = app.add_subcommand(
             "demo", "The navigation stack on a simulated robot: map, plan (2BIT*), smooth, follow, wait, replan");
-        sub->add_option("--world", a->world, "lab, corridor or a world YAML file (default lab)");
-        sub->add_option("--goal", a->goal, "Goal 'x,y' [m] (default: the world's)");
-        sub->add_option("--start", a->start, "Start 'x,y,yaw' (default: the world's)");
+        CLI::Option *world = sub->add_option("--world", a->world, "lab, corridor or a world YAML file (default lab)");
+        CLI::Option *goal = sub->add_option("--goal", a->goal, "Goal 'x,y' [m] (default: the world's)");
+        CLI::Option *start = sub->add_option("--start", a->start, "Start 'x,y,yaw' (default: the world's)");
         sub->add_option("--out", a->out, "Output folder (default arcnav_demo_out)");
         sub->add_flag("--short", a->shortMode, "Quick CI mode: downscaled camera, shorter mapping drive");
         sub->add_option("--seed", a->seed, "Seed of the simulator and the planner (default 1)");
         sub->add_option("--plan-time", a->planTime, "Planning budget [s] (default 1.5 with --short, else 3)");
-        sub->add_option("--wait-timeout", a->waitTimeout, "Wait this long for a blocked path before replanning [s]");
-        sub->add_option("--person-stop", a->personStop,
-                        "The person stops where its route crosses the planned path for this long [s] (inf: stays; "
-                        "default: walks on)");
-        sub->add_option("--map-stride", a->mapStride,
-                        "Map every n-th pixel and row of each depth frame (default 1: every pixel)");
-        sub->add_flag("--aerial", a->aerial,
-                      "The aerial variant: a flying robot (sphere, R^3) plans over table_c in the ground robot's map");
-        sub->add_option("--aerial-start", a->aerialStart, "With --aerial: start 'x,y,z' [m] (default 5,2.3,1)");
-        sub->add_option("--aerial-goal", a->aerialGoal, "With --aerial: goal 'x,y,z' [m] (default 4.6,6.2,0.5)");
-        sub->add_option("--aerial-radius", a->aerialRadius, "With --aerial: the flying robot's radius [m] (0.2)");
+        CLI::Option *wait = sub->add_option("--wait-timeout", a->waitTimeout,
+                                            "Wait this long for a blocked path before replanning [s]");
+        CLI::Option *personStop =
+            sub->add_option("--person-stop", a->personStop,
+                            "The person stops where its route crosses the planned path for this long [s] (inf: stays; "
+                            "default: walks on)");
+        CLI::Option *stride = sub->add_option(
+            "--map-stride", a->mapStride, "Map every n-th pixel and row of each depth frame (default 1: every pixel)");
+        CLI::Option *aerial = sub->add_flag(
+            "--aerial", a->aerial,
+            "The aerial variant: a flying robot (sphere, R^3) plans over table_c in the ground robot's map");
+        CLI::Option *aerialStart =
+            sub->add_option("--aerial-start", a->aerialStart, "With --aerial: start 'x,y,z' [m] (default 5,2.3,1)");
+        CLI::Option *aerialGoal =
+            sub->add_option("--aerial-goal", a->aerialGoal, "With --aerial: goal 'x,y,z' [m] (default 4.6,6.2,0.5)");
+        CLI::Option *aerialRadius =
+            sub->add_option("--aerial-radius", a->aerialRadius, "With --aerial: the flying robot's radius [m] (0.2)");
         sub->add_flag("--quiet", a->quiet, "No progress bars");
+        // The aerial variant flies in the lab after the ground robot's lab mapping drive: the ground robot's world,
+        // goal and driving options do not apply to it, and its own options need it (an error rather than ignored).
+        for (CLI::Option *groundOnly : {world, goal, start, wait, personStop, stride})
+            aerial->excludes(groundOnly);
+        for (CLI::Option *aerialOnly : {aerialStart, aerialGoal, aerialRadius})
+            aerialOnly->needs(aerial);
         sub->callback(
             [a]
             {

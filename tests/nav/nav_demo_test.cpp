@@ -295,6 +295,13 @@ TEST(NavDemo, BadOptionsExitNonZeroNamingTheInput)
     EXPECT_NE(runCli("demo --short --map-stride 0 --out " + tmp("bad"), out, err), 0);
     EXPECT_NE(err.find("--map-stride"), std::string::npos) << err;
 
+    // The aerial variant flies in the lab: the ground robot's world and goal would be ignored, so they are refused;
+    // its own options without it likewise.
+    EXPECT_NE(runCli("demo --short --aerial --world corridor --out " + tmp("bad"), out, err), 0);
+    EXPECT_NE(err.find("--world excludes --aerial"), std::string::npos) << err;
+    EXPECT_NE(runCli("demo --short --aerial-goal 1,2,3 --out " + tmp("bad"), out, err), 0);
+    EXPECT_NE(err.find("--aerial-goal requires --aerial"), std::string::npos) << err;
+
     EXPECT_NE(runCli("demo --aerial --short --aerial-goal 1,2 --out " + tmp("bad"), out, err), 0);
     EXPECT_NE(err.find("--aerial-goal"), std::string::npos) << err;
 

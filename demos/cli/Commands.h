@@ -40,6 +40,9 @@ namespace arcnav_cli
 
     /** \brief Progress on stderr: "\r<label> [#####     ] 50%". */
     void progress(const std::string &label, double fraction);
+
+    /** \brief Ends a progress bar's line if one is open (before printing anything else on stderr or stdout). */
+    void endProgressLine();
 } // namespace arcnav_cli
 
 #endif

@@ -35,10 +35,14 @@ namespace arcnav_cli
                 o.shortMode = a->shortMode;
                 o.seed = a->seed;
                 o.planTime = a->planTime;
-                o.log = [](const std::string &line) { std::cerr << '\n' << line << std::endl; };
+                o.log = [](const std::string &line)
+                {
+                    endProgressLine();
+                    std::cerr << line << std::endl;
+                };
                 o.progress = [](const std::string &label, double f) { progress(label, f); };
                 const auto r = arcnav::nav::runCompare2d(o);
-                std::cerr << '\n';
+                endProgressLine();
                 auto row = [](const char *name, const arcnav::nav::PlanCheck &c)
                 {
                     std::cout << "  " << std::left << std::setw(22) << name << (c.solved ? "solved" : "NO PATH")

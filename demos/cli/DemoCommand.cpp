@@ -85,29 +85,13 @@ namespace arcnav_cli
                 o.waitTimeout = a->waitTimeout;
                 o.personStop = a->personStop;
                 o.mapStride = a->mapStride;
-                bool bar = false;
-                o.log = [&bar](const std::string &line)
+                o.log = [](const std::string &line)
                 {
-                    if (bar)
-                        std::cerr << '\n';
-                    bar = false;
+                    endProgressLine();
                     std::cerr << line << std::endl;
                 };
                 if (!a->quiet)
-                    o.progress = [&bar](const std::string &label, double f)
-                    {
-                        static std::string lastLabel;
-                        static int lastPercent = -1;
-                        const int percent = int(100 * std::min(1.0, std::max(0.0, f)));
-                        if (label == lastLabel && percent == lastPercent)
-                            return;
-                        if (bar && label != lastLabel)
-                            std::cerr << '\n';
-                        lastLabel = label;
-                        lastPercent = percent;
-                        bar = true;
-                        progress(label, f);
-                    };
+                    o.progress = [](const std::string &label, double f) { progress(label, f); };
                 if (a->aerial)
                 {
                     arcnav::nav::AerialOptions air;
@@ -129,16 +113,14 @@ namespace arcnav_cli
                         *target = Eigen::Vector3d(v[0], v[1], v[2]);
                     }
                     const arcnav::nav::AerialSummary s = arcnav::nav::runAerialDemo(air);
-                    if (bar)
-                        std::cerr << '\n';
+                    endProgressLine();
                     std::cout << arcnav::nav::formatAerialSummary(s) << std::flush;
                     if (!s.solved || s.collisions > 0)
                         throw CLI::RuntimeError("arcnav demo --aerial: no valid flight", 4);
                     return;
                 }
                 const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(o);
-                if (bar)
-                    std::cerr << '\n';
+                endProgressLine();
                 std::cout << arcnav::nav::formatSummary(s) << std::flush;
                 if (s.collisions > 0)
                     throw CLI::RuntimeError("arcnav demo: the robot collided with the world", 4);

@@ -527,7 +527,7 @@ namespace arcnav
                 std::size_t reverted{0};
                 double curvatureBefore{0.0}, curvatureAfter{0.0};
                 double maxCurvatureBefore{0.0}, maxCurvatureAfter{0.0}, turningBefore{0.0}, turningAfter{0.0};
-                double smoothMs{0.0}, fieldSeconds{0.0};
+                double smoothMs{0.0};
                 double minMapClearance{0.0};
                 double minBandClearance{-1.0}; ///< robot edge to the mapped obstacles of its height band (< 0: none)
                 std::size_t fieldBytes{0};
@@ -851,7 +851,7 @@ namespace arcnav
 
             // 2. Plan and smooth.
             double planSeconds = 0.0, smoothMs = 0.0, fieldSeconds = 0.0;
-            int plans = 0, smoothings = 0;
+            int plans = 0, smoothings = 0, fieldBuilds = 0;
             // A leg: to the goal if the map has it free and a path to it; otherwise to the mapped free pose nearest
             // the goal that 2BIT* reaches (at least half a metre nearer than the robot), to map on from there.
             Eigen::Vector2d target = goal;
@@ -862,10 +862,10 @@ namespace arcnav
                 const World planning = buildPlanningWorld(*robot.tree, body, o.progress);
                 const double fieldTime = secondsSince(tf);
                 fieldSeconds += fieldTime;
+                ++fieldBuilds;
                 auto attempt = [&](const Eigen::Vector2d &to)
                 {
                     PlanAndSmooth r = planAndSmooth(planning, *robot.tree, model, from, to, planTime, o.progress, log);
-                    r.fieldSeconds = fieldTime;
                     r.fieldBytes = planning.field ? planning.field->memoryBytes() : 0;
                     planSeconds += r.plan.seconds;
                     ++plans;
@@ -1078,7 +1078,7 @@ namespace arcnav
             summary.mapStride = robot.mapStride;
             summary.pixelsPerFrame = robot.mappingFrames ? double(robot.mappedPixels) / robot.mappingFrames : 0.0;
             summary.beamsPerFrame = robot.mappingFrames ? double(robot.mappedBeams) / robot.mappingFrames : 0.0;
-            summary.fieldSeconds = plans ? fieldSeconds / plans : 0.0;
+            summary.fieldSeconds = fieldBuilds ? fieldSeconds / fieldBuilds : 0.0;
             summary.planSeconds = plans ? planSeconds / plans : 0.0;
             summary.smoothingMs = smoothings ? smoothMs / smoothings : 0.0;
             summary.controlStepUs = controlSteps ? 1e6 * controlSeconds / controlSteps : 0.0;

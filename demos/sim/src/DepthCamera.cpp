@@ -198,15 +198,16 @@ namespace arcnav
                     for (const auto &[r, i] : cylinderRects)
                         if (r.overlaps(tileRect))
                             tile.cylinders.push_back(cylinders[i]);
-                    tile.meshes.resize(1);
-                    tile.meshes[0].triangles.clear();
-                    for (const auto &[r, t] : triangleRects)
-                        if (r.overlaps(tileRect))
-                            tile.meshes[0].triangles.push_back(*t);
-                    if (tile.meshes[0].triangles.empty())
-                        tile.meshes.clear();
-                    else
+                    if (!world.meshes.empty())
+                    {
+                        // One mesh of the triangles over this tile, kept between tiles (with none it hits nothing).
+                        tile.meshes.resize(1);
+                        tile.meshes[0].triangles.clear();
+                        for (const auto &[r, t] : triangleRects)
+                            if (r.overlaps(tileRect))
+                                tile.meshes[0].triangles.push_back(*t);
                         tile.meshes[0].updateBounds();
+                    }
                     for (int v = tileRect.v0; v < tileRect.v1; ++v)
                         for (int u = tileRect.u0; u < tileRect.u1; ++u)
                         {

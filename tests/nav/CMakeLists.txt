@@ -4,6 +4,7 @@ if(NOT TARGET arcnav_nav OR NOT TARGET arcnav_cli)
     return()
 endif()
 add_executable(nav_tests nav_demo_test.cpp)
+target_include_directories(nav_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
 target_link_libraries(nav_tests PRIVATE arcnav_nav GTest::gtest GTest::gtest_main)
 target_compile_options(nav_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(nav_tests PRIVATE ARCNAV_NAV_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"

@@ -17,6 +17,7 @@
 #include "arcnav/ekf/TrajectoryError.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/nav/Navigator.h"
+#include "UnitCubeStl.h"
 
 namespace
 {
@@ -41,6 +42,16 @@ namespace
         out = readAll(o);
         err = readAll(e);
         return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+
+    /** The demo's options for a short run on \e world writing into \e outDir. */
+    arcnav::nav::DemoOptions shortRun(const std::string &world, const std::string &outDir)
+    {
+        arcnav::nav::DemoOptions options;
+        options.world = world;
+        options.shortMode = true;
+        options.outDir = outDir;
+        return options;
     }
 } // namespace
 
@@ -92,9 +103,7 @@ TEST(NavDemo, ShortRunReachesTheGoalWithoutCollisionsAndWritesEveryFile)
 
 TEST(NavDemo, PersonWhoStopsOnThePathMakesTheRobotWaitThenReplanAndReachTheGoal)
 {
-    arcnav::nav::DemoOptions options;
-    options.shortMode = true;
-    options.outDir = tmp("demo_person_stays");
+    arcnav::nav::DemoOptions options = shortRun("lab", tmp("demo_person_stays"));
     options.personStop = std::numeric_limits<double>::infinity(); // stands where its route crosses the path, for good
     const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(options);
     ASSERT_TRUE(s.personCrossesPath);
@@ -121,10 +130,7 @@ TEST(NavDemo, PersonWhoStopsOnThePathMakesTheRobotWaitThenReplanAndReachTheGoal)
 
 TEST(NavDemo, CorridorRunReachesItsGoalAndTheFloorIsNoObstacle)
 {
-    arcnav::nav::DemoOptions options;
-    options.world = "corridor";
-    options.shortMode = true;
-    options.outDir = tmp("demo_corridor");
+    const arcnav::nav::DemoOptions options = shortRun("corridor", tmp("demo_corridor"));
     const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(options);
     EXPECT_TRUE(s.goalReached) << ::testing::PrintToString(s.decisions);
     EXPECT_EQ(s.collisions, 0);
@@ -147,12 +153,9 @@ TEST(NavDemo, GoalBeyondTheMappedSpaceIsReachedThroughWaypointsThatMapOnTheWay)
 {
     // 13 m from the start, out of the camera's 6 m range after the mapping drive: the robot heads for the mapped
     // free pose nearest the goal, looks around there, and plans on.
-    arcnav::nav::DemoOptions options;
-    options.world = "corridor";
-    options.shortMode = true;
+    arcnav::nav::DemoOptions options = shortRun("corridor", tmp("demo_corridor_far"));
     options.hasGoal = true;
     options.goal = Eigen::Vector2d(14.0, 1.0);
-    options.outDir = tmp("demo_corridor_far");
     const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(options);
     const std::string all = ::testing::PrintToString(s.decisions);
     EXPECT_NE(all.find("the goal is not free in the mapped space"), std::string::npos) << all;
@@ -168,33 +171,14 @@ TEST(NavDemo, WorldFileWithAMeshObstacleIsMappedAndPassedWithoutContact)
     // to the default goal (4 m further along x): the robot passes it, 0.3 m from its edge.
     const std::string dir = tmp("mesh_world");
     std::filesystem::create_directories(dir);
-    {
-        std::ofstream stl(dir + "/crate.stl");
-        const int quads[6][4][3] = {
-            {{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}, {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
-            {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}, {{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}},
-            {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}};
-        stl << "solid crate\n";
-        for (const auto &q : quads)
-            for (const auto &tri : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}})
-            {
-                stl << "facet normal 0 0 0\nouter loop\n";
-                for (int i : tri)
-                    stl << "vertex " << q[i][0] << " " << q[i][1] << " " << q[i][2] << "\n";
-                stl << "endloop\nendfacet\n";
-            }
-        stl << "endsolid crate\n";
-    }
+    arcnavtest::writeUnitCubeStl(dir + "/crate.stl");
     {
         std::ofstream yaml(dir + "/world.yaml");
         yaml << "name: crate_room\nobjects:\n"
                 "  - {type: room, min: [0, 0], max: [6, 3], height: 2.0}\n"
                 "  - {type: mesh, name: crate, file: crate.stl, position: [2.1, 1.5, 0], scale: 0.6}\n";
     }
-    arcnav::nav::DemoOptions options;
-    options.world = dir + "/world.yaml";
-    options.shortMode = true;
-    options.outDir = dir + "/out";
+    const arcnav::nav::DemoOptions options = shortRun(dir + "/world.yaml", dir + "/out");
     const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(options);
     EXPECT_TRUE(s.goalReached) << ::testing::PrintToString(s.decisions);
     EXPECT_EQ(s.collisions, 0);
@@ -212,14 +196,11 @@ TEST(NavDemo, MappingDriveStopsWhereTheMapEndsTheFreeSpaceAhead)
 {
     // The goal is across the corridor, so the mapping drive heads at the wall 1 m away: it may drive only as far
     // as the robot (0.3 m) and the 0.15 m margin stay in space the map shows free (to within a 5 cm cell).
-    arcnav::nav::DemoOptions options;
-    options.world = "corridor";
-    options.shortMode = true;
+    arcnav::nav::DemoOptions options = shortRun("corridor", tmp("demo_corridor_wall"));
     options.hasStart = true;
     options.start = Eigen::Vector3d(2.0, 1.0, 0.0);
     options.hasGoal = true;
     options.goal = Eigen::Vector2d(2.6, 1.4);
-    options.outDir = tmp("demo_corridor_wall");
     const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(options);
     std::string drive;
     for (const auto &d : s.decisions)

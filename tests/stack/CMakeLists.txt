@@ -17,6 +17,7 @@ if(TARGET arcnav_control)
 endif()
 
 add_executable(stack_tests ${_stack_tests})
+target_include_directories(stack_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
 target_link_libraries(stack_tests PRIVATE arcnav_ekf arcnav_sim GTest::gtest GTest::gtest_main)
 if(TARGET arcnav_control)
     target_link_libraries(stack_tests PRIVATE arcnav_control)

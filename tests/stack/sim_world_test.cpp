@@ -1,4 +1,5 @@
 #include "StackTestSupport.h"
+#include "UnitCubeStl.h"
 
 #include "arcnav/sim/DepthCamera.h"
 #include "arcnav/sim/World.h"
@@ -238,34 +239,11 @@ TEST(DepthCamera, TiledRenderingEqualsOneRayPerPixelAgainstEverything)
 
 namespace
 {
-    /** An ASCII STL of the unit cube [0, 1]^3: 12 triangles, outward normals. */
-    std::string unitCubeStl()
-    {
-        const int quads[6][4][3] = {
-            {{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}, {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
-            {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}, {{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}},
-            {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}};
-        std::string s = "solid cube\n";
-        auto vertex = [](const int *v) {
-            return "      vertex " + std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]) +
-                   "\n";
-        };
-        for (const auto &q : quads)
-            for (const auto &tri : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}})
-            {
-                s += "  facet normal 0 0 0\n    outer loop\n";
-                for (int i : tri)
-                    s += vertex(q[i]);
-                s += "    endloop\n  endfacet\n";
-            }
-        return s + "endsolid cube\n";
-    }
-
     /** A world file next to cube.stl holding the cube as a mesh, placed by \a placement (YAML keys). */
     World cubeMeshWorld(const std::string &placement)
     {
         std::filesystem::create_directories(stacktest::tmpPath("mesh"));
-        stacktest::writeFile(stacktest::tmpPath("mesh/cube.stl"), unitCubeStl());
+        arcnavtest::writeUnitCubeStl(stacktest::tmpPath("mesh/cube.stl"));
         const std::string world = stacktest::tmpPath("mesh/world.yaml");
         stacktest::writeFile(world, "floor: false\nobjects:\n  - {type: mesh, name: crate, file: cube.stl, " +
                                         placement + "}\n");
@@ -342,7 +320,7 @@ TEST(MeshObjects, BadMeshEntriesNameTheFieldAndTheFile)
         {"objects:\n  - {type: mesh, file: cube.stl, scale: 0}\n", "objects[0].scale"},
         {"objects:\n  - {type: mesh, file: cube.stl, size: 1}\n", "objects[0].size"},
     };
-    stacktest::writeFile(stacktest::tmpPath("mesh/cube.stl"), unitCubeStl());
+    arcnavtest::writeUnitCubeStl(stacktest::tmpPath("mesh/cube.stl"));
     for (const auto &c : cases)
     {
         const std::string path = stacktest::tmpPath("mesh/bad.yaml");

@@ -1,9 +1,12 @@
 // Goal regions with infinitely many states are sampled over time: the planner solves, the path ends in the region,
 // and the number of goal roots grows boundedly with the batches, never in a loop that ignores the termination
-// condition.
+// condition; nor does the informed sampler draw without bound between two looks at the condition.
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
@@ -26,6 +29,7 @@ namespace
 
         double distanceGoal(const ob::State *state) const override
         {
+            ++distanceCalls_;
             const double *x = state->as<ob::RealVectorStateSpace::StateType>()->values;
             double d = 0.0;
             for (std::size_t i = 0; i < centre_.size(); ++i)
@@ -62,13 +66,61 @@ namespace
             return samples_;
         }
 
+        /** \brief Calls of distanceGoal(): the path-length objective's cost-to-go, which a rejection sampler
+            evaluates once per draw. */
+        std::size_t distanceCalls() const
+        {
+            return distanceCalls_;
+        }
+
     private:
         std::vector<double> centre_;
         double radius_;
         mutable ompl::RNG rng_;
         mutable std::size_t samples_{0u};
+        mutable std::size_t distanceCalls_{0u};
     };
+
 } // namespace
+
+// A goal region (no direct informed sampler) in a space 10^4 times larger than the problem: once solved, the informed
+// set is about 2e-5 of the space, so a rejection sampler needs about 1e5 draws per informed sample (each draw
+// evaluates the goal's distance, which the test counts). The planner must
+// look at the termination condition between bounded runs of draws, never after an unbounded one (it would overrun a
+// time limit by as long as one informed sample takes: seconds when the set is tinier still). Counted in draws, not in
+// time.
+TEST(BITstar2, TerminationIsCheckedBetweenBoundedRunsOfSampleDrawsWhenTheInformedSetIsTiny)
+{
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2u);
+    space->setBounds(-50.0, 50.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    si->setup();
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> start(si);
+    start[0] = 0.0;
+    start[1] = 0.0;
+    pdef->addStartState(start);
+    auto region = std::make_shared<BallRegion>(si, std::vector<double>{1.0, 0.0}, 0.1);
+    pdef->setGoal(region);
+
+    auto planner = std::make_shared<test::Planner>(si);
+    planner->setProblemDefinition(pdef);
+    std::size_t previousDraws = 0u, maxDrawsBetweenChecks = 0u, evaluations = 0u;
+    const ob::PlannerTerminationCondition counted(
+        [&]
+        {
+            const std::size_t draws = region->distanceCalls();
+            maxDrawsBetweenChecks = std::max(maxDrawsBetweenChecks, draws - previousDraws);
+            previousDraws = draws;
+            return ++evaluations > 3000u;
+        });
+    const ob::PlannerStatus status = planner->solve(test::either(counted, test::safetyCap(120.0)));
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_GT(evaluations, 3000u) << "stopped by the safety cap";
+    EXPECT_GE(test::progressDouble(*planner, "batches INTEGER"), 2.0) << "never sampled an informed set";
+    EXPECT_LE(maxDrawsBetweenChecks, 1000u);
+}
 
 TEST(BITstar2, GoalRegionWithInfinitelyManyStatesIsSampledOverTime)
 {

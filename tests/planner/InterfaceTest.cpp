@@ -7,7 +7,11 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
+
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/util/Exception.h>
 
 #include "TestSupport.h"
@@ -37,6 +41,54 @@ TEST(BITstar2, ReportsEveryProgressProperty)
     const auto &properties = planner->getPlannerProgressProperties();
     for (const std::string &name : test::expectedProgressProperties())
         EXPECT_EQ(properties.count(name), 1u) << name;
+}
+
+// Every method a caller may use before the problem is complete: set up while the problem definition has no start
+// and no goal (OMPL's own tests do), data, progress, clear() and clearQuery() before and after, and a solve() on the
+// incomplete problem reports it instead of throwing.
+TEST(BITstar2, EveryMethodWorksBeforeTheProblemHasStates)
+{
+    const problems::Problem problem = problems::makeEmptyWorld(2u);
+    const ob::SpaceInformationPtr si = problem.si();
+    auto planner = std::make_shared<test::Planner>(si);
+
+    // No problem definition at all.
+    ob::PlannerData before(si);
+    EXPECT_NO_THROW(planner->getPlannerData(before));
+    EXPECT_EQ(before.numVertices(), 0u);
+    EXPECT_NO_THROW(planner->clear());
+    EXPECT_NO_THROW(planner->clearQuery());
+    for (const std::string &name : test::expectedProgressProperties())
+        EXPECT_NO_THROW(test::progressValue(*planner, name)) << name;
+    EXPECT_TRUE(std::isinf(planner->bestCost().value()));
+
+    // A problem definition without states: set up, then everything again.
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    planner->setProblemDefinition(pdef);
+    ASSERT_NO_THROW(planner->setup());
+    EXPECT_TRUE(planner->isSetup());
+    ob::PlannerData empty(si);
+    EXPECT_NO_THROW(planner->getPlannerData(empty));
+    EXPECT_EQ(empty.numVertices(), 0u);
+    EXPECT_EQ(test::progressValue(*planner, "forward vertices INTEGER"), "0");
+    EXPECT_NO_THROW(planner->clear());
+    EXPECT_NO_THROW(planner->clearQuery());
+
+    // solve() with a goal and no start says so; then the states arrive and the same object solves.
+    ob::ScopedState<> start(si), goal(si);
+    const ob::ProblemDefinitionPtr complete = problem.pdef();
+    si->copyState(start.get(), complete->getStartState(0u));
+    si->copyState(goal.get(), complete->getGoal()->as<ob::GoalState>()->getState());
+    pdef->setGoalState(goal);
+    PlannerStatus status = planner->solve(test::safetyCap(kCap));
+    EXPECT_EQ(PlannerStatus::StatusType(status), PlannerStatus::INVALID_START) << status.asString();
+    pdef->addStartState(start);
+    status = planner->solve(test::firstSolutionOrCap(pdef, kCap));
+    EXPECT_EQ(PlannerStatus::StatusType(status), PlannerStatus::EXACT_SOLUTION) << status.asString();
+    ob::PlannerData data(si);
+    planner->getPlannerData(data);
+    EXPECT_GE(data.numStartVertices(), 1u);
+    EXPECT_GE(data.numGoalVertices(), 1u);
 }
 
 TEST(BITstar2, ConnectionStrategyIsSetByParameterAndBySetter)

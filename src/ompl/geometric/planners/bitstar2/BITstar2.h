@@ -89,7 +89,8 @@ namespace ompl
             /** \brief Destructor. */
             ~BITstar2() override;
 
-            /** \brief Set up the planner: objective, sampler, nearest-neighbour structures. */
+            /** \brief Set up the planner: objective and nearest-neighbour structures. The problem definition may
+                still lack its start and goal states; the informed sampler is made by solve(), once it has them. */
             void setup() override;
 
             /** \brief Forget everything: trees, samples, solutions and counters. */

@@ -68,8 +68,13 @@ namespace ompl
             constexpr unsigned int GOAL_STATES_PER_BATCH = 5u;
             // Samples in the first batch; the batches before the first solution double up to samples_per_batch.
             constexpr unsigned int INITIAL_BATCH_SIZE = 10u;
-            // Goals with more states than this are sampled by rejection (see setup()).
+            // Goals with more states than this are sampled by rejection (see allocateSampler()).
             constexpr unsigned int MAX_GOALS_FOR_DIRECT_SAMPLING = 10000u;
+            // Draws one sampleUniform() call may make before it gives up. A call does not look at the termination
+            // condition, and when the informed set is a tiny part of the space (a near-optimal solution, a goal
+            // region, an objective without a direct sampler) an unbounded call can run for seconds; the batch
+            // loop looks at the condition between calls.
+            constexpr unsigned int SAMPLE_ATTEMPTS_PER_CALL = 100u;
         } // namespace
 
         BITstar2::BITstar2(const base::SpaceInformationPtr &si, const std::string &name) : base::Planner(si, name)
@@ -151,7 +156,11 @@ namespace ompl
             queue_.setObjective(opt_);
             symmetricMotions_ = si_->getStateSpace()->hasSymmetricInterpolate();
 
-            allocateSampler();
+            // The informed sampler needs the start and goal states, which a problem definition may not have yet
+            // (OMPL's own tests set a planner up before they add them): solve() makes it.
+            sampler_.reset();
+            samplerGoal_ = nullptr;
+            samplerQuery_.clear();
 
             auto distance = [this](const StatePtr &a, const StatePtr &b) { return si_->distance(a->raw(), b->raw()); };
             samplesNN_.reset(tools::SelfConfig::getDefaultNearestNeighbors<StatePtr>(this));
@@ -170,7 +179,7 @@ namespace ompl
             // OMPL's direct path-length sampler enumerates every goal state in its constructor (one ellipse per
             // start-goal pair), which never ends for a region with unboundedly many states: use rejection
             // sampling for those too.
-            const unsigned int maxCalls = std::numeric_limits<unsigned int>::max();
+            const unsigned int maxCalls = SAMPLE_ATTEMPTS_PER_CALL;
             const auto *goal = dynamic_cast<const base::GoalSampleableRegion *>(pdef_->getGoal().get());
             const bool countableGoal = goal != nullptr && goal->maxSampleCount() <= MAX_GOALS_FOR_DIRECT_SAMPLING;
             sampler_.reset();
@@ -298,9 +307,17 @@ namespace ompl
         {
             if (!ensureSetup())
                 return base::PlannerStatus::ABORT;
-            checkValidity();
-            if (samplerGoal_ != pdef_->getGoal().get() || querySignature() != samplerQuery_)
-                allocateSampler();
+            // An incomplete problem is reported as a status (Planner::checkValidity() would throw).
+            if (pdef_->getStartStateCount() == 0u)
+            {
+                OMPL_ERROR("%s: the problem definition has no start state.", getName().c_str());
+                return base::PlannerStatus::INVALID_START;
+            }
+            if (!pdef_->getGoal())
+            {
+                OMPL_ERROR("%s: the problem definition has no goal.", getName().c_str());
+                return base::PlannerStatus::INVALID_GOAL;
+            }
             if (dynamic_cast<base::GoalSampleableRegion *>(pdef_->getGoal().get()) == nullptr)
             {
                 OMPL_ERROR("%s: the goal must be a GoalSampleableRegion (the reverse tree grows from goal states).",
@@ -311,6 +328,8 @@ namespace ompl
             const base::PlannerStatus inputStatus = ensureStartAndGoalStates(ptc);
             if (inputStatus != base::PlannerStatus::UNKNOWN)
                 return inputStatus;
+            if (!sampler_ || samplerGoal_ != pdef_->getGoal().get() || querySignature() != samplerQuery_)
+                allocateSampler();
 
             OMPL_INFORM("%s: starting planning with %u states (%u forward and %u reverse vertices).", getName().c_str(),
                         static_cast<unsigned int>(states_.size()), static_cast<unsigned int>(numVertices_[0].load()),

@@ -10,6 +10,10 @@ if(NOT TARGET arcnav_abstract_problems)
     add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../problems/abstract ${PROJECT_BINARY_DIR}/benchmarks/problems/abstract)
 endif()
 
+if(NOT TARGET arcnav_benchmark_planners)
+    add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../planners ${PROJECT_BINARY_DIR}/benchmarks/planners)
+endif()
+
 # The 3D-map problems (octomap, sim_world kinds) need the 3D-world layer; without it the runner reports them as
 # unavailable.
 if(TARGET arcnav::world AND NOT TARGET arcnav_map_problems)
@@ -20,13 +24,12 @@ add_library(arcnav_benchmark_core STATIC
     src/Config.cpp
     src/MeshProblem.cpp
     src/OmplAppConfig.cpp
-    src/Planners.cpp
     src/ProblemFactory.cpp
     src/Runner.cpp)
 # MapProblemOptions.h (dependency-free) is read by the configuration reader with or without the 3D-world layer.
 target_include_directories(arcnav_benchmark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
     ${CMAKE_CURRENT_SOURCE_DIR}/../problems/maps/include)
-target_link_libraries(arcnav_benchmark_core PUBLIC arcnav_abstract_problems bitstar2::bitstar2 arcnav::ompl fcl
+target_link_libraries(arcnav_benchmark_core PUBLIC arcnav_abstract_problems arcnav_benchmark_planners bitstar2::bitstar2 arcnav::ompl fcl
     PRIVATE yaml-cpp assimp::assimp)
 if(TARGET arcnav_map_problems)
     target_link_libraries(arcnav_benchmark_core PRIVATE arcnav_map_problems)

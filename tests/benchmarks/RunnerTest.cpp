@@ -144,6 +144,34 @@ TEST(BenchmarkPlanners, EveryAvailablePlannerIsBuiltUnderItsName)
     EXPECT_NO_THROW(ab::makePlanner("BITstar2-mixed", problem.si(), {{"samples_per_batch", "50"}}));
 }
 
+// Registry look-ups and failed configurations destroy planners that were never set up, and OMPL's own tests clear
+// planners before setup(): every planner must survive both (OMPL 2.0.2's AORRTC crashed in its destructor).
+TEST(BenchmarkPlanners, EveryAvailablePlannerSurvivesClearAndDestructionBeforeSetup)
+{
+    const auto problem = ab::makeEnclosureProblem(2, ab::Enclosure::Start);
+    for (const auto &name : ab::availablePlanners())
+    {
+        SCOPED_TRACE(name);
+        {
+            auto planner = ab::makePlanner(name, problem.si());
+            planner->clear();
+            planner->clear();
+        }
+        {
+            auto planner = ab::makePlanner(name, problem.si());
+            planner->setProblemDefinition(problem.pdef());
+            planner->clear();
+        }
+        {
+            auto planner = ab::makePlanner(name, problem.si());
+            planner->setProblemDefinition(problem.pdef());
+            planner->setup();
+            planner->clear();
+            EXPECT_EQ(planner->getProblemDefinition(), problem.pdef()) << "clear() keeps the problem";
+        }
+    }
+}
+
 TEST(BenchmarkProblems, DoubleEnclosureOpensOnlyAwayFromTheOtherEnd)
 {
     const auto p = ab::makeEnclosureProblem(2, ab::Enclosure::Both);

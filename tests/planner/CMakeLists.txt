@@ -9,6 +9,11 @@ if(NOT TARGET arcnav_abstract_problems)
         ${PROJECT_BINARY_DIR}/benchmarks/problems/abstract)
 endif()
 
+# The planner registry (2BIT* and the linked OMPL's peers), for the suite every optimizing planner must pass.
+if(NOT TARGET arcnav_benchmark_planners)
+    add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../benchmarks/planners ${PROJECT_BINARY_DIR}/benchmarks/planners)
+endif()
+
 add_library(bitstar2_test_support STATIC TestSupport.cpp)
 target_include_directories(bitstar2_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bitstar2_test_support PUBLIC bitstar2::bitstar2 arcnav_abstract_problems GTest::gtest)
@@ -47,6 +52,8 @@ bitstar2_test(bitstar2_test_interface LABELS planner SOURCES InterfaceTest.cpp)
 target_compile_definitions(bitstar2_test_interface PRIVATE BITSTAR2_SEEDED_RUN="$<TARGET_FILE:bitstar2_seeded_run>")
 add_dependencies(bitstar2_test_interface bitstar2_seeded_run)
 bitstar2_test(bitstar2_test_threads LABELS planner tsan SOURCES ThreadTest.cpp)
+bitstar2_test(bitstar2_test_optimizing LABELS planner SOURCES OptimizingPlannersTest.cpp)
+target_link_libraries(bitstar2_test_optimizing PRIVATE arcnav_benchmark_planners)
 
 # --- The upstream-tree check: every .cpp of the planner folder compiles on its own against OMPL's headers, with
 # only -I src (no generated files, no project flags), as an OMPL source tree would take it.

@@ -68,18 +68,21 @@ namespace arcnav
             std::atomic<solve_clock::Clock::rep> solveStart{0};
             std::atomic<solve_clock::Clock::rep> solveEnd{0};
 
-            // Every planner the runner makes: PlannerT whose solve() marks the solve clock. With ScalarOnly, only
-            // the plain scalar progress properties are kept (best cost, iterations, batches): OMPL 1.5.2's BIT* (and
-            // ABIT*) progress properties other than the best cost read containers that the planner modifies while
-            // the benchmark's thread samples them every millisecond (the runner crashed in
-            // BITstar::ImplicitGraph::numSamples()). 2BIT*'s properties are atomics and stay as they are.
-            template <class PlannerT, bool ScalarOnly>
+            // Every planner the runner makes: PlannerT whose solve() marks the solve clock. Peer (every planner but
+            // 2BIT*, which is tested for both itself) means:
+            // - only the plain scalar progress properties are kept (best cost, iterations, batches): OMPL 1.5.2's BIT*
+            //   (and ABIT*) progress properties other than the best cost read containers that the planner modifies
+            //   while the benchmark's thread samples them every millisecond (the runner crashed in
+            //   BITstar::ImplicitGraph::numSamples());
+            // - clear() before the first setup() only clears the Planner base: OMPL 1.5.2's AIT* crashes in clear()
+            //   before setup(), and there is nothing of the planner's own to clear then.
+            template <class PlannerT, bool Peer>
             class Timed : public PlannerT
             {
             public:
                 explicit Timed(const ob::SpaceInformationPtr &si) : PlannerT(si)
                 {
-                    if (!ScalarOnly)
+                    if (!Peer)
                         return;
                     auto &properties = ob::Planner::plannerProgressProperties_;
                     for (auto it = properties.begin(); it != properties.end();)
@@ -100,6 +103,23 @@ namespace arcnav
                     solveEnd = solve_clock::Clock::now().time_since_epoch().count();
                     return status;
                 }
+
+                void setup() override
+                {
+                    PlannerT::setup();
+                    setUpOnce_ = true;
+                }
+
+                void clear() override
+                {
+                    if (Peer && !setUpOnce_)
+                        ob::Planner::clear();
+                    else
+                        PlannerT::clear();
+                }
+
+            private:
+                bool setUpOnce_{false};
             };
 
             template <class PlannerT>
@@ -158,7 +178,7 @@ namespace arcnav
                     {"BLITstar", {}},
 #endif
 #ifdef ARCNAV_HAVE_AORRTC
-                    {"AORRTC", ompl<og::AORRTC>()},
+                    {"AORRTC", ompl<SetUpSafeAORRTC>()},
 #else
                     {"AORRTC", {}},
 #endif

@@ -5,7 +5,10 @@
 if(TARGET arcnav::ompl)
     return()
 endif()
-find_package(ompl REQUIRED)
+# bitstar2Config.cmake finds the OMPL the library was built against before it includes this file.
+if(NOT ompl_FOUND)
+    find_package(ompl REQUIRED)
+endif()
 add_library(arcnav::ompl INTERFACE IMPORTED GLOBAL)
 if(TARGET ompl::ompl)
     target_link_libraries(arcnav::ompl INTERFACE ompl::ompl)

@@ -26,6 +26,12 @@ foreach(_h ${BITSTAR2_HEADERS})
     install(FILES ${_h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bitstar2/${_d})
 endforeach()
 install(EXPORT bitstar2Targets NAMESPACE bitstar2:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bitstar2)
+# The package config pins the OMPL this library is built against (ABI-bound): its package directory and version.
+get_filename_component(BITSTAR2_OMPL_DIR "${ompl_DIR}" REALPATH)
+set(BITSTAR2_OMPL_VERSION "${ompl_VERSION}")
+if(NOT BITSTAR2_OMPL_VERSION)
+    set(BITSTAR2_OMPL_VERSION "${OMPL_VERSION}")
+endif()
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/bitstar2Config.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/bitstar2Config.cmake
     INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bitstar2)

@@ -12,6 +12,12 @@ project(bitstar2_downstream LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
+# ON: find an OMPL first, as a project that uses OMPL itself would; bitstar2 must then refuse any OMPL other than
+# the one it was built against (run.sh provokes it with a fake OMPL earlier on CMAKE_PREFIX_PATH).
+option(DOWNSTREAM_FIND_OMPL_FIRST "Find OMPL before bitstar2" OFF)
+if(DOWNSTREAM_FIND_OMPL_FIRST)
+    find_package(ompl REQUIRED)
+endif()
 find_package(bitstar2 REQUIRED)
 
 add_executable(app main.cpp)

@@ -122,6 +122,21 @@ namespace arcnav
                 bool setUpOnce_{false};
             };
 
+#ifdef ARCNAV_HAVE_AORRTC
+            // OMPL 2.0.2's AORRTC makes its inner AOXRRTConnect in setup() but clears it in clear() and in its
+            // destructor: cleared or destroyed before setup() (a registry look-up, a failed configuration), it
+            // dereferences a null pointer. This one has an inner planner from the start; setup() replaces it.
+            class SetUpSafeAORRTC : public og::AORRTC
+            {
+            public:
+                explicit SetUpSafeAORRTC(const ob::SpaceInformationPtr &si) : og::AORRTC(si)
+                {
+                    if (!aox_planner)
+                        aox_planner = std::make_shared<og::AOXRRTConnect>(si);
+                }
+            };
+#endif
+
             template <class PlannerT>
             Factory ompl()
             {

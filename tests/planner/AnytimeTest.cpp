@@ -29,18 +29,18 @@ namespace
     }
 } // namespace
 
-TEST(BITstar2, ConvergesToWithinOnePercentOfAnalyticOptimum)
+TEST(BITstar2, ConvergesToWithinHalfAPercentOfAnalyticOptimum)
 {
     const problems::Problem problem = problems::makeCornerWorld();
     ASSERT_TRUE(std::isfinite(problem.optimalCost));
-    const double target = 1.01 * problem.optimalCost;
+    const double target = 1.005 * problem.optimalCost;
     auto planner = test::makePlanner(problem);
     const ob::ProblemDefinitionPtr pdef = problem.pdef();
 
-    // Runs until the published cost is within 1 % (the condition under test), with a generous safety cap.
-    const ob::PlannerTerminationCondition withinOnePercent([pdef, target]
-                                                           { return test::solutionCost(pdef) <= target; });
-    const PlannerStatus status = planner->solve(test::either(withinOnePercent, test::safetyCap(kCap)));
+    // Runs until the published cost is within 0.5 % (the condition under test), with a generous safety cap.
+    const ob::PlannerTerminationCondition withinHalfAPercent([pdef, target]
+                                                             { return test::solutionCost(pdef) <= target; });
+    const PlannerStatus status = planner->solve(test::either(withinHalfAPercent, test::safetyCap(kCap)));
     ASSERT_EQ(PlannerStatus::StatusType(status), PlannerStatus::EXACT_SOLUTION) << status.asString();
 
     auto path = test::solutionPath(pdef);

@@ -263,6 +263,8 @@ namespace ompl
             bool lowerBoundStale_{true}, lowerBoundAllGoals_{false};
             StatePtr bestMeeting_{nullptr};
             bool rewiringPending_{false};
+            // The batch from which the next full search runs (every vertex expanded, every state looked up).
+            std::size_t nextFullSearch_{0u};
             bool solutionsDirty_{false};
             bool newSolution_{false};
             StatePtr approximateState_{nullptr};

@@ -275,6 +275,7 @@ namespace ompl
             publishedCost_ = bestCost_;
             bestMeeting_ = nullptr;
             rewiringPending_ = false;
+            nextFullSearch_ = 0u;
             solutionsDirty_ = false;
             newSolution_ = false;
             approximateState_ = nullptr;
@@ -444,8 +445,7 @@ namespace ompl
                     prune();
             }
 
-            // The states of this batch are appended from here on: new goal states, then new samples.
-            const std::size_t firstNew = states_.size();
+            // New goal states and new samples are marked with this batch (so are the survivors of pruned subtrees).
             if (batches_ > 1u)
                 addNewGoalStates(GOAL_STATES_PER_BATCH);
 
@@ -473,26 +473,28 @@ namespace ompl
             updateRadius();
             // Lazy, ordered connection of the new samples: each is queued with the key h^(start, x) + h^(x, goal),
             // which bounds the keys of all edges into it, and when it comes up, the tree vertices among its k
-            // nearest neighbours (or within the radius) queue their edges to it. Each new sample is so connected
-            // to its neighbourhood as in PRM*/RRT*; old vertices are not expanded again (their edges to old states
-            // were queued when they joined or improved in their tree, and costs only fall, so nothing filtered out
-            // then can improve the solution now). New roots are expanded in full.
+            // nearest neighbours (or within the radius) queue their edges to it. New roots are expanded in full.
+            // Within a batch, a vertex whose cost falls is expanded again, its descendants too (connect()), so the
+            // batch's search is a complete label-correcting search of the edges it has queued. Old vertices are not
+            // expanded at every batch; a full search (every vertex expanded, every state looked up) runs at the first
+            // batch after the first solution (the rewirings delayed until then) and from there at batches whose
+            // number has doubled (b, 2b, 4b, ...): infinitely many batches search the whole current graph, as BIT*
+            // does at every batch (doc/2bitstar.md, "Asymptotic optimality").
             for (const auto &[root, direction] : pendingRoots_)
                 queueExpansion(root, direction);
             pendingRoots_.clear();
-            // The rewirings delayed until the first solution: expand every vertex and look up every state once.
-            const bool rewireAll = rewiringPending_ && bestMeeting_ != nullptr;
-            if (rewireAll)
+            const bool fullSearch = bestMeeting_ != nullptr && (rewiringPending_ || batches_ >= nextFullSearch_);
+            if (fullSearch)
             {
                 rewiringPending_ = false;
+                nextFullSearch_ = 2u * batches_.load();
                 for (auto d : {Direction::FORWARD, Direction::REVERSE})
                     for (StatePtr vertex : treeVertices_[index(d)])
                         queueExpansion(vertex, d);
             }
-            for (std::size_t i = rewireAll ? 0u : firstNew; i < states_.size(); ++i)
+            for (const auto &state : states_)
             {
-                const auto &state = states_[i];
-                if (state->batchAdded != batches_.load() && !rewireAll)
+                if (state->batchAdded != batches_.load() && !fullSearch)
                     continue;
                 const base::Cost key = opt_->combineCosts(state->costToComeHeuristic, state->costToGoHeuristic);
                 if (better(key, bestCost_))
@@ -737,7 +739,8 @@ namespace ompl
 
         void BITstar2::updateDescendantCosts(StatePtr state, Direction direction)
         {
-            // Iterative depth-first walk (trees can be deep); meeting states whose cost fell are noted.
+            // Iterative depth-first walk (trees can be deep); meeting states whose cost fell are noted, and every
+            // descendant is queued for expansion again.
             std::vector<StatePtr> stack(state->vertex(direction).children);
             while (!stack.empty())
             {
@@ -747,6 +750,8 @@ namespace ompl
                 vertex.cost = opt_->combineCosts(vertex.parent->vertex(direction).cost, vertex.edgeCost);
                 if (current->isMeeting)
                     changedMeetings_.push_back(current);
+                // Its edges rejected under the old cost may help now, and its queued ones carry old keys.
+                queueExpansion(current, direction);
                 stack.insert(stack.end(), vertex.children.begin(), vertex.children.end());
             }
         }

@@ -1,0 +1,263 @@
+// The search behind 2BIT*'s asymptotic optimality: once the samples stop coming, the planner's solution is the
+// shortest path through its own samples. The samples come from a scripted informed sampler (seeded, uniform, the
+// objective hands it to the planner), so the test knows every sample and computes that shortest path itself, with
+// Dijkstra over all pairs the planner's motion validator accepts. The rewiring factor makes the k-nearest graph
+// complete, so every edge the test uses is one the planner may use, and no planner edge is outside the test's graph:
+// the two costs must agree. A miss means the search dropped an edge that could still improve the solution (a
+// rewired vertex's descendants not searched again, pruned subtrees' survivors never queued, ...).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <queue>
+#include <random>
+#include <vector>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/samplers/InformedStateSampler.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include "TestSupport.h"
+
+using namespace arcnav;
+namespace ob = ompl::base;
+
+namespace
+{
+    // Uniform samples of the unit square from a seeded generator, each handed out once, and only when it lies in
+    // the informed set of the cost asked for; every sample handed out is recorded.
+    struct Script
+    {
+        std::vector<std::array<double, 2>> samples;
+        std::size_t next{0u};
+        std::vector<std::array<double, 2>> handedOut;
+    };
+
+    class ScriptedSampler : public ob::InformedSampler
+    {
+    public:
+        ScriptedSampler(const ob::ProblemDefinitionPtr &pdef, unsigned int maxCalls, std::shared_ptr<Script> script)
+            : ob::InformedSampler(pdef, maxCalls), script_(std::move(script))
+        {
+        }
+
+        bool sampleUniform(ob::State *state, const ob::Cost &maxCost) override
+        {
+            return sampleUniform(state, opt_->identityCost(), maxCost);
+        }
+
+        bool sampleUniform(ob::State *state, const ob::Cost &minCost, const ob::Cost &maxCost) override
+        {
+            if (script_->next >= script_->samples.size())
+                return false;
+            const auto &sample = script_->samples[script_->next++];
+            auto *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+            values[0] = sample[0];
+            values[1] = sample[1];
+            const ob::Cost bound = heuristicSolnCost(state);
+            if (!opt_->isCostBetterThan(bound, maxCost) || opt_->isCostBetterThan(bound, minCost))
+                return false;
+            script_->handedOut.push_back(sample);
+            return true;
+        }
+
+        bool hasInformedMeasure() const override
+        {
+            return false;
+        }
+
+        double getInformedMeasure(const ob::Cost &) const override
+        {
+            return space_->getMeasure();
+        }
+
+    private:
+        std::shared_ptr<Script> script_;
+    };
+
+    class ScriptedObjective : public ob::PathLengthOptimizationObjective
+    {
+    public:
+        ScriptedObjective(const ob::SpaceInformationPtr &si, std::shared_ptr<Script> script)
+            : ob::PathLengthOptimizationObjective(si), script_(std::move(script))
+        {
+        }
+
+        ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr &pdef,
+                                                         unsigned int maxNumberCalls) const override
+        {
+            return std::make_shared<ScriptedSampler>(pdef, maxNumberCalls, script_);
+        }
+
+    private:
+        std::shared_ptr<Script> script_;
+    };
+
+    struct Box
+    {
+        double x0, y0, x1, y1;
+    };
+    // Walls and blocks that make paths bend several times between the corners.
+    const std::vector<Box> kBoxes{{0.25, 0.0, 0.3, 0.7},  {0.45, 0.3, 0.5, 1.0}, {0.65, 0.0, 0.7, 0.55},
+                                  {0.62, 0.7, 0.9, 0.75}, {0.1, 0.82, 0.3, 0.9}, {0.8, 0.25, 0.95, 0.4}};
+
+    ob::SpaceInformationPtr boxesSpace()
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(2u);
+        space->setBounds(0.0, 1.0);
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        si->setStateValidityChecker(
+            [](const ob::State *state)
+            {
+                const auto *x = state->as<ob::RealVectorStateSpace::StateType>()->values;
+                return std::none_of(kBoxes.begin(), kBoxes.end(),
+                                    [x](const Box &b)
+                                    { return x[0] >= b.x0 && x[0] <= b.x1 && x[1] >= b.y0 && x[1] <= b.y1; });
+            });
+        si->setStateValidityCheckingResolution(0.002);
+        si->setup();
+        return si;
+    }
+
+    // Dijkstra from the first to the last state over every pair no farther apart than radius that the motion
+    // validator accepts.
+    double shortestPath(const ob::SpaceInformationPtr &si, const std::vector<ob::State *> &states,
+                        double radius = std::numeric_limits<double>::infinity())
+    {
+        const std::size_t n = states.size();
+        std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+        std::vector<bool> done(n, false);
+        using Entry = std::pair<double, std::size_t>;
+        std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+        dist[0] = 0.0;
+        open.emplace(0.0, 0u);
+        while (!open.empty())
+        {
+            const auto [d, u] = open.top();
+            open.pop();
+            if (done[u])
+                continue;
+            done[u] = true;
+            if (u == n - 1u)
+                return d;
+            for (std::size_t v = 0u; v < n; ++v)
+            {
+                if (done[v])
+                    continue;
+                const double length = si->distance(states[u], states[v]);
+                const double via = d + length;
+                if (length <= radius && via < dist[v] && si->checkMotion(states[u], states[v]))
+                {
+                    dist[v] = via;
+                    open.emplace(via, v);
+                }
+            }
+        }
+        return std::numeric_limits<double>::infinity();
+    }
+} // namespace
+
+namespace
+{
+    struct Outcome
+    {
+        double cost;    // the planner's
+        double optimum; // the test's, through the same samples
+        std::size_t states;
+    };
+
+    // One run on the scripted samples of `seed`, stopped two batches after the script ran dry (those batches add
+    // nothing, so they only search), and the shortest path through the samples within `radius` (see the tests).
+    Outcome runScripted(unsigned int seed, std::size_t numSamples, bool kNearest, double rewireFactor,
+                        bool radiusFromRgg)
+    {
+        const ob::SpaceInformationPtr si = boxesSpace();
+        auto script = std::make_shared<Script>();
+        std::mt19937 generator(seed);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        for (std::size_t i = 0u; i < numSamples; ++i)
+            script->samples.push_back({unit(generator), unit(generator)});
+
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+        ob::ScopedState<> start(si), goal(si);
+        start[0] = 0.05;
+        start[1] = 0.05;
+        goal[0] = 0.95;
+        goal[1] = 0.95;
+        pdef->setStartAndGoalStates(start, goal);
+        pdef->setOptimizationObjective(std::make_shared<ScriptedObjective>(si, script));
+
+        auto planner = std::make_shared<test::Planner>(si);
+        planner->setProblemDefinition(pdef);
+        planner->setUseKNearest(kNearest);
+        planner->setRewireFactor(rewireFactor);
+        std::size_t dryBatch = 0u;
+        const ob::PlannerTerminationCondition searched(
+            [&]
+            {
+                const auto batches = static_cast<std::size_t>(test::progressDouble(*planner, "batches INTEGER"));
+                if (dryBatch == 0u && script->next >= script->samples.size())
+                    dryBatch = batches;
+                return dryBatch != 0u && batches >= dryBatch + 2u;
+            });
+        const ob::PlannerStatus status = planner->solve(test::either(searched, test::safetyCap(120.0)));
+        EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_NE(dryBatch, 0u) << "stopped by the safety cap";
+
+        std::vector<ob::State *> states{si->cloneState(start.get())};
+        for (const auto &sample : script->handedOut)
+        {
+            ob::State *state = si->allocState();
+            state->as<ob::RealVectorStateSpace::StateType>()->values[0] = sample[0];
+            state->as<ob::RealVectorStateSpace::StateType>()->values[1] = sample[1];
+            if (si->isValid(state))
+                states.push_back(state);
+            else
+                si->freeState(state);
+        }
+        states.push_back(si->cloneState(goal.get()));
+        double radius = std::numeric_limits<double>::infinity();
+        if (radiusFromRgg)
+        {
+            // BIT*'s r-disc radius in R^2 over the unit square (the measure the scripted sampler reports) for every
+            // state the planner was given: no larger than the planner's final radius, which counts only the states
+            // it kept after pruning (the radius falls as the number of states grows).
+            const double q = static_cast<double>(states.size());
+            const double rRgg = 2.0 * std::sqrt(1.5 * (1.0 / M_PI));
+            radius = rewireFactor * rRgg * std::sqrt(std::log(q) / q);
+        }
+        const Outcome outcome{test::solutionCost(pdef), shortestPath(si, states, radius), states.size()};
+        for (ob::State *state : states)
+            si->freeState(state);
+        return outcome;
+    }
+} // namespace
+
+// The k-nearest graph made complete (k = ceil(20 * e * 1.5 * ln q) exceeds the number of samples): every pair is a
+// neighbour, and no planner edge is outside the test's graph, so the two costs are equal.
+TEST(BITstar2, SolutionIsTheShortestPathThroughItsOwnSamplesOnceTheyStopComing)
+{
+    for (unsigned int seed = 1u; seed <= 30u; ++seed)
+    {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const Outcome outcome = runScripted(seed, 250u, true, 20.0, false);
+        EXPECT_NEAR(outcome.cost, outcome.optimum, 1e-9 * outcome.optimum) << outcome.states << " states";
+    }
+}
+
+// The r-disc graph: the planner's radius shrinks from batch to batch and it keeps the longer edges of earlier batches,
+// so its cost may be lower than the shortest path within the final radius, never higher. Seed 288 (of 1 to 300) is an
+// instance where the optimum needs a rewired vertex's descendant to be searched again: a planner that expands only the
+// rewired vertex ends at 2.19589 instead of 2.19526.
+TEST(BITstar2, SolutionIsNoWorseThanTheShortestPathWithinTheFinalRadius)
+{
+    for (unsigned int seed = 281u; seed <= 300u; ++seed)
+    {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const Outcome outcome = runScripted(seed, 600u, false, 1.1, true);
+        ASSERT_TRUE(std::isfinite(outcome.optimum)) << "the test's graph is too sparse to connect";
+        EXPECT_LE(outcome.cost, outcome.optimum * (1.0 + 1e-9)) << outcome.states << " states";
+    }
+}

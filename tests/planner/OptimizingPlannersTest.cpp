@@ -47,7 +47,7 @@ namespace
     constexpr std::size_t kShortEvaluations = 400u;  // termination-condition evaluations per short call
     constexpr std::size_t kLongEvaluations = 20000u; // ... for the call that must meet the threshold
     constexpr double kShortSlice = 0.1;              // seconds per short call of a multithreaded planner
-    constexpr double kLongSlice = 1.0;               // ... for the call that must meet the threshold
+    constexpr double kLongSlice = 1.0; // cap of the call that must meet the threshold (it may not improve)
 
     struct Circle
     {
@@ -133,20 +133,29 @@ namespace
         if (planner.getSpecs().multithreaded)
             return ob::timedPlannerTerminationCondition((isLong ? kLongSlice : kShortSlice) * arcnav::test::slowdown());
         return arcnav::test::either(evaluations(isLong ? kLongEvaluations : kShortEvaluations),
-                                    arcnav::test::safetyCap(kCap));
+                                    arcnav::test::safetyCap(isLong ? kLongSlice : kCap));
     }
 
-    // Why a peer of the linked OMPL cannot pass this contract (empty when it should).
+    // Why a peer of the linked OMPL cannot pass this contract (empty when it should). Each was seen here, in this
+    // test, with Debian's OMPL 1.5.2 or with OMPL 2.0.2 built from its release.
     std::string knownPeerFailure(const std::string &name)
     {
         if (name == "SPARS" || name == "SPARStwo")
             return "an asymptotically near-optimal roadmap spanner: it returns the spanner's path, whose cost rises "
                    "between short solves";
+        if (name == "AITstar")
+            return "crashes in solve() on a repeated query after clear() (AITstar::updateExactSolution() in 1.5.2, "
+                   "segmentation fault in 2.0.2 too)";
 #if OMPL_VERSION_VALUE < 2000000
         if (name == "InformedRRTstar" || name == "SORRTstar")
             return "OMPL 1.5.2: crashes in solve() when set up before the problem has a start state";
-        if (name == "AITstar")
-            return "OMPL 1.5.2: crashes in AITstar::updateExactSolution() on a repeated solve() after clear()";
+#else
+        if (name == "SORRTstar")
+            return "OMPL 2.0.2: OrderedInfSampler::sampleUniform() runs for minutes without looking at the "
+                   "termination condition (seen in clearBatch())";
+        if (name == "BLITstar")
+            return "OMPL 2.0.2: crashes in BLITstar::isValidAtResolution() (blitstar::Vertex::isWhitelistedAsChild) "
+                   "on a repeated query after clear()";
 #endif
         return "";
     }

@@ -1,7 +1,8 @@
 // The search behind 2BIT*'s asymptotic optimality: once the samples stop coming, the planner's solution is the
-// shortest path through its own samples. The samples come from a scripted informed sampler (seeded, uniform, the
+// shortest path through its own states. The samples come from a scripted informed sampler (seeded, uniform, the
 // objective hands it to the planner), so the test knows every sample and computes that shortest path itself, with
-// Dijkstra over all pairs the planner's motion validator accepts. The rewiring factor makes the k-nearest graph
+// Dijkstra over all pairs the planner's motion validator accepts (with the few states the planner adds itself, its
+// tree vertices are added too). The rewiring factor makes the k-nearest graph
 // complete, so every edge the test uses is one the planner may use, and no planner edge is outside the test's graph:
 // the two costs must agree. A miss means the search dropped an edge that could still improve the solution (a
 // rewired vertex's descendants not searched again, pruned subtrees' survivors never queued, ...).
@@ -14,6 +15,7 @@
 #include <random>
 #include <vector>
 
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/samplers/InformedStateSampler.h>
@@ -217,13 +219,19 @@ namespace
             else
                 si->freeState(state);
         }
+        // The planner's own states that are not samples (motions from a blocked connection attempt, before the first
+        // solution) are in its trees.
+        ob::PlannerData data(si);
+        planner->getPlannerData(data);
+        for (unsigned int i = 0u; i < data.numVertices(); ++i)
+            states.push_back(si->cloneState(data.getVertex(i).getState()));
         states.push_back(si->cloneState(goal.get()));
         double radius = std::numeric_limits<double>::infinity();
         if (radiusFromRgg)
         {
             // BIT*'s r-disc radius in R^2 over the unit square (the measure the scripted sampler reports) for every
-            // state the planner was given: no larger than the planner's final radius, which counts only the states
-            // it kept after pruning (the radius falls as the number of states grows).
+            // state above (tree vertices counted twice): no larger than the planner's final radius, which counts
+            // only the states it kept after pruning (the radius falls as the number of states grows).
             const double q = static_cast<double>(states.size());
             const double rRgg = 2.0 * std::sqrt(1.5 * (1.0 / M_PI));
             radius = rewireFactor * rRgg * std::sqrt(std::log(q) / q);

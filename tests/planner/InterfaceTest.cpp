@@ -91,6 +91,42 @@ TEST(BITstar2, EveryMethodWorksBeforeTheProblemHasStates)
     EXPECT_GE(data.numGoalVertices(), 1u);
 }
 
+TEST(BITstar2, InflationFactorBelowOneIsRefusedAndOneGivesBITstarsOrder)
+{
+    const problems::Problem problem = problems::makeCornerWorld();
+    auto planner = test::makePlanner(problem);
+    const double before = planner->getInitialInflationFactor();
+    EXPECT_THROW(planner->setInitialInflationFactor(0.5), ompl::Exception);
+    // Through the parameter set the setter's exception reaches the caller (OMPL only catches parse errors).
+    bool accepted = true;
+    try
+    {
+        accepted = planner->params().setParam("initial_inflation_factor", "0.9");
+    }
+    catch (const ompl::Exception &)
+    {
+        accepted = false;
+    }
+    EXPECT_FALSE(accepted);
+    EXPECT_EQ(planner->getInitialInflationFactor(), before);
+    EXPECT_TRUE(planner->params().setParam("initial_inflation_factor", "1"));
+    EXPECT_EQ(planner->getInitialInflationFactor(), 1.0);
+    // Either order finds a valid first solution and converges past it.
+    for (const double factor : {1.0, 5.0, 1000.0})
+    {
+        SCOPED_TRACE("factor " + std::to_string(factor));
+        planner->clear();
+        problem.pdef()->clearSolutionPaths();
+        planner->setInitialInflationFactor(factor);
+        const PlannerStatus status = planner->solve(test::either(test::evaluationLimit(5000u), test::safetyCap(kCap)));
+        ASSERT_EQ(PlannerStatus::StatusType(status), PlannerStatus::EXACT_SOLUTION) << status.asString();
+        auto path = test::solutionPath(problem.pdef());
+        ASSERT_NE(path, nullptr);
+        EXPECT_TRUE(test::isValidSolution(problem, *path));
+        EXPECT_LE(test::solutionCost(problem.pdef()), 1.05 * problem.optimalCost);
+    }
+}
+
 TEST(BITstar2, ConnectionStrategyIsSetByParameterAndBySetter)
 {
     const problems::Problem problem = problems::makeEmptyWorld(2u);

@@ -154,6 +154,13 @@ namespace ompl
             /** \brief Get whether rewiring is delayed until the first solution. */
             bool getDelayRewiringUntilInitialSolution() const;
 
+            /** \brief Set the factor on the cost-to-go heuristic in the queue's keys before the first solution
+                (ABIT*'s inflation; 1 gives BIT*'s order). From the first solution on, keys are admissible. Used
+                with objectives whose costs add up from zero and are minimised. Throws below 1. */
+            void setInitialInflationFactor(double factor);
+            /** \brief Get the inflation factor used before the first solution. */
+            double getInitialInflationFactor() const;
+
             /** \brief Return the forward vertex closest to the goal when no exact solution is found. */
             void setFindApproximateSolutions(bool findApproximate);
             /** \brief Get whether approximate solutions are returned. */
@@ -198,6 +205,8 @@ namespace ompl
             void updateDescendantCosts(StatePtr state, Direction direction);
             void updateApproximateSolution(StatePtr forwardVertex);
             void queueExpansion(StatePtr state, Direction direction);
+            base::Cost queueKey(const base::Cost &costToCome, const base::Cost &costToGo) const;
+            void updateInflatable();
             void expand(StatePtr state, Direction direction);
             void queueEdge(StatePtr parent, StatePtr child, Direction direction);
             const std::vector<StatePtr> &neighbours(StatePtr state);
@@ -227,6 +236,8 @@ namespace ompl
             bool usePruning_{true};
             double pruneFraction_{0.05};
             bool delayRewiring_{true};
+            double inflationFactor_{5.0};
+            bool inflatable_{false};
             bool findApproximate_{false};
             bool stopOnImprovement_{false};
             bitstar2::ConnectionStrategy strategy_;

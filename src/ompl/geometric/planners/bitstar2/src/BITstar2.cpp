@@ -105,6 +105,8 @@ namespace ompl
             declareParam<bool>("delay_rewiring_to_first_solution", this,
                                &BITstar2::setDelayRewiringUntilInitialSolution,
                                &BITstar2::getDelayRewiringUntilInitialSolution, "0,1");
+            declareParam<double>("initial_inflation_factor", this, &BITstar2::setInitialInflationFactor,
+                                 &BITstar2::getInitialInflationFactor, "1.0:0.5:1000000.0");
             declareParam<bool>("find_approximate_solutions", this, &BITstar2::setFindApproximateSolutions,
                                &BITstar2::getFindApproximateSolutions, "0,1");
             declareParam<bool>("stop_on_each_solution_improvement", this, &BITstar2::setStopOnEachSolutionImprovement,
@@ -154,6 +156,7 @@ namespace ompl
                 pdef_->setOptimizationObjective(opt_);
             }
             queue_.setObjective(opt_);
+            updateInflatable();
             symmetricMotions_ = si_->getStateSpace()->hasSymmetricInterpolate();
 
             // The informed sampler needs the start and goal states, which a problem definition may not have yet
@@ -496,8 +499,9 @@ namespace ompl
             {
                 if (state->batchAdded != batches_.load() && !fullSearch)
                     continue;
-                const base::Cost key = opt_->combineCosts(state->costToComeHeuristic, state->costToGoHeuristic);
-                if (better(key, bestCost_))
+                const base::Cost key = opt_->betterCost(queueKey(state->costToComeHeuristic, state->costToGoHeuristic),
+                                                        queueKey(state->costToGoHeuristic, state->costToComeHeuristic));
+                if (better(opt_->combineCosts(state->costToComeHeuristic, state->costToGoHeuristic), bestCost_))
                     queue_.push(Edge{state.get(), nullptr, Direction::FORWARD, key, Edge::Kind::SAMPLE});
             }
         }
@@ -756,10 +760,29 @@ namespace ompl
             }
         }
 
+        void BITstar2::updateInflatable()
+        {
+            // Inflating a heuristic by a factor means something for costs that add up from zero and are minimised
+            // (path length, work, time); other objectives keep BIT*'s order.
+            inflatable_ = opt_ && inflationFactor_ != 1.0 && opt_->identityCost().value() == 0.0 &&
+                          opt_->isCostBetterThan(base::Cost(0.0), base::Cost(1.0));
+        }
+
+        base::Cost BITstar2::queueKey(const base::Cost &costToCome, const base::Cost &costToGo) const
+        {
+            // Before the first solution the order is greedy, ABIT*-style: g + e h^ with e = initial_inflation_factor.
+            // No bound is read from a key then (the best cost is infinite); at the first solution the keys become
+            // admissible, and the next batch is a full search with admissible keys (startNewBatch()).
+            if (bestMeeting_ != nullptr || !inflatable_)
+                return opt_->combineCosts(costToCome, costToGo);
+            return opt_->combineCosts(costToCome, base::Cost(inflationFactor_ * costToGo.value()));
+        }
+
         void BITstar2::queueExpansion(StatePtr state, Direction direction)
         {
             const base::Cost costToGo =
                 direction == Direction::FORWARD ? state->costToGoHeuristic : state->costToComeHeuristic;
+            // Uninflated: g + h^ bounds the (inflated or not) keys of all the vertex's edges.
             const base::Cost key = opt_->combineCosts(state->vertex(direction).cost, costToGo);
             if (better(key, bestCost_))
                 queue_.push(Edge{state, nullptr, direction, key, Edge::Kind::EXPANSION});
@@ -785,12 +808,11 @@ namespace ompl
             if (childVertex.inTree && delayRewiring_ && bestMeeting_ == nullptr)
                 return;
             const base::Cost via = opt_->combineCosts(vertex.cost, edgeCostHeuristic(parent, child, direction));
-            const base::Cost key = opt_->combineCosts(via, costToGo);
-            if (!better(key, bestCost_))
+            if (!better(opt_->combineCosts(via, costToGo), bestCost_))
                 return;
             if (childVertex.inTree && !better(via, childVertex.cost))
                 return;
-            queue_.push(Edge{parent, child, direction, key, Edge::Kind::EDGE});
+            queue_.push(Edge{parent, child, direction, queueKey(via, costToGo), Edge::Kind::EDGE});
         }
 
         const std::vector<BITstar2::StatePtr> &BITstar2::neighbours(StatePtr state)
@@ -1138,6 +1160,17 @@ namespace ompl
         bool BITstar2::getDelayRewiringUntilInitialSolution() const
         {
             return delayRewiring_;
+        }
+        void BITstar2::setInitialInflationFactor(double factor)
+        {
+            if (!(factor >= 1.0) || !std::isfinite(factor))
+                throw Exception(getName(), "initial_inflation_factor must be a finite number >= 1");
+            inflationFactor_ = factor;
+            updateInflatable();
+        }
+        double BITstar2::getInitialInflationFactor() const
+        {
+            return inflationFactor_;
         }
         void BITstar2::setFindApproximateSolutions(bool findApproximate)
         {

@@ -23,7 +23,21 @@ using ob::PlannerStatus;
 namespace
 {
     constexpr double kCap = 60.0; // seconds, safety only
-}
+
+    // Whether the parameter set takes the value: setParam() returns false, or the setter's exception passes through
+    // (OMPL's ParamSet only catches conversion errors).
+    bool paramAccepted(ob::Planner &planner, const std::string &name, const std::string &value)
+    {
+        try
+        {
+            return planner.params().setParam(name, value);
+        }
+        catch (const ompl::Exception &)
+        {
+            return false;
+        }
+    }
+} // namespace
 
 TEST(BITstar2, DeclaresEveryParameter)
 {
@@ -97,17 +111,7 @@ TEST(BITstar2, InflationFactorBelowOneIsRefusedAndOneGivesBITstarsOrder)
     auto planner = test::makePlanner(problem);
     const double before = planner->getInitialInflationFactor();
     EXPECT_THROW(planner->setInitialInflationFactor(0.5), ompl::Exception);
-    // Through the parameter set the setter's exception reaches the caller (OMPL only catches parse errors).
-    bool accepted = true;
-    try
-    {
-        accepted = planner->params().setParam("initial_inflation_factor", "0.9");
-    }
-    catch (const ompl::Exception &)
-    {
-        accepted = false;
-    }
-    EXPECT_FALSE(accepted);
+    EXPECT_FALSE(paramAccepted(*planner, "initial_inflation_factor", "0.9"));
     EXPECT_EQ(planner->getInitialInflationFactor(), before);
     EXPECT_TRUE(planner->params().setParam("initial_inflation_factor", "1"));
     EXPECT_EQ(planner->getInitialInflationFactor(), 1.0);
@@ -153,18 +157,8 @@ TEST(BITstar2, UnknownConnectionStrategyThrows)
     EXPECT_THROW(planner->setConnectionStrategy("closest"), ompl::Exception);
     EXPECT_EQ(planner->getConnectionStrategy(), "nearest");
 
-    // Through the parameter interface the name is rejected too: setParam() returns false or the exception passes
-    // through (OMPL's ParamSet only catches conversion errors); either way the setting is unchanged.
-    bool accepted = true;
-    try
-    {
-        accepted = planner->params().setParam("connection_strategy", "closest");
-    }
-    catch (const ompl::Exception &)
-    {
-        accepted = false;
-    }
-    EXPECT_FALSE(accepted);
+    // Through the parameter interface the name is rejected too; the setting is unchanged.
+    EXPECT_FALSE(paramAccepted(*planner, "connection_strategy", "closest"));
     EXPECT_EQ(planner->getConnectionStrategy(), "nearest");
 }
 

@@ -147,6 +147,11 @@ namespace
             return "crashes in solve() on a repeated query after clear() (AITstar::updateExactSolution() in 1.5.2, "
                    "segmentation fault in 2.0.2 too)";
 #if OMPL_VERSION_VALUE < 2000000
+#ifdef __SANITIZE_ADDRESS__
+        if (name == "LazyPRM" || name == "LazyPRMstar")
+            return "OMPL 1.5.2: leaks states it allocates (LeakSanitizer fails the test: 4,068 and 33,508 "
+                   "allocations); the Release suite runs it";
+#endif
         if (name == "InformedRRTstar" || name == "SORRTstar")
             return "OMPL 1.5.2: crashes in solve() when set up before the problem has a start state";
 #else

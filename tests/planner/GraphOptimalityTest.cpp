@@ -1,8 +1,8 @@
 // The search behind 2BIT*'s asymptotic optimality: once the samples stop coming, the planner's solution is the
 // shortest path through its own states. The samples come from a scripted informed sampler (seeded, uniform, the
 // objective hands it to the planner), so the test knows every sample and computes that shortest path itself, with
-// Dijkstra over all pairs the planner's motion validator accepts (with the few states the planner adds itself, its
-// tree vertices are added too). The rewiring factor makes the k-nearest graph
+// Dijkstra over all pairs the planner's motion validator accepts (the planner's tree vertices are added too, so that
+// any state it holds besides the scripted samples is in the graph). The rewiring factor makes the k-nearest graph
 // complete, so every edge the test uses is one the planner may use, and no planner edge is outside the test's graph:
 // the two costs must agree. A miss means the search dropped an edge that could still improve the solution (a
 // rewired vertex's descendants not searched again, pruned subtrees' survivors never queued, ...).
@@ -219,8 +219,7 @@ namespace
             else
                 si->freeState(state);
         }
-        // The planner's own states that are not samples (motions from a blocked connection attempt, before the first
-        // solution) are in its trees.
+        // Any state the planner holds besides the samples (goal roots: here the goal, again) is in its trees.
         ob::PlannerData data(si);
         planner->getPlannerData(data);
         for (unsigned int i = 0u; i < data.numVertices(); ++i)

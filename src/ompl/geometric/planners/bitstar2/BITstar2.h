@@ -204,6 +204,7 @@ namespace ompl
             void connect(StatePtr parent, StatePtr child, Direction direction, const base::Cost &edgeCost);
             void updateDescendantCosts(StatePtr state, Direction direction);
             void updateApproximateSolution(StatePtr forwardVertex);
+            base::Cost expansionKey(StatePtr state, Direction direction) const;
             void queueExpansion(StatePtr state, Direction direction);
             base::Cost queueKey(const base::Cost &costToCome, const base::Cost &costToGo) const;
             void updateInflatable();

@@ -419,7 +419,10 @@ namespace ompl
                     processEdge(edge);
                     break;
                 case Edge::Kind::EXPANSION:
-                    expand(edge.parent, edge.direction);
+                    // A vertex whose cost fell since this entry was queued has a newer entry (every fall of a cost
+                    // queues one): expanding the old one too would queue its edges twice.
+                    if (!better(expansionKey(edge.parent, edge.direction), edge.key))
+                        expand(edge.parent, edge.direction);
                     break;
                 case Edge::Kind::SAMPLE:
                     for (StatePtr vertex : neighbours(edge.parent))
@@ -778,12 +781,17 @@ namespace ompl
             return opt_->combineCosts(costToCome, base::Cost(inflationFactor_ * costToGo.value()));
         }
 
-        void BITstar2::queueExpansion(StatePtr state, Direction direction)
+        base::Cost BITstar2::expansionKey(StatePtr state, Direction direction) const
         {
+            // Uninflated: g + h^ bounds the (inflated or not) keys of all the vertex's edges.
             const base::Cost costToGo =
                 direction == Direction::FORWARD ? state->costToGoHeuristic : state->costToComeHeuristic;
-            // Uninflated: g + h^ bounds the (inflated or not) keys of all the vertex's edges.
-            const base::Cost key = opt_->combineCosts(state->vertex(direction).cost, costToGo);
+            return opt_->combineCosts(state->vertex(direction).cost, costToGo);
+        }
+
+        void BITstar2::queueExpansion(StatePtr state, Direction direction)
+        {
+            const base::Cost key = expansionKey(state, direction);
             if (better(key, bestCost_))
                 queue_.push(Edge{state, nullptr, direction, key, Edge::Kind::EXPANSION});
         }

@@ -131,8 +131,7 @@ namespace arcnav
             public:
                 explicit SetUpSafeAORRTC(const ob::SpaceInformationPtr &si) : og::AORRTC(si)
                 {
-                    if (!aox_planner)
-                        aox_planner = std::make_shared<og::AOXRRTConnect>(si);
+                    aox_planner = std::make_shared<og::AOXRRTConnect>(si);
                 }
             };
 #endif

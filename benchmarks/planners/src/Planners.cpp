@@ -6,7 +6,11 @@
 #include <stdexcept>
 
 #include <ompl/geometric/planners/bitstar2/BITstar2.h>
+#include <ompl/geometric/planners/AnytimePathShortening.h>
+#include <ompl/geometric/planners/cforest/CForest.h>
+#include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/est/ProjEST.h>
 #include <ompl/geometric/planners/fmt/BFMT.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
@@ -20,11 +24,14 @@
 #include <ompl/geometric/planners/prm/SPARS.h>
 #include <ompl/geometric/planners/prm/SPARStwo.h>
 #include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
 #include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTXstatic.h>
 #include <ompl/geometric/planners/rrt/SORRTstar.h>
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
 #include <ompl/geometric/planners/informedtrees/ABITstar.h>
 #include <ompl/geometric/planners/informedtrees/AITstar.h>
@@ -187,8 +194,12 @@ namespace arcnav
                     {"SORRTstar", ompl<og::SORRTstar>()},
                     {"LazyRRT", ompl<og::LazyRRT>()},
                     {"LBTRRT", ompl<og::LBTRRT>()},
+                    {"LazyLBTRRT", ompl<og::LazyLBTRRT>()},
+                    {"RRTXstatic", ompl<og::RRTXstatic>()},
                     {"TRRT", ompl<og::TRRT>()},
                     {"EST", ompl<og::EST>()},
+                    {"BiEST", ompl<og::BiEST>()},
+                    {"ProjEST", ompl<og::ProjEST>()},
                     {"SBL", ompl<og::SBL>()},
                     {"KPIECE1", ompl<og::KPIECE1>()},
                     {"BKPIECE1", ompl<og::BKPIECE1>()},
@@ -202,6 +213,9 @@ namespace arcnav
                     {"STRIDE", ompl<og::STRIDE>()},
                     {"PDST", ompl<og::PDST>()},
                     {"FMT", ompl<og::FMT>()},
+                    {"SST", ompl<og::SST>()},
+                    {"AnytimePathShortening", ompl<og::AnytimePathShortening>()},
+                    {"CForest", ompl<og::CForest>()},
 #ifdef ARCNAV_HAVE_EITSTAR
                     {"EITstar", ompl<og::EITstar>()},
 #else

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs a problem set as independent shards with GNU parallel, then merges the logs into one database.
 #   run-parallel.sh CONFIG OUT_DIR [-j JOBS] [--runs-per-shard N] [--time SECONDS] [--runner PATH] [-- PARALLEL_ARGS...]
-# Shards are "problem planner A:B" lines from `arcnav_benchmark CONFIG --list-shards N`; each writes its own log
+# Shards are "problem<TAB>planner<TAB>A:B" lines from `arcnav_benchmark CONFIG --list-shards N`; each writes its own log
 # into OUT_DIR/logs. Anything after "--" goes to GNU parallel, e.g. "-- --sshloginfile hosts.txt" to spread the
 # shards over machines (each needs the runner at the same path and a shared or synced OUT_DIR).
 # The result is OUT_DIR/results.db (benchmarks/shard/merge.sh).
@@ -37,7 +37,7 @@ echo "run-parallel.sh: $(wc -l < "$out/shards.txt") shards, $jobs at a time" >&2
 # GNU parallel's progress bar over the shards on a terminal (each shard's own bar is off).
 bar=()
 if [ -t 2 ]; then bar=(--bar); fi
-parallel "${bar[@]}" -j "$jobs" --colsep ' ' --joblog "$out/joblog.txt" "${parallel_args[@]}" \
+parallel "${bar[@]}" -j "$jobs" --colsep '\t' --joblog "$out/joblog.txt" "${parallel_args[@]}" \
     "$runner" "$config" --problem {1} --planner {2} --runs {3} "${time_args[@]}" --out "$out/logs" --quiet \
     :::: "$out/shards.txt" > /dev/null
 "$here/merge.sh" -o "$out/results.db" "$out/logs"

@@ -17,7 +17,7 @@ set -euo pipefail
 : "${SLURM_ARRAY_TASK_ID:?run this with sbatch --array}"
 line="$(sed -n "${SLURM_ARRAY_TASK_ID}p" "$SHARDS")"
 [ -n "$line" ] || { echo "no shard on line $SLURM_ARRAY_TASK_ID of $SHARDS" >&2; exit 2; }
-read -r problem planner runs <<< "$line"
+IFS=$'\t' read -r problem planner runs <<< "$line"
 mkdir -p "$OUT/logs"
 exec "$RUNNER" "$CONFIG" --problem "$problem" --planner "$planner" --runs "$runs" ${TIME:+--time "$TIME"} \
     --out "$OUT/logs" --quiet

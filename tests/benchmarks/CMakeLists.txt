@@ -18,7 +18,7 @@ target_compile_options(benchmark_runner_test PRIVATE -Wall -Wextra)
 gtest_discover_tests(benchmark_runner_test TEST_PREFIX "benchmarks." PROPERTIES LABELS benchmarks)
 
 # The OMPL.app-style .cfg problems (meshes and configurations from the source tree).
-add_executable(benchmark_cfg_test CfgTest.cpp)
+add_executable(benchmark_cfg_test CfgTest.cpp CfgOmplAppTest.cpp)
 target_link_libraries(benchmark_cfg_test PRIVATE arcnav_benchmark_core GTest::gtest_main)
 target_compile_definitions(benchmark_cfg_test PRIVATE ARCNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(benchmark_cfg_test PRIVATE -Wall -Wextra)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -91,6 +92,17 @@ bitstar2=
     arcnav::problems::Problem wallProblem()
     {
         return ab::makeProblem(ab::loadProblemSet(kCfg).problems.at(0));
+    }
+
+    // The shipped wall_window.cfg with `collision_checking=conservative`.
+    arcnav::problems::Problem conservativeWallProblem()
+    {
+        std::ifstream in(kCfg);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const ab::ProblemSet set =
+            ab::parseOmplAppConfig(replaced(text, "[problem]\n", "[problem]\ncollision_checking=conservative\n"),
+                                   "wall_window.cfg", kSource + "/benchmarks/problems/sets/cfg");
+        return ab::makeProblem(set.problems.at(0));
     }
 
     // An SE(3) state at (x, y, z) rotated by `angle` about the axis (ax, ay, az).
@@ -196,11 +208,19 @@ TEST(CfgMeshes, LoadWithTheExpectedGeometry)
     const ab::TriangleMesh wall = ab::loadTriangleMesh(kMeshes + "/wall_window.obj");
     EXPECT_EQ(wall.triangles.size(), 48u);
     EXPECT_LT((wall.lower() - fcl::Vector3d(-0.1, -4.0, -4.0)).norm(), 1e-6);
-    const ab::RobotGeometry l = ab::makeRobotGeometry(ab::loadTriangleMesh(kMeshes + "/robot_l.stl"));
+    const ab::TriangleMesh lMesh = ab::loadTriangleMesh(kMeshes + "/robot_l.stl");
+    const ab::RobotGeometry l = ab::makeRobotGeometry(lMesh);
     EXPECT_NEAR(l.thinnestExtent, 0.3, 1e-6);
-    EXPECT_LT((l.mesh.lower() - fcl::Vector3d(-0.5, -0.3, -0.15)).norm(), 1e-6); // centred on its bounding box
-    EXPECT_LT((l.mesh.upper() - fcl::Vector3d(0.5, 0.3, 0.15)).norm(), 1e-6);
-    EXPECT_NEAR(l.radius, std::sqrt(0.25 + 0.09 + 0.0225), 1e-6);
+    // Moved to the mean of its vertices (OMPL.app's origin), about the mean of its two boxes' centres (0.325, 0.3,
+    // 0.15): not the bounding box's centre (0.5, 0.3, 0.15).
+    const fcl::Vector3d origin = ab::robotOrigin(lMesh, false);
+    EXPECT_GT(origin.x(), 0.3);
+    EXPECT_LT(origin.x(), 0.4);
+    EXPECT_NEAR(origin.y(), 0.3, 0.02);
+    EXPECT_NEAR(origin.z(), 0.15, 1e-6);
+    EXPECT_LT((l.mesh.lower() - (fcl::Vector3d(0.0, 0.0, 0.0) - origin)).norm(), 1e-6);
+    EXPECT_LT((l.mesh.upper() - (fcl::Vector3d(1.0, 0.6, 0.3) - origin)).norm(), 1e-6);
+    EXPECT_NEAR(ab::robotOrigin(lMesh, true).z(), 0.0, 1e-12); // planar problems keep the mesh's heights
     const ab::RobotGeometry b = ab::makeRobotGeometry(box);
     EXPECT_NEAR(ab::motionCheckDisplacement(b), 0.1, 1e-6);
     EXPECT_NEAR(ab::motionCheckStep(b), 0.1 / (2.0 * std::sqrt(0.36 + 0.04 + 0.04)), 1e-6);
@@ -214,9 +234,13 @@ TEST(CfgProblem, SpaceBoundsAndMotionResolution)
     const auto &bounds = p.space()->as<ob::SE3StateSpace>()->getBounds();
     EXPECT_DOUBLE_EQ(bounds.low[0], -3.0);
     EXPECT_DOUBLE_EQ(bounds.high[2], 3.0);
-    const double step = ab::motionCheckStep(ab::makeRobotGeometry(ab::loadTriangleMesh(kMeshes + "/robot_box.stl")));
-    EXPECT_NEAR(p.si()->getStateValidityCheckingResolution() * p.space()->getMaximumExtent(), step, 1e-9);
+    // OMPL.app's semantics by default: the space's own resolution (OMPL's default, 1 % of the maximum extent).
+    EXPECT_DOUBLE_EQ(p.si()->getStateValidityCheckingResolution(), 0.01);
     EXPECT_TRUE(p.si()->isValid(p.pdef()->getStartState(0)));
+    // Conservative checking: the step tied to the robot's size.
+    const auto c = conservativeWallProblem();
+    const double step = ab::motionCheckStep(ab::makeRobotGeometry(ab::loadTriangleMesh(kMeshes + "/robot_box.stl")));
+    EXPECT_NEAR(c.si()->getStateValidityCheckingResolution() * c.space()->getMaximumExtent(), step, 1e-9);
 }
 
 TEST(CfgProblem, OptionalVolumeThresholdAndSampler)
@@ -243,7 +267,7 @@ TEST(CfgProblem, OptionalVolumeThresholdAndSampler)
 
 TEST(CfgProblem, CollisionCheckerAtKnownPoses)
 {
-    const auto p = wallProblem();
+    const auto p = conservativeWallProblem();
     const auto &space = p.space();
     const auto *checker = dynamic_cast<const ab::MeshCollisionChecker *>(p.si()->getStateValidityChecker().get());
     ASSERT_NE(checker, nullptr);
@@ -283,7 +307,7 @@ TEST(CfgProblem, CollisionCheckerAtKnownPoses)
 
 TEST(CfgProblem, MotionValidatorSeesTheWall)
 {
-    const auto p = wallProblem();
+    const auto p = conservativeWallProblem();
     const auto &space = p.space();
     auto motion = [&p](const ob::ScopedState<ob::SE3StateSpace> &a, const ob::ScopedState<ob::SE3StateSpace> &b)
     { return p.si()->checkMotion(a.get(), b.get()); };
@@ -305,7 +329,9 @@ TEST(CfgProblem, RRTConnectFindsAPathTheCheckerConfirmsFinely)
 {
     // The unit problem with the box already along x at the start and goal: it still has to find the window.
     const ab::ProblemSet set =
-        ab::parseOmplAppConfig(replaced(kGood, "start.theta=1.5707963267948966", "start.theta=0"), "unit.cfg", kMeshes);
+        ab::parseOmplAppConfig(replaced(replaced(kGood, "start.theta=1.5707963267948966", "start.theta=0"),
+                                        "[problem]\n", "[problem]\ncollision_checking=conservative\n"),
+                               "unit.cfg", kMeshes);
     auto p = ab::makeProblem(set.problems.at(0));
     auto planner = std::make_shared<og::RRTConnect>(p.si());
     planner->setRange(1.0);
@@ -381,8 +407,9 @@ TEST(CfgErrors, BadValuesAndUnknownKeys)
     e = errorOf(replaced(kGood, "mem_limit=1000\n", "mem_limit=1000\ntime_limt=3\n"));
     EXPECT_NE(e.find("unit.cfg:29: [benchmark] time_limt: unknown key; expected one of: time_limit"), std::string::npos)
         << e;
-    e = errorOf(replaced(kGood, "volume.max.z=3\n", "volume.max.z=3\nobjective=mechanical_work\n"));
-    EXPECT_NE(e.find("[problem] objective: objective 'mechanical_work' is not supported; expected length"),
+    e = errorOf(replaced(kGood, "volume.max.z=3\n", "volume.max.z=3\nobjective=energy\n"));
+    EXPECT_NE(e.find("unit.cfg:25: [problem] objective: unknown objective 'energy'; expected length, "
+                     "max_min_clearance or mechanical_work"),
               std::string::npos)
         << e;
     e = errorOf(replaced(kGood, "volume.max.x=3\n", "volume.max.x=-4\n"));
@@ -397,11 +424,7 @@ TEST(CfgErrors, BadValuesAndUnknownKeys)
 
 TEST(CfgErrors, Planners)
 {
-    std::string e = errorOf(replaced(kGood, "bitstar2=\n", "bitstar2=\nfastplanner=\n"));
-    EXPECT_NE(e.find("unit.cfg:35: [planner] fastplanner: unknown planner 'fastplanner'; expected one of:"),
-              std::string::npos)
-        << e;
-    EXPECT_NE(e.find("bitstar2"), std::string::npos) << e;
+    std::string e;
     {
         // Parameters are checked when the planner is made (as --check and the run do), with the key's line.
         const ab::ProblemSet set = ab::parseOmplAppConfig(
@@ -425,16 +448,13 @@ TEST(CfgErrors, Planners)
                      "expected one of:"),
               std::string::npos)
         << e;
-    e = errorOf(replaced(kGood, "rrtconnect=\nrrtconnect.range=0.5\n", "rrtconnect.range=0.5\nrrtconnect=\n"));
-    EXPECT_NE(e.find("[planner] rrtconnect.range: parameter of planner 'rrtconnect' before any 'rrtconnect=' line"),
-              std::string::npos)
-        << e;
     e = errorOf(replaced(kGood, "rrtconnect=\nrrtconnect.range=0.5\nbitstar2=\n", ""));
     EXPECT_NE(e.find("unit.cfg: [planner]: no planners; expected at least one planner key"), std::string::npos) << e;
     e = errorOf(replaced(kGood, "bitstar2=\n", "bitstar2=\nbitstar2=\nbitstar2.name=RRTConnect\n"));
     EXPECT_NE(e.find("planner name 'RRTConnect' is used twice"), std::string::npos) << e;
-    e = errorOf(replaced(kGood, "bitstar2=\n", "bitstar2=\nproblem.sampler=gaussian\n"));
-    EXPECT_NE(e.find("[planner] problem.sampler: per-instance problem settings are not supported"), std::string::npos)
+    e = errorOf(replaced(kGood, "bitstar2=\n", "bitstar2=\nbitstar2.name=\n"));
+    EXPECT_NE(e.find("unit.cfg:35: [planner] bitstar2.name: empty name; expected the planner instance's name"),
+              std::string::npos)
         << e;
 }
 

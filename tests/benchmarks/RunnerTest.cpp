@@ -302,8 +302,8 @@ TEST(BenchmarkShards, RunRangesAndShardLists)
     EXPECT_EQ(all.lastRun, 4u);
     const auto shards = ab::listShards(set, all, 3);
     ASSERT_EQ(shards.size(), 2u * 2u * 2u);
-    EXPECT_EQ(shards[0], "boxes BITstar2-mixed 0:3");
-    EXPECT_EQ(shards[1], "boxes BITstar2-mixed 3:4");
+    EXPECT_EQ(shards[0], "boxes\tBITstar2-mixed\t0:3");
+    EXPECT_EQ(shards[1], "boxes\tBITstar2-mixed\t3:4");
 
     ab::ShardSelection unknown;
     unknown.problems = {"nope"};

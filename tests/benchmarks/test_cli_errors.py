@@ -106,9 +106,11 @@ bitstar2=
 CFG_CASES = {
     "missing_key.cfg": (GOOD_CFG.replace("start.z=0\n", ""),
                         ["missing_key.cfg: [problem] start.z: missing key; expected a number"]),
-    "unknown_planner.cfg": (GOOD_CFG.replace("bitstar2=\n", "bitstar2=\nfastplanner=\n"),
-                            ["unknown_planner.cfg:32: [planner] fastplanner: unknown planner 'fastplanner'; "
-                             "expected one of:", "bitstar2"]),
+    "bad_planner_sampler.cfg": (GOOD_CFG.replace("bitstar2=\n", "bitstar2=\nproblem.sampler=random\n"),
+                                ["bad_planner_sampler.cfg:32: [planner] problem.sampler: unknown sampler 'random'; "
+                                 "expected uniform, gaussian"]),
+    "bad_checking.cfg": (GOOD_CFG.replace("[benchmark]", "collision_checking=exact\n[benchmark]"),
+                         ["bad_checking.cfg:25: [problem] collision_checking: unknown collision checking 'exact'"]),
     "bad_mesh.cfg": (GOOD_CFG.replace("/wall_window.obj", "/no_such_world.obj"),
                      ["bad_mesh.cfg:4: [problem] world: cannot read '", "no_such_world.obj'; expected the path of "
                       "a mesh file"]),
@@ -161,6 +163,14 @@ def main():
         r = subprocess.run([args.runner, good_cfg, "--check"], capture_output=True, text=True)
         if r.returncode != 0 or "good.cfg: ok (1 problems, 2 planners)" not in r.stdout:
             failures.append("good.cfg: expected success, got %d: %s %s" % (r.returncode, r.stdout, r.stderr))
+        # A planner key that no planner has is skipped with a warning naming its line, as ompl_benchmark skips it.
+        unknown_cfg = os.path.join(tmp, "unknown_planner.cfg")
+        open(unknown_cfg, "w").write(GOOD_CFG.replace("bitstar2=\n", "bitstar2=\nfastplanner=\n"))
+        r = subprocess.run([args.runner, unknown_cfg, "--check"], capture_output=True, text=True)
+        if (r.returncode != 0 or "unknown_planner.cfg: ok (1 problems, 2 planners)" not in r.stdout
+                or "warning: " + unknown_cfg + ":32: [planner] fastplanner: not a planner key" not in r.stderr):
+            failures.append("unknown_planner.cfg: expected success with a warning, got %d: %s %s"
+                            % (r.returncode, r.stdout, r.stderr))
         junk = os.path.join(tmp, "junk.stl")
         open(junk, "w").write("solid? no, this is not a mesh\n")
         for name, (text, expected) in CFG_CASES.items():

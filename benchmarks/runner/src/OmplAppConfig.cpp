@@ -42,6 +42,12 @@ namespace arcnav
 
             const char *kNameCharacters = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.";
 
+            // OMPL.app's planner keys that name kinodynamic planners only (its control-based problems).
+            bool isControlPlannerKey(const std::string &key)
+            {
+                return key == "syclopest" || key == "sycloprrt";
+            }
+
             // The keys of one section (no repeats), with messages "label:line: [section] key: ...".
             class Section
             {
@@ -121,10 +127,22 @@ namespace arcnav
                 std::map<std::string, IniEntry> entries_;
             };
 
+            // The [problem] keys OMPL.app's ompl_benchmark declares, and this runner's collision_checking and sampler
+            // (OMPL.app reads sampler as a context key). Any other key is a context key (see MeshProblemSpec::context).
             std::vector<std::string> problemKeys()
             {
-                std::vector<std::string> keys{"name",    "robot",  "world", "objective", "objective.threshold",
-                                              "sampler", "control"};
+                std::vector<std::string> keys{"name",
+                                              "robot",
+                                              "world",
+                                              "objective",
+                                              "objective.threshold",
+                                              "control",
+                                              "statespace",
+                                              "turningradius",
+                                              "threshold",
+                                              "solution_length",
+                                              "sampler",
+                                              "collision_checking"};
                 for (const char *end : {"start", "goal"})
                 {
                     for (const char *c : {"x", "y", "z", "theta"})
@@ -154,25 +172,43 @@ namespace arcnav
                 return path;
             }
 
-            void readPose(const Section &problem, const std::string &end, std::array<double, 3> &position,
+            // OMPL.app's test for a 2D problem (BenchmarkOptions::isSE2Problem): x, y and theta of both ends, and
+            // neither z nor a rotation axis.
+            bool isPlanar(const Section &problem)
+            {
+                for (const char *end : {"start.", "goal."})
+                {
+                    for (const char *key : {"z", "axis.x", "axis.y", "axis.z"})
+                        if (problem.find(end + std::string(key)))
+                            return false;
+                    for (const char *key : {"x", "y", "theta"})
+                        if (!problem.find(end + std::string(key)))
+                            return false;
+                }
+                return true;
+            }
+
+            void readPose(const Section &problem, const std::string &end, bool planar, std::array<double, 3> &position,
                           std::array<double, 4> &axisAngle)
             {
                 const std::string what = end == "start" ? "the start" : "the goal";
+                const std::string needs = "; 3D problems need " + end + ".x, .y, .z, " + end + ".theta and " + end +
+                                          ".axis.x, .y, .z, 2D problems " + end + ".x, .y and .theta only";
                 const char *axes[] = {"x", "y", "z"};
-                for (int i = 0; i < 3; ++i)
+                for (int i = 0; i < (planar ? 2 : 3); ++i)
                     position[i] = problem.number(end + "." + axes[i],
-                                                 "a number (" + what + " position's " + axes[i] +
-                                                     "; SE(3) rigid-body problems need " + end + ".x, .y, .z, " + end +
-                                                     ".theta and " + end + ".axis.x, .y, .z)",
-                                                 true);
+                                                 "a number (" + what + " position's " + axes[i] + needs + ")", true);
+                axisAngle[3] = problem.number(end + ".theta",
+                                              "a number (" + what + " rotation's angle in radians" + needs + ")", true);
+                if (planar)
+                    return;
                 for (int i = 0; i < 3; ++i)
                     axisAngle[i] = problem.number(end + ".axis." + axes[i],
                                                   "a number (the " + std::string(axes[i]) + " component of " + what +
                                                       " rotation's axis; OMPL.app writes 3D orientations as axis "
-                                                      "and angle)",
+                                                      "and angle" +
+                                                      needs + ")",
                                                   true);
-                axisAngle[3] =
-                    problem.number(end + ".theta", "a number (" + what + " rotation's angle in radians)", true);
                 const double norm =
                     std::sqrt(axisAngle[0] * axisAngle[0] + axisAngle[1] * axisAngle[1] + axisAngle[2] * axisAngle[2]);
                 if (norm < 1e-9 && std::fabs(axisAngle[3]) > 1e-12)
@@ -188,6 +224,8 @@ namespace arcnav
                 std::string name; // explicit `key.name`, or empty
                 int line{0};
                 std::vector<IniEntry> parameters;
+                std::map<std::string, std::string> context; // `problem.*` keys of this instance
+                std::map<std::string, std::string> contextWhere;
             };
         } // namespace
 
@@ -237,17 +275,24 @@ namespace arcnav
 
         const std::map<std::string, std::string> &omplAppPlannerKeys()
         {
+            // Every geometric planner key of OMPL.app's ompl_benchmark (BenchmarkOptions::readOptions), 2BIT*, the
+            // informed planners of OMPL 1.6+ and `aps` (OMPL.app's own configurations use it for
+            // AnytimePathShortening, which ompl_benchmark knows as `anytimepathshortening`).
             static const std::map<std::string, std::string> keys{
                 {"bitstar2", "BITstar2-mixed"},
                 {"rrtconnect", "RRTConnect"},
                 {"rrt", "RRT"},
                 {"rrtstar", "RRTstar"},
+                {"rrtxstatic", "RRTXstatic"},
                 {"informedrrtstar", "InformedRRTstar"},
                 {"sorrtstar", "SORRTstar"},
                 {"lazyrrt", "LazyRRT"},
                 {"lbtrrt", "LBTRRT"},
+                {"lazylbtrrt", "LazyLBTRRT"},
                 {"trrt", "TRRT"},
                 {"est", "EST"},
+                {"biest", "BiEST"},
+                {"projest", "ProjEST"},
                 {"sbl", "SBL"},
                 {"kpiece", "KPIECE1"},
                 {"bkpiece", "BKPIECE1"},
@@ -258,6 +303,7 @@ namespace arcnav
                 {"lazyprmstar", "LazyPRMstar"},
                 {"spars", "SPARS"},
                 {"spars2", "SPARStwo"},
+                {"sst", "SST"},
                 {"stride", "STRIDE"},
                 {"pdst", "PDST"},
                 {"fmt", "FMT"},
@@ -268,6 +314,9 @@ namespace arcnav
                 {"eitstar", "EITstar"},
                 {"blitstar", "BLITstar"},
                 {"aorrtc", "AORRTC"},
+                {"anytimepathshortening", "AnytimePathShortening"},
+                {"aps", "AnytimePathShortening"},
+                {"cforest", "CForest"},
             };
             return keys;
         }
@@ -277,64 +326,138 @@ namespace arcnav
             const std::vector<IniEntry> entries = parseIni(text, label);
             Section problem(label, "problem");
             Section bench(label, "benchmark");
+            MeshProblemSpec m;
+            ProblemSet set;
             std::vector<Instance> instances;
             const std::vector<std::string> pKeys = problemKeys();
-            const std::vector<std::string> bKeys{"time_limit", "mem_limit", "run_count", "save_paths", "output"};
-            std::vector<std::string> plannerKeys;
-            for (const auto &k : omplAppPlannerKeys())
-                plannerKeys.push_back(k.first);
+            const std::vector<std::string> bKeys{"time_limit", "mem_limit", "run_count",
+                                                 "save_paths", "output",    "simplify"};
+            auto at = [&label](const IniEntry &e)
+            { return label + ":" + std::to_string(e.line) + ": [" + e.section + "] " + e.key; };
+
+            // [planner], read as ompl_benchmark reads it: `key=` starts an instance of a planner, `key.param=value`
+            // sets a parameter of the key's latest instance (starting one if there is none), `problem.x=value` sets
+            // a context key of the latest instance of the last planner named (of the next instance if none has been).
+            std::map<std::string, std::string> pendingContext;
+            std::map<std::string, std::string> pendingWhere;
+            std::string lastKey;
+            std::vector<std::pair<std::string, std::vector<int>>> skipped; // unknown planner keys and their lines
+            std::vector<const IniEntry *> plannerObjectives;
             bool sawPlanner = false;
             for (const auto &e : entries)
             {
                 if (e.section == "problem")
-                    problem.add(e, pKeys);
-                else if (e.section == "benchmark")
-                    bench.add(e, bKeys);
-                else if (e.section == "planner")
                 {
-                    sawPlanner = true;
-                    const std::string where = label + ":" + std::to_string(e.line) + ": [planner] " + e.key + ": ";
-                    const auto dot = e.key.find('.');
-                    const std::string head = e.key.substr(0, dot);
-                    if (head == "problem")
-                        throw ConfigError(where + "per-instance problem settings are not supported; expected only "
-                                                  "planner keys and planner.parameter keys in [planner]");
-                    const auto known = omplAppPlannerKeys().find(head);
-                    if (known == omplAppPlannerKeys().end())
-                        throw ConfigError(where + "unknown planner '" + head +
-                                          "'; expected one of: " + joined(plannerKeys));
-                    if (dot == std::string::npos)
+                    if (std::find(pKeys.begin(), pKeys.end(), e.key) != pKeys.end())
+                        problem.add(e, pKeys);
+                    else if (!m.context.emplace(e.key, e.value).second)
+                        throw ConfigError(at(e) + ": given twice; expected each key once");
+                    else
+                        m.contextWhere[e.key] = at(e);
+                    continue;
+                }
+                if (e.section == "benchmark")
+                {
+                    bench.add(e, bKeys);
+                    continue;
+                }
+                if (e.section != "planner")
+                    throw ConfigError(label + ":" + std::to_string(e.line) + ": [" + e.section +
+                                      "]: unknown section; expected [problem], [benchmark] or [planner]");
+                sawPlanner = true;
+                const std::string where = at(e) + ": ";
+                const auto dot = e.key.find('.');
+                const std::string head = e.key.substr(0, dot);
+                if (head == "problem")
+                {
+                    const std::string key = dot == std::string::npos ? "" : e.key.substr(dot + 1);
+                    if (key.empty())
+                        throw ConfigError(where + "expected problem.KEY=value (a context key of a planner instance)");
+                    if (key == "objective")
                     {
-                        instances.push_back({head, known->second, "", e.line, {}});
+                        plannerObjectives.push_back(&e);
                         continue;
                     }
-                    // A parameter belongs to the latest instance of its planner.
                     auto owner = std::find_if(instances.rbegin(), instances.rend(),
-                                              [&head](const Instance &i) { return i.key == head; });
-                    if (owner == instances.rend())
-                        throw ConfigError(where + "parameter of planner '" + head + "' before any '" + head +
-                                          "=' line; expected '" + head + "=' first");
-                    const std::string parameter = e.key.substr(dot + 1);
-                    if (parameter == "name")
+                                              [&lastKey](const Instance &i) { return i.key == lastKey; });
+                    if (lastKey.empty() || owner == instances.rend())
                     {
-                        if (e.value.empty() || e.value.find_first_not_of(kNameCharacters) != std::string::npos)
-                            throw ConfigError(where + "expected a name of letters, digits, '_', '-' or '.', got '" +
-                                              e.value + "'");
-                        owner->name = e.value;
+                        pendingContext[key] = e.value;
+                        pendingWhere[key] = at(e);
                     }
                     else
                     {
-                        if (head == "bitstar2" && parameter == "connection_strategy" && e.value == "adaptive")
-                            owner->type = "BITstar2-adaptive";
-                        owner->parameters.push_back(e);
+                        owner->context[key] = e.value;
+                        owner->contextWhere[key] = at(e);
                     }
+                    continue;
+                }
+                const auto known = omplAppPlannerKeys().find(head);
+                if (known == omplAppPlannerKeys().end())
+                {
+                    auto it = std::find_if(skipped.begin(), skipped.end(),
+                                           [&head](const auto &entry) { return entry.first == head; });
+                    if (it == skipped.end())
+                        skipped.push_back({head, {e.line}});
+                    else
+                        it->second.push_back(e.line);
+                    continue;
+                }
+                auto owner = std::find_if(instances.rbegin(), instances.rend(),
+                                          [&head](const Instance &i) { return i.key == head; });
+                if (dot == std::string::npos || owner == instances.rend())
+                {
+                    instances.push_back({head, known->second, "", e.line, {}, {}, {}});
+                    owner = instances.rbegin();
+                }
+                if (!pendingContext.empty())
+                {
+                    for (const auto &kv : pendingContext)
+                    {
+                        owner->context[kv.first] = kv.second;
+                        owner->contextWhere[kv.first] = pendingWhere[kv.first];
+                    }
+                    pendingContext.clear();
+                    pendingWhere.clear();
+                }
+                lastKey = head;
+                if (dot == std::string::npos)
+                    continue;
+                const std::string parameter = e.key.substr(dot + 1);
+                if (parameter == "name")
+                {
+                    if (e.value.empty())
+                        throw ConfigError(where + "empty name; expected the planner instance's name in the log, e.g. " +
+                                          known->second);
+                    owner->name = e.value;
                 }
                 else
-                    throw ConfigError(label + ":" + std::to_string(e.line) + ": [" + e.section +
-                                      "]: unknown section; expected [problem], [benchmark] or [planner]");
+                {
+                    if (head == "bitstar2" && parameter == "connection_strategy" && e.value == "adaptive")
+                        owner->type = "BITstar2-adaptive";
+                    owner->parameters.push_back(e);
+                }
             }
+            std::vector<std::string> plannerKeys;
+            for (const auto &k : omplAppPlannerKeys())
+                plannerKeys.push_back(k.first);
+            for (const auto &[head, lines] : skipped)
+            {
+                std::string list;
+                for (int line : lines)
+                    list += (list.empty() ? "" : ", ") + std::to_string(line);
+                set.warnings.push_back(
+                    label + ":" + list + ": [planner] " + head + ": " +
+                    (isControlPlannerKey(head) ? "a planner of control-based (kinodynamic) problems"
+                                               : "not a planner key of ompl_benchmark or this runner") +
+                    "; skipped with its parameters, as ompl_benchmark skips keys it does not know (planner keys: " +
+                    joined(plannerKeys) + ")");
+            }
+            if (!pendingContext.empty())
+                set.warnings.push_back(pendingWhere.begin()->second +
+                                       ": after the last planner instance; ignored (a problem.* key in [planner] "
+                                       "belongs to the latest instance of the planner named last)");
 
-            ProblemSet set;
             set.file = label;
             // [problem]
             ProblemSpec p;
@@ -350,26 +473,38 @@ namespace arcnav
                 problem.fail(*control, "kinodynamic planning ('" + control->value +
                                            "') is not supported; expected a geometric rigid-body problem (no "
                                            "'control' key)");
-            MeshProblemSpec &m = p.mesh;
             m.robotMesh = meshPath(problem, "robot", baseDir, true);
             m.robotWhere = problem.where("robot");
             m.worldMesh = meshPath(problem, "world", baseDir, false);
             m.worldWhere = problem.where("world");
-            readPose(problem, "start", m.startPosition, m.startAxisAngle);
-            readPose(problem, "goal", m.goalPosition, m.goalAxisAngle);
+            m.planar = isPlanar(problem);
+            if (m.planar)
+                p.kind = "se2_mesh";
+            readPose(problem, "start", m.planar, m.startPosition, m.startAxisAngle);
+            readPose(problem, "goal", m.planar, m.goalPosition, m.goalAxisAngle);
+            const char *axes[] = {"x", "y", "z"};
+            const int dims = m.planar ? 2 : 3;
             int volumeKeys = 0;
             for (const char *bound : {"min", "max"})
-                for (const char *c : {"x", "y", "z"})
-                    volumeKeys += problem.find(std::string("volume.") + bound + "." + c) ? 1 : 0;
+                for (int i = 0; i < 3; ++i)
+                    if (problem.find(std::string("volume.") + bound + "." + axes[i]))
+                    {
+                        if (i < dims)
+                            ++volumeKeys;
+                        else
+                            set.warnings.push_back(problem.where(std::string("volume.") + bound + ".z") +
+                                                   ": a 2D problem's volume has x and y only; ignored");
+                    }
             m.hasVolume = volumeKeys > 0;
             if (m.hasVolume)
             {
-                const char *axes[] = {"x", "y", "z"};
-                for (int i = 0; i < 3; ++i)
+                for (int i = 0; i < dims; ++i)
                 {
                     const std::string lo = std::string("volume.min.") + axes[i];
                     const std::string hi = std::string("volume.max.") + axes[i];
-                    const std::string expected = "a number (all six volume.min/max.x/y/z keys or none)";
+                    const std::string expected = std::string("a number (all ") +
+                                                 (m.planar ? "four volume.min/max.x/y" : "six volume.min/max.x/y/z") +
+                                                 " keys or none)";
                     m.volumeMin[i] = problem.number(lo, expected, true);
                     m.volumeMax[i] = problem.number(hi, expected, true);
                     if (!(m.volumeMin[i] < m.volumeMax[i]))
@@ -378,22 +513,63 @@ namespace arcnav
                                                             problem.find(hi)->value + "'");
                 }
             }
-            const std::string objective = problem.string("objective", "length", false, "length");
-            if (objective != "length")
-                problem.fail(*problem.find("objective"),
-                             "objective '" + objective +
-                                 "' is not supported; expected length (max_min_clearance and mechanical_work are "
-                                 "OMPL.app objectives this runner does not have)");
+            m.stateSpace = problem.string("statespace", "se2, dubins, dubinssymmetric or reedsshepp", false, "se2");
+            if (m.stateSpace != "se2" && m.stateSpace != "dubins" && m.stateSpace != "dubinssymmetric" &&
+                m.stateSpace != "reedsshepp")
+                problem.fail(*problem.find("statespace"), "unknown state space '" + m.stateSpace +
+                                                              "'; expected se2, dubins, dubinssymmetric or "
+                                                              "reedsshepp");
+            m.turningRadius =
+                problem.number("turningradius", "a positive number (the car's turning radius)", false, 1.0, 0.0, true);
+            if (!m.planar)
+                for (const char *key : {"statespace", "turningradius"})
+                    if (const IniEntry *e = problem.find(key))
+                        set.warnings.push_back(problem.where(key) + ": a 2D (car) setting in a 3D problem; ignored, " +
+                                               "as ompl_benchmark ignores it ('" + e->value + "')");
+            m.goalThreshold = problem.number("threshold",
+                                             "a non-negative number (the distance to the goal state "
+                                             "that reaches it)",
+                                             false, 1e-6, 0.0);
+            if (problem.find("solution_length"))
+                set.warnings.push_back(problem.where("solution_length") +
+                                       ": ignored, as ompl_benchmark's benchmarks ignore it");
+            const std::string objectives = "length, max_min_clearance or mechanical_work";
+            m.objective = problem.string("objective", objectives, false, "length");
+            const IniEntry *objectiveEntry = problem.find("objective");
+            for (const IniEntry *e : plannerObjectives)
+            {
+                // As ompl_benchmark: one objective for every planner of a configuration.
+                if (objectiveEntry == nullptr)
+                {
+                    m.objective = e->value;
+                    objectiveEntry = e;
+                }
+                else if (e->value != m.objective)
+                    set.warnings.push_back(at(*e) + ": a planner's own objective '" + e->value +
+                                           "'; ignored: every planner of a configuration has the same one ('" +
+                                           m.objective + "', " + at(*objectiveEntry) + ")");
+            }
+            if (m.objective != "length" && m.objective != "max_min_clearance" && m.objective != "mechanical_work")
+                throw ConfigError(at(*objectiveEntry) + ": unknown objective '" + m.objective + "'; expected " +
+                                  objectives);
             if (problem.find("objective.threshold"))
                 m.objectiveThreshold =
-                    problem.number("objective.threshold", "a non-negative number (a path length)", false, 0.0, 0.0);
-            m.sampler =
-                problem.string("sampler", "uniform, gaussian, obstacle_based or max_clearance", false, "uniform");
+                    problem.number("objective.threshold", "a number (the cost that satisfies the objective)", false);
+            const std::string samplers = "uniform, gaussian, obstacle_based, max_clearance or bridge_test";
+            m.sampler = problem.string("sampler", samplers, false, "uniform");
             if (m.sampler != "uniform" && m.sampler != "gaussian" && m.sampler != "obstacle_based" &&
-                m.sampler != "max_clearance")
-                problem.fail(*problem.find("sampler"), "unknown sampler '" + m.sampler +
-                                                           "'; expected uniform, gaussian, obstacle_based or "
-                                                           "max_clearance");
+                m.sampler != "max_clearance" && m.sampler != "bridge_test")
+                problem.fail(*problem.find("sampler"), "unknown sampler '" + m.sampler + "'; expected " + samplers);
+            const std::string checking =
+                "discrete (OMPL.app's: one FCL collide per state, motions at the space's resolution), conservative "
+                "(a clearance margin and a motion step from the robot's size) or continuous (FCL's continuous "
+                "collision check of each motion)";
+            m.collisionChecking = problem.string("collision_checking", checking, false, "discrete");
+            if (m.collisionChecking != "discrete" && m.collisionChecking != "conservative" &&
+                m.collisionChecking != "continuous")
+                problem.fail(*problem.find("collision_checking"),
+                             "unknown collision checking '" + m.collisionChecking + "'; expected " + checking);
+            p.mesh = m;
 
             // [benchmark]
             set.timeLimit = bench.number("time_limit", "a positive number of seconds", true, 0.0, 0.0, true);
@@ -404,8 +580,14 @@ namespace arcnav
                            "expected a positive integer, got '" + bench.find("run_count")->value + "'");
             set.runs = static_cast<unsigned int>(runs);
             set.savePaths = bench.string("save_paths", "none, all or shortest", false, "none");
+            if (set.savePaths == "best")
+                set.savePaths = "shortest"; // ompl_benchmark's synonym
             if (set.savePaths != "none" && set.savePaths != "all" && set.savePaths != "shortest")
                 bench.fail(*bench.find("save_paths"), "expected none, all or shortest, got '" + set.savePaths + "'");
+            const std::string simplify = bench.string("simplify", "1, 0, true or false", false, "0");
+            if (simplify != "0" && simplify != "1" && simplify != "true" && simplify != "false")
+                bench.fail(*bench.find("simplify"), "expected 1, 0, true or false, got '" + simplify + "'");
+            set.simplify = simplify == "1" || simplify == "true";
             // As ompl_benchmark: the log goes next to the .cfg unless `output` names a folder.
             set.defaultOutDir = bench.find("output") ? resolvePath(baseDir, bench.string("output", "a folder", true))
                                 : baseDir.empty()    ? "."
@@ -448,8 +630,12 @@ namespace arcnav
                 {
                     const std::string parameter = e.key.substr(e.key.find('.') + 1);
                     set.plannerParameters[instanceName][parameter] = e.value;
-                    set.parameterWhere[instanceName][parameter] =
-                        label + ":" + std::to_string(e.line) + ": [planner] " + e.key;
+                    set.parameterWhere[instanceName][parameter] = at(e);
+                }
+                if (!instance.context.empty())
+                {
+                    set.plannerContext[instanceName] = instance.context;
+                    set.plannerContextWhere[instanceName] = instance.contextWhere;
                 }
             }
             if (set.planners.empty())

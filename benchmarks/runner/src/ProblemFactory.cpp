@@ -280,7 +280,7 @@ namespace arcnav
                     p = problems::makeDubinsBoxWorld(spec.seed, spec.turningRadius);
                 else if (spec.kind == "reeds_shepp_boxes")
                     p = makeReedsSheppBoxWorld(spec.seed, spec.turningRadius);
-                else if (spec.kind == "se3_mesh")
+                else if (spec.kind == "se3_mesh" || spec.kind == "se2_mesh")
                     p = makeMeshProblem(spec.mesh, spec.name);
                 else if (spec.kind == "grid_map")
                 {

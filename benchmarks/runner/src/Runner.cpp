@@ -1,6 +1,7 @@
 #include "arcnav/benchmark/Runner.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -52,7 +53,7 @@ namespace arcnav
                 std::string name = planner;
                 if (name.rfind("geometric_", 0) == 0)
                     name = name.substr(10);
-                return selection.outDir + "/" + problem + "." + name + "." + which + ".path";
+                return selection.outDir + "/" + problem + "." + fileNamePart(name) + "." + which + ".path";
             }
 
             void writePath(const og::PathGeometric &path, const std::string &file)
@@ -120,6 +121,15 @@ namespace arcnav
                 bool tty_;
             };
         } // namespace
+
+        std::string fileNamePart(const std::string &name)
+        {
+            std::string out = name;
+            for (char &c : out)
+                if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.')
+                    c = '_';
+            return out;
+        }
 
         bool validAtFinerResolution(const og::PathGeometric &path, unsigned int factor)
         {
@@ -211,7 +221,8 @@ namespace arcnav
 
         std::string logFileName(const ShardSelection &selection, const std::string &problem)
         {
-            const std::string planner = selection.planners.size() == 1u ? selection.planners.front() : "all";
+            const std::string planner =
+                selection.planners.size() == 1u ? fileNamePart(selection.planners.front()) : "all";
             return selection.outDir + "/" + problem + "." + planner + ".runs" + std::to_string(selection.firstRun) +
                    "-" + std::to_string(selection.lastRun) + ".log";
         }
@@ -225,7 +236,7 @@ namespace arcnav
             for (const auto &problem : selection.problems)
                 for (const auto &planner : selection.planners)
                     for (unsigned int a = selection.firstRun; a < selection.lastRun; a += runsPerShard)
-                        lines.push_back(problem + " " + planner + " " + std::to_string(a) + ":" +
+                        lines.push_back(problem + "\t" + planner + "\t" + std::to_string(a) + ":" +
                                         std::to_string(std::min(a + runsPerShard, selection.lastRun)));
             (void)set;
             return lines;
@@ -333,6 +344,17 @@ namespace arcnav
             return planner;
         }
 
+        void configurePlanner(const ProblemSet &set, const std::string &name, const problems::Problem &problem)
+        {
+            if (!problem.configure)
+                return;
+            const auto context = set.plannerContext.find(name);
+            if (context == set.plannerContext.end())
+                problem.configure({}, {});
+            else
+                problem.configure(context->second, set.plannerContextWhere.at(name));
+        }
+
         std::vector<std::string> runShard(const ProblemSet &set, const ShardSelection &selection,
                                           std::ostream &progress)
         {
@@ -364,6 +386,9 @@ namespace arcnav
                 std::map<std::string, unsigned int> runsDone;
                 std::map<std::string, unsigned int> solvedRuns;
                 b.setPreRunEvent([&recorder, &pdef](const ob::PlannerPtr &) { recorder.start(pdef); });
+                if (problem.configure)
+                    b.setPlannerSwitchEvent([&set, &problem](const ob::PlannerPtr &planner)
+                                            { configurePlanner(set, planner->getName(), problem); });
                 b.setPostRunEvent(
                     [&](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run)
                     {

@@ -59,6 +59,8 @@ int main(int argc, char **argv)
             selection.outDir = set.defaultOutDir; // a .cfg's `output`, or its folder (as ompl_benchmark)
         selection = ab::resolveSelection(set, selection);
         selection.progressBar = !quiet;
+        for (const auto &warning : set.warnings)
+            std::cerr << "arcnav_benchmark: warning: " << warning << "\n";
         for (const auto &name : quiet ? std::vector<std::string>{} : set.unavailablePlanners)
             std::cerr << "arcnav_benchmark: note: skipping planner '" << name << "': OMPL " << OMPL_MAJOR_VERSION << "."
                       << OMPL_MINOR_VERSION << "." << OMPL_PATCH_VERSION << " does not have it\n";
@@ -91,7 +93,10 @@ int main(int argc, char **argv)
                     {
                         const auto problem = ab::makeProblem(spec);
                         for (const auto &planner : selection.planners)
+                        {
                             ab::makeSetPlanner(set, planner, problem.si()); // rejects bad planner parameters
+                            ab::configurePlanner(set, planner, problem);    // ... and bad per-planner problem keys
+                        }
                     }
             std::cout << set.file << ": ok (" << selection.problems.size() << " problems, " << selection.planners.size()
                       << " planners)\n";

@@ -27,10 +27,30 @@ namespace arcnav
             }
         };
 
-        /** \brief A rigid body (robot mesh) among obstacles (world mesh) in SE(3): the problem of an OMPL.app-style
-            .cfg file (see OmplAppConfig.h). Poses are positions plus axis-angle rotations, as OMPL.app writes them. */
+        /** \brief A rigid body (robot mesh) among obstacles (world mesh) in SE(3), or in SE(2) for OMPL.app's 2D
+            problems: the problem of an OMPL.app .cfg file (see OmplAppConfig.h). Poses are positions plus
+            axis-angle rotations, as OMPL.app writes them (planar: x, y and theta about z). */
         struct MeshProblemSpec
         {
+            /** \brief OMPL.app's 2D problems (start and goal with x, y, theta only): SE(2) or a car's space. */
+            bool planar{false};
+            /** \brief Planar problems' space (OMPL.app's `statespace`): se2, dubins, dubinssymmetric or reedsshepp. */
+            std::string stateSpace{"se2"};
+            /** \brief Turning radius of the dubins and reedsshepp spaces (OMPL.app's `turningradius`). */
+            double turningRadius{1.0};
+            /** \brief Distance to the goal state that counts as reaching it (OMPL.app's `threshold`). */
+            double goalThreshold{1e-6};
+            /** \brief length, max_min_clearance or mechanical_work (OMPL.app's objectives). */
+            std::string objective{"length"};
+            /** \brief How states and motions are checked (see MeshProblem.h): discrete (OMPL.app's: one FCL collide
+                per state, OMPL's discrete motion validator at the space's resolution), conservative (a clearance
+                margin and a motion step derived from the robot's size: no contact between checked states) or
+                continuous (FCL's continuous collision check of every motion). */
+            std::string collisionChecking{"discrete"};
+            /** \brief Other [problem] keys, which OMPL.app hands to every planner's space information and valid-state
+                sampler (e.g. longest_valid_segment_fraction): key -> value, and key -> "file:line: [problem] key". */
+            std::map<std::string, std::string> context;
+            std::map<std::string, std::string> contextWhere;
             /** \brief The robot's mesh file (resolved against the .cfg's folder). */
             std::string robotMesh;
             /** \brief The obstacles' mesh file (resolved); empty: no obstacles. */
@@ -50,7 +70,7 @@ namespace arcnav
             std::array<double, 3> volumeMax{{0.0, 0.0, 0.0}};
             /** \brief Cost threshold of the path-length objective (objective.threshold); NaN: none (0). */
             double objectiveThreshold{std::numeric_limits<double>::quiet_NaN()};
-            /** \brief Valid-state sampler: uniform, gaussian, obstacle_based or max_clearance. */
+            /** \brief Valid-state sampler: uniform, gaussian, obstacle_based, max_clearance or bridge_test. */
             std::string sampler{"uniform"};
         };
 
@@ -60,8 +80,8 @@ namespace arcnav
             /** \brief Unique name within the set; becomes the experiment name in the log and the database. */
             std::string name;
             /** \brief random_boxes, wall_gap, start_enclosure, goal_enclosure, double_enclosure, se2_boxes,
-                se3_boxes, dubins_boxes, reeds_shepp_boxes, grid_map, octomap or sim_world; se3_mesh for the problem of
-               a .cfg file. */
+                se3_boxes, dubins_boxes, reeds_shepp_boxes, grid_map, octomap or sim_world; se3_mesh or se2_mesh for the
+                problem of a .cfg file. */
             std::string kind;
             /** \brief Where the entry was read ("file:line"), for messages raised after parsing. */
             std::string where;
@@ -78,7 +98,7 @@ namespace arcnav
             std::string mapFile;
             /** \brief Seconds per run (the set's time_limit unless the problem overrides it). */
             double timeLimit{1.0};
-            /** \brief se3_mesh (the kind of a .cfg problem): the meshes, poses and bounds. */
+            /** \brief se3_mesh and se2_mesh (the kinds of a .cfg problem): the meshes, poses, bounds and checking. */
             MeshProblemSpec mesh;
             /** \brief octomap and sim_world (3D maps through the 3D-world layer). */
             struct Map
@@ -116,6 +136,14 @@ namespace arcnav
             /** \brief Planner instance name -> registry name, for instances whose name (in the log and for
                 --planner) is not the registry's: a .cfg's renamed or repeated planners. Absent: the same. */
             std::map<std::string, std::string> plannerTypes;
+            /** \brief Planner instance name -> a .cfg's per-planner `problem.*` keys (sampler, objective.threshold,
+                space-information and sampler parameters), applied on top of the problem's own while the instance runs;
+                and where each was set. */
+            std::map<std::string, std::map<std::string, std::string>> plannerContext;
+            std::map<std::string, std::map<std::string, std::string>> plannerContextWhere;
+            /** \brief What the reader skipped or ignored and the user should know ("file:line: ..."), e.g. a .cfg's
+                planner key that no OMPL planner has. Printed by the runner. */
+            std::vector<std::string> warnings;
             /** \brief Planner name -> parameter name -> where it was set ("file:line: [planner] key"), for messages
                 about a parameter a planner rejects (.cfg sets). */
             std::map<std::string, std::map<std::string, std::string>> parameterWhere;

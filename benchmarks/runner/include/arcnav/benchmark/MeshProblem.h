@@ -1,5 +1,6 @@
-// SE(3) rigid-body planning among mesh obstacles, as in OMPL.app: robot and world meshes read with assimp,
-// mesh-vs-mesh collision checking with FCL 0.7 (BVHModel<OBBRSSd>), position bounds from the problem's volume.
+// Rigid-body planning among mesh obstacles, as in OMPL.app: SE(3) or SE(2) (OMPL.app's 2D problems), robot and world
+// meshes read with assimp, mesh-vs-mesh collision checking with FCL 0.7 (BVHModel<OBBRSSd>), position bounds from the
+// problem's volume.
 #ifndef ARCNAV_BENCHMARK_MESH_PROBLEM_H
 #define ARCNAV_BENCHMARK_MESH_PROBLEM_H
 
@@ -10,6 +11,7 @@
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
 
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/State.h>
 #include <ompl/base/StateValidityChecker.h>
 
@@ -34,15 +36,22 @@ namespace arcnav
             TriangleMesh translated(const fcl::Vector3d &offset) const;
         };
 
-        /** \brief Reads every triangle of a mesh file (any format assimp reads: STL, OBJ, DAE, PLY, ...). Throws
-            std::runtime_error with assimp's reason when the file cannot be read or holds no triangles. */
+        /** \brief Reads every triangle of a mesh file (any format assimp reads: STL, OBJ, DAE, PLY, ...) with
+            OMPL.app's post-processing (generated normals, triangulation, joined identical vertices, sorted primitive
+            types, optimised graph), so that the vertices are the ones OMPL.app averages for the robot's origin.
+            Throws std::runtime_error with assimp's reason when the file cannot be read or holds no triangles. */
         TriangleMesh loadTriangleMesh(const std::string &path);
 
         /** \brief Builds FCL's bounding-volume hierarchy of a mesh. */
         std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> makeBVH(const TriangleMesh &mesh);
 
-        /** \brief The robot's geometry as the collision checker uses it. OMPL.app's convention: the robot mesh is
-            moved so that the centre of its bounding box is the body frame's origin (the state's position). */
+        /** \brief OMPL.app's robot origin: the mean of the mesh's vertices (RigidBodyGeometry::getRobotCenter; the
+            vertices as assimp gives them with OMPL.app's post-processing, see loadTriangleMesh()), with z = 0 for
+            planar problems. The start and goal poses of a .cfg are poses of this point. */
+        fcl::Vector3d robotOrigin(const TriangleMesh &mesh, bool planar);
+
+        /** \brief The robot's geometry as the collision checker uses it: the mesh moved so that robotOrigin() is the
+            body frame's origin (the state's position). */
         struct RobotGeometry
         {
             TriangleMesh mesh;
@@ -52,30 +61,33 @@ namespace arcnav
             double thinnestExtent{0.0};
         };
 
-        /** \brief Centres a robot mesh on its bounding box and measures it. */
-        RobotGeometry makeRobotGeometry(const TriangleMesh &mesh);
+        /** \brief Moves a robot mesh to its origin (robotOrigin()) and measures it. */
+        RobotGeometry makeRobotGeometry(const TriangleMesh &mesh, bool planar = false);
 
-        /** \brief The most any robot point moves between two states the motion validator checks: a quarter of the
-            robot's thinnest extent. */
+        /** \brief Conservative checking: the most any robot point moves between two states the motion validator
+            checks, a quarter of the robot's thinnest extent. */
         double motionCheckDisplacement(const RobotGeometry &robot);
 
-        /** \brief The longest SE(3) motion (state-space distance: position distance plus OMPL's SO(3) distance,
-            which is half the rotation angle) that the motion validator leaves unchecked, so that no robot point
-            moves by more than motionCheckDisplacement() along it: a point at distance r from the origin moves at
-            most |dp| + r * angle = |dp| + 2 r d_SO3 <= max(1, 2 r) d_SE3, so the step is
-            motionCheckDisplacement() / max(1, 2 radius). */
-        double motionCheckStep(const RobotGeometry &robot);
+        /** \brief Conservative checking: the longest motion (state-space distance) that the motion validator leaves
+            unchecked, so that no robot point moves by more than motionCheckDisplacement() along it. In SE(3) and
+            SE(2) the distance is the position distance plus the rotation's (OMPL's SO(3) distance is half the
+            rotation angle; SE(2) weighs its angle by 0.5), so a point at distance r from the origin moves at most
+            |dp| + r * angle <= max(1, 2 r) d, and the step is motionCheckDisplacement() / max(1, 2 radius). Along a
+            car's curve of length L (turning radius rho) it moves at most L (1 + r / rho): pass `turningRadius`. */
+        double motionCheckStep(const RobotGeometry &robot, double turningRadius = 0.0);
 
-        /** \brief The clearance a valid state must keep from the world: just over half of
+        /** \brief Conservative checking: the clearance a valid state keeps from the world, just over half of
             motionCheckDisplacement(). Every state of a motion between two checked states is within half that
             displacement (per robot point) of one of them, so a motion whose checked states all keep this clearance
-            does not touch the world anywhere (the mesh analogue of the abstract problems' inflated boxes). */
+            does not touch the world anywhere. */
         double collisionMargin(const RobotGeometry &robot);
 
-        /** \brief State validity for a rigid body in SE(3): inside the position bounds, no triangle of the robot (at
-            the state's pose) intersects a triangle of the world, and the robot keeps at least `margin` from the
-            world. Mesh-vs-mesh checks surfaces: a robot entirely inside a closed obstacle is not detected (as in
-            OMPL.app), so obstacles in which the robot fits must be avoided. Stateless and thread-safe. */
+        /** \brief State validity for a rigid body in SE(3) or SE(2) (any space whose states are SE(2) states, such
+            as Dubins and Reeds-Shepp): inside the space's bounds, no triangle of the robot (at the state's pose)
+            intersects a triangle of the world, and, if `margin` > 0, the robot keeps at least `margin` from the
+            world. With margin 0 a check is one FCL collide of the two BVHs, as OMPL.app's FCLStateValidityChecker.
+            Mesh-vs-mesh checks surfaces: a robot entirely inside a closed obstacle is not detected (as in OMPL.app).
+            Stateless and thread-safe. */
         class MeshCollisionChecker : public ompl::base::StateValidityChecker
         {
         public:
@@ -89,9 +101,20 @@ namespace arcnav
             /** \brief Distance between robot and world at the state (0 in contact, infinity without a world). */
             double clearance(const ompl::base::State *state) const override;
 
+            /** \brief The robot's pose at a state (planar states at z = 0, rotated about z). */
+            fcl::Transform3d pose(const ompl::base::State *state) const;
+
             /** \brief Whether the robot at the pose (position, rotation) touches the world (the true geometry: no
                 margin, bounds not checked). */
             bool collides(const fcl::Transform3d &pose) const;
+
+            /** \brief Whether the robot touches the world while moving from pose `a` to pose `b`: FCL's continuous
+                collision check by conservative advancement along the screw motion between the poses, as OMPL.app's
+                continuous motion validator. A screw motion is OMPL's interpolation for translations; for motions
+                that also rotate it is another path between the same poses. `contactTime` (if given) receives a
+                fraction of the motion at or before the first contact. */
+            bool collidesAlong(const fcl::Transform3d &a, const fcl::Transform3d &b,
+                               double *contactTime = nullptr) const;
 
             /** \brief Distance between robot at the pose and world (0 in contact, infinity without a world). */
             double distance(const fcl::Transform3d &pose) const;
@@ -105,15 +128,39 @@ namespace arcnav
             std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> robot_;
             std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> world_;
             double margin_;
+            bool planar_;
+        };
+
+        /** \brief Motions checked by FCL's continuous collision check (MeshCollisionChecker::collidesAlong()) instead
+            of at discrete states, as OMPL.app's FCLContinuousMotionValidator. The end state is checked as a state
+            (bounds included); the start is assumed valid, as OMPL's motion validators do. */
+        class MeshContinuousMotionValidator : public ompl::base::MotionValidator
+        {
+        public:
+            MeshContinuousMotionValidator(const ompl::base::SpaceInformationPtr &si,
+                                          std::shared_ptr<const MeshCollisionChecker> checker);
+
+            bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+
+            /** \brief On contact, `lastValid` receives a valid state before it (stepping back from the contact in
+                hundredths of the motion, at worst s1) and its fraction of the motion. */
+            bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                             std::pair<ompl::base::State *, double> &lastValid) const override;
+
+        private:
+            std::shared_ptr<const MeshCollisionChecker> checker_;
         };
 
         /** \brief The pose of an SE(3) state as an FCL transform. */
         fcl::Transform3d poseOf(const ompl::base::State *state);
 
-        /** \brief Builds the SE(3) problem: space with the volume as position bounds, the mesh collision checker,
-            with the margin collisionMargin(), DiscreteMotionValidator with the step motionCheckStep(), start, goal and
-           the path-length objective (with the threshold if set). Throws ConfigError naming the mesh key for a mesh that
-           cannot be read, and std::invalid_argument for a start or goal in collision or outside the volume. */
+        /** \brief Builds the problem of a .cfg: SE(3), or the planar space, with the volume as position bounds; the
+            mesh collision checker and motion validator of `spec.collisionChecking`; start, goal (within
+            `spec.goalThreshold`) and the objective (with its threshold if set); the [problem] context keys applied
+            to the space information and the valid-state sampler. Problem::configure applies a planner instance's
+            `problem.*` keys. Throws ConfigError naming the key for a mesh that cannot be read or a context key or
+            value that neither the space information nor the sampler takes, and std::invalid_argument for a start or
+            goal in collision or outside the volume. */
         problems::Problem makeMeshProblem(const MeshProblemSpec &spec, const std::string &name);
     } // namespace benchmark
 } // namespace arcnav

@@ -1,7 +1,9 @@
-// OMPL.app benchmark configurations (the INI files `ompl_benchmark` reads) as problem sets of the runner: one SE(3)
-// rigid-body problem ([problem]: robot and world meshes, start and goal poses in axis-angle form, volume,
-// objective), the request ([benchmark]: time_limit, mem_limit, run_count, save_paths, output) and the planners
-// ([planner]: one key per instance, e.g. `rrtconnect=`, `bitstar2=`, with `planner.param=value` keys after it).
+// OMPL.app benchmark configurations (the INI files `ompl_benchmark` reads) as problem sets of the runner: one
+// rigid-body problem ([problem]: robot and world meshes, start and goal poses in axis-angle form for SE(3) or x, y,
+// theta for SE(2), volume, objective, sampler and context keys), the request ([benchmark]: time_limit, mem_limit,
+// run_count, save_paths, output, simplify) and the planners ([planner]: `rrtconnect=` starts an instance,
+// `rrtconnect.range=50` sets a parameter of the latest one, `problem.sampler=gaussian` a context key of it), read
+// with ompl_benchmark's rules (see doc/benchmarks.md, "OMPL.app configurations").
 #ifndef ARCNAV_BENCHMARK_OMPLAPP_CONFIG_H
 #define ARCNAV_BENCHMARK_OMPLAPP_CONFIG_H
 
@@ -36,7 +38,8 @@ namespace arcnav
             (BITstar2-mixed, or BITstar2-adaptive with `bitstar2.connection_strategy=adaptive`). */
         const std::map<std::string, std::string> &omplAppPlannerKeys();
 
-        /** \brief Parses and validates an OMPL.app configuration into a set with one se3_mesh problem. `label`
+        /** \brief Parses and validates an OMPL.app configuration into a set with one se3_mesh or se2_mesh problem.
+            Planner keys that no OMPL planner has are skipped with a warning in ProblemSet::warnings. `label`
             names the file in messages ("label:line: [section] key: what; expected ..."), `baseDir` resolves the
             mesh paths and `output`. Mesh files must exist; their content is read when the problem is built.
             Planner parameters are checked when the planners are made (makeSetPlanner(), also by --check): making a

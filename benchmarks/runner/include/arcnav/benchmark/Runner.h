@@ -14,6 +14,8 @@
 #include <ompl/base/Cost.h>
 #include <ompl/base/Planner.h>
 #include <ompl/base/ProblemDefinition.h>
+
+#include <arcnav/problems/AbstractProblems.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include "arcnav/benchmark/Config.h"
@@ -47,11 +49,15 @@ namespace arcnav
             (so that every shard is reproducible and different shards draw different samples). */
         std::uint32_t shardSeed(const ProblemSet &set, const ShardSelection &selection);
 
+        /** \brief A planner or problem name as part of a file name: characters other than letters, digits, '-', '_'
+            and '.' become '_' ("RRT*prune" -> "RRT_prune"). */
+        std::string fileNamePart(const std::string &name);
+
         /** \brief The log file a shard writes for one problem. */
         std::string logFileName(const ShardSelection &selection, const std::string &problem);
 
-        /** \brief One line per shard, "problem planner A:B", splitting every problem x planner pair of the
-            selection into chunks of runsPerShard runs. */
+        /** \brief One line per shard, "problem<TAB>planner<TAB>A:B" (planner names may hold spaces), splitting every
+           problem x planner pair of the selection into chunks of runsPerShard runs. */
         std::vector<std::string> listShards(const ProblemSet &set, const ShardSelection &selection,
                                             unsigned int runsPerShard);
 
@@ -90,6 +96,12 @@ namespace arcnav
         /** \brief Makes the set's planner `name` (an instance name: its registry type from set.plannerTypes) with
             the set's parameters for it, named `name` in the log. Throws ConfigError naming where a rejected
             parameter was set. */
+        /** \brief Applies the set's per-planner context keys of instance `name` (a .cfg's `problem.*` keys in
+            [planner]) to the problem, or the problem's own settings for an instance without them; nothing for problems
+            that take no such keys. The runner calls it when the benchmark switches to the planner. Throws ConfigError
+            for a key or value that the problem does not take. */
+        void configurePlanner(const ProblemSet &set, const std::string &name, const problems::Problem &problem);
+
         ompl::base::PlannerPtr makeSetPlanner(const ProblemSet &set, const std::string &name,
                                               const ompl::base::SpaceInformationPtr &si);
 

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -106,6 +107,11 @@ namespace arcnav
             double optimalCost{std::numeric_limits<double>::quiet_NaN()};
             /** \brief The optimal cost in the true world when known analytically, NaN otherwise. */
             double trueOptimalCost{std::numeric_limits<double>::quiet_NaN()};
+            /** \brief Settings of one planner instance on top of the problem's own (key -> value, key -> where it
+                was set, for messages), replacing those of the previous call; an empty map restores the problem's own.
+                Set by problems that take such settings (a .cfg's per-planner `problem.*` keys), empty otherwise. */
+            std::function<void(const std::map<std::string, std::string> &, const std::map<std::string, std::string> &)>
+                configure;
 
             const ompl::base::SpaceInformationPtr &si() const
             {

@@ -226,9 +226,9 @@ def main():
     trap += [((-a, -h - 0.1, -h - 0.1), (tube_end, -h, h + 0.1)), ((-a, h, -h - 0.1), (tube_end, h + 0.1, h + 0.1)),
              ((-a, -h, -h - 0.1), (tube_end, h, -h)), ((-a, -h, h), (tube_end, h, h + 0.1))]
     write_obj("bugtrap.obj", trap)
-    # Twisting passage: three walls across x (0.3 thick) at x = 2, 4, 6, each with a 1.2 x 0.45 slot, turned by 0,
+    # Twisting passage: three walls across x (0.3 thick) at x = 2, 4, 6, each with a 1.2 x 0.55 slot, turned by 0,
     # 60 and 120 degrees about x: the 0.6 wide plate passes each only rolled to match.
-    slot_y, slot_z, big = 0.6, 0.225, 4.0
+    slot_y, slot_z, big = 0.6, 0.275, 4.0
     twisty = []
     for x, degrees in ((2.0, 0.0), (4.0, 60.0), (6.0, 120.0)):
         x0, x1 = x - 0.15, x + 0.15

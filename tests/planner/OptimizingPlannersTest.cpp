@@ -146,6 +146,11 @@ namespace
         if (name == "AITstar")
             return "crashes in solve() on a repeated query after clear() (AITstar::updateExactSolution() in 1.5.2, "
                    "segmentation fault in 2.0.2 too)";
+        if (name == "AnytimePathShortening")
+            return "without planners of its own, setup() makes them from the problem definition's goal "
+                   "(SelfConfig::getDefaultPlanner): a segmentation fault when set up before the problem has one";
+        if (name == "RRTXstatic")
+            return "its cost rose between two short solves (10.3424 to 10.3427 on the third query, OMPL 1.5.2)";
 #if OMPL_VERSION_VALUE < 2000000
 #ifdef __SANITIZE_ADDRESS__
         if (name == "LazyPRM" || name == "LazyPRMstar")

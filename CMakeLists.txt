@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 cmake_minimum_required(VERSION 3.16)
 project(arcnav VERSION 0.1.0 LANGUAGES CXX)
 

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # arcnav_add_components(): adds every sub-folder of the current source folder that has a CMakeLists.txt and
 # whose name matches ARCNAV_COMPONENTS (a regular expression; default: all). Each sub-folder is one component
 # that owns its own targets.

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # Wraps the installed OMPL behind one imported target, arcnav::ompl.
 #  - OMPL >= 1.7 (and 2.x) export the imported target ompl::ompl.
 #  - OMPL 1.5.2 (Debian 12) sets OMPL_INCLUDE_DIRS / OMPL_LIBRARIES only.

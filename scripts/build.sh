@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # Configures and builds one build tree. Usage: scripts/build.sh BUILD_DIR [extra cmake args...]
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # Installs the Debian 12 packages ARC Nav needs. Idempotent: does nothing when all are present.
 set -euo pipefail
 PACKAGES=(

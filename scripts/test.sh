@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # The whole test suite: installs what is missing, builds, runs every ctest suite, then the planner
 # suite under AddressSanitizer + UBSan and the threaded tests under ThreadSanitizer.
 #   scripts/test.sh            everything

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # The 2BIT* planner library. The planner folder holds only OMPL-style sources (OMPL globs them,
 # so does this file); the build and install rules live here, outside the folder.
 include(GNUInstallDirs)

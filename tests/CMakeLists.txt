@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 

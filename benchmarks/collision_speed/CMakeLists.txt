@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # collision_speed: state checks per second of the mesh problems' collision checker (MeshCollisionChecker, margin 0)
 # against a bare fcl::collide of the same models at the same poses. Not a test: run it by hand, see
 # doc/benchmarks.md.

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # EKF timing: microseconds per predict and per update (Google Benchmark).
 if(NOT TARGET arcnav_ekf)
     message(STATUS "benchmarks/ekf: arcnav_ekf not built (ARCNAV_COMPONENTS?); skipping")

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # arcnav_benchmark_planners: the planner registry (2BIT* and every peer planner of the linked OMPL, by name).
 # Depends on OMPL and the planner alone. Added by benchmarks/ or, when benchmarks are off, by tests/planner (whose
 # OMPL-style suite runs every optimizing planner of the registry).

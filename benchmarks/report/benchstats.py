@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 """Statistics of the benchmark report (no plotting here, so the tests can import it anywhere).
 
 Conventions (those of the planner developer tools of the ESP group, used by PDT):

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 """Report of an arcnav_benchmark database (built by ompl_benchmark_statistics / benchmarks/shard/merge.sh).
 
 For every problem (experiment): success rate over time, median cost over time with a 99 % nonparametric

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # arcnav_benchmark: the benchmark runner (ompl::tools::Benchmark on YAML problem sets). See doc/benchmarks.md.
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 """Combines the experiments of a benchmark database that come from shards of the same problem.
 
 ompl_benchmark_statistics makes one experiment per .log file. A sharded sweep writes one log per

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # Builds one SQLite database from many shard logs of arcnav_benchmark.
 #   merge.sh -o results.db [--keep-shards] LOG_OR_FOLDER...
 # Folders are searched (recursively) for *.log. The logs are loaded with Debian's ompl_benchmark_statistics

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # Runs a problem set as independent shards with GNU parallel, then merges the logs into one database.
 #   run-parallel.sh CONFIG OUT_DIR [-j JOBS] [--runs-per-shard N] [--time SECONDS] [--runner PATH] [-- PARALLEL_ARGS...]
 # Shards are "problem<TAB>planner<TAB>A:B" lines from `arcnav_benchmark CONFIG --list-shards N`; each writes its own log

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # One shard per Slurm array task. Make the shard list first, then submit with one task per line:
 #   arcnav_benchmark CONFIG --list-shards 10 > shards.txt
 #   sbatch --array=1-$(wc -l < shards.txt) --export=ALL,CONFIG=$PWD/CONFIG,SHARDS=$PWD/shards.txt,OUT=$PWD/out,RUNNER=$PWD/build/benchmarks/runner/arcnav_benchmark benchmarks/shard/slurm-array.sbatch

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # The world layer's speed figures (issue 3): fast engine vs FCL, mapping vs OcTree::insertPointCloud, and the
 # distance-field window's memory. Not a test: run it by hand, see doc/world.md.
 if(NOT TARGET arcnav::world)

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # `arcnav`: the command line of the 3D-world layer (map, slice, plan, info). One file per subcommand.
 if(NOT TARGET arcnav::world)
     return()

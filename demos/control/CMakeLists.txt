@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # arcnav_control: path following for a differential-drive robot (regulated pure pursuit, Nav2-style).
 # Depends on Eigen and yaml-cpp only; obstacles come in through a clearance callback.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

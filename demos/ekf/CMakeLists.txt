@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # arcnav_ekf: a robot_localization-style Extended Kalman Filter (15-D state) with YAML config and CSV I/O.
 # Depends on Eigen and yaml-cpp only; knows nothing about the planner, the 3D-world layer or the simulator.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # arcnav_nav: the navigation stack's orchestration (when to map, plan, smooth, follow, wait, replan) and the two
 # experiments behind `arcnav demo` and `arcnav compare-2d`. Built on the 3D-world layer, 2BIT*, the simulator, the
 # EKF, the controller and (when built) the smoother.

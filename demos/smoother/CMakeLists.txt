@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # arcnav_smoother: a sparse least-squares path smoother solved with CHOLMOD (SuiteSparse), re-validated with the
 # exact checker. Depends on Eigen and CHOLMOD only; the distance field and the checker come in as functions.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

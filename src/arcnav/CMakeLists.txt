@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # arcnav::world - the OctoMap 3D-world layer: bodies, state spaces, validity checking (FCL exact,
 # dynamicEDT3D distance-field fast), motion validation, mapping, map I/O and 2D slices.
 find_package(octomap REQUIRED)

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # The world suite: the OctoMap 3D-world layer (src/arcnav), label "world".
 if(NOT TARGET arcnav::world)
     return()

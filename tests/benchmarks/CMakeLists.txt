@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # Tests of the benchmark infrastructure (ctest label "benchmarks"): the runner's unit tests (GoogleTest), the
 # report's statistics against hand computations, malformed configurations, and a tiny sweep end to end (runner,
 # ompl_benchmark_statistics via benchmarks/shard/merge.sh, database checks, report).

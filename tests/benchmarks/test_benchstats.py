@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 """The report's statistics against hand computations on fixed inputs (run by ctest)."""
 import math
 import os

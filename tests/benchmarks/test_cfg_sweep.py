@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 """The OMPL.app-style .cfg problem end to end (run by ctest): a short run of two planners of the shipped
 wall_window.cfg, its log loaded by Debian's ompl_benchmark_statistics, the database's experiment, planners, runs
 and properties; save_paths; the `output` key; renamed and repeated planners in the log."""

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 """Malformed configurations make arcnav_benchmark exit with status 2 and a message naming the file, the field and
 what was expected (run by ctest)."""
 import argparse

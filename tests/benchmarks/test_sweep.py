@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 """The tiny sweep end to end: two shards of the runner, merge.sh (ompl_benchmark_statistics), the database's runs
 and properties, and the report (run by ctest)."""
 import argparse

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # A minimal downstream project: finds the installed 2BIT* package and links its one target. Not part of the main
 # build; tests/downstream/run.sh configures it against an installed prefix (ctest: bitstar2_downstream_find_package).
 #

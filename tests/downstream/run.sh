@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # Installs a build of this project into a temporary prefix, then configures, builds and runs the downstream
 # example (tests/downstream) against the installed package with find_package(bitstar2). Then, with a second (fake)
 # OMPL earlier on CMAKE_PREFIX_PATH: the package still links the OMPL it was built against, and a project that

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # The navigation stack end to end (`arcnav demo --short`, `arcnav compare-2d`) and its bad-input errors; label "stack".
 if(NOT TARGET arcnav_nav OR NOT TARGET arcnav_cli)
     message(STATUS "tests/nav: arcnav_nav or the arcnav CLI not built; skipping")

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # The 2BIT* planner suites (GoogleTest, run by ctest). Every test is labelled "planner" (the set that
 # AddressSanitizer + UBSan run); the thread-progress test is also labelled "tsan" (the ThreadSanitizer set).
 # No test asserts on time: budgets are counts of termination-condition evaluations or "until solved", with a

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # Compiles every .cpp under src/ompl/geometric/planners/bitstar2/ on its own with -fsyntax-only, -I src and OMPL's
 # include directories only, the way an upstream OMPL tree would take the planner's files.
 #   cmake -DCXX=<compiler> -DSOURCE_ROOT=<repo>/src -DINCLUDES=<dir>|<dir>... -DIMPLICIT=<dir>|... -P <this file>

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # The path smoother's suite (demos/smoother); ctest label "stack".
 if(NOT TARGET arcnav_smoother)
     message(STATUS "tests/smoother: arcnav_smoother not built (ARCNAV_COMPONENTS? CHOLMOD?); skipping its suite")

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # The navigation-stack suites (EKF, simulator, controller); ctest label "stack".
 # They need demos/ekf and demos/sim (ARCNAV_COMPONENTS must let those through too, e.g. "ekf|sim|control|stack").
 if(NOT TARGET arcnav_ekf OR NOT TARGET arcnav_sim)

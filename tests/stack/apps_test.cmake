@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # End-to-end check of the two command-line tools: record a simulated drive, fuse it, compare with ground truth;
 # a bad config must fail with a message naming the file and the field.
 # Called by ctest with -DRECORD=... -DFUSE=... -DOUT=...

@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # arcnav_abstract_problems: abstract OMPL problems (box worlds in R^n, SE(2), SE(3), Dubins; a wall with a
 # narrow gap; an empty world and a world with a known optimum; a 2D grid map) shared by the planner tests
 # and the benchmarks. Depends on OMPL alone. Added by benchmarks/ or, when benchmarks are off, by tests/.

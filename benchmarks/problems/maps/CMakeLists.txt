@@ -1,3 +1,4 @@
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # arcnav_map_problems: planning problems in 3D maps through the 3D-world layer (src/arcnav): a map file (.bt/.ot,
 # e.g. OctoMap's geb079.bt) or a simulator world (demos/sim: the built-in lab and corridor, or a world YAML)
 # voxelized into a fully known OctoMap. Needs the world layer; the simulator is added here when no one else has.

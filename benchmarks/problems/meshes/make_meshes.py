@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 """Writes the meshes of the OMPL.app-style .cfg problems (benchmarks/problems/sets/cfg/*.cfg) as small ASCII files.
 
 Every mesh is a union of axis-aligned boxes (12 triangles each). Run from anywhere; the files are written next to

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 """Draws the architecture of the ARC Nav stack (which component feeds which) as doc/stack_architecture.png.
 
 Run from anywhere: /usr/bin/python3 demos/nav/doc/stack_architecture.py [OUT.png]

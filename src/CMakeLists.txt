@@ -42,6 +42,16 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/bitstar2Config.cmake ${CMAKE_CURRENT_B
     ${PROJECT_SOURCE_DIR}/cmake/OMPLTarget.cmake
     DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bitstar2)
 
+# The planner registry (src/arcnav/planners): every planner by name, for the CLI, the benchmark runner and the demos.
+# It needs only OMPL and 2BIT*, not the 3D-world layer.
+add_library(arcnav_planners STATIC ${CMAKE_CURRENT_SOURCE_DIR}/arcnav/planners/PlannerRegistry.cpp)
+add_library(arcnav::planners ALIAS arcnav_planners)
+target_include_directories(arcnav_planners PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(arcnav_planners PUBLIC bitstar2::bitstar2 $<BUILD_INTERFACE:arcnav::ompl>)
+target_compile_features(arcnav_planners PUBLIC cxx_std_17)
+target_compile_options(arcnav_planners PRIVATE -Wall -Wextra)
+set_target_properties(arcnav_planners PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 if(ARCNAV_BUILD_WORLD AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/arcnav/CMakeLists.txt)
     add_subdirectory(arcnav)
 endif()

@@ -4,7 +4,7 @@
 # OMPL-style suite runs every optimizing planner of the registry).
 add_library(arcnav_benchmark_planners STATIC src/Planners.cpp)
 target_include_directories(arcnav_benchmark_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcnav_benchmark_planners PUBLIC bitstar2::bitstar2 arcnav::ompl)
+target_link_libraries(arcnav_benchmark_planners PUBLIC arcnav::planners bitstar2::bitstar2 arcnav::ompl)
 target_compile_features(arcnav_benchmark_planners PUBLIC cxx_std_17)
 target_compile_options(arcnav_benchmark_planners PRIVATE -Wall -Wextra)
 set_target_properties(arcnav_benchmark_planners PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -11,10 +11,6 @@ set_target_properties(arcnav_cli PROPERTIES OUTPUT_NAME arcnav)
 target_link_libraries(arcnav_cli PRIVATE arcnav::world arcnav_nav CLI11::CLI11)
 target_compile_options(arcnav_cli PRIVATE -Wall -Wextra)
 
-# 2BIT* is the default planner when its library is part of the build.
-option(ARCNAV_WORLD_USE_BITSTAR2 "Link the 2BIT* planner into the world tests and the arcnav CLI" ON)
-if(TARGET bitstar2::bitstar2 AND ARCNAV_WORLD_USE_BITSTAR2)
-    target_link_libraries(arcnav_cli PRIVATE bitstar2::bitstar2)
-    target_compile_definitions(arcnav_cli PRIVATE ARCNAV_HAVE_BITSTAR2=1)
-endif()
+# Planners by name from the project's registry (2BIT* is the default).
+target_link_libraries(arcnav_cli PRIVATE arcnav::planners)
 install(TARGETS arcnav_cli RUNTIME DESTINATION bin)

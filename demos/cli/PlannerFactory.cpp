@@ -33,165 +33,56 @@
  *********************************************************************/
 
 /* Authors: ARC Nav authors */
-
 #include "PlannerFactory.h"
 
-#include <algorithm>
-#include <functional>
-#include <map>
+#include <stdexcept>
 
-#include <ompl/geometric/planners/est/BiEST.h>
-#include <ompl/geometric/planners/est/EST.h>
-#include <ompl/geometric/planners/est/ProjEST.h>
-#include <ompl/geometric/planners/fmt/BFMT.h>
-#include <ompl/geometric/planners/fmt/FMT.h>
-#include <ompl/geometric/planners/informedtrees/ABITstar.h>
-#include <ompl/geometric/planners/informedtrees/AITstar.h>
-#include <ompl/geometric/planners/informedtrees/BITstar.h>
-#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
-#include <ompl/geometric/planners/kpiece/KPIECE1.h>
-#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
-#include <ompl/geometric/planners/pdst/PDST.h>
-#include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/prm/LazyPRMstar.h>
-#include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/prm/PRMstar.h>
-#include <ompl/geometric/planners/prm/SPARS.h>
-#include <ompl/geometric/planners/prm/SPARStwo.h>
-#include <ompl/geometric/planners/rrt/BiTRRT.h>
-#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
-#include <ompl/geometric/planners/rrt/LBTRRT.h>
-#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
-#include <ompl/geometric/planners/rrt/LazyRRT.h>
-#include <ompl/geometric/planners/rrt/RRT.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/geometric/planners/rrt/RRTXstatic.h>
-#include <ompl/geometric/planners/rrt/RRTsharp.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
-#include <ompl/geometric/planners/rrt/SORRTstar.h>
-#include <ompl/geometric/planners/rrt/TRRT.h>
-#include <ompl/geometric/planners/sbl/SBL.h>
-#include <ompl/geometric/planners/sst/SST.h>
-#include <ompl/geometric/planners/stride/STRIDE.h>
-#ifdef ARCNAV_HAVE_BITSTAR2
-#include "ompl/geometric/planners/bitstar2/BITstar2.h"
-#endif
+#include <arcnav/planners/PlannerRegistry.h>
 
 #include "arcnav/Error.h"
 
 namespace arcnav_cli
 {
-    namespace og = ompl::geometric;
     namespace
     {
-        using Factory = std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &)>;
-
-        template <typename P>
-        Factory make()
-        {
-            return [](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<P>(si); };
-        }
-
-        const std::map<std::string, std::pair<std::string, Factory>> &table()
-        {
-            // lower-case key -> (display name, factory)
-            static const std::map<std::string, std::pair<std::string, Factory>> t = []
-            {
-                std::map<std::string, std::pair<std::string, Factory>> m;
-                auto add = [&m](const std::string &name, Factory f)
-                {
-                    std::string key = name;
-                    std::transform(key.begin(), key.end(), key.begin(), ::tolower);
-                    m[key] = {name, std::move(f)};
-                };
-#ifdef ARCNAV_HAVE_BITSTAR2
-                add("BITstar2", make<og::BITstar2>());
-#endif
-                add("RRT", make<og::RRT>());
-                add("RRTConnect", make<og::RRTConnect>());
-                add("RRTstar", make<og::RRTstar>());
-                add("RRTsharp", make<og::RRTsharp>());
-                add("RRTXstatic", make<og::RRTXstatic>());
-                add("InformedRRTstar", make<og::InformedRRTstar>());
-                add("SORRTstar", make<og::SORRTstar>());
-                add("LazyRRT", make<og::LazyRRT>());
-                add("TRRT", make<og::TRRT>());
-                add("BiTRRT", make<og::BiTRRT>());
-                add("LBTRRT", make<og::LBTRRT>());
-                add("LazyLBTRRT", make<og::LazyLBTRRT>());
-                add("BITstar", make<og::BITstar>());
-                add("ABITstar", make<og::ABITstar>());
-                add("AITstar", make<og::AITstar>());
-                add("PRM", make<og::PRM>());
-                add("PRMstar", make<og::PRMstar>());
-                add("LazyPRM", make<og::LazyPRM>());
-                add("LazyPRMstar", make<og::LazyPRMstar>());
-                add("SPARS", make<og::SPARS>());
-                add("SPARStwo", make<og::SPARStwo>());
-                add("FMT", make<og::FMT>());
-                add("BFMT", make<og::BFMT>());
-                add("KPIECE1", make<og::KPIECE1>());
-                add("BKPIECE1", make<og::BKPIECE1>());
-                add("LBKPIECE1", make<og::LBKPIECE1>());
-                add("EST", make<og::EST>());
-                add("BiEST", make<og::BiEST>());
-                add("ProjEST", make<og::ProjEST>());
-                add("SBL", make<og::SBL>());
-                add("STRIDE", make<og::STRIDE>());
-                add("PDST", make<og::PDST>());
-                add("SST", make<og::SST>());
-                return m;
-            }();
-            return t;
-        }
-    } // namespace
-
-    ompl::base::PlannerPtr makePlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si, bool build);
-
-    bool haveBITstar2()
-    {
-#ifdef ARCNAV_HAVE_BITSTAR2
-        return true;
-#else
-        return false;
-#endif
-    }
-
-    std::vector<std::string> plannerNames()
-    {
-        std::vector<std::string> names;
-        for (const auto &entry : table())
-            names.push_back(entry.second.first);
-        return names;
-    }
-
-    void validatePlannerName(const std::string &name)
-    {
-        makePlanner(name, nullptr, false);
-    }
-
-    ompl::base::PlannerPtr makePlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si)
-    {
-        return makePlanner(name, si, true);
-    }
-
-    ompl::base::PlannerPtr makePlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si, bool build)
-    {
-        std::string key = name;
-        std::transform(key.begin(), key.end(), key.begin(), ::tolower);
-        if (key == "2bit*" || key == "2bitstar")
-            key = "bitstar2";
-        const auto it = table().find(key);
-        if (it == table().end())
+        std::string knownNames()
         {
             std::string known;
             for (const auto &n : plannerNames())
                 known += (known.empty() ? "" : ", ") + n;
-            if (key == "bitstar2")
-                throw arcnav::Error("--planner", "name",
-                                    "2BIT* (BITstar2) is not part of this build; pick one of " + known);
-            throw arcnav::Error("--planner", "name", "expected one of " + known + ", got '" + name + "'");
+            return known;
         }
-        return build ? it->second.second(si) : nullptr;
+
+        // The registry's name for `name` (any case, "2BIT*"), or throws the error the CLI reports.
+        std::string resolve(const std::string &name)
+        {
+            const std::string canonical = arcnav::planners::canonicalPlannerName(name);
+            if (canonical.empty())
+                throw arcnav::Error("--planner", "name", "expected one of " + knownNames() + ", got '" + name + "'");
+            if (!arcnav::planners::isAvailablePlanner(canonical))
+                throw arcnav::Error("--planner", "name",
+                                    canonical + " is not in the OMPL this build links; pick one of " + knownNames());
+            return canonical;
+        }
+    } // namespace
+
+    bool haveBITstar2()
+    {
+        return arcnav::planners::isAvailablePlanner("BITstar2");
+    }
+
+    std::vector<std::string> plannerNames()
+    {
+        return arcnav::planners::availablePlanners();
+    }
+
+    void validatePlannerName(const std::string &name)
+    {
+        resolve(name);
+    }
+
+    ompl::base::PlannerPtr makePlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si)
+    {
+        return arcnav::planners::makePlanner(resolve(name), si);
     }
 } // namespace arcnav_cli

@@ -52,6 +52,7 @@
 #include "arcnav/benchmark/Planners.h"
 #include "arcnav/benchmark/ProblemFactory.h"
 #include "arcnav/benchmark/Runner.h"
+#include "arcnav/planners/PlannerRegistry.h"
 
 namespace ab = arcnav::benchmark;
 namespace ob = ompl::base;
@@ -183,6 +184,30 @@ TEST(BenchmarkPlanners, EveryAvailablePlannerIsBuiltUnderItsName)
     }
     EXPECT_THROW(ab::makePlanner("RRTConnect", problem.si(), {{"no_such_parameter", "1"}}), std::invalid_argument);
     EXPECT_NO_THROW(ab::makePlanner("BITstar2-mixed", problem.si(), {{"samples_per_batch", "50"}}));
+}
+
+// The project's one registry (the runner's and the CLI's): names looked up in any case, and its own planners
+// (untimed, as the CLI and the demos make them) built under the runner's names.
+TEST(PlannerRegistry, TheRunnerAndTheCliShareOneRegistry)
+{
+    for (const char *name : {"BITstar2", "BITstar2-mixed", "RRTConnect", "BFMT", "EITstar", "BLITstar", "AORRTC"})
+        EXPECT_TRUE(arcnav::planners::isKnownPlanner(name)) << name;
+    EXPECT_EQ(arcnav::planners::canonicalPlannerName("rrtconnect"), "RRTConnect");
+    EXPECT_EQ(arcnav::planners::canonicalPlannerName("2BIT*"), "BITstar2");
+    EXPECT_EQ(arcnav::planners::canonicalPlannerName("eitSTAR"), "EITstar");
+    EXPECT_EQ(arcnav::planners::canonicalPlannerName("fastplanner"), "");
+    const auto problem = ab::makeEnclosureProblem(2, ab::Enclosure::Start);
+    for (const auto &name : arcnav::planners::availablePlanners())
+    {
+        SCOPED_TRACE(name);
+        auto planner = arcnav::planners::makePlanner(name, problem.si());
+        EXPECT_EQ(planner->getName(), arcnav::planners::logName(name));
+        planner->clear(); // before setup(): every planner of the registry survives it
+    }
+    const auto adaptive = arcnav::planners::makePlanner("BITstar2-adaptive", problem.si());
+    EXPECT_EQ(adaptive->params().getParam("connection_strategy")->getValue(), "adaptive");
+    EXPECT_THROW(arcnav::planners::makePlanner("rrtconnect", problem.si()), std::invalid_argument); // exact names
+    EXPECT_THROW(arcnav::planners::makePlanner("RRTConnect", problem.si(), {{"rang", "1"}}), std::invalid_argument);
 }
 
 // Registry look-ups and failed configurations destroy planners that were never set up, and OMPL's own tests clear

@@ -66,7 +66,8 @@ namespace arcnav
             Clock::time_point ended();
         } // namespace solve_clock
 
-        /** \brief Every planner name the runner knows, available in this build or not. */
+        /** \brief Every planner name the runner knows, available in this build or not: the project's registry
+            (arcnav/planners/PlannerRegistry.h). */
         const std::vector<std::string> &knownPlanners();
 
         /** \brief The names this build can construct (EITstar needs OMPL >= 1.7; BLITstar, AORRTC need 2.0). */
@@ -75,7 +76,8 @@ namespace arcnav
         bool isKnownPlanner(const std::string &name);
         bool isAvailablePlanner(const std::string &name);
 
-        /** \brief Allocates the planner `name` (named so in the log), applies `parameters` through
+        /** \brief Allocates the registry's planner `name`, timed (see solve_clock; named so in the log), applies
+            `parameters` through
             Planner::params(). Throws std::invalid_argument for an unknown or unavailable name or a parameter the
             planner rejects. */
         ompl::base::PlannerPtr makePlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si,

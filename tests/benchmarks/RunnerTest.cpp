@@ -123,7 +123,7 @@ TEST(BenchmarkConfig, MissingFieldNamesFileLineFieldAndExpectation)
 TEST(BenchmarkConfig, UnknownPlanner)
 {
     const std::string e = errorOf(replaced(kValid, "RRTConnect]", "RRTConect]"));
-    EXPECT_NE(e.find("cfg.yaml:4: planners[1]: unknown planner 'RRTConect'; expected one of: BITstar2-mixed"),
+    EXPECT_NE(e.find("cfg.yaml:4: planners[1]: unknown planner 'RRTConect'; expected one of: BITstar2, BITstar2-mixed"),
               std::string::npos)
         << e;
 }

@@ -187,6 +187,8 @@ namespace
                    "(SelfConfig::getDefaultPlanner): a segmentation fault when set up before the problem has one";
         if (name == "RRTXstatic")
             return "its cost rose between two short solves (10.3424 to 10.3427 on the third query, OMPL 1.5.2)";
+        if (name == "RRTsharp")
+            return "its cost rose between two short solves (13.1467 to 13.1481 and 11.1643 to 11.1821, OMPL 1.5.2)";
 #if OMPL_VERSION_VALUE < 2000000
 #ifdef __SANITIZE_ADDRESS__
         if (name == "LazyPRM" || name == "LazyPRMstar")

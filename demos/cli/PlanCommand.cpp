@@ -271,7 +271,7 @@ namespace arcnav_cli
             ->capture_default_str();
         sub->add_option(
             "--planner", a->planner,
-            "Planner name (default BITstar2 if built, else RRTConnect); one of: " +
+            "Planner name, in any case (default BITstar2, i.e. 2BIT*); one of: " +
                 []
                 {
                     std::string s;

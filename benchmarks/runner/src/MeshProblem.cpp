@@ -365,8 +365,8 @@ namespace arcnav
             {
             public:
                 ContextApplier(const ob::SpaceInformationPtr &si, ob::OptimizationObjectivePtr objective,
-                               const MeshProblemSpec &spec, std::string name)
-                    : si_(si), objective_(std::move(objective)), spec_(spec), name_(std::move(name)),
+                               const MeshProblemSpec &spec)
+                    : si_(si), objective_(std::move(objective)), spec_(spec),
                       defaultThreshold_(objective_->getCostThreshold())
                 {
                     const ob::StateSpacePtr &space = si_->getStateSpace();
@@ -495,7 +495,6 @@ namespace arcnav
                 ob::SpaceInformationPtr si_;
                 ob::OptimizationObjectivePtr objective_;
                 MeshProblemSpec spec_;
-                std::string name_;
                 double segmentFraction_;
                 unsigned int segmentCountFactor_;
                 mutable std::map<std::string, std::string> siDefaults_;
@@ -637,7 +636,7 @@ namespace arcnav
             p.setup->setStartAndGoalStates(s, g, spec.goalThreshold);
             si->setup(); // not SimpleSetup::setup(), which would also make a default planner
 
-            const auto applier = std::make_shared<ContextApplier>(si, objective, spec, name);
+            const auto applier = std::make_shared<ContextApplier>(si, objective, spec);
             (*applier)({}, {}); // the problem's own context keys, checked here
             p.configure = [applier](const std::map<std::string, std::string> &context,
                                     const std::map<std::string, std::string> &where) { (*applier)(context, where); };

@@ -44,6 +44,10 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/bitstar2Config.cmake ${CMAKE_CURRENT_B
 
 # The planner registry (src/arcnav/planners): every planner by name, for the CLI, the benchmark runner and the demos.
 # It needs only OMPL and 2BIT*, not the 3D-world layer.
+if(ARCNAV_BUILD_WORLD OR ARCNAV_BUILD_DEMOS OR ARCNAV_BUILD_BENCHMARKS)
+    add_subdirectory(arcnav/common)
+endif()
+
 add_library(arcnav_planners STATIC ${CMAKE_CURRENT_SOURCE_DIR}/arcnav/planners/PlannerRegistry.cpp)
 add_library(arcnav::planners ALIAS arcnav_planners)
 target_include_directories(arcnav_planners PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)

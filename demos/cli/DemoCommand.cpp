@@ -41,7 +41,7 @@
 #include <memory>
 #include <tuple>
 
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 #include "arcnav/nav/Navigator.h"
 #include "Commands.h"
 

@@ -51,7 +51,7 @@
 
 #include "Commands.h"
 #include "PlannerFactory.h"
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/mapping/Slice.h"
 #include "arcnav/world/StateSpaces.h"

@@ -39,7 +39,7 @@
 
 #include <arcnav/planners/PlannerRegistry.h>
 
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 
 namespace arcnav_cli
 {

@@ -40,7 +40,7 @@
 #include <memory>
 
 #include "Commands.h"
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/mapping/Slice.h"
 

@@ -48,7 +48,7 @@
 #include <ompl/util/Console.h>
 
 #include "Commands.h"
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 
 namespace arcnav_cli
 {

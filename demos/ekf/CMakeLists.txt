@@ -14,7 +14,7 @@ add_library(arcnav_ekf STATIC
     src/TrajectoryError.cpp)
 add_library(arcnav::ekf ALIAS arcnav_ekf)
 target_include_directories(arcnav_ekf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcnav_ekf PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(arcnav_ekf PUBLIC arcnav::common Eigen3::Eigen PRIVATE yaml-cpp)
 target_compile_features(arcnav_ekf PUBLIC cxx_std_17)
 target_compile_options(arcnav_ekf PRIVATE -Wall -Wextra)
 set_target_properties(arcnav_ekf PROPERTIES POSITION_INDEPENDENT_CODE ON)

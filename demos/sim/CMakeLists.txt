@@ -19,7 +19,7 @@ add_library(arcnav_sim STATIC
     src/DepthPng.cpp)
 add_library(arcnav::sim ALIAS arcnav_sim)
 target_include_directories(arcnav_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcnav_sim PUBLIC Eigen3::Eigen PRIVATE yaml-cpp PNG::PNG assimp::assimp)
+target_link_libraries(arcnav_sim PUBLIC arcnav::common Eigen3::Eigen PRIVATE yaml-cpp PNG::PNG assimp::assimp)
 target_compile_features(arcnav_sim PUBLIC cxx_std_17)
 target_compile_options(arcnav_sim PRIVATE -Wall -Wextra)
 set_target_properties(arcnav_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

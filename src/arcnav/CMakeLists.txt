@@ -19,7 +19,7 @@ add_library(arcnav::world ALIAS arcnav_world)
 target_include_directories(arcnav_world PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
 target_include_directories(arcnav_world SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS} ${DYNAMICEDT3D_INCLUDE_DIRS})
 target_link_libraries(arcnav_world
-    PUBLIC arcnav::ompl ${OCTOMAP_LIBRARIES} ${DYNAMICEDT3D_LIBRARIES} fcl Eigen3::Eigen
+    PUBLIC arcnav::common arcnav::ompl ${OCTOMAP_LIBRARIES} ${DYNAMICEDT3D_LIBRARIES} fcl Eigen3::Eigen
     PRIVATE assimp::assimp PNG::PNG ZLIB::ZLIB BZip2::BZip2)
 target_compile_features(arcnav_world PUBLIC cxx_std_17)
 target_compile_options(arcnav_world PRIVATE -Wall -Wextra)

@@ -45,7 +45,7 @@
 #include <zlib.h>
 
 #include "TestWorlds.h"
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 #include "arcnav/mapping/Image.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/mapping/Mapper.h"

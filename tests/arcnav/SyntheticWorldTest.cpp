@@ -45,7 +45,7 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 
 #include "TestWorlds.h"
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 #include "arcnav/world/ClearanceMotionValidator.h"
 #include "arcnav/world/DistanceFieldEngine.h"
 #include "arcnav/world/FclEngine.h"

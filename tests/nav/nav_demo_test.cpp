@@ -48,7 +48,7 @@
 #include <sstream>
 #include <string>
 
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 #include "arcnav/ekf/SensorCsv.h"
 #include "arcnav/ekf/TrajectoryError.h"
 #include "arcnav/mapping/MapIO.h"

@@ -45,7 +45,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/world/StateSpaces.h"
 #include "Internal.h"

@@ -55,7 +55,7 @@
 #include <ompl/geometric/planners/bitstar2/BITstar2.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 #include "arcnav/control/BlockageMonitor.h"
 #include "arcnav/control/LocalObstacleGrid.h"
 #include "arcnav/control/RegulatedPurePursuit.h"

@@ -43,7 +43,7 @@
 
 #include <png.h>
 
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 
 namespace arcnav
 {

@@ -43,7 +43,7 @@
 
 #include <octomap/AbstractOcTree.h>
 
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 
 namespace arcnav
 {

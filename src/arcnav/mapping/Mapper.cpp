@@ -42,7 +42,7 @@
 #include <limits>
 #include <unordered_set>
 
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 #include "arcnav/mapping/Image.h"
 #include "arcnav/mapping/RayCast.h"
 

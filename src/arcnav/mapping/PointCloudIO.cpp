@@ -45,7 +45,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 
 namespace arcnav
 {

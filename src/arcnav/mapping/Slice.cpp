@@ -40,7 +40,7 @@
 #include <fstream>
 #include <set>
 
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 
 namespace arcnav
 {

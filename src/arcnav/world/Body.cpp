@@ -44,7 +44,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 
 namespace arcnav
 {
@@ -252,7 +252,7 @@ namespace arcnav
         catch (const Error &e)
         {
             if (e.input() == "body" && what != "body")
-                throw Error(what, e.field(), std::string(e.what()).substr(e.input().size() + e.field().size() + 4));
+                throw Error(what, e.field(), e.expected(), e.got());
             throw;
         }
         throw Error(what, "kind",

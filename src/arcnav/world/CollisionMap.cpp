@@ -36,7 +36,7 @@
 
 #include "arcnav/world/CollisionMap.h"
 
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 
 namespace arcnav
 {

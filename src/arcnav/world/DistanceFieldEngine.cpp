@@ -42,7 +42,7 @@
 
 #include <dynamicEDT3D/dynamicEDT3D.h>
 
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 
 namespace arcnav
 {

@@ -44,7 +44,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 
-#include "arcnav/Error.h"
+#include "arcnav/common/Error.h"
 #include "arcnav/world/ClearanceMotionValidator.h"
 #include "arcnav/world/FclEngine.h"
 #include "arcnav/world/OctoMapValidityChecker.h"

@@ -44,7 +44,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/SimpleSetup.h>
 
-#include <arcnav/Error.h>
+#include <arcnav/common/Error.h>
 #include <arcnav/world/StateSpaces.h>
 
 namespace ob = ompl::base;

@@ -1,11 +1,9 @@
 # Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # arcnav_ekf: a robot_localization-style Extended Kalman Filter (15-D state) with YAML config and CSV I/O.
-# Depends on Eigen and yaml-cpp only; knows nothing about the planner, the 3D-world layer or the simulator.
+# Depends on arcnav::common (Eigen, yaml-cpp) only; knows nothing about the planner, the 3D-world layer or the simulator.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
 
 add_library(arcnav_ekf STATIC
-    src/Errors.cpp
     src/Ekf.cpp
     src/Estimator.cpp
     src/Config.cpp
@@ -14,7 +12,7 @@ add_library(arcnav_ekf STATIC
     src/TrajectoryError.cpp)
 add_library(arcnav::ekf ALIAS arcnav_ekf)
 target_include_directories(arcnav_ekf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcnav_ekf PUBLIC arcnav::common Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(arcnav_ekf PUBLIC arcnav::common Eigen3::Eigen)
 target_compile_features(arcnav_ekf PUBLIC cxx_std_17)
 target_compile_options(arcnav_ekf PRIVATE -Wall -Wextra)
 set_target_properties(arcnav_ekf PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -241,7 +241,7 @@ TEST(CfgOmplApp, PerPlannerProblemKeysApplyToTheirInstanceOnly)
         ab::configurePlanner(typo, "RRTConnect", p2);
         FAIL() << "no error for problem.standard_deviaton";
     }
-    catch (const ab::ConfigError &e)
+    catch (const arcnav::Error &e)
     {
         EXPECT_NE(std::string(e.what()).find("unit.cfg:34: [planner] problem.standard_deviaton: unknown key"),
                   std::string::npos)

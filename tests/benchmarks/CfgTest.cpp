@@ -118,7 +118,7 @@ bitstar2=
         {
             ab::parseOmplAppConfig(text, "unit.cfg", kMeshes);
         }
-        catch (const ab::ConfigError &e)
+        catch (const arcnav::Error &e)
         {
             return e.what();
         }
@@ -169,13 +169,13 @@ TEST(CfgIni, KeepsOrderRepeatsLinesAndComments)
 
 TEST(CfgIni, RejectsLinesThatAreNotKeyValue)
 {
-    EXPECT_THROW(ab::parseIni("[a]\nk=v\njust words\n", "f.cfg"), ab::ConfigError);
+    EXPECT_THROW(ab::parseIni("[a]\nk=v\njust words\n", "f.cfg"), arcnav::Error);
     try
     {
         ab::parseIni("k=v\n", "f.cfg");
         FAIL() << "no error for a key before any section";
     }
-    catch (const ab::ConfigError &e)
+    catch (const arcnav::Error &e)
     {
         EXPECT_NE(std::string(e.what()).find("f.cfg:1: key 'k' before any section"), std::string::npos) << e.what();
     }
@@ -472,7 +472,7 @@ TEST(CfgErrors, Planners)
             ab::makeSetPlanner(set, "RRTConnect", problem.si());
             e = "";
         }
-        catch (const ab::ConfigError &err)
+        catch (const arcnav::Error &err)
         {
             e = err.what();
         }
@@ -511,7 +511,7 @@ TEST(CfgErrors, BadAndUnreadableMeshes)
         ab::makeProblem(set.problems.at(0));
         FAIL() << "no error for an unreadable mesh";
     }
-    catch (const ab::ConfigError &err)
+    catch (const arcnav::Error &err)
     {
         e = err.what();
     }
@@ -531,7 +531,7 @@ TEST(CfgErrors, StartInCollision)
         ab::makeProblem(set.problems.at(0));
         FAIL() << "no error for a start in collision";
     }
-    catch (const ab::ConfigError &err)
+    catch (const arcnav::Error &err)
     {
         EXPECT_NE(std::string(err.what()).find("problem 'unit_box' (kind se3_mesh): the start pose"), std::string::npos)
             << err.what();

@@ -74,14 +74,14 @@ problems:
     time_limit: 2
 )";
 
-    // The message of the ConfigError that parsing `text` throws ("" when it does not throw).
+    // The message of the arcnav::Error that parsing `text` throws ("" when it does not throw).
     std::string errorOf(const std::string &text, const std::string &baseDir = ".")
     {
         try
         {
             ab::parseProblemSet(text, "cfg.yaml", baseDir);
         }
-        catch (const ab::ConfigError &e)
+        catch (const arcnav::Error &e)
         {
             return e.what();
         }
@@ -141,13 +141,13 @@ TEST(BenchmarkConfig, BadValuesAndUnknownFields)
     const std::string e = errorOf(replaced(kValid, "dimension: 4", "dimension: 40"));
     EXPECT_NE(e.find("problems[0].dimension: expected an integer in [2, 16], got '40'"), std::string::npos) << e;
     const std::string e2 = errorOf(replaced(kValid, "    seed: 3\n", "    sead: 3\n"));
-    EXPECT_NE(e2.find("problems[0].sead: unknown field for kind 'random_boxes'; expected one of:"), std::string::npos)
+    EXPECT_NE(e2.find("problems[0].sead: unknown key for kind 'random_boxes'; expected one of:"), std::string::npos)
         << e2;
     const std::string e3 = errorOf(replaced(kValid, "time_limit: 0.5", "time_limit: soon"));
     EXPECT_NE(e3.find("cfg.yaml:2: time_limit: expected a number in (0, 1e+06], got 'soon'"), std::string::npos) << e3;
     const std::string e4 = errorOf("name: [unclosed\n");
     EXPECT_NE(e4.find("cfg.yaml:"), std::string::npos) << e4;
-    EXPECT_NE(e4.find("not valid YAML"), std::string::npos) << e4;
+    EXPECT_NE(e4.find("expected valid YAML"), std::string::npos) << e4;
 }
 
 TEST(BenchmarkConfig, BadMapPath)
@@ -368,7 +368,7 @@ TEST(BenchmarkShards, RunRangesAndShardLists)
 
     ab::ShardSelection unknown;
     unknown.problems = {"nope"};
-    EXPECT_THROW(ab::resolveSelection(set, unknown), ab::ConfigError);
+    EXPECT_THROW(ab::resolveSelection(set, unknown), arcnav::Error);
 
     ab::ShardSelection other = all;
     other.firstRun = 2;

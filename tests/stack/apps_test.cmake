@@ -30,6 +30,6 @@ message(STATUS "one lab lap: EKF position RMSE ${rmse} m")
 
 file(WRITE ${OUT}/bad.yaml "frequency: 30\nimu0_config: [true, false]\n")
 execute_process(COMMAND ${FUSE} ${OUT}/bad.yaml RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(rc EQUAL 0 OR NOT err MATCHES "bad.yaml: field 'imu0_config': expected a list of 15 booleans")
+if(rc EQUAL 0 OR NOT err MATCHES "bad.yaml:[0-9]+: imu0_config: expected a list of 15 booleans")
     message(FATAL_ERROR "a bad config gave exit code ${rc} and: ${err}")
 endif()

@@ -35,6 +35,7 @@
 /* Authors: ARC Nav authors */
 
 // Regulated pure pursuit driving the simulator's differential-drive robot.
+#include "arcnav/common/Error.h"
 #include "arcnav/control/BlockageMonitor.h"
 #include "arcnav/control/LocalObstacleGrid.h"
 #include "arcnav/control/RegulatedPurePursuit.h"
@@ -260,11 +261,12 @@ TEST(RegulatedPurePursuit, ParamsFromYamlWithNav2NamesAndErrors)
         control::parseRegulatedPurePursuitParams("desired_linear_vell: 0.8\n", "nav2.yaml");
         FAIL() << "no error";
     }
-    catch (const std::invalid_argument &e)
+    catch (const arcnav::Error &e)
     {
-        EXPECT_NE(std::string(e.what()).find("nav2.yaml: field 'desired_linear_vell'"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("nav2.yaml:1: desired_linear_vell: unknown key"), std::string::npos)
+            << e.what();
     }
-    EXPECT_THROW(control::parseRegulatedPurePursuitParams("max_angular_vel: fast\n"), std::invalid_argument);
+    EXPECT_THROW(control::parseRegulatedPurePursuitParams("max_angular_vel: fast\n"), arcnav::Error);
 }
 
 namespace

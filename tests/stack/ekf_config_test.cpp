@@ -37,7 +37,7 @@
 #include "StackTestSupport.h"
 
 #include "arcnav/ekf/Config.h"
-#include "arcnav/ekf/Errors.h"
+#include "arcnav/common/Error.h"
 
 #include <gtest/gtest.h>
 
@@ -45,20 +45,20 @@ using namespace arcnav::ekf;
 
 namespace
 {
-    /** Parses \a yaml and returns the ConfigError's message (fails the test when nothing is thrown). */
+    /** Parses \a yaml and returns the arcnav::Error's message (fails the test when nothing is thrown). */
     std::string configErrorOf(const std::string &yaml, std::string *field = nullptr)
     {
         try
         {
             parseConfig(yaml, "robot.yaml");
         }
-        catch (const ConfigError &e)
+        catch (const arcnav::Error &e)
         {
             if (field)
                 *field = e.field();
             return e.what();
         }
-        ADD_FAILURE() << "no ConfigError for:\n" << yaml;
+        ADD_FAILURE() << "no arcnav::Error for:\n" << yaml;
         return "";
     }
 
@@ -170,7 +170,7 @@ TEST(EkfConfig, SyntaxErrorAndMissingFileNameTheFile)
         loadConfig("/nonexistent/ekf.yaml");
         FAIL() << "no error for a missing file";
     }
-    catch (const ConfigError &e)
+    catch (const arcnav::Error &e)
     {
         EXPECT_NE(std::string(e.what()).find("/nonexistent/ekf.yaml"), std::string::npos);
     }

@@ -36,7 +36,7 @@
 
 #include "StackTestSupport.h"
 
-#include "arcnav/ekf/Errors.h"
+#include "arcnav/common/Error.h"
 #include "arcnav/ekf/OfflineFusion.h"
 #include "arcnav/ekf/SensorCsv.h"
 #include "arcnav/ekf/TrajectoryError.h"
@@ -49,7 +49,13 @@ namespace
 {
     const char *const ODOM_HEADER = "t,vx,vy,vz,wx,wy,wz,var_vx,var_vy,var_vz,var_wx,var_wy,var_wz\n";
 
-    CsvError odometryErrorOf(const std::string &name, const std::string &text)
+    /** The line of a CSV error: its input is "file:line". */
+    int lineOf(const arcnav::Error &e)
+    {
+        return std::stoi(e.input().substr(e.input().rfind(':') + 1));
+    }
+
+    arcnav::Error odometryErrorOf(const std::string &name, const std::string &text)
     {
         const std::string path = stacktest::tmpPath(name);
         stacktest::writeFile(path, text);
@@ -57,12 +63,12 @@ namespace
         {
             readOdometryCsv(path);
         }
-        catch (const CsvError &e)
+        catch (const arcnav::Error &e)
         {
             return e;
         }
-        ADD_FAILURE() << "no CsvError for " << name;
-        return CsvError("", 0, "", "");
+        ADD_FAILURE() << "no arcnav::Error for " << name;
+        return arcnav::Error("", "", "");
     }
 } // namespace
 
@@ -118,39 +124,39 @@ TEST(SensorCsv, TumRoundTrip)
 
 TEST(SensorCsv, WrongHeaderNamesFileAndLine)
 {
-    const CsvError e = odometryErrorOf("bad_header.csv", "time,vx\n0,1\n");
-    EXPECT_EQ(e.line(), 1);
-    EXPECT_EQ(e.column(), "<header>");
+    const arcnav::Error e = odometryErrorOf("bad_header.csv", "time,vx\n0,1\n");
+    EXPECT_EQ(lineOf(e), 1);
+    EXPECT_EQ(e.field(), "<header>");
     EXPECT_NE(std::string(e.what()).find("bad_header.csv:1"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("t,vx,vy"), std::string::npos);
 }
 
 TEST(SensorCsv, NonNumberNamesLineAndColumn)
 {
-    const CsvError e =
+    const arcnav::Error e =
         odometryErrorOf("bad_number.csv", std::string(ODOM_HEADER) + "0.00,0.5,0,0,0,0,0.1,1,1,1,1,1,1\n"
                                                                      "0.02,0.5,0,0,0,0,abc,1,1,1,1,1,1\n");
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_EQ(e.column(), "wz");
-    EXPECT_NE(std::string(e.what()).find("bad_number.csv:3: column 'wz': expected a finite number, got 'abc'"),
+    EXPECT_EQ(lineOf(e), 3);
+    EXPECT_EQ(e.field(), "wz");
+    EXPECT_NE(std::string(e.what()).find("bad_number.csv:3: wz: expected a finite number, got 'abc'"),
               std::string::npos)
         << e.what();
 }
 
 TEST(SensorCsv, MissingFieldNegativeVarianceAndTimeGoingBackAreNamed)
 {
-    CsvError e = odometryErrorOf("short_row.csv", std::string(ODOM_HEADER) + "0.00,0.5,0,0,0,0,0.1,1,1\n");
-    EXPECT_EQ(e.column(), "var_vz"); // the 10th of 13 columns is the first missing one
+    arcnav::Error e = odometryErrorOf("short_row.csv", std::string(ODOM_HEADER) + "0.00,0.5,0,0,0,0,0.1,1,1\n");
+    EXPECT_EQ(e.field(), "var_vz"); // the 10th of 13 columns is the first missing one
     EXPECT_NE(std::string(e.what()).find("13 fields"), std::string::npos);
 
     e = odometryErrorOf("negative_variance.csv", std::string(ODOM_HEADER) + "0.00,0.5,0,0,0,0,0.1,1,1,1,1,-1,1\n");
-    EXPECT_EQ(e.column(), "var_wy");
+    EXPECT_EQ(e.field(), "var_wy");
     EXPECT_NE(std::string(e.what()).find("variance >= 0"), std::string::npos);
 
     e = odometryErrorOf("time_back.csv", std::string(ODOM_HEADER) + "1.0,0.5,0,0,0,0,0.1,1,1,1,1,1,1\n"
                                                                     "0.5,0.5,0,0,0,0,0.1,1,1,1,1,1,1\n");
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_EQ(e.column(), "t");
+    EXPECT_EQ(lineOf(e), 3);
+    EXPECT_EQ(e.field(), "t");
 
     e = odometryErrorOf("empty.csv", "");
     EXPECT_NE(std::string(e.what()).find("empty.csv"), std::string::npos);
@@ -167,16 +173,16 @@ TEST(SensorCsv, ImuQuaternionMustBeUnit)
         readImuCsv(path);
         FAIL() << "no error";
     }
-    catch (const CsvError &e)
+    catch (const arcnav::Error &e)
     {
-        EXPECT_EQ(e.line(), 2);
+        EXPECT_EQ(lineOf(e), 2);
         EXPECT_NE(std::string(e.what()).find("unit quaternion"), std::string::npos);
     }
 }
 
 TEST(SensorCsv, MissingFileAndMissingSensorPathAreNamed)
 {
-    EXPECT_THROW(readImuCsv("/nonexistent/imu.csv"), CsvError);
+    EXPECT_THROW(readImuCsv("/nonexistent/imu.csv"), arcnav::Error);
     const EkfConfig config =
         parseConfig("odom0_config: [false, false, false, false, false, false, true, false, false, false, false, "
                     "true, false, false, false]\n",
@@ -186,7 +192,7 @@ TEST(SensorCsv, MissingFileAndMissingSensorPathAreNamed)
         fuseFiles(config);
         FAIL() << "no error";
     }
-    catch (const ConfigError &e)
+    catch (const arcnav::Error &e)
     {
         EXPECT_EQ(e.field(), "odom0");
         EXPECT_NE(std::string(e.what()).find("no_path.yaml"), std::string::npos);

@@ -69,11 +69,11 @@ namespace
         {
             parseWorld(yaml, "room.yaml");
         }
-        catch (const WorldError &e)
+        catch (const arcnav::Error &e)
         {
             return e.what();
         }
-        ADD_FAILURE() << "no WorldError for:\n" << yaml;
+        ADD_FAILURE() << "no arcnav::Error for:\n" << yaml;
         return "";
     }
 } // namespace
@@ -221,7 +221,7 @@ TEST(World, YamlWorldLoadsAndBadFieldsAreNamed)
     EXPECT_EQ(w.cylinders[0].name, "can");
 
     std::string m = worldErrorOf("objects:\n  - {type: box, center: [1, 2], size: [1, 1, 1]}\n");
-    EXPECT_NE(m.find("room.yaml: field 'objects[0].center': expected a list of 3 numbers"), std::string::npos) << m;
+    EXPECT_NE(m.find("room.yaml:2: objects[0].center: expected a list of 3 numbers"), std::string::npos) << m;
     m = worldErrorOf("objects:\n  - {type: cylinder, center: [1, 2], radius: -1, height: 1}\n");
     EXPECT_NE(m.find("objects[0].radius"), std::string::npos) << m;
     EXPECT_NE(m.find("> 0"), std::string::npos) << m;
@@ -232,9 +232,9 @@ TEST(World, YamlWorldLoadsAndBadFieldsAreNamed)
     m = worldErrorOf("people:\n  - {start: [0, 0], end: [1, 0], stop_at: 2}\n");
     EXPECT_NE(m.find("people[0].stop_at"), std::string::npos) << m;
     m = worldErrorOf("flor: true\n");
-    EXPECT_NE(m.find("'flor'"), std::string::npos) << m;
-    EXPECT_THROW(builtinWorld("garden"), WorldError);
-    EXPECT_THROW(loadWorld("/nonexistent/world.yaml"), WorldError);
+    EXPECT_NE(m.find("room.yaml:1: flor: unknown key of a world; expected one of: floor, name, objects, people"), std::string::npos) << m;
+    EXPECT_THROW(builtinWorld("garden"), arcnav::Error);
+    EXPECT_THROW(loadWorld("/nonexistent/world.yaml"), arcnav::Error);
 }
 
 TEST(DepthCamera, TiledRenderingEqualsOneRayPerPixelAgainstEverything)
@@ -366,7 +366,7 @@ TEST(MeshObjects, BadMeshEntriesNameTheFieldAndTheFile)
             loadWorld(path);
             ADD_FAILURE() << "no error for " << c[0];
         }
-        catch (const WorldError &e)
+        catch (const arcnav::Error &e)
         {
             const std::string what = e.what();
             EXPECT_NE(what.find(path), std::string::npos) << what;

@@ -42,7 +42,8 @@
 #include <set>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
+#include "arcnav/common/Strings.h"
+#include "arcnav/common/Yaml.h"
 
 #include "arcnav/benchmark/OmplAppConfig.h"
 #include "arcnav/benchmark/Planners.h"
@@ -53,146 +54,6 @@ namespace arcnav
     {
         namespace
         {
-            std::string joined(const std::vector<std::string> &names)
-            {
-                std::string out;
-                for (const auto &n : names)
-                    out += (out.empty() ? "" : ", ") + n;
-                return out;
-            }
-
-            // Reads fields of one mapping and reports errors as "label:line: path.field: expected ..., got ...".
-            class Reader
-            {
-            public:
-                Reader(const std::string &label, const YAML::Node &node, std::string path)
-                    : label_(label), node_(node), path_(std::move(path))
-                {
-                }
-
-                [[noreturn]] void fail(const YAML::Node &at, const std::string &field, const std::string &what) const
-                {
-                    std::ostringstream msg;
-                    msg << label_;
-                    const YAML::Mark mark = at.IsDefined() ? at.Mark() : node_.Mark();
-                    if (mark.line >= 0)
-                        msg << ":" << mark.line + 1;
-                    msg << ": " << qualified(field) << ": " << what;
-                    throw ConfigError(msg.str());
-                }
-
-                std::string qualified(const std::string &field) const
-                {
-                    if (path_.empty())
-                        return field;
-                    return field.empty() ? path_ : path_ + "." + field;
-                }
-
-                std::string where(const YAML::Node &at) const
-                {
-                    const YAML::Mark mark = at.Mark();
-                    return mark.line >= 0 ? label_ + ":" + std::to_string(mark.line + 1) : label_;
-                }
-
-                bool has(const std::string &field) const
-                {
-                    return static_cast<bool>(node_[field]);
-                }
-
-                YAML::Node get(const std::string &field) const
-                {
-                    return node_[field];
-                }
-
-                YAML::Node require(const std::string &field, const std::string &expected) const
-                {
-                    YAML::Node n = node_[field];
-                    if (!n)
-                        fail(node_, field, "missing field; expected " + expected);
-                    return n;
-                }
-
-                static std::string text(const YAML::Node &n)
-                {
-                    if (n.IsScalar())
-                        return n.Scalar();
-                    if (n.IsSequence())
-                        return "a list";
-                    if (n.IsMap())
-                        return "a mapping";
-                    return "nothing";
-                }
-
-                std::string string(const std::string &field, const std::string &expected, bool required,
-                                   const std::string &fallback = "") const
-                {
-                    YAML::Node n = required ? require(field, expected) : get(field);
-                    if (!n)
-                        return fallback;
-                    if (!n.IsScalar() || n.Scalar().empty())
-                        fail(n, field, "expected " + expected + ", got " + text(n));
-                    return n.Scalar();
-                }
-
-                double number(const std::string &field, double low, double high, bool required, double fallback,
-                              bool lowOpen = false) const
-                {
-                    std::ostringstream expected;
-                    expected << "a number in " << (lowOpen ? "(" : "[") << low << ", " << high << "]";
-                    YAML::Node n = required ? require(field, expected.str()) : get(field);
-                    if (!n)
-                        return fallback;
-                    double v = 0.0;
-                    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || v < low || v > high ||
-                        (lowOpen && v <= low))
-                        fail(n, field, "expected " + expected.str() + ", got '" + text(n) + "'");
-                    return v;
-                }
-
-                unsigned long integer(const std::string &field, unsigned long low, unsigned long high, bool required,
-                                      unsigned long fallback) const
-                {
-                    const std::string expected =
-                        "an integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
-                    YAML::Node n = required ? require(field, expected) : get(field);
-                    if (!n)
-                        return fallback;
-                    long long v = 0;
-                    if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v) || v < static_cast<long long>(low) ||
-                        v > static_cast<long long>(high))
-                        fail(n, field, "expected " + expected + ", got '" + text(n) + "'");
-                    return static_cast<unsigned long>(v);
-                }
-
-                bool boolean(const std::string &field, bool fallback) const
-                {
-                    YAML::Node n = get(field);
-                    if (!n)
-                        return fallback;
-                    bool v = false;
-                    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v))
-                        fail(n, field, "expected true or false, got '" + text(n) + "'");
-                    return v;
-                }
-
-                // Rejects fields that are not in `allowed` (typos would otherwise be silently ignored).
-                void onlyFields(const std::vector<std::string> &allowed, const std::string &context) const
-                {
-                    for (const auto &entry : node_)
-                    {
-                        const std::string key = entry.first.Scalar();
-                        if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-                            fail(entry.first, key,
-                                 "unknown field " + context + "; expected one of: " + joined(allowed));
-                    }
-                }
-
-            private:
-                const std::string &label_;
-                YAML::Node node_;
-                std::string path_;
-            };
-
             // Fields every problem may have, and the extra fields of each kind.
             const std::vector<std::string> kCommonProblemFields{"name", "kind", "time_limit"};
             const std::map<std::string, std::vector<std::string>> &kindFields()
@@ -230,21 +91,13 @@ namespace arcnav
 
             // The fields of the 3D-map kinds (octomap, sim_world). The robot description is checked when the problem
             // is built (by the 3D-world layer; --check builds every problem).
-            void readMap(const Reader &r, const std::string &baseDir, ProblemSpec &p)
+            void readMap(YamlFields &r, const std::string &baseDir, ProblemSpec &p)
             {
                 auto &m = p.map;
                 auto &o = m.options;
-                auto choice =
-                    [&r](const char *field, const std::vector<std::string> &values, const std::string &fallback)
-                {
-                    const std::string v = r.string(field, "one of: " + joined(values), false, fallback);
-                    if (std::find(values.begin(), values.end(), v) == values.end())
-                        r.fail(r.get(field), field, "expected one of: " + joined(values) + ", got '" + v + "'");
-                    return v;
-                };
                 if (p.kind == "octomap")
                 {
-                    m.file = resolvePath(baseDir, r.string("map", "the path of an OctoMap file (.bt or .ot)", true));
+                    m.file = resolvePath(baseDir, r.requiredString("map", "the path of an OctoMap file (.bt or .ot)"));
                     if (!std::ifstream(m.file))
                         r.fail(r.get("map"), "map",
                                "cannot read '" + m.file +
@@ -253,7 +106,7 @@ namespace arcnav
                 }
                 else
                 {
-                    m.world = r.string("world", "'lab', 'corridor' or the path of a simulator world YAML file", true);
+                    m.world = r.requiredString("world", "'lab', 'corridor' or the path of a simulator world YAML file");
                     if (m.world != "lab" && m.world != "corridor")
                     {
                         m.world = resolvePath(baseDir, m.world);
@@ -263,16 +116,16 @@ namespace arcnav
                                        "'; expected 'lab', 'corridor' or an existing world YAML file (relative paths "
                                        "are resolved against the config's folder)");
                     }
-                    m.resolution = r.number("resolution", 0.01, 1.0, false, 0.05);
+                    m.resolution = r.number("resolution", 0.05, Range::closed(0.01, 1.0));
                 }
-                o.robot = r.string("robot", "a body description (point, sphere:R, box:SX,SY,SZ, mesh:FILE, ...)", true);
+                o.robot = r.requiredString("robot", "a body description (point, sphere:R, box:SX,SY,SZ, mesh:FILE, ...)");
                 if (o.robot.rfind("mesh:", 0) == 0)
                     o.robot = "mesh:" + resolvePath(baseDir, o.robot.substr(5));
-                o.space = choice("space", {"r3", "se2", "se3"}, "r3");
-                o.height = r.number("height", -1e6, 1e6, false, 0.0);
-                o.engine = choice("engine", {"fast", "exact"}, "fast");
-                o.unknown = choice("unknown", {"occupied", "free"}, "occupied");
-                o.margin = r.number("margin", 0.0, 10.0, false, 0.0);
+                o.space = r.choice("space", {"r3", "se2", "se3"}, "r3");
+                o.height = r.number("height", 0.0, Range::closed(-1e6, 1e6));
+                o.engine = r.choice("engine", {"fast", "exact"}, "fast");
+                o.unknown = r.choice("unknown", {"occupied", "free"}, "occupied");
+                o.margin = r.number("margin", 0.0, Range::closed(0.0, 10.0));
                 const std::size_t count = o.space == "se3" ? 7u : 3u;
                 const std::string expected = o.space == "r3"    ? "[x, y, z]"
                                              : o.space == "se2" ? "[x, y, yaw]"
@@ -289,7 +142,7 @@ namespace arcnav
                     if (!n.IsSequence() || values.size() != n.size() || values.size() != count)
                         r.fail(n, field,
                                "expected a list of " + std::to_string(count) + " numbers " + expected + " for space " +
-                                   o.space + ", got " + Reader::text(n));
+                                   o.space + ", got " + describe(n));
                     (std::string(field) == "start" ? o.start : o.goal) = values;
                 }
             }
@@ -298,12 +151,10 @@ namespace arcnav
                                     std::size_t index, double defaultTime)
             {
                 const std::string path = "problems[" + std::to_string(index) + "]";
-                Reader r(label, node, path);
-                if (!node.IsMap())
-                    r.fail(node, "", "expected a mapping with at least 'name' and 'kind', got " + Reader::text(node));
+                YamlFields r(node, label, path, "a mapping with at least 'name' and 'kind'");
                 ProblemSpec p;
                 p.where = r.where(node);
-                p.name = r.string("name", "a problem name (letters, digits, '_', '-', '.')", true);
+                p.name = r.requiredString("name", "a problem name (letters, digits, '_', '-', '.')");
                 if (p.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") !=
                     std::string::npos)
                     r.fail(r.get("name"), "name",
@@ -311,41 +162,41 @@ namespace arcnav
                 std::vector<std::string> kinds;
                 for (const auto &k : kindFields())
                     kinds.push_back(k.first);
-                p.kind = r.string("kind", "one of: " + joined(kinds), true);
+                p.kind = r.requiredString("kind", "one of: " + joined(kinds));
                 const auto fields = kindFields().find(p.kind);
                 if (fields == kindFields().end())
                     r.fail(r.get("kind"), "kind",
                            "unknown problem kind '" + p.kind + "'; expected one of: " + joined(kinds));
                 std::vector<std::string> allowed = kCommonProblemFields;
                 allowed.insert(allowed.end(), fields->second.begin(), fields->second.end());
-                r.onlyFields(allowed, "for kind '" + p.kind + "'");
+                r.rejectOthers(allowed, "for kind '" + p.kind + "'");
 
-                p.timeLimit = r.number("time_limit", 0.0, 1e6, false, defaultTime, true);
+                p.timeLimit = r.number("time_limit", defaultTime, Range::openClosed(0.0, 1e6));
                 const auto &f = fields->second;
                 auto uses = [&f](const char *field) { return std::find(f.begin(), f.end(), field) != f.end(); };
                 if (uses("dimension"))
-                    p.dimension = static_cast<unsigned int>(r.integer("dimension", 2, 16, true, 0));
+                    p.dimension = static_cast<unsigned int>(r.requiredInteger("dimension", 2, 16));
                 if (uses("seed"))
-                    p.seed = static_cast<std::uint32_t>(r.integer("seed", 0, 4294967295ul, false, 1));
-                p.numBoxes = static_cast<unsigned int>(r.integer("num_boxes", 0, 100000, false, 0));
-                p.obstacleFraction = r.number("obstacle_fraction", 0.0, 0.9, false, 0.3);
-                p.gapWidth = r.number("gap_width", 0.0, 0.5, false, 0.1, true);
+                    p.seed = static_cast<std::uint32_t>(r.integer("seed", 1, 0, 4294967295ul));
+                p.numBoxes = static_cast<unsigned int>(r.integer("num_boxes", 0, 0, 100000));
+                p.obstacleFraction = r.number("obstacle_fraction", 0.3, Range::closed(0.0, 0.9));
+                p.gapWidth = r.number("gap_width", 0.1, Range::openClosed(0.0, 0.5));
                 if (isEnclosure(p.kind))
                 {
-                    p.wallThickness = r.number("wall_thickness", 0.0, 0.1, false, 0.02, true);
-                    p.enclosureHalfSize = r.number("enclosure_half_size", 0.0, 0.2, false, 0.1, true);
-                    p.opening = r.number("opening", 0.0, 0.2, false, 0.05, true);
+                    p.wallThickness = r.number("wall_thickness", 0.02, Range::openClosed(0.0, 0.1));
+                    p.enclosureHalfSize = r.number("enclosure_half_size", 0.1, Range::openClosed(0.0, 0.2));
+                    p.opening = r.number("opening", 0.05, Range::openClosed(0.0, 0.2));
                     if (p.opening >= 2.0 * p.enclosureHalfSize)
                         r.fail(r.get("opening"), "opening",
                                "expected an opening narrower than the enclosure (2 x enclosure_half_size = " +
                                    std::to_string(2.0 * p.enclosureHalfSize) + ")");
                 }
                 else
-                    p.wallThickness = r.number("wall_thickness", 0.0, 0.5, false, 0.05, true);
-                p.turningRadius = r.number("turning_radius", 0.0, 1.0, false, 0.08, true);
+                    p.wallThickness = r.number("wall_thickness", 0.05, Range::openClosed(0.0, 0.5));
+                p.turningRadius = r.number("turning_radius", 0.08, Range::openClosed(0.0, 1.0));
                 if (uses("map_file"))
                 {
-                    const std::string file = r.string("map_file", "the path of an ASCII map file", true);
+                    const std::string file = r.requiredString("map_file", "the path of an ASCII map file");
                     p.mapFile = resolvePath(baseDir, file);
                     std::ifstream in(p.mapFile);
                     if (!in)
@@ -374,43 +225,32 @@ namespace arcnav
 
         ProblemSet parseProblemSet(const std::string &text, const std::string &label, const std::string &baseDir)
         {
-            YAML::Node root;
-            try
-            {
-                root = YAML::Load(text);
-            }
-            catch (const YAML::Exception &e)
-            {
-                throw ConfigError(label + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-            }
-            Reader r(label, root, "");
-            if (!root.IsMap())
-                throw ConfigError(label + ": expected a YAML mapping with the fields name, planners and problems");
-            r.onlyFields({"name", "time_limit", "memory_limit", "runs", "time_between_updates", "simplify", "seed",
-                          "planners", "planner_parameters", "problems"},
-                         "at the top level");
+            YamlFields r(parseYaml(text, label), label, "", "a YAML mapping with the fields name, planners and problems");
+            r.rejectOthers({"name", "time_limit", "memory_limit", "runs", "time_between_updates", "simplify", "seed",
+                            "planners", "planner_parameters", "problems"},
+                           "at the top level");
 
             ProblemSet set;
             set.file = label;
-            set.name = r.string("name", "the name of the problem set", true);
-            set.timeLimit = r.number("time_limit", 0.0, 1e6, false, 1.0, true);
-            set.memoryLimit = r.number("memory_limit", 0.0, 1e7, false, 4096.0, true);
-            set.runs = static_cast<unsigned int>(r.integer("runs", 1, 1000000, false, 50));
-            set.timeBetweenUpdates = r.number("time_between_updates", 0.0, 1.0, false, 0.001, true);
+            set.name = r.requiredString("name", "the name of the problem set");
+            set.timeLimit = r.number("time_limit", 1.0, Range::openClosed(0.0, 1e6));
+            set.memoryLimit = r.number("memory_limit", 4096.0, Range::openClosed(0.0, 1e7));
+            set.runs = static_cast<unsigned int>(r.integer("runs", 50, 1, 1000000));
+            set.timeBetweenUpdates = r.number("time_between_updates", 0.001, Range::openClosed(0.0, 1.0));
             set.simplify = r.boolean("simplify", false);
-            set.seed = static_cast<std::uint32_t>(r.integer("seed", 0, 4294967295ul, false, 1));
+            set.seed = static_cast<std::uint32_t>(r.integer("seed", 1, 0, 4294967295ul));
 
             const YAML::Node planners = r.require("planners", "a list of planner names");
             if (!planners.IsSequence() || planners.size() == 0)
                 r.fail(planners, "planners",
-                       "expected a non-empty list of planner names, got " + Reader::text(planners));
+                       "expected a non-empty list of planner names, got " + describe(planners));
             std::set<std::string> seen;
             for (std::size_t i = 0; i < planners.size(); ++i)
             {
                 const YAML::Node n = planners[i];
                 const std::string field = "planners[" + std::to_string(i) + "]";
                 if (!n.IsScalar())
-                    r.fail(n, field, "expected a planner name, got " + Reader::text(n));
+                    r.fail(n, field, "expected a planner name, got " + describe(n));
                 const std::string name = n.Scalar();
                 if (!isKnownPlanner(name))
                     r.fail(n, field, "unknown planner '" + name + "'; expected one of: " + joined(knownPlanners()));
@@ -448,14 +288,14 @@ namespace arcnav
 
             const YAML::Node problems = r.require("problems", "a list of problems");
             if (!problems.IsSequence() || problems.size() == 0)
-                r.fail(problems, "problems", "expected a non-empty list of problems, got " + Reader::text(problems));
+                r.fail(problems, "problems", "expected a non-empty list of problems, got " + describe(problems));
             std::set<std::string> names;
             for (std::size_t i = 0; i < problems.size(); ++i)
             {
                 ProblemSpec p = readProblem(label, baseDir, problems[i], i, set.timeLimit);
                 if (!names.insert(p.name).second)
-                    throw ConfigError(p.where + ": problems[" + std::to_string(i) + "].name: problem name '" + p.name +
-                                      "' is used twice; expected unique names");
+                    throw Error(p.where, "problems[" + std::to_string(i) + "].name",
+                                "problem name '" + p.name + "' is used twice; expected unique names");
                 set.problems.push_back(std::move(p));
             }
             return set;
@@ -465,8 +305,9 @@ namespace arcnav
         {
             std::ifstream in(path);
             if (!in)
-                throw ConfigError(path + ": cannot open the configuration file; expected a readable YAML file (or an "
-                                         "OMPL.app .cfg file)");
+                throw Error(path, "",
+                            "cannot open the configuration file; expected a readable YAML file (or an OMPL.app .cfg "
+                            "file)");
             std::stringstream text;
             text << in.rdbuf();
             const auto slash = path.find_last_of('/');

@@ -400,8 +400,8 @@ namespace arcnav
                         const auto at = instanceWhere.find(kv.first);
                         where[kv.first] = at == instanceWhere.end() ? "[planner] problem." + kv.first : at->second;
                     }
-                    auto fail = [&where](const std::string &key, const std::string &what) -> ConfigError
-                    { return ConfigError(where[key] + ": " + what); };
+                    auto fail = [&where](const std::string &key, const std::string &what)
+                    { return Error(where[key], "", what); };
 
                     std::string sampler = spec_.sampler;
                     double threshold = spec_.objectiveThreshold;
@@ -514,8 +514,9 @@ namespace arcnav
                 }
                 catch (const std::exception &e)
                 {
-                    throw ConfigError(where + ": cannot use the " + what + " mesh '" + path + "': " + e.what() +
-                                      "; expected a readable mesh file with triangles (STL, OBJ, DAE, PLY, ...)");
+                    throw Error(where, "",
+                                "cannot use the " + what + " mesh '" + path + "': " + e.what() +
+                                    "; expected a readable mesh file with triangles (STL, OBJ, DAE, PLY, ...)");
                 }
             };
             const RobotGeometry robot = makeRobotGeometry(read(spec.robotMesh, spec.robotWhere, "robot"), spec.planar);

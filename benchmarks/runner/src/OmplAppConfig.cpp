@@ -43,6 +43,7 @@
 #include <set>
 
 #include "arcnav/benchmark/Planners.h"
+#include "arcnav/common/Strings.h"
 
 namespace ob = ompl::base;
 
@@ -59,14 +60,6 @@ namespace arcnav
                     return "";
                 const auto last = s.find_last_not_of(" \t\r");
                 return s.substr(first, last - first + 1);
-            }
-
-            std::string joined(const std::vector<std::string> &names)
-            {
-                std::string out;
-                for (const auto &n : names)
-                    out += (out.empty() ? "" : ", ") + n;
-                return out;
             }
 
             std::string resolvePath(const std::string &baseDir, const std::string &path)
@@ -103,13 +96,12 @@ namespace arcnav
 
                 [[noreturn]] void fail(const IniEntry &e, const std::string &what) const
                 {
-                    throw ConfigError(label_ + ":" + std::to_string(e.line) + ": [" + name_ + "] " + e.key + ": " +
-                                      what);
+                    throw Error(atLine(label_, e.line), "[" + name_ + "] " + e.key, what);
                 }
 
                 [[noreturn]] void missing(const std::string &key, const std::string &expected) const
                 {
-                    throw ConfigError(label_ + ": [" + name_ + "] " + key + ": missing key; expected " + expected);
+                    throw Error(label_, "[" + name_ + "] " + key, "missing key; expected " + expected);
                 }
 
                 const IniEntry *find(const std::string &key) const
@@ -283,22 +275,22 @@ namespace arcnav
                 line = trim(line);
                 if (line.empty() || line[0] == ';')
                     continue;
-                const std::string where = label + ":" + std::to_string(lineNumber) + ": ";
+                const std::string where = atLine(label, lineNumber);
                 if (line[0] == '[')
                 {
                     if (line.back() != ']' || line.size() < 3)
-                        throw ConfigError(where + "malformed section header '" + line + "'; expected [name]");
+                        throw Error(where, "", "malformed section header '" + line + "'; expected [name]");
                     section = trim(line.substr(1, line.size() - 2));
                     continue;
                 }
                 const auto eq = line.find('=');
                 if (eq == std::string::npos || trim(line.substr(0, eq)).empty())
-                    throw ConfigError(where + "'" + line +
-                                      "' is not a key=value line; expected key=value, [section] "
-                                      "or a # comment");
+                    throw Error(where, "",
+                                "'" + line + "' is not a key=value line; expected key=value, [section] or a # comment");
                 if (section.empty())
-                    throw ConfigError(where + "key '" + trim(line.substr(0, eq)) +
-                                      "' before any section; expected it under [problem], [benchmark] or [planner]");
+                    throw Error(where, "",
+                                "key '" + trim(line.substr(0, eq)) +
+                                    "' before any section; expected it under [problem], [benchmark] or [planner]");
                 entries.push_back({section, trim(line.substr(0, eq)), trim(line.substr(eq + 1)), lineNumber});
             }
             return entries;
@@ -387,7 +379,7 @@ namespace arcnav
                     if (std::find(pKeys.begin(), pKeys.end(), e.key) != pKeys.end())
                         problem.add(e, pKeys);
                     else if (!m.context.emplace(e.key, e.value).second)
-                        throw ConfigError(at(e) + ": given twice; expected each key once");
+                        throw Error(at(e), "", "given twice; expected each key once");
                     else
                         m.contextWhere[e.key] = at(e);
                     continue;
@@ -398,17 +390,17 @@ namespace arcnav
                     continue;
                 }
                 if (e.section != "planner")
-                    throw ConfigError(label + ":" + std::to_string(e.line) + ": [" + e.section +
-                                      "]: unknown section; expected [problem], [benchmark] or [planner]");
+                    throw Error(atLine(label, e.line), "[" + e.section + "]",
+                                "unknown section; expected [problem], [benchmark] or [planner]");
                 sawPlanner = true;
-                const std::string where = at(e) + ": ";
+                const std::string where = at(e);
                 const auto dot = e.key.find('.');
                 const std::string head = e.key.substr(0, dot);
                 if (head == "problem")
                 {
                     const std::string key = dot == std::string::npos ? "" : e.key.substr(dot + 1);
                     if (key.empty())
-                        throw ConfigError(where + "expected problem.KEY=value (a context key of a planner instance)");
+                        throw Error(where, "", "expected problem.KEY=value (a context key of a planner instance)");
                     if (key == "objective")
                     {
                         plannerObjectives.push_back(&e);
@@ -463,8 +455,8 @@ namespace arcnav
                 if (parameter == "name")
                 {
                     if (e.value.empty())
-                        throw ConfigError(where + "empty name; expected the planner instance's name in the log, e.g. " +
-                                          known->second);
+                        throw Error(where, "",
+                                    "empty name; expected the planner instance's name in the log, e.g. " + known->second);
                     owner->name = e.value;
                 }
                 else
@@ -586,8 +578,7 @@ namespace arcnav
                                            m.objective + "', " + at(*objectiveEntry) + ")");
             }
             if (m.objective != "length" && m.objective != "max_min_clearance" && m.objective != "mechanical_work")
-                throw ConfigError(at(*objectiveEntry) + ": unknown objective '" + m.objective + "'; expected " +
-                                  objectives);
+                throw Error(at(*objectiveEntry), "", "unknown objective '" + m.objective + "'; expected " + objectives);
             if (problem.find("objective.threshold"))
                 m.objectiveThreshold =
                     problem.number("objective.threshold", "a number (the cost that satisfies the objective)", false);
@@ -633,8 +624,8 @@ namespace arcnav
 
             // [planner]
             if (!sawPlanner || instances.empty())
-                throw ConfigError(label + ": [planner]: no planners; expected at least one planner key, e.g. "
-                                          "'rrtconnect=' or 'bitstar2='");
+                throw Error(label, "[planner]",
+                            "no planners; expected at least one planner key, e.g. 'rrtconnect=' or 'bitstar2='");
             std::map<std::string, int> uses;
             for (auto &instance : instances)
             {
@@ -656,9 +647,9 @@ namespace arcnav
                         instanceName += "-" + std::to_string(n);
                 }
                 if (std::find(set.planners.begin(), set.planners.end(), instanceName) != set.planners.end())
-                    throw ConfigError(label + ":" + std::to_string(instance.line) + ": [planner] " + instance.key +
-                                      ": planner name '" + instanceName +
-                                      "' is used twice; expected distinct names (set " + instance.key + ".name=...)");
+                    throw Error(atLine(label, instance.line), "[planner] " + instance.key,
+                                "planner name '" + instanceName + "' is used twice; expected distinct names (set " +
+                                    instance.key + ".name=...)");
                 set.planners.push_back(instanceName);
                 if (instanceName != instance.type)
                     set.plannerTypes[instanceName] = instance.type;
@@ -675,8 +666,8 @@ namespace arcnav
                 }
             }
             if (set.planners.empty())
-                throw ConfigError(label + ": [planner]: none of the planners is in this build's OMPL (" +
-                                  joined(set.unavailablePlanners) + ")");
+                throw Error(label, "[planner]",
+                            "none of the planners is in this build's OMPL (" + joined(set.unavailablePlanners) + ")");
             return set;
         }
     } // namespace benchmark

@@ -285,8 +285,8 @@ namespace arcnav
 
         problems::Problem makeProblem(const ProblemSpec &spec)
         {
-            auto fail = [&spec](const std::string &what) -> ConfigError
-            { return ConfigError(spec.where + ": problem '" + spec.name + "' (kind " + spec.kind + "): " + what); };
+            auto fail = [&spec](const std::string &what)
+            { return Error(spec.where, "problem '" + spec.name + "' (kind " + spec.kind + ")", what); };
             problems::Problem p;
             try
             {
@@ -346,7 +346,7 @@ namespace arcnav
                 else
                     throw fail("unknown problem kind; expected one of the kinds the runner lists with --list");
             }
-            catch (const ConfigError &)
+            catch (const Error &)
             {
                 throw;
             }

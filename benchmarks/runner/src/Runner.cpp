@@ -52,6 +52,8 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "arcnav/benchmark/Planners.h"
+#include "arcnav/common/Progress.h"
+#include "arcnav/common/Strings.h"
 #include "arcnav/benchmark/ProblemFactory.h"
 
 namespace ob = ompl::base;
@@ -64,14 +66,6 @@ namespace arcnav
     {
         namespace
         {
-            std::string joined(const std::vector<std::string> &names)
-            {
-                std::string out;
-                for (const auto &n : names)
-                    out += (out.empty() ? "" : ", ") + n;
-                return out;
-            }
-
             std::string real(double v)
             {
                 if (std::isinf(v))
@@ -116,46 +110,6 @@ namespace arcnav
                         throw std::runtime_error("cannot create the output folder '" + partial + "'");
                 }
             }
-
-            // A one-line progress bar: redrawn in place on a terminal, a line per finished planner otherwise.
-            class ProgressBar
-            {
-            public:
-                ProgressBar(std::ostream &out, std::size_t total, bool enabled, bool tty)
-                    : out_(out), total_(total), enabled_(enabled), tty_(tty)
-                {
-                }
-
-                void update(std::size_t done, const std::string &problem, const std::string &planner, unsigned int run,
-                            unsigned int solved, unsigned int runsOfPlanner, bool lastOfPlanner)
-                {
-                    if (!enabled_)
-                        return;
-                    const double fraction = total_ == 0 ? 1.0 : static_cast<double>(done) / total_;
-                    if (!tty_ && !lastOfPlanner)
-                        return;
-                    constexpr int width = 30;
-                    const int filled = static_cast<int>(std::round(fraction * width));
-                    out_ << (tty_ ? "\r\033[K" : "") << "[" << std::string(filled, '#')
-                         << std::string(width - filled, '.') << "] " << done << "/" << total_ << " " << problem << " "
-                         << planner << " run " << run << " (solved " << solved << "/" << runsOfPlanner << ")";
-                    if (!tty_)
-                        out_ << "\n";
-                    out_.flush();
-                }
-
-                void finish()
-                {
-                    if (enabled_ && tty_)
-                        out_ << "\n";
-                }
-
-            private:
-                std::ostream &out_;
-                std::size_t total_;
-                bool enabled_;
-                bool tty_;
-            };
         } // namespace
 
         std::string fileNamePart(const std::string &name)
@@ -215,14 +169,15 @@ namespace arcnav
                 problemNames.push_back(p.name);
             for (const auto &name : selection.problems)
                 if (std::find(problemNames.begin(), problemNames.end(), name) == problemNames.end())
-                    throw ConfigError(set.file + ": --problem '" + name +
-                                      "' is not in the set; expected one of: " + joined(problemNames));
+                    throw Error(set.file, "",
+                                "--problem '" + name + "' is not in the set; expected one of: " + joined(problemNames));
             for (const auto &name : selection.planners)
                 if (std::find(set.planners.begin(), set.planners.end(), name) == set.planners.end())
-                    throw ConfigError(
-                        set.file + ": --planner '" + name + "' is not among the set's planners" +
-                        (isKnownPlanner(name) && !isAvailablePlanner(name) ? " (this build's OMPL lacks it)" : "") +
-                        "; expected one of: " + joined(set.planners));
+                    throw Error(set.file, "",
+                                "--planner '" + name + "' is not among the set's planners" +
+                                    (isKnownPlanner(name) && !isAvailablePlanner(name) ? " (this build's OMPL lacks it)"
+                                                                                       : "") +
+                                    "; expected one of: " + joined(set.planners));
             if (selection.problems.empty())
                 selection.problems = problemNames;
             if (selection.planners.empty())
@@ -356,7 +311,7 @@ namespace arcnav
             }
             catch (const std::invalid_argument &e)
             {
-                throw ConfigError(set.file + ": planner_parameters." + name + ": " + e.what());
+                throw Error(set.file, "planner_parameters." + name, e.what());
             }
             if (where != set.parameterWhere.end())
             {
@@ -370,7 +325,7 @@ namespace arcnav
                     catch (const std::exception &e)
                     {
                         const auto at = where->second.find(kv.first);
-                        throw ConfigError((at == where->second.end() ? set.file : at->second) + ": " + e.what());
+                        throw Error(at == where->second.end() ? set.file : at->second, "", e.what());
                     }
                 }
                 planner = makePlanner(registryName, si, params->second);
@@ -396,8 +351,8 @@ namespace arcnav
         {
             makeDirectories(selection.outDir);
             const unsigned int runCount = selection.lastRun - selection.firstRun;
-            ProgressBar bar(progress, selection.problems.size() * selection.planners.size() * runCount,
-                            selection.progressBar, isatty(STDERR_FILENO) != 0);
+            ProgressBar bar(progress, isatty(STDERR_FILENO) != 0);
+            const std::size_t total = selection.problems.size() * selection.planners.size() * runCount;
             std::size_t done = 0u;
             std::vector<std::string> logs;
             for (const auto &problemName : selection.problems)
@@ -482,8 +437,11 @@ namespace arcnav
                             else if (path && exact && (!shortest.count(name) || bestCost < shortest[name].first))
                                 shortest[name] = {bestCost, std::make_shared<og::PathGeometric>(*path)};
                         }
-                        bar.update(++done, spec.name, name, index, solvedRuns[name], runsDone[name],
-                                   runsDone[name] == runCount);
+                        ++done;
+                        if (selection.progressBar)
+                            bar.show(spec.name + " " + name, static_cast<double>(done) / static_cast<double>(total),
+                                     "run " + std::to_string(runsDone[name]) + "/" + std::to_string(runCount) +
+                                         ", solved " + std::to_string(solvedRuns[name]));
                     });
 
                 ot::Benchmark::Request request(selection.timeLimit > 0.0 ? selection.timeLimit : spec.timeLimit,
@@ -497,7 +455,7 @@ namespace arcnav
                     throw std::runtime_error("cannot write the log file '" + file + "'");
                 logs.push_back(file);
             }
-            bar.finish();
+            bar.endLine();
             return logs;
         }
     } // namespace benchmark

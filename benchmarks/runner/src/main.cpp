@@ -143,7 +143,7 @@ int main(int argc, char **argv)
         for (const auto &log : ab::runShard(set, selection, std::cerr))
             std::cout << log << "\n";
     }
-    catch (const ab::ConfigError &e)
+    catch (const arcnav::Error &e)
     {
         std::cerr << "arcnav_benchmark: configuration error: " << e.what() << "\n";
         return 2;

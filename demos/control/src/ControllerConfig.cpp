@@ -36,11 +36,10 @@
 
 #include "arcnav/control/RegulatedPurePursuit.h"
 
-#include <yaml-cpp/yaml.h>
+#include "arcnav/common/Yaml.h"
 
 #include <cmath>
 #include <map>
-#include <stdexcept>
 
 namespace arcnav
 {
@@ -81,54 +80,24 @@ namespace arcnav
                 {"collision_check_along_path", &p.collision_check_along_path},
                 {"align_to_goal_heading", &p.align_to_goal_heading}};
 
-            YAML::Node root;
-            try
-            {
-                root = YAML::Load(yamlText);
-            }
-            catch (const YAML::Exception &e)
-            {
-                throw std::invalid_argument(sourceName + ": field '<syntax>': expected valid YAML, got '" + e.msg +
-                                            "'");
-            }
+            YAML::Node root = parseYaml(yamlText, sourceName);
             if (root.IsNull())
                 return p;
-            if (!root.IsMap())
-                throw std::invalid_argument(sourceName + ": field '<root>': expected a map of controller parameters");
-            if (root["FollowPath"])
+            if (root.IsMap() && root["FollowPath"])
                 root = root["FollowPath"];
-            for (const auto &item : root)
-            {
-                const std::string key = item.first.as<std::string>();
-                const YAML::Node &value = item.second;
-                if (key == "plugin")
-                    continue;
-                if (auto n = numbers.find(key); n != numbers.end())
-                {
-                    double v = 0.0;
-                    if (!value.IsScalar() || !YAML::convert<double>::decode(value, v) || !std::isfinite(v) || v < 0.0)
-                        throw std::invalid_argument(
-                            sourceName + ": field '" + key + "': expected a number >= 0, got '" +
-                            (value.IsScalar() ? value.Scalar() : std::string("a list/map")) + "'");
-                    *n->second = v;
-                }
-                else if (auto b = booleans.find(key); b != booleans.end())
-                {
-                    bool v = false;
-                    if (!value.IsScalar() || !YAML::convert<bool>::decode(value, v))
-                        throw std::invalid_argument(sourceName + ": field '" + key + "': expected true or false");
-                    *b->second = v;
-                }
-                else
-                    throw std::invalid_argument(sourceName + ": field '" + key +
-                                                "': expected a regulated pure pursuit parameter (see doc/stack.md), "
-                                                "got unknown key");
-            }
+            YamlFields f(root, sourceName, "", "a map of controller parameters");
+            f.mark("plugin");
+            Range finiteAtLeast0 = Range::atLeast(0.0);
+            finiteAtLeast0.highOpen = true;
+            for (const auto &n : numbers)
+                *n.second = f.number(n.first, *n.second, finiteAtLeast0);
+            for (const auto &b : booleans)
+                *b.second = f.boolean(b.first, *b.second);
+            f.rejectUnread("of the regulated pure pursuit controller (see doc/stack.md)");
             if (p.min_lookahead_dist > p.max_lookahead_dist)
-                throw std::invalid_argument(sourceName +
-                                            ": field 'min_lookahead_dist': expected <= max_lookahead_dist");
+                f.fail(f.get("min_lookahead_dist"), "min_lookahead_dist", "expected <= max_lookahead_dist");
             if (p.desired_linear_vel <= 0.0)
-                throw std::invalid_argument(sourceName + ": field 'desired_linear_vel': expected a number > 0");
+                f.fail(f.get("desired_linear_vel"), "desired_linear_vel", "expected a number > 0");
             return p;
         }
     } // namespace control

@@ -35,7 +35,6 @@
 /* Authors: ARC Nav authors */
 
 // arcnav_ekf_fuse: robot_localization-style EKF over recorded CSV sensor files; writes a TUM trajectory.
-#include "arcnav/ekf/Errors.h"
 #include "arcnav/ekf/OfflineFusion.h"
 #include "arcnav/ekf/TrajectoryError.h"
 #ifdef ARCNAV_HAVE_CAIRO

@@ -36,9 +36,8 @@
 
 #include "arcnav/ekf/Config.h"
 
-#include "arcnav/ekf/Errors.h"
-
-#include <yaml-cpp/yaml.h>
+#include "arcnav/common/Error.h"
+#include "arcnav/common/Yaml.h"
 
 #include <cmath>
 #include <filesystem>
@@ -84,165 +83,69 @@ namespace arcnav
             const std::set<std::string> IGNORED_SENSOR_SUFFIXES = {"_queue_size", "_nodelay", "_differential",
                                                                    "_relative", "_pose_use_child_frame"};
 
-            std::string describe(const YAML::Node &node)
+            const char *MASK_EXPECTED = "a list of 15 booleans (x y z roll pitch yaw vx vy vz vroll vpitch vyaw ax ay az)";
+
+            /** A robot_localization update mask: 15 booleans, or none when absent. */
+            UpdateMask readMask(YamlFields &f, const std::string &key)
             {
-                if (!node.IsDefined() || node.IsNull())
-                    return "nothing";
-                if (node.IsScalar())
-                    return "'" + node.Scalar() + "'";
-                if (node.IsSequence())
-                    return "a list of " + std::to_string(node.size());
-                return "a map";
-            }
-
-            class Reader
-            {
-            public:
-                Reader(const YAML::Node &root, std::string file) : root_(root), file_(std::move(file))
-                {
-                }
-
-                bool has(const std::string &key) const
-                {
-                    return root_[key].IsDefined();
-                }
-
-                double number(const std::string &key, double fallback, const std::string &expected)
-                {
-                    used_.insert(key);
-                    const YAML::Node node = root_[key];
-                    if (!node.IsDefined())
-                        return fallback;
-                    return scalarNumber(node, key, expected);
-                }
-
-                bool boolean(const std::string &key, bool fallback)
-                {
-                    used_.insert(key);
-                    const YAML::Node node = root_[key];
-                    if (!node.IsDefined())
-                        return fallback;
-                    bool value = false;
-                    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
-                        throw ConfigError(file_, key, "true or false", describe(node));
-                    return value;
-                }
-
-                std::string string(const std::string &key)
-                {
-                    used_.insert(key);
-                    const YAML::Node node = root_[key];
-                    if (!node.IsDefined())
-                        return "";
-                    if (!node.IsScalar())
-                        throw ConfigError(file_, key, "a file name", describe(node));
-                    return node.Scalar();
-                }
-
-                UpdateMask mask(const std::string &key)
-                {
-                    used_.insert(key);
-                    const YAML::Node node = root_[key];
-                    UpdateMask mask{};
-                    if (!node.IsDefined())
-                        return mask;
-                    if (!node.IsSequence() || node.size() != STATE_SIZE)
-                        throw ConfigError(file_, key,
-                                          "a list of 15 booleans (x y z roll pitch yaw vx vy vz vroll "
-                                          "vpitch vyaw ax ay az)",
-                                          describe(node));
-                    for (int i = 0; i < STATE_SIZE; ++i)
-                    {
-                        bool value = false;
-                        if (!node[i].IsScalar() || !YAML::convert<bool>::decode(node[i], value))
-                            throw ConfigError(file_, key + "[" + std::to_string(i) + "] (" + stateName(i) + ")",
-                                              "true or false", describe(node[i]));
-                        mask[i] = value;
-                    }
+                const YAML::Node node = f.get(key);
+                UpdateMask mask{};
+                if (!node)
                     return mask;
-                }
-
-                StateVector vector(const std::string &key, const StateVector &fallback)
+                if (!node.IsSequence() || node.size() != STATE_SIZE)
+                    f.fail(node, key, std::string("expected ") + MASK_EXPECTED, describe(node));
+                for (int i = 0; i < STATE_SIZE; ++i)
                 {
-                    used_.insert(key);
-                    const YAML::Node node = root_[key];
-                    if (!node.IsDefined())
-                        return fallback;
-                    if (!node.IsSequence() || node.size() != STATE_SIZE)
-                        throw ConfigError(file_, key, "a list of 15 numbers", describe(node));
-                    StateVector v;
-                    for (int i = 0; i < STATE_SIZE; ++i)
-                        v(i) = scalarNumber(node[i], key + "[" + std::to_string(i) + "]", "a number");
-                    return v;
+                    bool value = false;
+                    if (!node[i].IsScalar() || !YAML::convert<bool>::decode(node[i], value))
+                        f.fail(node[i], key + "[" + std::to_string(i) + "] (" + stateName(i) + ")",
+                               "expected true or false", describe(node[i]));
+                    mask[i] = value;
                 }
-
-                /** 225 numbers (robot_localization's row-major 15x15) or 15 (the diagonal). */
-                StateMatrix covariance(const std::string &key, const StateMatrix &fallback)
-                {
-                    used_.insert(key);
-                    const YAML::Node node = root_[key];
-                    if (!node.IsDefined())
-                        return fallback;
-                    const std::string expected = "a list of 225 numbers (row-major 15x15) or 15 (the diagonal)";
-                    if (!node.IsSequence() || (node.size() != 225 && node.size() != STATE_SIZE))
-                        throw ConfigError(file_, key, expected, describe(node));
-                    StateMatrix m = StateMatrix::Zero();
-                    const bool diagonal = node.size() == STATE_SIZE;
-                    for (std::size_t k = 0; k < node.size(); ++k)
-                    {
-                        const double value = scalarNumber(node[k], key + "[" + std::to_string(k) + "]", "a number");
-                        if (diagonal)
-                            m(k, k) = value;
-                        else
-                            m(k / STATE_SIZE, k % STATE_SIZE) = value;
-                    }
-                    for (int i = 0; i < STATE_SIZE; ++i)
-                    {
-                        if (m(i, i) < 0.0)
-                            throw ConfigError(file_,
-                                              key + " diagonal entry " + std::to_string(i) + " (" + stateName(i) + ")",
-                                              "a variance >= 0", std::to_string(m(i, i)));
-                        for (int j = 0; j < i; ++j)
-                            if (std::abs(m(i, j) - m(j, i)) > 1e-12 * (1.0 + std::abs(m(i, j))))
-                                throw ConfigError(file_, key, "a symmetric matrix",
-                                                  "entry (" + std::to_string(i) + "," + std::to_string(j) + ") != (" +
-                                                      std::to_string(j) + "," + std::to_string(i) + ")");
-                    }
-                    return m;
-                }
-
-                double scalarNumber(const YAML::Node &node, const std::string &key, const std::string &expected)
-                {
-                    double value = 0.0;
-                    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value))
-                        throw ConfigError(file_, key, expected, describe(node));
-                    return value;
-                }
-
-                const std::set<std::string> &used() const
-                {
-                    return used_;
-                }
-                const std::string &file() const
-                {
-                    return file_;
-                }
-
-            private:
-                YAML::Node root_;
-                std::string file_;
-                std::set<std::string> used_;
-            };
-
-            double positive(Reader &reader, const std::string &key, double fallback)
-            {
-                const double value = reader.number(key, fallback, "a number > 0");
-                if (!(value > 0.0))
-                    throw ConfigError(reader.file(), key, "a number > 0", std::to_string(value));
-                return value;
+                return mask;
             }
 
-            void checkMask(const Reader &reader, const SensorConfig &sensor)
+            StateVector readStateVector(YamlFields &f, const std::string &key, const StateVector &fallback)
+            {
+                const std::vector<double> v = f.numbers(key, STATE_SIZE, false, Range::finite());
+                return v.empty() ? fallback : StateVector(Eigen::Map<const StateVector>(v.data()));
+            }
+
+            /** 225 numbers (robot_localization's row-major 15x15) or 15 (the diagonal): a symmetric matrix with a
+                diagonal >= 0. */
+            StateMatrix readCovariance(YamlFields &f, const std::string &key, const StateMatrix &fallback)
+            {
+                const YAML::Node node = f.get(key);
+                if (!node)
+                    return fallback;
+                if (!node.IsSequence() || (node.size() != 225 && node.size() != STATE_SIZE))
+                    f.fail(node, key, "expected a list of 225 numbers (row-major 15x15) or 15 (the diagonal)",
+                           describe(node));
+                const std::vector<double> v = f.numbers(key, node.size(), true, Range::finite());
+                StateMatrix m = StateMatrix::Zero();
+                const bool diagonal = v.size() == STATE_SIZE;
+                for (std::size_t k = 0; k < v.size(); ++k)
+                    (diagonal ? m(k, k) : m(k / STATE_SIZE, k % STATE_SIZE)) = v[k];
+                for (int i = 0; i < STATE_SIZE; ++i)
+                {
+                    if (m(i, i) < 0.0)
+                        f.fail(node, key + " diagonal entry " + std::to_string(i) + " (" + stateName(i) + ")",
+                               "expected a variance >= 0", std::to_string(m(i, i)));
+                    for (int j = 0; j < i; ++j)
+                        if (std::abs(m(i, j) - m(j, i)) > 1e-12 * (1.0 + std::abs(m(i, j))))
+                            f.fail(node, key, "expected a symmetric matrix",
+                                   "entry (" + std::to_string(i) + "," + std::to_string(j) + ") != (" +
+                                       std::to_string(j) + "," + std::to_string(i) + ")");
+                }
+                return m;
+            }
+
+            double positive(YamlFields &f, const std::string &key, double fallback)
+            {
+                return f.number(key, fallback, Range::above(0.0));
+            }
+
+            void checkMask(YamlFields &f, const SensorConfig &sensor)
             {
                 for (int i = 0; i < STATE_SIZE; ++i)
                 {
@@ -261,9 +164,9 @@ namespace arcnav
                         provides = "IMU CSV files carry orientation, angular velocity and linear acceleration";
                     }
                     if (!ok)
-                        throw ConfigError(reader.file(),
-                                          sensor.name + "_config[" + std::to_string(i) + "] (" + stateName(i) + ")",
-                                          "false: " + provides, "true");
+                        f.fail(f.get(sensor.name + "_config")[i],
+                               sensor.name + "_config[" + std::to_string(i) + "] (" + stateName(i) + ")",
+                               "expected false: " + provides, "true");
                 }
             }
 
@@ -277,7 +180,7 @@ namespace arcnav
                 return (std::filesystem::path(file).parent_path() / p).string();
             }
 
-            void readSensors(Reader &reader, const std::string &prefix, SensorType type, EkfConfig &config)
+            void readSensors(YamlFields &reader, const std::string &prefix, SensorType type, EkfConfig &config)
             {
                 for (int n = 0;; ++n)
                 {
@@ -287,11 +190,9 @@ namespace arcnav
                     SensorConfig sensor;
                     sensor.name = name;
                     sensor.type = type;
-                    sensor.path = resolve(reader.file(), reader.string(name));
-                    if (!reader.has(name + "_config"))
-                        throw ConfigError(reader.file(), name + "_config", "a list of 15 booleans for sensor " + name,
-                                          "nothing");
-                    sensor.mask = reader.mask(name + "_config");
+                    sensor.path = resolve(reader.file(), reader.string(name, "", "a file name"));
+                    reader.require(name + "_config", "a list of 15 booleans for sensor " + name);
+                    sensor.mask = readMask(reader, name + "_config");
                     checkMask(reader, sensor);
                     sensor.twistRejectionThreshold =
                         positive(reader, name + "_twist_rejection_threshold", NO_REJECTION);
@@ -310,14 +211,13 @@ namespace arcnav
             EkfConfig parseNode(YAML::Node root, const std::string &file)
             {
                 if (!root.IsDefined() || root.IsNull())
-                    throw ConfigError(file, "<root>", "a YAML map of robot_localization keys", "an empty document");
-                if (!root.IsMap())
-                    throw ConfigError(file, "<root>", "a YAML map of robot_localization keys", describe(root));
+                    throw Error(file, "", "expected a YAML map of robot_localization keys", "an empty document");
                 // ROS 2 parameter files: `node_name: {ros__parameters: {...}}`.
-                if (root.size() == 1 && root.begin()->second.IsMap() && root.begin()->second["ros__parameters"])
+                if (root.IsMap() && root.size() == 1 && root.begin()->second.IsMap() &&
+                    root.begin()->second["ros__parameters"])
                     root = root.begin()->second["ros__parameters"];
 
-                Reader reader(root, file);
+                YamlFields reader(root, file, "", "a YAML map of robot_localization keys");
                 EkfConfig config;
                 config.source = file;
                 config.frequency = positive(reader, "frequency", config.frequency);
@@ -326,14 +226,11 @@ namespace arcnav
                 FilterParams &f = config.filter;
                 f.twoDMode = reader.boolean("two_d_mode", f.twoDMode);
                 f.smoothLaggedData = reader.boolean("smooth_lagged_data", f.smoothLaggedData);
-                f.historyLength = reader.number("history_length", f.historyLength, "a number of seconds >= 0");
-                if (f.historyLength < 0.0)
-                    throw ConfigError(file, "history_length", "a number of seconds >= 0",
-                                      std::to_string(f.historyLength));
-                f.initialState = reader.vector("initial_state", f.initialState);
-                f.processNoiseCovariance = reader.covariance("process_noise_covariance", f.processNoiseCovariance);
+                f.historyLength = reader.number("history_length", f.historyLength, Range::atLeast(0.0));
+                f.initialState = readStateVector(reader, "initial_state", f.initialState);
+                f.processNoiseCovariance = readCovariance(reader, "process_noise_covariance", f.processNoiseCovariance);
                 f.initialEstimateCovariance =
-                    reader.covariance("initial_estimate_covariance", f.initialEstimateCovariance);
+                    readCovariance(reader, "initial_estimate_covariance", f.initialEstimateCovariance);
 
                 readSensors(reader, "odom", SensorType::Odometry, config);
                 readSensors(reader, "imu", SensorType::Imu, config);
@@ -356,7 +253,8 @@ namespace arcnav
                     if (sensorKey)
                         config.warnings.push_back(key + ": not supported, ignored");
                     else
-                        throw ConfigError(file, key, "a known key (see doc/stack.md, EKF config keys)", "unknown key");
+                        reader.fail(item.first, key, "unknown key; expected a key of robot_localization's EKF (see "
+                                                     "doc/stack.md, EKF config keys)");
                 }
                 return config;
             }
@@ -364,27 +262,12 @@ namespace arcnav
 
         EkfConfig parseConfig(const std::string &yamlText, const std::string &sourceName)
         {
-            YAML::Node root;
-            try
-            {
-                root = YAML::Load(yamlText);
-            }
-            catch (const YAML::Exception &e)
-            {
-                throw ConfigError(sourceName, "<syntax>", "valid YAML",
-                                  "'" + e.msg + "' at line " + std::to_string(e.mark.line + 1));
-            }
-            return parseNode(root, sourceName);
+            return parseNode(parseYaml(yamlText, sourceName), sourceName);
         }
 
         EkfConfig loadConfig(const std::string &path)
         {
-            std::ifstream in(path);
-            if (!in)
-                throw ConfigError(path, "<file>", "a readable YAML file", "cannot open");
-            std::stringstream buffer;
-            buffer << in.rdbuf();
-            return parseConfig(buffer.str(), path);
+            return parseNode(loadYamlFile(path), path);
         }
     } // namespace ekf
 } // namespace arcnav

@@ -36,7 +36,7 @@
 
 #include "arcnav/ekf/OfflineFusion.h"
 
-#include "arcnav/ekf/Errors.h"
+#include "arcnav/common/Error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -118,10 +118,11 @@ namespace arcnav
             for (const SensorConfig &sensor : config.sensors)
             {
                 if (sensor.path.empty())
-                    throw ConfigError(config.source, sensor.name,
-                                      sensor.type == SensorType::Odometry ? "the path of an odometry CSV file"
-                                                                          : "the path of an IMU CSV file",
-                                      "nothing");
+                    throw Error(config.source, sensor.name,
+                                std::string("expected ") + (sensor.type == SensorType::Odometry
+                                                                ? "the path of an odometry CSV file"
+                                                                : "the path of an IMU CSV file"),
+                                "nothing");
                 SensorRecording rec;
                 rec.sensor = sensor;
                 if (sensor.type == SensorType::Odometry)

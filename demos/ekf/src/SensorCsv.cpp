@@ -36,7 +36,7 @@
 
 #include "arcnav/ekf/SensorCsv.h"
 
-#include "arcnav/ekf/Errors.h"
+#include "arcnav/common/Error.h"
 
 #include <cerrno>
 #include <cmath>
@@ -97,7 +97,7 @@ namespace arcnav
                 {
                     std::ifstream in(path);
                     if (!in)
-                        throw CsvError(path, 0, "", "a readable file", "cannot open");
+                        throw Error(path, "", "cannot open the file; expected a readable CSV file");
                     std::string line;
                     int lineNumber = 0;
                     bool headerSeen = !headerRequired;
@@ -123,16 +123,12 @@ namespace arcnav
                         if (!headerSeen)
                         {
                             if (fields != columns)
-                                throw CsvError(path, lineNumber, "<header>", "the header '" + expectedHeader + "'",
-                                               text);
+                                throw Error(atLine(path, lineNumber), "<header>", "expected the header '" + expectedHeader + "'", "'" + text + "'");
                             headerSeen = true;
                             continue;
                         }
                         if (fields.size() != columns.size())
-                            throw CsvError(path, lineNumber,
-                                           fields.size() < columns.size() ? columns[fields.size()] : "<end of line>",
-                                           std::to_string(columns.size()) + " fields (" + expectedHeader + ")",
-                                           std::to_string(fields.size()) + " fields");
+                            throw Error(atLine(path, lineNumber), fields.size() < columns.size() ? columns[fields.size()] : "<end of line>", "expected " + std::to_string(columns.size()) + " fields (" + expectedHeader + ")", std::to_string(fields.size()) + " fields");
                         std::vector<double> row(columns.size());
                         for (std::size_t c = 0; c < columns.size(); ++c)
                         {
@@ -142,19 +138,15 @@ namespace arcnav
                             row[c] = std::strtod(begin, &end);
                             if (fields[c].empty() || end != begin + fields[c].size() || errno == ERANGE ||
                                 !std::isfinite(row[c]))
-                                throw CsvError(path, lineNumber, columns[c], "a finite number", fields[c]);
+                                throw Error(atLine(path, lineNumber), columns[c], "expected a finite number", "'" + fields[c] + "'");
                         }
                         if (!rows_.empty() && row[0] < rows_.back()[0])
-                            throw CsvError(path, lineNumber, columns[0],
-                                           "time stamps that do not decrease (previous " +
-                                               std::to_string(rows_.back()[0]) + ")",
-                                           fields[0]);
+                            throw Error(atLine(path, lineNumber), columns[0], "expected time stamps that do not decrease (previous " + std::to_string(rows_.back()[0]) + ")", "'" + fields[0] + "'");
                         rows_.push_back(row);
                         lines_.push_back(lineNumber);
                     }
                     if (!headerSeen)
-                        throw CsvError(path, lineNumber, "<header>", "the header '" + expectedHeader + "'",
-                                       "an empty file");
+                        throw Error(atLine(path, lineNumber), "<header>", "expected the header '" + expectedHeader + "'", "an empty file");
                 }
 
                 static std::string join(const std::vector<std::string> &columns, char separator)
@@ -188,15 +180,14 @@ namespace arcnav
                                  std::size_t column)
             {
                 if (table.rows()[row][column] < 0.0)
-                    throw CsvError(table.path(), table.line(row), columns[column], "a variance >= 0",
-                                   std::to_string(table.rows()[row][column]));
+                    throw Error(atLine(table.path(), table.line(row)), columns[column], "expected a variance >= 0", "'" + std::to_string(table.rows()[row][column]) + "'");
             }
 
             std::ofstream openForWriting(const std::string &path)
             {
                 std::ofstream out(path);
                 if (!out)
-                    throw CsvError(path, 0, "", "a writable file", "cannot open");
+                    throw Error(path, "", "cannot open the file for writing");
                 out << std::setprecision(12);
                 return out;
             }
@@ -272,8 +263,7 @@ namespace arcnav
                         requireVariance(table, r, IMU_COLUMNS, c);
                     const Eigen::Quaterniond q(row[4], row[1], row[2], row[3]);
                     if (std::abs(q.norm() - 1.0) > 1e-3)
-                        throw CsvError(path, table.line(r), "qx,qy,qz,qw", "a unit quaternion (norm 1 +- 1e-3)",
-                                       "norm " + std::to_string(q.norm()));
+                        throw Error(atLine(path, table.line(r)), "qx,qy,qz,qw", "expected a unit quaternion (norm 1 +- 1e-3)", "norm " + std::to_string(q.norm()));
                     m.q_world_imu = q.normalized();
                 }
                 m.w_imu = Eigen::Vector3d(row[5], row[6], row[7]);
@@ -321,8 +311,7 @@ namespace arcnav
                 p.p_world_base = Eigen::Vector3d(row[1], row[2], row[3]);
                 const Eigen::Quaterniond q(row[7], row[4], row[5], row[6]);
                 if (std::abs(q.norm() - 1.0) > 1e-3)
-                    throw CsvError(path, table.line(r), "qx qy qz qw", "a unit quaternion",
-                                   "norm " + std::to_string(q.norm()));
+                    throw Error(atLine(path, table.line(r)), "qx qy qz qw", "expected a unit quaternion", "norm " + std::to_string(q.norm()));
                 p.q_world_base = q.normalized();
                 out.push_back(p);
             }

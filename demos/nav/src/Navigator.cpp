@@ -98,8 +98,10 @@ namespace arcnav
                                 "expected 'lab', 'corridor' or an existing world YAML file, got '" + name + "'");
                 return sim::namedWorld(name);
             }
-            catch (const sim::WorldError &e)
+            catch (const Error &e)
             {
+                if (e.input() == what)
+                    throw;
                 throw Error(what, "world file", e.what());
             }
         }

@@ -93,7 +93,7 @@ people:
                 return LAB_YAML;
             if (name == "corridor")
                 return CORRIDOR_YAML;
-            throw WorldError("<built-in worlds>", "name", "'lab' or 'corridor'", "'" + name + "'");
+            throw Error("<built-in worlds>", "name", "expected 'lab' or 'corridor'", "'" + name + "'");
         }
 
         World builtinWorld(const std::string &name)

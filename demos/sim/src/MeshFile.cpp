@@ -51,11 +51,11 @@ namespace arcnav
                       const Eigen::Vector3d &position, const std::string &file, const std::string &field)
         {
             if (!std::ifstream(path).good())
-                throw WorldError(file, field, "a readable mesh file", "'" + path + "' (missing or unreadable)");
+                throw Error(file, field, "expected a readable mesh file", "'" + path + "' (missing or unreadable)");
             Assimp::Importer importer;
             const aiScene *scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
             if (scene == nullptr)
-                throw WorldError(file, field, "a mesh assimp can read (.stl, .obj, .ply, .dae, ...)",
+                throw Error(file, field, "expected a mesh assimp can read (.stl, .obj, .ply, .dae, ...)",
                                  "'" + path + "': " + importer.GetErrorString());
             const double c = std::cos(yaw), s = std::sin(yaw);
             auto place = [&](const aiVector3D &v) -> Eigen::Vector3d
@@ -78,7 +78,7 @@ namespace arcnav
                 }
             }
             if (mesh.triangles.empty())
-                throw WorldError(file, field, "a mesh with at least one triangle", "'" + path + "'");
+                throw Error(file, field, "expected a mesh with at least one triangle", "'" + path + "'");
             mesh.updateBounds();
             return mesh;
         }

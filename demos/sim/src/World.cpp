@@ -220,13 +220,6 @@ namespace arcnav
                 }
         }
 
-        WorldError::WorldError(const std::string &file, const std::string &field, const std::string &expected,
-                               const std::string &got)
-            : std::runtime_error(file + ": field '" + field + "': expected " + expected +
-                                 (got.empty() ? "" : ", got " + got))
-        {
-        }
-
         namespace
         {
             enum class HitKind

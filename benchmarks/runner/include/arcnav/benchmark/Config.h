@@ -47,22 +47,13 @@
 #include <string>
 #include <vector>
 
+#include <arcnav/common/Error.h>
 #include <arcnav/problems/MapProblemOptions.h>
 
 namespace arcnav
 {
     namespace benchmark
     {
-        /** \brief A malformed configuration. The message names the file (and line when known), the field and what
-            was expected, e.g. "sets/a.yaml:12: problems[1].dimension: expected an integer in [2, 16], got '40'". */
-        class ConfigError : public std::runtime_error
-        {
-        public:
-            explicit ConfigError(const std::string &message) : std::runtime_error(message)
-            {
-            }
-        };
-
         /** \brief A rigid body (robot mesh) among obstacles (world mesh) in SE(3), or in SE(2) for OMPL.app's 2D
             problems: the problem of an OMPL.app .cfg file (see OmplAppConfig.h). Poses are positions plus
             axis-angle rotations, as OMPL.app writes them (planar: x, y and theta about z). */
@@ -193,7 +184,7 @@ namespace arcnav
         };
 
         /** \brief Reads and validates a configuration file: YAML, or an OMPL.app benchmark configuration when the
-            name ends in ".cfg" (see OmplAppConfig.h). Throws ConfigError. */
+            name ends in ".cfg" (see OmplAppConfig.h). Throws arcnav::Error. */
         ProblemSet loadProblemSet(const std::string &path);
 
         /** \brief Parses configuration text; `label` names it in messages and `baseDir` resolves relative paths. */

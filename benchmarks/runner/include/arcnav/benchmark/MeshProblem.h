@@ -194,7 +194,7 @@ namespace arcnav
             mesh collision checker and motion validator of `spec.collisionChecking`; start, goal (within
             `spec.goalThreshold`) and the objective (with its threshold if set); the [problem] context keys applied
             to the space information and the valid-state sampler. Problem::configure applies a planner instance's
-            `problem.*` keys. Throws ConfigError naming the key for a mesh that cannot be read or a context key or
+            `problem.*` keys. Throws arcnav::Error naming the key for a mesh that cannot be read or a context key or
             value that neither the space information nor the sampler takes, and std::invalid_argument for a start or
             goal in collision or outside the volume. */
         problems::Problem makeMeshProblem(const MeshProblemSpec &spec, const std::string &name);

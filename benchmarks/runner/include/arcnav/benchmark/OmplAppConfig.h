@@ -64,7 +64,7 @@ namespace arcnav
 
         /** \brief Splits INI text into entries: `[section]` headers, `key = value` lines (spaces around both
             trimmed), comments from `#` (anywhere, as boost::program_options, which OMPL.app uses) or a leading `;`.
-            Throws ConfigError ("label:line: ...") for a line that is neither, or a key before any section. */
+            Throws arcnav::Error ("label:line: ...") for a line that is neither, or a key before any section. */
         std::vector<IniEntry> parseIni(const std::string &text, const std::string &label);
 
         /** \brief Whether a configuration path names an OMPL.app configuration (it ends in ".cfg"). */

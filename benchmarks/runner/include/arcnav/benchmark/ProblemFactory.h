@@ -75,7 +75,7 @@ namespace arcnav
             goal of problems::makeDubinsBoxWorld(seed, turningRadius). */
         problems::Problem makeReedsSheppBoxWorld(std::uint32_t seed, double turningRadius = 0.08);
 
-        /** \brief Builds the problem a specification describes (named spec.name). Throws ConfigError naming
+        /** \brief Builds the problem a specification describes (named spec.name). Throws arcnav::Error naming
             spec.where for a problem that cannot be built (e.g. an unreadable map file). */
         problems::Problem makeProblem(const ProblemSpec &spec);
     } // namespace benchmark

@@ -78,7 +78,7 @@ namespace arcnav
         void parseRunRange(const std::string &text, unsigned int &first, unsigned int &last);
 
         /** \brief Checks the selection's names against the set and fills empty lists with everything. Throws
-            ConfigError naming the unknown name and the choices. */
+            arcnav::Error naming the unknown name and the choices. */
         ShardSelection resolveSelection(const ProblemSet &set, ShardSelection selection);
 
         /** \brief The seed of OMPL's RNG for a shard: a hash of the set's seed, the selection and the run range
@@ -130,11 +130,11 @@ namespace arcnav
         };
 
         /** \brief Makes the set's planner `name` (an instance name: its registry type from set.plannerTypes) with
-            the set's parameters for it, named `name` in the log. Throws ConfigError naming where a rejected
+            the set's parameters for it, named `name` in the log. Throws arcnav::Error naming where a rejected
             parameter was set. */
         /** \brief Applies the set's per-planner context keys of instance `name` (a .cfg's `problem.*` keys in
             [planner]) to the problem, or the problem's own settings for an instance without them; nothing for problems
-            that take no such keys. The runner calls it when the benchmark switches to the planner. Throws ConfigError
+            that take no such keys. The runner calls it when the benchmark switches to the planner. Throws arcnav::Error
             for a key or value that the problem does not take. */
         void configurePlanner(const ProblemSet &set, const std::string &name, const problems::Problem &problem);
 

@@ -94,11 +94,11 @@ namespace arcnav
         };
 
         /** \brief Reads a YAML config file. Accepts robot_localization's ROS 2 layout
-            (`node_name: {ros__parameters: {...}}`) as well as a flat map. Throws ConfigError. */
+            (`node_name: {ros__parameters: {...}}`) as well as a flat map. Throws arcnav::Error. */
         EkfConfig loadConfig(const std::string &path);
 
         /** \brief Parses YAML text; \a sourceName is used in error messages and to resolve relative CSV paths
-            (its directory). Throws ConfigError. */
+            (its directory). Throws arcnav::Error. */
         EkfConfig parseConfig(const std::string &yamlText, const std::string &sourceName = "<string>");
     } // namespace ekf
 } // namespace arcnav

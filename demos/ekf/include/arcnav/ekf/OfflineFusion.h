@@ -66,8 +66,8 @@ namespace arcnav
             config.frequency from the first measurement to the last. */
         FusionResult fuseRecordings(const EkfConfig &config, const std::vector<SensorRecording> &recordings);
 
-        /** \brief Reads each sensor's CSV file (SensorConfig::path) and fuses them. Throws ConfigError when a sensor
-            has no path, CsvError on bad files. */
+        /** \brief Reads each sensor's CSV file (SensorConfig::path) and fuses them. Throws arcnav::Error when a sensor
+            has no path or a file is bad. */
         FusionResult fuseFiles(const EkfConfig &config);
     } // namespace ekf
 } // namespace arcnav

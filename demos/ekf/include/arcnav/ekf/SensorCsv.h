@@ -95,18 +95,18 @@ namespace arcnav
             Eigen::Quaterniond q_world_base = Eigen::Quaterniond::Identity(); ///< orientation
         };
 
-        /** \brief Reads an odometry CSV file; throws CsvError naming file, line and column. Time stamps must not
+        /** \brief Reads an odometry CSV file; throws arcnav::Error naming file, line and column. Time stamps must not
             decrease. */
         std::vector<OdometryTwist> readOdometryCsv(const std::string &path);
-        /** \brief Writes an odometry CSV file (with header). Throws CsvError when it cannot be written. */
+        /** \brief Writes an odometry CSV file (with header). Throws arcnav::Error when it cannot be written. */
         void writeOdometryCsv(const std::string &path, const std::vector<OdometryTwist> &messages);
 
-        /** \brief Reads an IMU CSV file; throws CsvError. */
+        /** \brief Reads an IMU CSV file; throws arcnav::Error. */
         std::vector<ImuSample> readImuCsv(const std::string &path);
         /** \brief Writes an IMU CSV file (with header). */
         void writeImuCsv(const std::string &path, const std::vector<ImuSample> &messages);
 
-        /** \brief Reads a TUM trajectory (space separated, '#' comments); throws CsvError. */
+        /** \brief Reads a TUM trajectory (space separated, '#' comments); throws arcnav::Error. */
         std::vector<TumPose> readTum(const std::string &path);
         /** \brief Writes a TUM trajectory. */
         void writeTum(const std::string &path, const std::vector<TumPose> &poses);

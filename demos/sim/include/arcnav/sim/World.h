@@ -37,6 +37,7 @@
 #ifndef ARCNAV_SIM_WORLD_H
 #define ARCNAV_SIM_WORLD_H
 
+#include "arcnav/common/Error.h"
 #include "arcnav/sim/Person.h"
 
 #include <Eigen/Core>
@@ -89,7 +90,7 @@ namespace arcnav
         };
 
         /** \brief Read a triangle mesh with assimp (.stl, .obj, .ply, .dae, ...), scale its vertices, rotate it by
-            \a yaw about z and move it by \a position. Throws WorldError naming \a file (the world) and \a field when
+            \a yaw about z and move it by \a position. Throws arcnav::Error naming \a file (the world) and \a field when
             \a path cannot be read or holds no triangle. */
         Mesh loadMesh(const std::string &path, const std::string &name, double scale, double yaw,
                       const Eigen::Vector3d &position, const std::string &file, const std::string &field);
@@ -143,28 +144,19 @@ namespace arcnav
             std::pair<Eigen::Vector3d, Eigen::Vector3d> bounds() const;
         };
 
-        /** \brief A bad world file: names the file, the field and what was expected. */
-        class WorldError : public std::runtime_error
-        {
-        public:
-            /** \brief \a field e.g. "objects[3].size". */
-            WorldError(const std::string &file, const std::string &field, const std::string &expected,
-                       const std::string &got = "");
-        };
-
-        /** \brief Loads a world from YAML (see doc/stack.md for the format). Throws WorldError. */
+        /** \brief Loads a world from YAML (see doc/stack.md for the format). Throws arcnav::Error. */
         World loadWorld(const std::string &path);
-        /** \brief Parses YAML world text; \a sourceName appears in error messages. Throws WorldError. */
+        /** \brief Parses YAML world text; \a sourceName appears in error messages. Throws arcnav::Error. */
         World parseWorld(const std::string &yamlText, const std::string &sourceName = "<string>");
 
-        /** \brief The YAML text of a built-in world ("lab" or "corridor"); throws WorldError for other names. */
+        /** \brief The YAML text of a built-in world ("lab" or "corridor"); throws arcnav::Error for other names. */
         std::string builtinWorldYaml(const std::string &name);
         /** \brief A built-in world ("lab" or "corridor"). */
         World builtinWorld(const std::string &name);
         /** \brief Names of the built-in worlds. */
         std::vector<std::string> builtinWorldNames();
         /** \brief A built-in world by name ("lab", "corridor"), else the world YAML file at \a nameOrPath. Throws
-            WorldError naming the file and field (a missing file included). */
+            arcnav::Error naming the file and field (a missing file included). */
         World namedWorld(const std::string &nameOrPath);
 
         /** \brief Geometry of the built-in lab that tests and demos rely on. */

@@ -72,7 +72,7 @@ namespace arcnav_cli
     /** \brief Parse "a,b,c" or "a b c" into numbers; throws arcnav::Error naming \e what otherwise. */
     std::vector<double> parseNumbers(const std::string &text, const std::string &what);
 
-    /** \brief Progress on stderr: "\r<label> [#####     ] 50%". */
+    /** \brief Progress on stderr, on the one bar of arcnav::ProgressBar::standardError(). */
     void progress(const std::string &label, double fraction);
 
     /** \brief Ends a progress bar's line if one is open (before printing anything else on stderr or stdout). */

@@ -38,7 +38,6 @@
 // in Commands.h; errors in user input are arcnav::Error, printed with the subcommand's name, exit code 1.
 
 #include <cmath>
-#include <mutex>
 
 #include <unistd.h>
 #include <cstdlib>
@@ -49,6 +48,7 @@
 
 #include "Commands.h"
 #include "arcnav/common/Error.h"
+#include "arcnav/common/Progress.h"
 
 namespace arcnav_cli
 {
@@ -73,54 +73,14 @@ namespace arcnav_cli
         return values;
     }
 
-    namespace
-    {
-        // The progress line's state, shared by progress() and endProgressLine().
-        std::mutex progressMutex;
-        std::string shownLabel;
-        int shownPercent = -1;
-        bool lineOpen = false; // a terminal bar is drawn and its line not ended
-        const bool terminal = isatty(STDERR_FILENO) != 0;
-
-        void endLineLocked()
-        {
-            if (lineOpen)
-                std::cerr << '\n';
-            lineOpen = false;
-            shownLabel.clear(); // the next report redraws the bar
-        }
-    } // namespace
-
     void progress(const std::string &label, double fraction)
     {
-        // Callers report as often as they like (2BIT*'s termination condition, every few microseconds): the bar is
-        // redrawn only when what it shows changes. Into a file or pipe, one line per label and 10 % step, no \r.
-        fraction = std::min(1.0, std::max(0.0, fraction));
-        const int percent = int(std::lround(100 * fraction));
-        const std::lock_guard<std::mutex> lock(progressMutex);
-        const bool newLabel = label != shownLabel;
-        if (!newLabel && (terminal ? percent == shownPercent : percent / 10 == shownPercent / 10))
-            return;
-        if (newLabel)
-            endLineLocked();
-        shownLabel = label;
-        shownPercent = percent;
-        const int width = 30, filled = int(std::lround(fraction * width));
-        const std::string bar = label + " [" + std::string(filled, '#') + std::string(width - filled, ' ') + "] " +
-                                std::to_string(percent) + '%';
-        if (terminal)
-        {
-            std::cerr << '\r' << bar << (fraction >= 1.0 ? "\n" : "") << std::flush;
-            lineOpen = fraction < 1.0;
-        }
-        else
-            std::cerr << bar << '\n' << std::flush;
+        arcnav::ProgressBar::standardError().show(label, fraction);
     }
 
     void endProgressLine()
     {
-        const std::lock_guard<std::mutex> lock(progressMutex);
-        endLineLocked();
+        arcnav::ProgressBar::standardError().endLine();
     }
 } // namespace arcnav_cli
 

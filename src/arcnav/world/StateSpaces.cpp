@@ -98,6 +98,16 @@ namespace arcnav
         throw Error(what, "engine", "expected exact or fast, got '" + text + "'");
     }
 
+    UnknownPolicy parseUnknownPolicy(const std::string &text, const std::string &what)
+    {
+        const std::string s = lower(text);
+        if (s == "occupied")
+            return UnknownPolicy::Occupied;
+        if (s == "free")
+            return UnknownPolicy::Free;
+        throw Error(what, "policy", "expected occupied or free", "'" + text + "'");
+    }
+
     unsigned int stateValueCount(SpaceKind kind)
     {
         return kind == SpaceKind::SE3 ? 7u : 3u;

@@ -75,6 +75,9 @@ namespace arcnav
     /** \brief Parse "exact"/"fcl" or "fast"/"edt". Throws arcnav::Error naming \e what otherwise. */
     EngineKind parseEngineKind(const std::string &text, const std::string &what = "engine");
 
+    /** \brief Parse "occupied" or "free". Throws arcnav::Error naming \e what otherwise. */
+    UnknownPolicy parseUnknownPolicy(const std::string &text, const std::string &what = "unknown");
+
     /** \brief Number of values a state of \e kind has (3, 3 or 7: x y z qx qy qz qw). */
     unsigned int stateValueCount(SpaceKind kind);
 

@@ -102,13 +102,7 @@ namespace arcnav
             {
                 kind = parseSpaceKind(options.space, "space");
                 worldOptions.engine = parseEngineKind(options.engine, "engine");
-                if (options.unknown == "occupied")
-                    worldOptions.unknown = UnknownPolicy::Occupied;
-                else if (options.unknown == "free")
-                    worldOptions.unknown = UnknownPolicy::Free;
-                else
-                    throw std::invalid_argument("unknown: expected 'occupied' or 'free', got '" + options.unknown +
-                                                "'");
+                worldOptions.unknown = parseUnknownPolicy(options.unknown, "unknown");
                 worldOptions.margin = options.margin;
                 worldOptions.height = options.height;
                 body = Body::parse(options.robot, "robot");

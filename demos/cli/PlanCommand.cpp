@@ -79,6 +79,14 @@ namespace arcnav_cli
             return dot == std::string::npos || path.find('/', dot) != std::string::npos ? path : path.substr(0, dot);
         }
 
+        /** "[x0..x1, y0..y1, z0..z1] m". */
+        std::string boundsText(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
+        {
+            return "[" + std::to_string(lo.x()) + ".." + std::to_string(hi.x()) + ", " + std::to_string(lo.y()) +
+                   ".." + std::to_string(hi.y()) + ", " + std::to_string(lo.z()) + ".." + std::to_string(hi.z()) +
+                   "] m";
+        }
+
         void checkEndpoint(const arcnav::World &world, const ompl::base::State *s, const std::string &what)
         {
             if (world.si->isValid(s))
@@ -87,10 +95,7 @@ namespace arcnav_cli
             const Eigen::Vector3d p = arcnav::poseFromState(world.kind, s, world.options.height).translation();
             if (!b.contains(p))
                 throw arcnav::Error(what, "position",
-                                    "expected a position inside the map's bounds [" + std::to_string(b.min().x()) +
-                                        ".." + std::to_string(b.max().x()) + ", " + std::to_string(b.min().y()) + ".." +
-                                        std::to_string(b.max().y()) + ", " + std::to_string(b.min().z()) + ".." +
-                                        std::to_string(b.max().z()) + "] m");
+                                    "expected a position inside the map's bounds " + boundsText(b.min(), b.max()));
             throw arcnav::Error(
                 what, "pose",
                 "expected a collision-free pose; the body collides with an occupied" +
@@ -118,63 +123,134 @@ namespace arcnav_cli
                 throw arcnav::Error(path, "file", "could not write the path");
         }
 
-        void run(PlanArgs a)
+        /** The validated query of the command line. */
+        struct PlanQuery
+        {
+            arcnav::SpaceKind kind;
+            arcnav::WorldOptions options;
+            arcnav::Body body;
+            std::vector<double> start, goal;
+        };
+
+        /** Checks every option before anything slow runs; fills in the default planner and seeds OMPL. */
+        PlanQuery readQuery(PlanArgs &a)
         {
             if (!(a.time > 0))
                 throw arcnav::Error("--time", "value", "expected a positive number of seconds");
-            const arcnav::SpaceKind kind = arcnav::parseSpaceKind(a.space, "--space");
-            arcnav::WorldOptions options;
-            options.engine = arcnav::parseEngineKind(a.engine, "--engine");
-            if (a.unknown == "occupied")
-                options.unknown = arcnav::UnknownPolicy::Occupied;
-            else if (a.unknown == "free")
-                options.unknown = arcnav::UnknownPolicy::Free;
-            else
-                throw arcnav::Error("--unknown", "policy", "expected occupied or free, got '" + a.unknown + "'");
-            options.margin = a.margin;
-            options.height = a.height;
+            PlanQuery q{arcnav::parseSpaceKind(a.space, "--space"), {}, arcnav::Body::parse(a.body, "--body"),
+                        parseNumbers(a.start, "--start"), parseNumbers(a.goal, "--goal")};
+            q.options.engine = arcnav::parseEngineKind(a.engine, "--engine");
+            q.options.unknown = arcnav::parseUnknownPolicy(a.unknown, "--unknown");
+            q.options.margin = a.margin;
+            q.options.height = a.height;
             if (a.objective != "length" && a.objective != "clearance")
                 throw arcnav::Error("--objective", "name", "expected length or clearance, got '" + a.objective + "'");
-            const arcnav::Body body = arcnav::Body::parse(a.body, "--body");
-            const auto startValues = parseNumbers(a.start, "--start");
-            const auto goalValues = parseNumbers(a.goal, "--goal");
             if (a.planner.empty())
                 a.planner = haveBITstar2() ? "BITstar2" : "RRTConnect";
             validatePlannerName(a.planner);
             if (a.seed != 0)
                 ompl::RNG::setSeed(a.seed);
-
-            for (const auto *v : {&startValues, &goalValues})
-                if (v->size() != arcnav::stateValueCount(kind))
-                    throw arcnav::Error(v == &startValues ? "--start" : "--goal", "values",
-                                        "expected " + std::to_string(arcnav::stateValueCount(kind)) +
-                                            " numbers for a " + arcnav::toString(kind) + " state, got " +
+            for (const auto *v : {&q.start, &q.goal})
+                if (v->size() != arcnav::stateValueCount(q.kind))
+                    throw arcnav::Error(v == &q.start ? "--start" : "--goal", "values",
+                                        "expected " + std::to_string(arcnav::stateValueCount(q.kind)) +
+                                            " numbers for a " + arcnav::toString(q.kind) + " state, got " +
                                             std::to_string(v->size()));
+            return q;
+        }
 
-            const auto tree = arcnav::loadMap(a.map);
-            // Positions outside the map are refused before the (slower) world is built.
-            double lo[3], hi[3];
-            tree->getMetricMin(lo[0], lo[1], lo[2]);
-            tree->getMetricMax(hi[0], hi[1], hi[2]);
-            for (const auto *v : {&startValues, &goalValues})
+        /** Refuses start and goal positions outside the map before the (slower) world is built. */
+        void checkInsideMap(const octomap::OcTree &tree, const PlanQuery &q)
+        {
+            Eigen::Vector3d lo, hi;
+            tree.getMetricMin(lo.x(), lo.y(), lo.z());
+            tree.getMetricMax(hi.x(), hi.y(), hi.z());
+            for (const auto *v : {&q.start, &q.goal})
             {
-                const double z = kind == arcnav::SpaceKind::SE2 ? a.height : (*v)[2];
-                const double p[3] = {(*v)[0], (*v)[1], z};
-                for (int i = 0; i < 3; ++i)
-                    if (p[i] < lo[i] || p[i] > hi[i])
-                        throw arcnav::Error(v == &startValues ? "--start" : "--goal", "position",
-                                            "expected a position inside the map's bounds [" + std::to_string(lo[0]) +
-                                                ".." + std::to_string(hi[0]) + ", " + std::to_string(lo[1]) + ".." +
-                                                std::to_string(hi[1]) + ", " + std::to_string(lo[2]) + ".." +
-                                                std::to_string(hi[2]) + "] m");
+                const double z = q.kind == arcnav::SpaceKind::SE2 ? q.options.height : (*v)[2];
+                const Eigen::Vector3d p((*v)[0], (*v)[1], z);
+                if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any())
+                    throw arcnav::Error(v == &q.start ? "--start" : "--goal", "position",
+                                        "expected a position inside the map's bounds " + boundsText(lo, hi));
             }
-            std::cerr << "building the " << arcnav::toString(kind) << " world for " << body.describe() << " ...\n";
+        }
+
+        /** Runs the planner on \e pdef for the --time budget (to the first solution with --first), with a
+            progress bar; returns the seconds it took. Throws when it found no exact solution. */
+        double solve(const PlanArgs &a, ompl::base::Planner &planner, const ompl::base::ProblemDefinitionPtr &pdef)
+        {
+            std::cerr << "planning with " << planner.getName() << " for up to " << a.time << " s ...\n";
+            const auto t0 = std::chrono::steady_clock::now();
+            const double budget = a.time;
+            // The termination condition is polled often by every planner: the bar is told every 5 %.
+            auto ptc = ompl::base::PlannerTerminationCondition(
+                [t0, budget, lastPercent = -1]() mutable
+                {
+                    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                    const int percent = int(100 * std::min(1.0, s / budget));
+                    if (percent != lastPercent && percent % 5 == 0)
+                    {
+                        lastPercent = percent;
+                        progress("planning", s / budget);
+                    }
+                    return s >= budget;
+                });
+            // Anytime planners run to the budget (unless --first); the others stop at their first solution.
+            const auto status =
+                planner.solve(a.first ? ompl::base::plannerOrTerminationCondition(
+                                            ptc, ompl::base::exactSolnPlannerTerminationCondition(pdef))
+                                      : ptc);
+            endProgressLine();
+            if (status != ompl::base::PlannerStatus::EXACT_SOLUTION)
+                throw CLI::RuntimeError("arcnav plan: no solution found by " + planner.getName() + " in " +
+                                            std::to_string(a.time) + " s (" + status.asString() + ")",
+                                        3);
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
+
+        /** The top view: the path, start and goal over a slice of the map at the start's height. */
+        void writeTopView(const PlanArgs &a, arcnav::SpaceKind kind, const octomap::OcTree &tree,
+                          const ompl::geometric::PathGeometric &path, const std::string &png)
+        {
+            const ompl::base::State *start = path.getState(0), *goal = path.getState(path.getStateCount() - 1);
+            const Eigen::Vector3d s0 = arcnav::poseFromState(kind, start, a.height).translation();
+            arcnav::SliceOptions band;
+            band.bandMin = std::isnan(a.bandMin) ? s0.z() - 0.1 : a.bandMin;
+            band.bandMax = std::isnan(a.bandMax) ? s0.z() + 0.1 : a.bandMax;
+            const arcnav::Slice slice = arcnav::makeSlice(tree, band);
+            arcnav::RgbImage image = arcnav::renderSlice(slice, a.scale);
+            auto pixel = [&](const ompl::base::State *st)
+            {
+                const Eigen::Vector3d p = arcnav::poseFromState(kind, st, a.height).translation();
+                const double px = (p.x() - slice.origin.x()) / slice.resolution * a.scale;
+                const double py = (slice.height - (p.y() - slice.origin.y()) / slice.resolution) * a.scale;
+                return Eigen::Vector2d(px, py);
+            };
+            for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+            {
+                const auto p = pixel(path.getState(i)), q = pixel(path.getState(i + 1));
+                image.line(p.x(), p.y(), q.x(), q.y(), 20, 80, 230, 2);
+            }
+            const auto ps = pixel(start), pg = pixel(goal);
+            image.disc(ps.x(), ps.y(), 2.5 * a.scale, 0, 170, 0);
+            image.disc(pg.x(), pg.y(), 2.5 * a.scale, 240, 140, 0);
+            arcnav::writePng(png, image);
+        }
+
+        void run(PlanArgs a)
+        {
+            const PlanQuery q = readQuery(a);
+            const auto tree = arcnav::loadMap(a.map);
+            checkInsideMap(*tree, q);
+            std::cerr << "building the " << arcnav::toString(q.kind) << " world for " << q.body.describe()
+                      << " ...\n";
+            arcnav::WorldOptions options = q.options;
             options.field.progress = [](double f) { progress("distance field", f); };
-            const arcnav::World world = arcnav::makeWorld(*tree, body, kind, options);
+            const arcnav::World world = arcnav::makeWorld(*tree, q.body, q.kind, options);
             auto si = world.si;
             ompl::base::ScopedState<> start(si), goal(si);
-            arcnav::setState(kind, startValues, start.get(), "--start");
-            arcnav::setState(kind, goalValues, goal.get(), "--goal");
+            arcnav::setState(q.kind, q.start, start.get(), "--start");
+            arcnav::setState(q.kind, q.goal, goal.get(), "--goal");
             checkEndpoint(world, start.get(), "--start");
             checkEndpoint(world, goal.get(), "--goal");
 
@@ -187,70 +263,20 @@ namespace arcnav_cli
             auto planner = makePlanner(a.planner, si);
             planner->setProblemDefinition(pdef);
             planner->setup();
-            std::cerr << "planning with " << planner->getName() << " for up to " << a.time << " s ...\n";
-            const auto t0 = std::chrono::steady_clock::now();
-            const double budget = a.time;
-            // Progress while the planner runs: the termination condition is polled often by every planner.
-            auto ptc = ompl::base::PlannerTerminationCondition(
-                [t0, budget]
-                {
-                    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                    static int lastPercent = -1;
-                    const int percent = int(100 * std::min(1.0, s / budget));
-                    if (percent != lastPercent && percent % 5 == 0)
-                    {
-                        lastPercent = percent;
-                        progress("planning", s / budget);
-                    }
-                    return s >= budget;
-                });
-            // Anytime planners run to the budget (unless --first); the others stop at their first solution.
-            const auto status =
-                planner->solve(a.first ? ompl::base::plannerOrTerminationCondition(
-                                             ptc, ompl::base::exactSolnPlannerTerminationCondition(pdef))
-                                       : ptc);
-            std::cerr << '\n';
-            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            if (status != ompl::base::PlannerStatus::EXACT_SOLUTION)
-                throw CLI::RuntimeError("arcnav plan: no solution found by " + planner->getName() + " in " +
-                                            std::to_string(a.time) + " s (" + status.asString() + ")",
-                                        3);
-            auto path = std::make_shared<ompl::geometric::PathGeometric>(
-                *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
+            const double seconds = solve(a, *planner, pdef);
+
+            ompl::geometric::PathGeometric path(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
             if (a.simplify)
-                ompl::geometric::PathSimplifier(si).simplifyMax(*path);
+                ompl::geometric::PathSimplifier(si).simplifyMax(path);
             if (a.interpolate > 0)
-                path->interpolate(std::max<unsigned int>(a.interpolate, path->getStateCount()));
-            bool allValid = path->check();
-            writeCsv(a.output, kind, *path);
-
-            // The top view over a slice at the body's height.
-            const Eigen::Vector3d s0 = arcnav::poseFromState(kind, start.get(), a.height).translation();
-            arcnav::SliceOptions band;
-            band.bandMin = std::isnan(a.bandMin) ? s0.z() - 0.1 : a.bandMin;
-            band.bandMax = std::isnan(a.bandMax) ? s0.z() + 0.1 : a.bandMax;
-            const arcnav::Slice slice = arcnav::makeSlice(*tree, band);
-            arcnav::RgbImage image = arcnav::renderSlice(slice, a.scale);
-            auto pixel = [&](const ompl::base::State *st)
-            {
-                const Eigen::Vector3d p = arcnav::poseFromState(kind, st, a.height).translation();
-                const double px = (p.x() - slice.origin.x()) / slice.resolution * a.scale;
-                const double py = (slice.height - (p.y() - slice.origin.y()) / slice.resolution) * a.scale;
-                return Eigen::Vector2d(px, py);
-            };
-            for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
-            {
-                const auto p = pixel(path->getState(i)), q = pixel(path->getState(i + 1));
-                image.line(p.x(), p.y(), q.x(), q.y(), 20, 80, 230, 2);
-            }
-            const auto ps = pixel(start.get()), pg = pixel(goal.get());
-            image.disc(ps.x(), ps.y(), 2.5 * a.scale, 0, 170, 0);
-            image.disc(pg.x(), pg.y(), 2.5 * a.scale, 240, 140, 0);
+                path.interpolate(std::max<unsigned int>(a.interpolate, path.getStateCount()));
+            const bool allValid = path.check();
+            writeCsv(a.output, q.kind, path);
             const std::string png = a.png.empty() ? stem(a.output) + ".png" : a.png;
-            arcnav::writePng(png, image);
+            writeTopView(a, q.kind, *tree, path, png);
 
-            std::cout << planner->getName() << ": solution with " << path->getStateCount() << " states, length "
-                      << path->length() << " m-equivalent, cost "
+            std::cout << planner->getName() << ": solution with " << path.getStateCount() << " states, length "
+                      << path.length() << " m-equivalent, cost "
                       << pdef->getSolutionPath()->cost(pdef->getOptimizationObjective()).value() << ", in " << seconds
                       << " s" << (allValid ? "" : " (WARNING: the path does not re-check as valid)") << "\n";
             std::cout << "wrote " << a.output << " and " << png << "\n";

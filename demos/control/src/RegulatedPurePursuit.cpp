@@ -146,22 +146,11 @@ namespace arcnav
             return false;
         }
 
-        FollowResult RegulatedPurePursuit::computeVelocity(const Pose2D &pose, const VelocityCommand &velocity,
-                                                           double dt)
+        PathPoint RegulatedPurePursuit::advanceProgress(const Eigen::Vector2d &robot)
         {
-            FollowResult result;
-            const bool wasBlocked = blocked_;
-            blocked_ = false;
-            if (path_.empty())
-                return result;
-            const RegulatedPurePursuitParams &p = params_;
-            const Eigen::Vector2d robot(pose.x, pose.y);
-
-            // Progress along the path: search a window ahead of the last progress so that a path passing near
-            // itself (a loop) does not make the robot skip ahead.
             std::size_t windowEnd = progressSegment_;
             double windowLength = 0.0;
-            while (windowEnd + 1 < path_.size() && windowLength < 2.0 * p.max_lookahead_dist + 1.0)
+            while (windowEnd + 1 < path_.size() && windowLength < 2.0 * params_.max_lookahead_dist + 1.0)
             {
                 windowLength += std::hypot(path_[windowEnd + 1].x - path_[windowEnd].x,
                                            path_[windowEnd + 1].y - path_[windowEnd].y);
@@ -170,29 +159,36 @@ namespace arcnav
             const PathPoint closest =
                 closestPoint(path_, robot, progressSegment_, std::max(windowEnd, progressSegment_ + 1));
             progressSegment_ = closest.segment;
+            return closest;
+        }
+
+        bool RegulatedPurePursuit::finishAtGoal(const Pose2D &pose, const VelocityCommand &velocity, double dt,
+                                                FollowResult &result) const
+        {
+            const RegulatedPurePursuitParams &p = params_;
             const Pose2D &goal = path_.back();
-            result.remaining = std::max(0.0, pathLength(path_) - closest.distanceAlong);
             const double goalDistance = std::hypot(goal.x - pose.x, goal.y - pose.y);
-            result.clearance = clearance_ ? clearance_(pose.x, pose.y) : INFINITY;
-
-            // At the goal: optionally align, then stop.
-            if (goalDistance <= p.xy_goal_tolerance && result.remaining <= p.xy_goal_tolerance + 1e-9)
+            if (goalDistance > p.xy_goal_tolerance || result.remaining > p.xy_goal_tolerance + 1e-9)
+                return false;
+            const double headingError = wrap(goal.yaw - pose.yaw);
+            if (p.align_to_goal_heading && std::abs(headingError) > p.yaw_goal_tolerance)
             {
-                const double headingError = wrap(goal.yaw - pose.yaw);
-                if (p.align_to_goal_heading && std::abs(headingError) > p.yaw_goal_tolerance)
-                {
-                    result.status = FollowStatus::RotatingToHeading;
-                    const double w = std::copysign(p.rotate_to_heading_angular_vel, headingError);
-                    result.command.w = limitAcceleration(w, velocity.w, p.max_angular_accel, dt);
-                    result.reason = "align to goal heading";
-                    return result;
-                }
-                result.status = FollowStatus::GoalReached;
-                result.reason = "within goal tolerance";
-                return result;
+                result.status = FollowStatus::RotatingToHeading;
+                const double w = std::copysign(p.rotate_to_heading_angular_vel, headingError);
+                result.command.w = limitAcceleration(w, velocity.w, p.max_angular_accel, dt);
+                result.reason = "align to goal heading";
+                return true;
             }
+            result.status = FollowStatus::GoalReached;
+            result.reason = "within goal tolerance";
+            return true;
+        }
 
-            // The carrot: where the path leaves the lookahead circle.
+        void RegulatedPurePursuit::aimAtCarrot(const Pose2D &pose, const VelocityCommand &velocity,
+                                               const PathPoint &closest, FollowResult &result) const
+        {
+            const RegulatedPurePursuitParams &p = params_;
+            const Eigen::Vector2d robot(pose.x, pose.y);
             double lookahead = p.lookahead_dist;
             if (p.use_velocity_scaled_lookahead_dist)
                 lookahead = std::abs(velocity.v) * p.lookahead_time;
@@ -205,21 +201,15 @@ namespace arcnav
             const double xBase = c * rel.x() + s * rel.y(), yBase = -s * rel.x() + c * rel.y();
             const double d2 = xBase * xBase + yBase * yBase;
             result.curvature = d2 > 1e-12 ? 2.0 * yBase / d2 : 0.0;
+            result.angleToCarrot = std::atan2(yBase, xBase);
+        }
 
-            // Facing away from the carrot: turn on the spot first.
-            const double angleToCarrot = std::atan2(yBase, xBase);
-            if (p.use_rotate_to_heading && std::abs(angleToCarrot) > p.rotate_to_heading_min_angle)
-            {
-                result.status = FollowStatus::RotatingToHeading;
-                const double w = std::copysign(p.rotate_to_heading_angular_vel, angleToCarrot);
-                result.command.w = limitAcceleration(w, velocity.w, p.max_angular_accel, dt);
-                result.reason = "rotate to path heading";
-                return result;
-            }
-
-            // Regulation: curvature and proximity, each a ceiling below the cruise speed.
+        double RegulatedPurePursuit::regulatedSpeed(FollowResult &result) const
+        {
+            const RegulatedPurePursuitParams &p = params_;
             double v = p.desired_linear_vel;
             result.reason = "cruise";
+            // Curvature and proximity: each a ceiling below the cruise speed.
             double regulated = v;
             if (p.use_regulated_linear_velocity_scaling && std::abs(result.curvature) > 1e-9)
             {
@@ -241,7 +231,6 @@ namespace arcnav
             }
             if (regulated < v)
                 v = std::max(regulated, std::min(p.regulated_linear_scaling_min_speed, v));
-
             // Approach: slow down over the last stretch of the path.
             if (result.remaining < p.approach_velocity_scaling_dist)
             {
@@ -254,8 +243,13 @@ namespace arcnav
                     result.reason = "approach";
                 }
             }
+            return v;
+        }
 
-            // Collision ahead along the arc we would drive (checked at the regulated, not the ramped, speed).
+        bool RegulatedPurePursuit::blockedAhead(const Pose2D &pose, const PathPoint &closest, double v, bool wasBlocked,
+                                                FollowResult &result) const
+        {
+            const RegulatedPurePursuitParams &p = params_;
             const double radius = p.footprint_radius + (wasBlocked ? p.collision_release_margin : 0.0);
             const double horizon = p.max_allowed_time_to_collision_up_to_carrot;
             const bool collides =
@@ -263,7 +257,38 @@ namespace arcnav
                     ? pathCollides(closest, std::max(p.desired_linear_vel * horizon, p.footprint_radius), radius,
                                    result.clearance)
                     : arcCollides(pose, v, v * result.curvature, horizon, radius, result.clearance);
-            if (p.use_collision_detection && collides)
+            return p.use_collision_detection && collides;
+        }
+
+        FollowResult RegulatedPurePursuit::computeVelocity(const Pose2D &pose, const VelocityCommand &velocity,
+                                                           double dt)
+        {
+            FollowResult result;
+            const bool wasBlocked = blocked_;
+            blocked_ = false;
+            if (path_.empty())
+                return result;
+            const RegulatedPurePursuitParams &p = params_;
+            const PathPoint closest = advanceProgress(Eigen::Vector2d(pose.x, pose.y));
+            result.remaining = std::max(0.0, pathLength(path_) - closest.distanceAlong);
+            result.clearance = clearance_ ? clearance_(pose.x, pose.y) : INFINITY;
+            if (finishAtGoal(pose, velocity, dt, result))
+                return result;
+
+            aimAtCarrot(pose, velocity, closest, result);
+            // Facing away from the carrot: turn on the spot first.
+            if (p.use_rotate_to_heading && std::abs(result.angleToCarrot) > p.rotate_to_heading_min_angle)
+            {
+                result.status = FollowStatus::RotatingToHeading;
+                const double w = std::copysign(p.rotate_to_heading_angular_vel, result.angleToCarrot);
+                result.command.w = limitAcceleration(w, velocity.w, p.max_angular_accel, dt);
+                result.reason = "rotate to path heading";
+                return result;
+            }
+
+            double v = regulatedSpeed(result);
+            // Collision ahead along the arc we would drive (checked at the regulated, not the ramped, speed).
+            if (blockedAhead(pose, closest, v, wasBlocked, result))
             {
                 blocked_ = true;
                 result.status = FollowStatus::Blocked;

@@ -73,6 +73,7 @@ namespace arcnav
             Eigen::Vector2d carrot_world = Eigen::Vector2d::Zero(); ///< the lookahead point [m]
             double lookahead = 0.0;                                 ///< lookahead distance used [m]
             double curvature = 0.0;                                 ///< of the arc to the carrot [1/m]
+            double angleToCarrot = 0.0;                             ///< bearing of the carrot in the robot frame [rad]
             double clearance = 0.0;                                 ///< smallest clearance seen ahead [m]
             double remaining = 0.0;                                 ///< path length left to the goal [m]
             std::string reason;                                     ///< which limit set the speed

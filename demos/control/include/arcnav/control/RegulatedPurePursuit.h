@@ -117,20 +117,45 @@ namespace arcnav
             }
 
         private:
+            /** \brief \e target reached from \e current with at most \e maxAccel over \e dt. */
             double limitAcceleration(double target, double current, double maxAccel, double dt) const;
+            /** \brief Whether the arc driven at (\e v, \e w) for \e horizon seconds comes closer than \e radius to an
+                obstacle; lowers \e minClearance to the least clearance seen. */
             bool arcCollides(const Pose2D &pose, double v, double w, double horizon, double radius,
                              double &minClearance) const;
+            /** \brief The same along the path for \e distance metres from \e from. */
             bool pathCollides(const PathPoint &from, double distance, double radius, double &minClearance) const;
+            /** \brief The path point closest to \e robot in a window ahead of the progress so far (so that a path
+                passing near itself does not make the robot skip ahead); advances the progress. */
+            PathPoint advanceProgress(const Eigen::Vector2d &robot);
+            /** \brief At the goal: fills \e result (align to the goal heading, or stop) and returns true. */
+            bool finishAtGoal(const Pose2D &pose, const VelocityCommand &velocity, double dt,
+                              FollowResult &result) const;
+            /** \brief The carrot (where the path leaves the lookahead circle) and the curvature to it, into
+                \e result. */
+            void aimAtCarrot(const Pose2D &pose, const VelocityCommand &velocity, const PathPoint &closest,
+                             FollowResult &result) const;
+            /** \brief The cruise speed regulated by curvature, obstacle proximity and the approach to the goal; the
+                limiting one becomes \e result's reason. */
+            double regulatedSpeed(FollowResult &result) const;
+            /** \brief Whether driving on at \e v collides within the time horizon (along the arc or the path). */
+            bool blockedAhead(const Pose2D &pose, const PathPoint &closest, double v, bool wasBlocked,
+                              FollowResult &result) const;
 
+            /** \brief The parameters. */
             RegulatedPurePursuitParams params_;
+            /** \brief The obstacle clearance at a point (may be empty: no collision checks). */
             ClearanceFunction clearance_;
+            /** \brief The path followed. */
             Path path_;
-            std::size_t progressSegment_ = 0; // the robot has passed the vertices before this segment
-            bool blocked_ = false;            // the last step was Blocked (the release margin applies)
+            /** \brief The robot has passed the vertices before this segment. */
+            std::size_t progressSegment_ = 0;
+            /** \brief The last step was Blocked (the release margin applies). */
+            bool blocked_ = false;
         };
 
         /** \brief Reads RegulatedPurePursuitParams from YAML text (the keys above; a Nav2 `FollowPath:` map or a
-            flat map). Unknown keys and bad values throw std::invalid_argument naming \a sourceName and the key. */
+            flat map). Unknown keys and bad values throw arcnav::Error naming \a sourceName, the line and the key. */
         RegulatedPurePursuitParams parseRegulatedPurePursuitParams(const std::string &yamlText,
                                                                    const std::string &sourceName = "<string>");
     } // namespace control

@@ -40,6 +40,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -168,6 +169,95 @@ TEST(Mapping, FloatDepthImagesInMetresReadAsPfm)
     EXPECT_NEAR(points[0].x(), -0.25, 1e-9); // (u - cx) z / fx
     EXPECT_NEAR(points[0].y(), -0.125, 1e-9);
     EXPECT_NEAR(points[0].z(), 0.25, 1e-9);
+}
+
+namespace
+{
+    // The wall-and-panel scene of SyntheticDepthImage... as a float depth image.
+    DepthImage sceneImage(int W, int H, const Intrinsics &K)
+    {
+        DepthImage image;
+        image.width = W;
+        image.height = H;
+        for (int v = 0; v < H; ++v)
+            for (int u = 0; u < W; ++u)
+                image.metres.push_back(float(sceneDepth((u - K.cx) / K.fx, (v - K.cy) / K.fy)));
+        return image;
+    }
+} // namespace
+
+TEST(Mapping, DiscretisedDepthInsertionMatchesOctomapDiscretize)
+{
+    const Intrinsics K{120.0, 120.0, 79.5, 59.5};
+    const DepthImage depth = sceneImage(160, 120, K);
+    SensorModel model;
+    model.resolution = 0.05;
+    auto ours = makeMap(model), plain = makeMap(model);
+    Mapper mapper(*ours, model);
+    DepthInsertOptions options;
+    options.discretise = true;
+    const InsertStats stats = mapper.insertDepthImage(depth, K, cameraPose(), options);
+    EXPECT_EQ(stats.pixels, 160u * 120u);
+    EXPECT_LT(stats.beams, stats.pixels / 2); // many pixels share an end voxel
+
+    octomap::Pointcloud cloud;
+    for (const auto &p : depthToPoints(depth, K))
+    {
+        const Eigen::Vector3d w = cameraPose() * p;
+        cloud.push_back(float(w.x()), float(w.y()), float(w.z()));
+    }
+    plain->insertPointCloud(cloud, octomap::point3d(0.0f, 0.0f, 1.0f), -1.0, false, true);
+    ours->prune();
+    plain->prune();
+    EXPECT_EQ(ours->getNumLeafNodes(), plain->getNumLeafNodes());
+    std::size_t differ = 0;
+    for (auto it = plain->begin_leafs(), end = plain->end_leafs(); it != end; ++it)
+    {
+        const auto *n = ours->search(it.getKey(), it.getDepth());
+        differ += n == nullptr || std::abs(n->getLogOdds() - it->getLogOdds()) > 1e-5f;
+    }
+    EXPECT_EQ(differ, 0u);
+}
+
+TEST(Mapping, DepthStrideAndMaxRangeClearing)
+{
+    const Intrinsics K{120.0, 120.0, 79.5, 59.5};
+    DepthImage depth = sceneImage(160, 120, K);
+    // Nothing within range in the 20 leftmost columns (world +y): +inf, as REP 117 has it.
+    for (int v = 0; v < depth.height; ++v)
+        for (int u = 0; u < 20; ++u)
+            depth.metres[std::size_t(v) * depth.width + u] = std::numeric_limits<float>::infinity();
+    SensorModel model;
+    model.resolution = 0.05;
+    model.maxRange = 4.0;
+    // On the ray of pixel (8, 60), 2.8 m deep: only a clearing beam reaches it.
+    const Eigen::Vector3d behind = cameraPose() * (Eigen::Vector3d((8 - K.cx) / K.fx, (60 - K.cy) / K.fy, 1.0) * 2.8);
+
+    auto plain = makeMap(model);
+    const InsertStats all = Mapper(*plain, model).insertDepthImage(depth, K, cameraPose());
+    EXPECT_EQ(all.pixels, 160u * 120u);
+    EXPECT_EQ(all.beams, 140u * 120u); // the +inf pixels cast nothing
+    EXPECT_FALSE(known(*plain, behind.x(), behind.y(), behind.z()));
+
+    DepthInsertOptions options;
+    options.stride = 2;
+    options.clearStride = 4;
+    auto cleared = makeMap(model);
+    const InsertStats strided = Mapper(*cleared, model).insertDepthImage(depth, K, cameraPose(), options);
+    EXPECT_EQ(strided.pixels, 80u * 60u);
+    EXPECT_EQ(strided.beams, 70u * 60u + 5u * 30u); // every 2nd return, every 4th +inf pixel and row
+    EXPECT_TRUE(known(*cleared, behind.x(), behind.y(), behind.z()));
+    EXPECT_FALSE(occupied(*cleared, behind.x(), behind.y(), behind.z()));
+
+    // Clearing needs a range to clear up to; a stride below 1 is refused.
+    SensorModel unlimited = model;
+    unlimited.maxRange = -1.0;
+    auto tree = makeMap(unlimited);
+    Mapper mapper(*tree, unlimited);
+    EXPECT_THROW(mapper.insertDepthImage(depth, K, cameraPose(), options), Error);
+    options.clearStride = 0;
+    options.stride = 0;
+    EXPECT_THROW(mapper.insertDepthImage(depth, K, cameraPose(), options), Error);
 }
 
 TEST(Mapping, MapperBuildsTheSameMapAsOctomapInsertPointCloud)

@@ -43,6 +43,7 @@
 #include <unordered_set>
 
 #include "arcnav/Error.h"
+#include "arcnav/mapping/DepthBeams.h"
 #include "arcnav/mapping/Image.h"
 #include "arcnav/mapping/RayCast.h"
 
@@ -237,9 +238,19 @@ namespace arcnav
     }
 
     InsertStats Mapper::insertDepthImage(const DepthImage &image, const Intrinsics &intrinsics,
-                                         const Eigen::Isometry3d &T_world_sensor)
+                                         const Eigen::Isometry3d &T_world_sensor, const DepthInsertOptions &options)
     {
-        return insertPointCloud(depthToPoints(image, intrinsics), T_world_sensor);
+        options.validate();
+        if (options.clearStride > 0 && !(model_.maxRange > 0.0))
+            throw Error("depth insertion", "clearStride",
+                        "expected a positive sensor max range for max-range clearing");
+        // Twice the max range: every clearing beam is cut to the max range, so each clears up to it.
+        const DepthBeams beams =
+            depthBeams(image, intrinsics, T_world_sensor, options, tree_, 2.0 * model_.maxRange);
+        const Eigen::Vector3d o = T_world_sensor.translation();
+        InsertStats stats = insertWorldPoints(beams.ends_world, octomap::point3d(float(o.x()), float(o.y()), float(o.z())));
+        stats.pixels = beams.pixels;
+        return stats;
     }
 
     InsertStats Mapper::insertScanGraph(const octomap::ScanGraph &graph,
@@ -259,150 +270,199 @@ namespace arcnav
         return total;
     }
 
+    namespace
+    {
+        /** The beams of one scan: where each ends (its point, or the point at max range along a longer beam),
+            whether it ends in an obstacle or on the floor, and the key box around the sensor and every end. */
+        struct Beams
+        {
+            std::vector<octomap::point3d> ends;
+            std::vector<bool> hit, ground;
+            octomap::OcTreeKey lo, hi;
+            std::size_t groundBeams{0};
+        };
+
+        Beams beamEnds(const octomap::OcTree &tree, const SensorModel &model,
+                       const std::vector<octomap::point3d> &points, const octomap::point3d &origin)
+        {
+            Beams b;
+            b.ends.resize(points.size());
+            b.hit.resize(points.size());
+            b.ground.resize(points.size());
+            if (!tree.coordToKeyChecked(origin, b.lo))
+                throw Error("point cloud", "sensor origin", "expected a sensor origin inside the map's addressable cube");
+            b.hi = b.lo;
+            const double maxRange = model.maxRange;
+            const bool filterGround = model.groundFilterDistance >= 0.0;
+            octomap::OcTreeKey key;
+            for (std::size_t i = 0; i < points.size(); ++i)
+            {
+                const octomap::point3d &p = points[i];
+                if (maxRange < 0.0 || (p - origin).norm() <= maxRange)
+                {
+                    b.ends[i] = p;
+                    b.ground[i] = filterGround && std::abs(p.z() - model.groundHeight) <= model.groundFilterDistance;
+                    b.hit[i] = !b.ground[i];
+                    b.groundBeams += b.ground[i] ? 1 : 0;
+                }
+                else
+                {
+                    b.ends[i] = origin + (p - origin).normalized() * float(maxRange);
+                    b.hit[i] = false;
+                }
+                if (tree.coordToKeyChecked(b.ends[i], key))
+                    for (int a = 0; a < 3; ++a)
+                    {
+                        b.lo[a] = std::min(b.lo[a], key[a]);
+                        b.hi[a] = std::max(b.hi[a], key[a]);
+                    }
+            }
+            return b;
+        }
+
+        /** The distinct voxels one scan updates, each listed once as free or occupied: a dense scratch grid over
+            the beams' key box (1 byte a voxel: 1 free, 2 occupied), or hash sets when that box is too large. */
+        class ScanVoxels
+        {
+        public:
+            ScanVoxels(const octomap::OcTree &tree, const Beams &beams, std::vector<std::uint8_t> &scratch,
+                       std::vector<octomap::OcTreeKey> &free, std::vector<octomap::OcTreeKey> &occupied)
+                : tree_(tree), lo_(beams.lo), sy_(std::size_t(beams.hi[1] - lo_[1]) + 1),
+                  sz_(std::size_t(beams.hi[2] - lo_[2]) + 1), scratch_(scratch), free_(free), occupied_(occupied)
+            {
+                const std::size_t sx = std::size_t(beams.hi[0] - lo_[0]) + 1;
+                dense_ = sx * sy_ * sz_ <= (std::size_t(1) << 27);
+                if (dense_)
+                    scratch_.assign(sx * sy_ * sz_, 0);
+                free_.clear();
+                occupied_.clear();
+            }
+
+            /** The voxels the beam from \e origin to \e end traverses (not its end voxel) are free. */
+            void castFree(const octomap::point3d &origin, const octomap::point3d &end)
+            {
+                if (dense_)
+                    castRayDense(tree_, origin, end, lo_, sy_, sz_,
+                                 [&](std::size_t at, std::uint64_t packed)
+                                 {
+                                     std::uint8_t &c = scratch_[at];
+                                     if (c == 0)
+                                     {
+                                         c = 1;
+                                         free_.emplace_back(std::uint16_t(packed), std::uint16_t(packed >> 16),
+                                                            std::uint16_t(packed >> 32));
+                                     }
+                                 });
+                else
+                    castRay(tree_, origin, end,
+                            [&](const octomap::OcTreeKey &k)
+                            {
+                                if (freeSet_.insert(k).second)
+                                    free_.push_back(k);
+                            });
+            }
+
+            void markFree(const octomap::OcTreeKey &key)
+            {
+                if (!dense_)
+                {
+                    if (freeSet_.insert(key).second)
+                        free_.push_back(key);
+                    return;
+                }
+                std::uint8_t &c = scratch_[index(key)];
+                if (c == 0)
+                {
+                    c = 1;
+                    free_.push_back(key);
+                }
+            }
+
+            void markOccupied(const octomap::OcTreeKey &key)
+            {
+                if (!dense_)
+                {
+                    if (occupiedSet_.insert(key).second)
+                        occupied_.push_back(key);
+                    return;
+                }
+                std::uint8_t &c = scratch_[index(key)];
+                if (c != 2)
+                {
+                    c = 2;
+                    occupied_.push_back(key);
+                }
+            }
+
+            bool occupied(const octomap::OcTreeKey &key) const
+            {
+                return dense_ ? scratch_[index(key)] == 2 : occupiedSet_.count(key) > 0;
+            }
+
+        private:
+            std::size_t index(const octomap::OcTreeKey &k) const
+            {
+                return (std::size_t(k[0] - lo_[0]) * sy_ + std::size_t(k[1] - lo_[1])) * sz_ +
+                       std::size_t(k[2] - lo_[2]);
+            }
+
+            const octomap::OcTree &tree_;
+            const octomap::OcTreeKey lo_;
+            const std::size_t sy_, sz_;
+            bool dense_{false};
+            std::vector<std::uint8_t> &scratch_;
+            std::vector<octomap::OcTreeKey> &free_, &occupied_;
+            std::unordered_set<octomap::OcTreeKey, octomap::OcTreeKey::KeyHash> freeSet_, occupiedSet_;
+        };
+
+        /** Occupied wins over free; the updates are lazy and the inner nodes are recomputed once. */
+        void applyUpdates(octomap::OcTree &tree, const ScanVoxels &voxels, const std::vector<octomap::OcTreeKey> &free,
+                          const std::vector<octomap::OcTreeKey> &occupied, InsertStats &stats)
+        {
+            const float missLog = tree.getProbMissLog(), hitLog = tree.getProbHitLog();
+            auto update = [&tree](const octomap::OcTreeKey &k, float logOdds)
+            {
+                if (tree.getRoot() == nullptr)
+                    tree.updateNode(k, logOdds, true); // creates the root
+                else
+                    lazyUpdate(tree, k, logOdds);
+            };
+            for (const auto &k : free)
+            {
+                if (!voxels.occupied(k))
+                {
+                    update(k, missLog);
+                    ++stats.freeVoxels;
+                }
+            }
+            for (const auto &k : occupied)
+            {
+                update(k, hitLog);
+                ++stats.occupiedVoxels;
+            }
+            tree.updateInnerOccupancy();
+        }
+    } // namespace
+
     InsertStats Mapper::insertWorldPoints(const std::vector<octomap::point3d> &points, const octomap::point3d &origin)
     {
         InsertStats stats;
         stats.beams = points.size();
-        free_.clear();
-        occupied_.clear();
-        const double maxRange = model_.maxRange;
-        const bool filterGround = model_.groundFilterDistance >= 0.0;
-
-        // End points of the beams: the point itself, or the point at max range along a longer beam.
-        std::vector<octomap::point3d> ends(points.size());
-        std::vector<bool> hit(points.size()), ground(points.size());
-        octomap::OcTreeKey lo, hi, key;
-        if (!tree_.coordToKeyChecked(origin, lo))
-            throw Error("point cloud", "sensor origin", "expected a sensor origin inside the map's addressable cube");
-        hi = lo;
+        const Beams beams = beamEnds(tree_, model_, points, origin);
+        stats.groundBeams = beams.groundBeams;
+        ScanVoxels voxels(tree_, beams, scratch_, free_, occupied_);
+        octomap::OcTreeKey key;
         for (std::size_t i = 0; i < points.size(); ++i)
         {
-            const octomap::point3d &p = points[i];
-            if (maxRange < 0.0 || (p - origin).norm() <= maxRange)
-            {
-                ends[i] = p;
-                ground[i] = filterGround && std::abs(p.z() - model_.groundHeight) <= model_.groundFilterDistance;
-                hit[i] = !ground[i];
-                stats.groundBeams += ground[i] ? 1 : 0;
-            }
-            else
-            {
-                ends[i] = origin + (p - origin).normalized() * float(maxRange);
-                hit[i] = false;
-            }
-            if (tree_.coordToKeyChecked(ends[i], key))
-                for (int a = 0; a < 3; ++a)
-                {
-                    lo[a] = std::min(lo[a], key[a]);
-                    hi[a] = std::max(hi[a], key[a]);
-                }
+            voxels.castFree(origin, beams.ends[i]);
+            // A floor return's end voxel is seen free too (unless another beam hits an obstacle there).
+            if (beams.ground[i] && tree_.coordToKeyChecked(beams.ends[i], key))
+                voxels.markFree(key);
+            else if (beams.hit[i] && tree_.coordToKeyChecked(beams.ends[i], key))
+                voxels.markOccupied(key);
         }
-
-        // Distinct voxels via a dense scratch grid over the beams' bounding box (1 byte a voxel: 1 free, 2
-        // occupied); a hash set when that box is too large.
-        const std::size_t sx = std::size_t(hi[0] - lo[0]) + 1, sy = std::size_t(hi[1] - lo[1]) + 1,
-                          sz = std::size_t(hi[2] - lo[2]) + 1;
-        const bool dense = sx * sy * sz <= (std::size_t(1) << 27);
-        std::unordered_set<octomap::OcTreeKey, octomap::OcTreeKey::KeyHash> freeSet, occSet;
-        if (dense)
-            scratch_.assign(sx * sy * sz, 0);
-        auto index = [&](const octomap::OcTreeKey &k)
-        { return (std::size_t(k[0] - lo[0]) * sy + std::size_t(k[1] - lo[1])) * sz + std::size_t(k[2] - lo[2]); };
-
-        for (std::size_t i = 0; i < points.size(); ++i)
-        {
-            if (dense)
-                castRayDense(tree_, origin, ends[i], lo, sy, sz,
-                             [&](std::size_t at, std::uint64_t packed)
-                             {
-                                 std::uint8_t &c = scratch_[at];
-                                 if (c == 0)
-                                 {
-                                     c = 1;
-                                     free_.emplace_back(std::uint16_t(packed), std::uint16_t(packed >> 16),
-                                                        std::uint16_t(packed >> 32));
-                                 }
-                             });
-            else
-                castRay(tree_, origin, ends[i],
-                        [&](const octomap::OcTreeKey &k)
-                        {
-                            if (freeSet.insert(k).second)
-                                free_.push_back(k);
-                        });
-            if (ground[i] && tree_.coordToKeyChecked(ends[i], key))
-            {
-                // A floor return: its end voxel is seen free too (unless another beam hits an obstacle there).
-                if (dense)
-                {
-                    std::uint8_t &c = scratch_[index(key)];
-                    if (c == 0)
-                    {
-                        c = 1;
-                        free_.push_back(key);
-                    }
-                }
-                else if (freeSet.insert(key).second)
-                    free_.push_back(key);
-            }
-            else if (hit[i] && tree_.coordToKeyChecked(ends[i], key))
-            {
-                if (dense)
-                {
-                    std::uint8_t &c = scratch_[index(key)];
-                    if (c != 2)
-                    {
-                        c = 2;
-                        occupied_.push_back(key);
-                    }
-                }
-                else if (occSet.insert(key).second)
-                    occupied_.push_back(key);
-            }
-        }
-
-        // Occupied wins over free; updates are lazy and inner nodes are recomputed once.
-        const float missLog = tree_.getProbMissLog(), hitLog = tree_.getProbHitLog();
-        auto update = [this](const octomap::OcTreeKey &k, float logOdds)
-        {
-            if (tree_.getRoot() == nullptr)
-                tree_.updateNode(k, logOdds, true); // creates the root
-            else
-                lazyUpdate(tree_, k, logOdds);
-        };
-        for (const auto &k : free_)
-        {
-            const bool alsoOccupied = dense ? scratch_[index(k)] == 2 : occSet.count(k) > 0;
-            if (!alsoOccupied)
-            {
-                update(k, missLog);
-                ++stats.freeVoxels;
-            }
-        }
-        for (const auto &k : occupied_)
-        {
-            update(k, hitLog);
-            ++stats.occupiedVoxels;
-        }
-        tree_.updateInnerOccupancy();
+        applyUpdates(tree_, voxels, free_, occupied_, stats);
         return stats;
-    }
-
-    PointCloud depthToPoints(const DepthImage &image, const Intrinsics &K)
-    {
-        if (!(K.fx > 0.0) || !(K.fy > 0.0) || !std::isfinite(K.cx) || !std::isfinite(K.cy))
-            throw Error("intrinsics", "fx/fy/cx/cy", "expected positive focal lengths and a finite principal point");
-        PointCloud points;
-        points.reserve(image.metres.size());
-        for (int v = 0; v < image.height; ++v)
-            for (int u = 0; u < image.width; ++u)
-            {
-                const double z = image.at(u, v);
-                if (!(z > 0.0) || !std::isfinite(z))
-                    continue;
-                points.emplace_back((u - K.cx) * z / K.fx, (v - K.cy) * z / K.fy, z);
-            }
-        return points;
     }
 
     namespace

@@ -117,6 +117,27 @@ namespace arcnav
     /** \brief Points (optical frame) of a depth image, skipping pixels without a return. */
     PointCloud depthToPoints(const DepthImage &image, const Intrinsics &intrinsics);
 
+    /** \brief How Mapper::insertDepthImage() turns a depth image into beams. The defaults cast one beam per return
+        and nothing for pixels without one. */
+    struct DepthInsertOptions
+    {
+        /** \brief Use every n-th pixel of every n-th row (1: every pixel). */
+        int stride{1};
+        /** \brief Discretise the returns to their end voxels first and cast one beam to each voxel's centre, as
+            OcTree::insertPointCloud(..., discretize = true) does: the many pixels that end in the same voxel near
+            the sensor cast one beam instead of many nearly identical ones. */
+        bool discretise{false};
+        /** \brief Max-range clearing: a pixel that reports nothing within range (+inf, REP 117) casts a beam that
+            clears free space up to the sensor model's max range (which must then be positive), as costmaps'
+            "infinite ray" clearing does, at every n-th pixel and row (at least every stride-th); 0: off. Other
+            missing returns (-inf: closer than the minimum range, NaN, 0) clear nothing: the obstacle may be right in
+            front of the sensor. */
+        int clearStride{0};
+
+        /** \brief Throws arcnav::Error naming the field if a value is out of range. */
+        void validate() const;
+    };
+
     /** \brief What one insertion did. */
     struct InsertStats
     {
@@ -128,6 +149,8 @@ namespace arcnav
         std::size_t occupiedVoxels{0};
         /** \brief Beams whose return the ground filter took for the floor (they only cleared space). */
         std::size_t groundBeams{0};
+        /** \brief Depth image pixels looked at (with a stride: the strided ones); 0 for point clouds. */
+        std::size_t pixels{0};
     };
 
     /** \brief Inserts sensor data into an octomap::OcTree with ray casting for free space.
@@ -150,9 +173,12 @@ namespace arcnav
         /** \brief Insert an octomap point cloud given in the sensor frame. */
         InsertStats insertPointCloud(const octomap::Pointcloud &points_sensor, const Eigen::Isometry3d &T_world_sensor);
 
-        /** \brief Insert a depth image seen from \e T_world_sensor (the optical frame's pose). */
+        /** \brief Insert a depth image seen from \e T_world_sensor (the optical frame's pose), its pixels and
+            beams chosen by \e options. Pixel (u, v) looks along ((u - cx) / fx, (v - cy) / fy, 1). Throws
+            arcnav::Error naming the option if \e options are out of range. */
         InsertStats insertDepthImage(const DepthImage &image, const Intrinsics &intrinsics,
-                                     const Eigen::Isometry3d &T_world_sensor);
+                                     const Eigen::Isometry3d &T_world_sensor,
+                                     const DepthInsertOptions &options = DepthInsertOptions());
 
         /** \brief Insert every node of a scan graph (scans in the node's frame); \e progress gets (done, total). */
         InsertStats insertScanGraph(const octomap::ScanGraph &graph,

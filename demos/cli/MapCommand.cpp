@@ -55,6 +55,7 @@ namespace arcnav_cli
             std::vector<std::string> depths, depthPoses, clouds, cloudPoses;
             std::string graph, intrinsics;
             double depthScale{0.001};
+            arcnav::DepthInsertOptions depth; ///< stride, discretising, max-range clearing of the depth images
             arcnav::SensorModel model;
         };
 
@@ -92,6 +93,9 @@ namespace arcnav_cli
             arcnav::Intrinsics K;
             if (!o.depths.empty())
             {
+                if (o.depth.clearStride > 0 && !(o.model.maxRange > 0.0))
+                    throw arcnav::Error("--clear-stride", "max range",
+                                        "expected a positive --max-range to clear up to");
                 const auto k = parseNumbers(o.intrinsics, "--intrinsics");
                 if (k.size() != 4)
                     throw arcnav::Error("--intrinsics", "values", "expected fx,fy,cx,cy (pixels)");
@@ -115,7 +119,7 @@ namespace arcnav_cli
             for (std::size_t i = 0; i < o.depths.size(); ++i)
             {
                 const auto image = arcnav::readDepthImage(o.depths[i], o.depthScale);
-                beams += mapper.insertDepthImage(image, K, depthPoses[i]).beams;
+                beams += mapper.insertDepthImage(image, K, depthPoses[i], o.depth).beams;
                 progress("inserting", double(++done) / total);
             }
             for (std::size_t i = 0; i < o.clouds.size(); ++i)
@@ -156,6 +160,17 @@ namespace arcnav_cli
         sub->add_option("--depth-scale", o->depthScale, "Metres per PNG depth unit")
             ->capture_default_str()
             ->check(CLI::PositiveNumber);
+        sub->add_option("--depth-stride", o->depth.stride,
+                        "Insert every n-th pixel and row of each depth image (arcnav demo: --map-stride)")
+            ->capture_default_str()
+            ->check(CLI::PositiveNumber);
+        sub->add_flag("--discretise", o->depth.discretise,
+                      "Cast one beam per end voxel of a depth image, to its centre (arcnav demo does)");
+        sub->add_option("--clear-stride", o->depth.clearStride,
+                        "Depth pixels without a return within range (+inf, PFM) clear up to --max-range, at every "
+                        "n-th pixel and row; 0: off (arcnav demo: 2, 1 with --short)")
+            ->capture_default_str()
+            ->check(CLI::NonNegativeNumber);
         sub->add_option("--cloud", o->clouds, "Point cloud: .ply, .pcd or 'x y z' text, optionally .gz/.bz2")
             ->check(CLI::ExistingFile);
         sub->add_option("--cloud-pose", o->cloudPoses, "Sensor pose per cloud: 'x y z [qx qy qz qw]' (default origin)");

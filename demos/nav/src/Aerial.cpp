@@ -170,7 +170,7 @@ namespace arcnav
             // 1. The ground robot maps the lab, as in `arcnav demo`.
             const RobotModel model;
             Robot robot(model, {2.0, 1.2, 0.0}, o.seed, o.shortMode);
-            robot.clearStride = o.shortMode ? 1 : 2;
+            robot.mapping.clearStride = o.shortMode ? 1 : 2;
             log("mapping the lab with the ground robot");
             mappingDrive(robot, world, MappingDrive{0.3, 2.5, true, 0.3}, o.shortMode ? 0.25 : 0.2, o.progress);
             if (o.progress)

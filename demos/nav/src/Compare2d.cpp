@@ -145,7 +145,7 @@ namespace arcnav
             const sim::World world = staticCopy(sim::builtinWorld("lab"));
             const RobotModel model;
             Robot robot(model, {2.0, 1.8, 0.0}, o.seed, o.shortMode);
-            robot.clearStride = o.shortMode ? 1 : 2; // as in the demo
+            robot.mapping.clearStride = o.shortMode ? 1 : 2; // as in the demo
             log("mapping the lab");
             mappingDrive(robot, world, MappingDrive{0.3, 4.5, true, 0.3}, 0.2, o.progress);
             if (o.progress)

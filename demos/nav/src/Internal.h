@@ -108,8 +108,10 @@ namespace arcnav
                 sim::DepthCamera mapCamera, liveCamera;
                 std::shared_ptr<octomap::OcTree> tree;
                 std::unique_ptr<Mapper> mapper;
-                int mapStride{1};   ///< insert every n-th pixel and row of a map frame
-                int clearStride{1}; ///< cast the max-range clearing beams at every n-th pixel and row
+                /** How map frames become beams: every n-th pixel and row (1: every pixel), discretised to their end
+                    voxels; pixels without a return within range (+inf) clear free space up to the camera's range, at
+                    every n-th pixel and row. */
+                DepthInsertOptions mapping{1, true, 1};
                 double mappingMs{0.0};
                 int mappingFrames{0};
                 std::size_t mappedPixels{0}, mappedBeams{0}; ///< pixels looked at, beams cast (after discretising)

@@ -257,47 +257,16 @@ namespace arcnav
 
             void Robot::mapFrame(const sim::World &world)
             {
-                const sim::DepthImage frame = mapCamera.render(world, trueOptical(), sim.time());
+                sim::DepthImage frame = mapCamera.render(world, trueOptical(), sim.time());
                 const auto t0 = Clock::now();
-                // Every pixel with a return (with mapStride n > 1: every n-th pixel and row), along the camera's
-                // own pixel rays. A pixel that reports nothing within range (+inf, REP 117) is a max-range beam
-                // that clears free space, as costmaps' "infinite ray" clearing does: over the walls of a room
-                // without a ceiling, or down a corridor whose end is out of range just above the floor (without
-                // them the layer just below the camera would stay unknown beyond 2.4 m, where the floor returns
-                // that cross it end). Those synthetic beams are cast at every clearStride-th pixel and row (full
-                // resolution: every 2nd, 2.8 cm apart at the 6 m range, still several per 5 cm voxel). Any other
-                // missing return (-inf: closer than the minimum range, NaN or 0: no reading) clears nothing: the
-                // obstacle may be right in front of the camera.
-                const int stride = std::max(1, mapStride), clear = std::max(stride, clearStride);
-                const double far = 2.0 * mapCamera.params().maxRange;
-                // Returns are discretised to their end voxel first, as OctoMap's insertPointCloud(..., discretize =
-                // true) does: the hundreds of pixels that end in the same 5 cm floor voxel near the robot cast one
-                // beam (to the voxel's centre) instead of hundreds of nearly identical ones.
-                const Eigen::Isometry3d T_world_optical = estimatedOptical(),
-                                        T_optical_world = T_world_optical.inverse();
-                octomap::KeySet ends;
-                PointCloud points;
-                for (int v = 0; v < frame.height; v += stride)
-                    for (int u = 0; u < frame.width; u += stride)
-                    {
-                        const float d = frame.at(u, v);
-                        ++mappedPixels;
-                        if (std::isfinite(d) && d > 0.0f)
-                        {
-                            const Eigen::Vector3d p_world = T_world_optical * (mapCamera.ray_optical(u, v) * double(d));
-                            const octomap::OcTreeKey key = tree->coordToKey(
-                                octomap::point3d(float(p_world.x()), float(p_world.y()), float(p_world.z())));
-                            if (ends.insert(key).second)
-                            {
-                                const octomap::point3d c = tree->keyToCoord(key);
-                                points.push_back(T_optical_world * Eigen::Vector3d(c.x(), c.y(), c.z()));
-                            }
-                        }
-                        else if (d == std::numeric_limits<float>::infinity() && u % clear == 0 && v % clear == 0)
-                            points.push_back(mapCamera.ray_optical(u, v) * far);
-                    }
-                mappedBeams += points.size();
-                mapper->insertPointCloud(points, T_world_optical);
+                // The camera's pixel rays run through pixel centres (u + 0.5 - cx): the mapper's pinhole model with
+                // the principal point half a pixel back.
+                const auto &k = mapCamera.params().intrinsics;
+                const Intrinsics K{k.fx, k.fy, k.cx - 0.5, k.cy - 0.5};
+                const InsertStats stats = mapper->insertDepthImage(
+                    DepthImage{frame.width, frame.height, std::move(frame.depth)}, K, estimatedOptical(), mapping);
+                mappedPixels += stats.pixels;
+                mappedBeams += stats.beams;
                 // The robot stands here, so the unknown voxels of its own volume are free. Only unknown ones: a wrong
                 // estimate must not erase obstacles the camera has seen.
                 const sim::Pose2 p = ekf.pose(sim.time());
@@ -841,8 +810,8 @@ namespace arcnav
 
             // 1. Map: a scripted drive, depth frames inserted at the EKF's pose.
             Robot robot(model, start, o.seed, o.shortMode);
-            robot.mapStride = o.mapStride;
-            robot.clearStride = o.shortMode ? 1 : 2;
+            robot.mapping.stride = o.mapStride;
+            robot.mapping.clearStride = o.shortMode ? 1 : 2;
             log("mapping the " + world.name + " world (" + std::to_string(robot.mapCamera.params().intrinsics.width) +
                 "x" + std::to_string(robot.mapCamera.params().intrinsics.height) + " depth frames at the EKF pose)");
             const MappingDrive drive = mappingDriveFor(o.world, start, goal);
@@ -1109,7 +1078,7 @@ namespace arcnav
             summary.mappingFrameMs = robot.mappingFrames ? robot.mappingMs / robot.mappingFrames : 0.0;
             summary.mapWidth = robot.mapCamera.params().intrinsics.width;
             summary.mapHeight = robot.mapCamera.params().intrinsics.height;
-            summary.mapStride = robot.mapStride;
+            summary.mapStride = robot.mapping.stride;
             summary.pixelsPerFrame = robot.mappingFrames ? double(robot.mappedPixels) / robot.mappingFrames : 0.0;
             summary.beamsPerFrame = robot.mappingFrames ? double(robot.mappedBeams) / robot.mappingFrames : 0.0;
             summary.fieldSeconds = fieldBuilds ? fieldSeconds / fieldBuilds : 0.0;

@@ -39,7 +39,6 @@
 // comparison.
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -52,8 +51,18 @@
 
 #include "arcnav/Error.h"
 #include "arcnav/mapping/MapIO.h"
+#include "arcnav/mapping/Slice.h"
+#include "arcnav/nav/Navigator.h"
 #include "arcnav/world/StateSpaces.h"
-#include "Internal.h"
+#include "Bands.h"
+#include "Format.h"
+#include "MappingDrive.h"
+#include "Paths.h"
+#include "Planning.h"
+#include "Plots.h"
+#include "Robot.h"
+#include "SimWorlds.h"
+#include "Timing.h"
 
 namespace arcnav
 {
@@ -138,70 +147,55 @@ namespace arcnav
                 }
                 return image;
             }
-        } // namespace
 
-        AerialSummary runAerialDemo(const AerialOptions &o)
-        {
-            const auto wall0 = std::chrono::steady_clock::now();
-            auto log = [&o](const std::string &line)
+            /** The options checked against the lab (\e staticWorld) before the long work; the output folder made. */
+            void checkAerialOptions(const AerialOptions &o, const sim::World &staticWorld)
             {
+                for (const auto *p : {&o.start, &o.goal})
+                {
+                    const char *what = p == &o.start ? "--aerial-start" : "--aerial-goal";
+                    if (!p->allFinite() || p->z() - o.radius < 0.0 || distanceToWorld(staticWorld, *p) < o.radius)
+                        throw Error(what, "position",
+                                    "expected a free position for a sphere of radius " + fmt(o.radius) +
+                                        " m above the floor of the lab");
+                }
+                std::error_code ec;
+                std::filesystem::create_directories(o.outDir, ec);
+                if (ec || !std::filesystem::is_directory(o.outDir))
+                    throw Error(o.outDir, "--out", "expected a folder that can be created (" + ec.message() + ")");
+            }
+
+            WorldOptions planningOptions()
+            {
+                WorldOptions options;
+                options.engine = EngineKind::Fast;
+                options.unknown = UnknownPolicy::Occupied;
+                return options;
+            }
+
+            /** The flying robot: a sphere in R^3 through the ground robot's map (unknown = occupied); the path
+                every 2 cm. */
+            void planFlight(const octomap::OcTree &tree, const AerialOptions &o, double budget, AerialSummary &out)
+            {
+                const World air = makeWorld(tree, Body::sphere(o.radius), SpaceKind::R3, planningOptions());
+                ompl::base::ScopedState<> s(air.si), g(air.si);
+                for (int i = 0; i < 3; ++i)
+                {
+                    s[i] = o.start[i];
+                    g[i] = o.goal[i];
+                }
+                if (!air.si->isValid(s.get()) || !air.si->isValid(g.get()))
+                    throw Error(air.si->isValid(s.get()) ? "--aerial-goal" : "--aerial-start", "position",
+                                "expected a position the map knows to be free for the sphere (unknown counts as "
+                                "occupied)");
                 if (o.log)
-                    o.log(line);
-            };
-            if (!(o.radius > 0.0) || !std::isfinite(o.radius))
-                throw Error("--aerial-radius", "value", "expected a radius > 0 m");
-            const sim::World world = loadSimWorld("lab");
-            const sim::World staticWorld = staticCopy(world);
-            for (const auto *p : {&o.start, &o.goal})
-            {
-                const char *what = p == &o.start ? "--aerial-start" : "--aerial-goal";
-                if (!p->allFinite() || p->z() - o.radius < 0.0 || distanceToWorld(staticWorld, *p) < o.radius)
-                    throw Error(what, "position",
-                                "expected a free position for a sphere of radius " + fmt(o.radius) +
-                                    " m above the floor of the lab");
-            }
-            std::error_code ec;
-            std::filesystem::create_directories(o.outDir, ec);
-            if (ec || !std::filesystem::is_directory(o.outDir))
-                throw Error(o.outDir, "--out", "expected a folder that can be created (" + ec.message() + ")");
-            ompl::RNG::setSeed(o.seed);
-            const double budget = o.planTime > 0 ? o.planTime : (o.shortMode ? 1.5 : 3.0);
-
-            // 1. The ground robot maps the lab, as in `arcnav demo`.
-            const RobotModel model;
-            Robot robot(model, {2.0, 1.2, 0.0}, o.seed, o.shortMode);
-            robot.mapping.clearStride = o.shortMode ? 1 : 2;
-            log("mapping the lab with the ground robot");
-            mappingDrive(robot, world, MappingDrive{0.3, 2.5, true, 0.3}, o.shortMode ? 0.25 : 0.2, o.progress);
-            if (o.progress)
-                o.progress("mapping", 1.0);
-
-            // 2. The flying robot: a sphere in R^3 through the same map (unknown = occupied).
-            AerialSummary out;
-            out.start = o.start;
-            out.goal = o.goal;
-            out.radius = o.radius;
-            WorldOptions options;
-            options.engine = EngineKind::Fast;
-            options.unknown = UnknownPolicy::Occupied;
-            const World air = makeWorld(*robot.tree, Body::sphere(o.radius), SpaceKind::R3, options);
-            ompl::base::ScopedState<> s(air.si), g(air.si);
-            for (int i = 0; i < 3; ++i)
-            {
-                s[i] = o.start[i];
-                g[i] = o.goal[i];
-            }
-            if (!air.si->isValid(s.get()) || !air.si->isValid(g.get()))
-                throw Error(air.si->isValid(s.get()) ? "--aerial-goal" : "--aerial-start", "position",
-                            "expected a position the map knows to be free for the sphere (unknown counts as "
-                            "occupied)");
-            log("planning the flight (2BIT*, R^3, sphere of " + fmt(o.radius) + " m)");
-            const TimedSolve flight = solveTimed(air.si, s, g, budget, o.progress);
-            out.solved = flight.solved;
-            out.firstSeconds = flight.firstSeconds;
-            out.finalCost = flight.finalCost;
-            if (flight.solved)
-            {
+                    o.log("planning the flight (2BIT*, R^3, sphere of " + fmt(o.radius) + " m)");
+                const TimedSolve flight = solveTimed(air.si, s, g, budget, o.progress);
+                out.solved = flight.solved;
+                out.firstSeconds = flight.firstSeconds;
+                out.finalCost = flight.finalCost;
+                if (!flight.solved)
+                    return;
                 ompl::geometric::PathGeometric path = *flight.path;
                 path.interpolate(std::max<unsigned int>(path.getStateCount(), unsigned(path.length() / 0.02) + 2));
                 for (std::size_t i = 0; i < path.getStateCount(); ++i)
@@ -211,67 +205,113 @@ namespace arcnav
                 }
             }
 
-            // 3. Check every 2 cm against the true world (exact sphere-to-geometry distance); note what it flies over.
-            out.minTrueClearance = std::numeric_limits<double>::infinity();
-            std::vector<double> below;
-            std::set<std::string> over;
-            for (std::size_t i = 0; i < out.path.size(); ++i)
+            /** Checks the flight every 2 cm against the true world (exact sphere-to-geometry distance) and notes
+                what it flies over; returns the height of the object under each point (0: only the floor). */
+            std::vector<double> checkFlight(const sim::World &staticWorld, double radius, AerialSummary &out)
             {
-                const Eigen::Vector3d &p = out.path[i];
-                out.length += i ? (p - out.path[i - 1]).norm() : 0.0;
-                out.maxHeight = std::max(out.maxHeight, p.z());
-                const double c = distanceToWorld(staticWorld, p) - o.radius;
-                out.minTrueClearance = std::min(out.minTrueClearance, c);
-                out.collisions += c < 0.0 ? 1 : 0;
-                std::string name;
-                below.push_back(obstacleTopUnder(staticWorld, p.x(), p.y(), 3.0, name));
-                if (!name.empty() && name != "walls")
-                    over.insert(name);
+                out.minTrueClearance = std::numeric_limits<double>::infinity();
+                std::vector<double> below;
+                std::set<std::string> over;
+                for (std::size_t i = 0; i < out.path.size(); ++i)
+                {
+                    const Eigen::Vector3d &p = out.path[i];
+                    out.length += i ? (p - out.path[i - 1]).norm() : 0.0;
+                    out.maxHeight = std::max(out.maxHeight, p.z());
+                    const double c = distanceToWorld(staticWorld, p) - radius;
+                    out.minTrueClearance = std::min(out.minTrueClearance, c);
+                    out.collisions += c < 0.0 ? 1 : 0;
+                    std::string name;
+                    below.push_back(obstacleTopUnder(staticWorld, p.x(), p.y(), 3.0, name));
+                    if (!name.empty() && name != "walls")
+                        over.insert(name);
+                }
+                out.flewOver.assign(over.begin(), over.end());
+                return below;
             }
-            out.flewOver.assign(over.begin(), over.end());
 
-            // 4. The ground robot between the same points (its body, SE(2)), for comparison.
+            /** The ground robot between the same points (its body, SE(2)), for comparison. */
+            void planGround(const octomap::OcTree &tree, const RobotModel &model, const AerialOptions &o,
+                            double budget, AerialSummary &out)
             {
-                WorldOptions groundOptions = options;
-                const World ground = makeWorld(*robot.tree, model.planningBody(), SpaceKind::SE2, groundOptions);
+                const World ground = makeWorld(tree, model.planningBody(), SpaceKind::SE2, planningOptions());
                 const PlanOutcome p = planSE2(ground.si, Eigen::Vector3d(o.start.x(), o.start.y(), 0.0),
                                               o.goal.head<2>(), budget, o.progress);
                 out.groundSolved = p.solved;
                 out.groundLength = p.solved ? length(p.path) : 0.0;
                 out.groundPath = p.path;
             }
+
+            /** The top view: the ground robot's plan blue, the flight coloured by height, start and goal. */
+            RgbImage aerialTopView(const Robot &robot, const AerialOptions &o, const AerialSummary &out)
+            {
+                TopView view = makeTopView(makeSlice(*robot.tree, bodyBand(robot.model)), 4);
+                view.polyline(out.groundPath, 60, 90, 230, 2);
+                for (std::size_t i = 1; i < out.path.size(); ++i)
+                {
+                    std::uint8_t r, g, b;
+                    heightColour(out.path[i].z(), r, g, b);
+                    const Eigen::Vector2d a = view.pixel(out.path[i - 1].head<2>()),
+                                          c = view.pixel(out.path[i].head<2>());
+                    view.image.line(a.x(), a.y(), c.x(), c.y(), r, g, b, 3);
+                }
+                const Eigen::Vector2d ps = view.pixel(o.start.head<2>()), pg = view.pixel(o.goal.head<2>());
+                view.image.disc(ps.x(), ps.y(), 5, 0, 160, 0);
+                view.image.disc(pg.x(), pg.y(), 5, 230, 90, 0);
+                return std::move(view.image);
+            }
+
+            /** Outputs: the map, the path CSV, the top view coloured by height, the side profile. */
+            void writeAerialOutputs(const Robot &robot, const AerialOptions &o, const std::vector<double> &below,
+                                    AerialSummary &out)
+            {
+                const std::string dir = o.outDir + "/";
+                saveMap(*robot.tree, dir + "map.bt");
+                out.files.push_back(dir + "map.bt");
+                {
+                    std::ofstream csv(dir + "aerial_path.csv");
+                    csv << "x,y,z\n";
+                    for (const auto &p : out.path)
+                        csv << p.x() << ',' << p.y() << ',' << p.z() << '\n';
+                }
+                out.files.push_back(dir + "aerial_path.csv");
+                writePng(dir + "aerial_top_view.png", aerialTopView(robot, o, out));
+                out.files.push_back(dir + "aerial_top_view.png");
+                writePng(dir + "aerial_profile.png", profilePlot(out.path, below, o.radius));
+                out.files.push_back(dir + "aerial_profile.png");
+            }
+        } // namespace
+
+        AerialSummary runAerialDemo(const AerialOptions &o)
+        {
+            const auto wall0 = Clock::now();
+            if (!(o.radius > 0.0) || !std::isfinite(o.radius))
+                throw Error("--aerial-radius", "value", "expected a radius > 0 m");
+            const sim::World world = loadSimWorld("lab");
+            const sim::World staticWorld = staticCopy(world);
+            checkAerialOptions(o, staticWorld);
+            ompl::RNG::setSeed(o.seed);
+            const double budget = o.planTime > 0 ? o.planTime : (o.shortMode ? 1.5 : 3.0);
+
+            // The ground robot maps the lab, as in `arcnav demo`.
+            Robot robot(RobotModel(), {2.0, 1.2, 0.0}, o.seed, o.shortMode);
+            robot.mapping.clearStride = o.shortMode ? 1 : 2;
+            if (o.log)
+                o.log("mapping the lab with the ground robot");
+            mappingDrive(robot, world, MappingDrive{0.3, 2.5, true, 0.3}, mapFramePeriod(o.shortMode), o.progress);
+            if (o.progress)
+                o.progress("mapping", 1.0);
+
+            AerialSummary out;
+            out.start = o.start;
+            out.goal = o.goal;
+            out.radius = o.radius;
+            planFlight(*robot.tree, o, budget, out);
+            const std::vector<double> below = checkFlight(staticWorld, o.radius, out);
+            planGround(*robot.tree, robot.model, o, budget, out);
             if (o.progress)
                 o.progress("planning", 1.0);
-
-            // 5. Outputs: path CSV, top view coloured by height, side profile.
-            const std::string dir = o.outDir + "/";
-            saveMap(*robot.tree, dir + "map.bt");
-            out.files.push_back(dir + "map.bt");
-            {
-                std::ofstream csv(dir + "aerial_path.csv");
-                csv << "x,y,z\n";
-                for (const auto &p : out.path)
-                    csv << p.x() << ',' << p.y() << ',' << p.z() << '\n';
-            }
-            out.files.push_back(dir + "aerial_path.csv");
-            const SliceOptions band = bodyBand(model);
-            TopView view = makeTopView(makeSlice(*robot.tree, band), 4);
-            view.polyline(out.groundPath, 60, 90, 230, 2); // the ground robot: blue
-            for (std::size_t i = 1; i < out.path.size(); ++i)
-            {
-                std::uint8_t r, g, b;
-                heightColour(out.path[i].z(), r, g, b);
-                const Eigen::Vector2d a = view.pixel(out.path[i - 1].head<2>()), c = view.pixel(out.path[i].head<2>());
-                view.image.line(a.x(), a.y(), c.x(), c.y(), r, g, b, 3);
-            }
-            const Eigen::Vector2d ps = view.pixel(o.start.head<2>()), pg = view.pixel(o.goal.head<2>());
-            view.image.disc(ps.x(), ps.y(), 5, 0, 160, 0);
-            view.image.disc(pg.x(), pg.y(), 5, 230, 90, 0);
-            writePng(dir + "aerial_top_view.png", view.image);
-            out.files.push_back(dir + "aerial_top_view.png");
-            writePng(dir + "aerial_profile.png", profilePlot(out.path, below, o.radius));
-            out.files.push_back(dir + "aerial_profile.png");
-            out.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+            writeAerialOutputs(robot, o, below, out);
+            out.wallSeconds = secondsSince(wall0);
             return out;
         }
 

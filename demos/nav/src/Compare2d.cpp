@@ -47,8 +47,17 @@
 
 #include "arcnav/Error.h"
 #include "arcnav/mapping/MapIO.h"
+#include "arcnav/mapping/Slice.h"
+#include "arcnav/nav/Navigator.h"
 #include "arcnav/world/StateSpaces.h"
-#include "Internal.h"
+#include "Bands.h"
+#include "Format.h"
+#include "MappingDrive.h"
+#include "Paths.h"
+#include "Planning.h"
+#include "Plots.h"
+#include "Robot.h"
+#include "SimWorlds.h"
 
 namespace arcnav
 {
@@ -123,15 +132,60 @@ namespace arcnav
                 c.hitObjects.assign(hit.begin(), hit.end());
                 return c;
             }
+
+            /** The 2D planner's space: SE(2) over \e slice, free iff the inflated footprint covers only free cells.
+                \e slice and \e model must outlive it. */
+            ompl::base::SpaceInformationPtr sliceSpace(const Slice &slice, const RobotModel &model)
+            {
+                auto space = std::make_shared<ompl::base::SE2StateSpace>();
+                ompl::base::RealVectorBounds bounds(2);
+                bounds.setLow(0, slice.origin.x());
+                bounds.setHigh(0, slice.origin.x() + slice.width * slice.resolution);
+                bounds.setLow(1, slice.origin.y());
+                bounds.setHigh(1, slice.origin.y() + slice.height * slice.resolution);
+                space->setBounds(bounds);
+                auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+                si->setStateValidityChecker(
+                    [&slice, &model](const ompl::base::State *s)
+                    {
+                        const auto *st = s->as<ompl::base::SE2StateSpace::StateType>();
+                        return sliceFree(slice, st->getX(), st->getY(), model.radius);
+                    });
+                si->setStateValidityCheckingResolution(0.5 * slice.resolution / space->getMaximumExtent());
+                si->setup();
+                return si;
+            }
+
+            /** The 2D plan red, the 3D plan blue, the 2D plan's collisions magenta, the table tops the slice cannot
+                see outlined in orange, start and goal. */
+            RgbImage comparisonView(const Slice &slice, const sim::World &world, const RobotModel &model,
+                                    const Compare2dResult &result)
+            {
+                TopView view = makeTopView(slice, 4);
+                view.polyline(result.plan2d.path, 220, 40, 40, 2);
+                view.polyline(result.plan3d.path, 30, 80, 220, 2);
+                for (const auto &pt : result.plan2d.collisionPoints)
+                {
+                    const Eigen::Vector2d px = view.pixel(pt);
+                    view.image.disc(px.x(), px.y(), 2, 255, 0, 255);
+                }
+                for (const auto &b : world.boxes)
+                    if (b.center_world.z() - 0.5 * b.size.z() > model.cameraHeight + 0.05 &&
+                        b.center_world.z() - 0.5 * b.size.z() < model.height)
+                    {
+                        const Eigen::Vector2d lo = b.center_world.head<2>() - 0.5 * b.size.head<2>();
+                        const Eigen::Vector2d hi = b.center_world.head<2>() + 0.5 * b.size.head<2>();
+                        view.polyline({lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}, lo}, 240, 150, 0, 1);
+                    }
+                const Eigen::Vector2d s = view.pixel(result.start), g = view.pixel(result.goal);
+                view.image.disc(s.x(), s.y(), 5, 0, 160, 0);
+                view.image.disc(g.x(), g.y(), 5, 230, 90, 0);
+                return std::move(view.image);
+            }
         } // namespace
 
         Compare2dResult runCompare2d(const Compare2dOptions &o)
         {
-            auto log = [&o](const std::string &line)
-            {
-                if (o.log)
-                    o.log(line);
-            };
             if (!(o.planTime > 0))
                 throw Error("--plan-time", "value", "expected a positive number of seconds");
             std::error_code ec;
@@ -146,7 +200,8 @@ namespace arcnav
             const RobotModel model;
             Robot robot(model, {2.0, 1.8, 0.0}, o.seed, o.shortMode);
             robot.mapping.clearStride = o.shortMode ? 1 : 2; // as in the demo
-            log("mapping the lab");
+            if (o.log)
+                o.log("mapping the lab");
             mappingDrive(robot, world, MappingDrive{0.3, 4.5, true, 0.3}, 0.2, o.progress);
             if (o.progress)
                 o.progress("mapping", 1.0);
@@ -156,66 +211,26 @@ namespace arcnav
             result.start = {3.3, 4.0};
             result.goal = {6.7, 4.0};
             const Eigen::Vector3d start(result.start.x(), result.start.y(), 0.0);
-
-            const SliceOptions band = sensorBand(model);
-            const Slice slice = makeSlice(*robot.tree, band);
+            const Slice slice = makeSlice(*robot.tree, sensorBand(model));
             saveMap(*robot.tree, o.outDir + "/compare_2d_map.bt");
-
-            // 2D: SE(2) over the slice, free iff the inflated footprint covers only free cells.
-            auto space = std::make_shared<ompl::base::SE2StateSpace>();
-            ompl::base::RealVectorBounds bounds(2);
-            bounds.setLow(0, slice.origin.x());
-            bounds.setHigh(0, slice.origin.x() + slice.width * slice.resolution);
-            bounds.setLow(1, slice.origin.y());
-            bounds.setHigh(1, slice.origin.y() + slice.height * slice.resolution);
-            space->setBounds(bounds);
-            auto si2 = std::make_shared<ompl::base::SpaceInformation>(space);
-            si2->setStateValidityChecker(
-                [&slice, &model](const ompl::base::State *s)
-                {
-                    const auto *st = s->as<ompl::base::SE2StateSpace::StateType>();
-                    return sliceFree(slice, st->getX(), st->getY(), model.radius);
-                });
-            si2->setStateValidityCheckingResolution(0.5 * slice.resolution / space->getMaximumExtent());
-            si2->setup();
+            const ompl::base::SpaceInformationPtr si2 = sliceSpace(slice, model);
             if (!sliceFree(slice, start.x(), start.y(), model.radius) ||
                 !sliceFree(slice, result.goal.x(), result.goal.y(), model.radius))
                 throw Error("compare-2d", "start/goal", "expected free cells in the 2D slice (mapping missed them)");
-            log("planning on the 2D slice at " + fmt(model.cameraHeight) + " m");
+            if (o.log)
+                o.log("planning on the 2D slice at " + fmt(model.cameraHeight) + " m");
             const PlanOutcome p2 = planSE2(si2, start, result.goal, o.planTime, o.progress);
-
-            log("planning in the 3D map");
-            WorldOptions options;
-            const World world3 = makeWorld(*robot.tree, model.planningBody(), SpaceKind::SE2, options);
+            if (o.log)
+                o.log("planning in the 3D map");
+            const World world3 = makeWorld(*robot.tree, model.planningBody(), SpaceKind::SE2, WorldOptions());
             const PlanOutcome p3 = planSE2(world3.si, start, result.goal, o.planTime, o.progress);
 
             result.plan2d = checkPath(p2.path, world, model);
             result.plan2d.solved = p2.solved;
             result.plan3d = checkPath(p3.path, world, model);
             result.plan3d.solved = p3.solved;
-
-            TopView view = makeTopView(slice, 4);
-            view.polyline(p2.path, 220, 40, 40, 2);
-            view.polyline(p3.path, 30, 80, 220, 2);
-            for (const auto &pt : result.plan2d.collisionPoints)
-            {
-                const Eigen::Vector2d px = view.pixel(pt);
-                view.image.disc(px.x(), px.y(), 2, 255, 0, 255);
-            }
-            // The table tops the slice cannot see, outlined in orange.
-            for (const auto &b : world.boxes)
-                if (b.center_world.z() - 0.5 * b.size.z() > model.cameraHeight + 0.05 &&
-                    b.center_world.z() - 0.5 * b.size.z() < model.height)
-                {
-                    const Eigen::Vector2d lo = b.center_world.head<2>() - 0.5 * b.size.head<2>();
-                    const Eigen::Vector2d hi = b.center_world.head<2>() + 0.5 * b.size.head<2>();
-                    view.polyline({lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}, lo}, 240, 150, 0, 1);
-                }
-            const Eigen::Vector2d s = view.pixel(result.start), g = view.pixel(result.goal);
-            view.image.disc(s.x(), s.y(), 5, 0, 160, 0);
-            view.image.disc(g.x(), g.y(), 5, 230, 90, 0);
             result.png = o.outDir + "/compare_2d.png";
-            writePng(result.png, view.image);
+            writePng(result.png, comparisonView(slice, world, model, result));
             return result;
         }
     } // namespace nav

@@ -34,14 +34,10 @@
 
 /* Authors: ARC Nav authors */
 
-// Pictures: a top view over a 2D slice with paths drawn in world coordinates, and a line plot of errors over time.
+#include "Plots.h"
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
-
-#include "Internal.h"
 
 namespace arcnav
 {
@@ -49,39 +45,6 @@ namespace arcnav
     {
         namespace detail
         {
-            SliceOptions sensorBand(const RobotModel &model)
-            {
-                SliceOptions band;
-                band.bandMin = model.cameraHeight - 0.05;
-                band.bandMax = model.cameraHeight + 0.05;
-                band.robotMin = 0.05;
-                band.robotMax = model.height;
-                return band;
-            }
-
-            SliceOptions bodyBand(const RobotModel &model)
-            {
-                SliceOptions band;
-                band.bandMin = 0.1;
-                band.bandMax = model.height;
-                return band;
-            }
-
-            std::string fileList(const std::vector<std::string> &files)
-            {
-                std::string line;
-                for (const auto &f : files)
-                    line += " " + f;
-                return line;
-            }
-
-            std::string fmt(double v, int precision)
-            {
-                std::ostringstream s;
-                s << std::fixed << std::setprecision(precision) << v;
-                return s.str();
-            }
-
             Eigen::Vector2d TopView::pixel(const Eigen::Vector2d &p_world) const
             {
                 const double cx = (p_world.x() - slice.origin.x()) / slice.resolution;

@@ -1,0 +1,138 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+#include "DemoOutputs.h"
+
+#include <fstream>
+#include <utility>
+
+#include "arcnav/ekf/SensorCsv.h"
+#include "arcnav/mapping/MapIO.h"
+#include "arcnav/mapping/Slice.h"
+#include "arcnav/sim/Trajectory.h"
+#include "Bands.h"
+#include "Plots.h"
+
+namespace arcnav
+{
+    namespace nav
+    {
+        namespace detail
+        {
+            namespace
+            {
+                /** Planned blue, smoothed green, replanned purple, driven (truth) orange, EKF cyan; the person's
+                    crossing magenta, start green, goal orange. */
+                RgbImage topView(const Slice &slice, const DemoRecord &record, const Accuracy &accuracy,
+                                 const Robot &robot, const DemoSummary &summary)
+                {
+                    TopView view = makeTopView(slice, 4);
+                    std::vector<Eigen::Vector2d> driven, estimated;
+                    for (const auto &p : accuracy.truth)
+                        driven.emplace_back(p.p_world_base.x(), p.p_world_base.y());
+                    for (const auto &p : robot.ekf.ekfTrajectory())
+                        estimated.emplace_back(p.p_world_base.x(), p.p_world_base.y());
+                    view.polyline(record.planned, 60, 90, 230, 2);
+                    view.polyline(record.smoothed, 20, 170, 60, 2);
+                    for (const auto &r : record.replanned)
+                        view.polyline(r, 150, 60, 200, 2);
+                    view.polyline(driven, 230, 120, 0, 1);
+                    view.polyline(estimated, 0, 190, 200, 1);
+                    if (summary.personCrossesPath)
+                    {
+                        const Eigen::Vector2d c = view.pixel(summary.personCrossing);
+                        view.image.disc(c.x(), c.y(), 4, 200, 0, 200);
+                    }
+                    const Eigen::Vector2d s = view.pixel({record.start.x, record.start.y}), g = view.pixel(record.goal);
+                    view.image.disc(s.x(), s.y(), 5, 0, 160, 0);
+                    view.image.disc(g.x(), g.y(), 5, 230, 90, 0);
+                    return std::move(view.image);
+                }
+
+                RgbImage errorImage(const Accuracy &accuracy)
+                {
+                    std::vector<std::pair<double, double>> e1, e2;
+                    for (const auto &e : accuracy.ekf.errors)
+                        e1.emplace_back(e.t, e.position);
+                    for (const auto &e : accuracy.odometry.errors)
+                        e2.emplace_back(e.t, e.position);
+                    return errorPlot(e1, e2);
+                }
+
+                void writeDecisions(const std::string &file, const DemoSummary &summary,
+                                    const std::vector<std::string> &monitorLog)
+                {
+                    std::ofstream f(file);
+                    for (const auto &d : summary.decisions)
+                        f << d << '\n';
+                    for (const auto &d : monitorLog)
+                        f << "monitor: " << d << '\n';
+                }
+            } // namespace
+
+            void writeMappingSnapshot(const Robot &robot, const std::string &outDir)
+            {
+                saveMap(*robot.tree, outDir + "/map_after_mapping.bt");
+                writePng(outDir + "/slice_after_mapping.png", renderSlice(makeSlice(*robot.tree, sensorBand(robot.model)), 4));
+            }
+
+            void writeDemoOutputs(const Robot &robot, const DemoRecord &record, const Accuracy &accuracy,
+                                  const std::string &outDir, DemoSummary &summary)
+            {
+                const std::string out = outDir + "/";
+                auto wrote = [&](const std::string &name) { summary.files.push_back(out + name); };
+                saveMap(*robot.tree, out + "map.bt");
+                wrote("map.bt");
+                const Slice slice = makeSlice(*robot.tree, sensorBand(robot.model));
+                writeMapServer(slice, out + "slice.yaml");
+                wrote("slice.yaml");
+                wrote("slice.pgm");
+                sim::writeTumTrajectory(out + "ground_truth.tum", robot.sim.groundTruth());
+                wrote("ground_truth.tum");
+                ekf::writeTum(out + "ekf.tum", robot.ekf.ekfTrajectory());
+                wrote("ekf.tum");
+                ekf::writeTum(out + "odometry.tum", robot.ekf.odometryTrajectory());
+                wrote("odometry.tum");
+                writePng(out + "top_view.png", topView(slice, record, accuracy, robot, summary));
+                wrote("top_view.png");
+                writePng(out + "ekf_error.png", errorImage(accuracy));
+                wrote("ekf_error.png");
+                writeDecisions(out + "decisions.log", summary, record.monitorLog);
+                wrote("decisions.log");
+            }
+        } // namespace detail
+    }     // namespace nav
+} // namespace arcnav

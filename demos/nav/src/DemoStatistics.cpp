@@ -1,0 +1,130 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+#include "DemoStatistics.h"
+
+#include "arcnav/mapping/MapIO.h"
+#include "Paths.h"
+
+namespace arcnav
+{
+    namespace nav
+    {
+        namespace detail
+        {
+            namespace
+            {
+                std::vector<ekf::TumPose> toTum(const std::vector<sim::StampedPose> &poses)
+                {
+                    std::vector<ekf::TumPose> out;
+                    for (const auto &p : poses)
+                    {
+                        ekf::TumPose t;
+                        t.t = p.t;
+                        t.p_world_base = p.p_world_base;
+                        t.q_world_base = p.q_world_base;
+                        out.push_back(t);
+                    }
+                    return out;
+                }
+
+                double mean(double sum, int count)
+                {
+                    return count ? sum / count : 0.0;
+                }
+            } // namespace
+
+            void recordFirstPlan(const PlanAndSmooth &first, DemoSummary &summary)
+            {
+                summary.firstSolutionSeconds = first.plan.firstSeconds;
+                summary.firstCost = first.plan.firstCost;
+                summary.finalCost = first.plan.finalCost;
+                summary.pathLength = length(first.plan.path);
+                summary.smoothedLength = length(first.smoothed);
+                summary.smoothed = first.smoothedOk;
+                summary.stretchesReverted = first.reverted;
+                summary.curvatureBefore = first.curvatureBefore;
+                summary.curvatureAfter = first.curvatureAfter;
+                summary.maxCurvatureBefore = first.maxCurvatureBefore;
+                summary.maxCurvatureAfter = first.maxCurvatureAfter;
+                summary.turningBefore = first.turningBefore;
+                summary.turningAfter = first.turningAfter;
+                summary.minMapClearance = first.minMapClearance;
+                summary.minBandClearance = first.minBandClearance;
+                summary.fieldMemoryBytes = first.fieldBytes;
+            }
+
+            void recordRun(const Robot &robot, const LegPlanner::Timings &timings, const FollowOutcome &follow,
+                           const WorldContact &contact, DemoSummary &summary)
+            {
+                summary.goalReached = follow.goalReached;
+                summary.waits = follow.waits;
+                summary.replans = follow.replans;
+                summary.personContacts = follow.personContacts;
+                summary.personContactsStanding = follow.personContactsStanding;
+                summary.collisions = contact.collisions();
+                summary.minWorldClearance = contact.minClearance();
+                summary.simSeconds = robot.sim.time();
+                summary.mappingFrames = robot.mappingFrames;
+                summary.mappingFrameMs = mean(robot.mappingMs, robot.mappingFrames);
+                summary.mapWidth = robot.mapCamera.params().intrinsics.width;
+                summary.mapHeight = robot.mapCamera.params().intrinsics.height;
+                summary.mapStride = robot.mapping.stride;
+                summary.pixelsPerFrame = mean(double(robot.mappedPixels), robot.mappingFrames);
+                summary.beamsPerFrame = mean(double(robot.mappedBeams), robot.mappingFrames);
+                summary.fieldSeconds = mean(timings.fieldSeconds, timings.fieldBuilds);
+                summary.planSeconds = mean(timings.planSeconds, timings.plans);
+                summary.smoothingMs = mean(timings.smoothMs, timings.smoothings);
+                summary.controlStepUs = follow.controlStepUs;
+            }
+
+            Accuracy recordAccuracy(const Robot &robot, DemoSummary &summary)
+            {
+                Accuracy a;
+                a.truth = toTum(robot.sim.groundTruth());
+                a.ekf = ekf::compareTrajectories(robot.ekf.ekfTrajectory(), a.truth);
+                a.odometry = ekf::compareTrajectories(robot.ekf.odometryTrajectory(), a.truth);
+                summary.ekfRmse = a.ekf.positionRmse;
+                summary.ekfMaxError = a.ekf.positionMax;
+                summary.odometryRmse = a.odometry.positionRmse;
+                const MapInfo info = mapInfo(*robot.tree);
+                summary.mapLeaves = info.leaves;
+                summary.mapMemoryBytes = info.memoryBytes;
+                return a;
+            }
+        } // namespace detail
+    }     // namespace nav
+} // namespace arcnav

@@ -1,0 +1,234 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+#include "PathFollowing.h"
+
+#include <cmath>
+
+#include "Format.h"
+#include "MappingDrive.h"
+#include "Paths.h"
+#include "Timing.h"
+
+namespace arcnav
+{
+    namespace nav
+    {
+        namespace detail
+        {
+            namespace
+            {
+                const double controlPeriod = 0.05, livePeriod = 0.1, mapPeriod = 1.0;
+
+                control::RegulatedPurePursuitParams followerParams(const RobotModel &model)
+                {
+                    control::RegulatedPurePursuitParams rpp;
+                    rpp.footprint_radius = model.radius;
+                    // People cross at up to ~1 m/s: check the path 2 s (1 m at cruise speed) ahead, whatever the
+                    // current speed, and move again only once it clears them by 10 cm more than it must.
+                    rpp.max_allowed_time_to_collision_up_to_carrot = 2.0;
+                    rpp.collision_check_along_path = true;
+                    rpp.collision_release_margin = 0.1;
+                    return rpp;
+                }
+            } // namespace
+
+            PathFollowing::PathFollowing(Robot &robot, const sim::World &world, const DemoOptions &options,
+                                         double maxDrive, LegPlanner &legs, DecisionLog &decide, WorldContact &contact)
+              : robot_(robot), world_(world), options_(options), maxDrive_(maxDrive), legs_(legs), decide_(decide),
+                contact_(contact), follower_(followerParams(robot.model), live_.clearanceFunction()),
+                monitor_(options.waitTimeout)
+            {
+            }
+
+            FollowOutcome PathFollowing::run(const std::vector<Eigen::Vector2d> &path)
+            {
+                follower_.setPath(toControlPath(path));
+                const double initialLength = length(path), t0 = robot_.sim.time();
+                nextLive_ = t0;
+                nextMap_ = t0 + mapPeriod;
+                contact_.restart();
+                while (robot_.sim.time() - t0 < maxDrive_)
+                {
+                    const double t = robot_.sim.time();
+                    sense(t);
+                    const auto tc = Clock::now();
+                    const sim::Pose2 p = robot_.ekf.pose(t);
+                    const control::FollowResult step = follower_.computeVelocity(
+                        {p.x, p.y, p.yaw}, {robot_.ekf.forwardSpeed(), robot_.ekf.yawRate()}, controlPeriod);
+                    const control::NavigationAction action = monitor_.update(t, step.status);
+                    controlSeconds_ += secondsSince(tc);
+                    ++controlSteps_;
+                    reportChange(action, step, t);
+                    const Next next = act(action, p, t);
+                    if (next == Next::Stop)
+                        break;
+                    if (next == Next::Again)
+                        continue;
+                    robot_.step(controlPeriod, action == control::NavigationAction::Continue
+                                                   ? sim::VelocityCommand{step.command.v, step.command.w}
+                                                   : sim::VelocityCommand{0.0, 0.0});
+                    checkTruth(step);
+                    if (options_.progress && controlSteps_ % 10 == 0)
+                        options_.progress("driving", initialLength > 0 ? 1.0 - step.remaining / initialLength : 0.0);
+                }
+                if (options_.progress)
+                    options_.progress("driving", 1.0);
+                if (!out_.goalReached)
+                    decide_(robot_.sim.time(), "gave up: goal not reached within " + fmt(maxDrive_, 0) + " s");
+                out_.waits = monitor_.waits();
+                out_.replans = monitor_.replans();
+                out_.controlStepUs = controlSteps_ ? 1e6 * controlSeconds_ / controlSteps_ : 0.0;
+                out_.monitorLog = monitor_.log();
+                return out_;
+            }
+
+            void PathFollowing::sense(double t)
+            {
+                if (t >= nextLive_ - 1e-9)
+                {
+                    const sim::DepthImage frame = robot_.liveCamera.render(world_, robot_.trueOptical(), t);
+                    const auto &K = robot_.liveCamera.params().intrinsics;
+                    live_.clear();
+                    live_.addDepthImage(frame.depth.data(), frame.width, frame.height, K.fx, K.fy, K.cx, K.cy,
+                                        robot_.estimatedOptical());
+                    nextLive_ += livePeriod;
+                }
+                if (t >= nextMap_ - 1e-9)
+                {
+                    robot_.mapFrame(world_); // map along the way: the replan sees what changed
+                    nextMap_ += mapPeriod;
+                }
+            }
+
+            void PathFollowing::reportChange(control::NavigationAction action, const control::FollowResult &step,
+                                             double t)
+            {
+                if (action == lastAction_)
+                    return;
+                if (action == control::NavigationAction::Wait)
+                    decide_(t, "path ahead blocked in the live depth frame (clearance " + fmt(step.clearance) +
+                                   " m): stop and wait up to " + fmt(options_.waitTimeout, 1) + " s");
+                else if (action == control::NavigationAction::Continue &&
+                         lastAction_ == control::NavigationAction::Wait)
+                    decide_(t, "path ahead clear again: continue");
+                lastAction_ = action;
+            }
+
+            PathFollowing::Next PathFollowing::act(control::NavigationAction action, const sim::Pose2 &p, double t)
+            {
+                if (action == control::NavigationAction::Done && !legs_.targetIsGoal())
+                    return nextLeg(t) ? Next::Again : Next::Stop;
+                if (action == control::NavigationAction::Done)
+                {
+                    decide_(t, "goal reached (" + fmt((Eigen::Vector2d(p.x, p.y) - legs_.target()).norm(), 3) +
+                                   " m from it)");
+                    out_.goalReached = true;
+                    return Next::Stop;
+                }
+                if (action == control::NavigationAction::Replan)
+                    replan(p, t);
+                return Next::Drive;
+            }
+
+            bool PathFollowing::nextLeg(double t)
+            {
+                // A waypoint: look around, then the next leg.
+                decide_(t, "waypoint reached: turn on the spot to map, then plan on");
+                mappingDrive(robot_, world_, MappingDrive{0.0, 0.0, false, 0.0}, mapFramePeriod(options_.shortMode),
+                             {});
+                const PlanAndSmooth r = legs_.plan(robot_.ekf.pose(robot_.sim.time()));
+                if (!r.plan.solved)
+                {
+                    decide_(robot_.sim.time(), "gave up: no path to the goal, or to a mapped free pose nearer to it");
+                    return false;
+                }
+                follow(r);
+                resume();
+                return true;
+            }
+
+            void PathFollowing::replan(const sim::Pose2 &p, double t)
+            {
+                decide_(t, "blocked for " + fmt(options_.waitTimeout, 1) + " s: replan on the updated map");
+                robot_.mapFrame(world_);
+                const PlanAndSmooth r = legs_.plan(p);
+                if (r.plan.solved)
+                    follow(r);
+                else
+                    decide_(robot_.sim.time(), "no path on the updated map: keep waiting");
+                resume();
+            }
+
+            void PathFollowing::follow(const PlanAndSmooth &leg)
+            {
+                follower_.setPath(toControlPath(leg.smoothed));
+                out_.replanned.push_back(leg.smoothed);
+                decide_(robot_.sim.time(), "new path (" + fmt(length(leg.smoothed)) + " m), following");
+            }
+
+            void PathFollowing::resume()
+            {
+                monitor_.resetAfterReplan();
+                lastAction_ = control::NavigationAction::Continue;
+            }
+
+            void PathFollowing::checkTruth(const control::FollowResult &step)
+            {
+                // The true body against the true world: static geometry and the person, separately.
+                const sim::Pose2 truth = robot_.sim.pose();
+                const RobotModel &model = robot_.model;
+                if (contact_.enters(truth.x, truth.y))
+                    decide_(robot_.sim.time(), "COLLISION with the static world");
+                const bool touch =
+                    world_.collides(truth.x, truth.y, model.radius, 0.02, model.height, robot_.sim.time()) &&
+                    !contact_.inside();
+                if (touch && !inPerson_)
+                {
+                    // Whether the robot drove into the person or stood while the person walked into it.
+                    const double speed = std::abs(robot_.sim.velocity().v);
+                    ++out_.personContacts;
+                    out_.personContactsStanding += speed < 0.05 ? 1 : 0;
+                    decide_(robot_.sim.time(),
+                            "contact with the crossing person (robot " +
+                                (speed < 0.05 ? std::string("standing") : "at " + fmt(speed) + " m/s") +
+                                ", status " + std::string(control::toString(step.status)) + ")");
+                }
+                inPerson_ = touch;
+            }
+        } // namespace detail
+    }     // namespace nav
+} // namespace arcnav

@@ -1,0 +1,126 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+// The demo's path following with the blockage monitor.
+
+#ifndef ARCNAV_NAV_PATH_FOLLOWING_
+#define ARCNAV_NAV_PATH_FOLLOWING_
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "arcnav/control/BlockageMonitor.h"
+#include "arcnav/control/LocalObstacleGrid.h"
+#include "arcnav/control/RegulatedPurePursuit.h"
+#include "arcnav/nav/Navigator.h"
+#include "arcnav/sim/World.h"
+#include "DecisionLog.h"
+#include "LegPlanner.h"
+#include "Robot.h"
+#include "WorldContact.h"
+
+namespace arcnav
+{
+    namespace nav
+    {
+        namespace detail
+        {
+            /** \brief What following the path gave. */
+            struct FollowOutcome
+            {
+                bool goalReached{false};
+                int waits{0}, replans{0};
+                int personContacts{0};         ///< entries into the moving person
+                int personContactsStanding{0}; ///< of those, while the robot stood (below 5 cm/s)
+                double controlStepUs{0.0};     ///< mean time of a control step [us]
+                std::vector<std::vector<Eigen::Vector2d>> replanned; ///< every later leg's smoothed path
+                std::vector<std::string> monitorLog;                 ///< the blockage monitor's own log
+            };
+
+            /** \brief The demo's following phase: regulated pure pursuit at 20 Hz on the live depth frames (every
+                0.1 s), mapping every 1 s; the blockage monitor decides when to wait and when to replan, a waypoint
+                reached is looked around from and planned on from; the true body is checked against the static world
+                and the person. */
+            class PathFollowing
+            {
+            public:
+                /** \brief Everything passed must outlive this; \e maxDrive [s] is when it gives up. */
+                PathFollowing(Robot &robot, const sim::World &world, const DemoOptions &options, double maxDrive,
+                              LegPlanner &legs, DecisionLog &decide, WorldContact &contact);
+
+                /** \brief Follow \e path (and the legs after it) until the goal, giving up or \e maxDrive. */
+                FollowOutcome run(const std::vector<Eigen::Vector2d> &path);
+
+            private:
+                enum class Next
+                {
+                    Drive, ///< step the robot with the action's command
+                    Again, ///< a new leg: compute the next command at once
+                    Stop   ///< goal reached or given up
+                };
+
+                void sense(double t);
+                void reportChange(control::NavigationAction action, const control::FollowResult &step, double t);
+                Next act(control::NavigationAction action, const sim::Pose2 &p, double t);
+                bool nextLeg(double t);
+                void replan(const sim::Pose2 &p, double t);
+                void follow(const PlanAndSmooth &leg);
+                void resume();
+                void checkTruth(const control::FollowResult &step);
+
+                Robot &robot_;
+                const sim::World &world_;
+                const DemoOptions &options_;
+                double maxDrive_;
+                LegPlanner &legs_;
+                DecisionLog &decide_;
+                WorldContact &contact_;
+                control::LocalObstacleGrid live_;
+                control::RegulatedPurePursuit follower_;
+                control::BlockageMonitor monitor_;
+                control::NavigationAction lastAction_{control::NavigationAction::Continue};
+                double nextLive_{0.0}, nextMap_{0.0}, controlSeconds_{0.0};
+                int controlSteps_{0};
+                bool inPerson_{false};
+                FollowOutcome out_;
+            };
+        } // namespace detail
+    }     // namespace nav
+} // namespace arcnav
+
+#endif

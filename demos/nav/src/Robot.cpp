@@ -1,0 +1,162 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+#include "Robot.h"
+
+#include <cmath>
+#include <utility>
+
+#include "Timing.h"
+
+namespace arcnav
+{
+    namespace nav
+    {
+        namespace detail
+        {
+            namespace
+            {
+                sim::DepthCameraParams cameraParams(bool downscaled)
+                {
+                    sim::DepthCameraParams p;
+                    p.intrinsics =
+                        downscaled ? sim::CameraIntrinsics::d455Downscaled() : sim::CameraIntrinsics::d455();
+                    return p;
+                }
+
+                sim::DiffDriveParams bodyParams(const RobotModel &m)
+                {
+                    sim::DiffDriveParams p;
+                    p.bodyRadius = m.radius;
+                    p.bodyHeight = m.height;
+                    return p;
+                }
+
+                /** Wheel odometry with a systematic yaw-rate error (uneven wheel wear, slip in turns), as the EKF
+                    test drives use; the IMU's gyro corrects it. */
+                sim::OdometryParams biasedOdometry()
+                {
+                    sim::OdometryParams p;
+                    p.yawRateBias = 0.02;
+                    return p;
+                }
+
+                Eigen::Isometry3d baseTransform(const sim::Pose2 &p)
+                {
+                    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+                    T.translation() = Eigen::Vector3d(p.x, p.y, 0.0);
+                    T.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+                    return T;
+                }
+            } // namespace
+
+            Robot::Robot(const RobotModel &m, const sim::Pose2 &start, std::uint32_t seed, bool downscaled)
+              : model(m)
+              , sim(bodyParams(m), biasedOdometry(), sim::ImuParams(), start, seed)
+              , ekf(start)
+              , mapCamera(cameraParams(downscaled))
+              , liveCamera(cameraParams(true))
+            {
+                SensorModel sensor;
+                sensor.resolution = 0.05;
+                sensor.maxRange = mapCamera.params().maxRange;
+                // The floor the robot drives on is not an obstacle (a floor exactly on a voxel boundary puts half
+                // its returns in the layer above it); one voxel of tolerance.
+                sensor.groundFilterDistance = sensor.resolution;
+                sensor.groundHeight = RobotModel::floorHeight;
+                tree = makeMap(sensor);
+                mapper = std::make_unique<Mapper>(*tree, sensor);
+            }
+
+            void Robot::step(double dt, const sim::VelocityCommand &command)
+            {
+                sim.advance(dt, command);
+                ekf.feed(sim.takeOdometry(), sim.takeImu());
+                ekf.record(sim.time());
+            }
+
+            Eigen::Isometry3d Robot::trueOptical() const
+            {
+                return baseTransform(sim.pose()) * sim::cameraMount(model.cameraForward, 0.0, model.cameraHeight);
+            }
+
+            Eigen::Isometry3d Robot::estimatedOptical() const
+            {
+                return baseTransform(ekf.pose(sim.time())) *
+                       sim::cameraMount(model.cameraForward, 0.0, model.cameraHeight);
+            }
+
+            void Robot::mapFrame(const sim::World &world)
+            {
+                sim::DepthImage frame = mapCamera.render(world, trueOptical(), sim.time());
+                const auto t0 = Clock::now();
+                // The camera's pixel rays run through pixel centres (u + 0.5 - cx): the mapper's pinhole model with
+                // the principal point half a pixel back.
+                const auto &k = mapCamera.params().intrinsics;
+                const Intrinsics K{k.fx, k.fy, k.cx - 0.5, k.cy - 0.5};
+                const InsertStats stats = mapper->insertDepthImage(
+                    DepthImage{frame.width, frame.height, std::move(frame.depth)}, K, estimatedOptical(), mapping);
+                mappedPixels += stats.pixels;
+                mappedBeams += stats.beams;
+                clearOwnVolume();
+                mappingMs += 1e3 * secondsSince(t0);
+                ++mappingFrames;
+            }
+
+            void Robot::clearOwnVolume()
+            {
+                // The robot stands here, so the unknown voxels of its own volume are free. Only unknown ones: a wrong
+                // estimate must not erase obstacles the camera has seen.
+                const sim::Pose2 p = ekf.pose(sim.time());
+                if (clearedOnce && std::hypot(p.x - lastCleared.x, p.y - lastCleared.y) < 0.02)
+                    return;
+                clearedOnce = true;
+                lastCleared = p;
+                const double res = tree->getResolution(), r = 0.36 + res;
+                for (double z = 0.5 * res + 0.05; z < 1.2; z += res)
+                    for (double dx = -r; dx <= r; dx += res)
+                        for (double dy = -r; dy <= r; dy += res)
+                        {
+                            if (dx * dx + dy * dy > r * r)
+                                continue;
+                            const octomap::point3d q(float(p.x + dx), float(p.y + dy), float(z));
+                            if (!tree->search(q))
+                                tree->updateNode(q, false);
+                        }
+            }
+        } // namespace detail
+    }     // namespace nav
+} // namespace arcnav

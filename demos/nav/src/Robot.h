@@ -1,0 +1,98 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+// The simulated robot: simulator, EKF, cameras and the map it builds.
+
+#ifndef ARCNAV_NAV_ROBOT_
+#define ARCNAV_NAV_ROBOT_
+
+#include <cstdint>
+#include <memory>
+
+#include <Eigen/Geometry>
+#include <octomap/OcTree.h>
+
+#include "arcnav/mapping/Mapper.h"
+#include "arcnav/nav/Navigator.h"
+#include "arcnav/sim/DepthCamera.h"
+#include "arcnav/sim/DiffDriveSimulator.h"
+#include "EkfTracker.h"
+
+namespace arcnav
+{
+    namespace nav
+    {
+        namespace detail
+        {
+            /** \brief A simulated robot with sensors, the EKF and the map: one "sense" step does what a robot's
+                drivers and mapping node do. */
+            struct Robot
+            {
+                RobotModel model;
+                sim::DiffDriveSimulator sim;
+                EkfTracker ekf;
+                sim::DepthCamera mapCamera, liveCamera;
+                std::shared_ptr<octomap::OcTree> tree;
+                std::unique_ptr<Mapper> mapper;
+                /** \brief How map frames become beams: every n-th pixel and row (1: every pixel), discretised to
+                    their end voxels; pixels without a return within range (+inf) clear free space up to the camera's
+                    range, at every n-th pixel and row. */
+                DepthInsertOptions mapping{1, true, 1};
+                double mappingMs{0.0};
+                int mappingFrames{0};
+                std::size_t mappedPixels{0}, mappedBeams{0}; ///< pixels looked at, beams cast (after discretising)
+                bool clearedOnce{false};
+                sim::Pose2 lastCleared;
+
+                Robot(const RobotModel &m, const sim::Pose2 &start, std::uint32_t seed, bool downscaled);
+                /** \brief Advance the simulator by \e dt holding \e command and fuse the new messages. */
+                void step(double dt, const sim::VelocityCommand &command);
+                /** \brief The optical frame at the true pose (for rendering) and at the estimated pose (for mapping). */
+                Eigen::Isometry3d trueOptical() const;
+                Eigen::Isometry3d estimatedOptical() const;
+                /** \brief Render a map frame at the true pose and insert it at the EKF's pose; the robot's own volume
+                    (unknown voxels inside its cylinder) is marked free. */
+                void mapFrame(const sim::World &world);
+
+            private:
+                /** Mark the unknown voxels of the robot's volume at the EKF's pose free (once per 2 cm moved). */
+                void clearOwnVolume();
+            };
+        } // namespace detail
+    }     // namespace nav
+} // namespace arcnav
+
+#endif

@@ -79,7 +79,8 @@ namespace arcnav_cli
             return T;
         }
 
-        void run(const MapOptions &o)
+        /** The depth images' intrinsics (none without --depth), every input count and option checked. */
+        arcnav::Intrinsics checkInputs(const MapOptions &o)
         {
             if (o.depths.empty() && o.clouds.empty() && o.graph.empty())
                 throw arcnav::Error("arguments", "input", "expected at least one --depth, --cloud or --graph");
@@ -103,6 +104,12 @@ namespace arcnav_cli
                 if (!(K.fx > 0) || !(K.fy > 0))
                     throw arcnav::Error("--intrinsics", "fx/fy", "expected positive focal lengths");
             }
+            return K;
+        }
+
+        void run(const MapOptions &o)
+        {
+            const arcnav::Intrinsics K = checkInputs(o);
             // Parse every pose before the long work starts.
             std::vector<Eigen::Isometry3d> depthPoses, cloudPoses;
             for (const auto &p : o.depthPoses)

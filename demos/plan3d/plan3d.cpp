@@ -34,7 +34,7 @@
 
 /* Authors: ARC Nav authors */
 
-// The planning demo: 2BIT* through a 3D world of boxes (a room with shelves, a table and a wall with a
+// The planning demo: 2BIT* (from the planner registry) through a 3D world of boxes (a room with shelves, a table and a wall with a
 // doorway), printing the time to the first solution, the cost over time and the final path.
 //
 //   arcnav_plan3d [--time SECONDS] [--seed N] [--strategy nearest|random|mixed|adaptive] [--csv FILE]
@@ -47,13 +47,14 @@
 #include <string>
 #include <vector>
 
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <ompl/geometric/planners/bitstar2/BITstar2.h>
+#include "arcnav/planners/PlannerRegistry.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -127,6 +128,76 @@ namespace
             throw std::invalid_argument("--time must be positive");
         return options;
     }
+
+    // The room as a 3D state space: the robot's sphere against the boxes, from under the table's far side to high up
+    // behind the shelf, path length.
+    og::SimpleSetupPtr makeSetup(const std::vector<Box> &world, double robotRadius)
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+        ob::RealVectorBounds bounds(3);
+        bounds.setLow(0, 0.0), bounds.setHigh(0, 10.0);
+        bounds.setLow(1, 0.0), bounds.setHigh(1, 6.0);
+        bounds.setLow(2, 0.0), bounds.setHigh(2, 3.0);
+        space->setBounds(bounds);
+        auto setup = std::make_shared<og::SimpleSetup>(space);
+        setup->setStateValidityChecker(
+            [world, robotRadius](const ob::State *state)
+            {
+                const double *p = state->as<ob::RealVectorStateSpace::StateType>()->values;
+                for (const Box &box : world)
+                    if (box.contains(p, robotRadius))
+                        return false;
+                return true;
+            });
+        setup->getSpaceInformation()->setStateValidityCheckingResolution(0.005);
+        ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
+        start[0] = 0.5, start[1] = 3.0, start[2] = 0.3; // under the table's far side
+        goal[0] = 9.5, goal[1] = 1.0, goal[2] = 2.5;    // high up behind the shelf
+        setup->setStartAndGoalStates(start, goal);
+        setup->setOptimizationObjective(
+            std::make_shared<ob::PathLengthOptimizationObjective>(setup->getSpaceInformation()));
+        return setup;
+    }
+
+    void printResults(og::SimpleSetup &setup, const ob::Planner &planner,
+                      const std::vector<std::pair<double, double>> &progress)
+    {
+        const ob::ProblemDefinitionPtr pdef = setup.getProblemDefinition();
+        const double bound = setup.getSpaceInformation()->distance(
+            pdef->getStartState(0), pdef->getGoal()->as<ob::GoalState>()->getState());
+        std::printf("time to first solution: %.4f s (cost %.4f m; straight-line lower bound %.4f m)\n",
+                    progress.front().first, progress.front().second, bound);
+        std::printf("cost over time:\n");
+        for (const auto &[t, cost] : progress)
+            std::printf("  %8.4f s  %.4f m\n", t, cost);
+
+        auto &path = setup.getSolutionPath();
+        std::printf("final path (%zu states, cost %.4f m):\n", path.getStateCount(),
+                    path.cost(setup.getOptimizationObjective()).value());
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            const double *p = path.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
+            std::printf("  %.3f %.3f %.3f\n", p[0], p[1], p[2]);
+        }
+        ob::PlannerData data(setup.getSpaceInformation());
+        planner.getPlannerData(data);
+        for (const auto &[name, fn] : planner.getPlannerProgressProperties())
+            std::printf("%-32s %s\n", name.c_str(), fn().c_str());
+    }
+
+    bool writeCsv(const std::string &file, const og::PathGeometric &path)
+    {
+        std::ofstream out(file);
+        if (!out)
+            return false;
+        out << "x,y,z\n";
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            const double *p = path.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
+            out << p[0] << "," << p[1] << "," << p[2] << "\n";
+        }
+        return true;
+    }
 } // namespace
 
 int main(int argc, char **argv)
@@ -147,47 +218,24 @@ int main(int argc, char **argv)
 
     const std::vector<Box> world = makeWorld();
     const double robotRadius = 0.2;
-    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
-    ob::RealVectorBounds bounds(3);
-    bounds.setLow(0, 0.0), bounds.setHigh(0, 10.0);
-    bounds.setLow(1, 0.0), bounds.setHigh(1, 6.0);
-    bounds.setLow(2, 0.0), bounds.setHigh(2, 3.0);
-    space->setBounds(bounds);
-
-    og::SimpleSetup setup(space);
-    setup.setStateValidityChecker(
-        [&](const ob::State *state)
-        {
-            const double *p = state->as<ob::RealVectorStateSpace::StateType>()->values;
-            for (const Box &box : world)
-                if (box.contains(p, robotRadius))
-                    return false;
-            return true;
-        });
-    setup.getSpaceInformation()->setStateValidityCheckingResolution(0.005);
-
-    ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
-    start[0] = 0.5, start[1] = 3.0, start[2] = 0.3; // under the table's far side
-    goal[0] = 9.5, goal[1] = 1.0, goal[2] = 2.5;    // high up behind the shelf
-    setup.setStartAndGoalStates(start, goal);
-    setup.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(setup.getSpaceInformation()));
-
-    auto planner = std::make_shared<og::BITstar2>(setup.getSpaceInformation());
+    const og::SimpleSetupPtr setup = makeSetup(world, robotRadius);
+    ob::PlannerPtr planner;
     try
     {
-        planner->setConnectionStrategy(options.strategy);
+        planner = arcnav::planners::makePlanner("BITstar2", setup->getSpaceInformation(),
+                                                {{"connection_strategy", options.strategy}});
     }
     catch (const std::exception &e)
     {
         std::cerr << "arcnav_plan3d: --strategy: " << e.what() << "\n";
         return 2;
     }
-    setup.setPlanner(planner);
-    setup.setup();
+    setup->setPlanner(planner);
+    setup->setup();
 
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<std::pair<double, double>> progress;
-    setup.getProblemDefinition()->setIntermediateSolutionCallback(
+    setup->getProblemDefinition()->setIntermediateSolutionCallback(
         [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost cost)
         {
             const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -196,46 +244,17 @@ int main(int argc, char **argv)
 
     std::printf("2BIT* (%s) in a 10 x 6 x 3 m room, %zu boxes, robot radius %.2f m, %.1f s budget\n",
                 options.strategy.c_str(), world.size(), robotRadius, options.time);
-    const ob::PlannerStatus status = setup.solve(options.time);
+    const ob::PlannerStatus status = setup->solve(options.time);
     if (status != ob::PlannerStatus::EXACT_SOLUTION)
     {
         std::printf("no solution: %s\n", status.asString().c_str());
         return 1;
     }
-
-    std::printf("time to first solution: %.4f s (cost %.4f m; straight-line lower bound %.4f m)\n",
-                progress.front().first, progress.front().second, space->distance(start.get(), goal.get()));
-    std::printf("cost over time:\n");
-    for (const auto &[t, cost] : progress)
-        std::printf("  %8.4f s  %.4f m\n", t, cost);
-
-    auto &path = setup.getSolutionPath();
-    std::printf("final path (%zu states, cost %.4f m):\n", path.getStateCount(),
-                path.cost(setup.getOptimizationObjective()).value());
-    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    printResults(*setup, *planner, progress);
+    if (!options.csv.empty() && !writeCsv(options.csv, setup->getSolutionPath()))
     {
-        const double *p = path.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
-        std::printf("  %.3f %.3f %.3f\n", p[0], p[1], p[2]);
-    }
-    ompl::base::PlannerData data(setup.getSpaceInformation());
-    planner->getPlannerData(data);
-    for (const auto &[name, fn] : planner->getPlannerProgressProperties())
-        std::printf("%-32s %s\n", name.c_str(), fn().c_str());
-
-    if (!options.csv.empty())
-    {
-        std::ofstream out(options.csv);
-        if (!out)
-        {
-            std::cerr << "arcnav_plan3d: cannot write --csv " << options.csv << "\n";
-            return 2;
-        }
-        out << "x,y,z\n";
-        for (std::size_t i = 0; i < path.getStateCount(); ++i)
-        {
-            const double *p = path.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
-            out << p[0] << "," << p[1] << "," << p[2] << "\n";
-        }
+        std::cerr << "arcnav_plan3d: cannot write --csv " << options.csv << "\n";
+        return 2;
     }
     return 0;
 }

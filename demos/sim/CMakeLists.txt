@@ -13,7 +13,6 @@ add_library(arcnav_sim STATIC
     src/Person.cpp
     src/DiffDriveSimulator.cpp
     src/DepthCamera.cpp
-    src/Trajectory.cpp
     src/DriveScript.cpp
     src/DepthPng.cpp)
 add_library(arcnav::sim ALIAS arcnav_sim)

@@ -15,7 +15,7 @@ add_library(arcnav_smoother STATIC
 add_library(arcnav::smoother ALIAS arcnav_smoother)
 target_include_directories(arcnav_smoother PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(arcnav_smoother PRIVATE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(arcnav_smoother PUBLIC Eigen3::Eigen PRIVATE ${CHOLMOD_LIBRARY})
+target_link_libraries(arcnav_smoother PUBLIC arcnav::common Eigen3::Eigen PRIVATE ${CHOLMOD_LIBRARY})
 target_compile_features(arcnav_smoother PUBLIC cxx_std_17)
 target_compile_options(arcnav_smoother PRIVATE -Wall -Wextra)
 set_target_properties(arcnav_smoother PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -126,9 +126,9 @@ TEST(NavDemo, ShortRunReachesTheGoalWithoutCollisionsAndWritesEveryFile)
     // The files are what they claim to be: a loadable map, TUM trajectories; the EKF beats biased odometry.
     const auto tree = arcnav::loadMap(dir + "/map.bt");
     EXPECT_GT(tree->getNumLeafNodes(), 1000u);
-    const auto truth = arcnav::ekf::readTum(dir + "/ground_truth.tum");
-    const auto ekf = arcnav::ekf::readTum(dir + "/ekf.tum");
-    const auto odom = arcnav::ekf::readTum(dir + "/odometry.tum");
+    const auto truth = arcnav::readTum(dir + "/ground_truth.tum");
+    const auto ekf = arcnav::readTum(dir + "/ekf.tum");
+    const auto odom = arcnav::readTum(dir + "/odometry.tum");
     ASSERT_GT(truth.size(), 100u);
     const double ekfRmse = arcnav::ekf::compareTrajectories(ekf, truth).positionRmse;
     const double odomRmse = arcnav::ekf::compareTrajectories(odom, truth).positionRmse;
@@ -249,7 +249,7 @@ TEST(NavDemo, MappingDriveStopsWhereTheMapEndsTheFreeSpaceAhead)
     EXPECT_LE(ahead * std::sin(std::atan2(0.4, 0.6)), 1.0 - 0.3 - 0.15 + 0.05 + 1e-9) << drive;
     // The true robot kept its radius from the wall all the way, and then reached the goal.
     double closest = 1e9;
-    for (const auto &p : arcnav::ekf::readTum(options.outDir + "/ground_truth.tum"))
+    for (const auto &p : arcnav::readTum(options.outDir + "/ground_truth.tum"))
         closest = std::min(closest, 2.0 - p.p_world_base.y());
     EXPECT_GT(closest, 0.3);
     EXPECT_TRUE(s.goalReached) << ::testing::PrintToString(s.decisions);

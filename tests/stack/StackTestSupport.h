@@ -41,7 +41,7 @@
 #include "arcnav/ekf/OfflineFusion.h"
 #include "arcnav/sim/DiffDriveSimulator.h"
 #include "arcnav/sim/DriveScript.h"
-#include "arcnav/sim/EkfInput.h"
+#include "arcnav/common/Messages.h"
 
 #include <cmath>
 #include <fstream>
@@ -61,14 +61,13 @@ namespace stacktest
         out << text;
     }
 
-    using arcnav::sim::toEkf;
 
     /** A recorded simulated drive. */
     struct Drive
     {
-        std::vector<arcnav::ekf::OdometryTwist> odometry;
-        std::vector<arcnav::ekf::ImuSample> imu;
-        std::vector<arcnav::sim::StampedPose> groundTruth;
+        std::vector<arcnav::OdometryTwist> odometry;
+        std::vector<arcnav::ImuSample> imu;
+        std::vector<arcnav::StampedPose> groundTruth;
     };
 
     /** Two laps of a rounded rectangle in the free strip of the lab (x in [1.5, 7], y in [1, 2.5]). */
@@ -76,23 +75,23 @@ namespace stacktest
     {
         arcnav::sim::DiffDriveParams robot;
         arcnav::sim::ImuParams imu;
-        arcnav::sim::Pose2 start{2.0, 1.2, 0.0};
+        arcnav::Pose2 start{2.0, 1.2, 0.0};
         arcnav::sim::DiffDriveSimulator sim(robot, odometry, imu, start, seed);
         arcnav::sim::run(sim, arcnav::sim::roundedRectangle(4.6, 0.5, 0.4, 0.5, laps));
         Drive d;
         for (const auto &m : sim.takeOdometry())
-            d.odometry.push_back(toEkf(m));
+            d.odometry.push_back(m);
         for (const auto &m : sim.takeImu())
-            d.imu.push_back(toEkf(m));
+            d.imu.push_back(m);
         d.groundTruth = sim.groundTruth();
         return d;
     }
 
     /** Planar dead reckoning of odometry twists (what odometry alone would report). */
-    inline std::vector<arcnav::ekf::TumPose> deadReckoning(const std::vector<arcnav::ekf::OdometryTwist> &odometry,
-                                                           double x0, double y0, double yaw0)
+    inline std::vector<arcnav::StampedPose> deadReckoning(const std::vector<arcnav::OdometryTwist> &odometry, double x0,
+                                                          double y0, double yaw0)
     {
-        std::vector<arcnav::ekf::TumPose> out;
+        std::vector<arcnav::StampedPose> out;
         double x = x0, y = y0, yaw = yaw0, t = 0.0;
         for (const auto &m : odometry)
         {
@@ -102,7 +101,7 @@ namespace stacktest
             x += m.v_base.x() * dt * std::cos(yaw);
             y += m.v_base.x() * dt * std::sin(yaw);
             yaw += 0.5 * m.w_base.z() * dt;
-            arcnav::ekf::TumPose p;
+            arcnav::StampedPose p;
             p.t = m.t;
             p.p_world_base = Eigen::Vector3d(x, y, 0.0);
             p.q_world_base = arcnav::ekf::quaternionFromRollPitchYaw(0, 0, yaw);
@@ -112,8 +111,8 @@ namespace stacktest
     }
 
     /** Position RMSE [m] of an estimate against ground truth, matching each estimate to the nearest truth time. */
-    inline double positionRmse(const std::vector<arcnav::ekf::TumPose> &estimate,
-                               const std::vector<arcnav::sim::StampedPose> &truth)
+    inline double positionRmse(const std::vector<arcnav::StampedPose> &estimate,
+                               const std::vector<arcnav::StampedPose> &truth)
     {
         double sum = 0.0;
         std::size_t n = 0, j = 0;

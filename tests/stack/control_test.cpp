@@ -54,9 +54,9 @@ using namespace arcnav;
 namespace
 {
     /** East 3 m, a quarter circle of \a radius to the left, north 3 m; sampled every 5 cm. */
-    control::Path cornerPath(double radius = 0.5)
+    Path2 cornerPath(double radius = 0.5)
     {
-        control::Path path;
+        Path2 path;
         for (double x = 0.0; x < 3.0; x += 0.05)
             path.push_back({x, 0.0, 0.0});
         for (double a = 0.0; a < M_PI / 2; a += 0.05 / radius)
@@ -82,12 +82,12 @@ namespace
     };
 
     /** Runs the follower at 20 Hz on the simulated robot in \a world until the goal or \a timeout. */
-    DriveLog drive(const sim::World &world, const control::Path &path, control::RegulatedPurePursuitParams params,
+    DriveLog drive(const sim::World &world, const Path2 &path, control::RegulatedPurePursuitParams params,
                    double timeout, bool useClearance = true)
     {
         sim::OdometryParams odometry;
         sim::DiffDriveSimulator robot(sim::DiffDriveParams(), odometry, sim::ImuParams(),
-                                      sim::Pose2{path.front().x, path.front().y, path.front().yaw}, 3);
+                                      Pose2{path.front().x, path.front().y, path.front().yaw}, 3);
         control::ClearanceFunction clearance;
         if (useClearance)
             clearance = [&world, &robot](double x, double y) { return world.clearance(x, y, 0.0, 1.0, robot.time()); };
@@ -97,8 +97,8 @@ namespace
         const double dt = 0.05;
         while (robot.time() < timeout)
         {
-            const sim::Pose2 pose = robot.pose();
-            const sim::VelocityCommand velocity = robot.velocity();
+            const Pose2 pose = robot.pose();
+            const VelocityCommand velocity = robot.velocity();
             const control::FollowResult r =
                 follower.computeVelocity({pose.x, pose.y, pose.yaw}, {velocity.v, velocity.w}, dt);
             run.samples.push_back({robot.time(), pose.x, pose.y, velocity.v, r.status, r.remaining});
@@ -112,7 +112,7 @@ namespace
         return run;
     }
 
-    double crossTrackError(const control::Path &path, double x, double y)
+    double crossTrackError(const Path2 &path, double x, double y)
     {
         return (control::closestPoint(path, Eigen::Vector2d(x, y), 0, path.size()).p_world - Eigen::Vector2d(x, y))
             .norm();
@@ -128,7 +128,7 @@ namespace
 
 TEST(RegulatedPurePursuit, ReachesTheGoalInAnEmptyWorldAndStaysOnThePath)
 {
-    const control::Path path = cornerPath();
+    const Path2 path = cornerPath();
     const DriveLog run = drive(emptyWorld(), path, control::RegulatedPurePursuitParams(), 60.0);
     ASSERT_EQ(run.final, control::FollowStatus::GoalReached);
     const Sample &last = run.samples.back();
@@ -147,7 +147,7 @@ TEST(RegulatedPurePursuit, SlowsDownInTheCurveAndOnApproach)
     // for the arc's radius to drop below regulated_linear_scaling_min_radius (0.9 m) by much.
     auto speeds = [](double radius)
     {
-        const control::Path path = cornerPath(radius);
+        const Path2 path = cornerPath(radius);
         const DriveLog run = drive(emptyWorld(), path, control::RegulatedPurePursuitParams(), 60.0);
         EXPECT_EQ(run.final, control::FollowStatus::GoalReached);
         double straight = 0.0, corner = INFINITY, approach = 0.0;
@@ -173,7 +173,7 @@ TEST(RegulatedPurePursuit, SlowsDownInTheCurveAndOnApproach)
 
 TEST(RegulatedPurePursuit, SlowsNearObstaclesThroughTheClearanceCallback)
 {
-    control::Path path;
+    Path2 path;
     for (double x = 0.0; x <= 6.0 + 1e-9; x += 0.05)
         path.push_back({x, 0.0, 0.0});
     sim::World world = emptyWorld();
@@ -202,7 +202,7 @@ TEST(RegulatedPurePursuit, SlowsNearObstaclesThroughTheClearanceCallback)
 
 TEST(RegulatedPurePursuit, StopsForAPersonStandingInTheWayAndGoesOnWhenTheyLeave)
 {
-    control::Path path;
+    Path2 path;
     for (double x = 0.0; x <= 6.0 + 1e-9; x += 0.05)
         path.push_back({x, 0.0, 0.0});
     sim::World world = emptyWorld();
@@ -236,7 +236,7 @@ TEST(RegulatedPurePursuit, StopsForAPersonStandingInTheWayAndGoesOnWhenTheyLeave
 
 TEST(RegulatedPurePursuit, RotatesInPlaceWhenThePathIsBehind)
 {
-    control::Path path;
+    Path2 path;
     for (double x = 0.0; x >= -3.0 - 1e-9; x -= 0.05)
         path.push_back({x, 0.0, M_PI});
     path.front().yaw = 0.0; // the robot starts facing +x, away from the path
@@ -280,10 +280,10 @@ namespace
     };
 
     /** Follows \a path seeing obstacles only through the robot's depth camera (a live grid per frame, 20 Hz). */
-    void driveOnDepth(const sim::World &world, const control::Path &path, double timeout, DepthDrive &out)
+    void driveOnDepth(const sim::World &world, const Path2 &path, double timeout, DepthDrive &out)
     {
         sim::DiffDriveSimulator robot(sim::DiffDriveParams(), sim::OdometryParams(), sim::ImuParams(),
-                                      sim::Pose2{path.front().x, path.front().y, path.front().yaw}, 3);
+                                      Pose2{path.front().x, path.front().y, path.front().yaw}, 3);
         sim::DepthCameraParams cameraParams;
         cameraParams.intrinsics = sim::CameraIntrinsics::d455Downscaled();
         const sim::DepthCamera camera(cameraParams);
@@ -299,8 +299,8 @@ namespace
             grid.clear();
             grid.addDepthImage(image.depth.data(), image.width, image.height, k.fx, k.fy, k.cx, k.cy,
                                robot.T_world_base() * T_base_optical);
-            const sim::Pose2 pose = robot.pose();
-            const sim::VelocityCommand velocity = robot.velocity();
+            const Pose2 pose = robot.pose();
+            const VelocityCommand velocity = robot.velocity();
             const control::FollowResult r =
                 follower.computeVelocity({pose.x, pose.y, pose.yaw}, {velocity.v, velocity.w}, dt);
             out.run.samples.push_back({robot.time(), pose.x, pose.y, velocity.v, r.status, r.remaining});
@@ -331,9 +331,9 @@ namespace
         return world;
     }
 
-    control::Path straightPath()
+    Path2 straightPath()
     {
-        control::Path path;
+        Path2 path;
         for (double x = 0.0; x <= 6.0 + 1e-9; x += 0.05)
             path.push_back({x, 0.0, 0.0});
         return path;
@@ -432,9 +432,9 @@ TEST(BlockageMonitor, AFlickeringBlockageIsOneWaitAndTheRobotResumesOnlyAfterThe
 namespace
 {
     /** A straight path along y = 0 with a bend: from x = 2 it turns left onto the line y = x - 2. */
-    control::Path bentPath()
+    Path2 bentPath()
     {
-        control::Path path;
+        Path2 path;
         for (double x = 0.0; x < 2.0; x += 0.05)
             path.push_back({x, 0.0, 0.0});
         for (double s = 0.0; s <= 3.0 + 1e-9; s += 0.05)
@@ -453,7 +453,7 @@ TEST(RegulatedPurePursuit, PathCheckSeesAnObstacleOnThePathAtAnySpeedAndPassesOn
     control::RegulatedPurePursuitParams along = arc;
     along.collision_check_along_path = true;
     along.max_allowed_time_to_collision_up_to_carrot = 2.0;
-    const control::Path path = bentPath();
+    const Path2 path = bentPath();
     {
         control::RegulatedPurePursuit follower(arc, postAt(1.3, 0.0));
         follower.setPath(path);

@@ -41,6 +41,7 @@
 
 #include <gtest/gtest.h>
 
+using namespace arcnav;
 using namespace arcnav::ekf;
 
 namespace

@@ -41,6 +41,7 @@
 
 #include <random>
 
+using namespace arcnav;
 using namespace arcnav::ekf;
 
 namespace

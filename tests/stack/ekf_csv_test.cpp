@@ -43,6 +43,7 @@
 
 #include <gtest/gtest.h>
 
+using namespace arcnav;
 using namespace arcnav::ekf;
 
 namespace
@@ -110,7 +111,7 @@ TEST(SensorCsv, OdometryAndImuRoundTrip)
 
 TEST(SensorCsv, TumRoundTrip)
 {
-    std::vector<TumPose> poses(2);
+    std::vector<StampedPose> poses(2);
     poses[1].t = 1.5;
     poses[1].p_world_base = Eigen::Vector3d(1, 2, 3);
     poses[1].q_world_base = quaternionFromRollPitchYaw(0, 0, 1.0);
@@ -219,7 +220,7 @@ TEST(SensorCsv, GravityIsRemovedWithTheImuOrientation)
 
 TEST(TrajectoryError, InterpolatesTheTruthAndSkipsWhatItCannotMatch)
 {
-    std::vector<TumPose> truth(3), estimate(4);
+    std::vector<StampedPose> truth(3), estimate(4);
     for (int i = 0; i < 3; ++i)
     {
         truth[i].t = 0.1 * i;

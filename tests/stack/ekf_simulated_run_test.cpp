@@ -39,7 +39,7 @@
 
 #include "arcnav/ekf/Config.h"
 #include "arcnav/ekf/OfflineFusion.h"
-#include "arcnav/sim/Trajectory.h"
+#include "arcnav/common/Tum.h"
 #include "arcnav/sim/World.h"
 
 #include <gtest/gtest.h>
@@ -74,7 +74,7 @@ namespace
         return out;
     }
 
-    double maxPositionGap(const std::vector<ekf::TumPose> &a, const std::vector<ekf::TumPose> &b)
+    double maxPositionGap(const std::vector<StampedPose> &a, const std::vector<StampedPose> &b)
     {
         double gap = 0.0;
         for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
@@ -102,9 +102,9 @@ TEST(EkfSimulatedRun, LabLoopStaysAccurateAndBeatsBiasedOdometry)
                          std::string(stacktest::planarConfigYaml()) + "odom0: lab_odom.csv\nimu0: lab_imu.csv\n");
     const ekf::EkfConfig config = ekf::loadConfig(stacktest::tmpPath("lab_ekf.yaml"));
     const ekf::FusionResult fused = ekf::fuseFiles(config);
-    ekf::writeTum(stacktest::tmpPath("lab_ekf.tum"), fused.poses);
-    sim::writeTumTrajectory(stacktest::tmpPath("lab_truth.tum"), drive.groundTruth);
-    const auto estimate = ekf::readTum(stacktest::tmpPath("lab_ekf.tum"));
+    writeTum(stacktest::tmpPath("lab_ekf.tum"), fused.poses);
+    writeTum(stacktest::tmpPath("lab_truth.tum"), drive.groundTruth);
+    const auto estimate = readTum(stacktest::tmpPath("lab_ekf.tum"));
     ASSERT_GT(estimate.size(), 2000u); // 50 Hz over ~52 s
     EXPECT_EQ(fused.statistics.droppedLate, 0u);
 

@@ -42,6 +42,7 @@
 
 #include <limits>
 
+using namespace arcnav;
 using namespace arcnav::sim;
 
 namespace

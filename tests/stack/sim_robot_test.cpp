@@ -39,13 +39,14 @@
 #include "arcnav/sim/DepthPng.h"
 #include "arcnav/sim/DiffDriveSimulator.h"
 #include "arcnav/sim/DriveScript.h"
-#include "arcnav/sim/Trajectory.h"
+#include "arcnav/common/Tum.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <numeric>
 
+using namespace arcnav;
 using namespace arcnav::sim;
 
 namespace
@@ -136,7 +137,7 @@ TEST(DiffDriveSimulator, SameSeedSameRunAndGroundTruthWritesAsTum)
     EXPECT_EQ(a.takeImu().back().w_imu, b.takeImu().back().w_imu);
 
     const std::string path = stacktest::tmpPath("truth.tum");
-    writeTumTrajectory(path, a.groundTruth());
+    writeTum(path, a.groundTruth());
     std::ifstream in(path);
     std::string header, line;
     std::getline(in, header);
@@ -145,7 +146,7 @@ TEST(DiffDriveSimulator, SameSeedSameRunAndGroundTruthWritesAsTum)
     while (std::getline(in, line))
         ++lines;
     EXPECT_EQ(lines, 201);
-    EXPECT_THROW(writeTumTrajectory("/nonexistent/dir/truth.tum", a.groundTruth()), std::runtime_error);
+    EXPECT_THROW(writeTum("/nonexistent/dir/truth.tum", a.groundTruth()), std::runtime_error);
 }
 
 TEST(DriveScript, RoundedRectangleClosesTheLoop)

@@ -47,6 +47,7 @@
 #include <filesystem>
 #include <limits>
 
+using namespace arcnav;
 using namespace arcnav::sim;
 
 namespace
@@ -232,7 +233,9 @@ TEST(World, YamlWorldLoadsAndBadFieldsAreNamed)
     m = worldErrorOf("people:\n  - {start: [0, 0], end: [1, 0], stop_at: 2}\n");
     EXPECT_NE(m.find("people[0].stop_at"), std::string::npos) << m;
     m = worldErrorOf("flor: true\n");
-    EXPECT_NE(m.find("room.yaml:1: flor: unknown key of a world; expected one of: floor, name, objects, people"), std::string::npos) << m;
+    EXPECT_NE(m.find("room.yaml:1: flor: unknown key of a world; expected one of: floor, name, objects, people"),
+              std::string::npos)
+        << m;
     EXPECT_THROW(builtinWorld("garden"), arcnav::Error);
     EXPECT_THROW(loadWorld("/nonexistent/world.yaml"), arcnav::Error);
 }

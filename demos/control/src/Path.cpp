@@ -46,17 +46,17 @@ namespace arcnav
     {
         namespace
         {
-            Eigen::Vector2d point(const Pose2D &p)
+            Eigen::Vector2d point(const Pose2 &p)
             {
                 return Eigen::Vector2d(p.x, p.y);
             }
 
-            double segmentLength(const Path &path, std::size_t i)
+            double segmentLength(const Path2 &path, std::size_t i)
             {
                 return (point(path[i + 1]) - point(path[i])).norm();
             }
 
-            double lengthBefore(const Path &path, std::size_t segment)
+            double lengthBefore(const Path2 &path, std::size_t segment)
             {
                 double s = 0.0;
                 for (std::size_t i = 0; i < segment && i + 1 < path.size(); ++i)
@@ -65,12 +65,7 @@ namespace arcnav
             }
         } // namespace
 
-        double pathLength(const Path &path)
-        {
-            return path.size() < 2 ? 0.0 : lengthBefore(path, path.size() - 1);
-        }
-
-        PathPoint closestPoint(const Path &path, const Eigen::Vector2d &p_world, std::size_t fromSegment,
+        PathPoint closestPoint(const Path2 &path, const Eigen::Vector2d &p_world, std::size_t fromSegment,
                                std::size_t toSegment)
         {
             PathPoint best;
@@ -104,7 +99,7 @@ namespace arcnav
             return best;
         }
 
-        PathPoint firstPointOutside(const Path &path, const PathPoint &from, const Eigen::Vector2d &c, double radius)
+        PathPoint firstPointOutside(const Path2 &path, const PathPoint &from, const Eigen::Vector2d &c, double radius)
         {
             PathPoint out = from;
             if (path.size() < 2)

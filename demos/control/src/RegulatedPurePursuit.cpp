@@ -75,7 +75,7 @@ namespace arcnav
         {
         }
 
-        void RegulatedPurePursuit::setPath(const Path &path)
+        void RegulatedPurePursuit::setPath(const Path2 &path)
         {
             path_ = path;
             progressSegment_ = 0;
@@ -89,7 +89,7 @@ namespace arcnav
             return std::clamp(target, current - maxAccel * dt, current + maxAccel * dt);
         }
 
-        bool RegulatedPurePursuit::arcCollides(const Pose2D &pose, double v, double w, double horizon, double radius,
+        bool RegulatedPurePursuit::arcCollides(const Pose2 &pose, double v, double w, double horizon, double radius,
                                                double &minClearance) const
         {
             if (!clearance_ || v <= 0.0)
@@ -162,11 +162,11 @@ namespace arcnav
             return closest;
         }
 
-        bool RegulatedPurePursuit::finishAtGoal(const Pose2D &pose, const VelocityCommand &velocity, double dt,
+        bool RegulatedPurePursuit::finishAtGoal(const Pose2 &pose, const VelocityCommand &velocity, double dt,
                                                 FollowResult &result) const
         {
             const RegulatedPurePursuitParams &p = params_;
-            const Pose2D &goal = path_.back();
+            const Pose2 &goal = path_.back();
             const double goalDistance = std::hypot(goal.x - pose.x, goal.y - pose.y);
             if (goalDistance > p.xy_goal_tolerance || result.remaining > p.xy_goal_tolerance + 1e-9)
                 return false;
@@ -184,7 +184,7 @@ namespace arcnav
             return true;
         }
 
-        void RegulatedPurePursuit::aimAtCarrot(const Pose2D &pose, const VelocityCommand &velocity,
+        void RegulatedPurePursuit::aimAtCarrot(const Pose2 &pose, const VelocityCommand &velocity,
                                                const PathPoint &closest, FollowResult &result) const
         {
             const RegulatedPurePursuitParams &p = params_;
@@ -246,7 +246,7 @@ namespace arcnav
             return v;
         }
 
-        bool RegulatedPurePursuit::blockedAhead(const Pose2D &pose, const PathPoint &closest, double v, bool wasBlocked,
+        bool RegulatedPurePursuit::blockedAhead(const Pose2 &pose, const PathPoint &closest, double v, bool wasBlocked,
                                                 FollowResult &result) const
         {
             const RegulatedPurePursuitParams &p = params_;
@@ -260,7 +260,7 @@ namespace arcnav
             return p.use_collision_detection && collides;
         }
 
-        FollowResult RegulatedPurePursuit::computeVelocity(const Pose2D &pose, const VelocityCommand &velocity,
+        FollowResult RegulatedPurePursuit::computeVelocity(const Pose2 &pose, const VelocityCommand &velocity,
                                                            double dt)
         {
             FollowResult result;

@@ -100,8 +100,8 @@ namespace arcnav
             }
         } // namespace
 
-        void plotTrajectoryError(const std::string &path, const std::vector<TumPose> &estimate,
-                                 const std::vector<TumPose> &truth, const TrajectoryError &error)
+        void plotTrajectoryError(const std::string &path, const std::vector<StampedPose> &estimate,
+                                 const std::vector<StampedPose> &truth, const TrajectoryError &error)
         {
             cairo_surface_t *surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1200, 500);
             cairo_t *cr = cairo_create(surface);
@@ -117,12 +117,12 @@ namespace arcnav
                 yMin = std::min(yMin, y);
                 yMax = std::max(yMax, y);
             };
-            for (const TumPose &p : truth)
+            for (const StampedPose &p : truth)
             {
                 truthXY.emplace_back(p.p_world_base.x(), p.p_world_base.y());
                 grow(p.p_world_base.x(), p.p_world_base.y());
             }
-            for (const TumPose &p : estimate)
+            for (const StampedPose &p : estimate)
             {
                 estimateXY.emplace_back(p.p_world_base.x(), p.p_world_base.y());
                 grow(p.p_world_base.x(), p.p_world_base.y());

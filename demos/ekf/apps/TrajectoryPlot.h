@@ -49,8 +49,8 @@ namespace arcnav
     {
         /** \brief Writes a 1200x500 PNG: left the x-y top view (truth grey, estimate blue), right the position error
             over time. Throws std::runtime_error naming the file when cairo cannot write it. */
-        void plotTrajectoryError(const std::string &path, const std::vector<TumPose> &estimate,
-                                 const std::vector<TumPose> &truth, const TrajectoryError &error);
+        void plotTrajectoryError(const std::string &path, const std::vector<StampedPose> &estimate,
+                                 const std::vector<StampedPose> &truth, const TrajectoryError &error);
     } // namespace ekf
 } // namespace arcnav
 

@@ -75,13 +75,13 @@ int main(int argc, char **argv)
         }
         std::cerr << "fusing " << config.sensors.size() << " sensor(s) ...\n";
         const arcnav::ekf::FusionResult result = arcnav::ekf::fuseFiles(config);
-        arcnav::ekf::writeTum(outputPath, result.poses);
+        arcnav::writeTum(outputPath, result.poses);
         std::cerr << "wrote " << result.poses.size() << " poses to " << outputPath << " (fused "
                   << result.statistics.fused << ", rejected " << result.statistics.rejected << ", late re-filtered "
                   << result.statistics.refiltered << ", late dropped " << result.statistics.droppedLate << ")\n";
         if (!truthPath.empty())
         {
-            const std::vector<arcnav::ekf::TumPose> truth = arcnav::ekf::readTum(truthPath);
+            const std::vector<arcnav::StampedPose> truth = arcnav::readTum(truthPath);
             const arcnav::ekf::TrajectoryError error = arcnav::ekf::compareTrajectories(result.poses, truth);
             std::cout << "position RMSE " << error.positionRmse << " m (max " << error.positionMax << " m), yaw RMSE "
                       << error.yawRmse << " rad over " << error.errors.size() << " poses\n";

@@ -83,7 +83,8 @@ namespace arcnav
             const std::set<std::string> IGNORED_SENSOR_SUFFIXES = {"_queue_size", "_nodelay", "_differential",
                                                                    "_relative", "_pose_use_child_frame"};
 
-            const char *MASK_EXPECTED = "a list of 15 booleans (x y z roll pitch yaw vx vy vz vroll vpitch vyaw ax ay az)";
+            const char *MASK_EXPECTED =
+                "a list of 15 booleans (x y z roll pitch yaw vx vy vz vroll vpitch vyaw ax ay az)";
 
             /** A robot_localization update mask: 15 booleans, or none when absent. */
             UpdateMask readMask(YamlFields &f, const std::string &key)
@@ -253,8 +254,9 @@ namespace arcnav
                     if (sensorKey)
                         config.warnings.push_back(key + ": not supported, ignored");
                     else
-                        reader.fail(item.first, key, "unknown key; expected a key of robot_localization's EKF (see "
-                                                     "doc/stack.md, EKF config keys)");
+                        reader.fail(item.first, key,
+                                    "unknown key; expected a key of robot_localization's EKF (see "
+                                    "doc/stack.md, EKF config keys)");
                 }
                 return config;
             }

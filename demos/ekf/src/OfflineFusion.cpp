@@ -86,7 +86,7 @@ namespace arcnav
                     const double tOut = t0 + static_cast<double>(nextOutput) * period;
                     if (tOut >= t)
                         break;
-                    result.poses.push_back(toTumPose(tOut, estimator.predictedState(tOut)));
+                    result.poses.push_back(toStampedPose(tOut, estimator.predictedState(tOut)));
                 }
             };
 

@@ -37,6 +37,7 @@
 #include "arcnav/ekf/SensorCsv.h"
 
 #include "arcnav/common/Error.h"
+#include "arcnav/common/Table.h"
 
 #include <cerrno>
 #include <cmath>
@@ -56,140 +57,13 @@ namespace arcnav
             const std::vector<std::string> IMU_COLUMNS = {
                 "t",  "qx",       "qy",        "qz",      "qw",     "wx",     "wy",     "wz",     "ax",     "ay",
                 "az", "var_roll", "var_pitch", "var_yaw", "var_wx", "var_wy", "var_wz", "var_ax", "var_ay", "var_az"};
-            const std::vector<std::string> TUM_COLUMNS = {"t", "x", "y", "z", "qx", "qy", "qz", "qw"};
 
-            std::string trim(const std::string &s)
-            {
-                const auto b = s.find_first_not_of(" \t\r");
-                if (b == std::string::npos)
-                    return "";
-                const auto e = s.find_last_not_of(" \t\r");
-                return s.substr(b, e - b + 1);
-            }
-
-            std::vector<std::string> split(const std::string &line, char separator)
-            {
-                std::vector<std::string> fields;
-                if (separator == ' ')
-                {
-                    std::istringstream in(line);
-                    std::string f;
-                    while (in >> f)
-                        fields.push_back(f);
-                    return fields;
-                }
-                std::string field;
-                std::istringstream in(line);
-                while (std::getline(in, field, separator))
-                    fields.push_back(trim(field));
-                if (!line.empty() && line.back() == separator)
-                    fields.emplace_back();
-                return fields;
-            }
-
-            /** Reads a headed CSV file and returns its rows as numbers, with checks that name line and column. */
-            class Table
-            {
-            public:
-                Table(const std::string &path, const std::vector<std::string> &columns, char separator,
-                      bool headerRequired)
-                    : path_(path)
-                {
-                    std::ifstream in(path);
-                    if (!in)
-                        throw Error(path, "", "cannot open the file; expected a readable CSV file");
-                    std::string line;
-                    int lineNumber = 0;
-                    bool headerSeen = !headerRequired;
-                    const std::string expectedHeader = join(columns, separator);
-                    while (std::getline(in, line))
-                    {
-                        ++lineNumber;
-                        std::string text = trim(line);
-                        if (text.empty())
-                            continue;
-                        if (text[0] == '#')
-                        {
-                            if (!headerSeen)
-                            {
-                                // A commented header ("# t x y ...") is accepted too.
-                                text = trim(text.substr(1));
-                                if (split(text, separator) == columns)
-                                    headerSeen = true;
-                            }
-                            continue;
-                        }
-                        const std::vector<std::string> fields = split(text, separator);
-                        if (!headerSeen)
-                        {
-                            if (fields != columns)
-                                throw Error(atLine(path, lineNumber), "<header>", "expected the header '" + expectedHeader + "'", "'" + text + "'");
-                            headerSeen = true;
-                            continue;
-                        }
-                        if (fields.size() != columns.size())
-                            throw Error(atLine(path, lineNumber), fields.size() < columns.size() ? columns[fields.size()] : "<end of line>", "expected " + std::to_string(columns.size()) + " fields (" + expectedHeader + ")", std::to_string(fields.size()) + " fields");
-                        std::vector<double> row(columns.size());
-                        for (std::size_t c = 0; c < columns.size(); ++c)
-                        {
-                            const char *begin = fields[c].c_str();
-                            char *end = nullptr;
-                            errno = 0;
-                            row[c] = std::strtod(begin, &end);
-                            if (fields[c].empty() || end != begin + fields[c].size() || errno == ERANGE ||
-                                !std::isfinite(row[c]))
-                                throw Error(atLine(path, lineNumber), columns[c], "expected a finite number", "'" + fields[c] + "'");
-                        }
-                        if (!rows_.empty() && row[0] < rows_.back()[0])
-                            throw Error(atLine(path, lineNumber), columns[0], "expected time stamps that do not decrease (previous " + std::to_string(rows_.back()[0]) + ")", "'" + fields[0] + "'");
-                        rows_.push_back(row);
-                        lines_.push_back(lineNumber);
-                    }
-                    if (!headerSeen)
-                        throw Error(atLine(path, lineNumber), "<header>", "expected the header '" + expectedHeader + "'", "an empty file");
-                }
-
-                static std::string join(const std::vector<std::string> &columns, char separator)
-                {
-                    std::string s;
-                    for (std::size_t i = 0; i < columns.size(); ++i)
-                        s += (i ? std::string(1, separator) : std::string()) + columns[i];
-                    return s;
-                }
-
-                const std::vector<std::vector<double>> &rows() const
-                {
-                    return rows_;
-                }
-                int line(std::size_t row) const
-                {
-                    return lines_[row];
-                }
-                const std::string &path() const
-                {
-                    return path_;
-                }
-
-            private:
-                std::string path_;
-                std::vector<std::vector<double>> rows_;
-                std::vector<int> lines_;
-            };
-
-            void requireVariance(const Table &table, std::size_t row, const std::vector<std::string> &columns,
+            void requireVariance(const NumericTable &table, std::size_t row, const std::vector<std::string> &columns,
                                  std::size_t column)
             {
                 if (table.rows()[row][column] < 0.0)
-                    throw Error(atLine(table.path(), table.line(row)), columns[column], "expected a variance >= 0", "'" + std::to_string(table.rows()[row][column]) + "'");
-            }
-
-            std::ofstream openForWriting(const std::string &path)
-            {
-                std::ofstream out(path);
-                if (!out)
-                    throw Error(path, "", "cannot open the file for writing");
-                out << std::setprecision(12);
-                return out;
+                    throw Error(table.where(row), columns[column], "expected a variance >= 0",
+                                "'" + std::to_string(table.rows()[row][column]) + "'");
             }
         } // namespace
 
@@ -213,7 +87,7 @@ namespace arcnav
 
         std::vector<OdometryTwist> readOdometryCsv(const std::string &path)
         {
-            const Table table(path, ODOMETRY_COLUMNS, ',', true);
+            const NumericTable table(path, ODOMETRY_COLUMNS, ',', true);
             std::vector<OdometryTwist> out;
             out.reserve(table.rows().size());
             for (std::size_t r = 0; r < table.rows().size(); ++r)
@@ -235,7 +109,7 @@ namespace arcnav
         void writeOdometryCsv(const std::string &path, const std::vector<OdometryTwist> &messages)
         {
             std::ofstream out = openForWriting(path);
-            out << Table::join(ODOMETRY_COLUMNS, ',') << '\n';
+            out << headerLine(ODOMETRY_COLUMNS, ',') << '\n';
             for (const OdometryTwist &m : messages)
             {
                 out << m.t << ',' << m.v_base.x() << ',' << m.v_base.y() << ',' << m.v_base.z() << ',' << m.w_base.x()
@@ -248,7 +122,7 @@ namespace arcnav
 
         std::vector<ImuSample> readImuCsv(const std::string &path)
         {
-            const Table table(path, IMU_COLUMNS, ',', true);
+            const NumericTable table(path, IMU_COLUMNS, ',', true);
             std::vector<ImuSample> out;
             out.reserve(table.rows().size());
             for (std::size_t r = 0; r < table.rows().size(); ++r)
@@ -263,7 +137,8 @@ namespace arcnav
                         requireVariance(table, r, IMU_COLUMNS, c);
                     const Eigen::Quaterniond q(row[4], row[1], row[2], row[3]);
                     if (std::abs(q.norm() - 1.0) > 1e-3)
-                        throw Error(atLine(path, table.line(r)), "qx,qy,qz,qw", "expected a unit quaternion (norm 1 +- 1e-3)", "norm " + std::to_string(q.norm()));
+                        throw Error(table.where(r), "qx,qy,qz,qw", "expected a unit quaternion (norm 1 +- 1e-3)",
+                                    "norm " + std::to_string(q.norm()));
                     m.q_world_imu = q.normalized();
                 }
                 m.w_imu = Eigen::Vector3d(row[5], row[6], row[7]);
@@ -280,7 +155,7 @@ namespace arcnav
         void writeImuCsv(const std::string &path, const std::vector<ImuSample> &messages)
         {
             std::ofstream out = openForWriting(path);
-            out << Table::join(IMU_COLUMNS, ',') << '\n';
+            out << headerLine(IMU_COLUMNS, ',') << '\n';
             for (const ImuSample &m : messages)
             {
                 const Eigen::Quaterniond &q = m.q_world_imu;
@@ -299,40 +174,9 @@ namespace arcnav
             }
         }
 
-        std::vector<TumPose> readTum(const std::string &path)
+        StampedPose toStampedPose(double t, const StateVector &state)
         {
-            const Table table(path, TUM_COLUMNS, ' ', false);
-            std::vector<TumPose> out;
-            for (std::size_t r = 0; r < table.rows().size(); ++r)
-            {
-                const std::vector<double> &row = table.rows()[r];
-                TumPose p;
-                p.t = row[0];
-                p.p_world_base = Eigen::Vector3d(row[1], row[2], row[3]);
-                const Eigen::Quaterniond q(row[7], row[4], row[5], row[6]);
-                if (std::abs(q.norm() - 1.0) > 1e-3)
-                    throw Error(atLine(path, table.line(r)), "qx qy qz qw", "expected a unit quaternion", "norm " + std::to_string(q.norm()));
-                p.q_world_base = q.normalized();
-                out.push_back(p);
-            }
-            return out;
-        }
-
-        void writeTum(const std::string &path, const std::vector<TumPose> &poses)
-        {
-            std::ofstream out = openForWriting(path);
-            out << "# t x y z qx qy qz qw\n";
-            for (const TumPose &p : poses)
-            {
-                const Eigen::Quaterniond &q = p.q_world_base;
-                out << p.t << ' ' << p.p_world_base.x() << ' ' << p.p_world_base.y() << ' ' << p.p_world_base.z() << ' '
-                    << q.x() << ' ' << q.y() << ' ' << q.z() << ' ' << q.w() << '\n';
-            }
-        }
-
-        TumPose toTumPose(double t, const StateVector &state)
-        {
-            TumPose p;
+            StampedPose p;
             p.t = t;
             p.p_world_base = state.segment<3>(X);
             p.q_world_base = quaternionFromRollPitchYaw(state(ROLL), state(PITCH), state(YAW));

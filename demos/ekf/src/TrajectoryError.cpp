@@ -43,22 +43,22 @@ namespace arcnav
 {
     namespace ekf
     {
-        TrajectoryError compareTrajectories(const std::vector<TumPose> &estimate, const std::vector<TumPose> &truth,
-                                            double maxGap)
+        TrajectoryError compareTrajectories(const std::vector<StampedPose> &estimate,
+                                            const std::vector<StampedPose> &truth, double maxGap)
         {
             TrajectoryError result;
             if (truth.empty())
                 return result;
             double sumPosition = 0.0, sumYaw = 0.0;
             std::size_t j = 0;
-            for (const TumPose &e : estimate)
+            for (const StampedPose &e : estimate)
             {
                 if (e.t < truth.front().t || e.t > truth.back().t)
                     continue;
                 while (j + 1 < truth.size() && truth[j + 1].t < e.t)
                     ++j;
-                const TumPose &a = truth[j];
-                const TumPose &b = j + 1 < truth.size() ? truth[j + 1] : truth[j];
+                const StampedPose &a = truth[j];
+                const StampedPose &b = j + 1 < truth.size() ? truth[j + 1] : truth[j];
                 const double span = b.t - a.t;
                 if (span > maxGap)
                     continue;

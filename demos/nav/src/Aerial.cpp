@@ -230,14 +230,14 @@ namespace arcnav
             }
 
             /** The ground robot between the same points (its body, SE(2)), for comparison. */
-            void planGround(const octomap::OcTree &tree, const RobotModel &model, const AerialOptions &o,
-                            double budget, AerialSummary &out)
+            void planGround(const octomap::OcTree &tree, const RobotModel &model, const AerialOptions &o, double budget,
+                            AerialSummary &out)
             {
                 const World ground = makeWorld(tree, model.planningBody(), SpaceKind::SE2, planningOptions());
                 const PlanOutcome p = planSE2(ground.si, Eigen::Vector3d(o.start.x(), o.start.y(), 0.0),
                                               o.goal.head<2>(), budget, o.progress);
                 out.groundSolved = p.solved;
-                out.groundLength = p.solved ? length(p.path) : 0.0;
+                out.groundLength = p.solved ? pathLength(p.path) : 0.0;
                 out.groundPath = p.path;
             }
 

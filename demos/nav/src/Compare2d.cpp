@@ -97,7 +97,7 @@ namespace arcnav
                 PlanCheck c;
                 c.solved = !path.empty();
                 c.path = path;
-                c.length = length(path);
+                c.length = pathLength(path);
                 std::set<std::string> hit;
                 bool inside = false;
                 for (std::size_t i = 1; i < path.size(); ++i)

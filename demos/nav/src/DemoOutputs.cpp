@@ -42,7 +42,7 @@
 #include "arcnav/ekf/SensorCsv.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/mapping/Slice.h"
-#include "arcnav/sim/Trajectory.h"
+#include "arcnav/common/Tum.h"
 #include "Bands.h"
 #include "Plots.h"
 
@@ -106,7 +106,8 @@ namespace arcnav
             void writeMappingSnapshot(const Robot &robot, const std::string &outDir)
             {
                 saveMap(*robot.tree, outDir + "/map_after_mapping.bt");
-                writePng(outDir + "/slice_after_mapping.png", renderSlice(makeSlice(*robot.tree, sensorBand(robot.model)), 4));
+                writePng(outDir + "/slice_after_mapping.png",
+                         renderSlice(makeSlice(*robot.tree, sensorBand(robot.model)), 4));
             }
 
             void writeDemoOutputs(const Robot &robot, const DemoRecord &record, const Accuracy &accuracy,
@@ -120,11 +121,11 @@ namespace arcnav
                 writeMapServer(slice, out + "slice.yaml");
                 wrote("slice.yaml");
                 wrote("slice.pgm");
-                sim::writeTumTrajectory(out + "ground_truth.tum", robot.sim.groundTruth());
+                writeTum(out + "ground_truth.tum", robot.sim.groundTruth());
                 wrote("ground_truth.tum");
-                ekf::writeTum(out + "ekf.tum", robot.ekf.ekfTrajectory());
+                writeTum(out + "ekf.tum", robot.ekf.ekfTrajectory());
                 wrote("ekf.tum");
-                ekf::writeTum(out + "odometry.tum", robot.ekf.odometryTrajectory());
+                writeTum(out + "odometry.tum", robot.ekf.odometryTrajectory());
                 wrote("odometry.tum");
                 writePng(out + "top_view.png", topView(slice, record, accuracy, robot, summary));
                 wrote("top_view.png");

@@ -58,9 +58,9 @@ namespace arcnav
             /** \brief What the demo drew and logged besides the robot's own records. */
             struct DemoRecord
             {
-                std::vector<Eigen::Vector2d> planned, smoothed;       ///< the first plan, before and after smoothing
+                std::vector<Eigen::Vector2d> planned, smoothed;      ///< the first plan, before and after smoothing
                 std::vector<std::vector<Eigen::Vector2d>> replanned; ///< every later leg
-                sim::Pose2 start;
+                Pose2 start;
                 Eigen::Vector2d goal{0.0, 0.0};
                 std::vector<std::string> monitorLog; ///< the blockage monitor's log
             };

@@ -52,7 +52,7 @@ namespace arcnav
             namespace
             {
                 /** The start and goal of a world when the options give none. */
-                void worldDefaults(const std::string &name, const sim::World &world, sim::Pose2 &start,
+                void worldDefaults(const std::string &name, const sim::World &world, Pose2 &start,
                                    Eigen::Vector2d &goal)
                 {
                     if (name == "lab")
@@ -89,8 +89,8 @@ namespace arcnav
                     if (!inside(s.start.x, s.start.y) ||
                         s.staticWorld.collides(s.start.x, s.start.y, model.radius, 0.02, model.height, 0.0))
                         throw Error("--start", "pose",
-                                    "expected a free pose inside the world for the robot (radius " +
-                                        fmt(model.radius) + " m)");
+                                    "expected a free pose inside the world for the robot (radius " + fmt(model.radius) +
+                                        " m)");
                     if (s.staticWorld.collides(s.goal.x(), s.goal.y(), model.radius, 0.02, model.height, 0.0))
                         throw Error("--goal", "position",
                                     "expected a position where the robot (radius " + fmt(model.radius) +

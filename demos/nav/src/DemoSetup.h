@@ -56,9 +56,9 @@ namespace arcnav
             struct DemoSetup
             {
                 sim::World world, staticWorld;
-                sim::Pose2 start;
+                Pose2 start;
                 Eigen::Vector2d goal{0.0, 0.0};
-                double planTime{3.0}; ///< per plan [s]
+                double planTime{3.0};   ///< per plan [s]
                 double maxDrive{150.0}; ///< give up following after this [s]
             };
 

@@ -47,12 +47,12 @@ namespace arcnav
         {
             namespace
             {
-                std::vector<ekf::TumPose> toTum(const std::vector<sim::StampedPose> &poses)
+                std::vector<StampedPose> toTum(const std::vector<StampedPose> &poses)
                 {
-                    std::vector<ekf::TumPose> out;
+                    std::vector<StampedPose> out;
                     for (const auto &p : poses)
                     {
-                        ekf::TumPose t;
+                        StampedPose t;
                         t.t = p.t;
                         t.p_world_base = p.p_world_base;
                         t.q_world_base = p.q_world_base;
@@ -72,8 +72,8 @@ namespace arcnav
                 summary.firstSolutionSeconds = first.plan.firstSeconds;
                 summary.firstCost = first.plan.firstCost;
                 summary.finalCost = first.plan.finalCost;
-                summary.pathLength = length(first.plan.path);
-                summary.smoothedLength = length(first.smoothed);
+                summary.pathLength = pathLength(first.plan.path);
+                summary.smoothedLength = pathLength(first.smoothed);
                 summary.smoothed = first.smoothedOk;
                 summary.stretchesReverted = first.reverted;
                 summary.curvatureBefore = first.curvatureBefore;

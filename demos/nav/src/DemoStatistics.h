@@ -58,7 +58,7 @@ namespace arcnav
             /** \brief The localisation errors of a run against the ground truth. */
             struct Accuracy
             {
-                std::vector<ekf::TumPose> truth;
+                std::vector<StampedPose> truth;
                 ekf::TrajectoryError ekf, odometry;
             };
 

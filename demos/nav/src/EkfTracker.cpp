@@ -39,7 +39,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "arcnav/sim/EkfInput.h"
+#include "arcnav/common/Messages.h"
 
 namespace arcnav
 {
@@ -47,7 +47,7 @@ namespace arcnav
     {
         namespace detail
         {
-            EkfTracker::EkfTracker(const sim::Pose2 &start) : drX_(start.x), drY_(start.y), drYaw_(start.yaw)
+            EkfTracker::EkfTracker(const Pose2 &start) : drX_(start.x), drY_(start.y), drYaw_(start.yaw)
             {
                 ekf::FilterParams params;
                 params.twoDMode = true;
@@ -71,12 +71,12 @@ namespace arcnav
                 imuSensor_.removeGravitationalAcceleration = true;
             }
 
-            void EkfTracker::feed(std::vector<sim::OdometryMessage> odometry, std::vector<sim::ImuMessage> imu)
+            void EkfTracker::feed(std::vector<OdometryTwist> odometry, std::vector<ImuSample> imu)
             {
                 std::vector<ekf::Measurement> measurements;
                 for (const auto &m : odometry)
                 {
-                    if (auto z = ekf::toMeasurement(sim::toEkf(m), odomSensor_, true))
+                    if (auto z = ekf::toMeasurement(m, odomSensor_, true))
                         measurements.push_back(*z);
                     // Dead reckoning (midpoint heading), what odometry alone reports.
                     const double dt = m.t - drT_;
@@ -89,8 +89,8 @@ namespace arcnav
                 const ekf::StateVector &x = estimator_.state();
                 for (const auto &m : imu)
                 {
-                    for (auto &z : ekf::toMeasurements(sim::toEkf(m), imuSensor_, true, gravity_,
-                                                       Eigen::Vector3d(x(3), x(4), x(5))))
+                    for (auto &z :
+                         ekf::toMeasurements(m, imuSensor_, true, gravity_, Eigen::Vector3d(x(3), x(4), x(5))))
                         measurements.push_back(z);
                 }
                 std::stable_sort(measurements.begin(), measurements.end(),
@@ -99,7 +99,7 @@ namespace arcnav
                     estimator_.addMeasurement(z);
             }
 
-            sim::Pose2 EkfTracker::pose(double t) const
+            Pose2 EkfTracker::pose(double t) const
             {
                 if (!estimator_.initialized())
                     return {drX_, drY_, drYaw_};
@@ -119,13 +119,13 @@ namespace arcnav
 
             void EkfTracker::record(double t)
             {
-                const sim::Pose2 p = pose(t);
-                ekf::TumPose e;
+                const Pose2 p = pose(t);
+                StampedPose e;
                 e.t = t;
                 e.p_world_base = Eigen::Vector3d(p.x, p.y, 0.0);
                 e.q_world_base = ekf::quaternionFromRollPitchYaw(0, 0, p.yaw);
                 ekf_.push_back(e);
-                ekf::TumPose o;
+                StampedPose o;
                 o.t = t;
                 o.p_world_base = Eigen::Vector3d(drX_, drY_, 0.0);
                 o.q_world_base = ekf::quaternionFromRollPitchYaw(0, 0, drYaw_);

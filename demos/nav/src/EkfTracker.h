@@ -57,20 +57,20 @@ namespace arcnav
             class EkfTracker
             {
             public:
-                EkfTracker(const sim::Pose2 &start);
+                EkfTracker(const Pose2 &start);
                 /** \brief Fuse the messages the simulator produced since the last call, in time order. */
-                void feed(std::vector<sim::OdometryMessage> odometry, std::vector<sim::ImuMessage> imu);
+                void feed(std::vector<OdometryTwist> odometry, std::vector<ImuSample> imu);
                 /** \brief The estimate predicted to \e t (x, y, yaw) and its forward / yaw velocity. */
-                sim::Pose2 pose(double t) const;
+                Pose2 pose(double t) const;
                 double forwardSpeed() const;
                 double yawRate() const;
                 /** \brief Record the estimate and the dead reckoning at \e t (TUM). */
                 void record(double t);
-                const std::vector<ekf::TumPose> &ekfTrajectory() const
+                const std::vector<StampedPose> &ekfTrajectory() const
                 {
                     return ekf_;
                 }
-                const std::vector<ekf::TumPose> &odometryTrajectory() const
+                const std::vector<StampedPose> &odometryTrajectory() const
                 {
                     return odom_;
                 }
@@ -80,7 +80,7 @@ namespace arcnav
                 ekf::SensorConfig odomSensor_, imuSensor_;
                 double gravity_{9.80665};
                 double drX_, drY_, drYaw_, drT_{0.0};
-                std::vector<ekf::TumPose> ekf_, odom_;
+                std::vector<StampedPose> ekf_, odom_;
             };
         } // namespace detail
     }     // namespace nav

@@ -53,28 +53,24 @@ namespace arcnav
             namespace
             {
                 /** The planning world of the current map (distance field rebuilt). */
-                World buildPlanningWorld(const octomap::OcTree &tree, const Body &body, const ProgressFunction &progress)
+                World buildPlanningWorld(const octomap::OcTree &tree, const Body &body, const Progress &progress)
                 {
                     WorldOptions options;
                     options.engine = EngineKind::Fast;
                     options.unknown = UnknownPolicy::Occupied;
-                    options.field.progress = [&progress](double f)
-                    {
-                        if (progress)
-                            progress("distance field", f);
-                    };
+                    options.field.progress = progress;
                     return makeWorld(tree, body, SpaceKind::SE2, options);
                 }
             } // namespace
 
-            LegPlanner::LegPlanner(const Robot &robot, const Eigen::Vector2d &goal, double budget,
-                                   ProgressFunction progress, LogFunction log, DecisionLog &decide)
-              : robot_(robot), goal_(goal), target_(goal), budget_(budget), progress_(std::move(progress)),
-                log_(std::move(log)), decide_(decide)
+            LegPlanner::LegPlanner(const Robot &robot, const Eigen::Vector2d &goal, double budget, Progress progress,
+                                   LogFunction log, DecisionLog &decide)
+                : robot_(robot), goal_(goal), target_(goal), budget_(budget), progress_(std::move(progress)),
+                  log_(std::move(log)), decide_(decide)
             {
             }
 
-            PlanAndSmooth LegPlanner::plan(const sim::Pose2 &from)
+            PlanAndSmooth LegPlanner::plan(const Pose2 &from)
             {
                 const auto tf = Clock::now();
                 const World planning = buildPlanningWorld(*robot_.tree, robot_.model.planningBody(), progress_);
@@ -93,9 +89,10 @@ namespace arcnav
                 return viaWaypoint(planning, from, goalFree);
             }
 
-            PlanAndSmooth LegPlanner::attempt(const World &planning, const sim::Pose2 &from, const Eigen::Vector2d &to)
+            PlanAndSmooth LegPlanner::attempt(const World &planning, const Pose2 &from, const Eigen::Vector2d &to)
             {
-                PlanAndSmooth r = planAndSmooth(planning, *robot_.tree, robot_.model, from, to, budget_, progress_, log_);
+                PlanAndSmooth r =
+                    planAndSmooth(planning, *robot_.tree, robot_.model, from, to, budget_, progress_, log_);
                 r.fieldBytes = planning.field ? planning.field->memoryBytes() : 0;
                 timings_.planSeconds += r.plan.seconds;
                 ++timings_.plans;
@@ -107,7 +104,7 @@ namespace arcnav
                 return r;
             }
 
-            PlanAndSmooth LegPlanner::viaWaypoint(const World &planning, const sim::Pose2 &from, bool goalFree)
+            PlanAndSmooth LegPlanner::viaWaypoint(const World &planning, const Pose2 &from, bool goalFree)
             {
                 const double now = (Eigen::Vector2d(from.x, from.y) - goal_).norm();
                 PlanAndSmooth r;

@@ -68,11 +68,11 @@ namespace arcnav
                 };
 
                 /** \brief For \e robot (its map and clock), which must outlive this; \e budget per plan [s]. */
-                LegPlanner(const Robot &robot, const Eigen::Vector2d &goal, double budget, ProgressFunction progress,
+                LegPlanner(const Robot &robot, const Eigen::Vector2d &goal, double budget, Progress progress,
                            LogFunction log, DecisionLog &decide);
 
                 /** \brief The next leg from \e from (unsolved: no path to the goal nor to a waypoint). */
-                PlanAndSmooth plan(const sim::Pose2 &from);
+                PlanAndSmooth plan(const Pose2 &from);
 
                 /** \brief Where the last solved leg ends: the goal or a waypoint. */
                 const Eigen::Vector2d &target() const
@@ -92,13 +92,13 @@ namespace arcnav
                 }
 
             private:
-                PlanAndSmooth attempt(const World &planning, const sim::Pose2 &from, const Eigen::Vector2d &to);
-                PlanAndSmooth viaWaypoint(const World &planning, const sim::Pose2 &from, bool goalFree);
+                PlanAndSmooth attempt(const World &planning, const Pose2 &from, const Eigen::Vector2d &to);
+                PlanAndSmooth viaWaypoint(const World &planning, const Pose2 &from, bool goalFree);
 
                 const Robot &robot_;
                 Eigen::Vector2d goal_, target_;
                 double budget_;
-                ProgressFunction progress_;
+                Progress progress_;
                 LogFunction log_;
                 DecisionLog &decide_;
                 Timings timings_;

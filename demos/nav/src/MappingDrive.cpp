@@ -55,7 +55,7 @@ namespace arcnav
 
             double freeAhead(const Robot &robot, double wanted, double margin)
             {
-                const sim::Pose2 p = robot.ekf.pose(robot.sim.time());
+                const Pose2 p = robot.ekf.pose(robot.sim.time());
                 const Slice slice = makeSlice(*robot.tree, bodyBand(robot.model));
                 const double r = robot.model.radius + margin, step = slice.resolution;
                 const Eigen::Vector2d at(p.x, p.y), ahead(std::cos(p.yaw), std::sin(p.yaw));
@@ -85,7 +85,7 @@ namespace arcnav
             }
 
             double mappingDrive(Robot &robot, const sim::World &world, const MappingDrive &drive, double framePeriod,
-                                const ProgressFunction &progress)
+                                const Progress &progress)
             {
                 const double dt = 0.05, w = 1.0, v = 0.5;
                 const double firstTurn = (2.0 * M_PI + drive.heading) / w, lastTurn = (2.0 * M_PI + drive.lastTurn) / w;
@@ -94,7 +94,7 @@ namespace arcnav
                 const double t0 = robot.sim.time();
                 robot.mapFrame(world);
                 nextFrame += framePeriod;
-                auto run = [&](double duration, const sim::VelocityCommand &command)
+                auto run = [&](double duration, const VelocityCommand &command)
                 {
                     // Whole steps: the simulator advances in physics steps of 1 ms and ignores less.
                     const int steps = std::max(1, int(std::lround(duration / dt)));

@@ -69,7 +69,7 @@ namespace arcnav
             /** \brief Drive \e drive, inserting a map frame every \e framePeriod seconds; the straight leg goes no
                 farther than freeAhead() after the first turn. Returns the metres driven ahead. */
             double mappingDrive(Robot &robot, const sim::World &world, const MappingDrive &drive, double framePeriod,
-                                const ProgressFunction &progress);
+                                const Progress &progress);
         } // namespace detail
     }     // namespace nav
 } // namespace arcnav

@@ -50,8 +50,7 @@ namespace arcnav
         {
             namespace
             {
-                MappingDrive mappingDriveFor(const std::string &name, const sim::Pose2 &start,
-                                             const Eigen::Vector2d &goal)
+                MappingDrive mappingDriveFor(const std::string &name, const Pose2 &start, const Eigen::Vector2d &goal)
                 {
                     MappingDrive drive;
                     drive.forward = 2.5;
@@ -76,12 +75,12 @@ namespace arcnav
                 const double ahead = mappingDrive(robot, setup.world, drive, mapFramePeriod(o.shortMode), o.progress);
                 if (o.progress)
                     o.progress("mapping", 1.0);
-                decide(robot.sim.time(),
-                       "mapping drive done (" + std::to_string(robot.mappingFrames) + " frames; " + fmt(ahead) +
-                           " m ahead" +
-                           (ahead < drive.forward - 1e-9 ? " of " + fmt(drive.forward) + ", as far as the map showed free"
-                                                         : "") +
-                           "), planning");
+                decide(robot.sim.time(), "mapping drive done (" + std::to_string(robot.mappingFrames) + " frames; " +
+                                             fmt(ahead) + " m ahead" +
+                                             (ahead < drive.forward - 1e-9
+                                                  ? " of " + fmt(drive.forward) + ", as far as the map showed free"
+                                                  : "") +
+                                             "), planning");
                 // The scripted drive is checked like the followed one: the true body against the static world.
                 for (const auto &p : robot.sim.groundTruth())
                     if (contact.enters(p.p_world_base.x(), p.p_world_base.y()))

@@ -54,8 +54,8 @@ namespace arcnav
             /** \brief The demo's first phase: the mapping drive of the world (the lab's heads 0.3 rad left, into the
                 room, the drive its results were measured with; any other world's towards the goal, so that the goal
                 comes within the camera's range), its decision, and the true body along it checked by \e contact. */
-            void runMappingPhase(Robot &robot, const DemoOptions &options, const DemoSetup &setup,
-                                 DecisionLog &decide, WorldContact &contact);
+            void runMappingPhase(Robot &robot, const DemoOptions &options, const DemoSetup &setup, DecisionLog &decide,
+                                 WorldContact &contact);
         } // namespace detail
     }     // namespace nav
 } // namespace arcnav

@@ -122,8 +122,8 @@ namespace arcnav
             recordRun(robot, legs.timings(), follow, contact, summary);
             const Accuracy accuracy = recordAccuracy(robot, summary);
             summary.decisions = decide.lines();
-            const DemoRecord record{first.plan.path, first.smoothed, follow.replanned, setup.start, setup.goal,
-                                    follow.monitorLog};
+            const DemoRecord record{first.plan.path, first.smoothed, follow.replanned,
+                                    setup.start,     setup.goal,     follow.monitorLog};
             writeDemoOutputs(robot, record, accuracy, o.outDir, summary);
 
             rusage usage{};

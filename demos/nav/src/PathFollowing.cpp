@@ -68,16 +68,16 @@ namespace arcnav
 
             PathFollowing::PathFollowing(Robot &robot, const sim::World &world, const DemoOptions &options,
                                          double maxDrive, LegPlanner &legs, DecisionLog &decide, WorldContact &contact)
-              : robot_(robot), world_(world), options_(options), maxDrive_(maxDrive), legs_(legs), decide_(decide),
-                contact_(contact), follower_(followerParams(robot.model), live_.clearanceFunction()),
-                monitor_(options.waitTimeout)
+                : robot_(robot), world_(world), options_(options), maxDrive_(maxDrive), legs_(legs), decide_(decide),
+                  contact_(contact), follower_(followerParams(robot.model), live_.clearanceFunction()),
+                  monitor_(options.waitTimeout)
             {
             }
 
             FollowOutcome PathFollowing::run(const std::vector<Eigen::Vector2d> &path)
             {
                 follower_.setPath(toControlPath(path));
-                const double initialLength = length(path), t0 = robot_.sim.time();
+                const double initialLength = pathLength(path), t0 = robot_.sim.time();
                 nextLive_ = t0;
                 nextMap_ = t0 + mapPeriod;
                 contact_.restart();
@@ -86,7 +86,7 @@ namespace arcnav
                     const double t = robot_.sim.time();
                     sense(t);
                     const auto tc = Clock::now();
-                    const sim::Pose2 p = robot_.ekf.pose(t);
+                    const Pose2 p = robot_.ekf.pose(t);
                     const control::FollowResult step = follower_.computeVelocity(
                         {p.x, p.y, p.yaw}, {robot_.ekf.forwardSpeed(), robot_.ekf.yawRate()}, controlPeriod);
                     const control::NavigationAction action = monitor_.update(t, step.status);
@@ -99,8 +99,8 @@ namespace arcnav
                     if (next == Next::Again)
                         continue;
                     robot_.step(controlPeriod, action == control::NavigationAction::Continue
-                                                   ? sim::VelocityCommand{step.command.v, step.command.w}
-                                                   : sim::VelocityCommand{0.0, 0.0});
+                                                   ? VelocityCommand{step.command.v, step.command.w}
+                                                   : VelocityCommand{0.0, 0.0});
                     checkTruth(step);
                     if (options_.progress && controlSteps_ % 10 == 0)
                         options_.progress("driving", initialLength > 0 ? 1.0 - step.remaining / initialLength : 0.0);
@@ -148,7 +148,7 @@ namespace arcnav
                 lastAction_ = action;
             }
 
-            PathFollowing::Next PathFollowing::act(control::NavigationAction action, const sim::Pose2 &p, double t)
+            PathFollowing::Next PathFollowing::act(control::NavigationAction action, const Pose2 &p, double t)
             {
                 if (action == control::NavigationAction::Done && !legs_.targetIsGoal())
                     return nextLeg(t) ? Next::Again : Next::Stop;
@@ -181,7 +181,7 @@ namespace arcnav
                 return true;
             }
 
-            void PathFollowing::replan(const sim::Pose2 &p, double t)
+            void PathFollowing::replan(const Pose2 &p, double t)
             {
                 decide_(t, "blocked for " + fmt(options_.waitTimeout, 1) + " s: replan on the updated map");
                 robot_.mapFrame(world_);
@@ -197,7 +197,7 @@ namespace arcnav
             {
                 follower_.setPath(toControlPath(leg.smoothed));
                 out_.replanned.push_back(leg.smoothed);
-                decide_(robot_.sim.time(), "new path (" + fmt(length(leg.smoothed)) + " m), following");
+                decide_(robot_.sim.time(), "new path (" + fmt(pathLength(leg.smoothed)) + " m), following");
             }
 
             void PathFollowing::resume()
@@ -209,7 +209,7 @@ namespace arcnav
             void PathFollowing::checkTruth(const control::FollowResult &step)
             {
                 // The true body against the true world: static geometry and the person, separately.
-                const sim::Pose2 truth = robot_.sim.pose();
+                const Pose2 truth = robot_.sim.pose();
                 const RobotModel &model = robot_.model;
                 if (contact_.enters(truth.x, truth.y))
                     decide_(robot_.sim.time(), "COLLISION with the static world");
@@ -224,8 +224,8 @@ namespace arcnav
                     out_.personContactsStanding += speed < 0.05 ? 1 : 0;
                     decide_(robot_.sim.time(),
                             "contact with the crossing person (robot " +
-                                (speed < 0.05 ? std::string("standing") : "at " + fmt(speed) + " m/s") +
-                                ", status " + std::string(control::toString(step.status)) + ")");
+                                (speed < 0.05 ? std::string("standing") : "at " + fmt(speed) + " m/s") + ", status " +
+                                std::string(control::toString(step.status)) + ")");
                 }
                 inPerson_ = touch;
             }

@@ -65,9 +65,9 @@ namespace arcnav
             {
                 bool goalReached{false};
                 int waits{0}, replans{0};
-                int personContacts{0};         ///< entries into the moving person
-                int personContactsStanding{0}; ///< of those, while the robot stood (below 5 cm/s)
-                double controlStepUs{0.0};     ///< mean time of a control step [us]
+                int personContacts{0};                               ///< entries into the moving person
+                int personContactsStanding{0};                       ///< of those, while the robot stood (below 5 cm/s)
+                double controlStepUs{0.0};                           ///< mean time of a control step [us]
                 std::vector<std::vector<Eigen::Vector2d>> replanned; ///< every later leg's smoothed path
                 std::vector<std::string> monitorLog;                 ///< the blockage monitor's own log
             };
@@ -96,9 +96,9 @@ namespace arcnav
 
                 void sense(double t);
                 void reportChange(control::NavigationAction action, const control::FollowResult &step, double t);
-                Next act(control::NavigationAction action, const sim::Pose2 &p, double t);
+                Next act(control::NavigationAction action, const Pose2 &p, double t);
                 bool nextLeg(double t);
-                void replan(const sim::Pose2 &p, double t);
+                void replan(const Pose2 &p, double t);
                 void follow(const PlanAndSmooth &leg);
                 void resume();
                 void checkTruth(const control::FollowResult &step);

@@ -44,14 +44,6 @@ namespace arcnav
     {
         namespace detail
         {
-            double length(const std::vector<Eigen::Vector2d> &path)
-            {
-                double l = 0.0;
-                for (std::size_t i = 1; i < path.size(); ++i)
-                    l += (path[i] - path[i - 1]).norm();
-                return l;
-            }
-
             Eigen::Isometry3d bodyPose(double x, double y)
             {
                 Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -59,9 +51,9 @@ namespace arcnav
                 return T;
             }
 
-            control::Path toControlPath(const std::vector<Eigen::Vector2d> &points)
+            Path2 toControlPath(const std::vector<Eigen::Vector2d> &points)
             {
-                control::Path path;
+                Path2 path;
                 for (std::size_t i = 0; i < points.size(); ++i)
                 {
                     const Eigen::Vector2d d =

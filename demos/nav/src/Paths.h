@@ -51,15 +51,12 @@ namespace arcnav
     {
         namespace detail
         {
-            /** \brief Path length. */
-            double length(const std::vector<Eigen::Vector2d> &path);
-
             /** \brief The planning body's pose at (x, y) on the floor (the body is symmetric about its axis: no
                 heading). */
             Eigen::Isometry3d bodyPose(double x, double y);
 
             /** \brief \e points as the follower's path, each heading along the next segment. */
-            control::Path toControlPath(const std::vector<Eigen::Vector2d> &points);
+            Path2 toControlPath(const std::vector<Eigen::Vector2d> &points);
         } // namespace detail
     }     // namespace nav
 } // namespace arcnav

@@ -76,8 +76,8 @@ namespace arcnav
                 }
             } // namespace
 
-            Crossing scheduleCrossing(sim::CrossingPerson &person, const std::vector<Eigen::Vector2d> &path,
-                                      double now, double stop, DecisionLog &decide)
+            Crossing scheduleCrossing(sim::CrossingPerson &person, const std::vector<Eigen::Vector2d> &path, double now,
+                                      double stop, DecisionLog &decide)
             {
                 Crossing c;
                 const double routeLength = (person.end_world - person.start_world).norm();

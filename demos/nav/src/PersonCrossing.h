@@ -63,8 +63,8 @@ namespace arcnav
             /** \brief Finds where the person's route first crosses \e path, ahead of where the person is at \e now,
                 and (with \e stop >= 0) makes it stand there for \e stop seconds; decides which. Changing the stop
                 point ahead of the person leaves its motion up to now as it was. */
-            Crossing scheduleCrossing(sim::CrossingPerson &person, const std::vector<Eigen::Vector2d> &path,
-                                      double now, double stop, DecisionLog &decide);
+            Crossing scheduleCrossing(sim::CrossingPerson &person, const std::vector<Eigen::Vector2d> &path, double now,
+                                      double stop, DecisionLog &decide);
         } // namespace detail
     }     // namespace nav
 } // namespace arcnav

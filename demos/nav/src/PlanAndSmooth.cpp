@@ -72,8 +72,8 @@ namespace arcnav
                     std::vector<bool> occupied(slice.cells.size());
                     for (std::size_t i = 0; i < occupied.size(); ++i)
                         occupied[i] = slice.cells[i] != 0;
-                    return smoother::DistanceGrid2D(slice.origin, slice.resolution, slice.width, slice.height,
-                                                    occupied, model.radius);
+                    return smoother::DistanceGrid2D(slice.origin, slice.resolution, slice.width, slice.height, occupied,
+                                                    model.radius);
                 }
 
                 /** A segment is valid when the exact engine finds the body free every half voxel along it, inside
@@ -154,8 +154,8 @@ namespace arcnav
             } // namespace
 
             PlanAndSmooth planAndSmooth(const World &world, const octomap::OcTree &tree, const RobotModel &model,
-                                        const sim::Pose2 &from, const Eigen::Vector2d &goal, double budget,
-                                        const ProgressFunction &progress, const LogFunction &log)
+                                        const Pose2 &from, const Eigen::Vector2d &goal, double budget,
+                                        const Progress &progress, const LogFunction &log)
             {
                 PlanAndSmooth out;
                 if (!world.engine->isFree(bodyPose(from.x, from.y)) && log)

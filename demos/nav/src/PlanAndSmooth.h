@@ -75,8 +75,8 @@ namespace arcnav
             /** \brief Plan from \e from to \e goal in \e world (SE(2), built on \e tree), smooth the path (when the
                 smoother is built) and measure the body's clearance along it. */
             PlanAndSmooth planAndSmooth(const World &world, const octomap::OcTree &tree, const RobotModel &model,
-                                        const sim::Pose2 &from, const Eigen::Vector2d &goal, double budget,
-                                        const ProgressFunction &progress, const LogFunction &log);
+                                        const Pose2 &from, const Eigen::Vector2d &goal, double budget,
+                                        const Progress &progress, const LogFunction &log);
         } // namespace detail
     }     // namespace nav
 } // namespace arcnav

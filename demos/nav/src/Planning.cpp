@@ -55,7 +55,7 @@ namespace arcnav
             {
                 /** Stops after \e limit seconds from \e t0, reporting the fraction of \e budget spent. */
                 ompl::base::PlannerTerminationCondition timed(Clock::time_point t0, double limit, double budget,
-                                                              const ProgressFunction &progress)
+                                                              const Progress &progress)
                 {
                     return ompl::base::PlannerTerminationCondition(
                         [t0, limit, &progress, budget]
@@ -75,8 +75,7 @@ namespace arcnav
             } // namespace
 
             TimedSolve solveTimed(const ompl::base::SpaceInformationPtr &si, const ompl::base::ScopedState<> &start,
-                                  const ompl::base::ScopedState<> &goal, double budget,
-                                  const ProgressFunction &progress)
+                                  const ompl::base::ScopedState<> &goal, double budget, const Progress &progress)
             {
                 TimedSolve out;
                 auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
@@ -107,7 +106,7 @@ namespace arcnav
             }
 
             PlanOutcome planSE2(const ompl::base::SpaceInformationPtr &si, const Eigen::Vector3d &start,
-                                const Eigen::Vector2d &goal, double budget, const ProgressFunction &progress)
+                                const Eigen::Vector2d &goal, double budget, const Progress &progress)
             {
                 ompl::base::ScopedState<ompl::base::SE2StateSpace> s(si), g(si);
                 s->setXY(start.x(), start.y());

@@ -69,8 +69,7 @@ namespace arcnav
             /** \brief The stack's planner (path length) from \e start to \e goal: first to the first exact solution
                 (timed), then on for the rest of \e budget seconds. */
             TimedSolve solveTimed(const ompl::base::SpaceInformationPtr &si, const ompl::base::ScopedState<> &start,
-                                  const ompl::base::ScopedState<> &goal, double budget,
-                                  const ProgressFunction &progress);
+                                  const ompl::base::ScopedState<> &goal, double budget, const Progress &progress);
 
             /** \brief What one SE(2) plan gave. */
             struct PlanOutcome
@@ -84,7 +83,7 @@ namespace arcnav
             /** \brief Plan from (x, y, yaw) to (gx, gy) in \e si (SE(2)) with solveTimed(); the goal heading points
                 from the start to the goal. */
             PlanOutcome planSE2(const ompl::base::SpaceInformationPtr &si, const Eigen::Vector3d &start,
-                                const Eigen::Vector2d &goal, double budget, const ProgressFunction &progress);
+                                const Eigen::Vector2d &goal, double budget, const Progress &progress);
         } // namespace detail
     }     // namespace nav
 } // namespace arcnav

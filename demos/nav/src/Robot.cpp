@@ -52,8 +52,7 @@ namespace arcnav
                 sim::DepthCameraParams cameraParams(bool downscaled)
                 {
                     sim::DepthCameraParams p;
-                    p.intrinsics =
-                        downscaled ? sim::CameraIntrinsics::d455Downscaled() : sim::CameraIntrinsics::d455();
+                    p.intrinsics = downscaled ? sim::CameraIntrinsics::d455Downscaled() : sim::CameraIntrinsics::d455();
                     return p;
                 }
 
@@ -74,7 +73,7 @@ namespace arcnav
                     return p;
                 }
 
-                Eigen::Isometry3d baseTransform(const sim::Pose2 &p)
+                Eigen::Isometry3d baseTransform(const Pose2 &p)
                 {
                     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
                     T.translation() = Eigen::Vector3d(p.x, p.y, 0.0);
@@ -83,12 +82,9 @@ namespace arcnav
                 }
             } // namespace
 
-            Robot::Robot(const RobotModel &m, const sim::Pose2 &start, std::uint32_t seed, bool downscaled)
-              : model(m)
-              , sim(bodyParams(m), biasedOdometry(), sim::ImuParams(), start, seed)
-              , ekf(start)
-              , mapCamera(cameraParams(downscaled))
-              , liveCamera(cameraParams(true))
+            Robot::Robot(const RobotModel &m, const Pose2 &start, std::uint32_t seed, bool downscaled)
+                : model(m), sim(bodyParams(m), biasedOdometry(), sim::ImuParams(), start, seed), ekf(start),
+                  mapCamera(cameraParams(downscaled)), liveCamera(cameraParams(true))
             {
                 SensorModel sensor;
                 sensor.resolution = 0.05;
@@ -101,7 +97,7 @@ namespace arcnav
                 mapper = std::make_unique<Mapper>(*tree, sensor);
             }
 
-            void Robot::step(double dt, const sim::VelocityCommand &command)
+            void Robot::step(double dt, const VelocityCommand &command)
             {
                 sim.advance(dt, command);
                 ekf.feed(sim.takeOdometry(), sim.takeImu());
@@ -140,7 +136,7 @@ namespace arcnav
             {
                 // The robot stands here, so the unknown voxels of its own volume are free. Only unknown ones: a wrong
                 // estimate must not erase obstacles the camera has seen.
-                const sim::Pose2 p = ekf.pose(sim.time());
+                const Pose2 p = ekf.pose(sim.time());
                 if (clearedOnce && std::hypot(p.x - lastCleared.x, p.y - lastCleared.y) < 0.02)
                     return;
                 clearedOnce = true;

@@ -75,12 +75,13 @@ namespace arcnav
                 int mappingFrames{0};
                 std::size_t mappedPixels{0}, mappedBeams{0}; ///< pixels looked at, beams cast (after discretising)
                 bool clearedOnce{false};
-                sim::Pose2 lastCleared;
+                Pose2 lastCleared;
 
-                Robot(const RobotModel &m, const sim::Pose2 &start, std::uint32_t seed, bool downscaled);
+                Robot(const RobotModel &m, const Pose2 &start, std::uint32_t seed, bool downscaled);
                 /** \brief Advance the simulator by \e dt holding \e command and fuse the new messages. */
-                void step(double dt, const sim::VelocityCommand &command);
-                /** \brief The optical frame at the true pose (for rendering) and at the estimated pose (for mapping). */
+                void step(double dt, const VelocityCommand &command);
+                /** \brief The optical frame at the true pose (for rendering) and at the estimated pose (for mapping).
+                 */
                 Eigen::Isometry3d trueOptical() const;
                 Eigen::Isometry3d estimatedOptical() const;
                 /** \brief Render a map frame at the true pose and insert it at the EKF's pose; the robot's own volume

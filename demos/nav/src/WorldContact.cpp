@@ -46,7 +46,7 @@ namespace arcnav
         namespace detail
         {
             WorldContact::WorldContact(const sim::World &staticWorld, const RobotModel &model)
-              : world_(staticWorld), model_(model), minClearance_(std::numeric_limits<double>::infinity())
+                : world_(staticWorld), model_(model), minClearance_(std::numeric_limits<double>::infinity())
             {
             }
 

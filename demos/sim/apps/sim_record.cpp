@@ -40,7 +40,7 @@
 #include "arcnav/sim/DepthCamera.h"
 #include "arcnav/sim/DepthPng.h"
 #include "arcnav/sim/DriveScript.h"
-#include "arcnav/sim/EkfInput.h"
+#include "arcnav/common/Messages.h"
 #include "arcnav/sim/World.h"
 
 #include <CLI/CLI.hpp>
@@ -95,15 +95,15 @@ int main(int argc, char **argv)
         sim::OdometryParams odometry;
         odometry.yawRateBias = yawRateBias;
         sim::DiffDriveSimulator robot(sim::DiffDriveParams(), odometry, sim::ImuParams(),
-                                      sim::Pose2{start[0], start[1], start[2]}, seed);
+                                      arcnav::Pose2{start[0], start[1], start[2]}, seed);
         sim::DepthCameraParams cameraParams;
         if (!fullResolution)
             cameraParams.intrinsics = sim::CameraIntrinsics::d455Downscaled();
         const sim::DepthCamera camera(cameraParams);
         const Eigen::Isometry3d T_base_optical = sim::cameraMount(0.2, 0.0, sim::LabDimensions::SENSOR_HEIGHT);
 
-        std::vector<arcnav::ekf::OdometryTwist> odometryLog;
-        std::vector<arcnav::ekf::ImuSample> imuLog;
+        std::vector<arcnav::OdometryTwist> odometryLog;
+        std::vector<arcnav::ImuSample> imuLog;
         const auto script = sim::roundedRectangle(length, width, turnRadius, speed, laps);
         double total = 0.0;
         for (const auto &c : script)
@@ -121,7 +121,7 @@ int main(int argc, char **argv)
             {
                 robot.advance(std::min(step, c.duration - t), c.command);
                 elapsed = robot.time();
-                const sim::Pose2 pose = robot.pose();
+                const arcnav::Pose2 pose = robot.pose();
                 const double radius = robot.robotParams().bodyRadius, height = robot.robotParams().bodyHeight;
                 if (staticWorld.collides(pose.x, pose.y, radius, 0.0, height))
                     ++collisions;
@@ -142,13 +142,13 @@ int main(int argc, char **argv)
                         std::fprintf(stderr, "  t = %6.1f / %.1f s, %d depth frame(s)\n", elapsed, total, frames);
                 }
                 for (const auto &m : robot.takeOdometry())
-                    odometryLog.push_back(arcnav::sim::toEkf(m));
+                    odometryLog.push_back(m);
                 for (const auto &m : robot.takeImu())
-                    imuLog.push_back(arcnav::sim::toEkf(m));
+                    imuLog.push_back(m);
             }
         arcnav::ekf::writeOdometryCsv(outDir + "/odom.csv", odometryLog);
         arcnav::ekf::writeImuCsv(outDir + "/imu.csv", imuLog);
-        sim::writeTumTrajectory(outDir + "/ground_truth.tum", robot.groundTruth());
+        writeTum(outDir + "/ground_truth.tum", robot.groundTruth());
         std::ofstream config(outDir + "/ekf.yaml");
         config << "# EKF config for this recording (robot_localization key names); run:\n"
                << "#   arcnav_ekf_fuse " << outDir << "/ekf.yaml -o " << outDir << "/ekf.tum\n"

@@ -161,7 +161,7 @@ namespace arcnav
 
             // Odometry only knows the nominal geometry.
             const double r = robot_.wheelRadius, b = robot_.trackWidth;
-            OdometryMessage m;
+            OdometryTwist m;
             m.t = time_;
             m.v_base = Eigen::Vector3d(0.5 * r * (speedRight + speedLeft), 0.0, 0.0);
             m.w_base = Eigen::Vector3d(0.0, 0.0, r * (speedRight - speedLeft) / b + odometryParams_.yawRateBias);
@@ -181,7 +181,7 @@ namespace arcnav
             if (!imuParams_.absoluteYaw)
                 yawDrift_ += gyroBias_.z() * period;
 
-            ImuMessage m;
+            ImuSample m;
             m.t = time_;
             const Eigen::Vector3d w_true(0.0, 0.0, w_);
             // Specific force on flat ground: forward and centripetal acceleration, plus gravity's reaction.
@@ -204,16 +204,16 @@ namespace arcnav
             groundTruth_.push_back({time_, Eigen::Vector3d(pose_.x, pose_.y, 0.0), fromRollPitchYaw(0, 0, pose_.yaw)});
         }
 
-        std::vector<OdometryMessage> DiffDriveSimulator::takeOdometry()
+        std::vector<OdometryTwist> DiffDriveSimulator::takeOdometry()
         {
-            std::vector<OdometryMessage> out;
+            std::vector<OdometryTwist> out;
             out.swap(odometry_);
             return out;
         }
 
-        std::vector<ImuMessage> DiffDriveSimulator::takeImu()
+        std::vector<ImuSample> DiffDriveSimulator::takeImu()
         {
-            std::vector<ImuMessage> out;
+            std::vector<ImuSample> out;
             out.swap(imu_);
             return out;
         }

@@ -181,7 +181,7 @@ namespace arcnav
                 }
                 else
                     f.fail(f.get("type"), "type", "expected box, cylinder, table, chair, room or mesh",
-                                     "'" + type + "'");
+                           "'" + type + "'");
             }
 
             CrossingPerson parsePerson(const YAML::Node &node, const std::string &file, const std::string &path)
@@ -199,7 +199,7 @@ namespace arcnav
                 p.stopAtFraction = f.number("stop_at", p.stopAtFraction);
                 if (p.stopAtFraction > 1.0)
                     f.fail(f.get("stop_at"), "stop_at", "expected a fraction of the segment in [0, 1] (or < 0: never)",
-                                     std::to_string(p.stopAtFraction));
+                           std::to_string(p.stopAtFraction));
                 p.stopDuration = f.number("stop_duration", p.stopDuration, Range::atLeast(0.0));
                 f.rejectUnread("of a person");
                 return p;

@@ -51,7 +51,6 @@ namespace arcnav::smoother
 {
     namespace
     {
-        using Path = std::vector<Eigen::Vector3d>;
         using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
         // Larger resampled paths than this are a configuration error (max_step far too small for the path).
@@ -77,7 +76,7 @@ namespace arcnav::smoother
         }
 
         /** Sum of squared turning angles at the interior points; zero-length segments are skipped. */
-        double turningCost(const Path &path)
+        double turningCost(const Polyline3 &path)
         {
             double sum = 0.0;
             std::optional<Eigen::Vector3d> previous;
@@ -100,9 +99,9 @@ namespace arcnav::smoother
         }
 
         /** The path without consecutive repeated points. */
-        Path withoutDuplicates(const Path &path)
+        Polyline3 withoutDuplicates(const Polyline3 &path)
         {
-            Path out;
+            Polyline3 out;
             out.reserve(path.size());
             for (const auto &point : path)
             {
@@ -120,13 +119,13 @@ namespace arcnav::smoother
         }
 
         /** Points inserted along each segment so that no segment is longer than maxStep (0 = unchanged). */
-        Path resampled(const Path &path, double maxStep)
+        Polyline3 resampled(const Polyline3 &path, double maxStep)
         {
             if (maxStep <= 0.0 || path.size() < 2)
             {
                 return path;
             }
-            Path out;
+            Polyline3 out;
             out.push_back(path.front());
             for (std::size_t i = 1; i < path.size(); ++i)
             {
@@ -169,8 +168,8 @@ namespace arcnav::smoother
         class Problem
         {
         public:
-            /** @p pinned marks the points that stay at the anchor (at least the endpoints). */
-            Problem(const SmootherOptions &options, const Path &anchor, const DistanceFunction &distance, int dims,
+            /** \e pinned marks the points that stay at the anchor (at least the endpoints). */
+            Problem(const SmootherOptions &options, const Polyline3 &anchor, const DistanceFunction &distance, int dims,
                     const std::vector<bool> &pinned)
                 : options_(options), anchor_(anchor), distance_(distance), dims_(dims), slot_(anchor.size(), -1)
             {
@@ -208,7 +207,7 @@ namespace arcnav::smoother
             }
 
             /** The true (non-linearised) cost of a path with the anchor's endpoints. */
-            double cost(const Path &path) const
+            double cost(const Polyline3 &path) const
             {
                 const double ws2 = options_.smoothness_weight * options_.smoothness_weight;
                 const double wa2 = options_.anchor_weight * options_.anchor_weight;
@@ -228,10 +227,10 @@ namespace arcnav::smoother
             }
 
             /**
-             * Solves the problem linearised at @p current with CHOLMOD; returns the new points, or nothing (with the
+             * Solves the problem linearised at \e current with CHOLMOD; returns the new points, or nothing (with the
              * reason logged) if the factorisation or the solve fails.
              */
-            std::optional<Path> solveLinearised(const Path &current) const
+            std::optional<Polyline3> solveLinearised(const Polyline3 &current) const
             {
                 const double ws = options_.smoothness_weight;
                 const double wa = options_.anchor_weight;
@@ -332,7 +331,7 @@ namespace arcnav::smoother
                     return std::nullopt;
                 }
 
-                Path next = current;
+                Polyline3 next = current;
                 for (int i = 1; i < n - 1; ++i)
                 {
                     for (int axis = 0; axis < dims_ && isUnknown(i); ++axis)
@@ -345,7 +344,7 @@ namespace arcnav::smoother
 
         private:
             const SmootherOptions &options_;
-            const Path &anchor_;
+            const Polyline3 &anchor_;
             const DistanceFunction &distance_;
             int dims_;
             std::vector<int> slot_; ///< index of each point among the unknowns, -1 when pinned
@@ -353,15 +352,15 @@ namespace arcnav::smoother
         };
 
         /** Gauss-Newton with step halving on the true cost; nothing if CHOLMOD failed. */
-        std::optional<Path> optimise(const SmootherOptions &options, const Path &anchor,
-                                     const std::vector<bool> &pinned, const DistanceFunction &distance)
+        std::optional<Polyline3> optimise(const SmootherOptions &options, const Polyline3 &anchor,
+                                          const std::vector<bool> &pinned, const DistanceFunction &distance)
         {
             const bool ground =
                 std::all_of(anchor.begin(), anchor.end(),
                             [&](const Eigen::Vector3d &p) { return std::abs(p.z() - anchor.front().z()) <= 1e-9; });
             const Problem problem(options, anchor, distance, ground ? 2 : 3, pinned);
 
-            Path current = anchor;
+            Polyline3 current = anchor;
             double currentCost = problem.cost(current);
             for (int iteration = 0; iteration < options.iterations; ++iteration)
             {
@@ -372,7 +371,7 @@ namespace arcnav::smoother
                 }
                 // The linear terms are exact; only the obstacle term's linearisation can overshoot. Halve towards
                 // the current points until the true cost does not rise.
-                Path candidate = *proposal;
+                Polyline3 candidate = *proposal;
                 double candidateCost = problem.cost(candidate);
                 for (int halving = 0; halving < kMaxStepHalvings && candidateCost > currentCost; ++halving)
                 {
@@ -398,14 +397,14 @@ namespace arcnav::smoother
         }
 
         /**
-         * Builds the output from the smoothed points where @p useSmoothed says so and the anchor's elsewhere, and
+         * Builds the output from the smoothed points where \e useSmoothed says so and the anchor's elsewhere, and
          * reverts every maximal run of invalid segments to the anchor's points, re-checking the new joins until every
          * segment touching a smoothed point passes (each round reverts at least one point, so at most N rounds).
          * Segments between two anchor points are not checked: they are the planner's own. Returns the reverted points.
          */
-        std::vector<bool> revertInvalidStretches(const Path &anchor, const Path &smoothed,
+        std::vector<bool> revertInvalidStretches(const Polyline3 &anchor, const Polyline3 &smoothed,
                                                  std::vector<bool> useSmoothed, const SegmentValidator &segmentValid,
-                                                 Path &output)
+                                                 Polyline3 &output)
         {
             const std::size_t n = anchor.size();
             std::vector<bool> reverted(n, false);
@@ -479,7 +478,7 @@ namespace arcnav::smoother
         }
     }
 
-    SmoothResult PathSmoother::smooth(const std::vector<Eigen::Vector3d> &path, const DistanceFunction &distance,
+    SmoothResult PathSmoother::smooth(const Polyline3 &path, const DistanceFunction &distance,
                                       const SegmentValidator &segmentValid) const
     {
         if (!segmentValid)
@@ -504,7 +503,7 @@ namespace arcnav::smoother
             result.input_invalid_segments += inputSegmentValid[i] ? 0 : 1;
         }
 
-        const Path anchor = resampled(withoutDuplicates(path), options_.max_step);
+        const Polyline3 anchor = resampled(withoutDuplicates(path), options_.max_step);
         if (anchor.size() < 3)
         {
             // Nothing to move: no interior point once repeated points are dropped.
@@ -538,7 +537,7 @@ namespace arcnav::smoother
         // points pinned so that the smoothed parts join them without a kink, and check again. Every round ends with
         // a path whose every segment touching a smoothed point passed the checker.
         std::vector<bool> reverted(n, false);
-        Path output;
+        Polyline3 output;
         for (int round = 0; round < kMaxResmoothRounds; ++round)
         {
             const auto smoothed = optimise(options_, anchor, pinned, distance);
@@ -578,7 +577,7 @@ namespace arcnav::smoother
         return result;
     }
 
-    PathShape measureShape(const std::vector<Eigen::Vector3d> &path, double step)
+    PathShape measureShape(const Polyline3 &path, double step)
     {
         if (!(step > 0.0) || !std::isfinite(step))
         {
@@ -587,7 +586,7 @@ namespace arcnav::smoother
         }
         PathShape shape;
         // Points every `step` of arc length (the last one at the end).
-        std::vector<Eigen::Vector3d> points;
+        Polyline3 points;
         double carried = 0.0; // arc length since the last emitted point
         for (std::size_t i = 0; i + 1 < path.size(); ++i)
         {

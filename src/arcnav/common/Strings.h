@@ -50,6 +50,16 @@ namespace arcnav
             out += (out.empty() ? "" : ", ") + n;
         return out;
     }
+
+    /** \brief \e s without leading and trailing blanks, tabs and carriage returns. */
+    inline std::string trim(const std::string &s)
+    {
+        const auto b = s.find_first_not_of(" \t\r");
+        if (b == std::string::npos)
+            return "";
+        const auto e = s.find_last_not_of(" \t\r");
+        return s.substr(b, e - b + 1);
+    }
 } // namespace arcnav
 
 #endif

@@ -45,13 +45,6 @@ namespace arcnav
 {
     namespace control
     {
-        /** \brief A velocity command for a differential-drive base (geometry_msgs/Twist, planar part). */
-        struct VelocityCommand
-        {
-            double v = 0.0; ///< forward speed [m/s]
-            double w = 0.0; ///< yaw rate [rad/s]
-        };
-
         /** \brief What the follower is doing. */
         enum class FollowStatus
         {
@@ -86,10 +79,10 @@ namespace arcnav
         public:
             virtual ~PathFollower() = default;
             /** \brief Replaces the path (at least one pose; one pose means "go there"). */
-            virtual void setPath(const Path &path) = 0;
+            virtual void setPath(const Path2 &path) = 0;
             /** \brief One control step: \a pose in the path's frame, \a velocity the current one, \a dt since the
                 last call [s] (for acceleration limits). */
-            virtual FollowResult computeVelocity(const Pose2D &pose, const VelocityCommand &velocity, double dt) = 0;
+            virtual FollowResult computeVelocity(const Pose2 &pose, const VelocityCommand &velocity, double dt) = 0;
         };
     } // namespace control
 } // namespace arcnav

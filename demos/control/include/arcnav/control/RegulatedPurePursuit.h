@@ -102,8 +102,8 @@ namespace arcnav
             explicit RegulatedPurePursuit(const RegulatedPurePursuitParams &params = RegulatedPurePursuitParams(),
                                           ClearanceFunction clearance = ClearanceFunction());
 
-            void setPath(const Path &path) override;
-            FollowResult computeVelocity(const Pose2D &pose, const VelocityCommand &velocity, double dt) override;
+            void setPath(const Path2 &path) override;
+            FollowResult computeVelocity(const Pose2 &pose, const VelocityCommand &velocity, double dt) override;
 
             /** \brief Replaces the clearance callback. */
             void setClearanceFunction(ClearanceFunction clearance)
@@ -121,7 +121,7 @@ namespace arcnav
             double limitAcceleration(double target, double current, double maxAccel, double dt) const;
             /** \brief Whether the arc driven at (\e v, \e w) for \e horizon seconds comes closer than \e radius to an
                 obstacle; lowers \e minClearance to the least clearance seen. */
-            bool arcCollides(const Pose2D &pose, double v, double w, double horizon, double radius,
+            bool arcCollides(const Pose2 &pose, double v, double w, double horizon, double radius,
                              double &minClearance) const;
             /** \brief The same along the path for \e distance metres from \e from. */
             bool pathCollides(const PathPoint &from, double distance, double radius, double &minClearance) const;
@@ -129,17 +129,17 @@ namespace arcnav
                 passing near itself does not make the robot skip ahead); advances the progress. */
             PathPoint advanceProgress(const Eigen::Vector2d &robot);
             /** \brief At the goal: fills \e result (align to the goal heading, or stop) and returns true. */
-            bool finishAtGoal(const Pose2D &pose, const VelocityCommand &velocity, double dt,
+            bool finishAtGoal(const Pose2 &pose, const VelocityCommand &velocity, double dt,
                               FollowResult &result) const;
             /** \brief The carrot (where the path leaves the lookahead circle) and the curvature to it, into
                 \e result. */
-            void aimAtCarrot(const Pose2D &pose, const VelocityCommand &velocity, const PathPoint &closest,
+            void aimAtCarrot(const Pose2 &pose, const VelocityCommand &velocity, const PathPoint &closest,
                              FollowResult &result) const;
             /** \brief The cruise speed regulated by curvature, obstacle proximity and the approach to the goal; the
                 limiting one becomes \e result's reason. */
             double regulatedSpeed(FollowResult &result) const;
             /** \brief Whether driving on at \e v collides within the time horizon (along the arc or the path). */
-            bool blockedAhead(const Pose2D &pose, const PathPoint &closest, double v, bool wasBlocked,
+            bool blockedAhead(const Pose2 &pose, const PathPoint &closest, double v, bool wasBlocked,
                               FollowResult &result) const;
 
             /** \brief The parameters. */
@@ -147,7 +147,7 @@ namespace arcnav
             /** \brief The obstacle clearance at a point (may be empty: no collision checks). */
             ClearanceFunction clearance_;
             /** \brief The path followed. */
-            Path path_;
+            Path2 path_;
             /** \brief The robot has passed the vertices before this segment. */
             std::size_t progressSegment_ = 0;
             /** \brief The last step was Blocked (the release margin applies). */

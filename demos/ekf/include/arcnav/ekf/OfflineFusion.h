@@ -58,7 +58,7 @@ namespace arcnav
         /** \brief Result of a run over recorded data. */
         struct FusionResult
         {
-            std::vector<TumPose> poses;     ///< the estimate at `frequency` Hz
+            std::vector<StampedPose> poses; ///< the estimate at `frequency` Hz
             EstimatorStatistics statistics; ///< what the estimator did
         };
 

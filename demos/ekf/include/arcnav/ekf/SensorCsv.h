@@ -37,6 +37,8 @@
 #ifndef ARCNAV_EKF_SENSORCSV_H
 #define ARCNAV_EKF_SENSORCSV_H
 
+#include "arcnav/common/Messages.h"
+#include "arcnav/common/Tum.h"
 #include "arcnav/ekf/Config.h"
 #include "arcnav/ekf/Measurement.h"
 
@@ -51,50 +53,6 @@ namespace arcnav
 {
     namespace ekf
     {
-        /** \brief A wheel-odometry twist message (nav_msgs/Odometry's twist part), in the body frame.
-
-            CSV columns (header line required, in this order):
-            `t,vx,vy,vz,wx,wy,wz,var_vx,var_vy,var_vz,var_wx,var_wy,var_wz` — seconds, m/s, rad/s and their
-            variances (the diagonal of the twist covariance). */
-        struct OdometryTwist
-        {
-            double t = 0.0;                                   ///< time stamp [s]
-            Eigen::Vector3d v_base = Eigen::Vector3d::Zero(); ///< linear velocity [m/s]
-            Eigen::Vector3d w_base = Eigen::Vector3d::Zero(); ///< angular velocity [rad/s]
-            Eigen::Matrix<double, 6, 1> variance = Eigen::Matrix<double, 6, 1>::Constant(1e-3); ///< vx..wz
-        };
-
-        /** \brief An IMU message (sensor_msgs/Imu), the IMU frame being aligned with the body frame.
-
-            CSV columns (header line required, in this order):
-            `t,qx,qy,qz,qw,wx,wy,wz,ax,ay,az,var_roll,var_pitch,var_yaw,var_wx,var_wy,var_wz,var_ax,var_ay,var_az` —
-            orientation q_world_imu as a unit quaternion, angular velocity [rad/s], linear acceleration (specific
-            force, i.e. including gravity as an accelerometer reports it) [m/s^2] and the diagonals of the three
-            covariances. As in ROS, var_roll < 0 means "no orientation". */
-        struct ImuSample
-        {
-            double t = 0.0;                                                          ///< time stamp [s]
-            Eigen::Quaterniond q_world_imu = Eigen::Quaterniond::Identity();         ///< orientation
-            Eigen::Vector3d w_imu = Eigen::Vector3d::Zero();                         ///< angular velocity [rad/s]
-            Eigen::Vector3d a_imu = Eigen::Vector3d::Zero();                         ///< specific force [m/s^2]
-            Eigen::Vector3d varOrientation = Eigen::Vector3d::Constant(1e-3);        ///< roll, pitch, yaw [rad^2]
-            Eigen::Vector3d varAngularVelocity = Eigen::Vector3d::Constant(1e-4);    ///< [rad^2/s^2]
-            Eigen::Vector3d varLinearAcceleration = Eigen::Vector3d::Constant(1e-2); ///< [m^2/s^4]
-            /** \brief False when the orientation is absent (var_roll < 0 in the CSV). */
-            bool hasOrientation() const
-            {
-                return varOrientation(0) >= 0.0;
-            }
-        };
-
-        /** \brief A pose of a TUM trajectory file: `t x y z qx qy qz qw`. */
-        struct TumPose
-        {
-            double t = 0.0;                                                   ///< time stamp [s]
-            Eigen::Vector3d p_world_base = Eigen::Vector3d::Zero();           ///< position [m]
-            Eigen::Quaterniond q_world_base = Eigen::Quaterniond::Identity(); ///< orientation
-        };
-
         /** \brief Reads an odometry CSV file; throws arcnav::Error naming file, line and column. Time stamps must not
             decrease. */
         std::vector<OdometryTwist> readOdometryCsv(const std::string &path);
@@ -106,13 +64,8 @@ namespace arcnav
         /** \brief Writes an IMU CSV file (with header). */
         void writeImuCsv(const std::string &path, const std::vector<ImuSample> &messages);
 
-        /** \brief Reads a TUM trajectory (space separated, '#' comments); throws arcnav::Error. */
-        std::vector<TumPose> readTum(const std::string &path);
-        /** \brief Writes a TUM trajectory. */
-        void writeTum(const std::string &path, const std::vector<TumPose> &poses);
-
-        /** \brief The pose part of a filter state as a TUM pose. */
-        TumPose toTumPose(double t, const StateVector &state);
+        /** \brief The pose part of a filter state as a stamped pose. */
+        StampedPose toStampedPose(double t, const StateVector &state);
 
         /** \brief The twist group of an odometry message, masked by the sensor's config (2D-only fields dropped in
             2D mode). Returns nothing when the mask selects none of its fields. */

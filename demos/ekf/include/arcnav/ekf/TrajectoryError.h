@@ -65,8 +65,8 @@ namespace arcnav
         /** \brief Compares each estimated pose with the truth interpolated at its stamp (linear in position, slerp
             in orientation); estimates outside the truth's time span, or in a gap of the truth longer than
             \a maxGap seconds, are skipped. */
-        TrajectoryError compareTrajectories(const std::vector<TumPose> &estimate, const std::vector<TumPose> &truth,
-                                            double maxGap = 0.1);
+        TrajectoryError compareTrajectories(const std::vector<StampedPose> &estimate,
+                                            const std::vector<StampedPose> &truth, double maxGap = 0.1);
     } // namespace ekf
 } // namespace arcnav
 

@@ -44,6 +44,7 @@
 
 #include <Eigen/Core>
 
+#include "arcnav/common/Progress.h"
 #include "arcnav/sim/World.h"
 #include "arcnav/world/Body.h"
 
@@ -69,8 +70,6 @@ namespace arcnav
 
         /** \brief A line of progress or a logged decision. */
         using LogFunction = std::function<void(const std::string &)>;
-        /** \brief A progress bar update: label, fraction in [0, 1]. */
-        using ProgressFunction = std::function<void(const std::string &, double)>;
 
         /** \brief Options of runDemo(); every one has a default. */
         struct DemoOptions
@@ -92,7 +91,7 @@ namespace arcnav
             double personStop{-1.0};
             double maxDriveTime{-1.0}; ///< give up following after this [s]; < 0: 60 s (short) or 150 s
             LogFunction log;           ///< decisions and phase lines (may be empty)
-            ProgressFunction progress; ///< progress bars (may be empty)
+            Progress progress;         ///< progress bars (may be empty)
         };
 
         /** \brief Everything the demo measured. */
@@ -146,7 +145,7 @@ namespace arcnav
             std::uint32_t seed{1};                      ///< seed
             double planTime{2.0};                       ///< budget per plan [s]
             LogFunction log;                            ///< phase lines
-            ProgressFunction progress;                  ///< progress bars
+            Progress progress;                          ///< progress bars
         };
 
         /** \brief One plan of the comparison, checked against the true 3D world. */
@@ -184,7 +183,7 @@ namespace arcnav
             Eigen::Vector3d goal{4.6, 6.2, 0.5};     ///< north of it, beyond its chairs, low [m]
             double radius{0.2};                      ///< the flying robot's sphere [m]
             LogFunction log;                         ///< phase lines
-            ProgressFunction progress;               ///< progress bars
+            Progress progress;                       ///< progress bars
         };
 
         /** \brief What runAerialDemo() measured. */

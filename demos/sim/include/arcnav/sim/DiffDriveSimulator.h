@@ -37,7 +37,7 @@
 #ifndef ARCNAV_SIM_DIFFDRIVESIMULATOR_H
 #define ARCNAV_SIM_DIFFDRIVESIMULATOR_H
 
-#include "arcnav/sim/Trajectory.h"
+#include "arcnav/common/Messages.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -50,21 +50,6 @@ namespace arcnav
 {
     namespace sim
     {
-        /** \brief A planar pose: position [m] and heading [rad] in the world frame. */
-        struct Pose2
-        {
-            double x = 0.0;   ///< [m]
-            double y = 0.0;   ///< [m]
-            double yaw = 0.0; ///< [rad]
-        };
-
-        /** \brief A velocity command (geometry_msgs/Twist, planar part). */
-        struct VelocityCommand
-        {
-            double v = 0.0; ///< forward speed [m/s]
-            double w = 0.0; ///< yaw rate [rad/s]
-        };
-
         /** \brief The robot: nominal geometry (what odometry assumes), the true deviations from it, limits, body. */
         struct DiffDriveParams
         {
@@ -113,27 +98,6 @@ namespace arcnav
             double reportedAccelStddev = 0.05;       ///< [m/s^2]
         };
 
-        /** \brief A simulated wheel-odometry twist message (body frame), with the diagonal of its covariance. */
-        struct OdometryMessage
-        {
-            double t = 0.0;                                                             ///< [s]
-            Eigen::Vector3d v_base = Eigen::Vector3d::Zero();                           ///< [m/s]
-            Eigen::Vector3d w_base = Eigen::Vector3d::Zero();                           ///< [rad/s]
-            Eigen::Matrix<double, 6, 1> variance = Eigen::Matrix<double, 6, 1>::Zero(); ///< vx vy vz wx wy wz
-        };
-
-        /** \brief A simulated IMU message (IMU frame = body frame), with the diagonals of its covariances. */
-        struct ImuMessage
-        {
-            double t = 0.0;                                                  ///< [s]
-            Eigen::Quaterniond q_world_imu = Eigen::Quaterniond::Identity(); ///< orientation
-            Eigen::Vector3d w_imu = Eigen::Vector3d::Zero();                 ///< angular velocity [rad/s]
-            Eigen::Vector3d a_imu = Eigen::Vector3d::Zero();                 ///< specific force, with gravity [m/s^2]
-            Eigen::Vector3d varOrientation = Eigen::Vector3d::Zero();        ///< roll pitch yaw [rad^2]
-            Eigen::Vector3d varAngularVelocity = Eigen::Vector3d::Zero();    ///< [rad^2/s^2]
-            Eigen::Vector3d varLinearAcceleration = Eigen::Vector3d::Zero(); ///< [m^2/s^4]
-        };
-
         /** \brief Kinematic simulation of a differential-drive robot on the floor of a world: the motor controller
             tracks wheel speeds computed from the nominal geometry, the body moves by the true geometry, the
             encoders count ticks; odometry (from ticks) and IMU messages come out at their rates, and the ground
@@ -169,9 +133,9 @@ namespace arcnav
             Eigen::Isometry3d T_world_base() const;
 
             /** \brief Odometry messages produced so far (removed from the simulator). */
-            std::vector<OdometryMessage> takeOdometry();
+            std::vector<OdometryTwist> takeOdometry();
             /** \brief IMU messages produced so far (removed from the simulator). */
-            std::vector<ImuMessage> takeImu();
+            std::vector<ImuSample> takeImu();
             /** \brief Ground truth of base_link, one pose per IMU sample, since the start. */
             const std::vector<StampedPose> &groundTruth() const
             {
@@ -212,8 +176,8 @@ namespace arcnav
             Eigen::Vector3d gyroBias_ = Eigen::Vector3d::Zero();
             Eigen::Vector3d accelBias_ = Eigen::Vector3d::Zero();
             double yawDrift_ = 0.0;
-            std::vector<OdometryMessage> odometry_;
-            std::vector<ImuMessage> imu_;
+            std::vector<OdometryTwist> odometry_;
+            std::vector<ImuSample> imu_;
             std::vector<StampedPose> groundTruth_;
         };
     } // namespace sim

@@ -35,10 +35,11 @@
 /* Authors: ARC Nav authors */
 
 /**
- * @file DistanceGrid2D.h
- * @brief The exact Euclidean distance transform of a 2D occupancy grid, as a DistanceFunction for the smoother.
+ * \file DistanceGrid2D.h
+ * \brief The exact Euclidean distance transform of a 2D occupancy grid, as a DistanceFunction for the smoother.
  */
-#pragma once
+#ifndef ARCNAV_SMOOTHER_DISTANCE_GRID2D_
+#define ARCNAV_SMOOTHER_DISTANCE_GRID2D_
 
 #include "arcnav/smoother/PathSmoother.h"
 
@@ -51,7 +52,7 @@ namespace arcnav::smoother
 {
 
     /**
-     * @brief Distance [m] from any point of the plane to the nearest occupied cell of a grid (Felzenszwalb &
+     * \brief Distance [m] from any point of the plane to the nearest occupied cell of a grid (Felzenszwalb &
      * Huttenlocher's exact squared-distance transform, two 1D passes), bilinearly interpolated between cell centres,
      * minus an offset (e.g. the robot's radius, so that the value is the body's clearance).
      *
@@ -64,23 +65,23 @@ namespace arcnav::smoother
     {
     public:
         /**
-         * @param origin world (x, y) of the lower-left corner of cell (0, 0) [m]
-         * @param resolution cell edge [m], > 0
-         * @param width, height cells along x and y, > 0
-         * @param occupied row-major from y = 0, width * height entries; true = obstacle
-         * @param offset subtracted from every distance [m] (e.g. the body radius)
-         * @throws std::invalid_argument naming the argument when the sizes or the resolution are wrong
+         * \param origin world (x, y) of the lower-left corner of cell (0, 0) [m]
+         * \param resolution cell edge [m], > 0
+         * \param width, height cells along x and y, > 0
+         * \param occupied row-major from y = 0, width * height entries; true = obstacle
+         * \param offset subtracted from every distance [m] (e.g. the body radius)
+         * \throws std::invalid_argument naming the argument when the sizes or the resolution are wrong
          */
         DistanceGrid2D(const Eigen::Vector2d &origin, double resolution, int width, int height,
                        const std::vector<bool> &occupied, double offset = 0.0);
 
-        /** @brief Interpolated distance at (x, y) minus the offset; its gradient if @p gradient != nullptr. */
+        /** \brief Interpolated distance at (x, y) minus the offset; its gradient if \e gradient != nullptr. */
         double distance(const Eigen::Vector2d &p, Eigen::Vector2d *gradient = nullptr) const;
 
-        /** @brief distance() as the smoother's DistanceFunction (z ignored, gradient z = 0); refers to this grid. */
+        /** \brief distance() as the smoother's DistanceFunction (z ignored, gradient z = 0); refers to this grid. */
         DistanceFunction function() const;
 
-        /** @brief Distance [m] from the centre of cell (x, y) to the nearest occupied cell centre (no offset);
+        /** \brief Distance [m] from the centre of cell (x, y) to the nearest occupied cell centre (no offset);
             infinity in a grid without obstacles. */
         double cellDistance(int x, int y) const
         {
@@ -98,3 +99,5 @@ namespace arcnav::smoother
     };
 
 } // namespace arcnav::smoother
+
+#endif

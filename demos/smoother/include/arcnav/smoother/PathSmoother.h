@@ -35,11 +35,14 @@
 /* Authors: ARC Nav authors */
 
 /**
- * @file PathSmoother.h
- * @brief Sparse least-squares path smoother (solved with CHOLMOD) whose result is re-validated with the exact
+ * \file PathSmoother.h
+ * \brief Sparse least-squares path smoother (solved with CHOLMOD) whose result is re-validated with the exact
  *        checker; any invalid stretch falls back to the planner's path, so it never returns an invalid path.
  */
-#pragma once
+#ifndef ARCNAV_SMOOTHER_PATH_SMOOTHER_
+#define ARCNAV_SMOOTHER_PATH_SMOOTHER_
+
+#include "arcnav/common/Path.h"
 
 #include <Eigen/Core>
 
@@ -50,7 +53,7 @@
 namespace arcnav::smoother
 {
 
-    /** @brief The smoother's parameters; every one has a documented default (see doc/stack.md, "Smoothing"). */
+    /** \brief The smoother's parameters; every one has a documented default (see doc/stack.md, "Smoothing"). */
     struct SmootherOptions
     {
         double smoothness_weight{1.0}; ///< weight of the second-difference (curvature) term
@@ -61,13 +64,13 @@ namespace arcnav::smoother
         double max_step{0.0};          ///< [m] resampling step before smoothing, 0 = keep the planner's points
     };
 
-    /** @brief What smooth() produced. */
+    /** \brief What smooth() produced. */
     struct SmoothResult
     {
         /// Always a valid path given a valid input: smoothed where valid, planner's elsewhere. Same endpoints; when it
         /// smooths, repeated points are dropped and with max_step > 0 the resampled points kept, so the size may
         /// differ.
-        std::vector<Eigen::Vector3d> path;
+        Polyline3 path;
         std::size_t stretches_reverted{0}; ///< stretches that failed the exact check and fell back
         double curvature_before{0.0};      ///< sum of squared turning angles, before smoothing
         double curvature_after{0.0};       ///< sum of squared turning angles, after smoothing
@@ -75,7 +78,7 @@ namespace arcnav::smoother
         std::size_t input_invalid_segments{0};
     };
 
-    /** @brief The shape of a path measured on a uniform resampling, so that paths with different point spacings
+    /** \brief The shape of a path measured on a uniform resampling, so that paths with different point spacings
      * (the planner's few vertices, the smoother's dense points) compare. */
     struct PathShape
     {
@@ -86,9 +89,9 @@ namespace arcnav::smoother
         double squared_curvature{0.0}; ///< integral of curvature^2 over the length, sum (angle / step)^2 * step [1/m]
     };
 
-    /** @brief PathShape of @p path resampled every @p step metres along its length (step > 0, else
+    /** \brief PathShape of \e path resampled every \e step metres along its length (step > 0, else
      * std::invalid_argument). Paths shorter than two steps have no turning. */
-    PathShape measureShape(const std::vector<Eigen::Vector3d> &path, double step = 0.1);
+    PathShape measureShape(const Polyline3 &path, double step = 0.1);
 
     /** distance(p, gradient): distance [m] from p to the nearest obstacle (e.g. the distance field), and its gradient
      * if gradient != nullptr. */
@@ -98,28 +101,28 @@ namespace arcnav::smoother
     using SegmentValidator = std::function<bool(const Eigen::Vector3d &, const Eigen::Vector3d &)>;
 
     /**
-     * @brief Smooths a planner's path by sparse least squares and re-validates the result.
+     * \brief Smooths a planner's path by sparse least squares and re-validates the result.
      *
      * Endpoints stay fixed. The interior points (x, y, z; or x, y when every z is equal, so a ground path keeps its
      * height) minimise
      *
      *     ws^2 sum |p[i-1] - 2 p[i] + p[i+1]|^2 + wa^2 sum |p[i] - q[i]|^2 + wo^2 sum_{d(p) < c} (c - d(p))^2
      *
-     * where q is the planner's path, relinearised @c iterations times; each normal-equation system is solved with
+     * where q is the planner's path, relinearised \c iterations times; each normal-equation system is solved with
      * CHOLMOD. Every segment of the result is checked with the validator; invalid stretches revert to the planner's
      * points (re-checking the joins) and the rest is smoothed again with them pinned. See doc/stack.md, "Smoothing".
      */
     class PathSmoother
     {
     public:
-        /** @throws std::invalid_argument naming the field when an option is out of range (negative weights etc.). */
+        /** \throws std::invalid_argument naming the field when an option is out of range (negative weights etc.). */
         explicit PathSmoother(SmootherOptions options = {});
 
-        /** @brief Smooths @p path; see the class comment. Never returns an invalid path given a valid input. */
-        SmoothResult smooth(const std::vector<Eigen::Vector3d> &path, const DistanceFunction &distance,
+        /** \brief Smooths \e path; see the class comment. Never returns an invalid path given a valid input. */
+        SmoothResult smooth(const Polyline3 &path, const DistanceFunction &distance,
                             const SegmentValidator &segmentValid) const;
 
-        /** @brief The options this smoother was built with. */
+        /** \brief The options this smoother was built with. */
         const SmootherOptions &options() const
         {
             return options_;
@@ -130,3 +133,5 @@ namespace arcnav::smoother
     };
 
 } // namespace arcnav::smoother
+
+#endif

@@ -34,31 +34,46 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_SIM_TRAJECTORY_H
-#define ARCNAV_SIM_TRAJECTORY_H
+#include "arcnav/common/Tum.h"
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
+#include <cmath>
 
-#include <string>
-#include <vector>
+#include "arcnav/common/Error.h"
+#include "arcnav/common/Table.h"
 
 namespace arcnav
 {
-    namespace sim
+    std::vector<StampedPose> readTum(const std::string &path)
     {
-        /** \brief A time-stamped 3D pose (a line of a TUM trajectory). */
-        struct StampedPose
+        const NumericTable table(path, {"t", "x", "y", "z", "qx", "qy", "qz", "qw"}, ' ', false);
+        std::vector<StampedPose> out;
+        for (std::size_t r = 0; r < table.rows().size(); ++r)
         {
-            double t = 0.0;                                                   ///< [s]
-            Eigen::Vector3d p_world_base = Eigen::Vector3d::Zero();           ///< [m]
-            Eigen::Quaterniond q_world_base = Eigen::Quaterniond::Identity(); ///< orientation
-        };
+            const std::vector<double> &row = table.rows()[r];
+            StampedPose p;
+            p.t = row[0];
+            p.p_world_base = Eigen::Vector3d(row[1], row[2], row[3]);
+            const Eigen::Quaterniond q(row[7], row[4], row[5], row[6]);
+            if (std::abs(q.norm() - 1.0) > 1e-3)
+                throw Error(table.where(r), "qx qy qz qw", "expected a unit quaternion",
+                            "norm " + std::to_string(q.norm()));
+            p.q_world_base = q.normalized();
+            out.push_back(p);
+        }
+        return out;
+    }
 
-        /** \brief Writes poses in TUM format (`t x y z qx qy qz qw`, one per line, '#' header). Throws
-            std::runtime_error naming the file when it cannot be written. */
-        void writeTumTrajectory(const std::string &path, const std::vector<StampedPose> &poses);
-    } // namespace sim
+    void writeTum(const std::string &path, const std::vector<StampedPose> &poses)
+    {
+        std::ofstream out = openForWriting(path);
+        out << "# t x y z qx qy qz qw\n";
+        for (const StampedPose &p : poses)
+        {
+            const Eigen::Quaterniond &q = p.q_world_base;
+            out << p.t << ' ' << p.p_world_base.x() << ' ' << p.p_world_base.y() << ' ' << p.p_world_base.z() << ' '
+                << q.x() << ' ' << q.y() << ' ' << q.z() << ' ' << q.w() << '\n';
+        }
+        if (!out)
+            throw Error(path, "", "could not write the trajectory");
+    }
 } // namespace arcnav
-
-#endif

@@ -34,43 +34,49 @@
 
 /* Authors: ARC Nav authors */
 
-// The simulator's sensor messages as the EKF's inputs (the same fields a real robot's drivers log). Header-only:
-// for targets that link both arcnav_sim and arcnav_ekf; neither library depends on the other.
-#ifndef ARCNAV_SIM_EKF_INPUT_H
-#define ARCNAV_SIM_EKF_INPUT_H
+#ifndef ARCNAV_COMMON_PATH_
+#define ARCNAV_COMMON_PATH_
 
-#include "arcnav/ekf/SensorCsv.h"
-#include "arcnav/sim/DiffDriveSimulator.h"
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "arcnav/common/Messages.h"
 
 namespace arcnav
 {
-    namespace sim
-    {
-        /** \brief A wheel-odometry message as the EKF's twist input. */
-        inline ekf::OdometryTwist toEkf(const OdometryMessage &m)
-        {
-            ekf::OdometryTwist o;
-            o.t = m.t;
-            o.v_base = m.v_base;
-            o.w_base = m.w_base;
-            o.variance = m.variance;
-            return o;
-        }
+    /** \brief A planar path of points [m] in the world frame: what the SE(2) planner and the 2D slice give. */
+    using Polyline2 = std::vector<Eigen::Vector2d>;
+    /** \brief A path of 3D points [m] in the world frame: what the smoother optimises. */
+    using Polyline3 = std::vector<Eigen::Vector3d>;
+    /** \brief A planar path of poses, as the path follower takes it (the heading is used at the goal only). */
+    using Path2 = std::vector<Pose2>;
 
-        /** \brief An IMU message as the EKF's IMU input. */
-        inline ekf::ImuSample toEkf(const ImuMessage &m)
-        {
-            ekf::ImuSample s;
-            s.t = m.t;
-            s.q_world_imu = m.q_world_imu;
-            s.w_imu = m.w_imu;
-            s.a_imu = m.a_imu;
-            s.varOrientation = m.varOrientation;
-            s.varAngularVelocity = m.varAngularVelocity;
-            s.varLinearAcceleration = m.varLinearAcceleration;
-            return s;
-        }
-    } // namespace sim
+    /** \brief The position of a path vertex (a point, or a pose's position). */
+    inline const Eigen::Vector2d &positionOf(const Eigen::Vector2d &p)
+    {
+        return p;
+    }
+    /** \brief The position of a path vertex (a point, or a pose's position). */
+    inline const Eigen::Vector3d &positionOf(const Eigen::Vector3d &p)
+    {
+        return p;
+    }
+    /** \brief The position of a path vertex (a point, or a pose's position). */
+    inline Eigen::Vector2d positionOf(const Pose2 &p)
+    {
+        return {p.x, p.y};
+    }
+
+    /** \brief The length [m] of the polyline through the vertices of \e path, of any of the path types above. */
+    template <class Path>
+    double pathLength(const Path &path)
+    {
+        double length = 0.0;
+        for (std::size_t i = 1; i < path.size(); ++i)
+            length += (positionOf(path[i]) - positionOf(path[i - 1])).norm();
+        return length;
+    }
 } // namespace arcnav
 
-#endif // ARCNAV_SIM_EKF_INPUT_H
+#endif

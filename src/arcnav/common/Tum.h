@@ -34,28 +34,23 @@
 
 /* Authors: ARC Nav authors */
 
-#include "arcnav/sim/Trajectory.h"
+#ifndef ARCNAV_COMMON_TUM_
+#define ARCNAV_COMMON_TUM_
 
-#include <fstream>
-#include <iomanip>
-#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "arcnav/common/Messages.h"
 
 namespace arcnav
 {
-    namespace sim
-    {
-        void writeTumTrajectory(const std::string &path, const std::vector<StampedPose> &poses)
-        {
-            std::ofstream out(path);
-            if (!out)
-                throw std::runtime_error(path + ": cannot open for writing (TUM trajectory)");
-            out << std::setprecision(12) << "# t x y z qx qy qz qw\n";
-            for (const StampedPose &p : poses)
-            {
-                const Eigen::Quaterniond &q = p.q_world_base;
-                out << p.t << ' ' << p.p_world_base.x() << ' ' << p.p_world_base.y() << ' ' << p.p_world_base.z() << ' '
-                    << q.x() << ' ' << q.y() << ' ' << q.z() << ' ' << q.w() << '\n';
-            }
-        }
-    } // namespace sim
+    /** \brief Reads a TUM trajectory (`t x y z qx qy qz qw` per line, space separated, '#' comments). Throws an
+        Error naming the file, line and column for a malformed line or a quaternion whose norm is not 1 +- 1e-3. */
+    std::vector<StampedPose> readTum(const std::string &path);
+
+    /** \brief Writes a TUM trajectory (with a '#' header, 12 significant digits). Throws an Error naming the file
+        when it cannot be written. */
+    void writeTum(const std::string &path, const std::vector<StampedPose> &poses);
 } // namespace arcnav
+
+#endif

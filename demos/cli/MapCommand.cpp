@@ -140,10 +140,7 @@ namespace arcnav_cli
             if (!o.graph.empty())
             {
                 const auto graph = arcnav::readScanGraph(o.graph);
-                beams += mapper
-                             .insertScanGraph(*graph, [](std::size_t d, std::size_t t)
-                                              { progress("scan graph", double(d) / double(t)); })
-                             .beams;
+                beams += mapper.insertScanGraph(*graph, progress).beams;
             }
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             tree->prune();

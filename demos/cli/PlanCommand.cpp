@@ -82,9 +82,8 @@ namespace arcnav_cli
         /** "[x0..x1, y0..y1, z0..z1] m". */
         std::string boundsText(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
         {
-            return "[" + std::to_string(lo.x()) + ".." + std::to_string(hi.x()) + ", " + std::to_string(lo.y()) +
-                   ".." + std::to_string(hi.y()) + ", " + std::to_string(lo.z()) + ".." + std::to_string(hi.z()) +
-                   "] m";
+            return "[" + std::to_string(lo.x()) + ".." + std::to_string(hi.x()) + ", " + std::to_string(lo.y()) + ".." +
+                   std::to_string(hi.y()) + ", " + std::to_string(lo.z()) + ".." + std::to_string(hi.z()) + "] m";
         }
 
         void checkEndpoint(const arcnav::World &world, const ompl::base::State *s, const std::string &what)
@@ -137,8 +136,11 @@ namespace arcnav_cli
         {
             if (!(a.time > 0))
                 throw arcnav::Error("--time", "value", "expected a positive number of seconds");
-            PlanQuery q{arcnav::parseSpaceKind(a.space, "--space"), {}, arcnav::Body::parse(a.body, "--body"),
-                        parseNumbers(a.start, "--start"), parseNumbers(a.goal, "--goal")};
+            PlanQuery q{arcnav::parseSpaceKind(a.space, "--space"),
+                        {},
+                        arcnav::Body::parse(a.body, "--body"),
+                        parseNumbers(a.start, "--start"),
+                        parseNumbers(a.goal, "--goal")};
             q.options.engine = arcnav::parseEngineKind(a.engine, "--engine");
             q.options.unknown = arcnav::parseUnknownPolicy(a.unknown, "--unknown");
             q.options.margin = a.margin;
@@ -196,10 +198,9 @@ namespace arcnav_cli
                     return s >= budget;
                 });
             // Anytime planners run to the budget (unless --first); the others stop at their first solution.
-            const auto status =
-                planner.solve(a.first ? ompl::base::plannerOrTerminationCondition(
-                                            ptc, ompl::base::exactSolnPlannerTerminationCondition(pdef))
-                                      : ptc);
+            const auto status = planner.solve(a.first ? ompl::base::plannerOrTerminationCondition(
+                                                            ptc, ompl::base::exactSolnPlannerTerminationCondition(pdef))
+                                                      : ptc);
             endProgressLine();
             if (status != ompl::base::PlannerStatus::EXACT_SOLUTION)
                 throw CLI::RuntimeError("arcnav plan: no solution found by " + planner.getName() + " in " +
@@ -242,10 +243,9 @@ namespace arcnav_cli
             const PlanQuery q = readQuery(a);
             const auto tree = arcnav::loadMap(a.map);
             checkInsideMap(*tree, q);
-            std::cerr << "building the " << arcnav::toString(q.kind) << " world for " << q.body.describe()
-                      << " ...\n";
+            std::cerr << "building the " << arcnav::toString(q.kind) << " world for " << q.body.describe() << " ...\n";
             arcnav::WorldOptions options = q.options;
-            options.field.progress = [](double f) { progress("distance field", f); };
+            options.field.progress = progress;
             const arcnav::World world = arcnav::makeWorld(*tree, q.body, q.kind, options);
             auto si = world.si;
             ompl::base::ScopedState<> start(si), goal(si);

@@ -443,10 +443,11 @@ TEST(Mapping, ScanGraphInsertion)
     Mapper mapper(*tree, model);
     std::size_t calls = 0;
     const InsertStats stats = mapper.insertScanGraph(*graph,
-                                                     [&](std::size_t done, std::size_t total)
+                                                     [&](const std::string &label, double fraction)
                                                      {
                                                          ++calls;
-                                                         EXPECT_LE(done, total);
+                                                         EXPECT_EQ(label, "scan graph");
+                                                         EXPECT_DOUBLE_EQ(fraction, 1.0);
                                                      });
     EXPECT_EQ(calls, 1u);
     EXPECT_EQ(stats.beams, 10201u);

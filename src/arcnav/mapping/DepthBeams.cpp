@@ -49,7 +49,8 @@ namespace arcnav
         void checkIntrinsics(const Intrinsics &K)
         {
             if (!(K.fx > 0.0) || !(K.fy > 0.0) || !std::isfinite(K.cx) || !std::isfinite(K.cy))
-                throw Error("intrinsics", "fx/fy/cx/cy", "expected positive focal lengths and a finite principal point");
+                throw Error("intrinsics", "fx/fy/cx/cy",
+                            "expected positive focal lengths and a finite principal point");
         }
 
         /** Appends \e p_world as a float point when it is finite (as Mapper::insertPointCloud() does). */

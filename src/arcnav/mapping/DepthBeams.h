@@ -65,8 +65,9 @@ namespace arcnav
     /** \brief The beams \e options choose from \e image seen from \e T_world_sensor: \e tree gives the voxels of
         the discretising, \e clearRange how far along its pixel ray (depth, m) a max-range beam reaches. Throws
         arcnav::Error naming the intrinsics if they are not a pinhole camera. */
-    DepthBeams depthBeams(const DepthImage &image, const Intrinsics &intrinsics, const Eigen::Isometry3d &T_world_sensor,
-                          const DepthInsertOptions &options, const octomap::OcTree &tree, double clearRange);
+    DepthBeams depthBeams(const DepthImage &image, const Intrinsics &intrinsics,
+                          const Eigen::Isometry3d &T_world_sensor, const DepthInsertOptions &options,
+                          const octomap::OcTree &tree, double clearRange);
 } // namespace arcnav
 
 #endif

@@ -254,7 +254,7 @@ namespace arcnav
     }
 
     InsertStats Mapper::insertScanGraph(const octomap::ScanGraph &graph,
-                                        const std::function<void(std::size_t, std::size_t)> &progress)
+                                        const Progress &progress)
     {
         InsertStats total;
         std::size_t done = 0;
@@ -265,7 +265,7 @@ namespace arcnav
             total.freeVoxels += s.freeVoxels;
             total.occupiedVoxels += s.occupiedVoxels;
             if (progress)
-                progress(++done, graph.size());
+                progress("scan graph", static_cast<double>(++done) / static_cast<double>(graph.size()));
         }
         return total;
     }

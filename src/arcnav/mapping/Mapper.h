@@ -47,6 +47,7 @@
 #include <octomap/OcTree.h>
 #include <octomap/ScanGraph.h>
 
+#include "arcnav/common/Progress.h"
 #include "arcnav/mapping/PointCloudIO.h"
 
 namespace arcnav
@@ -182,7 +183,7 @@ namespace arcnav
 
         /** \brief Insert every node of a scan graph (scans in the node's frame); \e progress gets (done, total). */
         InsertStats insertScanGraph(const octomap::ScanGraph &graph,
-                                    const std::function<void(std::size_t, std::size_t)> &progress = {});
+                                    const Progress &progress = {});
 
         /** \brief The sensor model. */
         const SensorModel &model() const

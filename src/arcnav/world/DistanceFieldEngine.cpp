@@ -131,7 +131,7 @@ namespace arcnav
                     std::fill(grid[x][y] + lo[2], grid[x][y] + hi[2] + 1, true);
         }
         if (options.progress)
-            options.progress(0.2);
+            options.progress("distance field", 0.2);
 
         occupied_.assign((cells + 63) / 64, 0);
         for (int x = 0; x < nx; ++x)
@@ -149,7 +149,7 @@ namespace arcnav
         edt.initializeMap(nx, ny, nz, grid);
         edt.update(false);
         if (options.progress)
-            options.progress(0.8);
+            options.progress("distance field", 0.8);
         buildBytes_ = cells * edtBytesPerCell + std::size_t(nx) * ny * 2 * sizeof(void *);
 
         // Conservative distances, capped by the distance to the window's faces (nothing beyond is known).
@@ -167,7 +167,7 @@ namespace arcnav
                 }
         buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (options.progress)
-            options.progress(1.0);
+            options.progress("distance field", 1.0);
     }
 
     double DistanceFieldEngine::lowerBoundDistance(const Eigen::Vector3d &p) const

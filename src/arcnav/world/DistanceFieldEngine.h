@@ -43,6 +43,7 @@
 #include <optional>
 #include <vector>
 
+#include "arcnav/common/Progress.h"
 #include "arcnav/world/CollisionEngine.h"
 
 namespace arcnav
@@ -59,8 +60,8 @@ namespace arcnav
         double maxDistance{0.0};
         /** \brief Extra distance (voxels) subtracted for dynamicEDT3D's propagation, which is not proven exact. */
         double slackVoxels{0.5};
-        /** \brief Called with the fraction done while the field is built. */
-        std::function<void(double)> progress;
+        /** \brief Told how far the build is (label "distance field"). */
+        Progress progress;
     };
 
     /** \brief The fast engine: a Euclidean distance field (dynamicEDT3D) over a bounded window of the map, for the

@@ -118,7 +118,8 @@ namespace arcnav
                     }
                     m.resolution = r.number("resolution", 0.05, Range::closed(0.01, 1.0));
                 }
-                o.robot = r.requiredString("robot", "a body description (point, sphere:R, box:SX,SY,SZ, mesh:FILE, ...)");
+                o.robot =
+                    r.requiredString("robot", "a body description (point, sphere:R, box:SX,SY,SZ, mesh:FILE, ...)");
                 if (o.robot.rfind("mesh:", 0) == 0)
                     o.robot = "mesh:" + resolvePath(baseDir, o.robot.substr(5));
                 o.space = r.choice("space", {"r3", "se2", "se3"}, "r3");
@@ -225,7 +226,8 @@ namespace arcnav
 
         ProblemSet parseProblemSet(const std::string &text, const std::string &label, const std::string &baseDir)
         {
-            YamlFields r(parseYaml(text, label), label, "", "a YAML mapping with the fields name, planners and problems");
+            YamlFields r(parseYaml(text, label), label, "",
+                         "a YAML mapping with the fields name, planners and problems");
             r.rejectOthers({"name", "time_limit", "memory_limit", "runs", "time_between_updates", "simplify", "seed",
                             "planners", "planner_parameters", "problems"},
                            "at the top level");
@@ -242,8 +244,7 @@ namespace arcnav
 
             const YAML::Node planners = r.require("planners", "a list of planner names");
             if (!planners.IsSequence() || planners.size() == 0)
-                r.fail(planners, "planners",
-                       "expected a non-empty list of planner names, got " + describe(planners));
+                r.fail(planners, "planners", "expected a non-empty list of planner names, got " + describe(planners));
             std::set<std::string> seen;
             for (std::size_t i = 0; i < planners.size(); ++i)
             {

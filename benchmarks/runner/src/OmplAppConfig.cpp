@@ -349,29 +349,345 @@ namespace arcnav
             return keys;
         }
 
+        namespace
+        {
+            /** "label:line: [section] key", where an entry stands. */
+            std::string entryWhere(const std::string &label, const IniEntry &e)
+            {
+                return label + ":" + std::to_string(e.line) + ": [" + e.section + "] " + e.key;
+            }
+
+            /** The [planner] section, read as ompl_benchmark reads it: `key=` starts an instance of a planner,
+                `key.param=value` sets a parameter of the key's latest instance (starting one if there is none),
+                `problem.x=value` sets a context key of the latest instance of the last planner named (of the next
+                instance if none has been). Keys no planner has are skipped with a warning. */
+            class PlannerSection
+            {
+            public:
+                explicit PlannerSection(std::string label) : label_(std::move(label))
+                {
+                }
+
+                /** Reads one [planner] entry. */
+                void add(const IniEntry &e)
+                {
+                    const std::string where = entryWhere(label_, e);
+                    const auto dot = e.key.find('.');
+                    const std::string head = e.key.substr(0, dot);
+                    if (head == "problem")
+                    {
+                        const std::string key = dot == std::string::npos ? "" : e.key.substr(dot + 1);
+                        if (key.empty())
+                            throw Error(where, "", "expected problem.KEY=value (a context key of a planner instance)");
+                        if (key == "objective")
+                        {
+                            objectives.push_back(&e);
+                            return;
+                        }
+                        auto owner = std::find_if(instances.rbegin(), instances.rend(),
+                                                  [this](const Instance &i) { return i.key == lastKey_; });
+                        if (lastKey_.empty() || owner == instances.rend())
+                        {
+                            pendingContext_[key] = e.value;
+                            pendingWhere_[key] = entryWhere(label_, e);
+                        }
+                        else
+                        {
+                            owner->context[key] = e.value;
+                            owner->contextWhere[key] = entryWhere(label_, e);
+                        }
+                        return;
+                    }
+                    const auto known = omplAppPlannerKeys().find(head);
+                    if (known == omplAppPlannerKeys().end())
+                    {
+                        auto it = std::find_if(skipped_.begin(), skipped_.end(),
+                                               [&head](const auto &entry) { return entry.first == head; });
+                        if (it == skipped_.end())
+                            skipped_.push_back({head, {e.line}});
+                        else
+                            it->second.push_back(e.line);
+                        return;
+                    }
+                    auto owner = std::find_if(instances.rbegin(), instances.rend(),
+                                              [&head](const Instance &i) { return i.key == head; });
+                    if (dot == std::string::npos || owner == instances.rend())
+                    {
+                        instances.push_back({head, known->second, "", e.line, {}, {}, {}});
+                        owner = instances.rbegin();
+                    }
+                    if (!pendingContext_.empty())
+                    {
+                        for (const auto &kv : pendingContext_)
+                        {
+                            owner->context[kv.first] = kv.second;
+                            owner->contextWhere[kv.first] = pendingWhere_[kv.first];
+                        }
+                        pendingContext_.clear();
+                        pendingWhere_.clear();
+                    }
+                    lastKey_ = head;
+                    if (dot == std::string::npos)
+                        return;
+                    const std::string parameter = e.key.substr(dot + 1);
+                    if (parameter == "name")
+                    {
+                        if (e.value.empty())
+                            throw Error(where, "",
+                                        "empty name; expected the planner instance's name in the log, e.g. " +
+                                            known->second);
+                        owner->name = e.value;
+                    }
+                    else
+                    {
+                        if (head == "bitstar2" && parameter == "connection_strategy" && e.value == "adaptive")
+                            owner->type = "BITstar2-adaptive";
+                        owner->parameters.push_back(e);
+                    }
+                }
+
+                /** The warnings about skipped keys and context keys after the last instance. */
+                void warnAbout(std::vector<std::string> &warnings) const
+                {
+                    std::vector<std::string> plannerKeys;
+                    for (const auto &k : omplAppPlannerKeys())
+                        plannerKeys.push_back(k.first);
+                    for (const auto &[head, lines] : skipped_)
+                    {
+                        std::string list;
+                        for (int line : lines)
+                            list += (list.empty() ? "" : ", ") + std::to_string(line);
+                        warnings.push_back(
+                            label_ + ":" + list + ": [planner] " + head + ": " +
+                            (isControlPlannerKey(head) ? "a planner of control-based (kinodynamic) problems"
+                                                       : "not a planner key of ompl_benchmark or this runner") +
+                            "; skipped_ with its parameters, as ompl_benchmark skips keys it does not know "
+                            "(planner keys: " +
+                            joined(plannerKeys) + ")");
+                    }
+                    if (!pendingContext_.empty())
+                        warnings.push_back(pendingWhere_.begin()->second +
+                                           ": after the last planner instance; ignored (a problem.* key in [planner] "
+                                           "belongs to the latest instance of the planner named last)");
+                }
+
+                /** The planner instances, in the file's order. */
+                std::vector<Instance> instances;
+                /** The `problem.objective` entries of the instances. */
+                std::vector<const IniEntry *> objectives;
+
+            private:
+                /** The configuration file. */
+                std::string label_;
+                /** Context keys given before the instance they belong to. */
+                std::map<std::string, std::string> pendingContext_, pendingWhere_;
+                /** The planner key named last. */
+                std::string lastKey_;
+                /** Unknown planner keys and their lines. */
+                std::vector<std::pair<std::string, std::vector<int>>> skipped_;
+            };
+
+            /** The [problem] keys of the robot, the world, start, goal and the volume. */
+            void readGeometry(Section &problem, const std::string &baseDir, ProblemSet &set, ProblemSpec &p,
+                              MeshProblemSpec &m)
+            {
+                if (const IniEntry *control = problem.find("control"))
+                    problem.fail(*control, "kinodynamic planning ('" + control->value +
+                                               "') is not supported; expected a geometric rigid-body problem (no "
+                                               "'control' key)");
+                m.robotMesh = meshPath(problem, "robot", baseDir, true);
+                m.robotWhere = problem.where("robot");
+                m.worldMesh = meshPath(problem, "world", baseDir, false);
+                m.worldWhere = problem.where("world");
+                m.planar = isPlanar(problem);
+                if (m.planar)
+                    p.kind = "se2_mesh";
+                readPose(problem, "start", m.planar, m.startPosition, m.startAxisAngle);
+                readPose(problem, "goal", m.planar, m.goalPosition, m.goalAxisAngle);
+                const char *axes[] = {"x", "y", "z"};
+                const int dims = m.planar ? 2 : 3;
+                int volumeKeys = 0;
+                for (const char *bound : {"min", "max"})
+                    for (int i = 0; i < 3; ++i)
+                        if (problem.find(std::string("volume.") + bound + "." + axes[i]))
+                        {
+                            if (i < dims)
+                                ++volumeKeys;
+                            else
+                                set.warnings.push_back(problem.where(std::string("volume.") + bound + ".z") +
+                                                       ": a 2D problem's volume has x and y only; ignored");
+                        }
+                m.hasVolume = volumeKeys > 0;
+                if (m.hasVolume)
+                {
+                    for (int i = 0; i < dims; ++i)
+                    {
+                        const std::string lo = std::string("volume.min.") + axes[i];
+                        const std::string hi = std::string("volume.max.") + axes[i];
+                        const std::string expected =
+                            std::string("a number (all ") +
+                            (m.planar ? "four volume.min/max.x/y" : "six volume.min/max.x/y/z") + " keys or none)";
+                        m.volumeMin[i] = problem.number(lo, expected, true);
+                        m.volumeMax[i] = problem.number(hi, expected, true);
+                        if (!(m.volumeMin[i] < m.volumeMax[i]))
+                            problem.fail(*problem.find(hi), "expected a number above " + lo + " = " +
+                                                                problem.find(lo)->value + ", got '" +
+                                                                problem.find(hi)->value + "'");
+                    }
+                }
+            }
+
+            /** The [problem] keys of the space, the goal, the objective, the sampler and the collision checking. */
+            void readSettings(Section &problem, const std::string &label,
+                              const std::vector<const IniEntry *> &plannerObjectives, ProblemSet &set,
+                              MeshProblemSpec &m)
+            {
+                m.stateSpace = problem.string("statespace", "se2, dubins, dubinssymmetric or reedsshepp", false, "se2");
+                if (m.stateSpace != "se2" && m.stateSpace != "dubins" && m.stateSpace != "dubinssymmetric" &&
+                    m.stateSpace != "reedsshepp")
+                    problem.fail(*problem.find("statespace"), "unknown state space '" + m.stateSpace +
+                                                                  "'; expected se2, dubins, dubinssymmetric or "
+                                                                  "reedsshepp");
+                m.turningRadius = problem.number("turningradius", "a positive number (the car's turning radius)", false,
+                                                 1.0, 0.0, true);
+                if (!m.planar)
+                    for (const char *key : {"statespace", "turningradius"})
+                        if (const IniEntry *e = problem.find(key))
+                            set.warnings.push_back(problem.where(key) +
+                                                   ": a 2D (car) setting in a 3D problem; ignored, " +
+                                                   "as ompl_benchmark ignores it ('" + e->value + "')");
+                m.goalThreshold = problem.number("threshold",
+                                                 "a non-negative number (the distance to the goal state "
+                                                 "that reaches it)",
+                                                 false, 1e-6, 0.0);
+                if (problem.find("solution_length"))
+                    set.warnings.push_back(problem.where("solution_length") +
+                                           ": ignored, as ompl_benchmark's benchmarks ignore it");
+                const std::string objectives = "length, max_min_clearance or mechanical_work";
+                m.objective = problem.string("objective", objectives, false, "length");
+                const IniEntry *objectiveEntry = problem.find("objective");
+                for (const IniEntry *e : plannerObjectives)
+                {
+                    // As ompl_benchmark: one objective for every planner of a configuration.
+                    if (objectiveEntry == nullptr)
+                    {
+                        m.objective = e->value;
+                        objectiveEntry = e;
+                    }
+                    else if (e->value != m.objective)
+                        set.warnings.push_back(entryWhere(label, *e) + ": a planner's own objective '" + e->value +
+                                               "'; ignored: every planner of a configuration has the same one ('" +
+                                               m.objective + "', " + entryWhere(label, *objectiveEntry) + ")");
+                }
+                if (m.objective != "length" && m.objective != "max_min_clearance" && m.objective != "mechanical_work")
+                    throw Error(entryWhere(label, *objectiveEntry), "",
+                                "unknown objective '" + m.objective + "'; expected " + objectives);
+                if (problem.find("objective.threshold"))
+                    m.objectiveThreshold = problem.number("objective.threshold",
+                                                          "a number (the cost that satisfies the objective)", false);
+                const std::string samplers = "uniform, gaussian, obstacle_based, max_clearance or bridge_test";
+                m.sampler = problem.string("sampler", samplers, false, "uniform");
+                if (m.sampler != "uniform" && m.sampler != "gaussian" && m.sampler != "obstacle_based" &&
+                    m.sampler != "max_clearance" && m.sampler != "bridge_test")
+                    problem.fail(*problem.find("sampler"), "unknown sampler '" + m.sampler + "'; expected " + samplers);
+                const std::string checking =
+                    "discrete (OMPL.app's: one FCL collide per state, motions at the space's resolution), conservative "
+                    "(a clearance margin and a motion step from the robot's size) or continuous (FCL's continuous "
+                    "collision check of each motion)";
+                m.collisionChecking = problem.string("collision_checking", checking, false, "discrete");
+                if (m.collisionChecking != "discrete" && m.collisionChecking != "conservative" &&
+                    m.collisionChecking != "continuous")
+                    problem.fail(*problem.find("collision_checking"),
+                                 "unknown collision checking '" + m.collisionChecking + "'; expected " + checking);
+            }
+
+            /** The [benchmark] keys. */
+            void readBenchmark(Section &bench, const std::string &baseDir, ProblemSet &set)
+            {
+                set.timeLimit = bench.number("time_limit", "a positive number of seconds", true, 0.0, 0.0, true);
+                set.memoryLimit = bench.number("mem_limit", "a positive number of MB", true, 0.0, 0.0, true);
+                const double runs = bench.number("run_count", "a positive integer", true, 0.0, 1.0);
+                if (runs != std::floor(runs) || runs > 1e6)
+                    bench.fail(*bench.find("run_count"),
+                               "expected a positive integer, got '" + bench.find("run_count")->value + "'");
+                set.runs = static_cast<unsigned int>(runs);
+                set.savePaths = bench.string("save_paths", "none, all or shortest", false, "none");
+                if (set.savePaths == "best")
+                    set.savePaths = "shortest"; // ompl_benchmark's synonym
+                if (set.savePaths != "none" && set.savePaths != "all" && set.savePaths != "shortest")
+                    bench.fail(*bench.find("save_paths"),
+                               "expected none, all or shortest, got '" + set.savePaths + "'");
+                const std::string simplify = bench.string("simplify", "1, 0, true or false", false, "0");
+                if (simplify != "0" && simplify != "1" && simplify != "true" && simplify != "false")
+                    bench.fail(*bench.find("simplify"), "expected 1, 0, true or false, got '" + simplify + "'");
+                set.simplify = simplify == "1" || simplify == "true";
+                // As ompl_benchmark: the log goes next to the .cfg unless `output` names a folder.
+                set.defaultOutDir = bench.find("output")
+                                        ? resolvePath(baseDir, bench.string("output", "a folder", true))
+                                    : baseDir.empty() ? "."
+                                                      : baseDir;
+            }
+
+            /** The planner instances as the set's planners: their log names, parameters and context keys. */
+            void addPlanners(std::vector<Instance> &instances, const std::string &label, ProblemSet &set)
+            {
+                std::map<std::string, int> uses;
+                for (auto &instance : instances)
+                {
+                    if (!isAvailablePlanner(instance.type))
+                    {
+                        set.unavailablePlanners.push_back(instance.type);
+                        continue;
+                    }
+                    std::string instanceName = instance.name;
+                    if (instanceName.empty())
+                    {
+                        instanceName = instance.type;
+                        for (const auto &e : instance.parameters)
+                            if (instance.key == "bitstar2" && e.key == "bitstar2.connection_strategy")
+                                instanceName = "BITstar2-" + e.value;
+                        // Repeated planners without a name: BITstar2-mixed, BITstar2-mixed-2, ...
+                        const int n = ++uses[instanceName];
+                        if (n > 1)
+                            instanceName += "-" + std::to_string(n);
+                    }
+                    if (std::find(set.planners.begin(), set.planners.end(), instanceName) != set.planners.end())
+                        throw Error(atLine(label, instance.line), "[planner] " + instance.key,
+                                    "planner name '" + instanceName + "' is used twice; expected distinct names (set " +
+                                        instance.key + ".name=...)");
+                    set.planners.push_back(instanceName);
+                    if (instanceName != instance.type)
+                        set.plannerTypes[instanceName] = instance.type;
+                    for (const auto &e : instance.parameters)
+                    {
+                        const std::string parameter = e.key.substr(e.key.find('.') + 1);
+                        set.plannerParameters[instanceName][parameter] = e.value;
+                        set.parameterWhere[instanceName][parameter] = entryWhere(label, e);
+                    }
+                    if (!instance.context.empty())
+                    {
+                        set.plannerContext[instanceName] = instance.context;
+                        set.plannerContextWhere[instanceName] = instance.contextWhere;
+                    }
+                }
+                if (set.planners.empty())
+                    throw Error(label, "[planner]",
+                                "none of the planners is in this build's OMPL (" + joined(set.unavailablePlanners) +
+                                    ")");
+            }
+        } // namespace
+
         ProblemSet parseOmplAppConfig(const std::string &text, const std::string &label, const std::string &baseDir)
         {
             const std::vector<IniEntry> entries = parseIni(text, label);
             Section problem(label, "problem");
             Section bench(label, "benchmark");
+            PlannerSection planners(label);
             MeshProblemSpec m;
             ProblemSet set;
-            std::vector<Instance> instances;
             const std::vector<std::string> pKeys = problemKeys();
             const std::vector<std::string> bKeys{"time_limit", "mem_limit", "run_count",
                                                  "save_paths", "output",    "simplify"};
-            auto at = [&label](const IniEntry &e)
-            { return label + ":" + std::to_string(e.line) + ": [" + e.section + "] " + e.key; };
-
-            // [planner], read as ompl_benchmark reads it: `key=` starts an instance of a planner, `key.param=value`
-            // sets a parameter of the key's latest instance (starting one if there is none), `problem.x=value` sets
-            // a context key of the latest instance of the last planner named (of the next instance if none has been).
-            std::map<std::string, std::string> pendingContext;
-            std::map<std::string, std::string> pendingWhere;
-            std::string lastKey;
-            std::vector<std::pair<std::string, std::vector<int>>> skipped; // unknown planner keys and their lines
-            std::vector<const IniEntry *> plannerObjectives;
-            bool sawPlanner = false;
             for (const auto &e : entries)
             {
                 if (e.section == "problem")
@@ -379,115 +695,21 @@ namespace arcnav
                     if (std::find(pKeys.begin(), pKeys.end(), e.key) != pKeys.end())
                         problem.add(e, pKeys);
                     else if (!m.context.emplace(e.key, e.value).second)
-                        throw Error(at(e), "", "given twice; expected each key once");
+                        throw Error(entryWhere(label, e), "", "given twice; expected each key once");
                     else
-                        m.contextWhere[e.key] = at(e);
-                    continue;
+                        m.contextWhere[e.key] = entryWhere(label, e);
                 }
-                if (e.section == "benchmark")
-                {
+                else if (e.section == "benchmark")
                     bench.add(e, bKeys);
-                    continue;
-                }
-                if (e.section != "planner")
+                else if (e.section == "planner")
+                    planners.add(e);
+                else
                     throw Error(atLine(label, e.line), "[" + e.section + "]",
                                 "unknown section; expected [problem], [benchmark] or [planner]");
-                sawPlanner = true;
-                const std::string where = at(e);
-                const auto dot = e.key.find('.');
-                const std::string head = e.key.substr(0, dot);
-                if (head == "problem")
-                {
-                    const std::string key = dot == std::string::npos ? "" : e.key.substr(dot + 1);
-                    if (key.empty())
-                        throw Error(where, "", "expected problem.KEY=value (a context key of a planner instance)");
-                    if (key == "objective")
-                    {
-                        plannerObjectives.push_back(&e);
-                        continue;
-                    }
-                    auto owner = std::find_if(instances.rbegin(), instances.rend(),
-                                              [&lastKey](const Instance &i) { return i.key == lastKey; });
-                    if (lastKey.empty() || owner == instances.rend())
-                    {
-                        pendingContext[key] = e.value;
-                        pendingWhere[key] = at(e);
-                    }
-                    else
-                    {
-                        owner->context[key] = e.value;
-                        owner->contextWhere[key] = at(e);
-                    }
-                    continue;
-                }
-                const auto known = omplAppPlannerKeys().find(head);
-                if (known == omplAppPlannerKeys().end())
-                {
-                    auto it = std::find_if(skipped.begin(), skipped.end(),
-                                           [&head](const auto &entry) { return entry.first == head; });
-                    if (it == skipped.end())
-                        skipped.push_back({head, {e.line}});
-                    else
-                        it->second.push_back(e.line);
-                    continue;
-                }
-                auto owner = std::find_if(instances.rbegin(), instances.rend(),
-                                          [&head](const Instance &i) { return i.key == head; });
-                if (dot == std::string::npos || owner == instances.rend())
-                {
-                    instances.push_back({head, known->second, "", e.line, {}, {}, {}});
-                    owner = instances.rbegin();
-                }
-                if (!pendingContext.empty())
-                {
-                    for (const auto &kv : pendingContext)
-                    {
-                        owner->context[kv.first] = kv.second;
-                        owner->contextWhere[kv.first] = pendingWhere[kv.first];
-                    }
-                    pendingContext.clear();
-                    pendingWhere.clear();
-                }
-                lastKey = head;
-                if (dot == std::string::npos)
-                    continue;
-                const std::string parameter = e.key.substr(dot + 1);
-                if (parameter == "name")
-                {
-                    if (e.value.empty())
-                        throw Error(where, "",
-                                    "empty name; expected the planner instance's name in the log, e.g. " + known->second);
-                    owner->name = e.value;
-                }
-                else
-                {
-                    if (head == "bitstar2" && parameter == "connection_strategy" && e.value == "adaptive")
-                        owner->type = "BITstar2-adaptive";
-                    owner->parameters.push_back(e);
-                }
             }
-            std::vector<std::string> plannerKeys;
-            for (const auto &k : omplAppPlannerKeys())
-                plannerKeys.push_back(k.first);
-            for (const auto &[head, lines] : skipped)
-            {
-                std::string list;
-                for (int line : lines)
-                    list += (list.empty() ? "" : ", ") + std::to_string(line);
-                set.warnings.push_back(
-                    label + ":" + list + ": [planner] " + head + ": " +
-                    (isControlPlannerKey(head) ? "a planner of control-based (kinodynamic) problems"
-                                               : "not a planner key of ompl_benchmark or this runner") +
-                    "; skipped with its parameters, as ompl_benchmark skips keys it does not know (planner keys: " +
-                    joined(plannerKeys) + ")");
-            }
-            if (!pendingContext.empty())
-                set.warnings.push_back(pendingWhere.begin()->second +
-                                       ": after the last planner instance; ignored (a problem.* key in [planner] "
-                                       "belongs to the latest instance of the planner named last)");
+            planners.warnAbout(set.warnings);
 
             set.file = label;
-            // [problem]
             ProblemSpec p;
             p.kind = "se3_mesh";
             p.where = label;
@@ -497,177 +719,17 @@ namespace arcnav
                 [](char c) { return std::string(kNameCharacters).find(c) == std::string::npos; }, '_');
             p.name = name;
             set.name = name;
-            if (const IniEntry *control = problem.find("control"))
-                problem.fail(*control, "kinodynamic planning ('" + control->value +
-                                           "') is not supported; expected a geometric rigid-body problem (no "
-                                           "'control' key)");
-            m.robotMesh = meshPath(problem, "robot", baseDir, true);
-            m.robotWhere = problem.where("robot");
-            m.worldMesh = meshPath(problem, "world", baseDir, false);
-            m.worldWhere = problem.where("world");
-            m.planar = isPlanar(problem);
-            if (m.planar)
-                p.kind = "se2_mesh";
-            readPose(problem, "start", m.planar, m.startPosition, m.startAxisAngle);
-            readPose(problem, "goal", m.planar, m.goalPosition, m.goalAxisAngle);
-            const char *axes[] = {"x", "y", "z"};
-            const int dims = m.planar ? 2 : 3;
-            int volumeKeys = 0;
-            for (const char *bound : {"min", "max"})
-                for (int i = 0; i < 3; ++i)
-                    if (problem.find(std::string("volume.") + bound + "." + axes[i]))
-                    {
-                        if (i < dims)
-                            ++volumeKeys;
-                        else
-                            set.warnings.push_back(problem.where(std::string("volume.") + bound + ".z") +
-                                                   ": a 2D problem's volume has x and y only; ignored");
-                    }
-            m.hasVolume = volumeKeys > 0;
-            if (m.hasVolume)
-            {
-                for (int i = 0; i < dims; ++i)
-                {
-                    const std::string lo = std::string("volume.min.") + axes[i];
-                    const std::string hi = std::string("volume.max.") + axes[i];
-                    const std::string expected = std::string("a number (all ") +
-                                                 (m.planar ? "four volume.min/max.x/y" : "six volume.min/max.x/y/z") +
-                                                 " keys or none)";
-                    m.volumeMin[i] = problem.number(lo, expected, true);
-                    m.volumeMax[i] = problem.number(hi, expected, true);
-                    if (!(m.volumeMin[i] < m.volumeMax[i]))
-                        problem.fail(*problem.find(hi), "expected a number above " + lo + " = " +
-                                                            problem.find(lo)->value + ", got '" +
-                                                            problem.find(hi)->value + "'");
-                }
-            }
-            m.stateSpace = problem.string("statespace", "se2, dubins, dubinssymmetric or reedsshepp", false, "se2");
-            if (m.stateSpace != "se2" && m.stateSpace != "dubins" && m.stateSpace != "dubinssymmetric" &&
-                m.stateSpace != "reedsshepp")
-                problem.fail(*problem.find("statespace"), "unknown state space '" + m.stateSpace +
-                                                              "'; expected se2, dubins, dubinssymmetric or "
-                                                              "reedsshepp");
-            m.turningRadius =
-                problem.number("turningradius", "a positive number (the car's turning radius)", false, 1.0, 0.0, true);
-            if (!m.planar)
-                for (const char *key : {"statespace", "turningradius"})
-                    if (const IniEntry *e = problem.find(key))
-                        set.warnings.push_back(problem.where(key) + ": a 2D (car) setting in a 3D problem; ignored, " +
-                                               "as ompl_benchmark ignores it ('" + e->value + "')");
-            m.goalThreshold = problem.number("threshold",
-                                             "a non-negative number (the distance to the goal state "
-                                             "that reaches it)",
-                                             false, 1e-6, 0.0);
-            if (problem.find("solution_length"))
-                set.warnings.push_back(problem.where("solution_length") +
-                                       ": ignored, as ompl_benchmark's benchmarks ignore it");
-            const std::string objectives = "length, max_min_clearance or mechanical_work";
-            m.objective = problem.string("objective", objectives, false, "length");
-            const IniEntry *objectiveEntry = problem.find("objective");
-            for (const IniEntry *e : plannerObjectives)
-            {
-                // As ompl_benchmark: one objective for every planner of a configuration.
-                if (objectiveEntry == nullptr)
-                {
-                    m.objective = e->value;
-                    objectiveEntry = e;
-                }
-                else if (e->value != m.objective)
-                    set.warnings.push_back(at(*e) + ": a planner's own objective '" + e->value +
-                                           "'; ignored: every planner of a configuration has the same one ('" +
-                                           m.objective + "', " + at(*objectiveEntry) + ")");
-            }
-            if (m.objective != "length" && m.objective != "max_min_clearance" && m.objective != "mechanical_work")
-                throw Error(at(*objectiveEntry), "", "unknown objective '" + m.objective + "'; expected " + objectives);
-            if (problem.find("objective.threshold"))
-                m.objectiveThreshold =
-                    problem.number("objective.threshold", "a number (the cost that satisfies the objective)", false);
-            const std::string samplers = "uniform, gaussian, obstacle_based, max_clearance or bridge_test";
-            m.sampler = problem.string("sampler", samplers, false, "uniform");
-            if (m.sampler != "uniform" && m.sampler != "gaussian" && m.sampler != "obstacle_based" &&
-                m.sampler != "max_clearance" && m.sampler != "bridge_test")
-                problem.fail(*problem.find("sampler"), "unknown sampler '" + m.sampler + "'; expected " + samplers);
-            const std::string checking =
-                "discrete (OMPL.app's: one FCL collide per state, motions at the space's resolution), conservative "
-                "(a clearance margin and a motion step from the robot's size) or continuous (FCL's continuous "
-                "collision check of each motion)";
-            m.collisionChecking = problem.string("collision_checking", checking, false, "discrete");
-            if (m.collisionChecking != "discrete" && m.collisionChecking != "conservative" &&
-                m.collisionChecking != "continuous")
-                problem.fail(*problem.find("collision_checking"),
-                             "unknown collision checking '" + m.collisionChecking + "'; expected " + checking);
+            readGeometry(problem, baseDir, set, p, m);
+            readSettings(problem, label, planners.objectives, set, m);
             p.mesh = m;
-
-            // [benchmark]
-            set.timeLimit = bench.number("time_limit", "a positive number of seconds", true, 0.0, 0.0, true);
-            set.memoryLimit = bench.number("mem_limit", "a positive number of MB", true, 0.0, 0.0, true);
-            const double runs = bench.number("run_count", "a positive integer", true, 0.0, 1.0);
-            if (runs != std::floor(runs) || runs > 1e6)
-                bench.fail(*bench.find("run_count"),
-                           "expected a positive integer, got '" + bench.find("run_count")->value + "'");
-            set.runs = static_cast<unsigned int>(runs);
-            set.savePaths = bench.string("save_paths", "none, all or shortest", false, "none");
-            if (set.savePaths == "best")
-                set.savePaths = "shortest"; // ompl_benchmark's synonym
-            if (set.savePaths != "none" && set.savePaths != "all" && set.savePaths != "shortest")
-                bench.fail(*bench.find("save_paths"), "expected none, all or shortest, got '" + set.savePaths + "'");
-            const std::string simplify = bench.string("simplify", "1, 0, true or false", false, "0");
-            if (simplify != "0" && simplify != "1" && simplify != "true" && simplify != "false")
-                bench.fail(*bench.find("simplify"), "expected 1, 0, true or false, got '" + simplify + "'");
-            set.simplify = simplify == "1" || simplify == "true";
-            // As ompl_benchmark: the log goes next to the .cfg unless `output` names a folder.
-            set.defaultOutDir = bench.find("output") ? resolvePath(baseDir, bench.string("output", "a folder", true))
-                                : baseDir.empty()    ? "."
-                                                     : baseDir;
+            readBenchmark(bench, baseDir, set);
             p.timeLimit = set.timeLimit;
             set.problems.push_back(p);
 
-            // [planner]
-            if (!sawPlanner || instances.empty())
+            if (planners.instances.empty())
                 throw Error(label, "[planner]",
                             "no planners; expected at least one planner key, e.g. 'rrtconnect=' or 'bitstar2='");
-            std::map<std::string, int> uses;
-            for (auto &instance : instances)
-            {
-                if (!isAvailablePlanner(instance.type))
-                {
-                    set.unavailablePlanners.push_back(instance.type);
-                    continue;
-                }
-                std::string instanceName = instance.name;
-                if (instanceName.empty())
-                {
-                    instanceName = instance.type;
-                    for (const auto &e : instance.parameters)
-                        if (instance.key == "bitstar2" && e.key == "bitstar2.connection_strategy")
-                            instanceName = "BITstar2-" + e.value;
-                    // Repeated planners without a name: BITstar2-mixed, BITstar2-mixed-2, ...
-                    const int n = ++uses[instanceName];
-                    if (n > 1)
-                        instanceName += "-" + std::to_string(n);
-                }
-                if (std::find(set.planners.begin(), set.planners.end(), instanceName) != set.planners.end())
-                    throw Error(atLine(label, instance.line), "[planner] " + instance.key,
-                                "planner name '" + instanceName + "' is used twice; expected distinct names (set " +
-                                    instance.key + ".name=...)");
-                set.planners.push_back(instanceName);
-                if (instanceName != instance.type)
-                    set.plannerTypes[instanceName] = instance.type;
-                for (const auto &e : instance.parameters)
-                {
-                    const std::string parameter = e.key.substr(e.key.find('.') + 1);
-                    set.plannerParameters[instanceName][parameter] = e.value;
-                    set.parameterWhere[instanceName][parameter] = at(e);
-                }
-                if (!instance.context.empty())
-                {
-                    set.plannerContext[instanceName] = instance.context;
-                    set.plannerContextWhere[instanceName] = instance.contextWhere;
-                }
-            }
-            if (set.planners.empty())
-                throw Error(label, "[planner]",
-                            "none of the planners is in this build's OMPL (" + joined(set.unavailablePlanners) + ")");
+            addPlanners(planners.instances, label, set);
             return set;
         }
     } // namespace benchmark

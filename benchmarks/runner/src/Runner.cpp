@@ -173,11 +173,11 @@ namespace arcnav
                                 "--problem '" + name + "' is not in the set; expected one of: " + joined(problemNames));
             for (const auto &name : selection.planners)
                 if (std::find(set.planners.begin(), set.planners.end(), name) == set.planners.end())
-                    throw Error(set.file, "",
-                                "--planner '" + name + "' is not among the set's planners" +
-                                    (isKnownPlanner(name) && !isAvailablePlanner(name) ? " (this build's OMPL lacks it)"
-                                                                                       : "") +
-                                    "; expected one of: " + joined(set.planners));
+                    throw Error(
+                        set.file, "",
+                        "--planner '" + name + "' is not among the set's planners" +
+                            (isKnownPlanner(name) && !isAvailablePlanner(name) ? " (this build's OMPL lacks it)" : "") +
+                            "; expected one of: " + joined(set.planners));
             if (selection.problems.empty())
                 selection.problems = problemNames;
             if (selection.planners.empty())

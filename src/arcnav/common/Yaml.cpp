@@ -122,7 +122,7 @@ namespace arcnav
     }
 
     YamlFields::YamlFields(const YAML::Node &node, std::string file, std::string path, const std::string &whatMap)
-      : node_(node), file_(std::move(file)), path_(std::move(path))
+        : node_(node), file_(std::move(file)), path_(std::move(path))
     {
         if (!node_.IsMap())
             fail(node_, "", "expected " + whatMap, describe(node_));
@@ -202,8 +202,7 @@ namespace arcnav
         return value;
     }
 
-    std::vector<double> YamlFields::numbers(const std::string &key, std::size_t size, bool required,
-                                            const Range &range)
+    std::vector<double> YamlFields::numbers(const std::string &key, std::size_t size, bool required, const Range &range)
     {
         const std::string count = size == 0 ? "" : std::to_string(size) + " ";
         const std::string each = range.text() == "a number" ? "numbers" : "numbers (each " + range.text() + ")";

@@ -139,10 +139,10 @@ namespace arcnav
         /** \brief The non-empty scalar at \e key, which must be present. */
         std::string requiredString(const std::string &key, const std::string &expected = "a string");
         /** \brief One of \e values at \e key, or \e fallback when absent. */
-        std::string choice(const std::string &key, const std::vector<std::string> &values,
-                           const std::string &fallback);
+        std::string choice(const std::string &key, const std::vector<std::string> &values, const std::string &fallback);
 
-        /** \brief Refuses every key that was not read: "path.key: unknown key (context); expected one of: the keys read". */
+        /** \brief Refuses every key that was not read: "path.key: unknown key (context); expected one of: the keys
+         * read". */
         void rejectUnread(const std::string &context) const;
         /** \brief Refuses every key not in \e allowed. */
         void rejectOthers(const std::vector<std::string> &allowed, const std::string &context) const;

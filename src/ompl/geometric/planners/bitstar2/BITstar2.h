@@ -53,7 +53,7 @@
 
 #include "ompl/geometric/planners/bitstar2/datastructures/ConnectionStrategy.h"
 #include "ompl/geometric/planners/bitstar2/datastructures/Direction.h"
-#include "ompl/geometric/planners/bitstar2/datastructures/EdgeQueue.h"
+#include "ompl/geometric/planners/bitstar2/datastructures/SearchQueue.h"
 #include "ompl/geometric/planners/bitstar2/datastructures/State.h"
 
 namespace ompl
@@ -187,7 +187,6 @@ namespace ompl
             void setProblemDefinition(const base::ProblemDefinitionPtr &pdef) override;
 
         private:
-            using StatePtr = bitstar2::State *;
             using Direction = bitstar2::Direction;
 
             // The steps of solve().
@@ -199,34 +198,35 @@ namespace ompl
             void iterate(const base::PlannerTerminationCondition &ptc);
             void startNewBatch(const base::PlannerTerminationCondition &ptc);
             void growStuckTrees(const base::PlannerTerminationCondition &ptc);
-            void processEdge(const bitstar2::Edge &edge);
-            void tryConnectTrees(StatePtr state, Direction direction);
+            void processEdge(const bitstar2::QueueEntry &edge);
+            void tryConnectTrees(bitstar2::State *state, Direction direction);
             base::PlannerStatus reportStatus();
 
             // The graph.
             void resetSearch();
-            StatePtr addState(const base::State *state);
-            void updateHeuristics(StatePtr state) const;
+            bitstar2::State *addState(const base::State *state);
+            void updateHeuristics(bitstar2::State *state) const;
             bool isOptimal(const base::Cost &cost);
-            void addRoot(StatePtr state, Direction direction);
-            void connect(StatePtr parent, StatePtr child, Direction direction, const base::Cost &edgeCost);
-            void updateDescendantCosts(StatePtr state, Direction direction);
-            void updateApproximateSolution(StatePtr forwardVertex);
-            base::Cost expansionKey(StatePtr state, Direction direction) const;
-            void queueExpansion(StatePtr state, Direction direction);
+            void addRoot(bitstar2::State *state, Direction direction);
+            void connect(bitstar2::State *parent, bitstar2::State *child, Direction direction,
+                         const base::Cost &edgeCost);
+            void updateDescendantCosts(bitstar2::State *state, Direction direction);
+            void updateApproximateSolution(bitstar2::State *forwardVertex);
+            base::Cost expansionKey(bitstar2::State *state, Direction direction) const;
+            void queueExpansion(bitstar2::State *state, Direction direction);
             base::Cost queueKey(const base::Cost &costToCome, const base::Cost &costToGo) const;
             void updateInflatable();
-            void expand(StatePtr state, Direction direction);
-            void queueEdge(StatePtr parent, StatePtr child, Direction direction);
-            const std::vector<StatePtr> &neighbours(StatePtr state);
-            void removeFromTree(StatePtr state, Direction direction, std::vector<StatePtr> &removed);
+            void expand(bitstar2::State *state, Direction direction);
+            void queueEdge(bitstar2::State *parent, bitstar2::State *child, Direction direction);
+            const std::vector<bitstar2::State *> &neighbours(bitstar2::State *state);
+            void removeFromTree(bitstar2::State *state, Direction direction, std::vector<bitstar2::State *> &removed);
             void prune();
             void updateRadius();
 
             // Edges, always validated and costed in the start-to-goal direction.
-            base::Cost edgeCostHeuristic(StatePtr parent, StatePtr child, Direction direction) const;
-            base::Cost edgeCost(StatePtr parent, StatePtr child, Direction direction) const;
-            bool isEdgeValid(StatePtr parent, StatePtr child, Direction direction);
+            base::Cost edgeCostHeuristic(bitstar2::State *parent, bitstar2::State *child, Direction direction) const;
+            base::Cost edgeCost(bitstar2::State *parent, bitstar2::State *child, Direction direction) const;
+            bool isEdgeValid(bitstar2::State *parent, bitstar2::State *child, Direction direction);
             bool better(const base::Cost &a, const base::Cost &b) const
             {
                 return opt_->isCostBetterThan(a, b);
@@ -235,7 +235,7 @@ namespace ompl
             // Solutions: a state in both trees is a solution of cost g_F + g_R.
             void updateBestSolution();
             void publishSolution();
-            std::vector<const base::State *> solutionStates(StatePtr meeting) const;
+            std::vector<const base::State *> solutionStates(bitstar2::State *meeting) const;
             void publishApproximateSolution();
 
             // Settings.
@@ -265,12 +265,12 @@ namespace ompl
 
             // Graph: every sample is one State that may be a vertex of either tree, of both, or of neither.
             std::vector<std::unique_ptr<bitstar2::State>> states_;
-            std::unique_ptr<NearestNeighbors<StatePtr>> samplesNN_;
-            std::unique_ptr<NearestNeighbors<StatePtr>> treeNN_[2];
-            std::vector<StatePtr> treeVertices_[2];
-            std::vector<StatePtr> roots_[2];
-            std::vector<StatePtr> changedMeetings_;
-            std::vector<std::pair<StatePtr, Direction>> pendingRoots_;
+            std::unique_ptr<NearestNeighbors<bitstar2::State *>> samplesNN_;
+            std::unique_ptr<NearestNeighbors<bitstar2::State *>> treeNN_[2];
+            std::vector<bitstar2::State *> treeVertices_[2];
+            std::vector<bitstar2::State *> roots_[2];
+            std::vector<bitstar2::State *> changedMeetings_;
+            std::vector<std::pair<bitstar2::State *, Direction>> pendingRoots_;
             // Vertices each tree gained since the start of the current batch.
             std::size_t grown_[2]{0u, 0u};
             // The reach of the draws near each tree's vertices (0 until a tree is first stuck).
@@ -280,7 +280,7 @@ namespace ompl
             unsigned int k_{0u};
 
             // Search.
-            bitstar2::EdgeQueue queue_;
+            bitstar2::SearchQueue queue_;
             std::unordered_map<std::uint64_t, bool> checkedEdges_;
             bool symmetricMotions_{true};
             base::Cost bestCost_{std::numeric_limits<double>::infinity()};
@@ -288,13 +288,13 @@ namespace ompl
             base::Cost publishedCost_{std::numeric_limits<double>::infinity()};
             base::Cost lowerBound_{std::numeric_limits<double>::infinity()}; // see isOptimal()
             bool lowerBoundStale_{true}, lowerBoundAllGoals_{false};
-            StatePtr bestMeeting_{nullptr};
+            bitstar2::State *bestMeeting_{nullptr};
             bool rewiringPending_{false};
             // The batch from which the next full search runs (every vertex expanded, every state looked up).
             std::size_t nextFullSearch_{0u};
             bool solutionsDirty_{false};
             bool newSolution_{false};
-            StatePtr approximateState_{nullptr};
+            bitstar2::State *approximateState_{nullptr};
             double approximateDistance_{std::numeric_limits<double>::infinity()};
 
             // Progress, read from the benchmark's thread while solve() runs.

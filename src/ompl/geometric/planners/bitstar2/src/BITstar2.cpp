@@ -56,9 +56,9 @@ namespace ompl
     namespace geometric
     {
         using bitstar2::Direction;
-        using bitstar2::Edge;
         using bitstar2::index;
         using bitstar2::opposite;
+        using bitstar2::QueueEntry;
 
         namespace
         {
@@ -168,12 +168,13 @@ namespace ompl
             samplerQuery_.clear();
             nearSampler_ = si_->allocStateSampler();
 
-            auto distance = [this](const StatePtr &a, const StatePtr &b) { return si_->distance(a->raw(), b->raw()); };
-            samplesNN_.reset(tools::SelfConfig::getDefaultNearestNeighbors<StatePtr>(this));
+            auto distance = [this](bitstar2::State *const &a, bitstar2::State *const &b)
+            { return si_->distance(a->raw(), b->raw()); };
+            samplesNN_.reset(tools::SelfConfig::getDefaultNearestNeighbors<bitstar2::State *>(this));
             samplesNN_->setDistanceFunction(distance);
             for (auto &nn : treeNN_)
             {
-                nn.reset(tools::SelfConfig::getDefaultNearestNeighbors<StatePtr>(this));
+                nn.reset(tools::SelfConfig::getDefaultNearestNeighbors<bitstar2::State *>(this));
                 nn->setDistanceFunction(distance);
             }
             resetSearch();
@@ -397,7 +398,7 @@ namespace ompl
                 const base::State *goal = pis_.nextGoal();
                 if (goal == nullptr)
                     break;
-                StatePtr state = addState(goal);
+                bitstar2::State *state = addState(goal);
                 // A goal state that cannot be on a better solution is not worth a root.
                 if (bestMeeting_ != nullptr &&
                     !better(opt_->combineCosts(state->costToComeHeuristic, state->costToGoHeuristic), bestCost_))
@@ -418,24 +419,24 @@ namespace ompl
                 startNewBatch(ptc);
                 return;
             }
-            const Edge edge = queue_.top();
+            const QueueEntry entry = queue_.top();
             queue_.pop();
-            switch (edge.kind)
+            switch (entry.kind)
             {
-                case Edge::Kind::EDGE:
-                    processEdge(edge);
+                case QueueEntry::Kind::EDGE:
+                    processEdge(entry);
                     break;
-                case Edge::Kind::EXPANSION:
+                case QueueEntry::Kind::EXPANSION:
                     // A vertex whose cost fell since this entry was queued has a newer entry (every fall of a cost
                     // queues one): expanding the old one too would queue its edges twice.
-                    if (!better(expansionKey(edge.parent, edge.direction), edge.key))
-                        expand(edge.parent, edge.direction);
+                    if (!better(expansionKey(entry.parent, entry.direction), entry.key))
+                        expand(entry.parent, entry.direction);
                     break;
-                case Edge::Kind::SAMPLE:
-                    for (StatePtr vertex : neighbours(edge.parent))
+                case QueueEntry::Kind::LOOKUP:
+                    for (bitstar2::State *vertex : neighbours(entry.parent))
                         for (auto d : {Direction::FORWARD, Direction::REVERSE})
                             if (vertex->inTree(d))
-                                queueEdge(vertex, edge.parent, d);
+                                queueEdge(vertex, entry.parent, d);
                     break;
             }
             if (solutionsDirty_)
@@ -506,19 +507,19 @@ namespace ompl
                 rewiringPending_ = false;
                 nextFullSearch_ = 2u * batches_.load();
                 for (auto d : {Direction::FORWARD, Direction::REVERSE})
-                    for (StatePtr vertex : treeVertices_[index(d)])
+                    for (bitstar2::State *vertex : treeVertices_[index(d)])
                         queueExpansion(vertex, d);
             }
             for (const auto &state : states_)
             {
                 // Neighbour lists of earlier batches are stale: free them, so the cache holds this batch's only.
-                std::vector<StatePtr>().swap(state->neighbours);
+                std::vector<bitstar2::State *>().swap(state->neighbours);
                 if (state->batchAdded != batches_.load() && !fullSearch)
                     continue;
                 const base::Cost key = opt_->betterCost(queueKey(state->costToComeHeuristic, state->costToGoHeuristic),
                                                         queueKey(state->costToGoHeuristic, state->costToComeHeuristic));
                 if (better(opt_->combineCosts(state->costToComeHeuristic, state->costToGoHeuristic), bestCost_))
-                    queue_.push(Edge{state.get(), nullptr, Direction::FORWARD, key, Edge::Kind::SAMPLE});
+                    queue_.push(QueueEntry{state.get(), nullptr, Direction::FORWARD, key, QueueEntry::Kind::LOOKUP});
             }
         }
 
@@ -553,7 +554,7 @@ namespace ompl
                 unsigned int drawn = 0u;
                 for (; drawn < stuckTreeDraws_ && bestMeeting_ == nullptr && !ptc; ++drawn)
                 {
-                    StatePtr vertex = vertices[rng_.uniformInt(0, static_cast<int>(vertices.size()) - 1)];
+                    bitstar2::State *vertex = vertices[rng_.uniformInt(0, static_cast<int>(vertices.size()) - 1)];
                     nearSampler_->sampleUniformNear(draw, vertex->raw(), reach);
                     ++stateChecks_;
                     if (!si_->isValid(draw))
@@ -562,7 +563,7 @@ namespace ompl
                     if (!(d == Direction::FORWARD ? si_->checkMotion(vertex->raw(), draw)
                                                   : si_->checkMotion(draw, vertex->raw())))
                         continue;
-                    StatePtr added = addState(draw);
+                    bitstar2::State *added = addState(draw);
                     connect(vertex, added, d, edgeCost(vertex, added, d));
                     queueExpansion(added, d);
                     tryConnectTrees(added, d);
@@ -576,10 +577,10 @@ namespace ompl
             si_->freeState(draw);
         }
 
-        void BITstar2::processEdge(const Edge &edge)
+        void BITstar2::processEdge(const QueueEntry &edge)
         {
-            StatePtr parent = edge.parent;
-            StatePtr child = edge.child;
+            bitstar2::State *parent = edge.parent;
+            bitstar2::State *child = edge.child;
             const Direction d = edge.direction;
             const bitstar2::TreeVertex &parentVertex = parent->vertex(d);
             const bitstar2::TreeVertex &childVertex = child->vertex(d);
@@ -612,7 +613,7 @@ namespace ompl
                 tryConnectTrees(child, d);
         }
 
-        void BITstar2::tryConnectTrees(StatePtr state, Direction direction)
+        void BITstar2::tryConnectTrees(bitstar2::State *state, Direction direction)
         {
             const Direction other = opposite(direction);
             const auto &otherVertices = treeVertices_[index(other)];
@@ -620,9 +621,9 @@ namespace ompl
                 return;
 
             const auto target = strategy_.choose(rng_);
-            StatePtr goal = target == bitstar2::ConnectionStrategy::Target::NEAREST
-                                ? treeNN_[index(other)]->nearest(state)
-                                : otherVertices[rng_.uniformInt(0, static_cast<int>(otherVertices.size()) - 1)];
+            bitstar2::State *goal = target == bitstar2::ConnectionStrategy::Target::NEAREST
+                                        ? treeNN_[index(other)]->nearest(state)
+                                        : otherVertices[rng_.uniformInt(0, static_cast<int>(otherVertices.size()) - 1)];
             const bitstar2::TreeVertex &goalVertex = goal->vertex(direction);
             if (goal == state || goalVertex.isRoot)
                 return;
@@ -690,10 +691,10 @@ namespace ompl
         // ---------------------------------------------------------------------------------------------------
         // The graph.
 
-        BITstar2::StatePtr BITstar2::addState(const base::State *state)
+        bitstar2::State *BITstar2::addState(const base::State *state)
         {
             states_.push_back(std::make_unique<bitstar2::State>(si_, nextId_++));
-            StatePtr added = states_.back().get();
+            bitstar2::State *added = states_.back().get();
             si_->copyState(added->raw(), state);
             added->batchAdded = batches_.load();
             updateHeuristics(added);
@@ -711,12 +712,12 @@ namespace ompl
             if (lowerBoundStale_ || allGoals != lowerBoundAllGoals_)
             {
                 lowerBound_ = opt_->infiniteCost();
-                for (StatePtr start : roots_[index(Direction::FORWARD)])
+                for (bitstar2::State *start : roots_[index(Direction::FORWARD)])
                 {
                     if (!allGoals)
                         lowerBound_ = opt_->betterCost(lowerBound_, start->costToGoHeuristic);
                     else
-                        for (StatePtr goal : roots_[index(Direction::REVERSE)])
+                        for (bitstar2::State *goal : roots_[index(Direction::REVERSE)])
                             lowerBound_ =
                                 opt_->betterCost(lowerBound_, opt_->motionCostHeuristic(start->raw(), goal->raw()));
                 }
@@ -729,10 +730,10 @@ namespace ompl
             return !better(opt_->combineCosts(lowerBound_, slack), cost);
         }
 
-        void BITstar2::updateHeuristics(StatePtr state) const
+        void BITstar2::updateHeuristics(bitstar2::State *state) const
         {
             base::Cost toCome = opt_->infiniteCost();
-            for (StatePtr start : roots_[index(Direction::FORWARD)])
+            for (bitstar2::State *start : roots_[index(Direction::FORWARD)])
                 toCome = opt_->betterCost(toCome, opt_->motionCostHeuristic(start->raw(), state->raw()));
             if (roots_[index(Direction::FORWARD)].empty())
                 toCome = opt_->identityCost();
@@ -740,7 +741,7 @@ namespace ompl
             state->costToGoHeuristic = opt_->costToGo(state->raw(), pdef_->getGoal().get());
         }
 
-        void BITstar2::addRoot(StatePtr state, Direction direction)
+        void BITstar2::addRoot(bitstar2::State *state, Direction direction)
         {
             lowerBoundStale_ = true;
             bitstar2::TreeVertex &vertex = state->vertex(direction);
@@ -765,7 +766,8 @@ namespace ompl
             }
         }
 
-        void BITstar2::connect(StatePtr parent, StatePtr child, Direction direction, const base::Cost &edgeCost)
+        void BITstar2::connect(bitstar2::State *parent, bitstar2::State *child, Direction direction,
+                               const base::Cost &edgeCost)
         {
             bitstar2::TreeVertex &vertex = child->vertex(direction);
             if (vertex.inTree)
@@ -798,7 +800,7 @@ namespace ompl
                 updateApproximateSolution(child);
         }
 
-        void BITstar2::updateApproximateSolution(StatePtr forwardVertex)
+        void BITstar2::updateApproximateSolution(bitstar2::State *forwardVertex)
         {
             // Only when asked for: the goal distance costs a call per new forward vertex.
             if (!findApproximate_)
@@ -812,14 +814,14 @@ namespace ompl
             }
         }
 
-        void BITstar2::updateDescendantCosts(StatePtr state, Direction direction)
+        void BITstar2::updateDescendantCosts(bitstar2::State *state, Direction direction)
         {
             // Iterative depth-first walk (trees can be deep); meeting states whose cost fell are noted, and every
             // descendant is queued for expansion again.
-            std::vector<StatePtr> stack(state->vertex(direction).children);
+            std::vector<bitstar2::State *> stack(state->vertex(direction).children);
             while (!stack.empty())
             {
-                StatePtr current = stack.back();
+                bitstar2::State *current = stack.back();
                 stack.pop_back();
                 bitstar2::TreeVertex &vertex = current->vertex(direction);
                 vertex.cost = opt_->combineCosts(vertex.parent->vertex(direction).cost, vertex.edgeCost);
@@ -849,7 +851,7 @@ namespace ompl
             return opt_->combineCosts(costToCome, base::Cost(inflationFactor_ * costToGo.value()));
         }
 
-        base::Cost BITstar2::expansionKey(StatePtr state, Direction direction) const
+        base::Cost BITstar2::expansionKey(bitstar2::State *state, Direction direction) const
         {
             // Uninflated: g + h^ bounds the (inflated or not) keys of all the vertex's edges.
             const base::Cost costToGo =
@@ -857,22 +859,22 @@ namespace ompl
             return opt_->combineCosts(state->vertex(direction).cost, costToGo);
         }
 
-        void BITstar2::queueExpansion(StatePtr state, Direction direction)
+        void BITstar2::queueExpansion(bitstar2::State *state, Direction direction)
         {
             const base::Cost key = expansionKey(state, direction);
             if (better(key, bestCost_))
-                queue_.push(Edge{state, nullptr, direction, key, Edge::Kind::EXPANSION});
+                queue_.push(QueueEntry{state, nullptr, direction, key, QueueEntry::Kind::EXPANSION});
         }
 
-        void BITstar2::expand(StatePtr state, Direction direction)
+        void BITstar2::expand(bitstar2::State *state, Direction direction)
         {
             if (!state->inTree(direction))
                 return;
-            for (StatePtr candidate : neighbours(state))
+            for (bitstar2::State *candidate : neighbours(state))
                 queueEdge(state, candidate, direction);
         }
 
-        void BITstar2::queueEdge(StatePtr parent, StatePtr child, Direction direction)
+        void BITstar2::queueEdge(bitstar2::State *parent, bitstar2::State *child, Direction direction)
         {
             const bitstar2::TreeVertex &vertex = parent->vertex(direction);
             const bitstar2::TreeVertex &childVertex = child->vertex(direction);
@@ -888,10 +890,10 @@ namespace ompl
                 return;
             if (childVertex.inTree && !better(via, childVertex.cost))
                 return;
-            queue_.push(Edge{parent, child, direction, queueKey(via, costToGo), Edge::Kind::EDGE});
+            queue_.push(QueueEntry{parent, child, direction, queueKey(via, costToGo), QueueEntry::Kind::EDGE});
         }
 
-        const std::vector<BITstar2::StatePtr> &BITstar2::neighbours(StatePtr state)
+        const std::vector<bitstar2::State *> &BITstar2::neighbours(bitstar2::State *state)
         {
             // Samples are only added at the start of a batch, so a state's neighbours are cached per batch.
             if (state->neighboursBatch != batches_.load())
@@ -919,10 +921,11 @@ namespace ompl
             radius_ = rewireFactor_ * rRgg * std::pow(std::log(q) / q, 1.0 / n);
         }
 
-        void BITstar2::removeFromTree(StatePtr state, Direction direction, std::vector<StatePtr> &removed)
+        void BITstar2::removeFromTree(bitstar2::State *state, Direction direction,
+                                      std::vector<bitstar2::State *> &removed)
         {
             // Removes the state and its subtree from the tree; the states stay in the graph as samples.
-            std::vector<StatePtr> stack{state};
+            std::vector<bitstar2::State *> stack{state};
             bitstar2::TreeVertex &top = state->vertex(direction);
             if (top.parent != nullptr)
             {
@@ -932,13 +935,13 @@ namespace ompl
             auto &list = treeVertices_[index(direction)];
             while (!stack.empty())
             {
-                StatePtr current = stack.back();
+                bitstar2::State *current = stack.back();
                 stack.pop_back();
                 removed.push_back(current);
                 bitstar2::TreeVertex &vertex = current->vertex(direction);
                 stack.insert(stack.end(), vertex.children.begin(), vertex.children.end());
                 // O(1) removal from the vertex list.
-                StatePtr last = list.back();
+                bitstar2::State *last = list.back();
                 list[vertex.listIndex] = last;
                 last->vertex(direction).listIndex = vertex.listIndex;
                 list.pop_back();
@@ -954,16 +957,16 @@ namespace ompl
 
             // States on the best solution are never pruned (their heuristic may exceed its cost by rounding).
             std::vector<bool> keep(nextId_, false);
-            for (StatePtr s = bestMeeting_; s != nullptr; s = s->vertex(Direction::FORWARD).parent)
+            for (bitstar2::State *s = bestMeeting_; s != nullptr; s = s->vertex(Direction::FORWARD).parent)
                 keep[s->id()] = true;
-            for (StatePtr s = bestMeeting_; s != nullptr; s = s->vertex(Direction::REVERSE).parent)
+            for (bitstar2::State *s = bestMeeting_; s != nullptr; s = s->vertex(Direction::REVERSE).parent)
                 keep[s->id()] = true;
 
             std::vector<bool> remove(nextId_, false);
             std::size_t numRemoved = 0u;
             for (const auto &state : states_)
             {
-                StatePtr s = state.get();
+                bitstar2::State *s = state.get();
                 if (keep[s->id()] || s->vertex(Direction::FORWARD).isRoot || s->vertex(Direction::REVERSE).isRoot)
                     continue;
                 const base::Cost bound = opt_->combineCosts(s->costToComeHeuristic, s->costToGoHeuristic);
@@ -976,13 +979,13 @@ namespace ompl
             if (numRemoved == 0u)
                 return;
 
-            std::vector<StatePtr> disconnected;
+            std::vector<bitstar2::State *> disconnected;
             for (const auto &state : states_)
                 for (auto d : {Direction::FORWARD, Direction::REVERSE})
                     if (remove[state->id()] && state->inTree(d))
                         removeFromTree(state.get(), d, disconnected);
             // Survivors of removed subtrees are samples again, to be reconnected like new ones.
-            for (StatePtr s : disconnected)
+            for (bitstar2::State *s : disconnected)
                 if (!remove[s->id()])
                     s->batchAdded = batches_.load();
 
@@ -994,12 +997,12 @@ namespace ompl
                     survivors.push_back(std::move(state));
             states_ = std::move(survivors);
 
-            std::vector<StatePtr> all;
+            std::vector<bitstar2::State *> all;
             all.reserve(states_.size());
             for (const auto &state : states_)
             {
                 // Cached neighbour lists may name removed states.
-                std::vector<StatePtr>().swap(state->neighbours);
+                std::vector<bitstar2::State *>().swap(state->neighbours);
                 state->neighboursBatch = std::numeric_limits<std::size_t>::max();
                 all.push_back(state.get());
             }
@@ -1010,7 +1013,7 @@ namespace ompl
                 treeNN_[index(d)]->clear();
                 treeNN_[index(d)]->add(treeVertices_[index(d)]);
             }
-            for (StatePtr s : treeVertices_[index(Direction::FORWARD)])
+            for (bitstar2::State *s : treeVertices_[index(Direction::FORWARD)])
                 s->isMeeting = s->inTree(Direction::REVERSE);
             changedMeetings_.clear();
             // Forget checked edges that touch removed states, so the cache stays as small as the graph.
@@ -1032,22 +1035,23 @@ namespace ompl
         // ---------------------------------------------------------------------------------------------------
         // Edges. In the reverse tree the motion runs from the child to its parent (towards the goal).
 
-        base::Cost BITstar2::edgeCostHeuristic(StatePtr parent, StatePtr child, Direction direction) const
+        base::Cost BITstar2::edgeCostHeuristic(bitstar2::State *parent, bitstar2::State *child,
+                                               Direction direction) const
         {
             return direction == Direction::FORWARD ? opt_->motionCostHeuristic(parent->raw(), child->raw())
                                                    : opt_->motionCostHeuristic(child->raw(), parent->raw());
         }
 
-        base::Cost BITstar2::edgeCost(StatePtr parent, StatePtr child, Direction direction) const
+        base::Cost BITstar2::edgeCost(bitstar2::State *parent, bitstar2::State *child, Direction direction) const
         {
             return direction == Direction::FORWARD ? opt_->motionCost(parent->raw(), child->raw())
                                                    : opt_->motionCost(child->raw(), parent->raw());
         }
 
-        bool BITstar2::isEdgeValid(StatePtr parent, StatePtr child, Direction direction)
+        bool BITstar2::isEdgeValid(bitstar2::State *parent, bitstar2::State *child, Direction direction)
         {
-            StatePtr from = direction == Direction::FORWARD ? parent : child;
-            StatePtr to = direction == Direction::FORWARD ? child : parent;
+            bitstar2::State *from = direction == Direction::FORWARD ? parent : child;
+            bitstar2::State *to = direction == Direction::FORWARD ? child : parent;
             std::uint64_t a = from->id();
             std::uint64_t b = to->id();
             if (symmetricMotions_ && b < a)
@@ -1070,12 +1074,12 @@ namespace ompl
             // Costs only fall, so the best solution is the best of the current one and the meeting states
             // whose cost changed since the last update.
             solutionsDirty_ = false;
-            StatePtr best = bestMeeting_;
+            bitstar2::State *best = bestMeeting_;
             base::Cost bestCost = opt_->infiniteCost();
             if (best != nullptr)
                 bestCost =
                     opt_->combineCosts(best->vertex(Direction::FORWARD).cost, best->vertex(Direction::REVERSE).cost);
-            for (StatePtr s : changedMeetings_)
+            for (bitstar2::State *s : changedMeetings_)
             {
                 if (!s->isMeeting)
                     continue;
@@ -1098,15 +1102,15 @@ namespace ompl
             publishSolution();
         }
 
-        std::vector<const base::State *> BITstar2::solutionStates(StatePtr meeting) const
+        std::vector<const base::State *> BITstar2::solutionStates(bitstar2::State *meeting) const
         {
             std::vector<const base::State *> states;
             if (meeting == nullptr)
                 return states;
-            for (StatePtr s = meeting; s != nullptr; s = s->vertex(Direction::FORWARD).parent)
+            for (bitstar2::State *s = meeting; s != nullptr; s = s->vertex(Direction::FORWARD).parent)
                 states.push_back(s->raw());
             std::reverse(states.begin(), states.end());
-            for (StatePtr s = meeting->vertex(Direction::REVERSE).parent; s != nullptr;
+            for (bitstar2::State *s = meeting->vertex(Direction::REVERSE).parent; s != nullptr;
                  s = s->vertex(Direction::REVERSE).parent)
                 states.push_back(s->raw());
             return states;
@@ -1129,7 +1133,7 @@ namespace ompl
         void BITstar2::publishApproximateSolution()
         {
             std::vector<const base::State *> states;
-            for (StatePtr s = approximateState_; s != nullptr; s = s->vertex(Direction::FORWARD).parent)
+            for (bitstar2::State *s = approximateState_; s != nullptr; s = s->vertex(Direction::FORWARD).parent)
                 states.push_back(s->raw());
             std::reverse(states.begin(), states.end());
             auto path = bitstar2::compat::makePath(si_, states);
@@ -1139,14 +1143,14 @@ namespace ompl
         void BITstar2::getPlannerData(base::PlannerData &data) const
         {
             Planner::getPlannerData(data);
-            for (StatePtr root : roots_[index(Direction::FORWARD)])
+            for (bitstar2::State *root : roots_[index(Direction::FORWARD)])
                 data.addStartVertex(base::PlannerDataVertex(root->raw(), 1));
-            for (StatePtr root : roots_[index(Direction::REVERSE)])
+            for (bitstar2::State *root : roots_[index(Direction::REVERSE)])
                 data.addGoalVertex(base::PlannerDataVertex(root->raw(), 2));
             for (auto d : {Direction::FORWARD, Direction::REVERSE})
             {
                 const int tag = d == Direction::FORWARD ? 1 : 2;
-                for (StatePtr s : treeVertices_[index(d)])
+                for (bitstar2::State *s : treeVertices_[index(d)])
                 {
                     const bitstar2::TreeVertex &vertex = s->vertex(d);
                     if (vertex.parent == nullptr)

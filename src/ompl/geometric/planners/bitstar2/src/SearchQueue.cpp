@@ -34,7 +34,7 @@
 
 /* Authors: ARC Nav authors */
 
-#include "ompl/geometric/planners/bitstar2/datastructures/EdgeQueue.h"
+#include "ompl/geometric/planners/bitstar2/datastructures/SearchQueue.h"
 
 #include <algorithm>
 
@@ -44,7 +44,7 @@ namespace ompl
     {
         namespace bitstar2
         {
-            bool EdgeQueue::worse(const Edge &a, const Edge &b) const
+            bool SearchQueue::worse(const QueueEntry &a, const QueueEntry &b) const
             {
                 // std heaps put the greatest element first: "a < b" must mean "a is worse than b".
                 if (objective_->isCostBetterThan(b.key, a.key))
@@ -54,22 +54,23 @@ namespace ompl
                 // Equal keys: expansions and look-ups before edges (their keys bound their edges' keys), then a
                 // deterministic order by ids.
                 if (a.kind != b.kind)
-                    return a.kind == Edge::Kind::EDGE;
+                    return a.kind == QueueEntry::Kind::EDGE;
                 if (a.parent->id() != b.parent->id())
                     return a.parent->id() > b.parent->id();
-                return a.kind == Edge::Kind::EDGE && a.child->id() > b.child->id();
+                return a.kind == QueueEntry::Kind::EDGE && a.child->id() > b.child->id();
             }
 
-            void EdgeQueue::push(const Edge &edge)
+            void SearchQueue::push(const QueueEntry &entry)
             {
-                heap_.push_back(edge);
+                heap_.push_back(entry);
                 std::push_heap(heap_.begin(), heap_.end(),
-                               [this](const Edge &a, const Edge &b) { return worse(a, b); });
+                               [this](const QueueEntry &a, const QueueEntry &b) { return worse(a, b); });
             }
 
-            void EdgeQueue::pop()
+            void SearchQueue::pop()
             {
-                std::pop_heap(heap_.begin(), heap_.end(), [this](const Edge &a, const Edge &b) { return worse(a, b); });
+                std::pop_heap(heap_.begin(), heap_.end(),
+                              [this](const QueueEntry &a, const QueueEntry &b) { return worse(a, b); });
                 heap_.pop_back();
             }
         } // namespace bitstar2

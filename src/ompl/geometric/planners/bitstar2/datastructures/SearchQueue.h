@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_EDGEQUEUE_
-#define OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_EDGEQUEUE_
+#ifndef OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_SEARCHQUEUE_
+#define OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_SEARCHQUEUE_
 
 #include <vector>
 
@@ -50,34 +50,41 @@ namespace ompl
     {
         namespace bitstar2
         {
-            /** \brief An entry of the search queue. Its key is a lower bound on the cost of any solution that
-                processing the entry can produce, so that all entries are processed in one order:
-                - EDGE: \e parent is a vertex of the tree in \e direction, \e child the state it would connect;
-                  key g(parent) + c^(parent, child) + h^(child) at insertion time.
-                - EXPANSION: queue the edges from vertex \e parent to its neighbours; key g(parent) + h^(parent),
-                  which bounds the keys of all its edges.
-                - SAMPLE: queue the edges into sample \e parent from the tree vertices among its neighbours (so
-                  that the k-nearest graph is used symmetrically); key h^(start, parent) + h^(parent, goal). */
-            struct Edge
+            /** \brief One entry of the search queue: an edge to process, a vertex to expand or a sample to look up.
+                Its key is a lower bound on the cost of any solution that processing the entry can produce, so that
+                all three kinds are processed in one order. */
+            struct QueueEntry
             {
+                /** \brief What processing the entry does. */
                 enum class Kind
                 {
+                    /** \brief Process the edge from vertex \e parent of the tree in \e direction to state \e child;
+                        key g(parent) + c^(parent, child) + h^(child) at insertion time. */
                     EDGE,
+                    /** \brief Queue the edges from vertex \e parent to its neighbours; key g(parent) + h^(parent),
+                        which bounds the keys of all its edges. */
                     EXPANSION,
-                    SAMPLE
+                    /** \brief Queue the edges into sample \e parent from the tree vertices among its neighbours (so
+                        that the k-nearest graph is used symmetrically); key h^(start, parent) + h^(parent, goal). */
+                    LOOKUP
                 };
+                /** \brief The edge's parent, the vertex to expand or the sample to look up. */
                 State *parent;
+                /** \brief The edge's child (nullptr for the other kinds). */
                 State *child;
+                /** \brief The tree the entry belongs to (FORWARD for a look-up, which serves both trees). */
                 Direction direction;
+                /** \brief The sort key, a lower bound on the cost of a solution through the entry. */
                 base::Cost key;
+                /** \brief What processing the entry does. */
                 Kind kind;
             };
 
-            /** \brief One priority queue for the edges of both trees, best key first. Both searches are
-                interleaved by their keys, so the tree whose best edge promises the cheaper solution is
+            /** \brief One priority queue for the entries of both trees, best key first. Both searches are
+                interleaved by their keys, so the tree whose best entry promises the cheaper solution is
                 expanded next. Keys can go stale when a parent is rewired; the planner re-evaluates an
-                edge when it is popped, so stale entries cost time, never correctness. */
-            class EdgeQueue
+                entry when it is popped, so stale entries cost time, never correctness. */
+            class SearchQueue
             {
             public:
                 /** \brief Order by the given objective. */
@@ -86,16 +93,16 @@ namespace ompl
                     objective_ = objective;
                 }
 
-                /** \brief Insert an edge. */
-                void push(const Edge &edge);
+                /** \brief Insert an entry. */
+                void push(const QueueEntry &entry);
 
-                /** \brief The edge with the best key; the queue must not be empty. */
-                const Edge &top() const
+                /** \brief The entry with the best key; the queue must not be empty. */
+                const QueueEntry &top() const
                 {
                     return heap_.front();
                 }
 
-                /** \brief Remove the edge with the best key. */
+                /** \brief Remove the entry with the best key. */
                 void pop();
 
                 /** \brief Whether the queue is empty. */
@@ -104,26 +111,30 @@ namespace ompl
                     return heap_.empty();
                 }
 
-                /** \brief Number of queued edges. */
+                /** \brief Number of queued entries. */
                 std::size_t size() const
                 {
                     return heap_.size();
                 }
 
-                /** \brief Remove all edges and release their memory. */
+                /** \brief Remove all entries and release their memory. */
                 void clear()
                 {
-                    std::vector<Edge>().swap(heap_);
+                    std::vector<QueueEntry>().swap(heap_);
                 }
 
             private:
-                bool worse(const Edge &a, const Edge &b) const;
+                /** \brief The heap order: whether \e a comes after \e b (worse key; ties broken by kind and ids). */
+                bool worse(const QueueEntry &a, const QueueEntry &b) const;
 
+                /** \brief The objective that compares keys. */
                 base::OptimizationObjectivePtr objective_;
-                std::vector<Edge> heap_;
+
+                /** \brief The entries, a binary heap under worse(). */
+                std::vector<QueueEntry> heap_;
             };
         } // namespace bitstar2
     }     // namespace geometric
 } // namespace ompl
 
-#endif // OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_EDGEQUEUE_
+#endif // OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_SEARCHQUEUE_

@@ -48,13 +48,14 @@
 
 #include "ompl/base/Planner.h"
 #include "ompl/base/samplers/InformedStateSampler.h"
-#include "ompl/datastructures/NearestNeighbors.h"
 #include "ompl/util/RandomNumbers.h"
 
 #include "ompl/geometric/planners/bitstar2/datastructures/ConnectionStrategy.h"
 #include "ompl/geometric/planners/bitstar2/datastructures/Direction.h"
+#include "ompl/geometric/planners/bitstar2/datastructures/RandomGeometricGraph.h"
 #include "ompl/geometric/planners/bitstar2/datastructures/SearchQueue.h"
 #include "ompl/geometric/planners/bitstar2/datastructures/State.h"
+#include "ompl/geometric/planners/bitstar2/datastructures/Tree.h"
 
 namespace ompl
 {
@@ -187,124 +188,315 @@ namespace ompl
             void setProblemDefinition(const base::ProblemDefinitionPtr &pdef) override;
 
         private:
+            /** \brief The direction of a tree (forward from the starts, reverse from the goals). */
             using Direction = bitstar2::Direction;
 
-            // The steps of solve().
+            /** \name The steps of solve()
+                @{ */
+
+            /** \brief Set up if needed; false when there is no problem definition or set-up failed. */
             bool ensureSetup();
+
+            /** \brief Whether the problem definition has a start state and a goal the planner can use. Returns
+                UNKNOWN when it has, else the status that says what is missing. */
+            base::PlannerStatus checkProblem() const;
+
+            /** \brief Make the informed sampler for the current query. */
             void allocateSampler();
+
+            /** \brief The start states and, for goals made of states, the goal states, as reals: what an informed
+                sampler is made of, so a changed signature means a new sampler. */
             std::vector<double> querySignature() const;
+
+            /** \brief Add new start states and, while the reverse tree has no root, the first goal states.
+                Returns UNKNOWN when the planner can go on, else the status that says why it cannot. */
             base::PlannerStatus ensureStartAndGoalStates(const base::PlannerTerminationCondition &ptc);
+
+            /** \brief Add up to \e maxNew goal states that are ready now, as reverse roots. */
             void addNewGoalStates(unsigned int maxNew);
+
+            /** \brief Process the best queue entry, or start a new batch when no entry can improve the solution. */
             void iterate(const base::PlannerTerminationCondition &ptc);
+
+            /** \brief End the batch: prune, add goal states and samples, grow stuck trees and queue the new
+                batch's search. */
             void startNewBatch(const base::PlannerTerminationCondition &ptc);
+
+            /** \brief Whether the solution improved by more than the prune threshold since the last prune. */
+            bool improvedSinceLastPrune() const;
+
+            /** \brief Draw this batch's samples from the informed set and add the valid ones to the graph. */
+            void addSamples(const base::PlannerTerminationCondition &ptc);
+
+            /** \brief Queue the batch's search: expansions of new roots (of every vertex in a full search) and
+                look-ups of the new samples (of every state in a full search). */
+            void queueBatchSearch();
+
+            /** \brief Before the first solution, grow each tree that did not grow in the last batch by draws near
+                its vertices. */
             void growStuckTrees(const base::PlannerTerminationCondition &ptc);
+
+            /** \brief Draw states near random vertices of the tree in \e direction and keep each valid one whose
+                motion to its vertex is valid, as that vertex's child; adapt the draws' reach. */
+            void growStuckTree(Direction direction, const base::PlannerTerminationCondition &ptc);
+
+            /** \brief Process a queued edge: lazily, heuristic first, then cost, then the collision check. */
             void processEdge(const bitstar2::QueueEntry &edge);
+
+            /** \brief Try one long edge from \e state (just added to the tree in \e direction) to the other tree,
+                to its nearest or a random vertex as the connection strategy draws. */
             void tryConnectTrees(bitstar2::State *state, Direction direction);
+
+            /** \brief Publish what was found and say how solve() ended. */
             base::PlannerStatus reportStatus();
 
-            // The graph.
+            /** @} */
+
+            /** \name The graph and the trees
+                @{ */
+
+            /** \brief Forget the search: trees, graph, queue, edge cache, solutions and counters. */
             void resetSearch();
+
+            /** \brief Add a copy of \e state to the graph, with its heuristics. */
             bitstar2::State *addState(const base::State *state);
+
+            /** \brief Compute the admissible cost-to-come and cost-to-go heuristics of \e state. */
             void updateHeuristics(bitstar2::State *state) const;
+
+            /** \brief Whether no solution can cost less than \e cost (to within rounding). */
             bool isOptimal(const base::Cost &cost);
+
+            /** \brief Make \e state a root of the tree in \e direction, to be expanded at the next batch. */
             void addRoot(bitstar2::State *state, Direction direction);
+
+            /** \brief Make \e parent the parent of \e child in the tree in \e direction; the costs below \e child
+                and the solutions through them follow, and the descendants are queued for expansion again. */
             void connect(bitstar2::State *parent, bitstar2::State *child, Direction direction,
                          const base::Cost &edgeCost);
-            void updateDescendantCosts(bitstar2::State *state, Direction direction);
-            void updateApproximateSolution(bitstar2::State *forwardVertex);
-            base::Cost expansionKey(bitstar2::State *state, Direction direction) const;
-            void queueExpansion(bitstar2::State *state, Direction direction);
-            base::Cost queueKey(const base::Cost &costToCome, const base::Cost &costToGo) const;
-            void updateInflatable();
-            void expand(bitstar2::State *state, Direction direction);
-            void queueEdge(bitstar2::State *parent, bitstar2::State *child, Direction direction);
-            const std::vector<bitstar2::State *> &neighbours(bitstar2::State *state);
-            void removeFromTree(bitstar2::State *state, Direction direction, std::vector<bitstar2::State *> &removed);
-            void prune();
-            void updateRadius();
 
-            // Edges, always validated and costed in the start-to-goal direction.
+            /** \brief Keep \e forwardVertex as the approximate solution if it is the closest to the goal yet. */
+            void updateApproximateSolution(bitstar2::State *forwardVertex);
+
+            /** \brief The uninflated key g + h^ of the expansion of \e state in \e direction. */
+            base::Cost expansionKey(bitstar2::State *state, Direction direction) const;
+
+            /** \brief Queue the expansion of vertex \e state if it can still improve the solution. */
+            void queueExpansion(bitstar2::State *state, Direction direction);
+
+            /** \brief Queue the look-up of \e sample if it can still improve the solution. */
+            void queueLookup(bitstar2::State *sample);
+
+            /** \brief The key of an edge or look-up: costToCome + costToGo, inflated before the first solution. */
+            base::Cost queueKey(const base::Cost &costToCome, const base::Cost &costToGo) const;
+
+            /** \brief Decide whether keys are inflated before the first solution (the objective allows it). */
+            void updateInflatable();
+
+            /** \brief Queue the edges from vertex \e state to its neighbours. */
+            void expand(bitstar2::State *state, Direction direction);
+
+            /** \brief Queue the edge from \e parent to \e child in \e direction if it can still help. */
+            void queueEdge(bitstar2::State *parent, bitstar2::State *child, Direction direction);
+
+            /** \brief Remove the states that cannot improve the solution from the trees and the graph. */
+            void prune();
+
+            /** \brief The states (by id) that cannot be on a better solution; their number in \e numPrunable. */
+            std::vector<bool> prunableStates(std::size_t &numPrunable) const;
+
+            /** \brief Remove the prunable states, with their subtrees, from the trees. */
+            void disconnectPrunableStates(const std::vector<bool> &prunable);
+
+            /** \brief Forget the checked edges that touch a removed state (by id). */
+            void forgetCheckedEdges(const std::vector<bool> &removed);
+
+            /** \brief The tree in \e direction. */
+            bitstar2::Tree &tree(Direction direction)
+            {
+                return trees_[bitstar2::index(direction)];
+            }
+
+            /** \brief The tree in \e direction. */
+            const bitstar2::Tree &tree(Direction direction) const
+            {
+                return trees_[bitstar2::index(direction)];
+            }
+
+            /** @} */
+
+            /** \name Edges, always validated and costed in the start-to-goal direction
+                @{ */
+
+            /** \brief The admissible heuristic of the cost of the edge. */
             base::Cost edgeCostHeuristic(bitstar2::State *parent, bitstar2::State *child, Direction direction) const;
+
+            /** \brief The cost of the edge. */
             base::Cost edgeCost(bitstar2::State *parent, bitstar2::State *child, Direction direction) const;
+
+            /** \brief Whether the edge is collision-free, checked at most once per edge (cached). */
             bool isEdgeValid(bitstar2::State *parent, bitstar2::State *child, Direction direction);
+
+            /** \brief Whether cost \e a is better than cost \e b under the objective. */
             bool better(const base::Cost &a, const base::Cost &b) const
             {
                 return opt_->isCostBetterThan(a, b);
             }
 
-            // Solutions: a state in both trees is a solution of cost g_F + g_R.
+            /** @} */
+
+            /** \name Solutions: a state in both trees is a solution of cost g_F + g_R
+                @{ */
+
+            /** \brief Take the best of the current solution and the meeting states whose cost changed. */
             void updateBestSolution();
+
+            /** \brief Put the best solution into the problem definition and tell the callback, if it improved. */
             void publishSolution();
+
+            /** \brief The states of the solution through \e meeting, start to goal. */
             std::vector<const base::State *> solutionStates(bitstar2::State *meeting) const;
+
+            /** \brief Put the path to the forward vertex closest to the goal into the problem definition. */
             void publishApproximateSolution();
 
-            // Settings.
+            /** @} */
+
+            /** \brief The multiplier of the RGG radius or k (rewire_factor). */
             double rewireFactor_{1.1};
+
+            /** \brief Samples per batch once the batches have grown (samples_per_batch). */
             unsigned int samplesPerBatch_{100u};
-            bool useKNearest_{true};
+
+            /** \brief Whether to prune at new batches (use_graph_pruning). */
             bool usePruning_{true};
+
+            /** \brief The fractional cost change that triggers a prune (prune_threshold_as_fractional_cost_change). */
             double pruneFraction_{0.05};
+
+            /** \brief Whether rewirings wait for the first solution (delay_rewiring_to_first_solution). */
             bool delayRewiring_{true};
+
+            /** \brief Draws per batch near a stuck tree (stuck_tree_draws_per_batch). */
             unsigned int stuckTreeDraws_{100u};
+
+            /** \brief The heuristic's factor in the keys before the first solution (initial_inflation_factor). */
             double inflationFactor_{5.0};
+
+            /** \brief Whether the objective allows inflated keys (see updateInflatable()). */
             bool inflatable_{false};
+
+            /** \brief Whether to return approximate solutions (find_approximate_solutions). */
             bool findApproximate_{false};
+
+            /** \brief Whether solve() returns after each improvement (stop_on_each_solution_improvement). */
             bool stopOnImprovement_{false};
+
+            /** \brief Where connection attempts go (connection_strategy, nearest_connection_probability). */
             bitstar2::ConnectionStrategy strategy_;
 
-            // Problem.
+            /** \brief The optimization objective of the problem. */
             base::OptimizationObjectivePtr opt_;
+
+            /** \brief The sampler of the informed set. */
             base::InformedSamplerPtr sampler_;
-            // Draws near the vertices of a stuck tree (growStuckTrees()).
+
+            /** \brief The sampler of draws near the vertices of a stuck tree (growStuckTree()). */
             base::StateSamplerPtr nearSampler_;
-            // The query the sampler was made for (informed samplers keep the start and goal states they were made
-            // with): clear() keeps the sampler, solve() makes a new one when the query changed.
+
+            /** \brief The goal the sampler was made for. Informed samplers keep the start and goal states they were
+                made with: clear() keeps the sampler, solve() makes a new one when the query changed. */
             const base::Goal *samplerGoal_{nullptr};
+
+            /** \brief The querySignature() the sampler was made for. */
             std::vector<double> samplerQuery_;
+
+            /** \brief The planner's random numbers (connection targets, stuck-tree vertices). */
             RNG rng_;
 
-            // Graph: every sample is one State that may be a vertex of either tree, of both, or of neither.
-            std::vector<std::unique_ptr<bitstar2::State>> states_;
-            std::unique_ptr<NearestNeighbors<bitstar2::State *>> samplesNN_;
-            std::unique_ptr<NearestNeighbors<bitstar2::State *>> treeNN_[2];
-            std::vector<bitstar2::State *> treeVertices_[2];
-            std::vector<bitstar2::State *> roots_[2];
-            std::vector<bitstar2::State *> changedMeetings_;
-            std::vector<std::pair<bitstar2::State *, Direction>> pendingRoots_;
-            // Vertices each tree gained since the start of the current batch.
-            std::size_t grown_[2]{0u, 0u};
-            // The reach of the draws near each tree's vertices (0 until a tree is first stuck).
-            double stuckReach_[2]{0.0, 0.0};
-            std::size_t nextId_{0u};
-            double radius_{0.0};
-            unsigned int k_{0u};
+            /** \brief Every state, with the nearest-neighbour structure and connection limits of the batch. */
+            bitstar2::RandomGeometricGraph graph_;
 
-            // Search.
+            /** \brief The forward and the reverse tree, indexed by bitstar2::index(Direction). */
+            bitstar2::Tree trees_[2]{bitstar2::Tree(Direction::FORWARD), bitstar2::Tree(Direction::REVERSE)};
+
+            /** \brief Meeting states whose cost changed since the last updateBestSolution(). */
+            std::vector<bitstar2::State *> changedMeetings_;
+
+            /** \brief Roots added since the last batch started, to be expanded when the next one starts. */
+            std::vector<std::pair<bitstar2::State *, Direction>> pendingRoots_;
+
+            /** \brief The reach of the draws near each tree's vertices (0 until a tree is first stuck). */
+            double stuckReach_[2]{0.0, 0.0};
+
+            /** \brief The search queue of both trees. */
             bitstar2::SearchQueue queue_;
+
+            /** \brief Every checked edge and whether it is valid, keyed by the ids of its states. */
             std::unordered_map<std::uint64_t, bool> checkedEdges_;
+
+            /** \brief Whether the space's interpolation is symmetric (one cache entry per unordered pair). */
             bool symmetricMotions_{true};
+
+            /** \brief The cost of the best solution in the graph. */
             base::Cost bestCost_{std::numeric_limits<double>::infinity()};
+
+            /** \brief The best cost at the last prune. */
             base::Cost prunedCost_{std::numeric_limits<double>::infinity()};
+
+            /** \brief The cost of the last published solution. */
             base::Cost publishedCost_{std::numeric_limits<double>::infinity()};
-            base::Cost lowerBound_{std::numeric_limits<double>::infinity()}; // see isOptimal()
-            bool lowerBoundStale_{true}, lowerBoundAllGoals_{false};
+
+            /** \brief A lower bound on the cost of every solution (see isOptimal()). */
+            base::Cost lowerBound_{std::numeric_limits<double>::infinity()};
+
+            /** \brief Whether lowerBound_ must be recomputed (the roots changed). */
+            bool lowerBoundStale_{true};
+
+            /** \brief Whether lowerBound_ was computed when the goal had no more states to give. */
+            bool lowerBoundAllGoals_{false};
+
+            /** \brief The meeting state of the best solution (nullptr without one). */
             bitstar2::State *bestMeeting_{nullptr};
+
+            /** \brief Whether the next batch is a full search because rewirings waited for the first solution. */
             bool rewiringPending_{false};
-            // The batch from which the next full search runs (every vertex expanded, every state looked up).
+
+            /** \brief The batch from which the next full search runs (every vertex expanded, every state looked
+                up). */
             std::size_t nextFullSearch_{0u};
+
+            /** \brief Whether changedMeetings_ may hold a better solution. */
             bool solutionsDirty_{false};
+
+            /** \brief Whether the current solve() found a better solution. */
             bool newSolution_{false};
+
+            /** \brief The forward vertex closest to the goal (for approximate solutions). */
             bitstar2::State *approximateState_{nullptr};
+
+            /** \brief The goal distance of approximateState_. */
             double approximateDistance_{std::numeric_limits<double>::infinity()};
 
-            // Progress, read from the benchmark's thread while solve() runs.
+            /** \brief The best cost, for the progress properties (read from other threads while solve() runs). */
             std::atomic<double> bestCostValue_{std::numeric_limits<double>::infinity()};
+
+            /** \brief Iterations so far (progress). */
             std::atomic<std::size_t> iterations_{0u};
+
+            /** \brief Batches so far (progress). */
             std::atomic<std::size_t> batches_{0u};
-            std::atomic<std::size_t> numVertices_[2];
+
+            /** \brief State collision checks so far (progress). */
             std::atomic<std::size_t> stateChecks_{0u};
+
+            /** \brief Edge collision checks so far (progress). */
             std::atomic<std::size_t> edgeChecks_{0u};
+
+            /** \brief Connection attempts so far (progress). */
             std::atomic<std::size_t> connectionAttempts_{0u};
+
+            /** \brief Connection attempts that improved the solution (progress). */
             std::atomic<std::size_t> connectionSuccesses_{0u};
         };
     } // namespace geometric

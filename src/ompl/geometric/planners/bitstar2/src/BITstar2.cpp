@@ -44,9 +44,7 @@
 #include "ompl/base/goals/GoalStates.h"
 #include "ompl/base/objectives/PathLengthOptimizationObjective.h"
 #include "ompl/base/samplers/informed/RejectionInfSampler.h"
-#include "ompl/tools/config/SelfConfig.h"
 #include "ompl/util/Exception.h"
-#include "ompl/util/GeometricEquations.h"
 #include "ompl/util/String.h"
 
 #include "ompl/geometric/planners/bitstar2/datastructures/OmplCompat.h"
@@ -85,8 +83,6 @@ namespace ompl
             specs_.multithreaded = false;
             specs_.directed = true;
             specs_.canReportIntermediateSolutions = true;
-            numVertices_[0] = 0u;
-            numVertices_[1] = 0u;
 
             declareParam<double>("rewire_factor", this, &BITstar2::setRewireFactor, &BITstar2::getRewireFactor,
                                  "1.0:0.01:3.0");
@@ -119,9 +115,9 @@ namespace ompl
             addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
             addPlannerProgressProperty("batches INTEGER", [this] { return std::to_string(batches_.load()); });
             addPlannerProgressProperty("forward vertices INTEGER",
-                                       [this] { return std::to_string(numVertices_[0].load()); });
+                                       [this] { return std::to_string(tree(Direction::FORWARD).numVertices()); });
             addPlannerProgressProperty("reverse vertices INTEGER",
-                                       [this] { return std::to_string(numVertices_[1].load()); });
+                                       [this] { return std::to_string(tree(Direction::REVERSE).numVertices()); });
             addPlannerProgressProperty("state collision checks INTEGER",
                                        [this] { return std::to_string(stateChecks_.load()); });
             addPlannerProgressProperty("edge collision checks INTEGER",
@@ -168,15 +164,9 @@ namespace ompl
             samplerQuery_.clear();
             nearSampler_ = si_->allocStateSampler();
 
-            auto distance = [this](bitstar2::State *const &a, bitstar2::State *const &b)
-            { return si_->distance(a->raw(), b->raw()); };
-            samplesNN_.reset(tools::SelfConfig::getDefaultNearestNeighbors<bitstar2::State *>(this));
-            samplesNN_->setDistanceFunction(distance);
-            for (auto &nn : treeNN_)
-            {
-                nn.reset(tools::SelfConfig::getDefaultNearestNeighbors<bitstar2::State *>(this));
-                nn->setDistanceFunction(distance);
-            }
+            graph_.setup(this);
+            for (auto &tree : trees_)
+                tree.setup(this, opt_);
             resetSearch();
         }
 
@@ -259,27 +249,14 @@ namespace ompl
         {
             lowerBoundStale_ = true;
             queue_.clear();
-            for (auto d : {Direction::FORWARD, Direction::REVERSE})
-            {
-                if (treeNN_[index(d)])
-                    treeNN_[index(d)]->clear();
-                treeVertices_[index(d)].clear();
-                roots_[index(d)].clear();
-                numVertices_[index(d)] = 0u;
-            }
-            if (samplesNN_)
-                samplesNN_->clear();
+            for (auto &tree : trees_)
+                tree.clear();
+            graph_.clear();
             changedMeetings_.clear();
             pendingRoots_.clear();
-            states_.clear();
             std::unordered_map<std::uint64_t, bool>().swap(checkedEdges_);
-            grown_[0] = 0u;
-            grown_[1] = 0u;
             stuckReach_[0] = 0.0;
             stuckReach_[1] = 0.0;
-            nextId_ = 0u;
-            radius_ = 0.0;
-            k_ = 0u;
             const base::Cost infinite{std::numeric_limits<double>::infinity()};
             bestCost_ = opt_ ? opt_->infiniteCost() : infinite;
             prunedCost_ = bestCost_;
@@ -319,6 +296,32 @@ namespace ompl
         {
             if (!ensureSetup())
                 return base::PlannerStatus::ABORT;
+            const base::PlannerStatus problemStatus = checkProblem();
+            if (problemStatus != base::PlannerStatus::UNKNOWN)
+                return problemStatus;
+            const base::PlannerStatus inputStatus = ensureStartAndGoalStates(ptc);
+            if (inputStatus != base::PlannerStatus::UNKNOWN)
+                return inputStatus;
+            if (!sampler_ || samplerGoal_ != pdef_->getGoal().get() || querySignature() != samplerQuery_)
+                allocateSampler();
+
+            OMPL_INFORM("%s: starting planning with %u states (%u forward and %u reverse vertices).", getName().c_str(),
+                        static_cast<unsigned int>(graph_.size()),
+                        static_cast<unsigned int>(tree(Direction::FORWARD).numVertices()),
+                        static_cast<unsigned int>(tree(Direction::REVERSE).numVertices()));
+
+            newSolution_ = false;
+            while (!ptc && !(stopOnImprovement_ && newSolution_))
+            {
+                if (bestMeeting_ != nullptr && (opt_->isSatisfied(bestCost_) || isOptimal(bestCost_)))
+                    break;
+                iterate(ptc);
+            }
+            return reportStatus();
+        }
+
+        base::PlannerStatus BITstar2::checkProblem() const
+        {
             // An incomplete problem is reported as a status (Planner::checkValidity() would throw).
             if (pdef_->getStartStateCount() == 0u)
             {
@@ -336,25 +339,7 @@ namespace ompl
                            getName().c_str());
                 return base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
             }
-
-            const base::PlannerStatus inputStatus = ensureStartAndGoalStates(ptc);
-            if (inputStatus != base::PlannerStatus::UNKNOWN)
-                return inputStatus;
-            if (!sampler_ || samplerGoal_ != pdef_->getGoal().get() || querySignature() != samplerQuery_)
-                allocateSampler();
-
-            OMPL_INFORM("%s: starting planning with %u states (%u forward and %u reverse vertices).", getName().c_str(),
-                        static_cast<unsigned int>(states_.size()), static_cast<unsigned int>(numVertices_[0].load()),
-                        static_cast<unsigned int>(numVertices_[1].load()));
-
-            newSolution_ = false;
-            while (!ptc && !(stopOnImprovement_ && newSolution_))
-            {
-                if (bestMeeting_ != nullptr && (opt_->isSatisfied(bestCost_) || isOptimal(bestCost_)))
-                    break;
-                iterate(ptc);
-            }
-            return reportStatus();
+            return base::PlannerStatus::UNKNOWN;
         }
 
         base::PlannerStatus BITstar2::ensureStartAndGoalStates(const base::PlannerTerminationCondition &ptc)
@@ -365,20 +350,20 @@ namespace ompl
                 addRoot(addState(start), Direction::FORWARD);
                 newStarts = true;
             }
-            if (roots_[index(Direction::FORWARD)].empty())
+            if (tree(Direction::FORWARD).roots().empty())
             {
                 OMPL_ERROR("%s: there are no valid start states.", getName().c_str());
                 return base::PlannerStatus::INVALID_START;
             }
 
-            if (roots_[index(Direction::REVERSE)].empty())
+            if (tree(Direction::REVERSE).roots().empty())
             {
                 // Wait (within the termination condition) for the first goal state, then take what is ready.
                 if (const base::State *goal = pis_.nextGoal(ptc))
                     addRoot(addState(goal), Direction::REVERSE);
                 addNewGoalStates(INITIAL_GOAL_STATES - 1u);
             }
-            if (roots_[index(Direction::REVERSE)].empty())
+            if (tree(Direction::REVERSE).roots().empty())
             {
                 OMPL_ERROR("%s: there are no valid goal states (none could be sampled, or all were invalid).",
                            getName().c_str());
@@ -386,7 +371,7 @@ namespace ompl
             }
 
             if (newStarts)
-                for (const auto &state : states_)
+                for (const auto &state : graph_.states())
                     updateHeuristics(state.get());
             return base::PlannerStatus::UNKNOWN;
         }
@@ -403,8 +388,7 @@ namespace ompl
                 if (bestMeeting_ != nullptr &&
                     !better(opt_->combineCosts(state->costToComeHeuristic, state->costToGoHeuristic), bestCost_))
                 {
-                    samplesNN_->remove(state);
-                    states_.pop_back();
+                    graph_.removeLastState();
                     continue;
                 }
                 addRoot(state, Direction::REVERSE);
@@ -433,7 +417,7 @@ namespace ompl
                         expand(entry.parent, entry.direction);
                     break;
                 case QueueEntry::Kind::LOOKUP:
-                    for (bitstar2::State *vertex : neighbours(entry.parent))
+                    for (bitstar2::State *vertex : graph_.neighbours(entry.parent, batches_.load()))
                         for (auto d : {Direction::FORWARD, Direction::REVERSE})
                             if (vertex->inTree(d))
                                 queueEdge(vertex, entry.parent, d);
@@ -447,26 +431,34 @@ namespace ompl
         {
             ++batches_;
             queue_.clear();
-
-            // Prune when the solution improved enough since the last prune.
-            if (usePruning_ && bestMeeting_ != nullptr)
-            {
-                const bool firstPrune = !opt_->isFinite(prunedCost_);
-                const double change = firstPrune ? 1.0
-                                                 : std::abs(prunedCost_.value() - bestCost_.value()) /
-                                                       std::max(std::abs(prunedCost_.value()), 1e-12);
-                if (firstPrune || change > pruneFraction_)
-                    prune();
-            }
-
+            if (usePruning_ && bestMeeting_ != nullptr && improvedSinceLastPrune())
+                prune();
             // New goal states and new samples are marked with this batch (so are the survivors of pruned subtrees).
             if (batches_ > 1u)
                 addNewGoalStates(GOAL_STATES_PER_BATCH);
+            addSamples(ptc);
+            graph_.updateConnectionLimits(sampler_->getInformedMeasure(bestCost_), rewireFactor_);
+            growStuckTrees(ptc);
+            // From here on, the trees' growth counts what this batch's search adds (the draws above do not count).
+            for (auto &tree : trees_)
+                tree.resetGrowth();
+            queueBatchSearch();
+        }
 
-            // New samples from the informed set of the current solution (the whole space without one).
-            base::State *sample = si_->allocState();
-            // Before the first solution the batches grow geometrically up to samples_per_batch (10, 20, 40, ...):
-            // the samples are uniform either way, but an easy problem is solved after a few of them.
+        bool BITstar2::improvedSinceLastPrune() const
+        {
+            if (!opt_->isFinite(prunedCost_))
+                return true;
+            const double change =
+                std::abs(prunedCost_.value() - bestCost_.value()) / std::max(std::abs(prunedCost_.value()), 1e-12);
+            return change > pruneFraction_;
+        }
+
+        void BITstar2::addSamples(const base::PlannerTerminationCondition &ptc)
+        {
+            // New samples from the informed set of the current solution (the whole space without one). Before the
+            // first solution the batches grow geometrically up to samples_per_batch (10, 20, 40, ...): the samples
+            // are uniform either way, but an easy problem is solved after a few of them.
             unsigned int batchSize = samplesPerBatch_;
             if (bestMeeting_ == nullptr)
             {
@@ -474,6 +466,7 @@ namespace ompl
                 batchSize = static_cast<unsigned int>(
                     std::min<std::size_t>(samplesPerBatch_, std::size_t{INITIAL_BATCH_SIZE} << doublings));
             }
+            base::State *sample = si_->allocState();
             for (unsigned int i = 0u; i < batchSize && !ptc; ++i)
             {
                 if (!sampler_->sampleUniform(sample, bestCost_))
@@ -483,12 +476,10 @@ namespace ompl
                     addState(sample);
             }
             si_->freeState(sample);
+        }
 
-            updateRadius();
-            growStuckTrees(ptc);
-            // From here on, grown_ counts what this batch's search adds (the draws above do not count).
-            grown_[0] = 0u;
-            grown_[1] = 0u;
+        void BITstar2::queueBatchSearch()
+        {
             // Lazy, ordered connection of the new samples: each is queued with the key h^(start, x) + h^(x, goal),
             // which bounds the keys of all edges into it, and when it comes up, the tree vertices among its k
             // nearest neighbours (or within the radius) queue their edges to it. New roots are expanded in full.
@@ -507,20 +498,24 @@ namespace ompl
                 rewiringPending_ = false;
                 nextFullSearch_ = 2u * batches_.load();
                 for (auto d : {Direction::FORWARD, Direction::REVERSE})
-                    for (bitstar2::State *vertex : treeVertices_[index(d)])
+                    for (bitstar2::State *vertex : tree(d).vertices())
                         queueExpansion(vertex, d);
             }
-            for (const auto &state : states_)
-            {
-                // Neighbour lists of earlier batches are stale: free them, so the cache holds this batch's only.
-                std::vector<bitstar2::State *>().swap(state->neighbours);
-                if (state->batchAdded != batches_.load() && !fullSearch)
-                    continue;
-                const base::Cost key = opt_->betterCost(queueKey(state->costToComeHeuristic, state->costToGoHeuristic),
-                                                        queueKey(state->costToGoHeuristic, state->costToComeHeuristic));
-                if (better(opt_->combineCosts(state->costToComeHeuristic, state->costToGoHeuristic), bestCost_))
-                    queue_.push(QueueEntry{state.get(), nullptr, Direction::FORWARD, key, QueueEntry::Kind::LOOKUP});
-            }
+            // Neighbour lists of earlier batches are stale: free them, so the cache holds this batch's only.
+            graph_.releaseNeighbours();
+            for (const auto &state : graph_.states())
+                if (fullSearch || state->batchAdded == batches_.load())
+                    queueLookup(state.get());
+        }
+
+        void BITstar2::queueLookup(bitstar2::State *sample)
+        {
+            const base::Cost &toCome = sample->costToComeHeuristic;
+            const base::Cost &toGo = sample->costToGoHeuristic;
+            if (!better(opt_->combineCosts(toCome, toGo), bestCost_))
+                return;
+            const base::Cost key = opt_->betterCost(queueKey(toCome, toGo), queueKey(toGo, toCome));
+            queue_.push(QueueEntry{sample, nullptr, Direction::FORWARD, key, QueueEntry::Kind::LOOKUP});
         }
 
         void BITstar2::growStuckTrees(const base::PlannerTerminationCondition &ptc)
@@ -534,47 +529,48 @@ namespace ompl
             // optimality").
             if (bestMeeting_ != nullptr || stuckTreeDraws_ == 0u || batches_ <= 1u)
                 return;
+            // Both are decided before either grows: a draw kept by one tree may connect to the other.
             bool stuck[2];
             for (auto d : {Direction::FORWARD, Direction::REVERSE})
-                stuck[index(d)] = grown_[index(d)] == 0u && !treeVertices_[index(d)].empty();
+                stuck[index(d)] = tree(d).growth() == 0u && !tree(d).vertices().empty();
+            for (auto d : {Direction::FORWARD, Direction::REVERSE})
+                if (stuck[index(d)])
+                    growStuckTree(d, ptc);
+        }
 
+        void BITstar2::growStuckTree(Direction direction, const base::PlannerTerminationCondition &ptc)
+        {
             // The draws' reach starts at the connection radius, halves after a batch that kept none (a cavity much
             // smaller than the radius, as in high dimensions) and doubles, up to the radius, after one that kept more
             // than a tenth.
+            double &reach = stuckReach_[index(direction)];
+            if (!(reach > 0.0) || reach > graph_.radius())
+                reach = graph_.radius();
             base::State *draw = si_->allocState();
-            for (auto d : {Direction::FORWARD, Direction::REVERSE})
+            unsigned int kept = 0u;
+            unsigned int drawn = 0u;
+            for (; drawn < stuckTreeDraws_ && bestMeeting_ == nullptr && !ptc; ++drawn)
             {
-                if (!stuck[index(d)])
+                bitstar2::State *vertex = tree(direction).randomVertex(rng_);
+                nearSampler_->sampleUniformNear(draw, vertex->raw(), reach);
+                ++stateChecks_;
+                if (!si_->isValid(draw))
                     continue;
-                double &reach = stuckReach_[index(d)];
-                if (!(reach > 0.0) || reach > radius_)
-                    reach = radius_;
-                const auto &vertices = treeVertices_[index(d)];
-                unsigned int kept = 0u;
-                unsigned int drawn = 0u;
-                for (; drawn < stuckTreeDraws_ && bestMeeting_ == nullptr && !ptc; ++drawn)
-                {
-                    bitstar2::State *vertex = vertices[rng_.uniformInt(0, static_cast<int>(vertices.size()) - 1)];
-                    nearSampler_->sampleUniformNear(draw, vertex->raw(), reach);
-                    ++stateChecks_;
-                    if (!si_->isValid(draw))
-                        continue;
-                    ++edgeChecks_;
-                    if (!(d == Direction::FORWARD ? si_->checkMotion(vertex->raw(), draw)
-                                                  : si_->checkMotion(draw, vertex->raw())))
-                        continue;
-                    bitstar2::State *added = addState(draw);
-                    connect(vertex, added, d, edgeCost(vertex, added, d));
-                    queueExpansion(added, d);
-                    tryConnectTrees(added, d);
-                    ++kept;
-                }
-                if (drawn == stuckTreeDraws_ && kept == 0u)
-                    reach *= 0.5;
-                else if (10u * kept > drawn)
-                    reach = std::min(2.0 * reach, radius_);
+                ++edgeChecks_;
+                if (!(direction == Direction::FORWARD ? si_->checkMotion(vertex->raw(), draw)
+                                                      : si_->checkMotion(draw, vertex->raw())))
+                    continue;
+                bitstar2::State *added = addState(draw);
+                connect(vertex, added, direction, edgeCost(vertex, added, direction));
+                queueExpansion(added, direction);
+                tryConnectTrees(added, direction);
+                ++kept;
             }
             si_->freeState(draw);
+            if (drawn == stuckTreeDraws_ && kept == 0u)
+                reach *= 0.5;
+            else if (10u * kept > drawn)
+                reach = std::min(2.0 * reach, graph_.radius());
         }
 
         void BITstar2::processEdge(const QueueEntry &edge)
@@ -616,14 +612,14 @@ namespace ompl
         void BITstar2::tryConnectTrees(bitstar2::State *state, Direction direction)
         {
             const Direction other = opposite(direction);
-            const auto &otherVertices = treeVertices_[index(other)];
-            if (otherVertices.empty() || state->inTree(other))
+            const bitstar2::Tree &otherTree = tree(other);
+            if (otherTree.vertices().empty() || state->inTree(other))
                 return;
 
             const auto target = strategy_.choose(rng_);
             bitstar2::State *goal = target == bitstar2::ConnectionStrategy::Target::NEAREST
-                                        ? treeNN_[index(other)]->nearest(state)
-                                        : otherVertices[rng_.uniformInt(0, static_cast<int>(otherVertices.size()) - 1)];
+                                        ? otherTree.nearest(state)
+                                        : otherTree.randomVertex(rng_);
             const bitstar2::TreeVertex &goalVertex = goal->vertex(direction);
             if (goal == state || goalVertex.isRoot)
                 return;
@@ -669,9 +665,9 @@ namespace ompl
                             "vertices, %u samples, %u edge checks.",
                             getName().c_str(), publishedCost_.value(), static_cast<unsigned int>(batches_.load()),
                             static_cast<unsigned int>(iterations_.load()),
-                            static_cast<unsigned int>(numVertices_[0].load()),
-                            static_cast<unsigned int>(numVertices_[1].load()),
-                            static_cast<unsigned int>(states_.size()), static_cast<unsigned int>(edgeChecks_.load()));
+                            static_cast<unsigned int>(tree(Direction::FORWARD).numVertices()),
+                            static_cast<unsigned int>(tree(Direction::REVERSE).numVertices()),
+                            static_cast<unsigned int>(graph_.size()), static_cast<unsigned int>(edgeChecks_.load()));
                 return base::PlannerStatus::EXACT_SOLUTION;
             }
             if (findApproximate_ && approximateState_ != nullptr)
@@ -683,8 +679,8 @@ namespace ompl
             }
             OMPL_WARN(
                 "%s: no solution found before the termination condition (%u batches, %u samples, %u edge checks).",
-                getName().c_str(), static_cast<unsigned int>(batches_.load()),
-                static_cast<unsigned int>(states_.size()), static_cast<unsigned int>(edgeChecks_.load()));
+                getName().c_str(), static_cast<unsigned int>(batches_.load()), static_cast<unsigned int>(graph_.size()),
+                static_cast<unsigned int>(edgeChecks_.load()));
             return base::PlannerStatus::TIMEOUT;
         }
 
@@ -693,12 +689,8 @@ namespace ompl
 
         bitstar2::State *BITstar2::addState(const base::State *state)
         {
-            states_.push_back(std::make_unique<bitstar2::State>(si_, nextId_++));
-            bitstar2::State *added = states_.back().get();
-            si_->copyState(added->raw(), state);
-            added->batchAdded = batches_.load();
+            bitstar2::State *added = graph_.addState(state, batches_.load());
             updateHeuristics(added);
-            samplesNN_->add(added);
             return added;
         }
 
@@ -712,12 +704,12 @@ namespace ompl
             if (lowerBoundStale_ || allGoals != lowerBoundAllGoals_)
             {
                 lowerBound_ = opt_->infiniteCost();
-                for (bitstar2::State *start : roots_[index(Direction::FORWARD)])
+                for (bitstar2::State *start : tree(Direction::FORWARD).roots())
                 {
                     if (!allGoals)
                         lowerBound_ = opt_->betterCost(lowerBound_, start->costToGoHeuristic);
                     else
-                        for (bitstar2::State *goal : roots_[index(Direction::REVERSE)])
+                        for (bitstar2::State *goal : tree(Direction::REVERSE).roots())
                             lowerBound_ =
                                 opt_->betterCost(lowerBound_, opt_->motionCostHeuristic(start->raw(), goal->raw()));
                 }
@@ -733,9 +725,9 @@ namespace ompl
         void BITstar2::updateHeuristics(bitstar2::State *state) const
         {
             base::Cost toCome = opt_->infiniteCost();
-            for (bitstar2::State *start : roots_[index(Direction::FORWARD)])
+            for (bitstar2::State *start : tree(Direction::FORWARD).roots())
                 toCome = opt_->betterCost(toCome, opt_->motionCostHeuristic(start->raw(), state->raw()));
-            if (roots_[index(Direction::FORWARD)].empty())
+            if (tree(Direction::FORWARD).roots().empty())
                 toCome = opt_->identityCost();
             state->costToComeHeuristic = toCome;
             state->costToGoHeuristic = opt_->costToGo(state->raw(), pdef_->getGoal().get());
@@ -744,18 +736,8 @@ namespace ompl
         void BITstar2::addRoot(bitstar2::State *state, Direction direction)
         {
             lowerBoundStale_ = true;
-            bitstar2::TreeVertex &vertex = state->vertex(direction);
-            vertex.inTree = true;
-            vertex.isRoot = true;
-            vertex.parent = nullptr;
-            vertex.cost = opt_->identityCost();
-            vertex.edgeCost = opt_->identityCost();
-            vertex.listIndex = treeVertices_[index(direction)].size();
-            treeVertices_[index(direction)].push_back(state);
-            treeNN_[index(direction)]->add(state);
-            roots_[index(direction)].push_back(state);
+            tree(direction).addRoot(state);
             pendingRoots_.emplace_back(state, direction);
-            ++numVertices_[index(direction)];
             if (direction == Direction::FORWARD)
                 updateApproximateSolution(state);
             if (state->inTree(opposite(direction)))
@@ -769,31 +751,20 @@ namespace ompl
         void BITstar2::connect(bitstar2::State *parent, bitstar2::State *child, Direction direction,
                                const base::Cost &edgeCost)
         {
-            bitstar2::TreeVertex &vertex = child->vertex(direction);
-            if (vertex.inTree)
-            {
-                auto &siblings = vertex.parent->vertex(direction).children;
-                siblings.erase(std::find(siblings.begin(), siblings.end(), child));
-            }
-            else
-            {
-                vertex.inTree = true;
-                vertex.listIndex = treeVertices_[index(direction)].size();
-                treeVertices_[index(direction)].push_back(child);
-                treeNN_[index(direction)]->add(child);
-                ++numVertices_[index(direction)];
-                ++grown_[index(direction)];
-                if (child->inTree(opposite(direction)))
-                    child->isMeeting = true;
-            }
-            vertex.parent = parent;
-            vertex.edgeCost = edgeCost;
-            vertex.cost = opt_->combineCosts(parent->vertex(direction).cost, edgeCost);
-            parent->vertex(direction).children.push_back(child);
-
+            bitstar2::Tree &grown = tree(direction);
+            if (grown.connect(parent, child, edgeCost) && child->inTree(opposite(direction)))
+                child->isMeeting = true;
             if (child->isMeeting)
                 changedMeetings_.push_back(child);
-            updateDescendantCosts(child, direction);
+            // Meeting states whose cost fell are noted, and every descendant is queued for expansion again: its edges
+            // rejected under the old cost may help now, and its queued ones carry old keys.
+            grown.updateDescendantCosts(child,
+                                        [this, direction](bitstar2::State *descendant)
+                                        {
+                                            if (descendant->isMeeting)
+                                                changedMeetings_.push_back(descendant);
+                                            queueExpansion(descendant, direction);
+                                        });
             solutionsDirty_ = solutionsDirty_ || !changedMeetings_.empty();
 
             if (direction == Direction::FORWARD)
@@ -811,25 +782,6 @@ namespace ompl
             {
                 approximateDistance_ = distance;
                 approximateState_ = forwardVertex;
-            }
-        }
-
-        void BITstar2::updateDescendantCosts(bitstar2::State *state, Direction direction)
-        {
-            // Iterative depth-first walk (trees can be deep); meeting states whose cost fell are noted, and every
-            // descendant is queued for expansion again.
-            std::vector<bitstar2::State *> stack(state->vertex(direction).children);
-            while (!stack.empty())
-            {
-                bitstar2::State *current = stack.back();
-                stack.pop_back();
-                bitstar2::TreeVertex &vertex = current->vertex(direction);
-                vertex.cost = opt_->combineCosts(vertex.parent->vertex(direction).cost, vertex.edgeCost);
-                if (current->isMeeting)
-                    changedMeetings_.push_back(current);
-                // Its edges rejected under the old cost may help now, and its queued ones carry old keys.
-                queueExpansion(current, direction);
-                stack.insert(stack.end(), vertex.children.begin(), vertex.children.end());
             }
         }
 
@@ -870,7 +822,7 @@ namespace ompl
         {
             if (!state->inTree(direction))
                 return;
-            for (bitstar2::State *candidate : neighbours(state))
+            for (bitstar2::State *candidate : graph_.neighbours(state, batches_.load()))
                 queueEdge(state, candidate, direction);
         }
 
@@ -893,143 +845,83 @@ namespace ompl
             queue_.push(QueueEntry{parent, child, direction, queueKey(via, costToGo), QueueEntry::Kind::EDGE});
         }
 
-        const std::vector<bitstar2::State *> &BITstar2::neighbours(bitstar2::State *state)
-        {
-            // Samples are only added at the start of a batch, so a state's neighbours are cached per batch.
-            if (state->neighboursBatch != batches_.load())
-            {
-                state->neighbours.clear();
-                if (useKNearest_)
-                    samplesNN_->nearestK(state, k_ + 1u, state->neighbours);
-                else
-                    samplesNN_->nearestR(state, radius_, state->neighbours);
-                state->neighboursBatch = batches_.load();
-            }
-            return state->neighbours;
-        }
-
-        void BITstar2::updateRadius()
-        {
-            const auto n = static_cast<double>(si_->getStateDimension());
-            const auto q = static_cast<double>(std::max<std::size_t>(states_.size(), 2u));
-            // The constants of the random geometric graph that make BIT* a.s.a.o. (Gammell et al., 2020).
-            const double kRgg = std::exp(1.0) * (1.0 + 1.0 / n);
-            k_ = static_cast<unsigned int>(std::ceil(rewireFactor_ * kRgg * std::log(q)));
-            const double measure = sampler_->getInformedMeasure(bestCost_);
-            const double rRgg =
-                2.0 * std::pow((1.0 + 1.0 / n) * (measure / unitNBallMeasure(si_->getStateDimension())), 1.0 / n);
-            radius_ = rewireFactor_ * rRgg * std::pow(std::log(q) / q, 1.0 / n);
-        }
-
-        void BITstar2::removeFromTree(bitstar2::State *state, Direction direction,
-                                      std::vector<bitstar2::State *> &removed)
-        {
-            // Removes the state and its subtree from the tree; the states stay in the graph as samples.
-            std::vector<bitstar2::State *> stack{state};
-            bitstar2::TreeVertex &top = state->vertex(direction);
-            if (top.parent != nullptr)
-            {
-                auto &siblings = top.parent->vertex(direction).children;
-                siblings.erase(std::find(siblings.begin(), siblings.end(), state));
-            }
-            auto &list = treeVertices_[index(direction)];
-            while (!stack.empty())
-            {
-                bitstar2::State *current = stack.back();
-                stack.pop_back();
-                removed.push_back(current);
-                bitstar2::TreeVertex &vertex = current->vertex(direction);
-                stack.insert(stack.end(), vertex.children.begin(), vertex.children.end());
-                // O(1) removal from the vertex list.
-                bitstar2::State *last = list.back();
-                list[vertex.listIndex] = last;
-                last->vertex(direction).listIndex = vertex.listIndex;
-                list.pop_back();
-                --numVertices_[index(direction)];
-                vertex = bitstar2::TreeVertex();
-                current->isMeeting = false;
-            }
-        }
-
         void BITstar2::prune()
         {
             prunedCost_ = bestCost_;
+            std::size_t numRemoved = 0u;
+            const std::vector<bool> remove = prunableStates(numRemoved);
+            if (numRemoved == 0u)
+                return;
 
+            disconnectPrunableStates(remove);
+            graph_.removeStates(remove);
+            for (auto &tree : trees_)
+                tree.rebuildNearestNeighbors();
+            for (bitstar2::State *s : tree(Direction::FORWARD).vertices())
+                s->isMeeting = s->inTree(Direction::REVERSE);
+            changedMeetings_.clear();
+            forgetCheckedEdges(remove);
+            if (approximateState_ != nullptr && remove[approximateState_->id()])
+                approximateState_ = nullptr;
+            OMPL_DEBUG("%s: pruned %u states, %u remain.", getName().c_str(), static_cast<unsigned int>(numRemoved),
+                       static_cast<unsigned int>(graph_.size()));
+        }
+
+        std::vector<bool> BITstar2::prunableStates(std::size_t &numPrunable) const
+        {
             // States on the best solution are never pruned (their heuristic may exceed its cost by rounding).
-            std::vector<bool> keep(nextId_, false);
+            std::vector<bool> keep(graph_.idLimit(), false);
             for (bitstar2::State *s = bestMeeting_; s != nullptr; s = s->vertex(Direction::FORWARD).parent)
                 keep[s->id()] = true;
             for (bitstar2::State *s = bestMeeting_; s != nullptr; s = s->vertex(Direction::REVERSE).parent)
                 keep[s->id()] = true;
 
-            std::vector<bool> remove(nextId_, false);
-            std::size_t numRemoved = 0u;
-            for (const auto &state : states_)
+            std::vector<bool> prunable(graph_.idLimit(), false);
+            numPrunable = 0u;
+            for (const auto &state : graph_.states())
             {
-                bitstar2::State *s = state.get();
+                const bitstar2::State *s = state.get();
                 if (keep[s->id()] || s->vertex(Direction::FORWARD).isRoot || s->vertex(Direction::REVERSE).isRoot)
                     continue;
                 const base::Cost bound = opt_->combineCosts(s->costToComeHeuristic, s->costToGoHeuristic);
                 if (better(bestCost_, bound))
                 {
-                    remove[s->id()] = true;
-                    ++numRemoved;
+                    prunable[s->id()] = true;
+                    ++numPrunable;
                 }
             }
-            if (numRemoved == 0u)
-                return;
+            return prunable;
+        }
 
+        void BITstar2::disconnectPrunableStates(const std::vector<bool> &prunable)
+        {
+            // The subtrees below a prunable vertex leave its tree with it.
             std::vector<bitstar2::State *> disconnected;
-            for (const auto &state : states_)
+            for (const auto &state : graph_.states())
                 for (auto d : {Direction::FORWARD, Direction::REVERSE})
-                    if (remove[state->id()] && state->inTree(d))
-                        removeFromTree(state.get(), d, disconnected);
+                    if (prunable[state->id()] && state->inTree(d))
+                        tree(d).removeSubtree(state.get(), disconnected);
             // Survivors of removed subtrees are samples again, to be reconnected like new ones.
             for (bitstar2::State *s : disconnected)
-                if (!remove[s->id()])
+            {
+                s->isMeeting = false;
+                if (!prunable[s->id()])
                     s->batchAdded = batches_.load();
-
-            // Rebuild the lists and nearest-neighbour structures from the survivors (one pass each).
-            std::vector<std::unique_ptr<bitstar2::State>> survivors;
-            survivors.reserve(states_.size() - numRemoved);
-            for (auto &state : states_)
-                if (!remove[state->id()])
-                    survivors.push_back(std::move(state));
-            states_ = std::move(survivors);
-
-            std::vector<bitstar2::State *> all;
-            all.reserve(states_.size());
-            for (const auto &state : states_)
-            {
-                // Cached neighbour lists may name removed states.
-                std::vector<bitstar2::State *>().swap(state->neighbours);
-                state->neighboursBatch = std::numeric_limits<std::size_t>::max();
-                all.push_back(state.get());
             }
-            samplesNN_->clear();
-            samplesNN_->add(all);
-            for (auto d : {Direction::FORWARD, Direction::REVERSE})
-            {
-                treeNN_[index(d)]->clear();
-                treeNN_[index(d)]->add(treeVertices_[index(d)]);
-            }
-            for (bitstar2::State *s : treeVertices_[index(Direction::FORWARD)])
-                s->isMeeting = s->inTree(Direction::REVERSE);
-            changedMeetings_.clear();
+        }
+
+        void BITstar2::forgetCheckedEdges(const std::vector<bool> &removed)
+        {
             // Forget checked edges that touch removed states, so the cache stays as small as the graph.
             for (auto it = checkedEdges_.begin(); it != checkedEdges_.end();)
             {
                 const std::uint64_t a = it->first >> 32u;
                 const std::uint64_t b = it->first & 0xffffffffu;
-                if (remove[a] || remove[b])
+                if (removed[a] || removed[b])
                     it = checkedEdges_.erase(it);
                 else
                     ++it;
             }
-            if (approximateState_ != nullptr && remove[approximateState_->id()])
-                approximateState_ = nullptr;
-            OMPL_DEBUG("%s: pruned %u states, %u remain.", getName().c_str(), static_cast<unsigned int>(numRemoved),
-                       static_cast<unsigned int>(states_.size()));
         }
 
         // ---------------------------------------------------------------------------------------------------
@@ -1143,14 +1035,14 @@ namespace ompl
         void BITstar2::getPlannerData(base::PlannerData &data) const
         {
             Planner::getPlannerData(data);
-            for (bitstar2::State *root : roots_[index(Direction::FORWARD)])
+            for (bitstar2::State *root : tree(Direction::FORWARD).roots())
                 data.addStartVertex(base::PlannerDataVertex(root->raw(), 1));
-            for (bitstar2::State *root : roots_[index(Direction::REVERSE)])
+            for (bitstar2::State *root : tree(Direction::REVERSE).roots())
                 data.addGoalVertex(base::PlannerDataVertex(root->raw(), 2));
             for (auto d : {Direction::FORWARD, Direction::REVERSE})
             {
                 const int tag = d == Direction::FORWARD ? 1 : 2;
-                for (bitstar2::State *s : treeVertices_[index(d)])
+                for (bitstar2::State *s : tree(d).vertices())
                 {
                     const bitstar2::TreeVertex &vertex = s->vertex(d);
                     if (vertex.parent == nullptr)
@@ -1193,11 +1085,11 @@ namespace ompl
         }
         void BITstar2::setUseKNearest(bool useKNearest)
         {
-            useKNearest_ = useKNearest;
+            graph_.setUseKNearest(useKNearest);
         }
         bool BITstar2::getUseKNearest() const
         {
-            return useKNearest_;
+            return graph_.getUseKNearest();
         }
         void BITstar2::setUseGraphPruning(bool prune)
         {

@@ -1,0 +1,140 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+#include "ompl/geometric/planners/bitstar2/datastructures/RandomGeometricGraph.h"
+
+#include <cmath>
+#include <limits>
+
+#include "ompl/tools/config/SelfConfig.h"
+#include "ompl/util/GeometricEquations.h"
+
+namespace ompl
+{
+    namespace geometric
+    {
+        namespace bitstar2
+        {
+            void RandomGeometricGraph::setup(const base::Planner *planner)
+            {
+                si_ = planner->getSpaceInformation();
+                nearest_.reset(tools::SelfConfig::getDefaultNearestNeighbors<State *>(planner));
+                nearest_->setDistanceFunction([this](State *const &a, State *const &b)
+                                              { return si_->distance(a->raw(), b->raw()); });
+            }
+
+            void RandomGeometricGraph::clear()
+            {
+                if (nearest_)
+                    nearest_->clear();
+                states_.clear();
+                nextId_ = 0u;
+                radius_ = 0.0;
+                k_ = 0u;
+            }
+
+            State *RandomGeometricGraph::addState(const base::State *state, std::size_t batch)
+            {
+                states_.push_back(std::make_unique<State>(si_, nextId_++));
+                State *added = states_.back().get();
+                si_->copyState(added->raw(), state);
+                added->batchAdded = batch;
+                nearest_->add(added);
+                return added;
+            }
+
+            void RandomGeometricGraph::removeLastState()
+            {
+                nearest_->remove(states_.back().get());
+                states_.pop_back();
+            }
+
+            void RandomGeometricGraph::removeStates(const std::vector<bool> &remove)
+            {
+                std::vector<std::unique_ptr<State>> survivors;
+                survivors.reserve(states_.size());
+                for (auto &state : states_)
+                    if (!remove[state->id()])
+                        survivors.push_back(std::move(state));
+                states_ = std::move(survivors);
+
+                std::vector<State *> all;
+                all.reserve(states_.size());
+                for (const auto &state : states_)
+                {
+                    std::vector<State *>().swap(state->neighbours);
+                    state->neighboursBatch = std::numeric_limits<std::size_t>::max();
+                    all.push_back(state.get());
+                }
+                nearest_->clear();
+                nearest_->add(all);
+            }
+
+            void RandomGeometricGraph::updateConnectionLimits(double informedMeasure, double rewireFactor)
+            {
+                const auto n = static_cast<double>(si_->getStateDimension());
+                const auto q = static_cast<double>(std::max<std::size_t>(states_.size(), 2u));
+                // The constants of the random geometric graph that make BIT* a.s.a.o. (Gammell et al., 2020).
+                const double kRgg = std::exp(1.0) * (1.0 + 1.0 / n);
+                k_ = static_cast<unsigned int>(std::ceil(rewireFactor * kRgg * std::log(q)));
+                const double rRgg =
+                    2.0 *
+                    std::pow((1.0 + 1.0 / n) * (informedMeasure / unitNBallMeasure(si_->getStateDimension())), 1.0 / n);
+                radius_ = rewireFactor * rRgg * std::pow(std::log(q) / q, 1.0 / n);
+            }
+
+            const std::vector<State *> &RandomGeometricGraph::neighbours(State *state, std::size_t batch)
+            {
+                if (state->neighboursBatch != batch)
+                {
+                    state->neighbours.clear();
+                    if (useKNearest_)
+                        nearest_->nearestK(state, k_ + 1u, state->neighbours);
+                    else
+                        nearest_->nearestR(state, radius_, state->neighbours);
+                    state->neighboursBatch = batch;
+                }
+                return state->neighbours;
+            }
+
+            void RandomGeometricGraph::releaseNeighbours()
+            {
+                for (const auto &state : states_)
+                    std::vector<State *>().swap(state->neighbours);
+            }
+        } // namespace bitstar2
+    }     // namespace geometric
+} // namespace ompl

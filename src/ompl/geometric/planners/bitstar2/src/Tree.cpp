@@ -1,0 +1,146 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+#include "ompl/geometric/planners/bitstar2/datastructures/Tree.h"
+
+#include <algorithm>
+
+#include "ompl/tools/config/SelfConfig.h"
+
+namespace ompl
+{
+    namespace geometric
+    {
+        namespace bitstar2
+        {
+            namespace
+            {
+                void eraseChild(TreeVertex &parent, State *child)
+                {
+                    auto &children = parent.children;
+                    children.erase(std::find(children.begin(), children.end(), child));
+                }
+            } // namespace
+
+            void Tree::setup(const base::Planner *planner, const base::OptimizationObjectivePtr &objective)
+            {
+                objective_ = objective;
+                const base::SpaceInformationPtr &si = planner->getSpaceInformation();
+                nearest_.reset(tools::SelfConfig::getDefaultNearestNeighbors<State *>(planner));
+                nearest_->setDistanceFunction([si](State *const &a, State *const &b)
+                                              { return si->distance(a->raw(), b->raw()); });
+            }
+
+            void Tree::clear()
+            {
+                if (nearest_)
+                    nearest_->clear();
+                vertices_.clear();
+                roots_.clear();
+                numVertices_ = 0u;
+                growth_ = 0u;
+            }
+
+            void Tree::addVertex(State *state)
+            {
+                TreeVertex &vertex = state->vertex(direction_);
+                vertex.inTree = true;
+                vertex.listIndex = vertices_.size();
+                vertices_.push_back(state);
+                nearest_->add(state);
+                ++numVertices_;
+            }
+
+            void Tree::addRoot(State *state)
+            {
+                addVertex(state);
+                TreeVertex &vertex = state->vertex(direction_);
+                vertex.isRoot = true;
+                vertex.parent = nullptr;
+                vertex.cost = objective_->identityCost();
+                vertex.edgeCost = objective_->identityCost();
+                roots_.push_back(state);
+            }
+
+            bool Tree::connect(State *parent, State *child, const base::Cost &edgeCost)
+            {
+                TreeVertex &vertex = child->vertex(direction_);
+                const bool added = !vertex.inTree;
+                if (added)
+                {
+                    addVertex(child);
+                    ++growth_;
+                }
+                else
+                    eraseChild(vertex.parent->vertex(direction_), child);
+                vertex.parent = parent;
+                vertex.edgeCost = edgeCost;
+                vertex.cost = objective_->combineCosts(parent->vertex(direction_).cost, edgeCost);
+                parent->vertex(direction_).children.push_back(child);
+                return added;
+            }
+
+            void Tree::removeSubtree(State *state, std::vector<State *> &removed)
+            {
+                TreeVertex &top = state->vertex(direction_);
+                if (top.parent != nullptr)
+                    eraseChild(top.parent->vertex(direction_), state);
+                std::vector<State *> stack{state};
+                while (!stack.empty())
+                {
+                    State *current = stack.back();
+                    stack.pop_back();
+                    removed.push_back(current);
+                    TreeVertex &vertex = current->vertex(direction_);
+                    stack.insert(stack.end(), vertex.children.begin(), vertex.children.end());
+                    // O(1) removal from the vertex list: the last vertex takes the removed one's place.
+                    State *last = vertices_.back();
+                    vertices_[vertex.listIndex] = last;
+                    last->vertex(direction_).listIndex = vertex.listIndex;
+                    vertices_.pop_back();
+                    --numVertices_;
+                    vertex = TreeVertex();
+                }
+            }
+
+            void Tree::rebuildNearestNeighbors()
+            {
+                nearest_->clear();
+                nearest_->add(vertices_);
+            }
+        } // namespace bitstar2
+    }     // namespace geometric
+} // namespace ompl

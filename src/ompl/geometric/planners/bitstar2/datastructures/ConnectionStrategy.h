@@ -114,10 +114,16 @@ namespace ompl
                 void reset();
 
             private:
+                /** \brief The mode. */
                 Mode mode_{Mode::MIXED};
+
+                /** \brief The configured P. */
                 double probability_{0.5};
-                // Discounted successes and attempts per target (index 0 nearest, 1 random).
+
+                /** \brief Discounted successes per target (index 0 nearest, 1 random), for the adaptive mode. */
                 double successes_[2]{0.0, 0.0};
+
+                /** \brief Discounted attempts per target (index 0 nearest, 1 random), for the adaptive mode. */
                 double attempts_[2]{0.0, 0.0};
             };
         } // namespace bitstar2

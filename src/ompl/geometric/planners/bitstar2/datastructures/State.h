@@ -82,8 +82,14 @@ namespace ompl
             public:
                 /** \brief Allocate the underlying state in the given space. */
                 State(const base::SpaceInformationPtr &si, std::size_t id);
+
+                /** \brief Free the underlying state. */
                 ~State();
+
+                /** \brief Not copyable: trees and queue entries point to a state. */
                 State(const State &) = delete;
+
+                /** \brief Not copyable: trees and queue entries point to a state. */
                 State &operator=(const State &) = delete;
 
                 /** \brief The OMPL state. */
@@ -130,9 +136,16 @@ namespace ompl
                 bool isMeeting{false};
 
             private:
+                /** \brief The space that allocated the state (and frees it). */
                 base::SpaceInformationPtr si_;
+
+                /** \brief The OMPL state. */
                 base::State *state_;
+
+                /** \brief The unique id. */
                 std::size_t id_;
+
+                /** \brief Membership of the forward and the reverse tree, indexed by index(Direction). */
                 TreeVertex vertices_[2];
             };
         } // namespace bitstar2

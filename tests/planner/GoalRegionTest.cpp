@@ -182,3 +182,24 @@ TEST(BITstar2, GoalRegionWithInfinitelyManyStatesIsSampledOverTime)
     EXPECT_LE(static_cast<double>(data.numGoalVertices()), 10.0 + 5.0 * batches);
     EXPECT_LE(static_cast<double>(region->samples()), 10.0 + 5.0 * batches);
 }
+
+TEST(BITstar2, GoalSamplingLimitsBoundTheGoalStatesTaken)
+{
+    const problems::Problem problem = problems::makeWallGap(2u);
+    auto region = std::make_shared<BallRegion>(problem.si(), std::vector<double>{0.85, 0.85}, 0.08);
+    problem.pdef()->setGoal(region);
+
+    auto planner = test::makePlanner(problem);
+    ASSERT_TRUE(planner->params().setParam("max_initial_goal_states", "3"));
+    ASSERT_TRUE(planner->params().setParam("max_goal_states_per_batch", "0"));
+    const ob::PlannerStatus status = planner->solve(test::either(test::evaluationLimit(20000), test::safetyCap(60.0)));
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+
+    // Three goal states before the first batch, none after.
+    ob::PlannerData data(problem.si());
+    planner->getPlannerData(data);
+    EXPECT_GE(data.numGoalVertices(), 1u);
+    EXPECT_LE(data.numGoalVertices(), 3u);
+    EXPECT_LE(region->samples(), 3u);
+    EXPECT_GE(test::progressDouble(*planner, "batches INTEGER"), 2.0);
+}

@@ -40,6 +40,8 @@
 #include <cstdio>
 #include <memory>
 #include <set>
+#include <string>
+#include <vector>
 
 #include <sys/wait.h>
 
@@ -165,6 +167,83 @@ TEST(BITstar2, InflationFactorBelowOneIsRefusedAndOneGivesBITstarsOrder)
         EXPECT_TRUE(test::isValidSolution(problem, *path));
         EXPECT_LE(test::solutionCost(problem.pdef()), 1.05 * problem.optimalCost);
     }
+}
+
+// One rule for every setter: a value outside the parameter's range throws an ompl::Exception that names the parameter
+// and the range, and leaves the setting as it was; a value inside it is taken and read back through params().
+TEST(BITstar2, EverySetterRejectsAValueOutsideItsRangeAndAcceptsOneInside)
+{
+    struct Case
+    {
+        std::string name;
+        std::string outside;
+        std::string inside;
+        std::string range;
+    };
+    const std::vector<Case> cases{
+        {"rewire_factor", "0.5", "2.5", "[1, 100]"},
+        {"samples_per_batch", "0", "250", "[1, 1000000]"},
+        {"prune_threshold_as_fractional_cost_change", "1.5", "0.25", "[0, 1]"},
+        {"nearest_connection_probability", "-0.1", "0.75", "[0, 1]"},
+        {"stuck_tree_draws_per_batch", "1000001", "20", "[0, 1000000]"},
+        {"initial_inflation_factor", "0.9", "2.5", "[1, 1000000]"},
+        {"max_initial_goal_states", "0", "3", "[1, 1000000]"},
+        {"max_goal_states_per_batch", "1000001", "0", "[0, 1000000]"},
+        {"connection_strategy", "closest", "adaptive", "nearest,random,mixed,adaptive"},
+    };
+    const problems::Problem problem = problems::makeEmptyWorld(2u);
+    auto planner = test::makePlanner(problem);
+    for (const Case &c : cases)
+    {
+        SCOPED_TRACE(c.name);
+        ASSERT_TRUE(planner->params().hasParam(c.name));
+        std::string before;
+        ASSERT_TRUE(planner->params().getParam(c.name, before));
+        try
+        {
+            planner->params().setParam(c.name, c.outside);
+            ADD_FAILURE() << c.outside << " was accepted";
+        }
+        catch (const ompl::Exception &e)
+        {
+            const std::string message = e.what();
+            EXPECT_NE(message.find(c.name), std::string::npos) << message;
+            EXPECT_NE(message.find(c.range), std::string::npos) << message;
+        }
+        std::string value;
+        ASSERT_TRUE(planner->params().getParam(c.name, value));
+        EXPECT_EQ(value, before);
+
+        EXPECT_TRUE(planner->params().setParam(c.name, c.inside));
+        ASSERT_TRUE(planner->params().getParam(c.name, value));
+        EXPECT_EQ(value, c.inside);
+    }
+    EXPECT_EQ(planner->getRewireFactor(), 2.5);
+    EXPECT_EQ(planner->getSamplesPerBatch(), 250u);
+    EXPECT_EQ(planner->getMaxInitialGoalStates(), 3u);
+    EXPECT_EQ(planner->getMaxGoalStatesPerBatch(), 0u);
+    EXPECT_EQ(planner->getConnectionStrategy(), "adaptive");
+}
+
+TEST(BITstar2, GoalSamplingLimitsRoundTripThroughParams)
+{
+    const problems::Problem problem = problems::makeEmptyWorld(2u);
+    auto planner = test::makePlanner(problem);
+    EXPECT_EQ(planner->getMaxInitialGoalStates(), 10u);
+    EXPECT_EQ(planner->getMaxGoalStatesPerBatch(), 5u);
+    planner->setMaxInitialGoalStates(7u);
+    planner->setMaxGoalStatesPerBatch(2u);
+    std::string value;
+    ASSERT_TRUE(planner->params().getParam("max_initial_goal_states", value));
+    EXPECT_EQ(value, "7");
+    ASSERT_TRUE(planner->params().getParam("max_goal_states_per_batch", value));
+    EXPECT_EQ(value, "2");
+    ASSERT_TRUE(planner->params().setParam("max_initial_goal_states", "1"));
+    ASSERT_TRUE(planner->params().setParam("max_goal_states_per_batch", "12"));
+    EXPECT_EQ(planner->getMaxInitialGoalStates(), 1u);
+    EXPECT_EQ(planner->getMaxGoalStatesPerBatch(), 12u);
+    EXPECT_THROW(planner->setMaxInitialGoalStates(0u), ompl::Exception);
+    EXPECT_EQ(planner->getMaxInitialGoalStates(), 1u);
 }
 
 TEST(BITstar2, ConnectionStrategyIsSetByParameterAndBySetter)

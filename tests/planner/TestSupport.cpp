@@ -201,8 +201,11 @@ namespace arcnav
                 "prune_threshold_as_fractional_cost_change",
                 "connection_strategy",
                 "nearest_connection_probability",
+                "delay_rewiring_to_first_solution",
                 "stuck_tree_draws_per_batch",
                 "initial_inflation_factor",
+                "max_initial_goal_states",
+                "max_goal_states_per_batch",
                 "find_approximate_solutions",
                 "stop_on_each_solution_improvement",
             };

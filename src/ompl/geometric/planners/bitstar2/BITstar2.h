@@ -112,69 +112,92 @@ namespace ompl
             /** \brief The cost of the best solution found (infinite cost when none). */
             base::Cost bestCost() const;
 
-            /** \brief Set the rewiring factor (the multiplier of the RGG radius or k). */
+            // Every numeric setter throws ompl::Exception, naming the parameter and its range, for a value outside
+            // the range that its parameter declares; the parameter names are those of BIT* where BIT* has them.
+
+            /** \brief Set the rewiring factor (the multiplier of the RGG radius or k), in [1, 100]
+                (rewire_factor). */
             void setRewireFactor(double rewireFactor);
             /** \brief Get the rewiring factor. */
             double getRewireFactor() const;
 
-            /** \brief Set the number of samples per batch. */
+            /** \brief Set the number of samples per batch, in [1, 10^6] (samples_per_batch). */
             void setSamplesPerBatch(unsigned int samples);
             /** \brief Get the number of samples per batch. */
             unsigned int getSamplesPerBatch() const;
 
-            /** \brief Use a k-nearest (true) or r-disc (false) random geometric graph. */
+            /** \brief Use a k-nearest (true) or r-disc (false) random geometric graph (use_k_nearest). */
             void setUseKNearest(bool useKNearest);
             /** \brief Get whether the graph is k-nearest. */
             bool getUseKNearest() const;
 
-            /** \brief Prune samples and vertices that cannot improve the solution at each new batch. */
+            /** \brief Prune samples and vertices that cannot improve the solution at each new batch
+                (use_graph_pruning). */
             void setUseGraphPruning(bool prune);
             /** \brief Get whether graph pruning is enabled. */
             bool getUseGraphPruning() const;
 
-            /** \brief Prune only when the solution improved by at least this fraction since the last prune. */
+            /** \brief Prune only when the solution improved by at least this fraction since the last prune, in
+                [0, 1] (prune_threshold_as_fractional_cost_change). */
             void setPruneThresholdFraction(double fractionalChange);
             /** \brief Get the fractional cost change that triggers pruning. */
             double getPruneThresholdFraction() const;
 
-            /** \brief Set the connection strategy: "nearest", "random", "mixed" or "adaptive". Throws
-                ompl::Exception on any other name. */
+            /** \brief Set the connection strategy: "nearest", "random", "mixed" or "adaptive"
+                (connection_strategy). Throws ompl::Exception on any other name. */
             void setConnectionStrategy(const std::string &strategy);
             /** \brief Get the connection strategy's name. */
             std::string getConnectionStrategy() const;
 
-            /** \brief Set P, the probability of connecting to the nearest (not a random) vertex in "mixed"
-                mode, and the initial P in "adaptive" mode. */
+            /** \brief Set P, the probability of connecting to the nearest (not a random) vertex in "mixed" mode
+                and the initial P in "adaptive" mode, in [0, 1] (nearest_connection_probability). */
             void setNearestConnectionProbability(double probability);
             /** \brief Get P. */
             double getNearestConnectionProbability() const;
 
             /** \brief Before the first solution, only queue edges that add states to a tree; the rewirings are
-                queued once, at the first batch after the first solution. */
+                queued once, at the first batch after the first solution (delay_rewiring_to_first_solution). */
             void setDelayRewiringUntilInitialSolution(bool delay);
             /** \brief Get whether rewiring is delayed until the first solution. */
             bool getDelayRewiringUntilInitialSolution() const;
 
             /** \brief Set the factor on the cost-to-go heuristic in the queue's keys before the first solution
-                (ABIT*'s inflation; 1 gives BIT*'s order). From the first solution on, keys are admissible. Used
-                with objectives whose costs add up from zero and are minimised. Throws below 1. */
+                (ABIT*'s inflation; 1 gives BIT*'s order), in [1, 10^6] (initial_inflation_factor). From the first
+                solution on, keys are admissible. Used with objectives whose costs add up from zero and are
+                minimised. */
             void setInitialInflationFactor(double factor);
             /** \brief Get the inflation factor used before the first solution. */
             double getInitialInflationFactor() const;
 
             /** \brief Before the first solution, the draws per batch near a tree that did not grow in the last batch
                 (a tree in a cavity): each draw is a state near a random vertex of that tree, kept as that vertex's
-                child when the motion between them is valid. 0 switches this off. */
+                child when the motion between them is valid. In [0, 10^6]; 0 switches this off
+                (stuck_tree_draws_per_batch). */
             void setStuckTreeDrawsPerBatch(unsigned int draws);
             /** \brief Get the draws per batch near a stuck tree. */
             unsigned int getStuckTreeDrawsPerBatch() const;
 
-            /** \brief Return the forward vertex closest to the goal when no exact solution is found. */
+            /** \brief The most goal states taken before the first batch, in [1, 10^6] (max_initial_goal_states).
+                solve() waits, within its termination condition, for the first; the others are taken if the goal
+                has them ready. */
+            void setMaxInitialGoalStates(unsigned int goalStates);
+            /** \brief Get the most goal states taken before the first batch. */
+            unsigned int getMaxInitialGoalStates() const;
+
+            /** \brief The most goal states taken at each later batch, in [0, 10^6] (max_goal_states_per_batch): a
+                goal region with many or infinitely many states is sampled over time. */
+            void setMaxGoalStatesPerBatch(unsigned int goalStates);
+            /** \brief Get the most goal states taken at each later batch. */
+            unsigned int getMaxGoalStatesPerBatch() const;
+
+            /** \brief Return the forward vertex closest to the goal when no exact solution is found
+                (find_approximate_solutions). */
             void setFindApproximateSolutions(bool findApproximate);
             /** \brief Get whether approximate solutions are returned. */
             bool getFindApproximateSolutions() const;
 
-            /** \brief Return from solve() after every improvement of the solution. */
+            /** \brief Return from solve() after every improvement of the solution
+                (stop_on_each_solution_improvement). */
             void setStopOnEachSolutionImprovement(bool stop);
             /** \brief Get whether solve() returns after each improvement. */
             bool getStopOnEachSolutionImprovement() const;
@@ -190,6 +213,12 @@ namespace ompl
         private:
             /** \brief The direction of a tree (forward from the starts, reverse from the goals). */
             using Direction = bitstar2::Direction;
+
+            /** \brief Declare every parameter with its setter, getter and range (BITstar2Parameters.cpp). */
+            void declareParameters();
+
+            /** \brief Add the progress properties, each reading an atomic. */
+            void addProgressProperties();
 
             /** \name The steps of solve()
                 @{ */
@@ -385,6 +414,12 @@ namespace ompl
 
             /** \brief Whether the objective allows inflated keys (see updateInflatable()). */
             bool inflatable_{false};
+
+            /** \brief The most goal states taken before the first batch (max_initial_goal_states). */
+            unsigned int maxInitialGoalStates_{10u};
+
+            /** \brief The most goal states taken at each later batch (max_goal_states_per_batch). */
+            unsigned int maxGoalStatesPerBatch_{5u};
 
             /** \brief Whether to return approximate solutions (find_approximate_solutions). */
             bool findApproximate_{false};

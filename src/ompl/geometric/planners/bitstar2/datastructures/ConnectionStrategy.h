@@ -80,8 +80,9 @@ namespace ompl
                     reset();
                 }
 
-                /** \brief Set the mode by name; throws ompl::Exception for an unknown name. */
-                void setMode(const std::string &name);
+                /** \brief Set the mode by name ("nearest", "random", "mixed" or "adaptive"). Returns false, and keeps
+                    the mode, for any other name. */
+                bool setMode(const std::string &name);
 
                 /** \brief The mode's name. */
                 std::string modeName() const;
@@ -92,7 +93,7 @@ namespace ompl
                     return mode_;
                 }
 
-                /** \brief Set P (the probability of the nearest target); throws outside [0, 1]. */
+                /** \brief Set P (the probability of the nearest target), in [0, 1]: the planner's setter checks it. */
                 void setProbability(double probability);
 
                 /** \brief The configured P. */

@@ -60,10 +60,6 @@ namespace ompl
 
         namespace
         {
-            // Goal states taken from a goal region per batch: regions with many (or infinitely many) states
-            // are sampled over time, never in a loop that ignores the termination condition.
-            constexpr unsigned int INITIAL_GOAL_STATES = 10u;
-            constexpr unsigned int GOAL_STATES_PER_BATCH = 5u;
             // Samples in the first batch; the batches before the first solution double up to samples_per_batch.
             constexpr unsigned int INITIAL_BATCH_SIZE = 10u;
             // Goals with more states than this are sampled by rejection (see allocateSampler()).
@@ -84,32 +80,12 @@ namespace ompl
             specs_.directed = true;
             specs_.canReportIntermediateSolutions = true;
 
-            declareParam<double>("rewire_factor", this, &BITstar2::setRewireFactor, &BITstar2::getRewireFactor,
-                                 "1.0:0.01:3.0");
-            declareParam<unsigned int>("samples_per_batch", this, &BITstar2::setSamplesPerBatch,
-                                       &BITstar2::getSamplesPerBatch, "1:1:1000000");
-            declareParam<bool>("use_k_nearest", this, &BITstar2::setUseKNearest, &BITstar2::getUseKNearest, "0,1");
-            declareParam<bool>("use_graph_pruning", this, &BITstar2::setUseGraphPruning, &BITstar2::getUseGraphPruning,
-                               "0,1");
-            declareParam<double>("prune_threshold_as_fractional_cost_change", this,
-                                 &BITstar2::setPruneThresholdFraction, &BITstar2::getPruneThresholdFraction,
-                                 "0.0:0.01:1.0");
-            declareParam<std::string>("connection_strategy", this, &BITstar2::setConnectionStrategy,
-                                      &BITstar2::getConnectionStrategy, "nearest,random,mixed,adaptive");
-            declareParam<double>("nearest_connection_probability", this, &BITstar2::setNearestConnectionProbability,
-                                 &BITstar2::getNearestConnectionProbability, "0.0:0.05:1.0");
-            declareParam<bool>("delay_rewiring_to_first_solution", this,
-                               &BITstar2::setDelayRewiringUntilInitialSolution,
-                               &BITstar2::getDelayRewiringUntilInitialSolution, "0,1");
-            declareParam<unsigned int>("stuck_tree_draws_per_batch", this, &BITstar2::setStuckTreeDrawsPerBatch,
-                                       &BITstar2::getStuckTreeDrawsPerBatch, "0:10:1000000");
-            declareParam<double>("initial_inflation_factor", this, &BITstar2::setInitialInflationFactor,
-                                 &BITstar2::getInitialInflationFactor, "1.0:0.5:1000000.0");
-            declareParam<bool>("find_approximate_solutions", this, &BITstar2::setFindApproximateSolutions,
-                               &BITstar2::getFindApproximateSolutions, "0,1");
-            declareParam<bool>("stop_on_each_solution_improvement", this, &BITstar2::setStopOnEachSolutionImprovement,
-                               &BITstar2::getStopOnEachSolutionImprovement, "0,1");
+            declareParameters();
+            addProgressProperties();
+        }
 
+        void BITstar2::addProgressProperties()
+        {
             // Every property reads an atomic: they are polled from the benchmark's thread during solve().
             addPlannerProgressProperty("best cost DOUBLE", [this] { return ompl::toString(bestCostValue_.load()); });
             addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
@@ -361,7 +337,7 @@ namespace ompl
                 // Wait (within the termination condition) for the first goal state, then take what is ready.
                 if (const base::State *goal = pis_.nextGoal(ptc))
                     addRoot(addState(goal), Direction::REVERSE);
-                addNewGoalStates(INITIAL_GOAL_STATES - 1u);
+                addNewGoalStates(maxInitialGoalStates_ - 1u);
             }
             if (tree(Direction::REVERSE).roots().empty())
             {
@@ -435,7 +411,7 @@ namespace ompl
                 prune();
             // New goal states and new samples are marked with this batch (so are the survivors of pruned subtrees).
             if (batches_ > 1u)
-                addNewGoalStates(GOAL_STATES_PER_BATCH);
+                addNewGoalStates(maxGoalStatesPerBatch_);
             addSamples(ptc);
             graph_.updateConnectionLimits(sampler_->getInformedMeasure(bestCost_), rewireFactor_);
             growStuckTrees(ptc);
@@ -1064,110 +1040,6 @@ namespace ompl
             return base::Cost(bestCostValue_.load());
         }
 
-        // ---------------------------------------------------------------------------------------------------
-        // Parameters.
-
-        void BITstar2::setRewireFactor(double rewireFactor)
-        {
-            rewireFactor_ = rewireFactor;
-        }
-        double BITstar2::getRewireFactor() const
-        {
-            return rewireFactor_;
-        }
-        void BITstar2::setSamplesPerBatch(unsigned int samples)
-        {
-            samplesPerBatch_ = std::max(samples, 1u);
-        }
-        unsigned int BITstar2::getSamplesPerBatch() const
-        {
-            return samplesPerBatch_;
-        }
-        void BITstar2::setUseKNearest(bool useKNearest)
-        {
-            graph_.setUseKNearest(useKNearest);
-        }
-        bool BITstar2::getUseKNearest() const
-        {
-            return graph_.getUseKNearest();
-        }
-        void BITstar2::setUseGraphPruning(bool prune)
-        {
-            usePruning_ = prune;
-        }
-        bool BITstar2::getUseGraphPruning() const
-        {
-            return usePruning_;
-        }
-        void BITstar2::setPruneThresholdFraction(double fractionalChange)
-        {
-            if (fractionalChange < 0.0 || fractionalChange > 1.0)
-                throw Exception(getName(), "prune_threshold_as_fractional_cost_change must be in [0, 1]");
-            pruneFraction_ = fractionalChange;
-        }
-        double BITstar2::getPruneThresholdFraction() const
-        {
-            return pruneFraction_;
-        }
-        void BITstar2::setConnectionStrategy(const std::string &strategy)
-        {
-            strategy_.setMode(strategy);
-        }
-        std::string BITstar2::getConnectionStrategy() const
-        {
-            return strategy_.modeName();
-        }
-        void BITstar2::setNearestConnectionProbability(double probability)
-        {
-            strategy_.setProbability(probability);
-        }
-        double BITstar2::getNearestConnectionProbability() const
-        {
-            return strategy_.probability();
-        }
-        void BITstar2::setDelayRewiringUntilInitialSolution(bool delay)
-        {
-            delayRewiring_ = delay;
-        }
-        bool BITstar2::getDelayRewiringUntilInitialSolution() const
-        {
-            return delayRewiring_;
-        }
-        void BITstar2::setInitialInflationFactor(double factor)
-        {
-            if (!(factor >= 1.0) || !std::isfinite(factor))
-                throw Exception(getName(), "initial_inflation_factor must be a finite number >= 1");
-            inflationFactor_ = factor;
-            updateInflatable();
-        }
-        double BITstar2::getInitialInflationFactor() const
-        {
-            return inflationFactor_;
-        }
-        void BITstar2::setStuckTreeDrawsPerBatch(unsigned int draws)
-        {
-            stuckTreeDraws_ = draws;
-        }
-        unsigned int BITstar2::getStuckTreeDrawsPerBatch() const
-        {
-            return stuckTreeDraws_;
-        }
-        void BITstar2::setFindApproximateSolutions(bool findApproximate)
-        {
-            findApproximate_ = findApproximate;
-        }
-        bool BITstar2::getFindApproximateSolutions() const
-        {
-            return findApproximate_;
-        }
-        void BITstar2::setStopOnEachSolutionImprovement(bool stop)
-        {
-            stopOnImprovement_ = stop;
-        }
-        bool BITstar2::getStopOnEachSolutionImprovement() const
-        {
-            return stopOnImprovement_;
-        }
         std::size_t BITstar2::numIterations() const
         {
             return iterations_.load();

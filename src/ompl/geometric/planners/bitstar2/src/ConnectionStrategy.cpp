@@ -38,8 +38,6 @@
 
 #include <algorithm>
 
-#include "ompl/util/Exception.h"
-
 namespace ompl
 {
     namespace geometric
@@ -57,7 +55,7 @@ namespace ompl
                 constexpr double MAX_PROBABILITY = 0.95;
             } // namespace
 
-            void ConnectionStrategy::setMode(const std::string &name)
+            bool ConnectionStrategy::setMode(const std::string &name)
             {
                 if (name == "nearest")
                     mode_ = Mode::NEAREST;
@@ -68,9 +66,9 @@ namespace ompl
                 else if (name == "adaptive")
                     mode_ = Mode::ADAPTIVE;
                 else
-                    throw Exception("BITstar2", "unknown connection_strategy '" + name +
-                                                    "': expected one of nearest, random, mixed, adaptive");
+                    return false;
                 reset();
+                return true;
             }
 
             std::string ConnectionStrategy::modeName() const
@@ -91,9 +89,6 @@ namespace ompl
 
             void ConnectionStrategy::setProbability(double probability)
             {
-                if (!(probability >= 0.0 && probability <= 1.0))
-                    throw Exception("BITstar2", "nearest_connection_probability must be in [0, 1], got " +
-                                                    std::to_string(probability));
                 probability_ = probability;
                 reset();
             }

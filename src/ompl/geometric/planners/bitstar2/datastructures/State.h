@@ -39,10 +39,13 @@
 
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "ompl/base/Cost.h"
+#include "ompl/base/Planner.h"
 #include "ompl/base/SpaceInformation.h"
+#include "ompl/datastructures/NearestNeighbors.h"
 
 #include "ompl/geometric/planners/bitstar2/datastructures/Direction.h"
 
@@ -148,6 +151,10 @@ namespace ompl
                 /** \brief Membership of the forward and the reverse tree, indexed by index(Direction). */
                 TreeVertex vertices_[2];
             };
+
+            /** \brief The nearest-neighbour structure OMPL chooses for the planner's space, over states by the
+                space's distance. */
+            std::unique_ptr<NearestNeighbors<State *>> allocNearestNeighbors(const base::Planner *planner);
         } // namespace bitstar2
     }     // namespace geometric
 } // namespace ompl

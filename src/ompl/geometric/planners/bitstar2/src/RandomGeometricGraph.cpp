@@ -39,7 +39,6 @@
 #include <cmath>
 #include <limits>
 
-#include "ompl/tools/config/SelfConfig.h"
 #include "ompl/util/GeometricEquations.h"
 
 namespace ompl
@@ -51,9 +50,7 @@ namespace ompl
             void RandomGeometricGraph::setup(const base::Planner *planner)
             {
                 si_ = planner->getSpaceInformation();
-                nearest_.reset(tools::SelfConfig::getDefaultNearestNeighbors<State *>(planner));
-                nearest_->setDistanceFunction([this](State *const &a, State *const &b)
-                                              { return si_->distance(a->raw(), b->raw()); });
+                nearest_ = allocNearestNeighbors(planner);
             }
 
             void RandomGeometricGraph::clear()

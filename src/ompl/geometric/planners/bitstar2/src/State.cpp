@@ -36,6 +36,8 @@
 
 #include "ompl/geometric/planners/bitstar2/datastructures/State.h"
 
+#include "ompl/tools/config/SelfConfig.h"
+
 namespace ompl
 {
     namespace geometric
@@ -50,6 +52,15 @@ namespace ompl
             State::~State()
             {
                 si_->freeState(state_);
+            }
+
+            std::unique_ptr<NearestNeighbors<State *>> allocNearestNeighbors(const base::Planner *planner)
+            {
+                std::unique_ptr<NearestNeighbors<State *>> nearest(
+                    tools::SelfConfig::getDefaultNearestNeighbors<State *>(planner));
+                nearest->setDistanceFunction([si = planner->getSpaceInformation()](State *const &a, State *const &b)
+                                             { return si->distance(a->raw(), b->raw()); });
+                return nearest;
             }
         } // namespace bitstar2
     }     // namespace geometric

@@ -38,8 +38,6 @@
 
 #include <algorithm>
 
-#include "ompl/tools/config/SelfConfig.h"
-
 namespace ompl
 {
     namespace geometric
@@ -58,10 +56,7 @@ namespace ompl
             void Tree::setup(const base::Planner *planner, const base::OptimizationObjectivePtr &objective)
             {
                 objective_ = objective;
-                const base::SpaceInformationPtr &si = planner->getSpaceInformation();
-                nearest_.reset(tools::SelfConfig::getDefaultNearestNeighbors<State *>(planner));
-                nearest_->setDistanceFunction([si](State *const &a, State *const &b)
-                                              { return si->distance(a->raw(), b->raw()); });
+                nearest_ = allocNearestNeighbors(planner);
             }
 
             void Tree::clear()

@@ -39,10 +39,13 @@
 
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "ompl/base/Cost.h"
+#include "ompl/base/Planner.h"
 #include "ompl/base/SpaceInformation.h"
+#include "ompl/datastructures/NearestNeighbors.h"
 
 #include "ompl/geometric/planners/bitstar2/datastructures/Direction.h"
 
@@ -82,8 +85,14 @@ namespace ompl
             public:
                 /** \brief Allocate the underlying state in the given space. */
                 State(const base::SpaceInformationPtr &si, std::size_t id);
+
+                /** \brief Free the underlying state. */
                 ~State();
+
+                /** \brief Not copyable: trees and queue entries point to a state. */
                 State(const State &) = delete;
+
+                /** \brief Not copyable: trees and queue entries point to a state. */
                 State &operator=(const State &) = delete;
 
                 /** \brief The OMPL state. */
@@ -130,11 +139,22 @@ namespace ompl
                 bool isMeeting{false};
 
             private:
+                /** \brief The space that allocated the state (and frees it). */
                 base::SpaceInformationPtr si_;
+
+                /** \brief The OMPL state. */
                 base::State *state_;
+
+                /** \brief The unique id. */
                 std::size_t id_;
+
+                /** \brief Membership of the forward and the reverse tree, indexed by index(Direction). */
                 TreeVertex vertices_[2];
             };
+
+            /** \brief The nearest-neighbour structure OMPL chooses for the planner's space, over states by the
+                space's distance. */
+            std::unique_ptr<NearestNeighbors<State *>> allocNearestNeighbors(const base::Planner *planner);
         } // namespace bitstar2
     }     // namespace geometric
 } // namespace ompl

@@ -92,19 +92,16 @@ namespace stacktest
                                                           double y0, double yaw0)
     {
         std::vector<arcnav::StampedPose> out;
-        double x = x0, y = y0, yaw = yaw0, t = 0.0;
+        arcnav::Pose2 pose{x0, y0, yaw0};
+        double t = 0.0;
         for (const auto &m : odometry)
         {
-            const double dt = m.t - t;
+            pose = arcnav::deadReckon(pose, m, m.t - t);
             t = m.t;
-            yaw += 0.5 * m.w_base.z() * dt;
-            x += m.v_base.x() * dt * std::cos(yaw);
-            y += m.v_base.x() * dt * std::sin(yaw);
-            yaw += 0.5 * m.w_base.z() * dt;
             arcnav::StampedPose p;
             p.t = m.t;
-            p.p_world_base = Eigen::Vector3d(x, y, 0.0);
-            p.q_world_base = arcnav::ekf::quaternionFromRollPitchYaw(0, 0, yaw);
+            p.p_world_base = Eigen::Vector3d(pose.x, pose.y, 0.0);
+            p.q_world_base = arcnav::ekf::quaternionFromRollPitchYaw(0, 0, pose.yaw);
             out.push_back(p);
         }
         return out;

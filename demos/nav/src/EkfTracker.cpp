@@ -47,7 +47,7 @@ namespace arcnav
     {
         namespace detail
         {
-            EkfTracker::EkfTracker(const Pose2 &start) : drX_(start.x), drY_(start.y), drYaw_(start.yaw)
+            EkfTracker::EkfTracker(const Pose2 &start) : deadReckoned_(start)
             {
                 ekf::FilterParams params;
                 params.twoDMode = true;
@@ -81,10 +81,7 @@ namespace arcnav
                     // Dead reckoning (midpoint heading), what odometry alone reports.
                     const double dt = m.t - drT_;
                     drT_ = m.t;
-                    drYaw_ += 0.5 * m.w_base.z() * dt;
-                    drX_ += m.v_base.x() * dt * std::cos(drYaw_);
-                    drY_ += m.v_base.x() * dt * std::sin(drYaw_);
-                    drYaw_ += 0.5 * m.w_base.z() * dt;
+                    deadReckoned_ = deadReckon(deadReckoned_, m, dt);
                 }
                 const ekf::StateVector &x = estimator_.state();
                 for (const auto &m : imu)
@@ -102,7 +99,7 @@ namespace arcnav
             Pose2 EkfTracker::pose(double t) const
             {
                 if (!estimator_.initialized())
-                    return {drX_, drY_, drYaw_};
+                    return deadReckoned_;
                 const ekf::StateVector x = estimator_.predictedState(t);
                 return {x(0), x(1), x(5)};
             }
@@ -127,8 +124,8 @@ namespace arcnav
                 ekf_.push_back(e);
                 StampedPose o;
                 o.t = t;
-                o.p_world_base = Eigen::Vector3d(drX_, drY_, 0.0);
-                o.q_world_base = ekf::quaternionFromRollPitchYaw(0, 0, drYaw_);
+                o.p_world_base = Eigen::Vector3d(deadReckoned_.x, deadReckoned_.y, 0.0);
+                o.q_world_base = ekf::quaternionFromRollPitchYaw(0, 0, deadReckoned_.yaw);
                 odom_.push_back(o);
             }
         } // namespace detail

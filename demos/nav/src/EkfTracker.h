@@ -79,7 +79,9 @@ namespace arcnav
                 ekf::Estimator estimator_;
                 ekf::SensorConfig odomSensor_, imuSensor_;
                 double gravity_{9.80665};
-                double drX_, drY_, drYaw_, drT_{0.0};
+                /** \brief The odometry-only pose and its time. */
+                Pose2 deadReckoned_;
+                double drT_{0.0};
                 std::vector<StampedPose> ekf_, odom_;
             };
         } // namespace detail

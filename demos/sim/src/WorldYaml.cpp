@@ -206,35 +206,37 @@ namespace arcnav
             }
         } // namespace
 
+        namespace
+        {
+            World worldFromYaml(const YAML::Node &root, const std::string &file)
+            {
+                YamlFields f(root, file, "", "a map with name, floor, objects, people");
+                World world;
+                world.name = f.string("name", "world");
+                world.floor = f.boolean("floor", true);
+                const YAML::Node objects = f.get("objects");
+                if (objects && !objects.IsSequence())
+                    f.fail(objects, "objects", "expected a list of objects", describe(objects));
+                for (std::size_t i = 0; objects && i < objects.size(); ++i)
+                    parseObject(objects[i], file, "objects[" + std::to_string(i) + "]", world);
+                const YAML::Node people = f.get("people");
+                if (people && !people.IsSequence())
+                    f.fail(people, "people", "expected a list of people", describe(people));
+                for (std::size_t i = 0; people && i < people.size(); ++i)
+                    world.people.push_back(parsePerson(people[i], file, "people[" + std::to_string(i) + "]"));
+                f.rejectUnread("of a world");
+                return world;
+            }
+        } // namespace
+
         World parseWorld(const std::string &yamlText, const std::string &file)
         {
-            const YAML::Node root = parseYaml(yamlText, file);
-            YamlFields f(root, file, "", "a map with name, floor, objects, people");
-            World world;
-            world.name = f.string("name", "world");
-            world.floor = f.boolean("floor", true);
-            const YAML::Node objects = f.get("objects");
-            if (objects && !objects.IsSequence())
-                f.fail(objects, "objects", "expected a list of objects", describe(objects));
-            for (std::size_t i = 0; objects && i < objects.size(); ++i)
-                parseObject(objects[i], file, "objects[" + std::to_string(i) + "]", world);
-            const YAML::Node people = f.get("people");
-            if (people && !people.IsSequence())
-                f.fail(people, "people", "expected a list of people", describe(people));
-            for (std::size_t i = 0; people && i < people.size(); ++i)
-                world.people.push_back(parsePerson(people[i], file, "people[" + std::to_string(i) + "]"));
-            f.rejectUnread("of a world");
-            return world;
+            return worldFromYaml(parseYaml(yamlText, file), file);
         }
 
         World loadWorld(const std::string &path)
         {
-            std::ifstream in(path);
-            if (!in)
-                throw Error(path, "", "cannot open the file; expected a readable YAML world file");
-            std::stringstream buffer;
-            buffer << in.rdbuf();
-            return parseWorld(buffer.str(), path);
+            return worldFromYaml(loadYamlFile(path), path);
         }
     } // namespace sim
 } // namespace arcnav

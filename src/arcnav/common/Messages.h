@@ -37,6 +37,8 @@
 #ifndef ARCNAV_COMMON_MESSAGES_
 #define ARCNAV_COMMON_MESSAGES_
 
+#include <cmath>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -102,6 +104,17 @@ namespace arcnav
             return varOrientation(0) >= 0.0;
         }
     };
+
+    /** \brief Dead reckoning: \e pose moved by the planar part of \e twist over \e dt seconds, at the midpoint
+        heading (what wheel odometry alone reports). */
+    inline Pose2 deadReckon(Pose2 pose, const OdometryTwist &twist, double dt)
+    {
+        pose.yaw += 0.5 * twist.w_base.z() * dt;
+        pose.x += twist.v_base.x() * dt * std::cos(pose.yaw);
+        pose.y += twist.v_base.x() * dt * std::sin(pose.yaw);
+        pose.yaw += 0.5 * twist.w_base.z() * dt;
+        return pose;
+    }
 } // namespace arcnav
 
 #endif

@@ -44,7 +44,7 @@
 
 #include "TestWorlds.h"
 #include "arcnav/common/Error.h"
-#include "arcnav/mapping/Image.h"
+#include "arcnav/common/Image.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/mapping/Mapper.h"
 #include "arcnav/mapping/PointCloudIO.h"
@@ -156,7 +156,7 @@ TEST(BadInput, WrongFormatsAreNamed)
     depth.width = 64;
     depth.height = 64;
     depth.pixels.assign(64 * 64, 1000);
-    writePng16(png.path, depth);
+    writePng(png.path, depth);
     const std::string pngBytes = readBytes(png.path);
     writeBytes(png.path, pngBytes.substr(0, pngBytes.size() / 2));
     expectError([&] { readDepthImage(png.path); }, {png.path});

@@ -46,7 +46,7 @@
 
 #include "TestWorlds.h"
 #include "arcnav/common/Error.h"
-#include "arcnav/mapping/Image.h"
+#include "arcnav/common/Image.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/mapping/Mapper.h"
 #include "arcnav/mapping/PointCloudIO.h"
@@ -106,7 +106,7 @@ TEST(Mapping, SyntheticDepthImageGivesOccupiedVoxelsWhereTheSceneIs)
                 std::uint16_t(std::lround(1000.0 * sceneDepth((u - K.cx) / K.fx, (v - K.cy) / K.fy)));
     png.pixels[0] = 0; // no return: skipped
     const std::string file = arcnav_test::tempFile("depth.png");
-    writePng16(file, png);
+    writePng(file, png);
     const DepthImage depth = readDepthImage(file);
     std::remove(file.c_str());
     ASSERT_EQ(depth.width, W);

@@ -292,10 +292,10 @@ namespace
         const double dt = 0.05;
         while (robot.time() < timeout)
         {
-            const sim::DepthImage image = camera.render(world, robot.T_world_base() * T_base_optical, robot.time());
+            const DepthImage image = camera.render(world, robot.T_world_base() * T_base_optical, robot.time());
             const auto &k = cameraParams.intrinsics;
             grid.clear();
-            grid.addDepthImage(image.depth.data(), image.width, image.height, k.fx, k.fy, k.cx, k.cy,
+            grid.addDepthImage(image.metres.data(), image.width, image.height, k.fx, k.fy, k.cx, k.cy,
                                robot.T_world_base() * T_base_optical);
             const sim::Pose2 pose = robot.pose();
             const sim::VelocityCommand velocity = robot.velocity();
@@ -349,11 +349,11 @@ TEST(LocalObstacleGrid, ClearanceFromADepthFrameMatchesTheGeometry)
     params.intrinsics = sim::CameraIntrinsics::d455Downscaled();
     const sim::DepthCamera camera(params);
     const Eigen::Isometry3d T_world_optical = sim::cameraMount(0.2, 0.0, 0.25);
-    const sim::DepthImage image = camera.render(world, T_world_optical);
+    const DepthImage image = camera.render(world, T_world_optical);
     const auto &k = params.intrinsics;
 
     control::LocalObstacleGrid grid;
-    grid.addDepthImage(image.depth.data(), image.width, image.height, k.fx, k.fy, k.cx, k.cy, T_world_optical);
+    grid.addDepthImage(image.metres.data(), image.width, image.height, k.fx, k.fy, k.cx, k.cy, T_world_optical);
     EXPECT_GT(grid.size(), 10u);
     EXPECT_NEAR(grid.clearance(0.0, 0.0), 2.0, 0.06);
     EXPECT_NEAR(grid.clearance(1.7, 0.0), 0.3, 0.06);
@@ -362,8 +362,8 @@ TEST(LocalObstacleGrid, ClearanceFromADepthFrameMatchesTheGeometry)
 
     sim::World floorOnly;
     control::LocalObstacleGrid empty;
-    const sim::DepthImage floorImage = camera.render(floorOnly, T_world_optical);
-    empty.addDepthImage(floorImage.depth.data(), floorImage.width, floorImage.height, k.fx, k.fy, k.cx, k.cy,
+    const DepthImage floorImage = camera.render(floorOnly, T_world_optical);
+    empty.addDepthImage(floorImage.metres.data(), floorImage.width, floorImage.height, k.fx, k.fy, k.cx, k.cy,
                         T_world_optical);
     EXPECT_EQ(empty.size(), 0u);
 }

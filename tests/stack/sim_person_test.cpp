@@ -43,6 +43,7 @@
 #include <limits>
 
 using namespace arcnav::sim;
+using arcnav::DepthImage;
 
 namespace
 {

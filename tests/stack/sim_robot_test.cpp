@@ -47,6 +47,7 @@
 #include <numeric>
 
 using namespace arcnav::sim;
+using arcnav::DepthImage;
 
 namespace
 {
@@ -169,7 +170,7 @@ TEST(DepthPng, WritesPngFilesAndNamesUnwritablePaths)
     DepthImage image;
     image.width = 4;
     image.height = 2;
-    image.depth = {0.5f, 1.0f, 2.0f, NAN, 0.0f, 3.0f, 6.0f, 7.0f};
+    image.metres = {0.5f, 1.0f, 2.0f, NAN, 0.0f, 3.0f, 6.0f, 7.0f};
     for (const auto format : {DepthPngFormat::Preview8, DepthPngFormat::Millimetres16})
     {
         const std::string path = stacktest::tmpPath(format == DepthPngFormat::Preview8 ? "d8.png" : "d16.png");

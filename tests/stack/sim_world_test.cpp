@@ -48,6 +48,7 @@
 #include <limits>
 
 using namespace arcnav::sim;
+using arcnav::DepthImage;
 
 namespace
 {

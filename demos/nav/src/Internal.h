@@ -53,7 +53,7 @@
 #include "arcnav/ekf/Config.h"
 #include "arcnav/ekf/Estimator.h"
 #include "arcnav/ekf/SensorCsv.h"
-#include "arcnav/mapping/Image.h"
+#include "arcnav/common/Image.h"
 #include "arcnav/mapping/Mapper.h"
 #include "arcnav/mapping/Slice.h"
 #include "arcnav/nav/Navigator.h"

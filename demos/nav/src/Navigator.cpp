@@ -257,7 +257,7 @@ namespace arcnav
 
             void Robot::mapFrame(const sim::World &world)
             {
-                const sim::DepthImage frame = mapCamera.render(world, trueOptical(), sim.time());
+                const DepthImage frame = mapCamera.render(world, trueOptical(), sim.time());
                 const auto t0 = Clock::now();
                 // Every pixel with a return (with mapStride n > 1: every n-th pixel and row), along the camera's
                 // own pixel rays. A pixel that reports nothing within range (+inf, REP 117) is a max-range beam
@@ -996,10 +996,10 @@ namespace arcnav
                 const double t = robot.sim.time();
                 if (t >= nextLive - 1e-9)
                 {
-                    const sim::DepthImage frame = robot.liveCamera.render(world, robot.trueOptical(), t);
+                    const DepthImage frame = robot.liveCamera.render(world, robot.trueOptical(), t);
                     const auto &K = robot.liveCamera.params().intrinsics;
                     live.clear();
-                    live.addDepthImage(frame.depth.data(), frame.width, frame.height, K.fx, K.fy, K.cx, K.cy,
+                    live.addDepthImage(frame.metres.data(), frame.width, frame.height, K.fx, K.fy, K.cx, K.cy,
                                        robot.estimatedOptical());
                     nextLive += livePeriod;
                 }

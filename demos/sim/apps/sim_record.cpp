@@ -130,7 +130,8 @@ int main(int argc, char **argv)
                 if (depthPeriod > 0.0 && elapsed >= nextFrame)
                 {
                     const auto t0 = std::chrono::steady_clock::now();
-                    const sim::DepthImage image = camera.render(world, robot.T_world_base() * T_base_optical, elapsed);
+                    const arcnav::DepthImage image =
+                        camera.render(world, robot.T_world_base() * T_base_optical, elapsed);
                     renderSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                     char name[64];
                     std::snprintf(name, sizeof(name), "depth_%04d", frames++);

@@ -180,7 +180,7 @@ namespace arcnav
             image.width = k.width;
             image.height = k.height;
             image.time = time;
-            image.depth.assign(static_cast<std::size_t>(k.width) * k.height, 0.0f);
+            image.metres.assign(static_cast<std::size_t>(k.width) * k.height, 0.0f);
             // No return, as REP 117 encodes it: +inf when nothing is within range, -inf when the nearest surface
             // is closer than the minimum range; 0 for both with invalidAsZero (a raw 16-bit depth image).
             const float nothing = params_.invalidAsZero ? 0.0f : std::numeric_limits<float>::infinity();
@@ -258,7 +258,7 @@ namespace arcnav
                                     depth += params_.noiseCoefficient * depth * depth * normal(rng);
                                 value = static_cast<float>(depth);
                             }
-                            image.depth[static_cast<std::size_t>(v) * k.width + u] = value;
+                            image.metres[static_cast<std::size_t>(v) * k.width + u] = value;
                         }
                 }
             return image;

@@ -36,79 +36,40 @@
 
 #include "arcnav/sim/DepthPng.h"
 
-#include <png.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <memory>
-#include <stdexcept>
-#include <vector>
+
+#include "arcnav/common/Image.h"
 
 namespace arcnav
 {
     namespace sim
     {
-        namespace
-        {
-            /** libpng reports errors by longjmp: keep that in a function with nothing to clobber. */
-            bool writeRows(FILE *file, int width, int height, int bitDepth, const unsigned char *rows,
-                           std::size_t rowBytes)
-            {
-                png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-                png_infop info = png ? png_create_info_struct(png) : nullptr;
-                if (!png || !info)
-                {
-                    png_destroy_write_struct(&png, &info);
-                    return false;
-                }
-                if (setjmp(png_jmpbuf(png)))
-                {
-                    png_destroy_write_struct(&png, &info);
-                    return false;
-                }
-                png_init_io(png, file);
-                png_set_IHDR(png, info, width, height, bitDepth, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
-                             PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-                png_write_info(png, info);
-                for (int v = 0; v < height; ++v)
-                    png_write_row(png, const_cast<unsigned char *>(rows + static_cast<std::size_t>(v) * rowBytes));
-                png_write_end(png, nullptr);
-                png_destroy_write_struct(&png, &info);
-                return true;
-            }
-        } // namespace
-
         void writeDepthPng(const std::string &path, const DepthImage &image, DepthPngFormat format, double maxRange)
         {
-            std::unique_ptr<FILE, int (*)(FILE *)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
-            if (!file)
-                throw std::runtime_error(path + ": cannot open for writing (depth PNG)");
-            const bool sixteen = format == DepthPngFormat::Millimetres16;
-            const std::size_t bytesPerPixel = sixteen ? 2 : 1;
-            const std::size_t rowBytes = static_cast<std::size_t>(image.width) * bytesPerPixel;
-            std::vector<unsigned char> rows(rowBytes * image.height);
-            for (int v = 0; v < image.height; ++v)
-                for (int u = 0; u < image.width; ++u)
+            const std::size_t n = static_cast<std::size_t>(image.width) * image.height;
+            if (format == DepthPngFormat::Millimetres16)
+            {
+                Gray16Image mm{image.width, image.height, std::vector<std::uint16_t>(n, 0)};
+                for (std::size_t i = 0; i < n; ++i)
                 {
-                    const float d = image.at(u, v);
-                    const bool valid = std::isfinite(d) && d > 0.0f;
-                    unsigned char *px = &rows[static_cast<std::size_t>(v) * rowBytes + u * bytesPerPixel];
-                    if (sixteen)
-                    {
-                        const long mm = valid ? std::lround(std::min(65535.0, 1000.0 * d)) : 0;
-                        px[0] = static_cast<unsigned char>(mm >> 8); // PNG is big-endian
-                        px[1] = static_cast<unsigned char>(mm & 0xff);
-                    }
-                    else
-                    {
-                        // Near is bright; valid returns never go fully black, so "no return" stays distinguishable.
-                        const double shade = valid ? 255.0 * (1.0 - std::min(1.0, d / maxRange)) : 0.0;
-                        px[0] = static_cast<unsigned char>(std::max(valid ? 20.0 : 0.0, shade));
-                    }
+                    const float d = image.metres[i];
+                    if (std::isfinite(d) && d > 0.0f)
+                        mm.pixels[i] = static_cast<std::uint16_t>(std::lround(std::min(65535.0, 1000.0 * d)));
                 }
-            if (!writeRows(file.get(), image.width, image.height, sixteen ? 16 : 8, rows.data(), rowBytes))
-                throw std::runtime_error(path + ": libpng failed while writing (depth PNG)");
+                writePng(path, mm);
+                return;
+            }
+            Gray8Image preview{image.width, image.height, std::vector<std::uint8_t>(n, 0)};
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const float d = image.metres[i];
+                // Near is bright; valid returns never go fully black, so "no return" stays distinguishable.
+                if (std::isfinite(d) && d > 0.0f)
+                    preview.pixels[i] =
+                        static_cast<std::uint8_t>(std::max(20.0, 255.0 * (1.0 - std::min(1.0, d / maxRange))));
+            }
+            writePng(path, preview);
         }
     } // namespace sim
 } // namespace arcnav

@@ -43,7 +43,7 @@
 #include <unordered_set>
 
 #include "arcnav/common/Error.h"
-#include "arcnav/mapping/Image.h"
+#include "arcnav/common/Image.h"
 #include "arcnav/mapping/RayCast.h"
 
 namespace arcnav

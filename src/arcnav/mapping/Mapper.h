@@ -47,6 +47,7 @@
 #include <octomap/OcTree.h>
 #include <octomap/ScanGraph.h>
 
+#include "arcnav/common/Image.h"
 #include "arcnav/mapping/PointCloudIO.h"
 
 namespace arcnav
@@ -90,23 +91,6 @@ namespace arcnav
     struct Intrinsics
     {
         double fx{0.0}, fy{0.0}, cx{0.0}, cy{0.0};
-    };
-
-    /** \brief A depth image in metres (0 or non-finite: no return), row 0 at the top. */
-    struct DepthImage
-    {
-        /** \brief Width in pixels. */
-        int width{0};
-        /** \brief Height in pixels. */
-        int height{0};
-        /** \brief Depth along the optical axis (m), row-major. */
-        std::vector<float> metres;
-
-        /** \brief Depth at pixel (u, v). */
-        float at(int u, int v) const
-        {
-            return metres[std::size_t(v) * width + u];
-        }
     };
 
     /** \brief Read a depth image: a 16-bit grey PNG whose values times \e pngScale are metres (default 0.001: mm),

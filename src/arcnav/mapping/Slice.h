@@ -44,7 +44,7 @@
 #include <Eigen/Core>
 #include <octomap/OcTree.h>
 
-#include "arcnav/mapping/Image.h"
+#include "arcnav/common/Image.h"
 
 namespace arcnav
 {

@@ -37,6 +37,7 @@
 #ifndef ARCNAV_SIM_DEPTHCAMERA_H
 #define ARCNAV_SIM_DEPTHCAMERA_H
 
+#include "arcnav/common/Image.h"
 #include "arcnav/sim/World.h"
 
 #include <Eigen/Core>
@@ -78,22 +79,6 @@ namespace arcnav
             bool invalidAsZero = false;    ///< write 0 for both kinds of "no return" (a raw 16-bit depth image)
         };
 
-        /** \brief A float depth image, row-major, metres along the optical axis (z). No return as REP 117 has it:
-            +inf when nothing is within maxRange, -inf when the surface is closer than minRange (0 for both with
-            DepthCameraParams::invalidAsZero). */
-        struct DepthImage
-        {
-            int width = 0;            ///< [px]
-            int height = 0;           ///< [px]
-            double time = 0.0;        ///< when it was rendered [s]
-            std::vector<float> depth; ///< width * height values [m]
-            /** \brief Depth at column u, row v. */
-            float at(int u, int v) const
-            {
-                return depth[static_cast<std::size_t>(v) * width + u];
-            }
-        };
-
         /** \brief Rotation from the camera optical frame (x right, y down, z forward) to a body frame whose x is
             forward and z up (REP 103 / REP 105). */
         Eigen::Matrix3d R_body_optical();
@@ -111,7 +96,9 @@ namespace arcnav
             explicit DepthCamera(const DepthCameraParams &params = DepthCameraParams());
 
             /** \brief Renders the world seen from the optical frame T_world_optical at \a time; noise (if any) is
-                drawn from a generator seeded with \a seed. */
+                drawn from a generator seeded with \a seed. No return as REP 117 has it: +inf when nothing is within
+                maxRange, -inf when the surface is closer than minRange (0 for both with
+                DepthCameraParams::invalidAsZero). */
             DepthImage render(const World &world, const Eigen::Isometry3d &T_world_optical, double time = 0.0,
                               std::uint32_t seed = 0) const;
 

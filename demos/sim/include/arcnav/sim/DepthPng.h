@@ -52,8 +52,8 @@ namespace arcnav
             Preview8       ///< 8-bit grey for people: near is bright, far dark, no return black
         };
 
-        /** \brief Writes a depth image as PNG; \a maxRange scales the preview [m]. Throws std::runtime_error
-            naming the file when it cannot be written. */
+        /** \brief Writes a depth image as PNG (with arcnav::writePng); \a maxRange scales the preview [m]. Throws
+            arcnav::Error naming the file when it cannot be written. */
         void writeDepthPng(const std::string &path, const DepthImage &image,
                            DepthPngFormat format = DepthPngFormat::Preview8, double maxRange = 6.0);
     } // namespace sim

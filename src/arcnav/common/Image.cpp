@@ -34,7 +34,7 @@
 
 /* Authors: ARC Nav authors */
 
-#include "arcnav/mapping/Image.h"
+#include "arcnav/common/Image.h"
 
 #include <cmath>
 #include <csetjmp>
@@ -94,25 +94,32 @@ namespace arcnav
 
     namespace
     {
+        /** \brief Closes a C file. */
         struct FileCloser
         {
+            /** \brief Closes \e f unless it is null. */
             void operator()(std::FILE *f) const
             {
                 if (f != nullptr)
                     std::fclose(f);
             }
         };
+        /** \brief A C file, closed when it goes. */
         using File = std::unique_ptr<std::FILE, FileCloser>;
 
-        // libpng's default handlers print to stderr; ours only jump back, and the caller throws arcnav::Error.
+        /** \brief libpng's error handler: jumps back only (libpng's default prints to stderr); the caller throws
+            arcnav::Error. */
         void pngError(png_structp png, png_const_charp)
         {
             png_longjmp(png, 1);
         }
+        /** \brief libpng's warning handler: silent. */
         void pngWarning(png_structp, png_const_charp)
         {
         }
 
+        /** \brief The one PNG writer: \e height rows of \e rowBytes from \e data, of \e bitDepth and \e colourType
+            (16-bit values little-endian in memory). Throws arcnav::Error naming \e path on failure. */
         void writeRows(const std::string &path, int width, int height, int bitDepth, int colourType,
                        const std::uint8_t *data, std::size_t rowBytes)
         {
@@ -142,6 +149,14 @@ namespace arcnav
             png_write_end(png, nullptr);
             png_destroy_write_struct(&png, &info);
         }
+
+        /** \brief Throws arcnav::Error naming \e path unless \e image has width x height pixels, at least one. */
+        template <typename Pixel>
+        void checkSize(const std::string &path, const GrayImage<Pixel> &image)
+        {
+            if (image.width <= 0 || image.height <= 0 || image.pixels.size() != std::size_t(image.width) * image.height)
+                throw Error(path, "image size", "expected width x height pixels");
+        }
     } // namespace
 
     void writePng(const std::string &path, const RgbImage &image)
@@ -152,10 +167,16 @@ namespace arcnav
                   std::size_t(image.width()) * 3);
     }
 
-    void writePng16(const std::string &path, const Gray16Image &image)
+    void writePng(const std::string &path, const Gray8Image &image)
     {
-        if (image.width <= 0 || image.height <= 0 || image.pixels.size() != std::size_t(image.width) * image.height)
-            throw Error(path, "image size", "expected width x height pixels");
+        checkSize(path, image);
+        writeRows(path, image.width, image.height, 8, PNG_COLOR_TYPE_GRAY, image.pixels.data(),
+                  std::size_t(image.width));
+    }
+
+    void writePng(const std::string &path, const Gray16Image &image)
+    {
+        checkSize(path, image);
         writeRows(path, image.width, image.height, 16, PNG_COLOR_TYPE_GRAY,
                   reinterpret_cast<const std::uint8_t *>(image.pixels.data()), std::size_t(image.width) * 2);
     }

@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_MAPPING_IMAGE_
-#define ARCNAV_MAPPING_IMAGE_
+#ifndef ARCNAV_COMMON_IMAGE_
+#define ARCNAV_COMMON_IMAGE_
 
 #include <cstdint>
 #include <string>
@@ -43,6 +43,27 @@
 
 namespace arcnav
 {
+    /** \brief The one depth image of ARC Nav: metres along the optical axis (z), row-major, row 0 at the top. No
+        return is 0 or non-finite: the simulator writes +inf when nothing is within its maximum range and -inf when
+        the surface is closer than its minimum range (REP 117), a 16-bit depth file reads 0. */
+    struct DepthImage
+    {
+        /** \brief Width in pixels. */
+        int width{0};
+        /** \brief Height in pixels. */
+        int height{0};
+        /** \brief When it was taken (s; 0 when not known, as for a file). */
+        double time{0.0};
+        /** \brief Depth along the optical axis (m), width * height values. */
+        std::vector<float> metres;
+
+        /** \brief Depth at column \e u, row \e v. */
+        float at(int u, int v) const
+        {
+            return metres[std::size_t(v) * width + u];
+        }
+    };
+
     /** \brief An 8-bit RGB picture, row 0 at the top. */
     class RgbImage
     {
@@ -74,30 +95,44 @@ namespace arcnav
         }
 
     private:
-        int width_, height_;
+        /** \brief Width in pixels. */
+        int width_;
+        /** \brief Height in pixels. */
+        int height_;
+        /** \brief The pixels, RGB interleaved, row-major from the top. */
         std::vector<std::uint8_t> data_;
     };
 
-    /** \brief Write \e image as a PNG. Throws arcnav::Error naming the file on failure. */
-    void writePng(const std::string &path, const RgbImage &image);
-
-    /** \brief A 16-bit single-channel picture (depth images), row-major from the top. */
-    struct Gray16Image
+    /** \brief A single-channel picture of \e Pixel values (8- or 16-bit grey), row-major from the top. */
+    template <typename Pixel>
+    struct GrayImage
     {
         /** \brief Width in pixels. */
         int width{0};
         /** \brief Height in pixels. */
         int height{0};
-        /** \brief Pixel values. */
-        std::vector<std::uint16_t> pixels;
+        /** \brief Pixel values, width * height of them. */
+        std::vector<Pixel> pixels;
     };
+
+    /** \brief An 8-bit grey picture (depth previews). */
+    using Gray8Image = GrayImage<std::uint8_t>;
+
+    /** \brief A 16-bit grey picture (depth images in millimetres). */
+    using Gray16Image = GrayImage<std::uint16_t>;
+
+    /** \brief Write \e image as an 8-bit RGB PNG. Throws arcnav::Error naming the file on failure. */
+    void writePng(const std::string &path, const RgbImage &image);
+
+    /** \brief Write \e image as an 8-bit grey PNG. Throws arcnav::Error naming the file on failure. */
+    void writePng(const std::string &path, const Gray8Image &image);
+
+    /** \brief Write \e image as a 16-bit grey PNG. Throws arcnav::Error naming the file on failure. */
+    void writePng(const std::string &path, const Gray16Image &image);
 
     /** \brief Read a single-channel 16-bit PNG. Throws arcnav::Error naming the file if it is missing, not a PNG,
         truncated, or not 16-bit grey. */
     Gray16Image readPng16(const std::string &path);
-
-    /** \brief Write a single-channel 16-bit PNG. */
-    void writePng16(const std::string &path, const Gray16Image &image);
 } // namespace arcnav
 
 #endif

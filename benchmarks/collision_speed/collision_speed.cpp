@@ -72,7 +72,7 @@
 #include "arcnav/benchmark/MeshProblem.h"
 
 namespace ob = ompl::base;
-using arcnav::benchmark::TriangleMesh;
+using arcnav::TriangleMesh;
 
 namespace
 {

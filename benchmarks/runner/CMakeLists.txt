@@ -3,7 +3,6 @@
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fcl REQUIRED)     # Debian libfcl-dev (0.7): mesh-vs-mesh collision of the .cfg problems
-find_package(assimp REQUIRED)  # Debian libassimp-dev: the .cfg problems' meshes
 
 # The abstract problems are a sibling component; add them here when no one else has (e.g. when only this
 # component is selected by ARCNAV_COMPONENTS).
@@ -30,8 +29,9 @@ add_library(arcnav_benchmark_core STATIC
 # MapProblemOptions.h (dependency-free) is read by the configuration reader with or without the 3D-world layer.
 target_include_directories(arcnav_benchmark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
     ${CMAKE_CURRENT_SOURCE_DIR}/../problems/maps/include)
-target_link_libraries(arcnav_benchmark_core PUBLIC arcnav_abstract_problems arcnav_benchmark_planners bitstar2::bitstar2 arcnav::ompl fcl
-    PRIVATE yaml-cpp assimp::assimp)
+# arcnav::common reads the .cfg problems' meshes (assimp).
+target_link_libraries(arcnav_benchmark_core PUBLIC arcnav::common arcnav_abstract_problems arcnav_benchmark_planners
+    bitstar2::bitstar2 arcnav::ompl fcl PRIVATE yaml-cpp)
 if(TARGET arcnav_map_problems)
     target_link_libraries(arcnav_benchmark_core PRIVATE arcnav_map_problems)
     target_compile_definitions(arcnav_benchmark_core PRIVATE ARCNAV_HAVE_MAP_PROBLEMS)

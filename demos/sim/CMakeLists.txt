@@ -1,10 +1,9 @@
 # Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # arcnav_sim: YAML worlds of boxes, cylinders and meshes, a differential-drive robot with wheel encoders and an IMU,
-# a ray-cast depth camera and a crossing person. Depends on arcnav::common (depth images, PNG files), Eigen, yaml-cpp
-# and assimp (mesh files).
+# a ray-cast depth camera and a crossing person. Depends on arcnav::common (meshes, depth images, PNG files),
+# Eigen and yaml-cpp.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
-find_package(assimp REQUIRED)
 
 add_library(arcnav_sim STATIC
     src/World.cpp
@@ -19,7 +18,7 @@ add_library(arcnav_sim STATIC
     src/DepthPng.cpp)
 add_library(arcnav::sim ALIAS arcnav_sim)
 target_include_directories(arcnav_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcnav_sim PUBLIC arcnav::common Eigen3::Eigen PRIVATE yaml-cpp assimp::assimp)
+target_link_libraries(arcnav_sim PUBLIC arcnav::common Eigen3::Eigen PRIVATE yaml-cpp)
 target_compile_features(arcnav_sim PUBLIC cxx_std_17)
 target_compile_options(arcnav_sim PRIVATE -Wall -Wextra)
 set_target_properties(arcnav_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

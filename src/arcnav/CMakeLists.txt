@@ -4,7 +4,6 @@
 find_package(octomap REQUIRED)
 find_package(dynamicEDT3D REQUIRED)
 find_package(fcl REQUIRED)
-find_package(assimp REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
 find_package(BZip2 REQUIRED)
@@ -19,7 +18,7 @@ target_include_directories(arcnav_world PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT
 target_include_directories(arcnav_world SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS} ${DYNAMICEDT3D_INCLUDE_DIRS})
 target_link_libraries(arcnav_world
     PUBLIC arcnav::common arcnav::ompl ${OCTOMAP_LIBRARIES} ${DYNAMICEDT3D_LIBRARIES} fcl Eigen3::Eigen
-    PRIVATE assimp::assimp ZLIB::ZLIB BZip2::BZip2)
+    PRIVATE ZLIB::ZLIB BZip2::BZip2)
 target_compile_features(arcnav_world PUBLIC cxx_std_17)
 target_compile_options(arcnav_world PRIVATE -Wall -Wextra)
 set_target_properties(arcnav_world PROPERTIES POSITION_INDEPENDENT_CODE ON)

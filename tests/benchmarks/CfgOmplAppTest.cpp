@@ -257,7 +257,7 @@ TEST(CfgOmplApp, RobotOriginIsTheMeanOfItsVertices)
     // vertices), the bounding box's centre at x = 0.6.
     const std::string robot =
         writeBoxes("two_cubes.obj", {{{-1.0, -1.0, -1.0}, {1.0, 1.0, 1.0}}, {{2.0, -0.1, -0.1}, {2.2, 0.1, 0.1}}});
-    const ab::TriangleMesh mesh = ab::loadTriangleMesh(robot);
+    const arcnav::TriangleMesh mesh = arcnav::loadTriangleMesh(robot, arcnav::MeshImport::OmplApp);
     const fcl::Vector3d origin = ab::robotOrigin(mesh, false);
     EXPECT_NEAR(origin.x(), 1.05, 1e-6);
     EXPECT_NEAR(origin.y(), 0.0, 1e-6);

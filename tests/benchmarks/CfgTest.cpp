@@ -66,6 +66,12 @@ namespace
     const std::string kMeshes = kSource + "/benchmarks/problems/meshes";
     const std::string kCfg = kSource + "/benchmarks/problems/sets/cfg/wall_window.cfg";
 
+    // A mesh of kMeshes read as the mesh problems read it.
+    arcnav::TriangleMesh meshFile(const std::string &name)
+    {
+        return arcnav::loadTriangleMesh(kMeshes + "/" + name, arcnav::MeshImport::OmplApp);
+    }
+
     // A valid configuration whose mesh paths are relative to kMeshes.
     const char *kGood = R"([problem]
 name=unit_box
@@ -236,15 +242,15 @@ TEST(CfgConfig, RepeatedAndRenamedPlanners)
 
 TEST(CfgMeshes, LoadWithTheExpectedGeometry)
 {
-    const ab::TriangleMesh box = ab::loadTriangleMesh(kMeshes + "/robot_box.stl");
+    const arcnav::TriangleMesh box = meshFile("robot_box.stl");
     EXPECT_EQ(box.triangles.size(), 12u);
     // assimp reads single precision.
     EXPECT_LT((box.lower() - fcl::Vector3d(-0.6, -0.2, -0.2)).norm(), 1e-6);
     EXPECT_LT((box.upper() - fcl::Vector3d(0.6, 0.2, 0.2)).norm(), 1e-6);
-    const ab::TriangleMesh wall = ab::loadTriangleMesh(kMeshes + "/wall_window.obj");
+    const arcnav::TriangleMesh wall = meshFile("wall_window.obj");
     EXPECT_EQ(wall.triangles.size(), 48u);
     EXPECT_LT((wall.lower() - fcl::Vector3d(-0.1, -4.0, -4.0)).norm(), 1e-6);
-    const ab::TriangleMesh lMesh = ab::loadTriangleMesh(kMeshes + "/robot_l.stl");
+    const arcnav::TriangleMesh lMesh = meshFile("robot_l.stl");
     const ab::RobotGeometry l = ab::makeRobotGeometry(lMesh);
     EXPECT_NEAR(l.thinnestExtent, 0.3, 1e-6);
     // Moved to the mean of its vertices (OMPL.app's origin), about the mean of its two boxes' centres (0.325, 0.3,
@@ -275,7 +281,7 @@ TEST(CfgProblem, SpaceBoundsAndMotionResolution)
     EXPECT_TRUE(p.si()->isValid(p.pdef()->getStartState(0)));
     // Conservative checking: the step tied to the robot's size.
     const auto c = conservativeWallProblem();
-    const double step = ab::motionCheckStep(ab::makeRobotGeometry(ab::loadTriangleMesh(kMeshes + "/robot_box.stl")));
+    const double step = ab::motionCheckStep(ab::makeRobotGeometry(meshFile("robot_box.stl")));
     EXPECT_NEAR(c.si()->getStateValidityCheckingResolution() * c.space()->getMaximumExtent(), step, 1e-9);
 }
 

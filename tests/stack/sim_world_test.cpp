@@ -293,7 +293,7 @@ TEST(MeshObjects, ACubeMeshLooksAndCollidesLikeTheSameBox)
     // The unit cube scaled by 0.8, turned by 0.5 rad and moved: the box of the same size, yaw and place.
     const World mesh = cubeMeshWorld("position: [2.0, -0.3, 0.1], yaw: 0.5, scale: 0.8");
     ASSERT_EQ(mesh.meshes.size(), 1u);
-    EXPECT_EQ(mesh.meshes[0].triangles.size(), 12u);
+    EXPECT_EQ(mesh.meshes[0].surface.triangles.size(), 12u);
     World box;
     box.floor = false;
     Box b;

@@ -44,10 +44,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/continuous_collision.h>
 #include <fcl/narrowphase/distance.h>
@@ -68,6 +64,8 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 
+#include "arcnav/common/Error.h"
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -77,32 +75,6 @@ namespace arcnav
     {
         namespace
         {
-            // Appends the triangles of `node` and its children, in the frame of the scene's root.
-            void collect(const aiScene *scene, const aiNode *node, const aiMatrix4x4 &parent, TriangleMesh &out)
-            {
-                const aiMatrix4x4 transform = parent * node->mTransformation;
-                for (unsigned int m = 0; m < node->mNumMeshes; ++m)
-                {
-                    const aiMesh *mesh = scene->mMeshes[node->mMeshes[m]];
-                    const std::size_t base = out.vertices.size();
-                    for (unsigned int v = 0; v < mesh->mNumVertices; ++v)
-                    {
-                        const aiVector3D p = transform * mesh->mVertices[v];
-                        out.vertices.emplace_back(p.x, p.y, p.z);
-                    }
-                    for (unsigned int f = 0; f < mesh->mNumFaces; ++f)
-                    {
-                        const aiFace &face = mesh->mFaces[f];
-                        if (face.mNumIndices != 3u) // points and lines (aiProcess_Triangulate leaves only these)
-                            continue;
-                        out.triangles.emplace_back(base + face.mIndices[0], base + face.mIndices[1],
-                                                   base + face.mIndices[2]);
-                    }
-                }
-                for (unsigned int c = 0; c < node->mNumChildren; ++c)
-                    collect(scene, node->mChildren[c], transform, out);
-            }
-
             std::string describePose(const std::array<double, 3> &p, const std::array<double, 4> &a, bool planar)
             {
                 if (planar)
@@ -114,55 +86,15 @@ namespace arcnav
             }
         } // namespace
 
-        fcl::Vector3d TriangleMesh::lower() const
-        {
-            fcl::Vector3d lo = vertices.front();
-            for (const auto &v : vertices)
-                lo = lo.cwiseMin(v);
-            return lo;
-        }
-
-        fcl::Vector3d TriangleMesh::upper() const
-        {
-            fcl::Vector3d hi = vertices.front();
-            for (const auto &v : vertices)
-                hi = hi.cwiseMax(v);
-            return hi;
-        }
-
-        TriangleMesh TriangleMesh::translated(const fcl::Vector3d &offset) const
-        {
-            TriangleMesh out = *this;
-            for (auto &v : out.vertices)
-                v += offset;
-            return out;
-        }
-
-        TriangleMesh loadTriangleMesh(const std::string &path)
-        {
-            Assimp::Importer importer;
-            // OMPL.app's post-processing (RigidBodyGeometry::addRobotMesh): the same vertices, hence the same origin.
-            const aiScene *scene =
-                importer.ReadFile(path, aiProcess_GenNormals | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                            aiProcess_SortByPType | aiProcess_OptimizeGraph);
-            if (scene == nullptr || scene->mRootNode == nullptr)
-                throw std::runtime_error("assimp cannot read it: " + std::string(importer.GetErrorString()));
-            TriangleMesh mesh;
-            collect(scene, scene->mRootNode, aiMatrix4x4(), mesh);
-            if (mesh.triangles.empty())
-                throw std::runtime_error("it holds no triangles (" + std::to_string(scene->mNumMeshes) + " meshes, " +
-                                         std::to_string(mesh.vertices.size()) + " vertices)");
-            for (const auto &v : mesh.vertices)
-                if (!v.allFinite())
-                    throw std::runtime_error("it has a vertex with a non-finite coordinate");
-            return mesh;
-        }
-
         std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> makeBVH(const TriangleMesh &mesh)
         {
             auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+            std::vector<fcl::Triangle> triangles;
+            triangles.reserve(mesh.triangles.size());
+            for (const Eigen::Vector3i &t : mesh.triangles)
+                triangles.emplace_back(t[0], t[1], t[2]);
             model->beginModel(static_cast<int>(mesh.triangles.size()), static_cast<int>(mesh.vertices.size()));
-            model->addSubModel(mesh.vertices, mesh.triangles);
+            model->addSubModel(mesh.vertices, triangles);
             model->endModel();
             model->computeLocalAABB();
             return model;
@@ -510,11 +442,11 @@ namespace arcnav
             {
                 try
                 {
-                    return loadTriangleMesh(path);
+                    return loadTriangleMesh(path, MeshImport::OmplApp);
                 }
-                catch (const std::exception &e)
+                catch (const Error &e)
                 {
-                    throw ConfigError(where + ": cannot use the " + what + " mesh '" + path + "': " + e.what() +
+                    throw ConfigError(where + ": cannot use the " + what + " mesh '" + path + "': " + e.expected() +
                                       "; expected a readable mesh file with triangles (STL, OBJ, DAE, PLY, ...)");
                 }
             };

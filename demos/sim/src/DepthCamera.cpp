@@ -209,12 +209,15 @@ namespace arcnav
                 if (footprint(corners(cylinders[i]), T_optical_world, k, params_.maxRange, rect))
                     cylinderRects.emplace_back(rect, i);
             // A mesh's triangles are primitives of their own: a tile tests only the few that cover it.
-            std::vector<std::pair<PixelRect, const Triangle *>> triangleRects;
-            for (const Mesh &m : world.meshes)
-                for (const Triangle &t : m.triangles)
-                    if (footprint(std::array<Eigen::Vector3d, 3>{t.a, t.b, t.c}, T_optical_world, k, params_.maxRange,
-                                  rect))
-                        triangleRects.emplace_back(rect, &t);
+            std::vector<std::pair<PixelRect, std::array<Eigen::Vector3d, 3>>> triangleRects;
+            for (const MeshSolid &m : world.meshes)
+                for (const Eigen::Vector3i &t : m.surface.triangles)
+                {
+                    const std::array<Eigen::Vector3d, 3> corners{m.surface.vertices[t[0]], m.surface.vertices[t[1]],
+                                                                 m.surface.vertices[t[2]]};
+                    if (footprint(corners, T_optical_world, k, params_.maxRange, rect))
+                        triangleRects.emplace_back(rect, corners);
+                }
 
             std::mt19937 rng(seed);
             std::normal_distribution<double> normal(0.0, 1.0);
@@ -238,10 +241,16 @@ namespace arcnav
                     {
                         // One mesh of the triangles over this tile, kept between tiles (with none it hits nothing).
                         tile.meshes.resize(1);
-                        tile.meshes[0].triangles.clear();
-                        for (const auto &[r, t] : triangleRects)
+                        TriangleMesh &surface = tile.meshes[0].surface;
+                        surface.vertices.clear();
+                        surface.triangles.clear();
+                        for (const auto &[r, corners] : triangleRects)
                             if (r.overlaps(tileRect))
-                                tile.meshes[0].triangles.push_back(*t);
+                            {
+                                const int n = static_cast<int>(surface.vertices.size());
+                                surface.vertices.insert(surface.vertices.end(), corners.begin(), corners.end());
+                                surface.triangles.emplace_back(n, n + 1, n + 2);
+                            }
                         tile.meshes[0].updateBounds();
                     }
                     for (int v = tileRect.v0; v < tileRect.v1; ++v)

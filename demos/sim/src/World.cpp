@@ -107,16 +107,19 @@ namespace arcnav
                 return aMin <= bMax && bMin <= aMax;
             }
 
-            /** Ray parameter of the hit with a triangle (either side; Moller-Trumbore), or INF. */
-            double rayTriangle(const Triangle &tri, const Eigen::Vector3d &o, const Eigen::Vector3d &d, double tMin,
-                               double tMax)
+            /** Ray parameter of the hit with triangle \a i of \a mesh (either side; Moller-Trumbore), or INF. */
+            double rayTriangle(const TriangleMesh &mesh, std::size_t i, const Eigen::Vector3d &o,
+                               const Eigen::Vector3d &d, double tMin, double tMax)
             {
-                const Eigen::Vector3d e1 = tri.b - tri.a, e2 = tri.c - tri.a, p = d.cross(e2);
+                const Eigen::Vector3i &tri = mesh.triangles[i];
+                const Eigen::Vector3d &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]],
+                                      &c = mesh.vertices[tri[2]];
+                const Eigen::Vector3d e1 = b - a, e2 = c - a, p = d.cross(e2);
                 const double det = e1.dot(p);
                 if (std::abs(det) < 1e-15)
                     return INF;
                 const double inv = 1.0 / det;
-                const Eigen::Vector3d s = o - tri.a;
+                const Eigen::Vector3d s = o - a;
                 const double u = s.dot(p) * inv;
                 if (u < 0.0 || u > 1.0)
                     return INF;
@@ -129,15 +132,16 @@ namespace arcnav
             }
 
             /** Nearest hit of the ray with the mesh's triangles (its bounds tested first), or INF. */
-            double rayMesh(const Mesh &m, const Eigen::Vector3d &o, const Eigen::Vector3d &d, double tMin, double tMax)
+            double rayMesh(const MeshSolid &m, const Eigen::Vector3d &o, const Eigen::Vector3d &d, double tMin,
+                           double tMax)
             {
                 double tNear = tMin, tFar = tMax;
                 for (int i = 0; i < 3; ++i)
                     if (!slab(o(i), d(i), m.lo(i), m.hi(i), tNear, tFar))
                         return INF;
                 double best = INF;
-                for (const Triangle &tri : m.triangles)
-                    best = std::min(best, rayTriangle(tri, o, d, tMin, std::min(best, tMax)));
+                for (std::size_t i = 0; i < m.surface.triangles.size(); ++i)
+                    best = std::min(best, rayTriangle(m.surface, i, o, d, tMin, std::min(best, tMax)));
                 return best;
             }
 
@@ -150,13 +154,15 @@ namespace arcnav
                 return (a + t * ab - q).norm();
             }
 
-            /** Horizontal distance from (x, y) to the part of \a tri inside the height band [zMin, zMax] (the
-                triangle clipped to the band, projected down): 0 when (x, y) lies under it; INF when it misses
-                the band. */
-            double bandDistance(const Triangle &tri, double x, double y, double zMin, double zMax)
+            /** Horizontal distance from (x, y) to the part of triangle \a i of \a mesh inside the height band
+                [zMin, zMax] (the triangle clipped to the band, projected down): 0 when (x, y) lies under it; INF
+                when it misses the band. */
+            double bandDistance(const TriangleMesh &mesh, std::size_t i, double x, double y, double zMin, double zMax)
             {
                 // Sutherland-Hodgman against z >= zMin, then z <= zMax: at most 5 vertices.
-                std::array<Eigen::Vector3d, 8> poly{tri.a, tri.b, tri.c}, clipped;
+                const Eigen::Vector3i &t = mesh.triangles[i];
+                std::array<Eigen::Vector3d, 8> poly{mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]},
+                    clipped;
                 int n = 3;
                 auto clip = [&](double level, bool keepAbove)
                 {
@@ -195,28 +201,28 @@ namespace arcnav
             }
 
             /** Whether \a p is inside the closed surface: an odd number of crossings along a fixed ray. */
-            bool insideMesh(const Mesh &m, const Eigen::Vector3d &p)
+            bool insideMesh(const MeshSolid &m, const Eigen::Vector3d &p)
             {
                 if ((p.array() < m.lo.array()).any() || (p.array() > m.hi.array()).any())
                     return false;
                 // An irrational-looking direction, so that the ray almost surely meets no edge or vertex exactly.
                 const Eigen::Vector3d d = Eigen::Vector3d(1.0, 0.3713, 0.1173).normalized();
                 int crossings = 0;
-                for (const Triangle &tri : m.triangles)
-                    crossings += rayTriangle(tri, p, d, 0.0, INF) < INF ? 1 : 0;
+                for (std::size_t i = 0; i < m.surface.triangles.size(); ++i)
+                    crossings += rayTriangle(m.surface, i, p, d, 0.0, INF) < INF ? 1 : 0;
                 return crossings % 2 == 1;
             }
         } // namespace
 
-        void Mesh::updateBounds()
+        void MeshSolid::updateBounds()
         {
             lo = Eigen::Vector3d::Constant(INF);
             hi = Eigen::Vector3d::Constant(-INF);
-            for (const Triangle &t : triangles)
-                for (const Eigen::Vector3d *v : {&t.a, &t.b, &t.c})
+            for (const Eigen::Vector3i &t : surface.triangles)
+                for (int k = 0; k < 3; ++k)
                 {
-                    lo = lo.cwiseMin(*v);
-                    hi = hi.cwiseMax(*v);
+                    lo = lo.cwiseMin(surface.vertices[t[k]]);
+                    hi = hi.cwiseMax(surface.vertices[t[k]]);
                 }
         }
 
@@ -337,7 +343,7 @@ namespace arcnav
             for (const CrossingPerson &p : people)
                 if (overlaps(0.0, p.height, zMin, zMax))
                     circle(p.position(time), p.radius);
-            for (const Mesh &m : meshes)
+            for (const MeshSolid &m : meshes)
             {
                 if (!overlaps(m.lo.z(), m.hi.z(), zMin, zMax))
                     continue;
@@ -346,8 +352,8 @@ namespace arcnav
                              by = std::max({m.lo.y() - y, y - m.hi.y(), 0.0});
                 if (std::hypot(bx, by) >= best)
                     continue;
-                for (const Triangle &tri : m.triangles)
-                    best = std::min(best, bandDistance(tri, x, y, zMin, zMax));
+                for (std::size_t i = 0; i < m.surface.triangles.size(); ++i)
+                    best = std::min(best, bandDistance(m.surface, i, x, y, zMin, zMax));
                 // No surface over (x, y) in the band: the vertical line may still run inside the solid.
                 if (best > 0.0 &&
                     insideMesh(m, Eigen::Vector3d(x, y, 0.5 * (std::max(zMin, m.lo.z()) + std::min(zMax, m.hi.z())))))
@@ -374,7 +380,7 @@ namespace arcnav
                 hi = hi.cwiseMax(Eigen::Vector3d(cyl.center_world.x() + cyl.radius, cyl.center_world.y() + cyl.radius,
                                                  cyl.zMin + cyl.height));
             }
-            for (const Mesh &m : meshes)
+            for (const MeshSolid &m : meshes)
             {
                 lo = lo.cwiseMin(m.lo);
                 hi = hi.cwiseMax(m.hi);

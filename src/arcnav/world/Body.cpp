@@ -37,12 +37,7 @@
 #include "arcnav/world/Body.h"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
-
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 
 #include "arcnav/common/Error.h"
 
@@ -171,33 +166,9 @@ namespace arcnav
     {
         if (!(scale > 0.0) || !std::isfinite(scale))
             throw Error(path, "scale", "expected a positive mesh scale");
-        if (!std::ifstream(path).good())
-            throw Error(path, "file", "cannot open the mesh file (missing or unreadable)");
-        Assimp::Importer importer;
-        const aiScene *scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                           aiProcess_PreTransformVertices);
-        if (scene == nullptr)
-            throw Error(path, "mesh",
-                        std::string("expected a mesh assimp can read (.dae, .stl, .obj, .ply): ") +
-                            importer.GetErrorString());
-        TriangleMesh mesh;
-        for (unsigned int m = 0; m < scene->mNumMeshes; ++m)
-        {
-            const aiMesh *am = scene->mMeshes[m];
-            const int offset = static_cast<int>(mesh.vertices.size());
-            for (unsigned int v = 0; v < am->mNumVertices; ++v)
-                mesh.vertices.emplace_back(scale * am->mVertices[v].x, scale * am->mVertices[v].y,
-                                           scale * am->mVertices[v].z);
-            for (unsigned int f = 0; f < am->mNumFaces; ++f)
-            {
-                const aiFace &face = am->mFaces[f];
-                if (face.mNumIndices == 3)
-                    mesh.triangles.emplace_back(offset + face.mIndices[0], offset + face.mIndices[1],
-                                                offset + face.mIndices[2]);
-            }
-        }
-        if (mesh.triangles.empty())
-            throw Error(path, "mesh", "expected at least one triangle in the file");
+        TriangleMesh mesh = loadTriangleMesh(path, MeshImport::Joined);
+        for (auto &v : mesh.vertices)
+            v *= scale;
         return Body::mesh(std::move(mesh));
     }
 

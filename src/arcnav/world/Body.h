@@ -43,6 +43,8 @@
 
 #include <Eigen/Geometry>
 
+#include "arcnav/common/Mesh.h"
+
 namespace arcnav
 {
     /** \brief A sphere in the body frame. */
@@ -52,15 +54,6 @@ namespace arcnav
         Eigen::Vector3d centre{Eigen::Vector3d::Zero()};
         /** \brief Radius (m), >= 0. */
         double radius{0.0};
-    };
-
-    /** \brief A triangle mesh in the body frame. */
-    struct TriangleMesh
-    {
-        /** \brief Vertices (m, body frame). */
-        std::vector<Eigen::Vector3d> vertices;
-        /** \brief Triangles as indices into \e vertices. */
-        std::vector<Eigen::Vector3i> triangles;
     };
 
     /** \brief The robot's shape in its body frame: a point, a sphere, a set of spheres, a box or a triangle mesh.
@@ -93,8 +86,8 @@ namespace arcnav
         static Body box(const Eigen::Vector3d &size, const Eigen::Vector3d &centre = Eigen::Vector3d::Zero());
         /** \brief A triangle mesh (body frame, metres after \e scale). */
         static Body mesh(TriangleMesh mesh);
-        /** \brief A triangle mesh loaded with assimp (.dae, .stl, .obj, .ply, ...), vertices multiplied by \e scale.
-            Throws arcnav::Error naming the file if it is missing, unreadable or has no triangles. */
+        /** \brief A triangle mesh loaded with loadTriangleMesh() (identical vertices joined), vertices multiplied by
+            \e scale. Throws arcnav::Error naming the file if it is missing, unreadable or has no triangles. */
         static Body meshFromFile(const std::string &path, double scale = 1.0);
 
         /** \brief Parse a body description: "point", "sphere:R", "spheres:x,y,z,r;x,y,z,r;...", "box:SX,SY,SZ",

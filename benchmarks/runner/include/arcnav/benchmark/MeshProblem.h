@@ -35,8 +35,8 @@
 /* Authors: ARC Nav authors */
 
 // Rigid-body planning among mesh obstacles, as in OMPL.app: SE(3) or SE(2) (OMPL.app's 2D problems), robot and world
-// meshes read with assimp, mesh-vs-mesh collision checking with FCL 0.7 (BVHModel<OBBRSSd>), position bounds from the
-// problem's volume.
+// meshes read with arcnav::loadTriangleMesh (MeshImport::OmplApp), mesh-vs-mesh collision checking with FCL 0.7
+// (BVHModel<OBBRSSd>), position bounds from the problem's volume.
 #ifndef ARCNAV_BENCHMARK_MESH_PROBLEM_H
 #define ARCNAV_BENCHMARK_MESH_PROBLEM_H
 
@@ -53,36 +53,19 @@
 
 #include <arcnav/problems/AbstractProblems.h>
 
+#include "arcnav/common/Mesh.h"
+
 #include "arcnav/benchmark/Config.h"
 
 namespace arcnav
 {
     namespace benchmark
     {
-        /** \brief A triangle soup: every mesh of a file, with the node transforms applied. */
-        struct TriangleMesh
-        {
-            std::vector<fcl::Vector3d> vertices;
-            std::vector<fcl::Triangle> triangles;
-
-            /** \brief Smallest and largest vertex coordinates (a mesh must have vertices). */
-            fcl::Vector3d lower() const;
-            fcl::Vector3d upper() const;
-            /** \brief The mesh moved by `offset`. */
-            TriangleMesh translated(const fcl::Vector3d &offset) const;
-        };
-
-        /** \brief Reads every triangle of a mesh file (any format assimp reads: STL, OBJ, DAE, PLY, ...) with
-            OMPL.app's post-processing (generated normals, triangulation, joined identical vertices, sorted primitive
-            types, optimised graph), so that the vertices are the ones OMPL.app averages for the robot's origin.
-            Throws std::runtime_error with assimp's reason when the file cannot be read or holds no triangles. */
-        TriangleMesh loadTriangleMesh(const std::string &path);
-
         /** \brief Builds FCL's bounding-volume hierarchy of a mesh. */
         std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> makeBVH(const TriangleMesh &mesh);
 
         /** \brief OMPL.app's robot origin: the mean of the mesh's vertices (RigidBodyGeometry::getRobotCenter; the
-            vertices as assimp gives them with OMPL.app's post-processing, see loadTriangleMesh()), with z = 0 for
+            vertices as assimp gives them with OMPL.app's post-processing, MeshImport::OmplApp), with z = 0 for
             planar problems. The start and goal poses of a .cfg are poses of this point. */
         fcl::Vector3d robotOrigin(const TriangleMesh &mesh, bool planar);
 

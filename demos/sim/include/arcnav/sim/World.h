@@ -37,6 +37,7 @@
 #ifndef ARCNAV_SIM_WORLD_H
 #define ARCNAV_SIM_WORLD_H
 
+#include "arcnav/common/Mesh.h"
 #include "arcnav/sim/Person.h"
 
 #include <Eigen/Core>
@@ -69,30 +70,24 @@ namespace arcnav
             double radius = 0.5;                                    ///< [m]
         };
 
-        /** \brief A triangle of a mesh, in the world frame [m]. */
-        struct Triangle
-        {
-            Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero(), c = Eigen::Vector3d::Zero();
-        };
-
         /** \brief A solid given by its closed triangle surface, in the world frame (placed when loaded). Seen by the
             depth camera by its triangles; for clearance() a point whose vertical line inside the height band lies
             inside the surface is inside the solid. */
-        struct Mesh
+        struct MeshSolid
         {
             std::string name;                             ///< for diagnostics
-            std::vector<Triangle> triangles;              ///< the surface
+            TriangleMesh surface;                         ///< the closed surface, world frame [m]
             Eigen::Vector3d lo = Eigen::Vector3d::Zero(); ///< axis-aligned bounds of the triangles [m]
             Eigen::Vector3d hi = Eigen::Vector3d::Zero(); ///< see lo
-            /** \brief Recompute lo and hi from the triangles. */
+            /** \brief Recompute lo and hi from the triangles' corners (infinite and empty without triangles). */
             void updateBounds();
         };
 
-        /** \brief Read a triangle mesh with assimp (.stl, .obj, .ply, .dae, ...), scale its vertices, rotate it by
-            \a yaw about z and move it by \a position. Throws WorldError naming \a file (the world) and \a field when
-            \a path cannot be read or holds no triangle. */
-        Mesh loadMesh(const std::string &path, const std::string &name, double scale, double yaw,
-                      const Eigen::Vector3d &position, const std::string &file, const std::string &field);
+        /** \brief Read a triangle mesh with arcnav::loadTriangleMesh() (vertices as stored), scale its vertices,
+            rotate it by \a yaw about z and move it by \a position. Throws WorldError naming \a file (the world) and
+            \a field when \a path cannot be read or holds no triangle. */
+        MeshSolid loadMesh(const std::string &path, const std::string &name, double scale, double yaw,
+                           const Eigen::Vector3d &position, const std::string &file, const std::string &field);
 
         /** \brief A ray-cast result. */
         struct RayHit
@@ -117,7 +112,7 @@ namespace arcnav
             bool floor = true;                  ///< whether the plane z = 0 is solid (seen by the depth camera)
             std::vector<Box> boxes;             ///< static boxes (walls, table tops, legs, ...)
             std::vector<Cylinder> cylinders;    ///< static cylinders (pillars, bins, ...)
-            std::vector<Mesh> meshes;           ///< static meshes (closed triangle surfaces)
+            std::vector<MeshSolid> meshes;      ///< static meshes (closed triangle surfaces)
             std::vector<CrossingPerson> people; ///< moving obstacles
 
             /** \brief First hit of the ray origin + t * direction with t in [tMin, tMax], people placed at \a time. */

@@ -1,0 +1,138 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+#include "arcnav/common/Mesh.h"
+
+#include <fstream>
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include "arcnav/common/Error.h"
+
+namespace arcnav
+{
+    namespace
+    {
+        /** \brief assimp's post-processing flags of \e import. */
+        unsigned int postProcessing(MeshImport import)
+        {
+            switch (import)
+            {
+                case MeshImport::AsStored:
+                    return aiProcess_Triangulate | aiProcess_PreTransformVertices;
+                case MeshImport::Joined:
+                    return aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices;
+                case MeshImport::OmplApp:
+                    return aiProcess_GenNormals | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                           aiProcess_SortByPType | aiProcess_OptimizeGraph;
+            }
+            return aiProcess_Triangulate;
+        }
+
+        /** \brief Appends the triangles of \e node and its children, in the frame of the scene's root. */
+        void collect(const aiScene *scene, const aiNode *node, const aiMatrix4x4 &parent, TriangleMesh &out)
+        {
+            const aiMatrix4x4 transform = parent * node->mTransformation;
+            for (unsigned int m = 0; m < node->mNumMeshes; ++m)
+            {
+                const aiMesh *mesh = scene->mMeshes[node->mMeshes[m]];
+                const int base = static_cast<int>(out.vertices.size());
+                for (unsigned int v = 0; v < mesh->mNumVertices; ++v)
+                {
+                    const aiVector3D p = transform * mesh->mVertices[v];
+                    out.vertices.emplace_back(p.x, p.y, p.z);
+                }
+                for (unsigned int f = 0; f < mesh->mNumFaces; ++f)
+                {
+                    const aiFace &face = mesh->mFaces[f];
+                    if (face.mNumIndices != 3u) // points and lines (aiProcess_Triangulate leaves only these)
+                        continue;
+                    out.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]),
+                                               base + static_cast<int>(face.mIndices[1]),
+                                               base + static_cast<int>(face.mIndices[2]));
+                }
+            }
+            for (unsigned int c = 0; c < node->mNumChildren; ++c)
+                collect(scene, node->mChildren[c], transform, out);
+        }
+    } // namespace
+
+    Eigen::Vector3d TriangleMesh::lower() const
+    {
+        Eigen::Vector3d lo = vertices.front();
+        for (const auto &v : vertices)
+            lo = lo.cwiseMin(v);
+        return lo;
+    }
+
+    Eigen::Vector3d TriangleMesh::upper() const
+    {
+        Eigen::Vector3d hi = vertices.front();
+        for (const auto &v : vertices)
+            hi = hi.cwiseMax(v);
+        return hi;
+    }
+
+    TriangleMesh TriangleMesh::translated(const Eigen::Vector3d &offset) const
+    {
+        TriangleMesh out = *this;
+        for (auto &v : out.vertices)
+            v += offset;
+        return out;
+    }
+
+    TriangleMesh loadTriangleMesh(const std::string &path, MeshImport import)
+    {
+        if (!std::ifstream(path).good())
+            throw Error(path, "file", "cannot open the mesh file (missing or unreadable)");
+        Assimp::Importer importer;
+        const aiScene *scene = importer.ReadFile(path, postProcessing(import));
+        if (scene == nullptr || scene->mRootNode == nullptr)
+            throw Error(path, "mesh", "assimp cannot read it: " + std::string(importer.GetErrorString()));
+        TriangleMesh mesh;
+        collect(scene, scene->mRootNode, aiMatrix4x4(), mesh);
+        if (mesh.triangles.empty())
+            throw Error(path, "mesh",
+                        "it holds no triangles (" + std::to_string(scene->mNumMeshes) + " meshes, " +
+                            std::to_string(mesh.vertices.size()) + " vertices)");
+        for (const auto &v : mesh.vertices)
+            if (!v.allFinite())
+                throw Error(path, "mesh", "it has a vertex with a non-finite coordinate");
+        return mesh;
+    }
+} // namespace arcnav

@@ -55,34 +55,24 @@
 
 #include <ompl/geometric/planners/bitstar2/BITstar2.h>
 
+#include "arcnav/common/Box.h"
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace
 {
-    struct Box
-    {
-        double lo[3];
-        double hi[3];
-        bool contains(const double *p, double margin) const
-        {
-            for (int i = 0; i < 3; ++i)
-                if (p[i] < lo[i] - margin || p[i] > hi[i] + margin)
-                    return false;
-            return true;
-        }
-    };
-
     // A 10 m x 6 m x 3 m room: a wall at x = 5 with a doorway, a table, shelves and a pillar.
-    std::vector<Box> makeWorld()
+    std::vector<arcnav::Box> makeWorld()
     {
+        using arcnav::Box;
         return {
-            {{4.9, 0.0, 0.0}, {5.1, 2.5, 3.0}}, // wall, left of the doorway
-            {{4.9, 3.5, 0.0}, {5.1, 6.0, 3.0}}, // wall, right of the doorway
-            {{4.9, 2.5, 2.2}, {5.1, 3.5, 3.0}}, // lintel above the doorway
-            {{1.5, 1.5, 0.7}, {3.5, 4.5, 0.8}}, // table top
-            {{7.0, 0.0, 0.0}, {7.5, 4.0, 2.0}}, // shelf
-            {{8.0, 4.5, 0.0}, {8.6, 5.1, 3.0}}, // pillar
+            Box::fromCorners({4.9, 0.0, 0.0}, {5.1, 2.5, 3.0}, "wall, left of the doorway"),
+            Box::fromCorners({4.9, 3.5, 0.0}, {5.1, 6.0, 3.0}, "wall, right of the doorway"),
+            Box::fromCorners({4.9, 2.5, 2.2}, {5.1, 3.5, 3.0}, "lintel above the doorway"),
+            Box::fromCorners({1.5, 1.5, 0.7}, {3.5, 4.5, 0.8}, "table top"),
+            Box::fromCorners({7.0, 0.0, 0.0}, {7.5, 4.0, 2.0}, "shelf"),
+            Box::fromCorners({8.0, 4.5, 0.0}, {8.6, 5.1, 3.0}, "pillar"),
         };
     }
 
@@ -145,7 +135,7 @@ int main(int argc, char **argv)
         ompl::RNG::setSeed(options.seed);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
-    const std::vector<Box> world = makeWorld();
+    const std::vector<arcnav::Box> world = makeWorld();
     const double robotRadius = 0.2;
     auto space = std::make_shared<ob::RealVectorStateSpace>(3);
     ob::RealVectorBounds bounds(3);
@@ -159,8 +149,8 @@ int main(int argc, char **argv)
         [&](const ob::State *state)
         {
             const double *p = state->as<ob::RealVectorStateSpace::StateType>()->values;
-            for (const Box &box : world)
-                if (box.contains(p, robotRadius))
+            for (const arcnav::Box &box : world)
+                if (box.contains(Eigen::Vector3d(p[0], p[1], p[2]), robotRadius))
                     return false;
             return true;
         });

@@ -1,6 +1,6 @@
 # Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # arcnav_sim: YAML worlds of boxes, cylinders and meshes, a differential-drive robot with wheel encoders and an IMU,
-# a ray-cast depth camera and a crossing person. Depends on arcnav::common (meshes, depth images, PNG files),
+# a ray-cast depth camera and a crossing person. Depends on arcnav::common (meshes, boxes, depth images, PNG files),
 # Eigen and yaml-cpp.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

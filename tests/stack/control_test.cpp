@@ -176,7 +176,7 @@ TEST(RegulatedPurePursuit, SlowsNearObstaclesThroughTheClearanceCallback)
     for (double x = 0.0; x <= 6.0 + 1e-9; x += 0.05)
         path.push_back({x, 0.0, 0.0});
     sim::World world = emptyWorld();
-    sim::Box crate;
+    Box crate;
     crate.name = "crate";
     crate.center_world = Eigen::Vector3d(3.0, 0.65, 0.5); // its edge is 0.4 m from the path
     crate.size = Eigen::Vector3d(1.0, 0.5, 1.0);
@@ -341,7 +341,7 @@ namespace
 TEST(LocalObstacleGrid, ClearanceFromADepthFrameMatchesTheGeometry)
 {
     sim::World world; // with the floor: floor returns must not count as obstacles
-    sim::Box box;
+    Box box;
     box.center_world = Eigen::Vector3d(2.5, 0.0, 0.5); // near face at x = 2
     box.size = Eigen::Vector3d(1.0, 2.0, 1.0);
     world.boxes.push_back(box);

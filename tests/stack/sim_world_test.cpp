@@ -48,6 +48,7 @@
 #include <limits>
 
 using namespace arcnav::sim;
+using arcnav::Box;
 using arcnav::DepthImage;
 
 namespace

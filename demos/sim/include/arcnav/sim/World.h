@@ -37,6 +37,7 @@
 #ifndef ARCNAV_SIM_WORLD_H
 #define ARCNAV_SIM_WORLD_H
 
+#include "arcnav/common/Box.h"
 #include "arcnav/common/Mesh.h"
 #include "arcnav/sim/Person.h"
 
@@ -51,15 +52,6 @@ namespace arcnav
 {
     namespace sim
     {
-        /** \brief A solid box, rotated by yaw about the vertical axis through its centre. */
-        struct Box
-        {
-            std::string name;                                       ///< for diagnostics
-            Eigen::Vector3d center_world = Eigen::Vector3d::Zero(); ///< centre [m]
-            Eigen::Vector3d size = Eigen::Vector3d::Ones();         ///< full extents along its own axes [m]
-            double yaw = 0.0;                                       ///< rotation about z [rad]
-        };
-
         /** \brief A solid vertical cylinder from zMin to zMin + height. */
         struct Cylinder
         {

@@ -44,6 +44,7 @@
 
 using namespace arcnav;
 using namespace arcnav::sim;
+using arcnav::DepthImage;
 
 namespace
 {

@@ -120,10 +120,10 @@ namespace arcnav
             {
                 if (t >= nextLive_ - 1e-9)
                 {
-                    const sim::DepthImage frame = robot_.liveCamera.render(world_, robot_.trueOptical(), t);
+                    const DepthImage frame = robot_.liveCamera.render(world_, robot_.trueOptical(), t);
                     const auto &K = robot_.liveCamera.params().intrinsics;
                     live_.clear();
-                    live_.addDepthImage(frame.depth.data(), frame.width, frame.height, K.fx, K.fy, K.cx, K.cy,
+                    live_.addDepthImage(frame.metres.data(), frame.width, frame.height, K.fx, K.fy, K.cx, K.cy,
                                         robot_.estimatedOptical());
                     nextLive_ += livePeriod;
                 }

@@ -46,7 +46,7 @@
 
 #include <Eigen/Core>
 
-#include "arcnav/mapping/Image.h"
+#include "arcnav/common/Image.h"
 #include "arcnav/mapping/Slice.h"
 
 namespace arcnav

@@ -117,14 +117,13 @@ namespace arcnav
 
             void Robot::mapFrame(const sim::World &world)
             {
-                sim::DepthImage frame = mapCamera.render(world, trueOptical(), sim.time());
+                const DepthImage frame = mapCamera.render(world, trueOptical(), sim.time());
                 const auto t0 = Clock::now();
                 // The camera's pixel rays run through pixel centres (u + 0.5 - cx): the mapper's pinhole model with
                 // the principal point half a pixel back.
                 const auto &k = mapCamera.params().intrinsics;
                 const Intrinsics K{k.fx, k.fy, k.cx - 0.5, k.cy - 0.5};
-                const InsertStats stats = mapper->insertDepthImage(
-                    DepthImage{frame.width, frame.height, std::move(frame.depth)}, K, estimatedOptical(), mapping);
+                const InsertStats stats = mapper->insertDepthImage(frame, K, estimatedOptical(), mapping);
                 mappedPixels += stats.pixels;
                 mappedBeams += stats.beams;
                 clearOwnVolume();

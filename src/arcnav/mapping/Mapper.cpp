@@ -43,8 +43,8 @@
 #include <unordered_set>
 
 #include "arcnav/common/Error.h"
+#include "arcnav/common/Image.h"
 #include "arcnav/mapping/DepthBeams.h"
-#include "arcnav/mapping/Image.h"
 #include "arcnav/mapping/RayCast.h"
 
 namespace arcnav

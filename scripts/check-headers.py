@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 # Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 """Checks the one header style of the project: every C++ header and source carries the BSD licence block, and
-every header has the include guard its path gives (OMPL's style: upper case, words split at their capitals,
-a trailing underscore):
+every header has the include guard its path gives (upper case, a trailing underscore; in the planner folder
+OMPL's own names, elsewhere words split at their capitals), its #endif comment (if any) naming it:
 
-    src/ompl/geometric/planners/bitstar2/datastructures/EdgeQueue.h -> OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_EDGE_QUEUE_
+    src/ompl/geometric/planners/bitstar2/datastructures/SearchQueue.h -> OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_SEARCHQUEUE_
     src/arcnav/world/DistanceFieldEngine.h                            -> ARCNAV_WORLD_DISTANCE_FIELD_ENGINE_
     demos/sim/include/arcnav/sim/World.h                              -> ARCNAV_SIM_WORLD_
     demos/nav/src/Internal.h, demos/cli/Commands.h                    -> ARCNAV_NAV_INTERNAL_, ARCNAV_CLI_COMMANDS_
@@ -29,8 +29,8 @@ def words(name):
 
 def guard(path):
     parts = list(path.with_suffix("").parts)
-    if parts[:2] == ["src", "ompl"]:
-        return "_".join(words(p) for p in parts[1:]) + "_"
+    if parts[:2] == ["src", "ompl"]:  # OMPL's own rule: each folder and file name in upper case
+        return "_".join(p.upper() for p in parts[1:]) + "_"
     if "arcnav" in parts:  # an include root: what follows arcnav/ names it
         parts = parts[parts.index("arcnav") + 1:]
     elif parts[0] == "tests":
@@ -58,8 +58,13 @@ def main(argv):
         want = guard(rel)
         if not m:
             bad.append(f"{rel}: no include guard (#ifndef/#define); expected {want}")
-        elif m.group(1) != want:
+        else:
+            end = re.search(r"^#endif // (\w+)\s*\Z", text, re.M)
+            if m.group(1) == want and (not end or end.group(1) == want):
+                continue
             if fix:
+                if end:
+                    text = text[:end.start()] + f"#endif // {want}\n"
                 text = text.replace(m.group(0), f"#ifndef {want}\n#define {want}\n", 1)
                 (root / rel).write_text(text)
             else:

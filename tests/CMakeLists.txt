@@ -10,3 +10,11 @@ include(GoogleTest)
 #   benchmarks  - the benchmark runner, statistics and report
 #   stack       - the navigation stack demos
 arcnav_add_components()
+
+# The one header style (licence block, include guards): scripts/check-headers.py.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+    add_test(NAME HeaderStyle COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-headers.py
+                                      ${PROJECT_SOURCE_DIR})
+    set_tests_properties(HeaderStyle PROPERTIES LABELS install)
+endif()

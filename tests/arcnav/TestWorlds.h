@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_TESTS_TEST_WORLDS_
-#define ARCNAV_TESTS_TEST_WORLDS_
+#ifndef ARCNAV_TEST_WORLDS_
+#define ARCNAV_TEST_WORLDS_
 
 #include <cstdio>
 #include <memory>

@@ -35,8 +35,8 @@
 /* Authors: ARC Nav authors */
 
 // A unit cube as an ASCII STL, for tests of mesh objects in simulator worlds.
-#ifndef ARCNAV_TESTS_UNIT_CUBE_STL_H
-#define ARCNAV_TESTS_UNIT_CUBE_STL_H
+#ifndef ARCNAV_TESTS_COMMON_UNIT_CUBE_STL_
+#define ARCNAV_TESTS_COMMON_UNIT_CUBE_STL_
 
 #include <array>
 #include <fstream>

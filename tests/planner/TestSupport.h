@@ -36,8 +36,8 @@
 
 // Helpers shared by the 2BIT* test suites: the planner under test, termination conditions that do not depend
 // on the clock, path re-validation against the problem's ground truth, OMPL log capture and memory readings.
-#ifndef ARCNAV_TESTS_PLANNER_TEST_SUPPORT_H
-#define ARCNAV_TESTS_PLANNER_TEST_SUPPORT_H
+#ifndef ARCNAV_TESTS_PLANNER_TEST_SUPPORT_
+#define ARCNAV_TESTS_PLANNER_TEST_SUPPORT_
 
 #include <cstddef>
 #include <memory>
@@ -158,4 +158,4 @@ namespace arcnav
     } // namespace test
 } // namespace arcnav
 
-#endif // ARCNAV_TESTS_PLANNER_TEST_SUPPORT_H
+#endif // ARCNAV_TESTS_PLANNER_TEST_SUPPORT_

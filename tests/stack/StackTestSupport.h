@@ -35,8 +35,8 @@
 /* Authors: ARC Nav authors */
 
 // Helpers shared by the stack suites: simulator messages as EKF messages, runs, errors.
-#ifndef ARCNAV_TESTS_STACK_SUPPORT_H
-#define ARCNAV_TESTS_STACK_SUPPORT_H
+#ifndef ARCNAV_TESTS_STACK_STACK_TEST_SUPPORT_
+#define ARCNAV_TESTS_STACK_STACK_TEST_SUPPORT_
 
 #include "arcnav/ekf/OfflineFusion.h"
 #include "arcnav/sim/DiffDriveSimulator.h"

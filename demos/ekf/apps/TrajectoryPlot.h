@@ -35,8 +35,8 @@
 /* Authors: ARC Nav authors */
 
 // A picture of an estimate against ground truth: top view and position error over time (cairo).
-#ifndef ARCNAV_EKF_APPS_TRAJECTORYPLOT_H
-#define ARCNAV_EKF_APPS_TRAJECTORYPLOT_H
+#ifndef ARCNAV_EKF_TRAJECTORY_PLOT_
+#define ARCNAV_EKF_TRAJECTORY_PLOT_
 
 #include "arcnav/ekf/TrajectoryError.h"
 

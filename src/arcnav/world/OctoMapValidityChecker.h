@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_WORLD_OCTOMAP_VALIDITY_CHECKER_
-#define ARCNAV_WORLD_OCTOMAP_VALIDITY_CHECKER_
+#ifndef ARCNAV_WORLD_OCTO_MAP_VALIDITY_CHECKER_
+#define ARCNAV_WORLD_OCTO_MAP_VALIDITY_CHECKER_
 
 #include <ompl/base/StateValidityChecker.h>
 

@@ -35,8 +35,8 @@
 /* Authors: ARC Nav authors */
 
 // The planners the runner can benchmark, by name, and which of them the linked OMPL provides.
-#ifndef ARCNAV_BENCHMARK_PLANNERS_H
-#define ARCNAV_BENCHMARK_PLANNERS_H
+#ifndef ARCNAV_BENCHMARK_PLANNERS_
+#define ARCNAV_BENCHMARK_PLANNERS_
 
 #include <chrono>
 #include <map>
@@ -85,4 +85,4 @@ namespace arcnav
     } // namespace benchmark
 } // namespace arcnav
 
-#endif // ARCNAV_BENCHMARK_PLANNERS_H
+#endif // ARCNAV_BENCHMARK_PLANNERS_

@@ -35,8 +35,8 @@
 /* Authors: ARC Nav authors */
 
 // The allocator set-up of the benchmark programs (arcnav_benchmark, bitstar2_speed). Header only.
-#ifndef ARCNAV_BENCHMARK_ALLOCATOR_H
-#define ARCNAV_BENCHMARK_ALLOCATOR_H
+#ifndef ARCNAV_BENCHMARK_ALLOCATOR_
+#define ARCNAV_BENCHMARK_ALLOCATOR_
 
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -61,4 +61,4 @@ namespace arcnav
     } // namespace benchmark
 } // namespace arcnav
 
-#endif // ARCNAV_BENCHMARK_ALLOCATOR_H
+#endif // ARCNAV_BENCHMARK_ALLOCATOR_

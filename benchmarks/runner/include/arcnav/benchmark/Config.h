@@ -36,8 +36,8 @@
 
 // Problem-set configuration of the benchmark runner: a YAML file that names the problems, the planners and
 // the benchmark request (time limit, memory limit, run count, progress sampling).
-#ifndef ARCNAV_BENCHMARK_CONFIG_H
-#define ARCNAV_BENCHMARK_CONFIG_H
+#ifndef ARCNAV_BENCHMARK_CONFIG_
+#define ARCNAV_BENCHMARK_CONFIG_
 
 #include <array>
 #include <cstdint>
@@ -195,4 +195,4 @@ namespace arcnav
     } // namespace benchmark
 } // namespace arcnav
 
-#endif // ARCNAV_BENCHMARK_CONFIG_H
+#endif // ARCNAV_BENCHMARK_CONFIG_

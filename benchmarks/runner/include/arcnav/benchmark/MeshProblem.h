@@ -37,8 +37,8 @@
 // Rigid-body planning among mesh obstacles, as in OMPL.app: SE(3) or SE(2) (OMPL.app's 2D problems), robot and world
 // meshes read with arcnav::loadTriangleMesh (MeshImport::OmplApp), mesh-vs-mesh collision checking with FCL 0.7
 // (BVHModel<OBBRSSd>), position bounds from the problem's volume.
-#ifndef ARCNAV_BENCHMARK_MESH_PROBLEM_H
-#define ARCNAV_BENCHMARK_MESH_PROBLEM_H
+#ifndef ARCNAV_BENCHMARK_MESH_PROBLEM_
+#define ARCNAV_BENCHMARK_MESH_PROBLEM_
 
 #include <memory>
 #include <string>
@@ -184,4 +184,4 @@ namespace arcnav
     } // namespace benchmark
 } // namespace arcnav
 
-#endif // ARCNAV_BENCHMARK_MESH_PROBLEM_H
+#endif // ARCNAV_BENCHMARK_MESH_PROBLEM_

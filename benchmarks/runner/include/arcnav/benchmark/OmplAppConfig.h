@@ -40,8 +40,8 @@
 // run_count, save_paths, output, simplify) and the planners ([planner]: `rrtconnect=` starts an instance,
 // `rrtconnect.range=50` sets a parameter of the latest one, `problem.sampler=gaussian` a context key of it), read
 // with ompl_benchmark's rules (see doc/benchmarks.md, "OMPL.app configurations").
-#ifndef ARCNAV_BENCHMARK_OMPLAPP_CONFIG_H
-#define ARCNAV_BENCHMARK_OMPLAPP_CONFIG_H
+#ifndef ARCNAV_BENCHMARK_OMPL_APP_CONFIG_
+#define ARCNAV_BENCHMARK_OMPL_APP_CONFIG_
 
 #include <map>
 #include <string>
@@ -84,4 +84,4 @@ namespace arcnav
     } // namespace benchmark
 } // namespace arcnav
 
-#endif // ARCNAV_BENCHMARK_OMPLAPP_CONFIG_H
+#endif // ARCNAV_BENCHMARK_OMPL_APP_CONFIG_

@@ -36,8 +36,8 @@
 
 // Builds the problems of a configuration: the abstract library's box worlds, plus the runner's own start,
 // goal and double enclosures in R^n and a Reeds-Shepp car among the Dubins problem's rectangles.
-#ifndef ARCNAV_BENCHMARK_PROBLEM_FACTORY_H
-#define ARCNAV_BENCHMARK_PROBLEM_FACTORY_H
+#ifndef ARCNAV_BENCHMARK_PROBLEM_FACTORY_
+#define ARCNAV_BENCHMARK_PROBLEM_FACTORY_
 
 #include <string>
 #include <vector>
@@ -81,4 +81,4 @@ namespace arcnav
     } // namespace benchmark
 } // namespace arcnav
 
-#endif // ARCNAV_BENCHMARK_PROBLEM_FACTORY_H
+#endif // ARCNAV_BENCHMARK_PROBLEM_FACTORY_

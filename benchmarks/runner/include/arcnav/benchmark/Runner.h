@@ -36,8 +36,8 @@
 
 // Runs one shard of a problem set (problems x planners x run range) with ompl::tools::Benchmark and writes one
 // OMPL .log file per problem.
-#ifndef ARCNAV_BENCHMARK_RUNNER_H
-#define ARCNAV_BENCHMARK_RUNNER_H
+#ifndef ARCNAV_BENCHMARK_RUNNER_
+#define ARCNAV_BENCHMARK_RUNNER_
 
 #include <chrono>
 #include <cstdint>
@@ -155,4 +155,4 @@ namespace arcnav
     } // namespace benchmark
 } // namespace arcnav
 
-#endif // ARCNAV_BENCHMARK_RUNNER_H
+#endif // ARCNAV_BENCHMARK_RUNNER_

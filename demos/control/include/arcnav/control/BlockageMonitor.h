@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_CONTROL_BLOCKAGEMONITOR_H
-#define ARCNAV_CONTROL_BLOCKAGEMONITOR_H
+#ifndef ARCNAV_CONTROL_BLOCKAGE_MONITOR_
+#define ARCNAV_CONTROL_BLOCKAGE_MONITOR_
 
 #include "arcnav/control/PathFollower.h"
 

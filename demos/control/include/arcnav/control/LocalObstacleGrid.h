@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_CONTROL_LOCALOBSTACLEGRID_H
-#define ARCNAV_CONTROL_LOCALOBSTACLEGRID_H
+#ifndef ARCNAV_CONTROL_LOCAL_OBSTACLE_GRID_
+#define ARCNAV_CONTROL_LOCAL_OBSTACLE_GRID_
 
 #include "arcnav/control/RegulatedPurePursuit.h"
 

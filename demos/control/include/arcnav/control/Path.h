@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_CONTROL_PATH_H
-#define ARCNAV_CONTROL_PATH_H
+#ifndef ARCNAV_CONTROL_PATH_
+#define ARCNAV_CONTROL_PATH_
 
 #include <Eigen/Core>
 

@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_CONTROL_PATHFOLLOWER_H
-#define ARCNAV_CONTROL_PATHFOLLOWER_H
+#ifndef ARCNAV_CONTROL_PATH_FOLLOWER_
+#define ARCNAV_CONTROL_PATH_FOLLOWER_
 
 #include "arcnav/control/Path.h"
 

@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_EKF_CONFIG_H
-#define ARCNAV_EKF_CONFIG_H
+#ifndef ARCNAV_EKF_CONFIG_
+#define ARCNAV_EKF_CONFIG_
 
 #include "arcnav/ekf/Estimator.h"
 #include "arcnav/ekf/State.h"

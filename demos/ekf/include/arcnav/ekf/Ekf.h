@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_EKF_EKF_H
-#define ARCNAV_EKF_EKF_H
+#ifndef ARCNAV_EKF_EKF_
+#define ARCNAV_EKF_EKF_
 
 #include "arcnav/ekf/Measurement.h"
 #include "arcnav/ekf/State.h"

@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_EKF_ESTIMATOR_H
-#define ARCNAV_EKF_ESTIMATOR_H
+#ifndef ARCNAV_EKF_ESTIMATOR_
+#define ARCNAV_EKF_ESTIMATOR_
 
 #include "arcnav/ekf/Ekf.h"
 

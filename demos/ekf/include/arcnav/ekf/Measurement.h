@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_EKF_MEASUREMENT_H
-#define ARCNAV_EKF_MEASUREMENT_H
+#ifndef ARCNAV_EKF_MEASUREMENT_
+#define ARCNAV_EKF_MEASUREMENT_
 
 #include "arcnav/ekf/State.h"
 

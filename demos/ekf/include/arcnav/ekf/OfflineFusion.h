@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_EKF_OFFLINEFUSION_H
-#define ARCNAV_EKF_OFFLINEFUSION_H
+#ifndef ARCNAV_EKF_OFFLINE_FUSION_
+#define ARCNAV_EKF_OFFLINE_FUSION_
 
 #include "arcnav/ekf/Config.h"
 #include "arcnav/ekf/Estimator.h"

@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_EKF_SENSORCSV_H
-#define ARCNAV_EKF_SENSORCSV_H
+#ifndef ARCNAV_EKF_SENSOR_CSV_
+#define ARCNAV_EKF_SENSOR_CSV_
 
 #include "arcnav/common/Messages.h"
 #include "arcnav/common/Tum.h"

@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_EKF_STATE_H
-#define ARCNAV_EKF_STATE_H
+#ifndef ARCNAV_EKF_STATE_
+#define ARCNAV_EKF_STATE_
 
 #include <Eigen/Core>
 

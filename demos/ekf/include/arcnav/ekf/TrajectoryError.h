@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_EKF_TRAJECTORYERROR_H
-#define ARCNAV_EKF_TRAJECTORYERROR_H
+#ifndef ARCNAV_EKF_TRAJECTORY_ERROR_
+#define ARCNAV_EKF_TRAJECTORY_ERROR_
 
 #include "arcnav/ekf/SensorCsv.h"
 

@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_SIM_DEPTHCAMERA_H
-#define ARCNAV_SIM_DEPTHCAMERA_H
+#ifndef ARCNAV_SIM_DEPTH_CAMERA_
+#define ARCNAV_SIM_DEPTH_CAMERA_
 
 #include "arcnav/common/Image.h"
 #include "arcnav/sim/World.h"

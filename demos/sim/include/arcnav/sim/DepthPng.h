@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_SIM_DEPTHPNG_H
-#define ARCNAV_SIM_DEPTHPNG_H
+#ifndef ARCNAV_SIM_DEPTH_PNG_
+#define ARCNAV_SIM_DEPTH_PNG_
 
 #include "arcnav/sim/DepthCamera.h"
 

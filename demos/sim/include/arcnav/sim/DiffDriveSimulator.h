@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_SIM_DIFFDRIVESIMULATOR_H
-#define ARCNAV_SIM_DIFFDRIVESIMULATOR_H
+#ifndef ARCNAV_SIM_DIFF_DRIVE_SIMULATOR_
+#define ARCNAV_SIM_DIFF_DRIVE_SIMULATOR_
 
 #include "arcnav/common/Messages.h"
 

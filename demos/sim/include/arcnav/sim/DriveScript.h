@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_SIM_DRIVESCRIPT_H
-#define ARCNAV_SIM_DRIVESCRIPT_H
+#ifndef ARCNAV_SIM_DRIVE_SCRIPT_
+#define ARCNAV_SIM_DRIVE_SCRIPT_
 
 #include "arcnav/sim/DiffDriveSimulator.h"
 

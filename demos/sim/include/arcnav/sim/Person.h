@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_SIM_PERSON_H
-#define ARCNAV_SIM_PERSON_H
+#ifndef ARCNAV_SIM_PERSON_
+#define ARCNAV_SIM_PERSON_
 
 #include <Eigen/Core>
 

@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-#ifndef ARCNAV_SIM_WORLD_H
-#define ARCNAV_SIM_WORLD_H
+#ifndef ARCNAV_SIM_WORLD_
+#define ARCNAV_SIM_WORLD_
 
 #include "arcnav/common/Box.h"
 #include "arcnav/common/Error.h"

@@ -45,8 +45,8 @@
 //    a motion that passes the planner's discrete check cannot touch a true (uninflated) obstacle.
 //  - `validSegment(a, b, resolution)` checks the true obstacles along space->interpolate(a, b, t) at any
 //    resolution the caller chooses, which is how a test re-validates a returned path.
-#ifndef ARCNAV_PROBLEMS_ABSTRACT_PROBLEMS_H
-#define ARCNAV_PROBLEMS_ABSTRACT_PROBLEMS_H
+#ifndef ARCNAV_PROBLEMS_ABSTRACT_PROBLEMS_
+#define ARCNAV_PROBLEMS_ABSTRACT_PROBLEMS_
 
 #include <cstdint>
 #include <functional>
@@ -237,4 +237,4 @@ namespace arcnav
     } // namespace problems
 } // namespace arcnav
 
-#endif // ARCNAV_PROBLEMS_ABSTRACT_PROBLEMS_H
+#endif // ARCNAV_PROBLEMS_ABSTRACT_PROBLEMS_

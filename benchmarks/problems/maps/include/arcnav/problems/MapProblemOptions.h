@@ -36,8 +36,8 @@
 
 // How a robot plans in a 3D map (MapProblems.h). Depends on nothing, so that configuration readers can hold it
 // without the 3D-world layer.
-#ifndef ARCNAV_PROBLEMS_MAP_PROBLEM_OPTIONS_H
-#define ARCNAV_PROBLEMS_MAP_PROBLEM_OPTIONS_H
+#ifndef ARCNAV_PROBLEMS_MAP_PROBLEM_OPTIONS_
+#define ARCNAV_PROBLEMS_MAP_PROBLEM_OPTIONS_
 
 #include <string>
 #include <vector>
@@ -68,4 +68,4 @@ namespace arcnav
     } // namespace problems
 } // namespace arcnav
 
-#endif // ARCNAV_PROBLEMS_MAP_PROBLEM_OPTIONS_H
+#endif // ARCNAV_PROBLEMS_MAP_PROBLEM_OPTIONS_

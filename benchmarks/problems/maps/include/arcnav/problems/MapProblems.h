@@ -36,8 +36,8 @@
 
 // Planning problems in 3D maps, through the 3D-world layer: a robot body in an OctoMap (a map file, or a simulator
 // world voxelized into a fully known map), with arcnav::makeWorld's validity checker and motion validator.
-#ifndef ARCNAV_PROBLEMS_MAP_PROBLEMS_H
-#define ARCNAV_PROBLEMS_MAP_PROBLEMS_H
+#ifndef ARCNAV_PROBLEMS_MAP_PROBLEMS_
+#define ARCNAV_PROBLEMS_MAP_PROBLEMS_
 
 #include <memory>
 #include <string>
@@ -69,4 +69,4 @@ namespace arcnav
     } // namespace problems
 } // namespace arcnav
 
-#endif // ARCNAV_PROBLEMS_MAP_PROBLEMS_H
+#endif // ARCNAV_PROBLEMS_MAP_PROBLEMS_

@@ -42,6 +42,7 @@
 #include <sstream>
 
 #include "arcnav/common/Error.h"
+#include "arcnav/common/File.h"
 
 namespace arcnav
 {
@@ -310,11 +311,6 @@ namespace arcnav
 
     YAML::Node loadYamlFile(const std::string &path)
     {
-        std::ifstream in(path);
-        if (!in)
-            throw Error(path, "", "cannot open the file; expected a readable YAML file");
-        std::stringstream text;
-        text << in.rdbuf();
-        return parseYaml(text.str(), path);
+        return parseYaml(readFile(path), path);
     }
 } // namespace arcnav

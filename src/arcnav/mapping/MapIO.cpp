@@ -44,6 +44,7 @@
 #include <octomap/AbstractOcTree.h>
 
 #include "arcnav/common/Error.h"
+#include "arcnav/common/File.h"
 
 namespace arcnav
 {
@@ -157,15 +158,6 @@ namespace arcnav
             return pos;
         }
 
-        std::string readAll(const std::string &path)
-        {
-            std::ifstream in(path, std::ios::binary);
-            if (!in)
-                throw Error(path, "file", "cannot open (missing or unreadable)");
-            std::ostringstream os;
-            os << in.rdbuf();
-            return os.str();
-        }
     } // namespace
 
     std::shared_ptr<octomap::OcTree> loadMap(const std::string &path)
@@ -173,7 +165,7 @@ namespace arcnav
         const std::string ext = extensionOf(path);
         if (ext != ".bt" && ext != ".ot")
             throw Error(path, "extension", "expected a .bt or .ot OctoMap file");
-        const std::string data = readAll(path);
+        const std::string data = readFile(path);
         if (ext == ".bt")
         {
             const Parsed h = parseHeader(path, data, "# Octomap OcTree binary file");

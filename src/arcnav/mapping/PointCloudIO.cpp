@@ -46,6 +46,7 @@
 #include <sstream>
 
 #include "arcnav/common/Error.h"
+#include "arcnav/common/File.h"
 
 namespace arcnav
 {
@@ -69,16 +70,6 @@ namespace arcnav
             if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
                 return "";
             return p.substr(dot);
-        }
-
-        std::string readPlain(const std::string &path)
-        {
-            std::ifstream in(path, std::ios::binary);
-            if (!in)
-                throw Error(path, "file", "cannot open (missing or unreadable)");
-            std::ostringstream os;
-            os << in.rdbuf();
-            return os.str();
         }
 
         std::string gunzip(const std::string &path, const std::string &data)
@@ -523,7 +514,7 @@ namespace arcnav
 
     std::string readFileMaybeCompressed(const std::string &path)
     {
-        std::string data = readPlain(path);
+        std::string data = readFile(path);
         std::string lower = path;
         for (auto &c : lower)
             c = char(std::tolower(static_cast<unsigned char>(c)));

@@ -113,6 +113,21 @@ namespace arcnav
         return kind == SpaceKind::SE3 ? 7u : 3u;
     }
 
+    namespace
+    {
+        /** The first \e dimensions axes of \e bounds. */
+        ob::RealVectorBounds realVectorBounds(const Eigen::AlignedBox3d &bounds, int dimensions)
+        {
+            ob::RealVectorBounds b(dimensions);
+            for (int i = 0; i < dimensions; ++i)
+            {
+                b.setLow(i, bounds.min()[i]);
+                b.setHigh(i, bounds.max()[i]);
+            }
+            return b;
+        }
+    } // namespace
+
     ob::StateSpacePtr makeStateSpace(SpaceKind kind, const Eigen::AlignedBox3d &bounds)
     {
         switch (kind)
@@ -120,37 +135,19 @@ namespace arcnav
             case SpaceKind::R3:
             {
                 auto space = std::make_shared<ob::RealVectorStateSpace>(3);
-                ob::RealVectorBounds b(3);
-                for (int i = 0; i < 3; ++i)
-                {
-                    b.setLow(i, bounds.min()[i]);
-                    b.setHigh(i, bounds.max()[i]);
-                }
-                space->setBounds(b);
+                space->setBounds(realVectorBounds(bounds, 3));
                 return space;
             }
             case SpaceKind::SE2:
             {
                 auto space = std::make_shared<ob::SE2StateSpace>();
-                ob::RealVectorBounds b(2);
-                for (int i = 0; i < 2; ++i)
-                {
-                    b.setLow(i, bounds.min()[i]);
-                    b.setHigh(i, bounds.max()[i]);
-                }
-                space->setBounds(b);
+                space->setBounds(realVectorBounds(bounds, 2));
                 return space;
             }
             case SpaceKind::SE3:
             {
                 auto space = std::make_shared<ob::SE3StateSpace>();
-                ob::RealVectorBounds b(3);
-                for (int i = 0; i < 3; ++i)
-                {
-                    b.setLow(i, bounds.min()[i]);
-                    b.setHigh(i, bounds.max()[i]);
-                }
-                space->setBounds(b);
+                space->setBounds(realVectorBounds(bounds, 3));
                 return space;
             }
         }

@@ -9,6 +9,7 @@ add_library(arcnav_sim STATIC
     src/WorldYaml.cpp
     src/MeshFile.cpp
     src/BuiltinWorlds.cpp
+    src/IndoorWorlds.cpp
     src/Person.cpp
     src/DiffDriveSimulator.cpp
     src/DepthCamera.cpp

@@ -12,7 +12,8 @@ set(_stack_tests
     ekf_simulated_run_test.cpp
     sim_world_test.cpp
     sim_robot_test.cpp
-    sim_person_test.cpp)
+    sim_person_test.cpp
+    sim_indoor_worlds_test.cpp)
 if(TARGET arcnav_control)
     list(APPEND _stack_tests control_test.cpp)
 endif()

@@ -58,14 +58,16 @@ namespace arcnav_cli
     void registerInfo(CLI::App &app);
     /** \brief `arcnav demo`: the navigation stack on a simulated robot (demos/nav). */
     void registerDemo(CLI::App &app);
+    /** \brief `arcnav demo-batch`: the demo in generated indoor worlds. */
+    void registerDemoBatch(CLI::App &app);
     /** \brief `arcnav compare-2d`: 2D-slice planning vs 3D-map planning, collisions with the true world. */
     void registerCompare2d(CLI::App &app);
 
     /** \brief Every subcommand, in the order `arcnav --help` lists them; a new one (e.g. `demo`) is one more line. */
     inline const std::vector<Register> &subcommands()
     {
-        static const std::vector<Register> all = {registerMap,  registerSlice, registerPlan,
-                                                  registerInfo, registerDemo,  registerCompare2d};
+        static const std::vector<Register> all = {registerMap,  registerSlice,     registerPlan,     registerInfo,
+                                                  registerDemo, registerDemoBatch, registerCompare2d};
         return all;
     }
 

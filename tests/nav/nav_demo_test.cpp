@@ -350,3 +350,37 @@ TEST(NavDemo, BadWorldFileNamesTheFileAndField)
         EXPECT_NE(what.find("center"), std::string::npos) << what;
     }
 }
+
+TEST(NavDemo, BatchCommandRunsGeneratedWorldsAndCountsEveryOutcomeWithItsReason)
+{
+    const std::string dir = tmp("batch");
+    std::string out, err;
+    ASSERT_EQ(runCli("demo-batch --worlds 2 --short --max-rooms 1 --max-room-size 7 --out " + dir, out, err), 0) << err;
+    std::ifstream report(dir + "/report.csv");
+    std::string line;
+    std::getline(report, line);
+    EXPECT_EQ(line.rfind("world_seed,", 0), 0u) << line;
+    int rows = 0;
+    while (std::getline(report, line))
+    {
+        ++rows;
+        const bool reached = line.find(",reached,") != std::string::npos;
+        const bool failed = line.find(",not reached,") != std::string::npos ||
+                            line.find(",stopped,") != std::string::npos ||
+                            line.find(",collision,") != std::string::npos;
+        EXPECT_TRUE(reached != failed) << line;
+        // A failure names its reason (the last field, quoted and not empty); a success has none.
+        EXPECT_EQ(line.substr(line.size() - 2) == "\"\"", reached) << line;
+    }
+    EXPECT_EQ(rows, 2);
+    int counted = 0;
+    for (const char *kind : {"reached ", "not reached ", "stopped ", "collision "})
+    {
+        const auto at = out.find(std::string("  ") + kind);
+        if (at != std::string::npos)
+            counted += std::stoi(out.substr(at + 2 + std::string(kind).size()));
+    }
+    EXPECT_EQ(counted, 2) << out;
+    EXPECT_NE(out.find("static collisions 0"), std::string::npos) << out;
+    EXPECT_TRUE(std::ifstream(dir + "/world_1.yaml").good());
+}

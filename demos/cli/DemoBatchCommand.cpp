@@ -1,0 +1,184 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+// `arcnav demo-batch`: the demo in generated indoor worlds it was not tuned for, from random start poses to random
+// goals the robot's body can reach; a report that counts each outcome and names the reason of every failure.
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <random>
+#include <sstream>
+
+#include "arcnav/common/Error.h"
+#include "arcnav/nav/Navigator.h"
+#include "arcnav/sim/IndoorWorlds.h"
+#include "Commands.h"
+
+namespace arcnav_cli
+{
+    namespace
+    {
+        struct BatchArgs
+        {
+            unsigned int worlds{10}, seed{1};
+            int maxRooms{3};
+            double maxRoomSize{20.0};
+            std::string out{"arcnav_batch_out"};
+            bool shortMode{false};
+        };
+
+        /** One run's outcome: "reached", "collision", "not reached" (the drive ended short of the goal) or "stopped"
+            (the demo gave up with an error), and why. */
+        struct Outcome
+        {
+            std::string kind, reason;
+            arcnav::nav::DemoSummary summary;
+        };
+
+        Outcome runOne(const BatchArgs &a, unsigned int seed, const std::string &world, const Eigen::Vector3d &start,
+                       const Eigen::Vector2d &goal, const std::string &dir)
+        {
+            arcnav::nav::DemoOptions o;
+            o.world = world;
+            o.hasStart = o.hasGoal = true;
+            o.start = start;
+            o.goal = goal;
+            o.outDir = dir;
+            o.shortMode = a.shortMode;
+            o.seed = seed;
+            Outcome r;
+            try
+            {
+                r.summary = arcnav::nav::runDemo(o);
+            }
+            catch (const std::exception &e)
+            {
+                return {"stopped", e.what(), {}};
+            }
+            const auto &s = r.summary;
+            const std::string last = s.decisions.empty() ? "no decision logged" : s.decisions.back();
+            r.kind = s.collisions > 0 ? "collision" : s.goalReached ? "reached" : "not reached";
+            r.reason = s.goalReached && s.collisions == 0 ? "" : last;
+            return r;
+        }
+
+        std::string csvField(std::string text)
+        {
+            for (char &c : text)
+                if (c == '"')
+                    c = '\'';
+            return "\"" + text + "\"";
+        }
+
+        void run(const BatchArgs &a)
+        {
+            if (a.worlds == 0)
+                throw arcnav::Error("--worlds", "count", "expected at least 1 world");
+            arcnav::sim::IndoorWorldOptions worldOptions;
+            worldOptions.maxRooms = a.maxRooms;
+            worldOptions.maxRoomSize = a.maxRoomSize;
+            if (a.maxRooms < 1)
+                throw arcnav::Error("--max-rooms", "count", "expected at least 1 room");
+            if (!(a.maxRoomSize >= worldOptions.minRoomSize))
+                throw arcnav::Error("--max-room-size", "value",
+                                    "expected at least " + std::to_string(worldOptions.minRoomSize) + " m");
+            std::filesystem::create_directories(a.out);
+            std::ofstream report(a.out + "/report.csv");
+            if (!report)
+                throw arcnav::Error(a.out + "/report.csv", "", "cannot open the file for writing");
+            report << "world_seed,start_x,start_y,start_yaw,goal_x,goal_y,outcome,collisions,sim_s,wall_s,"
+                      "path_m,reason\n";
+            std::map<std::string, int> counts;
+            int collisions = 0;
+            for (unsigned int i = 0; i < a.worlds; ++i)
+            {
+                const unsigned int seed = a.seed + i;
+                const auto generated = arcnav::sim::generateIndoorWorld(seed, worldOptions);
+                const std::string world = a.out + "/world_" + std::to_string(seed) + ".yaml";
+                std::ofstream(world) << generated.yaml;
+                // Start and goal: free for the robot's body and connected for it in the true world.
+                const arcnav::sim::FreeSpaceGrid grid(generated.world, arcnav::sim::FootprintBody{});
+                std::mt19937 rng(seed);
+                const auto start = grid.randomFree(rng);
+                const auto goal = start ? grid.randomReachable(*start, rng) : std::nullopt;
+                Outcome r;
+                Eigen::Vector3d pose = Eigen::Vector3d::Zero();
+                if (!start || !goal)
+                    r = {"stopped", "no free start for the robot in the generated world", {}};
+                else
+                {
+                    pose = Eigen::Vector3d(start->x(), start->y(), std::uniform_real_distribution<>(-M_PI, M_PI)(rng));
+                    std::cerr << "world " << seed << " (" << i + 1 << "/" << a.worlds << "): from (" << pose.x() << ", "
+                              << pose.y() << ") to (" << goal->x() << ", " << goal->y() << ") ...\n";
+                    r = runOne(a, seed, world, pose, *goal, a.out + "/run_" + std::to_string(seed));
+                }
+                ++counts[r.kind];
+                collisions += r.summary.collisions;
+                std::cerr << "world " << seed << ": " << r.kind << (r.reason.empty() ? "" : " (" + r.reason + ")")
+                          << "\n";
+                report << seed << ',' << pose.x() << ',' << pose.y() << ',' << pose.z() << ','
+                       << (goal ? goal->x() : NAN) << ',' << (goal ? goal->y() : NAN) << ',' << r.kind << ','
+                       << r.summary.collisions << ',' << r.summary.simSeconds << ',' << r.summary.wallSeconds << ','
+                       << r.summary.smoothedLength << ',' << csvField(r.reason) << '\n';
+            }
+            std::cout << "arcnav demo-batch: " << a.worlds << " generated worlds (seeds " << a.seed << ".."
+                      << a.seed + a.worlds - 1 << "), each goal reachable for the robot's body\n";
+            for (const auto &[kind, n] : counts)
+                std::cout << "  " << kind << std::string(kind.size() < 12 ? 12 - kind.size() : 1, ' ') << n << " ("
+                          << std::lround(100.0 * n / a.worlds) << " %)\n";
+            std::cout << "  static collisions " << collisions << "\n  report      " << a.out << "/report.csv\n";
+        }
+    } // namespace
+
+    void registerDemoBatch(CLI::App &app)
+    {
+        auto a = std::make_shared<BatchArgs>();
+        CLI::App *sub = app.add_subcommand(
+            "demo-batch", "The demo in N generated indoor worlds, random reachable start/goal pairs; a report of "
+                          "the outcomes");
+        sub->add_option("--worlds", a->worlds, "How many generated worlds (default 10)");
+        sub->add_option("--seed", a->seed, "Seed of the first world (default 1; world i has seed + i)");
+        sub->add_option("--max-rooms", a->maxRooms, "At most this many rooms per world (default 3)");
+        sub->add_option("--max-room-size", a->maxRoomSize, "Rooms' sides at most [m] (default 20; at least 6)");
+        sub->add_option("--out", a->out, "Output folder: worlds, runs, report.csv (default arcnav_batch_out)");
+        sub->add_flag("--short", a->shortMode, "The demo's quick mode (downscaled camera, shorter budgets)");
+        sub->callback([a] { run(*a); });
+    }
+} // namespace arcnav_cli

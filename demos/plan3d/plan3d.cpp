@@ -34,8 +34,8 @@
 
 /* Authors: ARC Nav authors */
 
-// The planning demo: 2BIT* (from the planner registry) through a 3D world of boxes (a room with shelves, a table and a wall with a
-// doorway), printing the time to the first solution, the cost over time and the final path.
+// The planning demo: 2BIT* (from the planner registry) through a 3D world of boxes (a room with shelves, a table and a
+// wall with a doorway), printing the time to the first solution, the cost over time and the final path.
 //
 //   arcnav_plan3d [--time SECONDS] [--seed N] [--strategy nearest|random|mixed|adaptive] [--csv FILE]
 #include <chrono>
@@ -153,8 +153,8 @@ namespace
                       const std::vector<std::pair<double, double>> &progress)
     {
         const ob::ProblemDefinitionPtr pdef = setup.getProblemDefinition();
-        const double bound = setup.getSpaceInformation()->distance(
-            pdef->getStartState(0), pdef->getGoal()->as<ob::GoalState>()->getState());
+        const double bound = setup.getSpaceInformation()->distance(pdef->getStartState(0),
+                                                                   pdef->getGoal()->as<ob::GoalState>()->getState());
         std::printf("time to first solution: %.4f s (cost %.4f m; straight-line lower bound %.4f m)\n",
                     progress.front().first, progress.front().second, bound);
         std::printf("cost over time:\n");

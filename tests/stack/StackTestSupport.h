@@ -61,7 +61,6 @@ namespace stacktest
         out << text;
     }
 
-
     /** A recorded simulated drive. */
     struct Drive
     {

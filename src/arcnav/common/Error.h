@@ -51,13 +51,11 @@ namespace arcnav
     public:
         /** \brief An error about \e input (a file name, "file:line" from atLine(), or an argument name), its \e field
             (a key, a column; may be empty), what was \e expected (a phrase that starts with "expected", or says what
-            went wrong) and what was found instead (\e got, e.g. describe() of a YAML node or a quoted value; omitted when empty). */
+            went wrong) and what was found instead (\e got, e.g. describe() of a YAML node or a quoted value; omitted
+           when empty). */
         Error(std::string input, std::string field, std::string expected, std::string got = "")
-          : std::runtime_error(message(input, field, expected, got))
-          , input_(std::move(input))
-          , field_(std::move(field))
-          , expected_(std::move(expected))
-          , got_(std::move(got))
+            : std::runtime_error(message(input, field, expected, got)), input_(std::move(input)),
+              field_(std::move(field)), expected_(std::move(expected)), got_(std::move(got))
         {
         }
 

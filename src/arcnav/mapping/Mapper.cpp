@@ -245,16 +245,15 @@ namespace arcnav
             throw Error("depth insertion", "clearStride",
                         "expected a positive sensor max range for max-range clearing");
         // Twice the max range: every clearing beam is cut to the max range, so each clears up to it.
-        const DepthBeams beams =
-            depthBeams(image, intrinsics, T_world_sensor, options, tree_, 2.0 * model_.maxRange);
+        const DepthBeams beams = depthBeams(image, intrinsics, T_world_sensor, options, tree_, 2.0 * model_.maxRange);
         const Eigen::Vector3d o = T_world_sensor.translation();
-        InsertStats stats = insertWorldPoints(beams.ends_world, octomap::point3d(float(o.x()), float(o.y()), float(o.z())));
+        InsertStats stats =
+            insertWorldPoints(beams.ends_world, octomap::point3d(float(o.x()), float(o.y()), float(o.z())));
         stats.pixels = beams.pixels;
         return stats;
     }
 
-    InsertStats Mapper::insertScanGraph(const octomap::ScanGraph &graph,
-                                        const Progress &progress)
+    InsertStats Mapper::insertScanGraph(const octomap::ScanGraph &graph, const Progress &progress)
     {
         InsertStats total;
         std::size_t done = 0;
@@ -290,7 +289,8 @@ namespace arcnav
             b.hit.resize(points.size());
             b.ground.resize(points.size());
             if (!tree.coordToKeyChecked(origin, b.lo))
-                throw Error("point cloud", "sensor origin", "expected a sensor origin inside the map's addressable cube");
+                throw Error("point cloud", "sensor origin",
+                            "expected a sensor origin inside the map's addressable cube");
             b.hi = b.lo;
             const double maxRange = model.maxRange;
             const bool filterGround = model.groundFilterDistance >= 0.0;

@@ -166,8 +166,7 @@ namespace arcnav
                                      const DepthInsertOptions &options = DepthInsertOptions());
 
         /** \brief Insert every node of a scan graph (scans in the node's frame); \e progress gets (done, total). */
-        InsertStats insertScanGraph(const octomap::ScanGraph &graph,
-                                    const Progress &progress = {});
+        InsertStats insertScanGraph(const octomap::ScanGraph &graph, const Progress &progress = {});
 
         /** \brief The sensor model. */
         const SensorModel &model() const

@@ -53,15 +53,6 @@ namespace arcnav
     {
         namespace
         {
-            std::string trim(const std::string &s)
-            {
-                const auto first = s.find_first_not_of(" \t\r");
-                if (first == std::string::npos)
-                    return "";
-                const auto last = s.find_last_not_of(" \t\r");
-                return s.substr(first, last - first + 1);
-            }
-
             std::string resolvePath(const std::string &baseDir, const std::string &path)
             {
                 if (path.empty() || path[0] == '/' || baseDir.empty())

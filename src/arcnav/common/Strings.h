@@ -37,6 +37,8 @@
 #ifndef ARCNAV_COMMON_STRINGS_
 #define ARCNAV_COMMON_STRINGS_
 
+#include <algorithm>
+#include <cctype>
 #include <string>
 #include <vector>
 
@@ -59,6 +61,13 @@ namespace arcnav
             return "";
         const auto e = s.find_last_not_of(" \t\r");
         return s.substr(b, e - b + 1);
+    }
+
+    /** \brief \e s in lower case (ASCII). */
+    inline std::string lowercase(std::string s)
+    {
+        std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+        return s;
     }
 } // namespace arcnav
 

@@ -45,6 +45,7 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 
 #include "arcnav/common/Error.h"
+#include "arcnav/common/Strings.h"
 #include "arcnav/world/ClearanceMotionValidator.h"
 #include "arcnav/world/FclEngine.h"
 #include "arcnav/world/OctoMapValidityChecker.h"
@@ -53,18 +54,9 @@ namespace arcnav
 {
     namespace ob = ompl::base;
 
-    namespace
-    {
-        std::string lower(std::string s)
-        {
-            std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-            return s;
-        }
-    } // namespace
-
     SpaceKind parseSpaceKind(const std::string &text, const std::string &what)
     {
-        const std::string s = lower(text);
+        const std::string s = lowercase(text);
         if (s == "r3")
             return SpaceKind::R3;
         if (s == "se2")
@@ -90,7 +82,7 @@ namespace arcnav
 
     EngineKind parseEngineKind(const std::string &text, const std::string &what)
     {
-        const std::string s = lower(text);
+        const std::string s = lowercase(text);
         if (s == "exact" || s == "fcl")
             return EngineKind::Exact;
         if (s == "fast" || s == "edt")
@@ -100,7 +92,7 @@ namespace arcnav
 
     UnknownPolicy parseUnknownPolicy(const std::string &text, const std::string &what)
     {
-        const std::string s = lower(text);
+        const std::string s = lowercase(text);
         if (s == "occupied")
             return UnknownPolicy::Occupied;
         if (s == "free")

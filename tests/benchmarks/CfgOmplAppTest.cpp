@@ -45,6 +45,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
@@ -73,9 +74,16 @@ namespace
 
     // Writes axis-aligned boxes (12 triangles each, no vertex shared between boxes) as an OBJ file in the test's
     // temporary folder and returns its path.
+    /** A temporary file of this process: ctest runs each test case as a process of its own, in parallel, and a
+        shared name would let one case overwrite the mesh another is reading. */
+    std::string tmpPath(const std::string &name)
+    {
+        return testing::TempDir() + "/arcnav_cfg_" + std::to_string(getpid()) + "_" + name;
+    }
+
     std::string writeBoxes(const std::string &name, const std::vector<Box> &boxes)
     {
-        const std::string path = testing::TempDir() + "/" + name;
+        const std::string path = tmpPath(name);
         std::ofstream out(path);
         int base = 1;
         for (const auto &[lo, hi] : boxes)
@@ -265,8 +273,8 @@ TEST(CfgOmplApp, RobotOriginIsTheMeanOfItsVertices)
     // At the origin, the robot spans x in [-2.05, 1.15] (vertex mean) rather than [-1.6, 1.6] (box centre): a wall
     // at x in [1.3, 1.5] is clear of it only under OMPL.app's convention.
     const std::string world = writeBoxes("near_wall.obj", {{{1.3, -3.0, -3.0}, {1.5, 3.0, 3.0}}});
-    std::string text = replaced(thinWallConfig(), "robot=" + testing::TempDir() + "/cube_robot.obj", "robot=" + robot);
-    text = replaced(text, "world=" + testing::TempDir() + "/thin_wall.obj", "world=" + world);
+    std::string text = replaced(thinWallConfig(), "robot=" + tmpPath("cube_robot.obj"), "robot=" + robot);
+    text = replaced(text, "world=" + tmpPath("thin_wall.obj"), "world=" + world);
     text = replaced(text, "start.x=-1.5", "start.x=0");
     text = replaced(text, "goal.x=1.5", "goal.x=-0.5");
     text = replaced(text, "volume.min.x=-2", "volume.min.x=-3");

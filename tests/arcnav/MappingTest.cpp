@@ -36,11 +36,13 @@
 
 // Mapping from depth images, clouds and scan graphs; map and cloud I/O.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -50,6 +52,7 @@
 #include "arcnav/common/Image.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/mapping/Mapper.h"
+#include "arcnav/mapping/ViewHistory.h"
 #include "arcnav/mapping/PointCloudIO.h"
 #include "arcnav/mapping/RayCast.h"
 #include <ompl/util/RandomNumbers.h>
@@ -540,4 +543,65 @@ TEST(PointCloudIO, EveryFormatRoundTrips)
         ASSERT_EQ(back.size(), 2u);
         EXPECT_DOUBLE_EQ(back[1].y(), -2.0);
     }
+}
+
+namespace
+{
+    bool holds(const std::vector<octomap::OcTreeKey> &keys, const octomap::OcTree &tree, double x, double y, double z)
+    {
+        const octomap::OcTreeKey k = tree.coordToKey(x, y, z);
+        return std::find(keys.begin(), keys.end(), k) != keys.end();
+    }
+} // namespace
+
+TEST(Mapping, ViewHistoryTellsSpaceHiddenBehindSurfacesFromSpaceNeverInView)
+{
+    const Intrinsics K{120.0, 120.0, 79.5, 59.5};
+    SensorModel model;
+    model.resolution = 0.05;
+    auto tree = makeMap(model);
+    Mapper mapper(*tree, model);
+    mapper.insertDepthImage(sceneImage(160, 120, K), K, cameraPose());
+    ViewHistory views(model.resolution);
+    EXPECT_EQ(views.columns(), 0u);
+    views.addView(K, 160, 120, cameraPose(), 4.0);
+
+    // The camera at (0, 0, 1) looks along +x; half fields of view atan(80/120) across, atan(60/120) up and down.
+    EXPECT_TRUE(views.inView({2.5, 0.0, 1.0}));
+    EXPECT_TRUE(views.inView({3.9, 0.0, 1.0}));
+    EXPECT_FALSE(views.inView({4.1, 0.0, 1.0}));  // beyond range
+    EXPECT_FALSE(views.inView({0.5, 0.0, 1.5}));  // above the vertical field of view
+    EXPECT_FALSE(views.inView({-1.0, 0.0, 1.0})); // behind the camera
+    EXPECT_FALSE(views.inView({1.0, 1.0, 1.0}));  // beside it
+    EXPECT_TRUE(views.inView({1.0, 0.6, 1.0}));
+
+    const auto hidden = views.hiddenUnknown(*tree, 0.0, 2.0);
+    EXPECT_TRUE(holds(hidden, *tree, 2.5, 0.0, 1.0)) << "behind the panel";
+    EXPECT_TRUE(holds(hidden, *tree, 3.5, 0.5, 1.0)) << "behind the wall, within range";
+    EXPECT_FALSE(holds(hidden, *tree, 1.0, 0.0, 1.0)) << "seen free";
+    EXPECT_FALSE(holds(hidden, *tree, 0.5, 0.0, 1.5)) << "never in view";
+    for (const auto &k : hidden)
+    {
+        EXPECT_EQ(tree->search(k), nullptr);
+        EXPECT_TRUE(
+            views.inView(Eigen::Vector3d(tree->keyToCoord(k[0]), tree->keyToCoord(k[1]), tree->keyToCoord(k[2]))));
+    }
+    for (const auto &k : views.hiddenUnknown(*tree, 0.0, 0.9))
+        EXPECT_LE(tree->keyToCoord(k[2]), 0.9);
+
+    // A second frame from further back widens what was in view.
+    Eigen::Isometry3d back = cameraPose();
+    back.translation().x() = -1.0;
+    views.addView(K, 160, 120, back, 4.0);
+    EXPECT_TRUE(views.inView({0.5, 0.0, 1.5}));
+    EXPECT_THROW(views.addView(K, 160, 120, back, 0.0), Error);
+    EXPECT_THROW(ViewHistory(0.0), Error);
+    auto coarse = makeMap(
+        []
+        {
+            SensorModel m;
+            m.resolution = 0.1;
+            return m;
+        }());
+    EXPECT_THROW(views.hiddenUnknown(*coarse, 0.0, 1.0), Error);
 }

@@ -37,6 +37,7 @@
 // `arcnav demo-batch`: the demo in generated indoor worlds it was not tuned for, from random start poses to random
 // goals the robot's body can reach; a report that counts each outcome and names the reason of every failure.
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -59,8 +60,8 @@ namespace arcnav_cli
         {
             unsigned int worlds{10}, seed{1};
             int maxRooms{3};
-            double maxRoomSize{20.0};
-            std::string out{"arcnav_batch_out"};
+            double maxRoomSize{20.0}, maxDrive{-1.0};
+            std::string out{"arcnav_batch_out"}, unknown{"hidden"};
             bool shortMode{false};
         };
 
@@ -83,6 +84,8 @@ namespace arcnav_cli
             o.outDir = dir;
             o.shortMode = a.shortMode;
             o.seed = seed;
+            o.unknown = arcnav::nav::parseUnknownSpace(a.unknown);
+            o.maxDriveTime = a.maxDrive;
             Outcome r;
             try
             {
@@ -93,10 +96,28 @@ namespace arcnav_cli
                 return {"stopped", e.what(), {}};
             }
             const auto &s = r.summary;
-            const std::string last = s.decisions.empty() ? "no decision logged" : s.decisions.back();
             r.kind = s.collisions > 0 ? "collision" : s.goalReached ? "reached" : "not reached";
-            r.reason = s.goalReached && s.collisions == 0 ? "" : last;
+            r.reason = s.goalReached && s.collisions == 0 ? "" : s.ending.empty() ? "no reason given" : s.ending;
             return r;
+        }
+
+        /** The vertical cylinder around the stack's planning body (its spheres), one map voxel (5 cm) wider: a map
+            voxel that an obstacle surface enters is occupied as a whole, so passages in the map are up to a voxel
+            narrower on each side than in the world. A start and a goal this cylinder connects, the planning body
+            connects in the map. */
+        arcnav::sim::FootprintBody planningEnvelope()
+        {
+            const double voxel = 0.05;
+            arcnav::sim::FootprintBody envelope{0.0, 1e9, -1e9};
+            const arcnav::Body body = arcnav::nav::RobotModel().planningBody();
+            for (const arcnav::Sphere &s : body.spheres())
+            {
+                envelope.radius =
+                    std::max(envelope.radius, std::hypot(s.centre.x(), s.centre.y()) + s.radius + voxel);
+                envelope.zMin = std::min(envelope.zMin, s.centre.z() - s.radius);
+                envelope.zMax = std::max(envelope.zMax, s.centre.z() + s.radius);
+            }
+            return envelope;
         }
 
         std::string csvField(std::string text)
@@ -109,6 +130,7 @@ namespace arcnav_cli
 
         void run(const BatchArgs &a)
         {
+            arcnav::nav::parseUnknownSpace(a.unknown); // before the first world
             if (a.worlds == 0)
                 throw arcnav::Error("--worlds", "count", "expected at least 1 world");
             arcnav::sim::IndoorWorldOptions worldOptions;
@@ -133,8 +155,8 @@ namespace arcnav_cli
                 const auto generated = arcnav::sim::generateIndoorWorld(seed, worldOptions);
                 const std::string world = a.out + "/world_" + std::to_string(seed) + ".yaml";
                 std::ofstream(world) << generated.yaml;
-                // Start and goal: free for the robot's body and connected for it in the true world.
-                const arcnav::sim::FreeSpaceGrid grid(generated.world, arcnav::sim::FootprintBody{});
+                // Start and goal: free for the planning body and connected for it in the true world.
+                const arcnav::sim::FreeSpaceGrid grid(generated.world, planningEnvelope());
                 std::mt19937 rng(seed);
                 const auto start = grid.randomFree(rng);
                 const auto goal = start ? grid.randomReachable(*start, rng) : std::nullopt;
@@ -159,7 +181,8 @@ namespace arcnav_cli
                        << r.summary.smoothedLength << ',' << csvField(r.reason) << '\n';
             }
             std::cout << "arcnav demo-batch: " << a.worlds << " generated worlds (seeds " << a.seed << ".."
-                      << a.seed + a.worlds - 1 << "), each goal reachable for the robot's body\n";
+                      << a.seed + a.worlds - 1 << "), each goal reachable for the planning body; unknown space " << a.unknown
+                      << "\n";
             for (const auto &[kind, n] : counts)
                 std::cout << "  " << kind << std::string(kind.size() < 12 ? 12 - kind.size() : 1, ' ') << n << " ("
                           << std::lround(100.0 * n / a.worlds) << " %)\n";
@@ -179,6 +202,9 @@ namespace arcnav_cli
         sub->add_option("--max-room-size", a->maxRoomSize, "Rooms' sides at most [m] (default 20; at least 6)");
         sub->add_option("--out", a->out, "Output folder: worlds, runs, report.csv (default arcnav_batch_out)");
         sub->add_flag("--short", a->shortMode, "The demo's quick mode (downscaled camera, shorter budgets)");
+        sub->add_option("--max-drive", a->maxDrive,
+                        "Give up a run after driving this long [s] (default: the demo's, 60 with --short, else 150)");
+        sub->add_option("--unknown", a->unknown, "Unknown space: hidden (default) or occupied, as arcnav demo");
         sub->callback([a] { run(*a); });
     }
 } // namespace arcnav_cli

@@ -51,12 +51,12 @@ namespace arcnav_cli
     {
         struct Args
         {
-            std::string world{"lab"}, goal, start, out{"arcnav_demo_out"}, aerialStart, aerialGoal;
+            std::string world{"lab"}, goal, start, out{"arcnav_demo_out"}, aerialStart, aerialGoal, unknown{"hidden"};
             double aerialRadius{0.2};
             bool shortMode{false}, quiet{false}, aerial{false};
             unsigned int seed{1};
             int mapStride{1};
-            double planTime{-1.0}, waitTimeout{3.0}, personStop{-1.0};
+            double planTime{-1.0}, waitTimeout{3.0}, personStop{-1.0}, maxDrive{-1.0};
         };
         auto a = std::make_shared<Args>();
         CLI::App *sub = app.add_subcommand(
@@ -76,6 +76,12 @@ namespace arcnav_cli
                             "default: walks on)");
         CLI::Option *stride = sub->add_option(
             "--map-stride", a->mapStride, "Map every n-th pixel and row of each depth frame (default 1: every pixel)");
+        CLI::Option *maxDrive = sub->add_option(
+            "--max-drive", a->maxDrive, "Give up after driving this long [s] (default 60 with --short, else 150)");
+        CLI::Option *unknown = sub->add_option(
+            "--unknown", a->unknown,
+            "Unknown space: hidden (unknown voxels the depth frames showed behind a surface are obstacles, the rest "
+            "is free for planning; default) or occupied (every unknown voxel is an obstacle)");
         CLI::Option *aerial = sub->add_flag(
             "--aerial", a->aerial,
             "The aerial variant: a flying robot (sphere, R^3) plans over table_c in the ground robot's map");
@@ -88,7 +94,7 @@ namespace arcnav_cli
         sub->add_flag("--quiet", a->quiet, "No progress bars");
         // The aerial variant flies in the lab after the ground robot's lab mapping drive: the ground robot's world,
         // goal and driving options do not apply to it, and its own options need it (an error rather than ignored).
-        for (CLI::Option *groundOnly : {world, goal, start, wait, personStop, stride})
+        for (CLI::Option *groundOnly : {world, goal, start, wait, personStop, stride, unknown, maxDrive})
             aerial->excludes(groundOnly);
         for (CLI::Option *aerialOnly : {aerialStart, aerialGoal, aerialRadius})
             aerialOnly->needs(aerial);
@@ -120,6 +126,8 @@ namespace arcnav_cli
                 o.waitTimeout = a->waitTimeout;
                 o.personStop = a->personStop;
                 o.mapStride = a->mapStride;
+                o.unknown = arcnav::nav::parseUnknownSpace(a->unknown);
+                o.maxDriveTime = a->maxDrive;
                 o.log = [](const std::string &line)
                 {
                     endProgressLine();

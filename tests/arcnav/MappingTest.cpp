@@ -52,7 +52,7 @@
 #include "arcnav/common/Image.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/mapping/Mapper.h"
-#include "arcnav/mapping/ViewHistory.h"
+#include "arcnav/mapping/HiddenSpace.h"
 #include "arcnav/mapping/PointCloudIO.h"
 #include "arcnav/mapping/RayCast.h"
 #include <ompl/util/RandomNumbers.h>
@@ -554,54 +554,52 @@ namespace
     }
 } // namespace
 
-TEST(Mapping, ViewHistoryTellsSpaceHiddenBehindSurfacesFromSpaceNeverInView)
+TEST(Mapping, HiddenSpaceIsWhatLiesBehindReturnsNotWhatNoBeamCrossed)
 {
     const Intrinsics K{120.0, 120.0, 79.5, 59.5};
     SensorModel model;
     model.resolution = 0.05;
     auto tree = makeMap(model);
     Mapper mapper(*tree, model);
-    mapper.insertDepthImage(sceneImage(160, 120, K), K, cameraPose());
-    ViewHistory views(model.resolution);
-    EXPECT_EQ(views.columns(), 0u);
-    views.addView(K, 160, 120, cameraPose(), 4.0);
+    const DepthImage scene = sceneImage(160, 120, K);
+    mapper.insertDepthImage(scene, K, cameraPose());
+    HiddenSpace hidden(model.resolution, 0.0, 2.0);
+    hidden.addView(scene, K, cameraPose(), 4.0);
 
-    // The camera at (0, 0, 1) looks along +x; half fields of view atan(80/120) across, atan(60/120) up and down.
-    EXPECT_TRUE(views.inView({2.5, 0.0, 1.0}));
-    EXPECT_TRUE(views.inView({3.9, 0.0, 1.0}));
-    EXPECT_FALSE(views.inView({4.1, 0.0, 1.0}));  // beyond range
-    EXPECT_FALSE(views.inView({0.5, 0.0, 1.5}));  // above the vertical field of view
-    EXPECT_FALSE(views.inView({-1.0, 0.0, 1.0})); // behind the camera
-    EXPECT_FALSE(views.inView({1.0, 1.0, 1.0}));  // beside it
-    EXPECT_TRUE(views.inView({1.0, 0.6, 1.0}));
+    // The camera at (0, 0, 1) looks along +x at a panel at x = 2 (|y|, |z - 1| <= 0.3) before a wall at x = 3.
+    EXPECT_TRUE(hidden.hidden({2.5, 0.0, 1.0})) << "behind the panel";
+    EXPECT_TRUE(hidden.hidden({2.15, 0.1, 1.1})) << "behind the panel, by more than a voxel diagonal";
+    EXPECT_FALSE(hidden.hidden({2.03, 0.0, 1.0})) << "the panel's own voxel layer";
+    EXPECT_TRUE(hidden.hidden({3.5, 0.5, 1.0})) << "behind the wall, within range";
+    EXPECT_FALSE(hidden.hidden({3.5, 0.5, 2.5})) << "above the band";
+    EXPECT_FALSE(hidden.hidden({4.5, 0.0, 1.0})) << "beyond range";
+    EXPECT_FALSE(hidden.hidden({1.0, 0.0, 1.0})) << "before the panel";
+    EXPECT_FALSE(hidden.hidden({0.5, 0.0, 1.5})) << "above the vertical field of view";
+    EXPECT_FALSE(hidden.hidden({-1.0, 0.0, 1.0})) << "behind the camera";
 
-    const auto hidden = views.hiddenUnknown(*tree, 0.0, 2.0);
-    EXPECT_TRUE(holds(hidden, *tree, 2.5, 0.0, 1.0)) << "behind the panel";
-    EXPECT_TRUE(holds(hidden, *tree, 3.5, 0.5, 1.0)) << "behind the wall, within range";
-    EXPECT_FALSE(holds(hidden, *tree, 1.0, 0.0, 1.0)) << "seen free";
-    EXPECT_FALSE(holds(hidden, *tree, 0.5, 0.0, 1.5)) << "never in view";
-    for (const auto &k : hidden)
+    const auto unknown = hidden.hiddenUnknown(*tree);
+    EXPECT_TRUE(holds(unknown, *tree, 2.5, 0.0, 1.0));
+    EXPECT_GT(unknown.size(), 1000u);
+    EXPECT_LE(unknown.size(), hidden.count());
+    for (const auto &k : unknown)
     {
         EXPECT_EQ(tree->search(k), nullptr);
-        EXPECT_TRUE(
-            views.inView(Eigen::Vector3d(tree->keyToCoord(k[0]), tree->keyToCoord(k[1]), tree->keyToCoord(k[2]))));
+        EXPECT_TRUE(hidden.hidden(Eigen::Vector3d(tree->keyToCoord(k[0]), tree->keyToCoord(k[1]), tree->keyToCoord(k[2]))));
     }
-    for (const auto &k : views.hiddenUnknown(*tree, 0.0, 0.9))
-        EXPECT_LE(tree->keyToCoord(k[2]), 0.9);
 
-    // A second frame from further back widens what was in view.
-    Eigen::Isometry3d back = cameraPose();
-    back.translation().x() = -1.0;
-    views.addView(K, 160, 120, back, 4.0);
-    EXPECT_TRUE(views.inView({0.5, 0.0, 1.5}));
-    EXPECT_THROW(views.addView(K, 160, 120, back, 0.0), Error);
-    EXPECT_THROW(ViewHistory(0.0), Error);
-    auto coarse = makeMap(
-        []
-        {
-            SensorModel m;
-            m.resolution = 0.1;
-            return m;
-        }());
-    EXPECT_THROW(views.hiddenUnknown(*coarse, 0.0, 1.0), Error);
+    // A frame with no return within range hides nothing, though the space it looked into stays unknown.
+    DepthImage empty = scene;
+    std::fill(empty.metres.begin(), empty.metres.end(), std::numeric_limits<float>::infinity());
+    HiddenSpace none(model.resolution, 0.0, 2.0);
+    none.addView(empty, K, cameraPose(), 4.0);
+    EXPECT_EQ(none.count(), 0u);
+    EXPECT_TRUE(none.hiddenUnknown(*makeMap(model)).empty());
+
+    EXPECT_THROW(hidden.addView(scene, K, cameraPose(), 0.0), Error);
+    EXPECT_THROW(HiddenSpace(0.0, 0.0, 1.0), Error);
+    EXPECT_THROW(HiddenSpace(0.05, 1.0, 0.0), Error);
+    EXPECT_THROW(HiddenSpace(0.05, 0.0, 10.0), Error) << "more than 64 layers";
+    SensorModel coarse = model;
+    coarse.resolution = 0.1;
+    EXPECT_THROW(hidden.hiddenUnknown(*makeMap(coarse)), Error);
 }

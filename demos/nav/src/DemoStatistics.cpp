@@ -93,6 +93,7 @@ namespace arcnav
                 summary.goalReached = follow.goalReached;
                 summary.waits = follow.waits;
                 summary.replans = follow.replans;
+                summary.mapReplans = follow.mapReplans;
                 summary.personContacts = follow.personContacts;
                 summary.personContactsStanding = follow.personContactsStanding;
                 summary.collisions = contact.collisions();

@@ -36,6 +36,11 @@
 
 #include "LegPlanner.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -50,33 +55,90 @@ namespace arcnav
     {
         namespace detail
         {
-            namespace
+            PlanningMap planningMap(const Robot &robot, UnknownSpace policy, const Eigen::Vector2d &goal)
             {
-                /** The planning world of the current map (distance field rebuilt). */
-                World buildPlanningWorld(const octomap::OcTree &tree, const Body &body, const Progress &progress)
+                if (policy == UnknownSpace::Occupied)
+                    return {robot.tree, UnknownPolicy::Occupied, 0};
+                auto copy = std::make_shared<octomap::OcTree>(*robot.tree);
+                std::size_t hidden = 0;
+                for (const octomap::OcTreeKey &k : robot.hidden.hiddenUnknown(*robot.tree, true))
                 {
-                    WorldOptions options;
-                    options.engine = EngineKind::Fast;
-                    options.unknown = UnknownPolicy::Occupied;
-                    options.field.progress = progress;
-                    return makeWorld(tree, body, SpaceKind::SE2, options);
+                    const octomap::point3d p = copy->keyToCoord(k);
+                    if (!robot.visited.near(p.x(), p.y()))
+                        continue;
+                    copy->setNodeValue(k, copy->getClampingThresMaxLog(), true);
+                    ++hidden;
                 }
-            } // namespace
+                // Unknown space not hidden is free: a free voxel at the goal, if it is unknown and not hidden there,
+                // puts the goal inside the map's bounds (where planning states must lie) and changes nothing else.
+                const octomap::point3d g(float(goal.x()), float(goal.y()), float(robot.model.cameraHeight));
+                if (copy->search(g) == nullptr && !robot.hidden.hidden(Eigen::Vector3d(g.x(), g.y(), g.z())))
+                    copy->setNodeValue(g, copy->getClampingThresMinLog(), true);
+                copy->updateInnerOccupancy();
+                return {copy, UnknownPolicy::Free, hidden};
+            }
 
-            LegPlanner::LegPlanner(const Robot &robot, const Eigen::Vector2d &goal, double budget, Progress progress,
-                                   LogFunction log, DecisionLog &decide)
-                : robot_(robot), goal_(goal), target_(goal), budget_(budget), progress_(std::move(progress)),
-                  log_(std::move(log)), decide_(decide)
+            World buildPlanningWorld(const PlanningMap &map, const Body &body, EngineKind engine,
+                                     const Progress &progress)
+            {
+                WorldOptions options;
+                options.engine = engine;
+                options.unknown = map.unknown;
+                options.field.progress = progress;
+                options.fieldForMotions = engine == EngineKind::Fast;
+                return makeWorld(*map.tree, body, SpaceKind::SE2, options);
+            }
+
+            LegPlanner::LegPlanner(const Robot &robot, const Eigen::Vector2d &goal, UnknownSpace policy, double budget,
+                                   Progress progress, LogFunction log, DecisionLog &decide)
+                : robot_(robot), goal_(goal), target_(goal), policy_(policy), budget_(budget),
+                  progress_(std::move(progress)), log_(std::move(log)), decide_(decide)
             {
             }
 
             PlanAndSmooth LegPlanner::plan(const Pose2 &from)
             {
                 const auto tf = Clock::now();
-                const World planning = buildPlanningWorld(*robot_.tree, robot_.model.planningBody(), progress_);
+                const World planning = buildPlanningWorld(planningMap(robot_, policy_, goal_),
+                                                          robot_.model.planningBody(), EngineKind::Fast, progress_);
                 timings_.fieldSeconds += secondsSince(tf);
                 ++timings_.fieldBuilds;
                 const bool goalFree = planning.engine->isFree(bodyPose(goal_.x(), goal_.y()));
+                const Eigen::Vector2d at(from.x, from.y);
+                if (!planning.engine->isFree(bodyPose(from.x, from.y)))
+                {
+                    // Mapped obstacles creep into the robot's own volume (a wall mapped a few centimetres off, a
+                    // person's trace): plan from the nearest free pose, a short straight step away.
+                    if (const auto step = nearestFree(planning, at, escapeDistance))
+                    {
+                        Pose2 start = from;
+                        start.x = step->x();
+                        start.y = step->y();
+                        decide_(robot_.sim.time(), "the robot's own pose is blocked on the planning map" +
+                                                       contactText(at) + ": planning from (" + fmt(step->x()) +
+                                                       ", " + fmt(step->y()) + "), " + fmt((*step - at).norm()) +
+                                                       " m away");
+                        PlanAndSmooth r = plan(planning, start, goalFree);
+                        if (r.plan.solved)
+                        {
+                            r.smoothed.insert(r.smoothed.begin(), at);
+                            r.plan.path.insert(r.plan.path.begin(), at);
+                        }
+                        return r;
+                    }
+                }
+                return plan(planning, from, goalFree);
+            }
+
+            PlanAndSmooth LegPlanner::plan(const World &planning, const Pose2 &from, bool goalFree)
+            {
+                const Eigen::Vector2d at(from.x, from.y);
+                failure_ = !planning.engine->isFree(bodyPose(from.x, from.y))
+                               ? "the robot's own pose is blocked on the planning map" + contactText(at)
+                           : goalFree ? "2BIT* found no path (" + fmt(budget_) +
+                                            " s per try) to the goal, nor to a free pose nearer to it"
+                                      : "the goal is not free on the planning map" + contactText(goal_) +
+                                            ", and 2BIT* found no path to a free pose nearer to it";
                 if (goalFree)
                 {
                     PlanAndSmooth r = attempt(planning, from, goal_);
@@ -87,6 +149,94 @@ namespace arcnav
                     }
                 }
                 return viaWaypoint(planning, from, goalFree);
+            }
+
+            std::optional<Eigen::Vector2d> LegPlanner::nearestFree(const World &planning, const Eigen::Vector2d &at,
+                                                                   double within) const
+            {
+                const double step = robot_.tree->getResolution();
+                for (double r = step; r <= within + 1e-9; r += step)
+                {
+                    const int n = std::max(8, int(std::ceil(2.0 * M_PI * r / step)));
+                    for (int i = 0; i < n; ++i)
+                    {
+                        const double a = 2.0 * M_PI * i / n;
+                        const Eigen::Vector2d p = at + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+                        if (planning.engine->isFree(bodyPose(p.x(), p.y())))
+                            return p;
+                    }
+                }
+                return std::nullopt;
+            }
+
+            std::optional<BodyContact> LegPlanner::contactAt(const Eigen::Vector2d &at) const
+            {
+                // Every voxel a sphere of the planning body touches must be free, or unknown and not hidden near
+                // where the robot has been (UnknownSpace::Hidden): the planning map's rule, without building it.
+                const octomap::OcTree &tree = *robot_.tree;
+                const double res = tree.getResolution();
+                const Body body = robot_.model.planningBody();
+                for (const Sphere &s : body.spheres())
+                {
+                    const Eigen::Vector3d centre = Eigen::Vector3d(at.x(), at.y(), 0.0) + s.centre;
+                    // The voxels of the sphere's bounding box, by index: [floor((c - r) / res), floor((c + r) / res)].
+                    const Eigen::Vector3d lo = ((centre.array() - s.radius) / res).floor(),
+                                          hi = ((centre.array() + s.radius) / res).floor();
+                    for (double i = lo.x(); i <= hi.x(); ++i)
+                        for (double j = lo.y(); j <= hi.y(); ++j)
+                            for (double k = lo.z(); k <= hi.z(); ++k)
+                            {
+                                const Eigen::Vector3d c = (Eigen::Vector3d(i, j, k).array() + 0.5) * res;
+                                // The voxel's point nearest the sphere's centre.
+                                const Eigen::Vector3d q = centre.cwiseMax(c - Eigen::Vector3d::Constant(0.5 * res))
+                                                              .cwiseMin(c + Eigen::Vector3d::Constant(0.5 * res));
+                                if ((q - centre).norm() >= s.radius)
+                                    continue;
+                                const octomap::OcTreeNode *n = tree.search(c.x(), c.y(), c.z());
+                                if (n != nullptr && tree.isNodeOccupied(n))
+                                    return BodyContact{c, "an occupied voxel"};
+                                if (n == nullptr && policy_ == UnknownSpace::Occupied)
+                                    return BodyContact{c, "an unknown voxel"};
+                                if (n == nullptr && robot_.visited.near(c.x(), c.y()) &&
+                                    robot_.hidden.hiddenUnknown(tree, c, true))
+                                    return BodyContact{c, "an unknown voxel hidden behind a surface"};
+                            }
+                }
+                return std::nullopt;
+            }
+
+            bool LegPlanner::stillFree(const std::vector<Eigen::Vector2d> &path, std::size_t from,
+                                       Eigen::Vector2d &blocked) const
+            {
+                // Every 10 cm along the path, and its end. The blocked stretch the robot stands in, within the
+                // escape distance, is the step plan() takes out of it.
+                const Eigen::Vector2d robot = from < path.size() ? path[from] : Eigen::Vector2d::Zero();
+                bool leaving = true;
+                double sinceCheck = 1e9;
+                for (std::size_t i = from; i < path.size(); ++i)
+                {
+                    sinceCheck += i > from ? (path[i] - path[i - 1]).norm() : 0.0;
+                    if (sinceCheck < 0.1 && i + 1 < path.size())
+                        continue;
+                    sinceCheck = 0.0;
+                    const bool contact = bool(contactAt(path[i]));
+                    leaving = leaving && contact && (path[i] - robot).norm() <= escapeDistance;
+                    if (contact && !leaving)
+                    {
+                        blocked = path[i];
+                        return false;
+                    }
+                }
+                return true;
+            }
+
+            std::string LegPlanner::contactText(const Eigen::Vector2d &at) const
+            {
+                const auto c = contactAt(at);
+                if (!c)
+                    return "";
+                return " (the planning body touches " + c->what + " at (" + fmt(c->voxel.x()) + ", " +
+                       fmt(c->voxel.y()) + ", " + fmt(c->voxel.z()) + "))";
             }
 
             PlanAndSmooth LegPlanner::attempt(const World &planning, const Pose2 &from, const Eigen::Vector2d &to)
@@ -116,8 +266,8 @@ namespace arcnav
                         continue;
                     target_ = w;
                     decide_(robot_.sim.time(),
-                            std::string(goalFree ? "no path to the goal in the mapped space"
-                                                 : "the goal is not free in the mapped space (unknown or occupied)") +
+                            (goalFree ? std::string("no path to the goal on the planning map")
+                                      : "the goal is not free on the planning map" + contactText(goal_)) +
                                 ": heading for (" + fmt(w.x()) + ", " + fmt(w.y()) + "), " + fmt((w - goal_).norm()) +
                                 " m from it, to map on from there");
                     return r;

@@ -39,7 +39,14 @@
 #ifndef ARCNAV_NAV_LEG_PLANNER_
 #define ARCNAV_NAV_LEG_PLANNER_
 
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
 #include <Eigen/Core>
+#include <octomap/OcTree.h>
 
 #include "arcnav/nav/Navigator.h"
 #include "arcnav/world/StateSpaces.h"
@@ -53,6 +60,36 @@ namespace arcnav
     {
         namespace detail
         {
+            /** \brief The map the robot plans on: its own map under UnknownSpace::Occupied; under Hidden a copy in
+                which the unknown voxels hidden behind surfaces (Robot::hidden) near where the robot has been
+                (Robot::visited) are occupied and the rest of unknown space is free, with a free voxel at the goal so that
+                the goal lies inside the map's bounds. */
+            struct PlanningMap
+            {
+                std::shared_ptr<const octomap::OcTree> tree;
+                UnknownPolicy unknown;
+                std::size_t hidden; ///< unknown voxels made occupied
+            };
+
+            /** \brief The planning map of \e robot under \e policy for a leg to \e goal. */
+            PlanningMap planningMap(const Robot &robot, UnknownSpace policy, const Eigen::Vector2d &goal);
+
+            /** \brief The SE(2) planning world of \e map for \e body with \e engine (the distance field only for the
+                fast one). */
+            World buildPlanningWorld(const PlanningMap &map, const Body &body, EngineKind engine,
+                                     const Progress &progress);
+
+            /** \brief What the planning body touches at a pose: the voxel and what it is. */
+            struct BodyContact
+            {
+                Eigen::Vector3d voxel; ///< its centre [m]
+                std::string what;      ///< "an occupied voxel", "an unknown voxel", ...
+            };
+
+            /** \brief How far (m) a leg may start from the robot when the robot's own pose is blocked on the planning
+                map: the robot steps straight out to the nearest free pose. */
+            inline constexpr double escapeDistance = 0.5;
+
             /** \brief Plans the robot's legs on its current map: to the goal if the map has it free and a path to
                 it; otherwise to the mapped free pose nearest the goal that 2BIT* reaches (at least half a metre
                 nearer than the robot), to map on from there. Each plan rebuilds the planning world (the distance
@@ -68,16 +105,38 @@ namespace arcnav
                 };
 
                 /** \brief For \e robot (its map and clock), which must outlive this; \e budget per plan [s]. */
-                LegPlanner(const Robot &robot, const Eigen::Vector2d &goal, double budget, Progress progress,
-                           LogFunction log, DecisionLog &decide);
+                LegPlanner(const Robot &robot, const Eigen::Vector2d &goal, UnknownSpace policy, double budget,
+                           Progress progress, LogFunction log, DecisionLog &decide);
 
                 /** \brief The next leg from \e from (unsolved: no path to the goal nor to a waypoint). */
                 PlanAndSmooth plan(const Pose2 &from);
+
+                /** \brief The first voxel that makes the planning body at \e at collide on the current planning map:
+                    occupied, or unknown and hidden near where the robot has been (or unknown at all, under UnknownSpace::Occupied). */
+                std::optional<BodyContact> contactAt(const Eigen::Vector2d &at) const;
+
+                /** \brief Whether \e path from index \e from on is still free for the planning body on the current
+                    planning map (after the blocked stretch within escapeDistance that the robot stands in): no voxel that a sphere of the planning body touches there is occupied, or unknown and
+                    hidden near where the robot has been (or unknown at all, under UnknownSpace::Occupied); if not, \e blocked is its first blocked point. */
+                bool stillFree(const std::vector<Eigen::Vector2d> &path, std::size_t from,
+                               Eigen::Vector2d &blocked) const;
 
                 /** \brief Where the last solved leg ends: the goal or a waypoint. */
                 const Eigen::Vector2d &target() const
                 {
                     return target_;
+                }
+
+                /** \brief Why the last unsolved plan() found no leg. */
+                const std::string &failure() const
+                {
+                    return failure_;
+                }
+
+                /** \brief The goal. */
+                const Eigen::Vector2d &goal() const
+                {
+                    return goal_;
                 }
 
                 /** \brief Whether the last solved leg ends at the goal. */
@@ -92,16 +151,25 @@ namespace arcnav
                 }
 
             private:
+                /** \brief " (the planning body touches ... at (x, y, z))", or "" when the body is free at \e at. */
+                std::string contactText(const Eigen::Vector2d &at) const;
+                /** \brief The leg from \e from (free) on \e planning: the goal, else a waypoint. */
+                PlanAndSmooth plan(const World &planning, const Pose2 &from, bool goalFree);
+                /** \brief The free pose nearest \e at within \e within (m), on rings a voxel apart. */
+                std::optional<Eigen::Vector2d> nearestFree(const World &planning, const Eigen::Vector2d &at,
+                                                           double within) const;
                 PlanAndSmooth attempt(const World &planning, const Pose2 &from, const Eigen::Vector2d &to);
                 PlanAndSmooth viaWaypoint(const World &planning, const Pose2 &from, bool goalFree);
 
                 const Robot &robot_;
                 Eigen::Vector2d goal_, target_;
+                UnknownSpace policy_;
                 double budget_;
                 Progress progress_;
                 LogFunction log_;
                 DecisionLog &decide_;
                 Timings timings_;
+                std::string failure_;
             };
         } // namespace detail
     }     // namespace nav

@@ -74,16 +74,18 @@ namespace arcnav
 
         namespace
         {
-            /** The first leg: planned on the map of the mapping drive; the person's crossing scheduled on it. */
+            /** The first leg: planned on the map of the mapping drive; the person's crossing scheduled on it.
+                Unsolved: the run ends there, the goal unreachable. */
             PlanAndSmooth firstLeg(LegPlanner &legs, Robot &robot, DemoSetup &setup, const DemoOptions &o,
                                    DecisionLog &decide, DemoSummary &summary)
             {
                 PlanAndSmooth first = legs.plan(robot.ekf.pose(robot.sim.time()));
                 if (!first.plan.solved)
-                    throw Error("--goal", "plan",
-                                "expected a goal reachable in the mapped space, or a mapped free pose nearer to it: "
-                                "2BIT* found no path (" +
-                                    fmt(setup.planTime) + " s per try) on the map after the mapping drive");
+                {
+                    summary.ending = "goal unreachable on the map after the mapping drive: " + legs.failure();
+                    decide(robot.sim.time(), "gave up: " + summary.ending);
+                    return first;
+                }
                 recordFirstPlan(first, summary);
                 decide(robot.sim.time(), "path found (first after " + fmt(first.plan.firstSeconds, 3) + " s, cost " +
                                              fmt(first.plan.finalCost) + " m), following");
@@ -107,17 +109,23 @@ namespace arcnav
             summary.world = o.world;
             DecisionLog decide(o.log);
 
-            Robot robot(RobotModel(), setup.start, o.seed, o.shortMode);
+            Robot robot(RobotModel(), setup.start, o.seed, o.shortMode, o.hiddenReach);
             robot.mapping.stride = o.mapStride;
             robot.mapping.clearStride = o.shortMode ? 1 : 2;
             WorldContact contact(setup.staticWorld, robot.model);
             runMappingPhase(robot, o, setup, decide, contact);
             writeMappingSnapshot(robot, o.outDir);
 
-            LegPlanner legs(robot, setup.goal, setup.planTime, o.progress, o.log, decide);
+            summary.unknown = toString(o.unknown);
+            LegPlanner legs(robot, setup.goal, o.unknown, setup.planTime, o.progress, o.log, decide);
             const PlanAndSmooth first = firstLeg(legs, robot, setup, o, decide, summary);
-            PathFollowing following(robot, setup.world, o, setup.maxDrive, legs, decide, contact);
-            const FollowOutcome follow = following.run(first.smoothed);
+            FollowOutcome follow;
+            if (first.plan.solved)
+            {
+                PathFollowing following(robot, setup.world, o, setup.maxDrive, legs, decide, contact);
+                follow = following.run(first.smoothed);
+                summary.ending = follow.ending;
+            }
 
             recordRun(robot, legs.timings(), follow, contact, summary);
             const Accuracy accuracy = recordAccuracy(robot, summary);
@@ -131,6 +139,19 @@ namespace arcnav
             summary.peakMemoryMiB = usage.ru_maxrss / 1024.0;
             summary.wallSeconds = secondsSince(wall0);
             return summary;
+        }
+
+        const char *toString(UnknownSpace policy)
+        {
+            return policy == UnknownSpace::Hidden ? "hidden" : "occupied";
+        }
+
+        UnknownSpace parseUnknownSpace(const std::string &text, const std::string &input)
+        {
+            for (const UnknownSpace p : {UnknownSpace::Hidden, UnknownSpace::Occupied})
+                if (text == toString(p))
+                    return p;
+            throw Error(input, "policy", "expected hidden or occupied", text);
         }
 
         std::string formatSummary(const DemoSummary &s)
@@ -161,8 +182,10 @@ namespace arcnav
             if (s.personContactsStanding > 0)
                 o << " (" << s.personContactsStanding << " while the robot stood: the person walked into it)";
             o << "\n";
-            o << "  waits / replans          " << s.waits << " / " << s.replans << "\n";
-            o << "  goal reached             " << (s.goalReached ? "yes" : "NO") << "\n";
+            o << "  waits / replans          " << s.waits << " / " << s.replans << " (after waits), " << s.mapReplans
+              << " (the map blocked the path)\n";
+            o << "  goal reached             " << (s.goalReached ? "yes" : "NO: " + s.ending) << " (unknown space "
+              << s.unknown << ")\n";
             o << "  mapping                  " << s.mapWidth << "x" << s.mapHeight << " frames, "
               << (s.mapStride == 1 ? std::string("every pixel") : "every " + std::to_string(s.mapStride) + ". pixel")
               << " (" << fmt(s.pixelsPerFrame, 0) << " per frame, " << fmt(s.beamsPerFrame, 0)

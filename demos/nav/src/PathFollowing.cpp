@@ -77,6 +77,7 @@ namespace arcnav
             FollowOutcome PathFollowing::run(const std::vector<Eigen::Vector2d> &path)
             {
                 follower_.setPath(toControlPath(path));
+                current_ = path;
                 const double initialLength = pathLength(path), t0 = robot_.sim.time();
                 nextLive_ = t0;
                 nextMap_ = t0 + mapPeriod;
@@ -84,9 +85,11 @@ namespace arcnav
                 while (robot_.sim.time() - t0 < maxDrive_)
                 {
                     const double t = robot_.sim.time();
-                    sense(t);
-                    const auto tc = Clock::now();
+                    const bool blocked = sense(t);
                     const Pose2 p = robot_.ekf.pose(t);
+                    if (blocked && !replanOnNewMap(p, t))
+                        break;
+                    const auto tc = Clock::now();
                     const control::FollowResult step = follower_.computeVelocity(
                         {p.x, p.y, p.yaw}, {robot_.ekf.forwardSpeed(), robot_.ekf.yawRate()}, controlPeriod);
                     const control::NavigationAction action = monitor_.update(t, step.status);
@@ -107,8 +110,8 @@ namespace arcnav
                 }
                 if (options_.progress)
                     options_.progress("driving", 1.0);
-                if (!out_.goalReached)
-                    decide_(robot_.sim.time(), "gave up: goal not reached within " + fmt(maxDrive_, 0) + " s");
+                if (!out_.goalReached && out_.ending.empty())
+                    giveUp("timeout: goal not reached within " + fmt(maxDrive_, 0) + " s of driving");
                 out_.waits = monitor_.waits();
                 out_.replans = monitor_.replans();
                 out_.controlStepUs = controlSteps_ ? 1e6 * controlSeconds_ / controlSteps_ : 0.0;
@@ -116,7 +119,7 @@ namespace arcnav
                 return out_;
             }
 
-            void PathFollowing::sense(double t)
+            bool PathFollowing::sense(double t)
             {
                 if (t >= nextLive_ - 1e-9)
                 {
@@ -131,7 +134,45 @@ namespace arcnav
                 {
                     robot_.mapFrame(world_); // map along the way: the replan sees what changed
                     nextMap_ += mapPeriod;
+                    return !pathAheadFree(t);
                 }
+                return false;
+            }
+
+            bool PathFollowing::pathAheadFree(double t)
+            {
+                const Pose2 p = robot_.ekf.pose(t);
+                std::size_t nearest = 0;
+                for (std::size_t i = 1; i < current_.size(); ++i)
+                    if ((current_[i] - Eigen::Vector2d(p.x, p.y)).squaredNorm() <
+                        (current_[nearest] - Eigen::Vector2d(p.x, p.y)).squaredNorm())
+                        nearest = i;
+                Eigen::Vector2d blocked;
+                if (legs_.stillFree(current_, nearest, blocked))
+                    return true;
+                decide_(t, "the map now blocks the path at (" + fmt(blocked.x()) + ", " + fmt(blocked.y()) + "), " +
+                               fmt((blocked - Eigen::Vector2d(p.x, p.y)).norm()) + " m ahead: replan");
+                return false;
+            }
+
+            bool PathFollowing::replanOnNewMap(const Pose2 &p, double t)
+            {
+                const PlanAndSmooth r = legs_.plan(p);
+                if (!r.plan.solved)
+                {
+                    giveUp("goal unreachable on the map at " + fmt(t, 1) + " s: " + legs_.failure());
+                    return false;
+                }
+                ++out_.mapReplans;
+                follow(r);
+                resume();
+                return true;
+            }
+
+            void PathFollowing::giveUp(const std::string &reason)
+            {
+                out_.ending = reason;
+                decide_(robot_.sim.time(), "gave up: " + reason);
             }
 
             void PathFollowing::reportChange(control::NavigationAction action, const control::FollowResult &step,
@@ -150,13 +191,17 @@ namespace arcnav
 
             PathFollowing::Next PathFollowing::act(control::NavigationAction action, const Pose2 &p, double t)
             {
-                if (action == control::NavigationAction::Done && !legs_.targetIsGoal())
+                // A waypoint within the goal tolerance is the goal: the map may call the goal pose itself blocked (a
+                // voxel the body would touch there, a wall mapped a few centimetres off), yet the robot stands by it.
+                const double toGoal = (Eigen::Vector2d(p.x, p.y) - legs_.goal()).norm();
+                const bool atGoal = legs_.targetIsGoal() || toGoal <= options_.goalTolerance;
+                if (action == control::NavigationAction::Done && !atGoal)
                     return nextLeg(t) ? Next::Again : Next::Stop;
                 if (action == control::NavigationAction::Done)
                 {
-                    decide_(t, "goal reached (" + fmt((Eigen::Vector2d(p.x, p.y) - legs_.target()).norm(), 3) +
-                                   " m from it)");
+                    decide_(t, "goal reached (" + fmt(toGoal, 3) + " m from it)");
                     out_.goalReached = true;
+                    out_.ending = "goal reached";
                     return Next::Stop;
                 }
                 if (action == control::NavigationAction::Replan)
@@ -173,7 +218,7 @@ namespace arcnav
                 const PlanAndSmooth r = legs_.plan(robot_.ekf.pose(robot_.sim.time()));
                 if (!r.plan.solved)
                 {
-                    decide_(robot_.sim.time(), "gave up: no path to the goal, or to a mapped free pose nearer to it");
+                    giveUp("goal unreachable from the waypoint: " + legs_.failure());
                     return false;
                 }
                 follow(r);
@@ -196,6 +241,7 @@ namespace arcnav
             void PathFollowing::follow(const PlanAndSmooth &leg)
             {
                 follower_.setPath(toControlPath(leg.smoothed));
+                current_ = leg.smoothed;
                 out_.replanned.push_back(leg.smoothed);
                 decide_(robot_.sim.time(), "new path (" + fmt(pathLength(leg.smoothed)) + " m), following");
             }

@@ -64,7 +64,9 @@ namespace arcnav
             struct FollowOutcome
             {
                 bool goalReached{false};
+                std::string ending; ///< why following ended: the goal reached, or the decision that gave up
                 int waits{0}, replans{0};
+                int mapReplans{0}; ///< new legs because a map frame showed the path blocked
                 int personContacts{0};                               ///< entries into the moving person
                 int personContactsStanding{0};                       ///< of those, while the robot stood (below 5 cm/s)
                 double controlStepUs{0.0};                           ///< mean time of a control step [us]
@@ -73,7 +75,7 @@ namespace arcnav
             };
 
             /** \brief The demo's following phase: regulated pure pursuit at 20 Hz on the live depth frames (every
-                0.1 s), mapping every 1 s; the blockage monitor decides when to wait and when to replan, a waypoint
+                0.1 s), mapping every 1 s and replanning when a map frame shows the path blocked; the blockage monitor decides when to wait and when to replan, a waypoint
                 reached is looked around from and planned on from; the true body is checked against the static world
                 and the person. */
             class PathFollowing
@@ -94,13 +96,20 @@ namespace arcnav
                     Stop   ///< goal reached or given up
                 };
 
-                void sense(double t);
+                /** \brief Live frames and map frames due at \e t; true when a map frame shows the path blocked. */
+                bool sense(double t);
+                /** \brief Whether the current path from the robot on is free on the current planning map. */
+                bool pathAheadFree(double t);
+                /** \brief A new leg from \e p after the map filled in the path; false when there is none. */
+                bool replanOnNewMap(const Pose2 &p, double t);
                 void reportChange(control::NavigationAction action, const control::FollowResult &step, double t);
                 Next act(control::NavigationAction action, const Pose2 &p, double t);
                 bool nextLeg(double t);
                 void replan(const Pose2 &p, double t);
                 void follow(const PlanAndSmooth &leg);
                 void resume();
+                /** \brief End following: \e reason becomes the outcome's ending and a decision. */
+                void giveUp(const std::string &reason);
                 void checkTruth(const control::FollowResult &step);
 
                 Robot &robot_;
@@ -118,6 +127,7 @@ namespace arcnav
                 int controlSteps_{0};
                 bool inPerson_{false};
                 FollowOutcome out_;
+                std::vector<Eigen::Vector2d> current_; ///< the path being followed
             };
         } // namespace detail
     }     // namespace nav

@@ -36,7 +36,9 @@
 
 #include "Robot.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "Timing.h"
@@ -73,6 +75,19 @@ namespace arcnav
                     return p;
                 }
 
+                /** Hidden space at the map's 5 cm for the voxel layers that \e body (at z = 0) can touch. */
+                HiddenSpace hiddenSpace(const Body &body)
+                {
+                    const double resolution = 0.05;
+                    double low = std::numeric_limits<double>::infinity(), high = -low;
+                    for (const Sphere &s : body.spheres())
+                    {
+                        low = std::min(low, s.centre.z() - s.radius);
+                        high = std::max(high, s.centre.z() + s.radius);
+                    }
+                    return HiddenSpace(resolution, low - 0.5 * resolution, high + 0.5 * resolution);
+                }
+
                 Eigen::Isometry3d baseTransform(const Pose2 &p)
                 {
                     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -82,12 +97,36 @@ namespace arcnav
                 }
             } // namespace
 
-            Robot::Robot(const RobotModel &m, const Pose2 &start, std::uint32_t seed, bool downscaled)
+            std::uint64_t Neighbourhood::key(long i, long j)
+            {
+                return (std::uint64_t(std::uint32_t(i)) << 32) | std::uint64_t(std::uint32_t(j));
+            }
+
+            void Neighbourhood::add(const Eigen::Vector2d &p)
+            {
+                if ((p - last_).norm() < 0.5 * cell)
+                    return;
+                last_ = p;
+                const long i0 = long(std::floor((p.x() - reach_) / cell)), i1 = long(std::floor((p.x() + reach_) / cell));
+                const long j0 = long(std::floor((p.y() - reach_) / cell)), j1 = long(std::floor((p.y() + reach_) / cell));
+                for (long i = i0; i <= i1; ++i)
+                    for (long j = j0; j <= j1; ++j)
+                        if ((Eigen::Vector2d((i + 0.5) * cell, (j + 0.5) * cell) - p).norm() <= reach_)
+                            cells_.insert(key(i, j));
+            }
+
+            bool Neighbourhood::near(double x, double y) const
+            {
+                return cells_.count(key(long(std::floor(x / cell)), long(std::floor(y / cell)))) != 0;
+            }
+
+            Robot::Robot(const RobotModel &m, const Pose2 &start, std::uint32_t seed, bool downscaled, double reach)
                 : model(m), sim(bodyParams(m), biasedOdometry(), sim::ImuParams(), start, seed), ekf(start),
-                  mapCamera(cameraParams(downscaled)), liveCamera(cameraParams(true))
+                  mapCamera(cameraParams(downscaled)), liveCamera(cameraParams(true)),
+                  hidden(hiddenSpace(m.planningBody())), visited(reach)
             {
                 SensorModel sensor;
-                sensor.resolution = 0.05;
+                sensor.resolution = hidden.resolution();
                 sensor.maxRange = mapCamera.params().maxRange;
                 // The floor the robot drives on is not an obstacle (a floor exactly on a voxel boundary puts half
                 // its returns in the layer above it); one voxel of tolerance.
@@ -124,6 +163,9 @@ namespace arcnav
                 const auto &k = mapCamera.params().intrinsics;
                 const Intrinsics K{k.fx, k.fy, k.cx - 0.5, k.cy - 0.5};
                 const InsertStats stats = mapper->insertDepthImage(frame, K, estimatedOptical(), mapping);
+                hidden.addView(frame, K, estimatedOptical(), mapCamera.params().maxRange);
+                const Pose2 at = ekf.pose(sim.time());
+                visited.add(Eigen::Vector2d(at.x, at.y));
                 mappedPixels += stats.pixels;
                 mappedBeams += stats.beams;
                 clearOwnVolume();

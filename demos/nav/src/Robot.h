@@ -41,11 +41,13 @@
 
 #include <cstdint>
 #include <memory>
+#include <unordered_set>
 
 #include <Eigen/Geometry>
 #include <octomap/OcTree.h>
 
 #include "arcnav/mapping/Mapper.h"
+#include "arcnav/mapping/HiddenSpace.h"
 #include "arcnav/nav/Navigator.h"
 #include "arcnav/sim/DepthCamera.h"
 #include "arcnav/sim/DiffDriveSimulator.h"
@@ -57,6 +59,29 @@ namespace arcnav
     {
         namespace detail
         {
+            /** \brief The floor the robot has come near: every point within \e reach (m) of a position added, on a
+                grid of 10 cm cells (a cell counts when its centre is within reach). */
+            class Neighbourhood
+            {
+            public:
+                explicit Neighbourhood(double reach) : reach_(reach)
+                {
+                }
+
+                /** \brief The robot was at \e p. */
+                void add(const Eigen::Vector2d &p);
+
+                /** \brief Whether (x, y) is within reach of a position added. */
+                bool near(double x, double y) const;
+
+            private:
+                static constexpr double cell = 0.1;
+                static std::uint64_t key(long i, long j);
+                double reach_;
+                Eigen::Vector2d last_{Eigen::Vector2d::Constant(1e300)};
+                std::unordered_set<std::uint64_t> cells_;
+            };
+
             /** \brief A simulated robot with sensors, the EKF and the map: one "sense" step does what a robot's
                 drivers and mapping node do. */
             struct Robot
@@ -67,6 +92,10 @@ namespace arcnav
                 sim::DepthCamera mapCamera, liveCamera;
                 std::shared_ptr<octomap::OcTree> tree;
                 std::unique_ptr<Mapper> mapper;
+                /** \brief What the map frames showed to lie behind surfaces, in the planning body's height band. */
+                HiddenSpace hidden;
+                /** \brief Where the robot has mapped from, grown by DemoOptions::hiddenReach. */
+                Neighbourhood visited;
                 /** \brief How map frames become beams: every n-th pixel and row (1: every pixel), discretised to
                     their end voxels; pixels without a return within range (+inf) clear free space up to the camera's
                     range, at every n-th pixel and row. */
@@ -77,7 +106,8 @@ namespace arcnav
                 bool clearedOnce{false};
                 Pose2 lastCleared;
 
-                Robot(const RobotModel &m, const Pose2 &start, std::uint32_t seed, bool downscaled);
+                Robot(const RobotModel &m, const Pose2 &start, std::uint32_t seed, bool downscaled,
+                      double reach = DemoOptions{}.hiddenReach);
                 /** \brief Advance the simulator by \e dt holding \e command and fuse the new messages. */
                 void step(double dt, const VelocityCommand &command);
                 /** \brief The optical frame at the true pose (for rendering) and at the estimated pose (for mapping).
@@ -85,7 +115,7 @@ namespace arcnav
                 Eigen::Isometry3d trueOptical() const;
                 Eigen::Isometry3d estimatedOptical() const;
                 /** \brief Render a map frame at the true pose and insert it at the EKF's pose; the robot's own volume
-                    (unknown voxels inside its cylinder) is marked free. */
+                    (unknown voxels inside its cylinder) is marked free; what the frame hides joins \e hidden, and the EKF's position \e visited. */
                 void mapFrame(const sim::World &world);
 
             private:

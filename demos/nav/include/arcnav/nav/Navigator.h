@@ -68,6 +68,25 @@ namespace arcnav
             Body planningBody() const;
         };
 
+        /** \brief How the ground robot plans through space its map calls unknown. */
+        enum class UnknownSpace
+        {
+            /** \brief Unknown space near where the robot has been (DemoOptions::hiddenReach) that a map frame
+                showed to lie behind a surface (HiddenSpace) is an obstacle; other unknown space (never in view: above or below the camera's vertical field of view, behind the
+                robot, beyond range; or in view between beams) is free for planning. The follower re-checks the path
+                on every map frame and replans when the map has filled in an obstacle on it. */
+            Hidden,
+            /** \brief Every unknown voxel is an obstacle: the robot plans in mapped free space only, and heads for
+                mapped free poses nearer the goal (waypoints) when the goal is not in it. */
+            Occupied
+        };
+
+        /** \brief "hidden" or "occupied". */
+        const char *toString(UnknownSpace policy);
+
+        /** \brief The policy named \e text ("hidden" or "occupied"); throws arcnav::Error naming \e input. */
+        UnknownSpace parseUnknownSpace(const std::string &text, const std::string &input = "--unknown");
+
         /** \brief A line of progress or a logged decision. */
         using LogFunction = std::function<void(const std::string &)>;
 
@@ -85,6 +104,13 @@ namespace arcnav
             double planTime{-1.0};                 ///< planning budget [s]; < 0: 1.5 s (short) or 3 s
             double waitTimeout{3.0};               ///< how long to wait for a blocked path before replanning [s]
             int mapStride{1};                      ///< map every n-th pixel and row of a depth frame (1: every one)
+            UnknownSpace unknown{UnknownSpace::Hidden}; ///< how the robot plans through unknown space
+            /** \brief Under UnknownSpace::Hidden, hidden voxels this near (m, horizontally) a position the robot
+                has mapped from are obstacles; farther ones are free for planning until the robot comes near. */
+            double hiddenReach{1.5};
+            /** \brief The goal counts as reached when the robot stops this near it (m; Nav2's goal checker default):
+                when the map calls the goal itself blocked, the robot heads for the nearest free pose instead. */
+            double goalTolerance{0.25};
             /** \brief The crossing person (the world's first) stops where its route crosses the first planned path
                 for this long [s], if it has not passed that point yet; < 0: it walks on as the world file says;
                 infinity: it stays there for good (the robot waits, then replans around it). */
@@ -119,6 +145,9 @@ namespace arcnav
             Eigen::Vector2d personCrossing{0.0, 0.0}; ///< where [m]
             double personCrossingAlong{0.0};          ///< how far along the planned path [m]
             bool goalReached{false};
+            std::string ending;  ///< why the run ended: "goal reached", "goal unreachable: ...", "timeout: ..."
+            std::string unknown; ///< the unknown-space policy, toString(UnknownSpace)
+            int mapReplans{0};   ///< new legs because a map frame showed the path blocked
             double mappingFrameMs{0.0}, fieldSeconds{0.0}, planSeconds{0.0}, smoothingMs{0.0}, controlStepUs{0.0};
             int mappingFrames{0};
             int mapWidth{0}, mapHeight{0}, mapStride{1};    ///< map frames and the pixel stride they were mapped at

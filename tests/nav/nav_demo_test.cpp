@@ -187,18 +187,78 @@ TEST(NavDemo, CorridorRunReachesItsGoalAndTheFloorIsNoObstacle)
 
 TEST(NavDemo, GoalBeyondTheMappedSpaceIsReachedThroughWaypointsThatMapOnTheWay)
 {
-    // 13 m from the start, out of the camera's 6 m range after the mapping drive: the robot heads for the mapped
-    // free pose nearest the goal, looks around there, and plans on.
+    // 13 m from the start, out of the camera's 6 m range after the mapping drive. With every unknown voxel an
+    // obstacle, the robot heads for the mapped free pose nearest the goal, looks around there, and plans on.
     arcnav::nav::DemoOptions options = shortRun("corridor", tmp("demo_corridor_far"));
     options.hasGoal = true;
     options.goal = Eigen::Vector2d(14.0, 1.0);
+    options.unknown = arcnav::nav::UnknownSpace::Occupied;
     const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(options);
     const std::string all = ::testing::PrintToString(s.decisions);
-    EXPECT_NE(all.find("the goal is not free in the mapped space"), std::string::npos) << all;
+    EXPECT_EQ(s.unknown, "occupied");
+    EXPECT_NE(all.find("the goal is not free on the planning map"), std::string::npos) << all;
     EXPECT_NE(all.find("waypoint reached"), std::string::npos) << all;
     EXPECT_TRUE(s.goalReached) << all;
     EXPECT_EQ(s.collisions, 0);
     EXPECT_GT(s.minWorldClearance, 0.0);
+}
+
+namespace
+{
+    /** A 12 x 6 m room, 2 m high, with \e objects (YAML lines) in it, written as \e dir/world.yaml. */
+    std::string roomWorld(const std::string &dir, const std::string &objects)
+    {
+        std::filesystem::create_directories(dir);
+        std::ofstream(dir + "/world.yaml") << "name: test_room\nobjects:\n"
+                                              "  - {type: room, min: [0, 0], max: [12, 6], height: 2.0}\n"
+                                           << objects;
+        return dir + "/world.yaml";
+    }
+} // namespace
+
+TEST(NavDemo, GoalThatTheFirstViewHidesIsReached)
+{
+    // A cabinet 2.4 m wide and 2 m high stands between the start and the goal, 1.2 m behind it: from where the
+    // mapping drive looks, the goal lies behind the cabinet. The robot plans round the cabinet through space not
+    // yet seen, sees behind it on the way and reaches the goal.
+    const std::string dir = tmp("demo_hidden_goal");
+    arcnav::nav::DemoOptions options = shortRun(
+        roomWorld(dir, "  - {type: box, name: cabinet, center: [5.0, 3.0, 1.0], size: [0.6, 2.4, 2.0]}\n"),
+        dir + "/out");
+    options.hasStart = options.hasGoal = true;
+    options.start = Eigen::Vector3d(2.0, 3.0, 0.0);
+    options.goal = Eigen::Vector2d(6.5, 3.0);
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(options);
+    const auto first = arcnav::loadMap(options.outDir + "/map_after_mapping.bt");
+    EXPECT_EQ(first->search(6.5, 3.0, 0.5), nullptr) << "the goal is unknown after the mapping drive";
+    EXPECT_TRUE(s.goalReached) << ::testing::PrintToString(s.decisions);
+    EXPECT_EQ(s.ending, "goal reached");
+    EXPECT_EQ(s.unknown, "hidden");
+    EXPECT_EQ(s.collisions, 0);
+    EXPECT_GT(s.minWorldClearance, 0.0);
+}
+
+TEST(NavDemo, GoalInsideAClosedRoomIsReportedUnreachableWithinTheTimeLimit)
+{
+    // A 3 x 3 m room with no door around the goal: the robot looks for a way in, then says the goal is
+    // unreachable, within its driving time, with 0 collisions.
+    const std::string dir = tmp("demo_closed_room");
+    arcnav::nav::DemoOptions options =
+        shortRun(roomWorld(dir, "  - {type: box, name: w_s, center: [8.5, 1.45, 1.0], size: [3.2, 0.1, 2.0]}\n"
+                                "  - {type: box, name: w_n, center: [8.5, 4.55, 1.0], size: [3.2, 0.1, 2.0]}\n"
+                                "  - {type: box, name: w_w, center: [6.95, 3.0, 1.0], size: [0.1, 3.0, 2.0]}\n"
+                                "  - {type: box, name: w_e, center: [10.05, 3.0, 1.0], size: [0.1, 3.0, 2.0]}\n"),
+                 dir + "/out");
+    options.hasStart = options.hasGoal = true;
+    options.start = Eigen::Vector3d(2.0, 3.0, 0.0);
+    options.goal = Eigen::Vector2d(8.5, 3.0);
+    options.maxDriveTime = 60.0;
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(options);
+    const std::string all = ::testing::PrintToString(s.decisions);
+    EXPECT_FALSE(s.goalReached) << all;
+    EXPECT_EQ(s.ending.rfind("goal unreachable", 0), 0u) << s.ending << "\n" << all;
+    EXPECT_EQ(s.collisions, 0);
+    EXPECT_LT(s.simSeconds, 30.0 + options.maxDriveTime) << "the mapping drive and at most the driving time";
 }
 
 TEST(NavDemo, WorldFileWithAMeshObstacleIsMappedAndPassedWithoutContact)

@@ -134,7 +134,8 @@ namespace arcnav
                 {
                     robot_.mapFrame(world_); // map along the way: the replan sees what changed
                     nextMap_ += mapPeriod;
-                    return !pathAheadFree(t);
+                    // While the monitor waits for a blockage to clear (a person in the way), it decides.
+                    return lastAction_ != control::NavigationAction::Wait && !pathAheadFree(t);
                 }
                 return false;
             }

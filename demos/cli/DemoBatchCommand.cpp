@@ -112,8 +112,7 @@ namespace arcnav_cli
             const arcnav::Body body = arcnav::nav::RobotModel().planningBody();
             for (const arcnav::Sphere &s : body.spheres())
             {
-                envelope.radius =
-                    std::max(envelope.radius, std::hypot(s.centre.x(), s.centre.y()) + s.radius + voxel);
+                envelope.radius = std::max(envelope.radius, std::hypot(s.centre.x(), s.centre.y()) + s.radius + voxel);
                 envelope.zMin = std::min(envelope.zMin, s.centre.z() - s.radius);
                 envelope.zMax = std::max(envelope.zMax, s.centre.z() + s.radius);
             }
@@ -181,8 +180,8 @@ namespace arcnav_cli
                        << r.summary.smoothedLength << ',' << csvField(r.reason) << '\n';
             }
             std::cout << "arcnav demo-batch: " << a.worlds << " generated worlds (seeds " << a.seed << ".."
-                      << a.seed + a.worlds - 1 << "), each goal reachable for the planning body; unknown space " << a.unknown
-                      << "\n";
+                      << a.seed + a.worlds - 1 << "), each goal reachable for the planning body; unknown space "
+                      << a.unknown << "\n";
             for (const auto &[kind, n] : counts)
                 std::cout << "  " << kind << std::string(kind.size() < 12 ? 12 - kind.size() : 1, ' ') << n << " ("
                           << std::lround(100.0 * n / a.worlds) << " %)\n";
@@ -203,7 +202,8 @@ namespace arcnav_cli
         sub->add_option("--out", a->out, "Output folder: worlds, runs, report.csv (default arcnav_batch_out)");
         sub->add_flag("--short", a->shortMode, "The demo's quick mode (downscaled camera, shorter budgets)");
         sub->add_option("--max-drive", a->maxDrive,
-                        "Give up a run after driving this long [s] (default: the demo's, 60 with --short, else 150)");
+                        "Give up a run after driving this long [s] (default: the demo's, 60 with --short, else 150)")
+            ->check(CLI::PositiveNumber);
         sub->add_option("--unknown", a->unknown, "Unknown space: hidden (default) or occupied, as arcnav demo");
         sub->callback([a] { run(*a); });
     }

@@ -76,8 +76,10 @@ namespace arcnav_cli
                             "default: walks on)");
         CLI::Option *stride = sub->add_option(
             "--map-stride", a->mapStride, "Map every n-th pixel and row of each depth frame (default 1: every pixel)");
-        CLI::Option *maxDrive = sub->add_option(
-            "--max-drive", a->maxDrive, "Give up after driving this long [s] (default 60 with --short, else 150)");
+        CLI::Option *maxDrive =
+            sub->add_option("--max-drive", a->maxDrive,
+                            "Give up after driving this long [s] (default 60 with --short, else 150)")
+                ->check(CLI::PositiveNumber);
         CLI::Option *unknown = sub->add_option(
             "--unknown", a->unknown,
             "Unknown space: hidden (unknown voxels the depth frames showed behind a surface are obstacles, the rest "

@@ -584,7 +584,8 @@ TEST(Mapping, HiddenSpaceIsWhatLiesBehindReturnsNotWhatNoBeamCrossed)
     for (const auto &k : unknown)
     {
         EXPECT_EQ(tree->search(k), nullptr);
-        EXPECT_TRUE(hidden.hidden(Eigen::Vector3d(tree->keyToCoord(k[0]), tree->keyToCoord(k[1]), tree->keyToCoord(k[2]))));
+        EXPECT_TRUE(
+            hidden.hidden(Eigen::Vector3d(tree->keyToCoord(k[0]), tree->keyToCoord(k[1]), tree->keyToCoord(k[2]))));
     }
 
     // A frame with no return within range hides nothing, though the space it looked into stays unknown.

@@ -222,9 +222,9 @@ TEST(NavDemo, GoalThatTheFirstViewHidesIsReached)
     // mapping drive looks, the goal lies behind the cabinet. The robot plans round the cabinet through space not
     // yet seen, sees behind it on the way and reaches the goal.
     const std::string dir = tmp("demo_hidden_goal");
-    arcnav::nav::DemoOptions options = shortRun(
-        roomWorld(dir, "  - {type: box, name: cabinet, center: [5.0, 3.0, 1.0], size: [0.6, 2.4, 2.0]}\n"),
-        dir + "/out");
+    arcnav::nav::DemoOptions options =
+        shortRun(roomWorld(dir, "  - {type: box, name: cabinet, center: [5.0, 3.0, 1.0], size: [0.6, 2.4, 2.0]}\n"),
+                 dir + "/out");
     options.hasStart = options.hasGoal = true;
     options.start = Eigen::Vector3d(2.0, 3.0, 0.0);
     options.goal = Eigen::Vector2d(6.5, 3.0);
@@ -371,6 +371,16 @@ TEST(NavDemo, BadOptionsExitNonZeroNamingTheInput)
 
     EXPECT_NE(runCli("demo --short --map-stride 0 --out " + tmp("bad"), out, err), 0);
     EXPECT_NE(err.find("--map-stride"), std::string::npos) << err;
+
+    EXPECT_NE(runCli("demo --short --unknown free --out " + tmp("bad"), out, err), 0);
+    EXPECT_NE(err.find("--unknown"), std::string::npos) << err;
+    EXPECT_NE(err.find("expected hidden or occupied"), std::string::npos) << err;
+
+    EXPECT_NE(runCli("demo --short --max-drive -5 --out " + tmp("bad"), out, err), 0);
+    EXPECT_NE(err.find("--max-drive"), std::string::npos) << err;
+
+    EXPECT_NE(runCli("demo-batch --worlds 1 --unknown none --out " + tmp("bad"), out, err), 0);
+    EXPECT_NE(err.find("--unknown"), std::string::npos) << err;
 
     // The aerial variant flies in the lab: the ground robot's world and goal would be ignored, so they are refused;
     // its own options without it likewise.

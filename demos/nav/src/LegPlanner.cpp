@@ -115,9 +115,8 @@ namespace arcnav
                         start.x = step->x();
                         start.y = step->y();
                         decide_(robot_.sim.time(), "the robot's own pose is blocked on the planning map" +
-                                                       contactText(at) + ": planning from (" + fmt(step->x()) +
-                                                       ", " + fmt(step->y()) + "), " + fmt((*step - at).norm()) +
-                                                       " m away");
+                                                       contactText(at) + ": planning from (" + fmt(step->x()) + ", " +
+                                                       fmt(step->y()) + "), " + fmt((*step - at).norm()) + " m away");
                         PlanAndSmooth r = plan(planning, start, goalFree);
                         if (r.plan.solved)
                         {

@@ -62,8 +62,8 @@ namespace arcnav
         {
             /** \brief The map the robot plans on: its own map under UnknownSpace::Occupied; under Hidden a copy in
                 which the unknown voxels hidden behind surfaces (Robot::hidden) near where the robot has been
-                (Robot::visited) are occupied and the rest of unknown space is free, with a free voxel at the goal so that
-                the goal lies inside the map's bounds. */
+                (Robot::visited) are occupied and the rest of unknown space is free, with a free voxel at the goal so
+               that the goal lies inside the map's bounds. */
             struct PlanningMap
             {
                 std::shared_ptr<const octomap::OcTree> tree;
@@ -112,12 +112,15 @@ namespace arcnav
                 PlanAndSmooth plan(const Pose2 &from);
 
                 /** \brief The first voxel that makes the planning body at \e at collide on the current planning map:
-                    occupied, or unknown and hidden near where the robot has been (or unknown at all, under UnknownSpace::Occupied). */
+                    occupied, or unknown and hidden near where the robot has been (or unknown at all, under
+                   UnknownSpace::Occupied). */
                 std::optional<BodyContact> contactAt(const Eigen::Vector2d &at) const;
 
                 /** \brief Whether \e path from index \e from on is still free for the planning body on the current
-                    planning map (after the blocked stretch within escapeDistance that the robot stands in): no voxel that a sphere of the planning body touches there is occupied, or unknown and
-                    hidden near where the robot has been (or unknown at all, under UnknownSpace::Occupied); if not, \e blocked is its first blocked point. */
+                    planning map (after the blocked stretch within escapeDistance that the robot stands in): no voxel
+                   that a sphere of the planning body touches there is occupied, or unknown and hidden near where the
+                   robot has been (or unknown at all, under UnknownSpace::Occupied); if not, \e blocked is its first
+                   blocked point. */
                 bool stillFree(const std::vector<Eigen::Vector2d> &path, std::size_t from,
                                Eigen::Vector2d &blocked) const;
 

@@ -66,18 +66,18 @@ namespace arcnav
                 bool goalReached{false};
                 std::string ending; ///< why following ended: the goal reached, or the decision that gave up
                 int waits{0}, replans{0};
-                int mapReplans{0}; ///< new legs because a map frame showed the path blocked
-                int personContacts{0};                               ///< entries into the moving person
-                int personContactsStanding{0};                       ///< of those, while the robot stood (below 5 cm/s)
-                double controlStepUs{0.0};                           ///< mean time of a control step [us]
+                int mapReplans{0};             ///< new legs because a map frame showed the path blocked
+                int personContacts{0};         ///< entries into the moving person
+                int personContactsStanding{0}; ///< of those, while the robot stood (below 5 cm/s)
+                double controlStepUs{0.0};     ///< mean time of a control step [us]
                 std::vector<std::vector<Eigen::Vector2d>> replanned; ///< every later leg's smoothed path
                 std::vector<std::string> monitorLog;                 ///< the blockage monitor's own log
             };
 
             /** \brief The demo's following phase: regulated pure pursuit at 20 Hz on the live depth frames (every
-                0.1 s), mapping every 1 s and replanning when a map frame shows the path blocked; the blockage monitor decides when to wait and when to replan, a waypoint
-                reached is looked around from and planned on from; the true body is checked against the static world
-                and the person. */
+                0.1 s), mapping every 1 s and replanning when a map frame shows the path blocked; the blockage monitor
+               decides when to wait and when to replan, a waypoint reached is looked around from and planned on from;
+               the true body is checked against the static world and the person. */
             class PathFollowing
             {
             public:

@@ -107,8 +107,10 @@ namespace arcnav
                 if ((p - last_).norm() < 0.5 * cell)
                     return;
                 last_ = p;
-                const long i0 = long(std::floor((p.x() - reach_) / cell)), i1 = long(std::floor((p.x() + reach_) / cell));
-                const long j0 = long(std::floor((p.y() - reach_) / cell)), j1 = long(std::floor((p.y() + reach_) / cell));
+                const long i0 = long(std::floor((p.x() - reach_) / cell)),
+                           i1 = long(std::floor((p.x() + reach_) / cell));
+                const long j0 = long(std::floor((p.y() - reach_) / cell)),
+                           j1 = long(std::floor((p.y() + reach_) / cell));
                 for (long i = i0; i <= i1; ++i)
                     for (long j = j0; j <= j1; ++j)
                         if ((Eigen::Vector2d((i + 0.5) * cell, (j + 0.5) * cell) - p).norm() <= reach_)

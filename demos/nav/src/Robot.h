@@ -115,7 +115,8 @@ namespace arcnav
                 Eigen::Isometry3d trueOptical() const;
                 Eigen::Isometry3d estimatedOptical() const;
                 /** \brief Render a map frame at the true pose and insert it at the EKF's pose; the robot's own volume
-                    (unknown voxels inside its cylinder) is marked free; what the frame hides joins \e hidden, and the EKF's position \e visited. */
+                    (unknown voxels inside its cylinder) is marked free; what the frame hides joins \e hidden, and the
+                   EKF's position \e visited. */
                 void mapFrame(const sim::World &world);
 
             private:

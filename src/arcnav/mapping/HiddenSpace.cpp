@@ -77,8 +77,9 @@ namespace arcnav
         const int width = depth.width, height = depth.height;
         if (width <= 0 || height <= 0 || depth.metres.size() != std::size_t(width) * height || !(K.fx > 0.0) ||
             !(K.fy > 0.0))
-            throw Error("hidden space", "image", "expected a depth image with width * height values and positive "
-                                                 "focal lengths");
+            throw Error("hidden space", "image",
+                        "expected a depth image with width * height values and positive "
+                        "focal lengths");
         if (!(range > 0.0) || !std::isfinite(range))
             throw Error("hidden space", "range", "expected a positive, finite range in metres", std::to_string(range));
         // The columns under the frustum through the image's corners, to depth range.

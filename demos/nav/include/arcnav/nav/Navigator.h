@@ -72,9 +72,10 @@ namespace arcnav
         enum class UnknownSpace
         {
             /** \brief Unknown space near where the robot has been (DemoOptions::hiddenReach) that a map frame
-                showed to lie behind a surface (HiddenSpace) is an obstacle; other unknown space (never in view: above or below the camera's vertical field of view, behind the
-                robot, beyond range; or in view between beams) is free for planning. The follower re-checks the path
-                on every map frame and replans when the map has filled in an obstacle on it. */
+                showed to lie behind a surface (HiddenSpace) is an obstacle; other unknown space (never in view: above
+               or below the camera's vertical field of view, behind the robot, beyond range; or in view between beams)
+               is free for planning. The follower re-checks the path on every map frame and replans when the map has
+               filled in an obstacle on it. */
             Hidden,
             /** \brief Every unknown voxel is an obstacle: the robot plans in mapped free space only, and heads for
                 mapped free poses nearer the goal (waypoints) when the goal is not in it. */

@@ -101,15 +101,16 @@ namespace arcnav_cli
             return r;
         }
 
-        /** The vertical cylinder around the stack's planning body (its spheres), one map voxel (5 cm) wider: a map
-            voxel that an obstacle surface enters is occupied as a whole, so passages in the map are up to a voxel
-            narrower on each side than in the world. A start and a goal this cylinder connects, the planning body
-            connects in the map. */
+        /** The vertical cylinder around the stack's planning body (its spheres) and its planning margin, one map
+            voxel (5 cm) wider: a map voxel that an obstacle surface enters is occupied as a whole, so passages in the
+            map are up to a voxel narrower on each side than in the world. A start and a goal this cylinder connects,
+            the planning body connects in the map. */
         arcnav::sim::FootprintBody planningEnvelope()
         {
-            const double voxel = 0.05;
+            const arcnav::nav::RobotModel model;
+            const double voxel = 0.05 + model.planningMargin;
             arcnav::sim::FootprintBody envelope{0.0, 1e9, -1e9};
-            const arcnav::Body body = arcnav::nav::RobotModel().planningBody();
+            const arcnav::Body body = model.planningBody();
             for (const arcnav::Sphere &s : body.spheres())
             {
                 envelope.radius = std::max(envelope.radius, std::hypot(s.centre.x(), s.centre.y()) + s.radius + voxel);
@@ -117,6 +118,23 @@ namespace arcnav_cli
                 envelope.zMax = std::max(envelope.zMax, s.centre.z() + s.radius);
             }
             return envelope;
+        }
+
+        /** A start from which the robot's camera sees what is round it: no obstacle in the band from 0.45 m to the
+            robot's top within 1.1 m. The camera, 0.25 m up with a vertical field of view of +-29 degrees, sees a desk
+            top (0.75 m) only from 0.85 m away, and while the robot turns on the spot it stands 0.2 m behind the
+            camera: a robot started closer to a desk than that cannot know the desk top is there. */
+        std::optional<Eigen::Vector2d> openStart(const arcnav::sim::World &world,
+                                                 const arcnav::sim::FreeSpaceGrid &grid, std::mt19937 &rng)
+        {
+            const arcnav::sim::FreeSpaceGrid open(world, arcnav::sim::FootprintBody{1.1, 0.45, 1.0});
+            for (int attempt = 0; attempt < 200; ++attempt)
+            {
+                const auto p = grid.randomFree(rng);
+                if (p && open.isFree(*p))
+                    return p;
+            }
+            return std::nullopt;
         }
 
         std::string csvField(std::string text)
@@ -157,12 +175,12 @@ namespace arcnav_cli
                 // Start and goal: free for the planning body and connected for it in the true world.
                 const arcnav::sim::FreeSpaceGrid grid(generated.world, planningEnvelope());
                 std::mt19937 rng(seed);
-                const auto start = grid.randomFree(rng);
+                const auto start = openStart(generated.world, grid, rng);
                 const auto goal = start ? grid.randomReachable(*start, rng) : std::nullopt;
                 Outcome r;
                 Eigen::Vector3d pose = Eigen::Vector3d::Zero();
                 if (!start || !goal)
-                    r = {"stopped", "no free start for the robot in the generated world", {}};
+                    r = {"stopped", "no start in the generated world with 1.1 m of open floor round it", {}};
                 else
                 {
                     pose = Eigen::Vector3d(start->x(), start->y(), std::uniform_real_distribution<>(-M_PI, M_PI)(rng));

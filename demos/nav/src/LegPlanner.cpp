@@ -78,15 +78,16 @@ namespace arcnav
                 return {copy, UnknownPolicy::Free, hidden};
             }
 
-            World buildPlanningWorld(const PlanningMap &map, const Body &body, EngineKind engine,
+            World buildPlanningWorld(const PlanningMap &map, const RobotModel &model, EngineKind engine,
                                      const Progress &progress)
             {
                 WorldOptions options;
+                options.margin = model.planningMargin;
                 options.engine = engine;
                 options.unknown = map.unknown;
                 options.field.progress = progress;
                 options.fieldForMotions = engine == EngineKind::Fast;
-                return makeWorld(*map.tree, body, SpaceKind::SE2, options);
+                return makeWorld(*map.tree, model.planningBody(), SpaceKind::SE2, options);
             }
 
             LegPlanner::LegPlanner(const Robot &robot, const Eigen::Vector2d &goal, UnknownSpace policy, double budget,
@@ -99,8 +100,8 @@ namespace arcnav
             PlanAndSmooth LegPlanner::plan(const Pose2 &from)
             {
                 const auto tf = Clock::now();
-                const World planning = buildPlanningWorld(planningMap(robot_, policy_, goal_),
-                                                          robot_.model.planningBody(), EngineKind::Fast, progress_);
+                const World planning =
+                    buildPlanningWorld(planningMap(robot_, policy_, goal_), robot_.model, EngineKind::Fast, progress_);
                 timings_.fieldSeconds += secondsSince(tf);
                 ++timings_.fieldBuilds;
                 const bool goalFree = planning.engine->isFree(bodyPose(goal_.x(), goal_.y()));
@@ -178,9 +179,10 @@ namespace arcnav
                 for (const Sphere &s : body.spheres())
                 {
                     const Eigen::Vector3d centre = Eigen::Vector3d(at.x(), at.y(), 0.0) + s.centre;
+                    const double radius = s.radius + robot_.model.planningMargin;
                     // The voxels of the sphere's bounding box, by index: [floor((c - r) / res), floor((c + r) / res)].
-                    const Eigen::Vector3d lo = ((centre.array() - s.radius) / res).floor(),
-                                          hi = ((centre.array() + s.radius) / res).floor();
+                    const Eigen::Vector3d lo = ((centre.array() - radius) / res).floor(),
+                                          hi = ((centre.array() + radius) / res).floor();
                     for (double i = lo.x(); i <= hi.x(); ++i)
                         for (double j = lo.y(); j <= hi.y(); ++j)
                             for (double k = lo.z(); k <= hi.z(); ++k)
@@ -189,7 +191,7 @@ namespace arcnav
                                 // The voxel's point nearest the sphere's centre.
                                 const Eigen::Vector3d q = centre.cwiseMax(c - Eigen::Vector3d::Constant(0.5 * res))
                                                               .cwiseMin(c + Eigen::Vector3d::Constant(0.5 * res));
-                                if ((q - centre).norm() >= s.radius)
+                                if ((q - centre).norm() >= radius)
                                     continue;
                                 const octomap::OcTreeNode *n = tree.search(c.x(), c.y(), c.z());
                                 if (n != nullptr && tree.isNodeOccupied(n))

@@ -74,9 +74,9 @@ namespace arcnav
             /** \brief The planning map of \e robot under \e policy for a leg to \e goal. */
             PlanningMap planningMap(const Robot &robot, UnknownSpace policy, const Eigen::Vector2d &goal);
 
-            /** \brief The SE(2) planning world of \e map for \e body with \e engine (the distance field only for the
-                fast one). */
-            World buildPlanningWorld(const PlanningMap &map, const Body &body, EngineKind engine,
+            /** \brief The SE(2) planning world of \e map for \e model's planning body and margin with \e engine (the
+                distance field only for the fast one). */
+            World buildPlanningWorld(const PlanningMap &map, const RobotModel &model, EngineKind engine,
                                      const Progress &progress);
 
             /** \brief What the planning body touches at a pose: the voxel and what it is. */

@@ -101,7 +101,7 @@ namespace arcnav
                 {
                     const auto ts = Clock::now();
                     // The exact engine re-validates the smoothed path: FCL, every half voxel.
-                    const FclEngine exact(world.map, model.planningBody(), 0.0);
+                    const FclEngine exact(world.map, model.planningBody(), model.planningMargin);
                     const smoother::DistanceGrid2D grid = bandDistance(tree, model);
                     // The planner's own vertices, resampled every 0.15 m by the smoother: with the display path's
                     // 5 cm points the anchor term would hold each point and the smoothness term reach only ~0.2 m.

@@ -59,6 +59,9 @@ namespace arcnav
             double height{1.0};         ///< top of the true body [m]
             double cameraForward{0.20}; ///< camera position ahead of base_link [m]
             double cameraHeight{0.25};  ///< camera height (the 2D slice's sensor height) [m]
+            /** \brief Distance the planner keeps between the planning body and mapped obstacles [m], for the EKF's
+                drift (a few centimetres over a run) and the follower's tracking error. */
+            double planningMargin{0.05};
             /** \brief Height of the floor in the odometry frame [m]: the mapper's ground filter plane. */
             static constexpr double floorHeight = 0.0;
             /** \brief The planning body: two spheres of radius 0.36 m on the axis at 0.42 m and 0.81 m. They cover the

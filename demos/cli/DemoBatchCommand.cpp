@@ -65,7 +65,8 @@ namespace arcnav_cli
             bool shortMode{false};
         };
 
-        /** One run's outcome: "reached", "collision", "not reached" (the drive ended short of the goal) or "stopped"
+        /** One run's outcome: "reached", "collision", "not reached" (the drive ended short of the goal), "skipped"
+            (no start in the world: no run) or "stopped"
             (the demo gave up with an error), and why. */
         struct Outcome
         {
@@ -163,7 +164,7 @@ namespace arcnav_cli
             if (!report)
                 throw arcnav::Error(a.out + "/report.csv", "", "cannot open the file for writing");
             report << "world_seed,start_x,start_y,start_yaw,goal_x,goal_y,outcome,collisions,sim_s,wall_s,"
-                      "path_m,reason\n";
+                      "path_m,ekf_rmse_m,ekf_max_m,reason\n";
             std::map<std::string, int> counts;
             int collisions = 0;
             for (unsigned int i = 0; i < a.worlds; ++i)
@@ -180,7 +181,7 @@ namespace arcnav_cli
                 Outcome r;
                 Eigen::Vector3d pose = Eigen::Vector3d::Zero();
                 if (!start || !goal)
-                    r = {"stopped", "no start in the generated world with 1.1 m of open floor round it", {}};
+                    r = {"skipped", "no start in the generated world with 1.1 m of open floor round it", {}};
                 else
                 {
                     pose = Eigen::Vector3d(start->x(), start->y(), std::uniform_real_distribution<>(-M_PI, M_PI)(rng));
@@ -195,14 +196,22 @@ namespace arcnav_cli
                 report << seed << ',' << pose.x() << ',' << pose.y() << ',' << pose.z() << ','
                        << (goal ? goal->x() : NAN) << ',' << (goal ? goal->y() : NAN) << ',' << r.kind << ','
                        << r.summary.collisions << ',' << r.summary.simSeconds << ',' << r.summary.wallSeconds << ','
-                       << r.summary.smoothedLength << ',' << csvField(r.reason) << '\n';
+                       << r.summary.smoothedLength << ',' << r.summary.ekfRmse << ',' << r.summary.ekfMaxError << ','
+                       << csvField(r.reason) << '\n';
             }
             std::cout << "arcnav demo-batch: " << a.worlds << " generated worlds (seeds " << a.seed << ".."
                       << a.seed + a.worlds - 1 << "), each goal reachable for the planning body; unknown space "
                       << a.unknown << "\n";
+            // Percentages of the runs: a world without a start (skipped) has none.
+            const int runs = int(a.worlds) - counts["skipped"];
             for (const auto &[kind, n] : counts)
-                std::cout << "  " << kind << std::string(kind.size() < 12 ? 12 - kind.size() : 1, ' ') << n << " ("
-                          << std::lround(100.0 * n / a.worlds) << " %)\n";
+                if (n > 0)
+                    std::cout << "  " << kind << std::string(kind.size() < 12 ? 12 - kind.size() : 1, ' ') << n
+                              << (kind == "skipped"
+                                      ? std::string(" (no run)")
+                                      : " (" + std::to_string(std::lround(100.0 * n / std::max(1, runs))) + " % of " +
+                                            std::to_string(runs) + " runs)")
+                              << "\n";
             std::cout << "  static collisions " << collisions << "\n  report      " << a.out << "/report.csv\n";
         }
     } // namespace

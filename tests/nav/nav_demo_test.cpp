@@ -437,6 +437,7 @@ TEST(NavDemo, BatchCommandRunsGeneratedWorldsAndCountsEveryOutcomeWithItsReason)
         const bool reached = line.find(",reached,") != std::string::npos;
         const bool failed = line.find(",not reached,") != std::string::npos ||
                             line.find(",stopped,") != std::string::npos ||
+                            line.find(",skipped,") != std::string::npos ||
                             line.find(",collision,") != std::string::npos;
         EXPECT_TRUE(reached != failed) << line;
         // A failure names its reason (the last field, quoted and not empty); a success has none.
@@ -444,7 +445,7 @@ TEST(NavDemo, BatchCommandRunsGeneratedWorldsAndCountsEveryOutcomeWithItsReason)
     }
     EXPECT_EQ(rows, 2);
     int counted = 0;
-    for (const char *kind : {"reached ", "not reached ", "stopped ", "collision "})
+    for (const char *kind : {"reached ", "not reached ", "stopped ", "collision ", "skipped "})
     {
         const auto at = out.find(std::string("  ") + kind);
         if (at != std::string::npos)

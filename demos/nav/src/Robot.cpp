@@ -184,8 +184,8 @@ namespace arcnav
                     return;
                 clearedOnce = true;
                 lastCleared = p;
-                // The planning body's widest sphere and its top, with its margin and a voxel: the robot's own pose is
-                // free to plan from.
+                // From the floor layer (the margin takes the body's bottom into it) to the planning body's top, out
+                // to its widest sphere, with its margin and a voxel: the robot's own pose is free to plan from.
                 const Body body = model.planningBody();
                 double widest = 0.0, top = 0.0;
                 for (const Sphere &s : body.spheres())
@@ -194,7 +194,7 @@ namespace arcnav
                     top = std::max(top, s.centre.z() + s.radius);
                 }
                 const double res = tree->getResolution(), r = widest + model.planningMargin + res;
-                for (double z = 0.5 * res + 0.05; z < top + model.planningMargin + res; z += res)
+                for (double z = 0.5 * res; z < top + model.planningMargin + res; z += res)
                     for (double dx = -r; dx <= r; dx += res)
                         for (double dy = -r; dy <= r; dy += res)
                         {

@@ -435,10 +435,9 @@ TEST(NavDemo, BatchCommandRunsGeneratedWorldsAndCountsEveryOutcomeWithItsReason)
     {
         ++rows;
         const bool reached = line.find(",reached,") != std::string::npos;
-        const bool failed = line.find(",not reached,") != std::string::npos ||
-                            line.find(",stopped,") != std::string::npos ||
-                            line.find(",skipped,") != std::string::npos ||
-                            line.find(",collision,") != std::string::npos;
+        const bool failed =
+            line.find(",not reached,") != std::string::npos || line.find(",stopped,") != std::string::npos ||
+            line.find(",skipped,") != std::string::npos || line.find(",collision,") != std::string::npos;
         EXPECT_TRUE(reached != failed) << line;
         // A failure names its reason (the last field, quoted and not empty); a success has none.
         EXPECT_EQ(line.substr(line.size() - 2) == "\"\"", reached) << line;

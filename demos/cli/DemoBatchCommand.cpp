@@ -109,16 +109,9 @@ namespace arcnav_cli
         arcnav::sim::FootprintBody planningEnvelope()
         {
             const arcnav::nav::RobotModel model;
-            const double voxel = 0.05 + model.planningMargin;
-            arcnav::sim::FootprintBody envelope{0.0, 1e9, -1e9};
-            const arcnav::Body body = model.planningBody();
-            for (const arcnav::Sphere &s : body.spheres())
-            {
-                envelope.radius = std::max(envelope.radius, std::hypot(s.centre.x(), s.centre.y()) + s.radius + voxel);
-                envelope.zMin = std::min(envelope.zMin, s.centre.z() - s.radius);
-                envelope.zMax = std::max(envelope.zMax, s.centre.z() + s.radius);
-            }
-            return envelope;
+            const arcnav::nav::RobotModel::Extent body = model.planningExtent();
+            const double voxel = 0.05;
+            return arcnav::sim::FootprintBody{body.radius + model.planningMargin + voxel, body.zMin, body.zMax};
         }
 
         /** A start from which the robot's camera sees what is round it: no obstacle in the band from 0.45 m to the

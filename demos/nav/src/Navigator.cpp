@@ -40,6 +40,8 @@
 #include "arcnav/nav/Navigator.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 #include <sys/resource.h>
@@ -70,6 +72,19 @@ namespace arcnav
         {
             // Each sphere of radius R covers the cylinder of radius r over +-sqrt(R^2 - r^2) = +-0.199 m of its centre.
             return Body::sphereSet({{{0.0, 0.0, 0.42}, 0.36}, {{0.0, 0.0, 0.81}, 0.36}});
+        }
+
+        RobotModel::Extent RobotModel::planningExtent() const
+        {
+            Extent e{0.0, std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+            const Body body = planningBody();
+            for (const Sphere &s : body.spheres())
+            {
+                e.radius = std::max(e.radius, std::hypot(s.centre.x(), s.centre.y()) + s.radius);
+                e.zMin = std::min(e.zMin, s.centre.z() - s.radius);
+                e.zMax = std::max(e.zMax, s.centre.z() + s.radius);
+            }
+            return e;
         }
 
         namespace

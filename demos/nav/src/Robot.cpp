@@ -76,16 +76,10 @@ namespace arcnav
                 }
 
                 /** Hidden space at the map's 5 cm for the voxel layers that \e body (at z = 0) can touch. */
-                HiddenSpace hiddenSpace(const Body &body)
+                HiddenSpace hiddenSpace(const RobotModel::Extent &body)
                 {
                     const double resolution = 0.05;
-                    double low = std::numeric_limits<double>::infinity(), high = -low;
-                    for (const Sphere &s : body.spheres())
-                    {
-                        low = std::min(low, s.centre.z() - s.radius);
-                        high = std::max(high, s.centre.z() + s.radius);
-                    }
-                    return HiddenSpace(resolution, low - 0.5 * resolution, high + 0.5 * resolution);
+                    return HiddenSpace(resolution, body.zMin - 0.5 * resolution, body.zMax + 0.5 * resolution);
                 }
 
                 Eigen::Isometry3d baseTransform(const Pose2 &p)
@@ -125,7 +119,7 @@ namespace arcnav
             Robot::Robot(const RobotModel &m, const Pose2 &start, std::uint32_t seed, bool downscaled, double reach)
                 : model(m), sim(bodyParams(m), biasedOdometry(), sim::ImuParams(), start, seed), ekf(start),
                   mapCamera(cameraParams(downscaled)), liveCamera(cameraParams(true)),
-                  hidden(hiddenSpace(m.planningBody())), visited(reach)
+                  hidden(hiddenSpace(m.planningExtent())), visited(reach)
             {
                 SensorModel sensor;
                 sensor.resolution = hidden.resolution();
@@ -186,15 +180,9 @@ namespace arcnav
                 lastCleared = p;
                 // From the floor layer (the margin takes the body's bottom into it) to the planning body's top, out
                 // to its widest sphere, with its margin and a voxel: the robot's own pose is free to plan from.
-                const Body body = model.planningBody();
-                double widest = 0.0, top = 0.0;
-                for (const Sphere &s : body.spheres())
-                {
-                    widest = std::max(widest, s.radius);
-                    top = std::max(top, s.centre.z() + s.radius);
-                }
-                const double res = tree->getResolution(), r = widest + model.planningMargin + res;
-                for (double z = 0.5 * res; z < top + model.planningMargin + res; z += res)
+                const RobotModel::Extent body = model.planningExtent();
+                const double res = tree->getResolution(), r = body.radius + model.planningMargin + res;
+                for (double z = 0.5 * res; z < body.zMax + model.planningMargin + res; z += res)
                     for (double dx = -r; dx <= r; dx += res)
                         for (double dy = -r; dy <= r; dy += res)
                         {

@@ -69,6 +69,15 @@ namespace arcnav
                 and reaches above 0.22 m) and stay 6 cm above the floor voxels. The body is symmetric about its axis,
                 so its validity does not depend on the heading. */
             Body planningBody() const;
+
+            /** \brief The vertical cylinder round the planning body's spheres (not grown by the margin). */
+            struct Extent
+            {
+                double radius, zMin, zMax; ///< [m]
+            };
+
+            /** \brief The planning body's extent. */
+            Extent planningExtent() const;
         };
 
         /** \brief How the ground robot plans through space its map calls unknown. */

@@ -132,13 +132,6 @@ namespace arcnav
 
             PlanAndSmooth LegPlanner::plan(const World &planning, const Pose2 &from, bool goalFree)
             {
-                const Eigen::Vector2d at(from.x, from.y);
-                failure_ = !planning.engine->isFree(bodyPose(from.x, from.y))
-                               ? "the robot's own pose is blocked on the planning map" + contactText(at)
-                           : goalFree ? "2BIT* found no path (" + fmt(budget_) +
-                                            " s per try) to the goal, nor to a free pose nearer to it"
-                                      : "the goal is not free on the planning map" + contactText(goal_) +
-                                            ", and 2BIT* found no path to a free pose nearer to it";
                 if (goalFree)
                 {
                     PlanAndSmooth r = attempt(planning, from, goal_);
@@ -148,7 +141,18 @@ namespace arcnav
                         return r;
                     }
                 }
-                return viaWaypoint(planning, from, goalFree);
+                PlanAndSmooth r = viaWaypoint(planning, from, goalFree);
+                if (r.plan.solved)
+                    return r;
+                // Why, only when it failed: naming the voxel costs a scan of the body's voxels.
+                const Eigen::Vector2d at(from.x, from.y);
+                failure_ = !planning.engine->isFree(bodyPose(from.x, from.y))
+                               ? "the robot's own pose is blocked on the planning map" + contactText(at)
+                           : goalFree ? "2BIT* found no path (" + fmt(budget_) +
+                                            " s per try) to the goal, nor to a free pose nearer to it"
+                                      : "the goal is not free on the planning map" + contactText(goal_) +
+                                            ", and 2BIT* found no path to a free pose nearer to it";
+                return r;
             }
 
             std::optional<Eigen::Vector2d> LegPlanner::nearestFree(const World &planning, const Eigen::Vector2d &at,

@@ -121,6 +121,9 @@ namespace arcnav
                 summary.ekfRmse = a.ekf.positionRmse;
                 summary.ekfMaxError = a.ekf.positionMax;
                 summary.odometryRmse = a.odometry.positionRmse;
+                summary.gyroBiasLearned = robot.ekf.gyroBias().bias().z();
+                summary.gyroBiasTrue = robot.sim.gyroBias().z();
+                summary.gyroBiasWindows = robot.ekf.gyroBias().windowsUsed();
                 const MapInfo info = mapInfo(*robot.tree);
                 summary.mapLeaves = info.leaves;
                 summary.mapMemoryBytes = info.memoryBytes;

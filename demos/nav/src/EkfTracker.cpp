@@ -69,6 +69,12 @@ namespace arcnav
                 imuSensor_.mask[11] = imuSensor_.mask[12] = imuSensor_.mask[13] = true;
                 imuSensor_.twistRejectionThreshold = 5.0;
                 imuSensor_.removeGravitationalAcceleration = true;
+                gyroBias_.setStill(true, 0.0, true);
+            }
+
+            void EkfTracker::command(double t, const VelocityCommand &command)
+            {
+                gyroBias_.setStill(command.v == 0.0 && command.w == 0.0, t);
             }
 
             void EkfTracker::feed(std::vector<OdometryTwist> odometry, std::vector<ImuSample> imu)
@@ -86,8 +92,8 @@ namespace arcnav
                 const ekf::StateVector &x = estimator_.state();
                 for (const auto &m : imu)
                 {
-                    for (auto &z :
-                         ekf::toMeasurements(m, imuSensor_, true, gravity_, Eigen::Vector3d(x(3), x(4), x(5))))
+                    for (auto &z : ekf::toMeasurements(gyroBias_.correct(m), imuSensor_, true, gravity_,
+                                                       Eigen::Vector3d(x(3), x(4), x(5))))
                         measurements.push_back(z);
                 }
                 std::stable_sort(measurements.begin(), measurements.end(),

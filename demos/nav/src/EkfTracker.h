@@ -43,6 +43,7 @@
 
 #include "arcnav/ekf/Config.h"
 #include "arcnav/ekf/Estimator.h"
+#include "arcnav/ekf/GyroBias.h"
 #include "arcnav/ekf/SensorCsv.h"
 #include "arcnav/sim/DiffDriveSimulator.h"
 
@@ -53,11 +54,14 @@ namespace arcnav
         namespace detail
         {
             /** \brief The EKF (robot_localization style, 2D mode) fed with the simulator's odometry and IMU
-                messages, plus the odometry-only dead reckoning for comparison. */
+                messages, the gyro's bias learned at standstill taken off the IMU samples, plus the odometry-only
+                dead reckoning for comparison. The robot stands at rest when the tracker starts. */
             class EkfTracker
             {
             public:
                 EkfTracker(const Pose2 &start);
+                /** \brief The robot is commanded \e command from time \e t on (zero: stand still). */
+                void command(double t, const VelocityCommand &command);
                 /** \brief Fuse the messages the simulator produced since the last call, in time order. */
                 void feed(std::vector<OdometryTwist> odometry, std::vector<ImuSample> imu);
                 /** \brief The estimate predicted to \e t (x, y, yaw) and its forward / yaw velocity. */
@@ -66,6 +70,10 @@ namespace arcnav
                 double yawRate() const;
                 /** \brief Record the estimate and the dead reckoning at \e t (TUM). */
                 void record(double t);
+                const ekf::GyroBiasEstimator &gyroBias() const
+                {
+                    return gyroBias_;
+                }
                 const std::vector<StampedPose> &ekfTrajectory() const
                 {
                     return ekf_;
@@ -78,6 +86,7 @@ namespace arcnav
             private:
                 ekf::Estimator estimator_;
                 ekf::SensorConfig odomSensor_, imuSensor_;
+                ekf::GyroBiasEstimator gyroBias_;
                 double gravity_{9.80665};
                 /** \brief The odometry-only pose and its time. */
                 Pose2 deadReckoned_;

@@ -88,8 +88,11 @@ namespace arcnav
                                 const Progress &progress)
             {
                 const double dt = 0.05, w = 1.0, v = 0.5;
+                // The robot stands still first while the EKF's tracker learns the gyro's bias.
+                const double calibration = 2.0;
                 const double firstTurn = (2.0 * M_PI + drive.heading) / w, lastTurn = (2.0 * M_PI + drive.lastTurn) / w;
-                const double total = firstTurn + 0.5 + drive.forward / v + (drive.secondTurn ? lastTurn : 0.0) + 1.0;
+                const double total =
+                    calibration + firstTurn + 0.5 + drive.forward / v + (drive.secondTurn ? lastTurn : 0.0) + 1.0;
                 double nextFrame = robot.sim.time();
                 const double t0 = robot.sim.time();
                 robot.mapFrame(world);
@@ -110,6 +113,7 @@ namespace arcnav
                         }
                     }
                 };
+                run(calibration, {0.0, 0.0});
                 run(firstTurn, {0.0, w});
                 run(0.5, {0.0, 0.0});
                 // Ahead only as far as the map seen from here shows free for the robot and a margin.

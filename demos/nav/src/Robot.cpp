@@ -134,6 +134,7 @@ namespace arcnav
 
             void Robot::step(double dt, const VelocityCommand &command)
             {
+                ekf.command(sim.time(), command);
                 sim.advance(dt, command);
                 ekf.feed(sim.takeOdometry(), sim.takeImu());
                 ekf.record(sim.time());

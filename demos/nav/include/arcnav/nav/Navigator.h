@@ -138,6 +138,10 @@ namespace arcnav
         {
             std::string world;
             double ekfRmse{0.0}, odometryRmse{0.0}, ekfMaxError{0.0};
+            /** The gyro's yaw-rate bias as learned at standstill and as simulated (at the end) [rad/s], and the
+                still windows that taught it. */
+            double gyroBiasLearned{0.0}, gyroBiasTrue{0.0};
+            std::size_t gyroBiasWindows{0};
             std::size_t mapLeaves{0}, mapMemoryBytes{0}, fieldMemoryBytes{0};
             double firstSolutionSeconds{0.0}, firstCost{0.0}, finalCost{0.0};
             double pathLength{0.0}, smoothedLength{0.0};

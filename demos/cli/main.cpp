@@ -37,12 +37,10 @@
 // arcnav: the command line of the 3D-world layer. Each subcommand lives in its own file and registers itself
 // in Commands.h; errors in user input are arcnav::Error, printed with the subcommand's name, exit code 1.
 
-#include <cmath>
 
 #include <unistd.h>
 #include <cstdlib>
 #include <iostream>
-#include <sstream>
 
 #include <ompl/util/Console.h>
 
@@ -52,27 +50,6 @@
 
 namespace arcnav_cli
 {
-    std::vector<double> parseNumbers(const std::string &text, const std::string &what)
-    {
-        std::string s = text;
-        for (auto &c : s)
-            if (c == ',')
-                c = ' ';
-        std::istringstream in(s);
-        std::vector<double> values;
-        std::string token;
-        while (in >> token)
-        {
-            char *end = nullptr;
-            const double v = std::strtod(token.c_str(), &end);
-            if (end == token.c_str() || *end != '\0' || !std::isfinite(v))
-                throw arcnav::Error(what, "value",
-                                    "expected numbers separated by commas or spaces, got '" + token + "'");
-            values.push_back(v);
-        }
-        return values;
-    }
-
     void progress(const std::string &label, double fraction)
     {
         arcnav::ProgressBar::standardError().show(label, fraction);

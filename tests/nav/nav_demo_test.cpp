@@ -135,6 +135,14 @@ TEST(NavDemo, ShortRunReachesTheGoalWithoutCollisionsAndWritesEveryFile)
     EXPECT_LT(ekfRmse, 0.2);
     EXPECT_LT(ekfRmse, odomRmse);
     EXPECT_NE(readAll(dir + "/slice.yaml").find("slice.pgm"), std::string::npos);
+    // The gyro's bias is learned at standstill: at power-on and at the wait, close to the simulated one.
+    const std::size_t bias = out.find("gyro yaw bias            ");
+    ASSERT_NE(bias, std::string::npos) << out;
+    const double learned = std::stod(out.substr(bias + 25));
+    const std::size_t simulated = out.find("simulated ", bias);
+    ASSERT_NE(simulated, std::string::npos) << out;
+    EXPECT_NEAR(learned, std::stod(out.substr(simulated + 10)), 1e-3) << out;
+    EXPECT_EQ(out.find("(0 windows"), std::string::npos) << out;
 }
 
 TEST(NavDemo, PersonWhoStopsOnThePathMakesTheRobotWaitThenReplanAndReachTheGoal)

@@ -175,8 +175,9 @@ namespace arcnav
             o << "arcnav demo summary (" << s.world << ")\n";
             o << "  EKF position RMSE        " << fmt(s.ekfRmse, 3) << " m (max " << fmt(s.ekfMaxError, 3)
               << " m); odometry only " << fmt(s.odometryRmse, 3) << " m\n";
-            o << "  gyro yaw bias            " << fmt(s.gyroBiasLearned, 4) << " rad/s learned in " << s.gyroBiasWindows
-              << " still windows (simulated " << fmt(s.gyroBiasTrue, 4) << " rad/s)\n";
+            o << "  gyro yaw bias            " << fmt(s.gyroBiasLearned, 4) << " rad/s learned at standstill ("
+              << s.gyroBiasWindows << (s.gyroBiasWindows == 1 ? " window" : " windows") << "; simulated "
+              << fmt(s.gyroBiasTrue, 4) << " rad/s)\n";
             o << "  map                      " << s.mapLeaves << " leaves, " << fmt(s.mapMemoryBytes / 1048576.0)
               << " MiB octree, " << fmt(s.fieldMemoryBytes / 1048576.0) << " MiB distance field\n";
             o << "  planning (2BIT*, SE2)    first solution after " << fmt(s.firstSolutionSeconds, 3) << " s, cost "

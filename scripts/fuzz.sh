@@ -22,9 +22,10 @@ for tool in clang-14 clang++-14; do
 done
 
 echo "== Building the fuzz targets in $BUILD (clang 14, ASan + UBSan + libFuzzer)"
+mkdir -p "$BUILD"
 CC=clang-14 CXX=clang++-14 cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DARCNAV_FUZZ=ON "-DARCNAV_SANITIZE=address;undefined" > "$BUILD.configure.log" 2>&1 \
-    || { cat "$BUILD.configure.log" >&2; exit 1; }
+    -DARCNAV_FUZZ=ON "-DARCNAV_SANITIZE=address;undefined" > "$BUILD/configure.log" 2>&1 \
+    || { cat "$BUILD/configure.log" >&2; exit 1; }
 cmake --build "$BUILD" --target fuzz_all -j "${ARCNAV_JOBS:-$(nproc)}"
 "$BUILD/tests/fuzz/fuzz_make_seeds" "$OUT/seeds" "$ROOT" > /dev/null
 

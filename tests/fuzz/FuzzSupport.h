@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // What every fuzz target shares: the input as a file of this process's own, and the one way a reader may refuse
@@ -64,8 +63,8 @@ namespace arcnav_fuzz
         {
             const char *tmp = std::getenv("TMPDIR");
             const std::filesystem::path base = std::filesystem::exists("/dev/shm") ? std::filesystem::path("/dev/shm")
-                                               : tmp                              ? std::filesystem::path(tmp)
-                                                                                  : std::filesystem::path("/tmp");
+                                               : tmp                               ? std::filesystem::path(tmp)
+                                                                                   : std::filesystem::path("/tmp");
             std::filesystem::path d = base / ("arcnav_fuzz_" + std::to_string(::getpid()));
             std::filesystem::create_directories(d);
             std::atexit([] { std::filesystem::remove_all(scratch()); });

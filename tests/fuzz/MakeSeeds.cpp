@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // fuzz_make_seeds OUT SOURCE: writes the seed corpus of every fuzz target into OUT/<target>/, each file prefixed with
@@ -162,7 +161,8 @@ namespace
         image.width = 4;
         image.height = 3;
         image.pixels = {0, 1000, 2000, 65535, 500, 500, 500, 500, 0, 0, 1, 2};
-        seed("depth_image", "depth.png", 0, written("d.png", [&](const std::string &p) { arcnav::writePng(p, image); }));
+        seed("depth_image", "depth.png", 0,
+             written("d.png", [&](const std::string &p) { arcnav::writePng(p, image); }));
         std::string pfm = "Pf\n4 3\n-1.0\n";
         for (int i = 0; i < 12; ++i)
             pfm += raw(float(0.5 * i));
@@ -180,8 +180,8 @@ namespace
             graph.addNode(scan, octomap::pose6d(0.5f * float(n), 0, 0, 0, 0, 0.1f * float(n)));
         }
         graph.addEdge(0, 1);
-        seed("scan_graph", "two.graph", 0,
-             written("g.graph", [&](const std::string &p) { graph.writeBinary(p); }), false);
+        seed("scan_graph", "two.graph", 0, written("g.graph", [&](const std::string &p) { graph.writeBinary(p); }),
+             false);
     }
 
     void meshes(const fs::path &source)
@@ -197,8 +197,9 @@ namespace
         seed("mesh", "binary.stl", 0, binaryStl);
         seed("mesh", "joined.stl", 4, asciiStl);
         seed("mesh", "omplapp.stl", 8, binaryStl);
-        seed("mesh", "tetra.obj", 1, "o t\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\nf 1 2 3\nf 1//1 2//1 4//1\n"
-                                     "f 1 3 4 2\n");
+        seed("mesh", "tetra.obj", 1,
+             "o t\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\nf 1 2 3\nf 1//1 2//1 4//1\n"
+             "f 1 3 4 2\n");
         seed("mesh", "tri.ply", 2,
              "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
              "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
@@ -224,8 +225,9 @@ namespace
                  "  - {type: mesh, name: o, file: box.obj}\n"
                  "people:\n"
                  "  - {name: p1, start: [1, 4], end: [5, 4], speed: 0.8, start_time: 2.0, ping_pong: true}\n");
-        textSeed("sim_world", "block.yaml", "name: block\nfloor: false\nobjects:\n  - type: box\n    name: b\n"
-                                            "    center: [1, 1, 1]\n    size: [1, 1, 1]\npeople: []\n");
+        textSeed("sim_world", "block.yaml",
+                 "name: block\nfloor: false\nobjects:\n  - type: box\n    name: b\n"
+                 "    center: [1, 1, 1]\n    size: [1, 1, 1]\npeople: []\n");
     }
 
     void configs(const fs::path &source)
@@ -241,9 +243,10 @@ namespace
                                    "process_noise_covariance: [0.05, 0.05, 0.06, 0.03, 0.03, 0.06, 0.025, 0.025, "
                                    "0.04, 0.01, 0.01, 0.02, 0.01, 0.01, 0.015]\n";
         textSeed("ekf_config", "planar.yaml", planar);
-        seed("sensor_csv", "odom.csv", 0,
-             "t,vx,vy,vz,wx,wy,wz,var_vx,var_vy,var_vz,var_wx,var_wy,var_wz\n"
-             "0.00,0.5,0,0,0,0,0.1,1e-4,1e-4,1e-4,1e-4,1e-4,1e-4\n0.02,0.5,0,0,0,0,0.1,1e-4,1e-4,1e-4,1e-4,1e-4,1e-4\n");
+        seed(
+            "sensor_csv", "odom.csv", 0,
+            "t,vx,vy,vz,wx,wy,wz,var_vx,var_vy,var_vz,var_wx,var_wy,var_wz\n"
+            "0.00,0.5,0,0,0,0,0.1,1e-4,1e-4,1e-4,1e-4,1e-4,1e-4\n0.02,0.5,0,0,0,0,0.1,1e-4,1e-4,1e-4,1e-4,1e-4,1e-4\n");
         seed("sensor_csv", "imu.csv", 1,
              "t,qx,qy,qz,qw,wx,wy,wz,ax,ay,az,var_roll,var_pitch,var_yaw,var_wx,var_wy,var_wz,var_ax,var_ay,var_az\n"
              "0.000,0,0,0,1,0,0,0.1,0.2,0,9.81,1e-3,1e-3,1e-3,1e-4,1e-4,1e-4,1e-2,1e-2,1e-2\n"
@@ -271,23 +274,22 @@ namespace
 
     void cliValues()
     {
-        const std::vector<std::pair<unsigned char, std::string>> values = {
-            {0, "1.5,2,0.25"},
-            {0, "1e3 -2.5e-1 0x10"},
-            {1, "point"},
-            {1, "sphere:0.3"},
-            {1, "spheres:0,0,0.42,0.36;0,0,0.81,0.36"},
-            {1, "box:0.5,0.4,1.0"},
-            {2, "BITstar2"},
-            {2, "2BIT*"},
-            {2, "rrtconnect"},
-            {3, "se2"},
-            {3, "r3"},
-            {4, "fast"},
-            {4, "fcl"},
-            {5, "occupied"},
-            {6, "hidden"},
-            {7, "0:10"}};
+        const std::vector<std::pair<unsigned char, std::string>> values = {{0, "1.5,2,0.25"},
+                                                                           {0, "1e3 -2.5e-1 0x10"},
+                                                                           {1, "point"},
+                                                                           {1, "sphere:0.3"},
+                                                                           {1, "spheres:0,0,0.42,0.36;0,0,0.81,0.36"},
+                                                                           {1, "box:0.5,0.4,1.0"},
+                                                                           {2, "BITstar2"},
+                                                                           {2, "2BIT*"},
+                                                                           {2, "rrtconnect"},
+                                                                           {3, "se2"},
+                                                                           {3, "r3"},
+                                                                           {4, "fast"},
+                                                                           {4, "fcl"},
+                                                                           {5, "occupied"},
+                                                                           {6, "hidden"},
+                                                                           {7, "0:10"}};
         int n = 0;
         for (const auto &[selector, text] : values)
             seed("cli_values", std::to_string(n++), selector, text);

@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // The regression runner of a fuzz target: feeds every file named on the command line (folders: every file in them,

@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // The command line's value parsers, as `arcnav plan` and `arcnav demo` call them on their options: number lists

@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // Controller configurations as the demo reads them: parseRegulatedPurePursuitParams (Nav2's keys). The smoother

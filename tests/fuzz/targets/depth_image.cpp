@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // Depth images as `arcnav map` reads them: readDepthImage, a 16-bit PNG or a PFM (the first byte picks).

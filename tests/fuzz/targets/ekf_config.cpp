@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // EKF configurations as `arcnav_ekf_fuse` reads them: parseConfig (robot_localization's keys).

@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // Meshes through the project's assimp wrapper, as worlds, bodies and OMPL.app problems load them: loadTriangleMesh.

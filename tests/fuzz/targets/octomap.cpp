@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // OctoMap maps as `arcnav` and the map problems read them: loadMap (the project's checks of the header, then

@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // Point clouds as `arcnav map` reads them: loadPointCloud, by extension. The first byte picks PLY, PCD or xyz text,

@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // Benchmark problem sets as `arcnav_bench` reads them: parseProblemSet (YAML) or parseOmplAppConfig (OMPL.app .cfg),

@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // OctoMap scan graphs as `arcnav map --graph` reads them: readScanGraph.

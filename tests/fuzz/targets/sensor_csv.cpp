@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // Sensor and trajectory files as `arcnav_ekf_fuse` reads them: odometry CSV, IMU CSV, TUM (the first byte picks).

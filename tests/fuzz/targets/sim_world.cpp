@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // Simulator worlds as `arcnav demo --world FILE` reads them: loadWorld, with mesh entries. The world file lives in

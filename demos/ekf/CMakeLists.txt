@@ -10,7 +10,8 @@ add_library(arcnav_ekf STATIC
     src/SensorCsv.cpp
     src/OfflineFusion.cpp
     src/TrajectoryError.cpp
-    src/GyroBias.cpp)
+    src/GyroBias.cpp
+    src/InputGuard.cpp)
 add_library(arcnav::ekf ALIAS arcnav_ekf)
 target_include_directories(arcnav_ekf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arcnav_ekf PUBLIC arcnav::common Eigen3::Eigen)

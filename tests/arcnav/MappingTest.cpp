@@ -150,6 +150,45 @@ TEST(Mapping, SyntheticDepthImageGivesOccupiedVoxelsWhereTheSceneIs)
     EXPECT_EQ(offScene, 0u);
 }
 
+TEST(Mapping, DepthFrameCheckTellsFramesWithoutDataAndSaturatedFramesFromReadings)
+{
+    DepthImage frame;
+    frame.width = 10;
+    frame.height = 10;
+    frame.metres.assign(100, 2.0f);
+    const double range = 6.0;
+    EXPECT_TRUE(checkDepthFrame(frame, range).usable());
+    // Nothing within range (+inf) and too close (-inf) are readings: an empty room, a hand over the lens.
+    std::fill(frame.metres.begin(), frame.metres.end(), std::numeric_limits<float>::infinity());
+    EXPECT_TRUE(checkDepthFrame(frame, range).usable());
+    EXPECT_EQ(checkDepthFrame(frame, range).noData, 0u);
+    std::fill(frame.metres.begin(), frame.metres.end(), -std::numeric_limits<float>::infinity());
+    EXPECT_TRUE(checkDepthFrame(frame, range).usable());
+    // Zeros and NaN are no data; a frame of them is refused, a frame with some of them is used.
+    std::fill(frame.metres.begin(), frame.metres.end(), 0.0f);
+    EXPECT_FALSE(checkDepthFrame(frame, range).usable());
+    EXPECT_EQ(checkDepthFrame(frame, range).noData, 100u);
+    for (std::size_t i = 0; i < 100; ++i)
+        frame.metres[i] = i % 2 ? 1.5f : std::numeric_limits<float>::quiet_NaN();
+    DepthFrameCheck c = checkDepthFrame(frame, range);
+    EXPECT_TRUE(c.usable());
+    EXPECT_EQ(c.noData, 50u);
+    EXPECT_EQ(c.pixels, 100u);
+    // Finite readings beyond the range on (almost) every pixel: a saturated sensor.
+    std::fill(frame.metres.begin(), frame.metres.end(), 65.535f);
+    c = checkDepthFrame(frame, range);
+    EXPECT_FALSE(c.usable());
+    EXPECT_EQ(c.beyondRange, 100u);
+    EXPECT_TRUE(checkDepthFrame(frame, -1.0).usable()); // an unlimited sensor reads far, not saturated
+    // No data and beyond range together count; 89 % of them is still a frame.
+    for (std::size_t i = 0; i < 100; ++i)
+        frame.metres[i] = i < 45 ? 0.0f : i < 89 ? 70.0f : 3.0f;
+    EXPECT_TRUE(checkDepthFrame(frame, range).usable());
+    frame.metres[89] = 0.0f;
+    EXPECT_FALSE(checkDepthFrame(frame, range).usable());
+    EXPECT_FALSE(checkDepthFrame(DepthImage(), range).usable());
+}
+
 TEST(Mapping, FloatDepthImagesInMetresReadAsPfm)
 {
     // A 3 x 2 PFM (little-endian: negative scale), rows stored bottom to top.

@@ -11,6 +11,7 @@ set(_stack_tests
     ekf_csv_test.cpp
     ekf_simulated_run_test.cpp
     ekf_gyro_bias_test.cpp
+    ekf_input_guard_test.cpp
     sim_world_test.cpp
     sim_robot_test.cpp
     sim_person_test.cpp

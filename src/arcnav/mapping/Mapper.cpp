@@ -595,6 +595,21 @@ namespace arcnav
         }
     } // namespace
 
+    DepthFrameCheck checkDepthFrame(const DepthImage &image, double maxRange)
+    {
+        DepthFrameCheck c;
+        c.pixels = image.metres.size();
+        const bool limited = maxRange > 0.0;
+        for (const float d : image.metres)
+        {
+            if (std::isnan(d) || (std::isfinite(d) && d <= 0.0f))
+                ++c.noData;
+            else if (limited && std::isfinite(d) && double(d) > maxRange)
+                ++c.beyondRange;
+        }
+        return c;
+    }
+
     std::unique_ptr<octomap::ScanGraph> readScanGraph(const std::string &path)
     {
         std::ifstream in(path, std::ios::binary);

@@ -123,6 +123,25 @@ namespace arcnav
         void validate() const;
     };
 
+    /** \brief What a depth frame holds: the check a robot's mapping makes before it inserts a frame. */
+    struct DepthFrameCheck
+    {
+        std::size_t pixels{0};      ///< all pixels
+        std::size_t noData{0};      ///< NaN, 0 or negative: the sensor gave nothing for the pixel
+        std::size_t beyondRange{0}; ///< finite but beyond the sensor's maximum range: a saturated reading
+        /** \brief Usable unless at least \e fraction of the pixels are without data or beyond range. A frame of
+            zeros is a sensor that gave nothing; a frame at its maximum value is one that saturated, and inserted it
+            would clear free space through every wall in view. (+inf, "nothing within range", and -inf, "closer than
+            the minimum range", are readings, not missing data.) */
+        bool usable(double fraction = 0.9) const
+        {
+            return pixels > 0 && double(noData + beyondRange) < fraction * double(pixels);
+        }
+    };
+
+    /** \brief Counts what \e image holds against a sensor of range \e maxRange [m] (<= 0: unlimited). */
+    DepthFrameCheck checkDepthFrame(const DepthImage &image, double maxRange);
+
     /** \brief What one insertion did. */
     struct InsertStats
     {

@@ -39,7 +39,9 @@
 
 #include <iostream>
 #include <memory>
+#include <string>
 #include <tuple>
+#include <vector>
 
 #include "arcnav/common/Error.h"
 #include "arcnav/nav/Navigator.h"
@@ -57,6 +59,7 @@ namespace arcnav_cli
             unsigned int seed{1};
             int mapStride{1};
             double planTime{-1.0}, waitTimeout{3.0}, personStop{-1.0}, maxDrive{-1.0};
+            std::vector<std::string> faults;
         };
         auto a = std::make_shared<Args>();
         CLI::App *sub = app.add_subcommand(
@@ -93,10 +96,14 @@ namespace arcnav_cli
             sub->add_option("--aerial-goal", a->aerialGoal, "With --aerial: goal 'x,y,z' [m] (default 4.6,6.2,0.5)");
         CLI::Option *aerialRadius =
             sub->add_option("--aerial-radius", a->aerialRadius, "With --aerial: the flying robot's radius [m] (0.2)");
+        CLI::Option *faults = sub->add_option(
+            "--fault", a->faults,
+            "Inject bad sensor data KIND@START+DURATION [s of simulated time], repeatable: imu-nan, odom-nan, "
+            "stamp-back, stamp-ahead, imu-missing, odom-missing, camera-missing, depth-nan, depth-zero, depth-max");
         sub->add_flag("--quiet", a->quiet, "No progress bars");
         // The aerial variant flies in the lab after the ground robot's lab mapping drive: the ground robot's world,
         // goal and driving options do not apply to it, and its own options need it (an error rather than ignored).
-        for (CLI::Option *groundOnly : {world, goal, start, wait, personStop, stride, unknown, maxDrive})
+        for (CLI::Option *groundOnly : {world, goal, start, wait, personStop, stride, unknown, maxDrive, faults})
             aerial->excludes(groundOnly);
         for (CLI::Option *aerialOnly : {aerialStart, aerialGoal, aerialRadius})
             aerialOnly->needs(aerial);
@@ -130,6 +137,8 @@ namespace arcnav_cli
                 o.mapStride = a->mapStride;
                 o.unknown = arcnav::nav::parseUnknownSpace(a->unknown);
                 o.maxDriveTime = a->maxDrive;
+                for (const std::string &f : a->faults)
+                    o.faults.push_back(arcnav::nav::parseSensorFault(f, "--fault"));
                 o.log = [](const std::string &line)
                 {
                     endProgressLine();

@@ -35,7 +35,8 @@ add_library(arcnav_nav STATIC
     src/Format.cpp
     src/Compare2d.cpp
     src/Aerial.cpp
-    src/Plots.cpp)
+    src/Plots.cpp
+    src/SensorFaults.cpp)
 add_library(arcnav::nav ALIAS arcnav_nav)
 target_include_directories(arcnav_nav PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arcnav_nav PUBLIC arcnav::world arcnav_sim arcnav_ekf arcnav_control PRIVATE arcnav::planners)

@@ -38,8 +38,8 @@
 // input (arcnav::Error). Anything else that escapes a target (another exception, a crash, a sanitizer report, a
 // broken property) is a finding.
 
-#ifndef ARCNAV_FUZZ_FUZZ_SUPPORT_
-#define ARCNAV_FUZZ_FUZZ_SUPPORT_
+#ifndef ARCNAV_TESTS_FUZZ_FUZZ_SUPPORT_
+#define ARCNAV_TESTS_FUZZ_FUZZ_SUPPORT_
 
 #include <cstddef>
 #include <cstdint>

@@ -387,6 +387,11 @@ TEST(NavDemo, BadOptionsExitNonZeroNamingTheInput)
     EXPECT_NE(runCli("demo --short --max-drive -5 --out " + tmp("bad"), out, err), 0);
     EXPECT_NE(err.find("--max-drive"), std::string::npos) << err;
 
+    EXPECT_NE(runCli("demo --short --fault imu-nan@x+1 --out " + tmp("bad"), out, err), 0);
+    EXPECT_NE(err.find("--fault"), std::string::npos) << err;
+    EXPECT_NE(runCli("demo --short --fault gps-lost@1+1 --out " + tmp("bad"), out, err), 0);
+    EXPECT_NE(err.find("expected one of imu-nan"), std::string::npos) << err;
+
     EXPECT_NE(runCli("demo-batch --worlds 1 --unknown none --out " + tmp("bad"), out, err), 0);
     EXPECT_NE(err.find("--unknown"), std::string::npos) << err;
 

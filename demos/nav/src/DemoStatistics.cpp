@@ -96,6 +96,12 @@ namespace arcnav
                 summary.mapReplans = follow.mapReplans;
                 summary.personContacts = follow.personContacts;
                 summary.personContactsStanding = follow.personContactsStanding;
+                summary.sensorStops = follow.sensorStops;
+                summary.blindSeconds = follow.blindSeconds;
+                summary.imuRejected = robot.ekf.imuGuard().counts().total();
+                summary.odometryRejected = robot.ekf.odometryGuard().counts().total();
+                summary.framesRejected = robot.framesRejected;
+                summary.pixelsWithoutData = robot.pixelsWithoutData;
                 summary.collisions = contact.collisions();
                 summary.minWorldClearance = contact.minClearance();
                 summary.simSeconds = robot.sim.time();

@@ -77,14 +77,16 @@ namespace arcnav
                 gyroBias_.setStill(command.v == 0.0 && command.w == 0.0, t);
             }
 
-            void EkfTracker::feed(std::vector<OdometryTwist> odometry, std::vector<ImuSample> imu)
+            void EkfTracker::feed(std::vector<OdometryTwist> odometry, std::vector<ImuSample> imu, double now,
+                                  const ekf::InputGuard::Report &report)
             {
                 std::vector<ekf::Measurement> measurements;
                 for (const auto &m : odometry)
                 {
+                    if (odometryGuard_.check(m, now, report) != ekf::InputProblem::None)
+                        continue;
                     if (auto z = ekf::toMeasurement(m, odomSensor_, true))
                         measurements.push_back(*z);
-                    // Dead reckoning (midpoint heading), what odometry alone reports.
                     const double dt = m.t - drT_;
                     drT_ = m.t;
                     deadReckoned_ = deadReckon(deadReckoned_, m, dt);
@@ -92,6 +94,8 @@ namespace arcnav
                 const ekf::StateVector &x = estimator_.state();
                 for (const auto &m : imu)
                 {
+                    if (imuGuard_.check(m, now, report) != ekf::InputProblem::None)
+                        continue;
                     for (auto &z : ekf::toMeasurements(gyroBias_.correct(m), imuSensor_, true, gravity_,
                                                        Eigen::Vector3d(x(3), x(4), x(5))))
                         measurements.push_back(z);

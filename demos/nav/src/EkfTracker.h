@@ -44,6 +44,7 @@
 #include "arcnav/ekf/Config.h"
 #include "arcnav/ekf/Estimator.h"
 #include "arcnav/ekf/GyroBias.h"
+#include "arcnav/ekf/InputGuard.h"
 #include "arcnav/ekf/SensorCsv.h"
 #include "arcnav/sim/DiffDriveSimulator.h"
 
@@ -62,8 +63,11 @@ namespace arcnav
                 EkfTracker(const Pose2 &start);
                 /** \brief The robot is commanded \e command from time \e t on (zero: stand still). */
                 void command(double t, const VelocityCommand &command);
-                /** \brief Fuse the messages the simulator produced since the last call, in time order. */
-                void feed(std::vector<OdometryTwist> odometry, std::vector<ImuSample> imu);
+                /** \brief Fuse the messages the simulator produced since the last call, in time order, received at
+                    \e now: each sensor's InputGuard refuses non-finite samples and stamps that jump (the first of
+                    each kind goes to \e report). */
+                void feed(std::vector<OdometryTwist> odometry, std::vector<ImuSample> imu, double now,
+                          const ekf::InputGuard::Report &report = {});
                 /** \brief The estimate predicted to \e t (x, y, yaw) and its forward / yaw velocity. */
                 Pose2 pose(double t) const;
                 double forwardSpeed() const;
@@ -73,6 +77,14 @@ namespace arcnav
                 const ekf::GyroBiasEstimator &gyroBias() const
                 {
                     return gyroBias_;
+                }
+                const ekf::InputGuard &odometryGuard() const
+                {
+                    return odometryGuard_;
+                }
+                const ekf::InputGuard &imuGuard() const
+                {
+                    return imuGuard_;
                 }
                 const std::vector<StampedPose> &ekfTrajectory() const
                 {
@@ -87,6 +99,7 @@ namespace arcnav
                 ekf::Estimator estimator_;
                 ekf::SensorConfig odomSensor_, imuSensor_;
                 ekf::GyroBiasEstimator gyroBias_;
+                ekf::InputGuard odometryGuard_{"odometry"}, imuGuard_{"IMU"};
                 double gravity_{9.80665};
                 /** \brief The odometry-only pose and its time. */
                 Pose2 deadReckoned_;

@@ -125,6 +125,8 @@ namespace arcnav
             DecisionLog decide(o.log);
 
             Robot robot(RobotModel(), setup.start, o.seed, o.shortMode, o.hiddenReach);
+            robot.faults = SensorFaults(o.faults);
+            robot.report = [&decide](double t, const std::string &what) { decide(t, what); };
             robot.mapping.stride = o.mapStride;
             robot.mapping.clearStride = o.shortMode ? 1 : 2;
             WorldContact contact(setup.staticWorld, robot.model);
@@ -202,6 +204,10 @@ namespace arcnav
             o << "\n";
             o << "  waits / replans          " << s.waits << " / " << s.replans << " (after waits), " << s.mapReplans
               << " (the map blocked the path)\n";
+            o << "  bad sensor data          " << s.imuRejected << " IMU and " << s.odometryRejected
+              << " odometry samples rejected, " << s.framesRejected << " depth frames rejected, " << s.pixelsWithoutData
+              << " pixels without data skipped; " << s.sensorStops << " stops for a silent sensor ("
+              << fmt(s.blindSeconds, 1) << " s)\n";
             o << "  goal reached             " << (s.goalReached ? "yes" : "NO: " + s.ending) << " (unknown space "
               << s.unknown << ")\n";
             o << "  mapping                  " << s.mapWidth << "x" << s.mapHeight << " frames, "

@@ -80,12 +80,24 @@ namespace arcnav
                 current_ = path;
                 const double initialLength = pathLength(path), t0 = robot_.sim.time();
                 nextLive_ = t0;
+                lastLiveFrame_ = t0;
                 nextMap_ = t0 + mapPeriod;
                 contact_.restart();
                 while (robot_.sim.time() - t0 < maxDrive_)
                 {
                     const double t = robot_.sim.time();
                     const bool blocked = sense(t);
+                    const std::string silent = silentSensor(t);
+                    if (!silent.empty())
+                    {
+                        standBlind(silent, t);
+                        continue;
+                    }
+                    if (!silent_.empty())
+                    {
+                        decide_(t, silent_ + " back: drive on");
+                        silent_.clear();
+                    }
                     const Pose2 p = robot_.ekf.pose(t);
                     if (blocked && !replanOnNewMap(p, t))
                         break;
@@ -123,11 +135,15 @@ namespace arcnav
             {
                 if (t >= nextLive_ - 1e-9)
                 {
-                    const DepthImage frame = robot_.liveCamera.render(world_, robot_.trueOptical(), t);
-                    const auto &K = robot_.liveCamera.params().intrinsics;
-                    live_.clear();
-                    live_.addDepthImage(frame.metres.data(), frame.width, frame.height, K.fx, K.fy, K.cx, K.cy,
-                                        robot_.estimatedOptical());
+                    DepthImage frame = robot_.liveCamera.render(world_, robot_.trueOptical(), t);
+                    if (robot_.acceptFrame(frame, t, "live camera"))
+                    {
+                        const auto &K = robot_.liveCamera.params().intrinsics;
+                        live_.clear();
+                        live_.addDepthImage(frame.metres.data(), frame.width, frame.height, K.fx, K.fy, K.cx, K.cy,
+                                            robot_.estimatedOptical());
+                        lastLiveFrame_ = t;
+                    }
                     nextLive_ += livePeriod;
                 }
                 if (t >= nextMap_ - 1e-9)
@@ -138,6 +154,32 @@ namespace arcnav
                     return lastAction_ != control::NavigationAction::Wait && !pathAheadFree(t);
                 }
                 return false;
+            }
+
+            std::string PathFollowing::silentSensor(double t) const
+            {
+                // Ten odometry periods, fifty IMU periods, five live frames: longer than any gap between batches.
+                const double messages = 0.25, frames = 0.5;
+                if (t - robot_.ekf.odometryGuard().lastAccepted() > messages)
+                    return "odometry";
+                if (t - robot_.ekf.imuGuard().lastAccepted() > messages)
+                    return "IMU";
+                if (t - lastLiveFrame_ > frames)
+                    return "live camera";
+                return "";
+            }
+
+            void PathFollowing::standBlind(const std::string &sensor, double t)
+            {
+                if (silent_ != sensor)
+                {
+                    if (silent_.empty())
+                        ++out_.sensorStops;
+                    decide_(t, sensor + " silent: stop until it is back");
+                    silent_ = sensor;
+                }
+                robot_.step(controlPeriod, {0.0, 0.0});
+                out_.blindSeconds += controlPeriod;
             }
 
             bool PathFollowing::pathAheadFree(double t)

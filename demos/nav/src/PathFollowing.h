@@ -69,6 +69,8 @@ namespace arcnav
                 int mapReplans{0};             ///< new legs because a map frame showed the path blocked
                 int personContacts{0};         ///< entries into the moving person
                 int personContactsStanding{0}; ///< of those, while the robot stood (below 5 cm/s)
+                int sensorStops{0};            ///< stops because a sensor fell silent
+                double blindSeconds{0.0};      ///< time stopped for a silent sensor [s]
                 double controlStepUs{0.0};     ///< mean time of a control step [us]
                 std::vector<std::vector<Eigen::Vector2d>> replanned; ///< every later leg's smoothed path
                 std::vector<std::string> monitorLog;                 ///< the blockage monitor's own log
@@ -98,6 +100,11 @@ namespace arcnav
 
                 /** \brief Live frames and map frames due at \e t; true when a map frame shows the path blocked. */
                 bool sense(double t);
+                /** \brief The sensor that has given nothing usable for too long at \e t (empty: none): odometry or
+                    the IMU for 0.25 s, the live camera for 0.5 s. The robot then stands until it is back. */
+                std::string silentSensor(double t) const;
+                /** \brief Stand for one control period while \e sensor is silent (said once when it starts). */
+                void standBlind(const std::string &sensor, double t);
                 /** \brief Whether the current path from the robot on is free on the current planning map. */
                 bool pathAheadFree(double t);
                 /** \brief A new leg from \e p after the map filled in the path; false when there is none. */
@@ -124,6 +131,8 @@ namespace arcnav
                 control::BlockageMonitor monitor_;
                 control::NavigationAction lastAction_{control::NavigationAction::Continue};
                 double nextLive_{0.0}, nextMap_{0.0}, controlSeconds_{0.0};
+                double lastLiveFrame_{0.0}; ///< when the live camera last gave a usable frame
+                std::string silent_;        ///< the sensor the robot stands for (empty: driving)
                 int controlSteps_{0};
                 bool inPerson_{false};
                 FollowOutcome out_;

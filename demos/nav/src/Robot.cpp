@@ -41,6 +41,7 @@
 #include <limits>
 #include <utility>
 
+#include "Format.h"
 #include "Timing.h"
 
 namespace arcnav
@@ -136,8 +137,18 @@ namespace arcnav
             {
                 ekf.command(sim.time(), command);
                 sim.advance(dt, command);
-                ekf.feed(sim.takeOdometry(), sim.takeImu());
-                ekf.record(sim.time());
+                const double t = sim.time();
+                std::vector<OdometryTwist> odometry = sim.takeOdometry();
+                std::vector<ImuSample> imu = sim.takeImu();
+                faults.apply(odometry, t);
+                faults.apply(imu, t);
+                ekf.feed(std::move(odometry), std::move(imu), t,
+                         [this, t](const std::string &what)
+                         {
+                             if (report)
+                                 report(t, what);
+                         });
+                ekf.record(t);
             }
 
             Eigen::Isometry3d Robot::trueOptical() const
@@ -153,7 +164,9 @@ namespace arcnav
 
             void Robot::mapFrame(const sim::World &world)
             {
-                const DepthImage frame = mapCamera.render(world, trueOptical(), sim.time());
+                DepthImage frame = mapCamera.render(world, trueOptical(), sim.time());
+                if (!acceptFrame(frame, sim.time(), "map camera"))
+                    return;
                 const auto t0 = Clock::now();
                 // The camera's pixel rays run through pixel centres (u + 0.5 - cx): the mapper's pinhole model with
                 // the principal point half a pixel back.
@@ -168,6 +181,38 @@ namespace arcnav
                 clearOwnVolume();
                 mappingMs += 1e3 * secondsSince(t0);
                 ++mappingFrames;
+            }
+
+            bool Robot::acceptFrame(DepthImage &frame, double t, const char *camera)
+            {
+                if (!faults.apply(frame, t))
+                    return false;
+                const DepthFrameCheck c = checkDepthFrame(frame, mapCamera.params().maxRange);
+                auto once = [&](bool &reported, const std::string &what)
+                {
+                    if (!reported && report)
+                        report(t, std::string(camera) + ": " + what + "; further ones are counted, not reported");
+                    reported = true;
+                };
+                if (!c.usable())
+                {
+                    ++framesRejected;
+                    const bool saturated = c.beyondRange >= c.noData;
+                    const double share = 100.0 * double(saturated ? c.beyondRange : c.noData) / double(c.pixels);
+                    once(saturated ? reportedSaturated_ : reportedNoData_,
+                         "rejected a depth frame " +
+                             std::string(saturated ? "beyond the sensor's range" : "without data") + " on " +
+                             fmt(share, 0) + " % of its pixels" +
+                             (saturated ? " (saturated: it would clear the map through the walls)" : ""));
+                    return false;
+                }
+                if (c.noData > 0)
+                {
+                    pixelsWithoutData += c.noData;
+                    once(reportedPixels_, "a depth frame with " + std::to_string(c.noData) +
+                                              " pixels without data: those pixels are skipped");
+                }
+                return true;
             }
 
             void Robot::clearOwnVolume()

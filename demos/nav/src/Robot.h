@@ -40,7 +40,9 @@
 #define ARCNAV_NAV_ROBOT_
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <string>
 #include <unordered_set>
 
 #include <Eigen/Geometry>
@@ -52,6 +54,7 @@
 #include "arcnav/sim/DepthCamera.h"
 #include "arcnav/sim/DiffDriveSimulator.h"
 #include "EkfTracker.h"
+#include "SensorFaults.h"
 
 namespace arcnav
 {
@@ -105,6 +108,12 @@ namespace arcnav
                 std::size_t mappedPixels{0}, mappedBeams{0}; ///< pixels looked at, beams cast (after discretising)
                 bool clearedOnce{false};
                 Pose2 lastCleared;
+                /** \brief Bad data the simulated drivers hand on (none unless a run injects some). */
+                SensorFaults faults;
+                /** \brief Where the stack says it refused bad data (time, sentence); may be empty. */
+                std::function<void(double, const std::string &)> report;
+                /** \brief Depth frames refused (map and live), pixels without data skipped in frames used. */
+                std::size_t framesRejected{0}, pixelsWithoutData{0};
 
                 Robot(const RobotModel &m, const Pose2 &start, std::uint32_t seed, bool downscaled,
                       double reach = DemoOptions{}.hiddenReach);
@@ -118,8 +127,12 @@ namespace arcnav
                     (unknown voxels inside its cylinder) is marked free; what the frame hides joins \e hidden, and the
                    EKF's position \e visited. */
                 void mapFrame(const sim::World &world);
+                /** \brief The frame \e camera took at \e t, after the faults: false when there is none or it is
+                    unusable (checkDepthFrame: no data or saturated), which is counted and reported once per kind. */
+                bool acceptFrame(DepthImage &frame, double t, const char *camera);
 
             private:
+                bool reportedNoData_{false}, reportedSaturated_{false}, reportedPixels_{false};
                 /** Mark the unknown voxels of the robot's volume at the EKF's pose free (once per 2 cm moved). */
                 void clearOwnVolume();
             };

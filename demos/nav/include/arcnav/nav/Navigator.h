@@ -100,6 +100,39 @@ namespace arcnav
         /** \brief The policy named \e text ("hidden" or "occupied"); throws arcnav::Error naming \e input. */
         UnknownSpace parseUnknownSpace(const std::string &text, const std::string &input = "--unknown");
 
+        /** \brief Bad sensor data injected into a run (`arcnav demo --fault`), to see the stack refuse it. */
+        struct SensorFault
+        {
+            enum class Kind
+            {
+                ImuNonFinite,      ///< "imu-nan": IMU samples with a NaN yaw rate and an infinite acceleration
+                OdometryNonFinite, ///< "odom-nan": odometry with a NaN forward speed
+                StampBack,         ///< "stamp-back": odometry and IMU stamped 5 s in the past
+                StampAhead,        ///< "stamp-ahead": odometry and IMU stamped 5 s in the future
+                ImuMissing,        ///< "imu-missing": no IMU samples
+                OdometryMissing,   ///< "odom-missing": no odometry
+                CameraMissing,     ///< "camera-missing": no depth frames (map and live)
+                DepthNaN,          ///< "depth-nan": every other pixel of every depth frame NaN
+                DepthZero,         ///< "depth-zero": depth frames of zeros (no data)
+                DepthMax           ///< "depth-max": depth frames saturated at 65.535 m (the 16-bit maximum)
+            };
+            Kind kind;
+            double start;    ///< simulated time [s]
+            double duration; ///< [s]
+
+            bool active(double t) const
+            {
+                return t >= start && t < start + duration;
+            }
+        };
+
+        /** \brief The fault's name, as parseSensorFault() reads it ("imu-nan", ...). */
+        const char *toString(SensorFault::Kind kind);
+
+        /** \brief "KIND@START+DURATION" (seconds of simulated time, START >= 0, DURATION > 0), e.g. "imu-nan@18+2";
+            throws arcnav::Error naming \e input and the known kinds. */
+        SensorFault parseSensorFault(const std::string &text, const std::string &input = "--fault");
+
         /** \brief A line of progress or a logged decision. */
         using LogFunction = std::function<void(const std::string &)>;
 
@@ -128,9 +161,10 @@ namespace arcnav
                 for this long [s], if it has not passed that point yet; < 0: it walks on as the world file says;
                 infinity: it stays there for good (the robot waits, then replans around it). */
             double personStop{-1.0};
-            double maxDriveTime{-1.0}; ///< give up following after this [s]; < 0: 60 s (short) or 150 s
-            LogFunction log;           ///< decisions and phase lines (may be empty)
-            Progress progress;         ///< progress bars (may be empty)
+            double maxDriveTime{-1.0};       ///< give up following after this [s]; < 0: 60 s (short) or 150 s
+            std::vector<SensorFault> faults; ///< bad sensor data to inject (none by default)
+            LogFunction log;                 ///< decisions and phase lines (may be empty)
+            Progress progress;               ///< progress bars (may be empty)
         };
 
         /** \brief Everything the demo measured. */
@@ -165,6 +199,12 @@ namespace arcnav
             std::string ending;  ///< why the run ended: "goal reached", "goal unreachable: ...", "timeout: ..."
             std::string unknown; ///< the unknown-space policy, toString(UnknownSpace)
             int mapReplans{0};   ///< new legs because a map frame showed the path blocked
+            /** Bad sensor data refused: IMU and odometry samples (non-finite, stamped before the sensor's last one,
+                or too far ahead of the clock), depth frames without data or saturated (map and live), and the
+                pixels without data skipped in the frames that were used. */
+            std::size_t imuRejected{0}, odometryRejected{0}, framesRejected{0}, pixelsWithoutData{0};
+            int sensorStops{0};       ///< stops because a sensor fell silent while following
+            double blindSeconds{0.0}; ///< simulated time stopped for a silent sensor [s]
             double mappingFrameMs{0.0}, fieldSeconds{0.0}, planSeconds{0.0}, smoothingMs{0.0}, controlStepUs{0.0};
             int mappingFrames{0};
             int mapWidth{0}, mapHeight{0}, mapStride{1};    ///< map frames and the pixel stride they were mapped at

@@ -62,7 +62,7 @@ objects:
   - {type: cylinder, name: pillar, center: [8.0, 1.5], radius: 0.15, height: 2.5}
   - {type: cylinder, name: bin, center: [0.6, 0.6], radius: 0.2, height: 0.5}
 people:
-  - {name: person, start: [6.3, 7.5], end: [6.3, 0.5], speed: 0.8, start_time: 14.7, ping_pong: false}
+  - {name: person, start: [6.3, 7.5], end: [6.3, 0.5], speed: 0.8, start_time: 16.7, ping_pong: false}
 )";
 
             // The corridor: 20 m x 2 m (inside x in [0, 20], y in [0, 2]) with a cabinet, a bench whose seat is

@@ -69,7 +69,8 @@ namespace arcnav
             std::size_t dataStart{0};
         };
 
-        // The text header both formats share: comment lines, then "id", "size", "res" and "data" lines.
+        // The text header both formats share: comment lines, then "id", "size", "res" and "data" lines, each
+        // "KEY VALUE" alone on its line.
         Parsed parseHeader(const std::string &path, const std::string &data, const std::string &firstLine)
         {
             if (data.compare(0, firstLine.size(), firstLine) != 0)
@@ -90,12 +91,20 @@ namespace arcnav
                 std::istringstream ls(line);
                 std::string token;
                 ls >> token;
+                // One "KEY VALUE" a line: OctoMap reads the header as a stream of words, so anything more on the
+                // line would be read as another key (a second "size" that OctoMap believes and this check missed).
+                const auto value = [&](auto &v)
+                {
+                    ls >> v;
+                    if (!ls || !(ls >> std::ws).eof())
+                        throw Error(path, token, "expected '" + token + " VALUE' alone on its line", "'" + line + "'");
+                };
                 if (token == "id")
-                    ls >> p.id;
+                    value(p.id);
                 else if (token == "size")
-                    ls >> p.size;
+                    value(p.size);
                 else if (token == "res")
-                    ls >> p.resolution;
+                    value(p.resolution);
                 else if (token == "data")
                 {
                     p.dataStart = pos;

@@ -481,6 +481,15 @@ namespace arcnav
             if (!in || width <= 0 || height <= 0 || width > 100000 || height > 100000 || scale == 0.0)
                 throw Error(path, "header", "expected 'Pf', width, height and a non-zero scale");
             in.get(); // the single whitespace before the data
+            // The data must be there before the image is allocated: a header may claim 100000 x 100000 pixels.
+            const std::streampos dataStart = in.tellg();
+            in.seekg(0, std::ios::end);
+            const std::streamoff available = in.tellg() - dataStart;
+            in.seekg(dataStart);
+            if (available < std::streamoff(width) * height * std::streamoff(sizeof(float)))
+                throw Error(path, "data",
+                            "expected " + std::to_string(height) + " rows of " + std::to_string(width) +
+                                " floats (file truncated)");
             DepthImage image;
             image.width = width;
             image.height = height;

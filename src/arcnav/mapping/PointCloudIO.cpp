@@ -410,6 +410,18 @@ namespace arcnav
             std::vector<std::size_t> sizes, counts;
             long long points = -1;
             std::string data;
+            // A SIZE is 1, 2, 4 or 8 bytes; a COUNT at least 1 (and, here, at most a million values per field).
+            auto whole = [&](const std::string &item, const std::string &key, std::size_t most) -> std::size_t
+            {
+                char *end = nullptr;
+                const long long v = std::strtoll(item.c_str(), &end, 10);
+                if (end == item.c_str() || *end != '\0' || v < 1 || v > static_cast<long long>(most) ||
+                    (key == "SIZE" && v != 1 && v != 2 && v != 4 && v != 8))
+                    throw Error(path, key,
+                                key == "SIZE" ? "expected sizes of 1, 2, 4 or 8 bytes" : "expected counts from 1 to 1000000",
+                                "'" + item + "'");
+                return std::size_t(v);
+            };
             for (const auto &line : h.lines)
             {
                 std::istringstream ls(line);
@@ -420,13 +432,13 @@ namespace arcnav
                         fields.push_back(item);
                 else if (word == "SIZE")
                     while (ls >> item)
-                        sizes.push_back(std::size_t(std::atoi(item.c_str())));
+                        sizes.push_back(whole(item, "SIZE", 8));
                 else if (word == "TYPE")
                     while (ls >> item)
                         types.push_back(item);
                 else if (word == "COUNT")
                     while (ls >> item)
-                        counts.push_back(std::size_t(std::atoi(item.c_str())));
+                        counts.push_back(whole(item, "COUNT", 1000000));
                 else if (word == "POINTS")
                     ls >> points;
                 else if (word == "DATA")
@@ -452,6 +464,9 @@ namespace arcnav
             }
             if (ix < 0 || iy < 0 || iz < 0)
                 throw Error(path, "FIELDS", "expected fields x, y and z");
+            for (const int i : {ix, iy, iz})
+                if (counts[i] != 1)
+                    throw Error(path, "COUNT of " + fields[i], "expected 1", std::to_string(counts[i]));
             PointCloud out;
             if (data == "ascii")
             {

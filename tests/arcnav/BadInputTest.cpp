@@ -220,6 +220,9 @@ TEST(BadInput, NonsenseArgumentsAreRejected)
     expectError([] { parseSpaceKind("se7", "--space"); }, {"--space", "r3, se2 or se3"});
     expectError([] { parseEngineKind("quick", "--engine"); }, {"--engine", "exact or fast"});
     expectError([] { Body::parse("sphere:0", "--body"); }, {"--body", "radius"});
+    // A needle-thin box would need more covering spheres than memory holds.
+    expectError([] { Body::parse("box:8.5,0.03,6666666666661.1", "--body"); }, {"--body", "box size", "spheres"});
+    EXPECT_NO_THROW(Body::parse("box:1,0.1,0.1", "--body"));
 
     WorldOptions options;
     options.height = 5.0; // above the 2 m room

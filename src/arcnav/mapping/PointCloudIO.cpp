@@ -418,7 +418,8 @@ namespace arcnav
                 if (end == item.c_str() || *end != '\0' || v < 1 || v > static_cast<long long>(most) ||
                     (key == "SIZE" && v != 1 && v != 2 && v != 4 && v != 8))
                     throw Error(path, key,
-                                key == "SIZE" ? "expected sizes of 1, 2, 4 or 8 bytes" : "expected counts from 1 to 1000000",
+                                key == "SIZE" ? "expected sizes of 1, 2, 4 or 8 bytes"
+                                              : "expected counts from 1 to 1000000",
                                 "'" + item + "'");
                 return std::size_t(v);
             };

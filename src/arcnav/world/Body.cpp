@@ -75,9 +75,18 @@ namespace arcnav
     std::vector<Sphere> coverBoxWithSpheres(const Eigen::Vector3d &min, const Eigen::Vector3d &max, double cell)
     {
         const Eigen::Vector3d size = max - min;
-        Eigen::Vector3i n;
+        // Cells along each axis, counted in floating point first: a needle-thin box would need more spheres than
+        // memory holds (and more than an int counts).
+        Eigen::Vector3d cells;
         for (int i = 0; i < 3; ++i)
-            n[i] = std::max(1, static_cast<int>(std::ceil(size[i] / cell - 1e-9)));
+            cells[i] = cell > 0.0 ? std::max(1.0, std::ceil(size[i] / cell - 1e-9)) : 1.0;
+        const double count = cells.prod();
+        if (!(count <= double(maxCoverSpheres)))
+            throw Error("body", "box size",
+                        "expected a box whose sphere cover needs at most " + std::to_string(maxCoverSpheres) +
+                            " spheres (longer edges up to about 100 times the shortest)",
+                        "one needing " + std::to_string(count) + " spheres");
+        const Eigen::Vector3i n = cells.cast<int>();
         const Eigen::Vector3d step = size.cwiseQuotient(n.cast<double>());
         // The sphere through a cell's corners contains the cell; a hair more guards rounding.
         const double radius = 0.5 * step.norm() * (1.0 + 1e-9) + 1e-12;
@@ -188,8 +197,17 @@ namespace arcnav
                 const auto parts = split(rest, ',');
                 if (parts.size() != 3)
                     throw Error(what, "box", "expected box:SX,SY,SZ (three edge lengths in metres)");
-                return box({parseNumber(parts[0], what, "box size x"), parseNumber(parts[1], what, "box size y"),
-                            parseNumber(parts[2], what, "box size z")});
+                const Eigen::Vector3d size(parseNumber(parts[0], what, "box size x"),
+                                           parseNumber(parts[1], what, "box size y"),
+                                           parseNumber(parts[2], what, "box size z"));
+                try
+                {
+                    return box(size);
+                }
+                catch (const Error &e)
+                {
+                    throw Error(what, e.field(), e.expected(), e.got());
+                }
             }
             if (kind == "spheres")
             {

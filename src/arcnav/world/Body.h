@@ -37,6 +37,7 @@
 #ifndef ARCNAV_WORLD_BODY_
 #define ARCNAV_WORLD_BODY_
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -159,8 +160,12 @@ namespace arcnav
         Eigen::AlignedBox3d localBounds_;
     };
 
+    /** \brief At most this many spheres cover a box (coverBoxWithSpheres). */
+    constexpr std::size_t maxCoverSpheres = 100000;
+
     /** \brief Spheres whose union contains the axis-aligned box [\e min, \e max]: the box is cut into near-cubic
-        cells no larger than \e cell (m) and each cell gets the sphere through its corners. */
+        cells no larger than \e cell (m) and each cell gets the sphere through its corners. Throws arcnav::Error
+        when that needs more than maxCoverSpheres spheres. */
     std::vector<Sphere> coverBoxWithSpheres(const Eigen::Vector3d &min, const Eigen::Vector3d &max, double cell);
 } // namespace arcnav
 

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # A fuzzing campaign: builds the libFuzzer targets of tests/fuzz with clang 14, AddressSanitizer and UBSan (in
-# build-fuzz), writes the seed corpus, and runs each target for SECONDS (default 60).
+# build-fuzz, or ARCNAV_FUZZ_BUILD), writes the seed corpus, and runs each target for SECONDS (default 60).
 #   scripts/fuzz.sh [SECONDS] [TARGET...]     (default: every target in build-fuzz/tests/fuzz/targets.txt)
+# ARCNAV_FUZZ_OUT sets the campaign folder (default build-fuzz/campaign), so two campaigns can run side by side.
 # Limits per input: 2 s (a slower one is a hang), 2 GiB of memory (more is an out-of-memory), a maximum length per
-# format (below). The growing corpus and every finding go to build-fuzz/campaign/{corpus,findings}/TARGET; a
+# format (below). The growing corpus and every finding go to the campaign's {corpus,findings}/TARGET; a
 # finding's input belongs in tests/fuzz/regression/TARGET/ once it is fixed, where ctest replays it on every build.
 # The table at the end (also campaign/summary.md) gives executions, executions per second, coverage (edges) and
 # features reached, the corpus size and the findings. Exit status 1 when anything was found.
@@ -16,7 +17,7 @@ case "$PER_TARGET" in
     ''|*[!0-9]*) echo "fuzz.sh: SECONDS must be a whole number of seconds, got '$PER_TARGET'" >&2; exit 2 ;;
 esac
 BUILD="${ARCNAV_FUZZ_BUILD:-$ROOT/build-fuzz}"
-OUT="$BUILD/campaign"
+OUT="${ARCNAV_FUZZ_OUT:-$BUILD/campaign}"
 for tool in clang-14 clang++-14; do
     command -v "$tool" > /dev/null || { echo "fuzz.sh: $tool not found (Debian: apt-get install clang-14 libclang-rt-14-dev)" >&2; exit 2; }
 done
@@ -53,6 +54,8 @@ dictionary() {
 
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+# Leaks inside Debian's libraries that upstream knows of (each with its report in the file).
+export LSAN_OPTIONS="suppressions=$ROOT/tests/fuzz/lsan.supp:print_suppressions=0"
 SUMMARY="$OUT/summary.md"
 {
     echo "| target | seconds | executions | exec/s | edges (cov) | features (ft) | corpus | findings |"

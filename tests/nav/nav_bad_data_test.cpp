@@ -171,8 +171,9 @@ TEST(NavBadData, DepthFramesWithoutDataOrSaturatedAreRejectedAndTheMapIsNotClear
 
 TEST(NavBadData, SilentSensorsStopTheRobotUntilTheyAreBack)
 {
+    // Each sensor silent for several seconds, one after the other.
     const arcnav::nav::DemoSummary s =
-        labWith({{Kind::ImuMissing, 23.0, 1.0}, {Kind::OdometryMissing, 25.0, 1.0}, {Kind::CameraMissing, 27.0, 1.5}},
+        labWith({{Kind::ImuMissing, 23.0, 3.0}, {Kind::OdometryMissing, 27.0, 3.0}, {Kind::CameraMissing, 31.0, 3.0}},
                 "silent");
     EXPECT_TRUE(s.goalReached) << s.ending;
     EXPECT_EQ(s.collisions, 0);
@@ -181,12 +182,12 @@ TEST(NavBadData, SilentSensorsStopTheRobotUntilTheyAreBack)
     EXPECT_EQ(said(s, "odometry silent: stop until it is back"), 1u);
     EXPECT_EQ(said(s, "live camera silent: stop until it is back"), 1u);
     EXPECT_EQ(said(s, "back: drive on"), 3u);
-    // Each stop lasts the silence less the time to notice it: 1 - 0.25, 1 - 0.25, 1.5 - 0.5 s.
-    EXPECT_GT(s.blindSeconds, 2.0);
-    EXPECT_LT(s.blindSeconds, 3.5);
-    EXPECT_LT(movedBetween(dir("silent"), 23.8, 24.0), 0.01);
-    EXPECT_LT(movedBetween(dir("silent"), 25.8, 26.0), 0.01);
-    EXPECT_LT(movedBetween(dir("silent"), 28.0, 28.5), 0.01);
+    // Each stop lasts the silence less the time to notice it: 3 - 0.25, 3 - 0.25, 3 - 0.5 s.
+    EXPECT_GT(s.blindSeconds, 7.5);
+    EXPECT_LT(s.blindSeconds, 8.5);
+    EXPECT_LT(movedBetween(dir("silent"), 24.0, 26.0), 0.01);
+    EXPECT_LT(movedBetween(dir("silent"), 28.0, 30.0), 0.01);
+    EXPECT_LT(movedBetween(dir("silent"), 32.0, 34.0), 0.01);
     EXPECT_EQ(s.imuRejected + s.odometryRejected + s.framesRejected, 0u); // missing is not bad
     EXPECT_LT(s.ekfRmse, 0.2);
 }

@@ -116,7 +116,7 @@ namespace arcnav
                     robot_.step(controlPeriod, action == control::NavigationAction::Continue
                                                    ? VelocityCommand{step.command.v, step.command.w}
                                                    : VelocityCommand{0.0, 0.0});
-                    checkTruth(step);
+                    checkTruth(control::toString(step.status));
                     if (options_.progress && controlSteps_ % 10 == 0)
                         options_.progress("driving", initialLength > 0 ? 1.0 - step.remaining / initialLength : 0.0);
                 }
@@ -180,6 +180,7 @@ namespace arcnav
                 }
                 robot_.step(controlPeriod, {0.0, 0.0});
                 out_.blindSeconds += controlPeriod;
+                checkTruth(sensor + " silent");
             }
 
             bool PathFollowing::pathAheadFree(double t)
@@ -295,7 +296,7 @@ namespace arcnav
                 lastAction_ = control::NavigationAction::Continue;
             }
 
-            void PathFollowing::checkTruth(const control::FollowResult &step)
+            void PathFollowing::checkTruth(const std::string &status)
             {
                 // The true body against the true world: static geometry and the person, separately.
                 const Pose2 truth = robot_.sim.pose();
@@ -314,7 +315,7 @@ namespace arcnav
                     decide_(robot_.sim.time(),
                             "contact with the crossing person (robot " +
                                 (speed < 0.05 ? std::string("standing") : "at " + fmt(speed) + " m/s") + ", status " +
-                                std::string(control::toString(step.status)) + ")");
+                                status + ")");
                 }
                 inPerson_ = touch;
             }

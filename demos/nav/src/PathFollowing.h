@@ -117,7 +117,8 @@ namespace arcnav
                 void resume();
                 /** \brief End following: \e reason becomes the outcome's ending and a decision. */
                 void giveUp(const std::string &reason);
-                void checkTruth(const control::FollowResult &step);
+                /** \brief The true body against the true world after a step; \e status names what the robot did. */
+                void checkTruth(const std::string &status);
 
                 Robot &robot_;
                 const sim::World &world_;

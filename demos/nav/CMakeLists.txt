@@ -5,8 +5,9 @@
 # demos/sim and demos/smoother come after this folder in the parent's (alphabetical) order, so they are checked by
 # folder and component filter here and by generator expressions below.
 if(NOT TARGET arcnav::world OR NOT TARGET arcnav::planners OR NOT TARGET arcnav_ekf OR NOT TARGET arcnav_control
+   OR NOT TARGET arcnav_figures
    OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../sim/CMakeLists.txt OR NOT "sim" MATCHES "${ARCNAV_COMPONENTS}")
-    message(STATUS "demos/nav: needs arcnav_world, arcnav_planners, arcnav_sim, arcnav_ekf and arcnav_control; skipping")
+    message(STATUS "demos/nav: needs arcnav_world, arcnav_planners, arcnav_sim, arcnav_ekf, arcnav_control and arcnav_figures; skipping")
     return()
 endif()
 
@@ -39,7 +40,8 @@ add_library(arcnav_nav STATIC
     src/SensorFaults.cpp)
 add_library(arcnav::nav ALIAS arcnav_nav)
 target_include_directories(arcnav_nav PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcnav_nav PUBLIC arcnav::world arcnav_sim arcnav_ekf arcnav_control PRIVATE arcnav::planners)
+target_link_libraries(arcnav_nav PUBLIC arcnav::world arcnav_sim arcnav_ekf arcnav_control
+    PRIVATE arcnav::planners arcnav::figures)
 # Without the smoother (no CHOLMOD, or filtered out) the demo follows the planner's path and says so.
 target_link_libraries(arcnav_nav PRIVATE $<$<TARGET_EXISTS:arcnav_smoother>:arcnav_smoother>)
 target_compile_definitions(arcnav_nav PRIVATE $<$<TARGET_EXISTS:arcnav_smoother>:ARCNAV_NAV_HAVE_SMOOTHER=1>)

@@ -36,6 +36,7 @@
 
 #include "DemoOutputs.h"
 
+#include <filesystem>
 #include <fstream>
 #include <utility>
 
@@ -43,7 +44,9 @@
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/mapping/Slice.h"
 #include "arcnav/common/Tum.h"
+#include "arcnav/figures/Caption.h"
 #include "Bands.h"
+#include "Format.h"
 #include "Plots.h"
 
 namespace arcnav
@@ -54,6 +57,33 @@ namespace arcnav
         {
             namespace
             {
+                using figures::LegendEntry;
+                using Mark = LegendEntry::Mark;
+
+                /** "world: what - the robot, the planner". */
+                std::string title(const std::string &world, const std::string &what, const RobotModel &model)
+                {
+                    // A world file is named by its file name, a built-in world by its name.
+                    return std::filesystem::path(world).filename().string() + ": " + what +
+                           " - differential-drive robot (" + fmt(2 * model.radius) + " m wide, " + fmt(model.height) +
+                           " m tall, camera at " + fmt(model.cameraHeight) + " m), 2BIT* in SE(2) with the 3D body";
+                }
+
+                /** The slice's cells as renderSlice() draws them. */
+                std::vector<LegendEntry> sliceLegend(const Slice &slice)
+                {
+                    return {{"free (2D slice at the camera's height, " + fmt(slice.options.bandMin) + "-" +
+                                 fmt(slice.options.bandMax) + " m)",
+                             {255, 255, 255},
+                             Mark::Area},
+                            {"occupied in the slice", {0, 0, 0}, Mark::Area},
+                            {"unknown", {205, 205, 205}, Mark::Area},
+                            {"obstacles the slice misses within the robot's height (" + fmt(slice.options.robotMin) +
+                                 "-" + fmt(slice.options.robotMax) + " m): table tops, overhangs",
+                             {230, 30, 30},
+                             Mark::Area}};
+                }
+
                 /** Planned blue, smoothed green, replanned purple, driven (truth) orange, EKF cyan; the person's
                     crossing magenta, start green, goal orange. */
                 RgbImage topView(const Slice &slice, const DemoRecord &record, const Accuracy &accuracy,
@@ -79,17 +109,47 @@ namespace arcnav
                     const Eigen::Vector2d s = view.pixel({record.start.x, record.start.y}), g = view.pixel(record.goal);
                     view.image.disc(s.x(), s.y(), 5, 0, 160, 0);
                     view.image.disc(g.x(), g.y(), 5, 230, 90, 0);
-                    return std::move(view.image);
+                    figures::Caption caption;
+                    caption.title = title(summary.world, "top view after the run", robot.model);
+                    caption.legend = sliceLegend(slice);
+                    caption.legend.push_back({"first planned path (2BIT*)", {60, 90, 230}});
+                    caption.legend.push_back({"planned path, smoothed", {20, 170, 60}});
+                    if (!record.replanned.empty())
+                        caption.legend.push_back({"later legs and replans, smoothed", {150, 60, 200}});
+                    caption.legend.push_back({"driven (ground truth)", {230, 120, 0}});
+                    caption.legend.push_back({"EKF estimate", {0, 190, 200}});
+                    if (summary.personCrossesPath)
+                        caption.legend.push_back(
+                            {"where the person's route crosses the path", {200, 0, 200}, Mark::Dot});
+                    caption.legend.push_back({"start", {0, 160, 0}, Mark::Dot});
+                    caption.legend.push_back({"goal", {230, 90, 0}, Mark::Dot});
+                    caption.metresPerPixel = slice.resolution / view.scale;
+                    caption.notes = {"north up; unknown space " + summary.unknown + "; " +
+                                     (summary.goalReached ? std::string("goal reached") : summary.ending)};
+                    return figures::annotate(view.image, caption);
                 }
 
-                RgbImage errorImage(const Accuracy &accuracy)
+                RgbImage errorImage(const Accuracy &accuracy, const Robot &robot, const DemoSummary &summary)
                 {
                     std::vector<std::pair<double, double>> e1, e2;
                     for (const auto &e : accuracy.ekf.errors)
                         e1.emplace_back(e.t, e.position);
                     for (const auto &e : accuracy.odometry.errors)
                         e2.emplace_back(e.t, e.position);
-                    return errorPlot(e1, e2);
+                    PlotAxes axes;
+                    const RgbImage plot = errorPlot(e1, e2, &axes);
+                    figures::Caption caption;
+                    caption.title = title(summary.world, "position error against ground truth", robot.model);
+                    caption.legend = {
+                        {"EKF (odometry + IMU, gyro bias learned at standstill), RMSE " + fmt(summary.ekfRmse, 3) +
+                             " m",
+                         {30, 80, 220}},
+                        {"wheel odometry alone, RMSE " + fmt(summary.odometryRmse, 3) + " m", {220, 40, 40}}};
+                    caption.notes = {"x: simulated time, " + fmt(axes.tMin, 1) + " to " + fmt(axes.tMax, 1) +
+                                         " s, grid every " + fmt(axes.tStep, 0) + " s",
+                                     "y: position error, 0 to " + fmt(axes.eMax, 1) + " m, grid every " +
+                                         fmt(axes.eStep, 1) + " m"};
+                    return figures::annotate(plot, caption);
                 }
 
                 void writeDecisions(const std::string &file, const DemoSummary &summary,
@@ -103,11 +163,16 @@ namespace arcnav
                 }
             } // namespace
 
-            void writeMappingSnapshot(const Robot &robot, const std::string &outDir)
+            void writeMappingSnapshot(const Robot &robot, const std::string &world, const std::string &outDir)
             {
                 saveMap(*robot.tree, outDir + "/map_after_mapping.bt");
-                writePng(outDir + "/slice_after_mapping.png",
-                         renderSlice(makeSlice(*robot.tree, sensorBand(robot.model)), 4));
+                const Slice slice = makeSlice(*robot.tree, sensorBand(robot.model));
+                figures::Caption caption;
+                caption.title = title(world, "2D slice of the map after the mapping drive", robot.model);
+                caption.legend = sliceLegend(slice);
+                caption.metresPerPixel = slice.resolution / 4;
+                caption.notes = {"north up; what a 2D planner at the camera's height would see"};
+                writePng(outDir + "/slice_after_mapping.png", figures::annotate(renderSlice(slice, 4), caption));
             }
 
             void writeDemoOutputs(const Robot &robot, const DemoRecord &record, const Accuracy &accuracy,
@@ -129,7 +194,7 @@ namespace arcnav
                 wrote("odometry.tum");
                 writePng(out + "top_view.png", topView(slice, record, accuracy, robot, summary));
                 wrote("top_view.png");
-                writePng(out + "ekf_error.png", errorImage(accuracy));
+                writePng(out + "ekf_error.png", errorImage(accuracy, robot, summary));
                 wrote("ekf_error.png");
                 writeDecisions(out + "decisions.log", summary, record.monitorLog);
                 wrote("decisions.log");

@@ -67,7 +67,7 @@ namespace arcnav
 
             /** \brief The map as mapped, before planning (so that a failed plan leaves something to look at):
                 map_after_mapping.bt and slice_after_mapping.png in \e outDir. */
-            void writeMappingSnapshot(const Robot &robot, const std::string &outDir);
+            void writeMappingSnapshot(const Robot &robot, const std::string &world, const std::string &outDir);
 
             /** \brief The demo's outputs in \e outDir (map, slice, trajectories, top view, error plot, decisions
                 log), each listed in summary.files. */

@@ -131,7 +131,7 @@ namespace arcnav
             robot.mapping.clearStride = o.shortMode ? 1 : 2;
             WorldContact contact(setup.staticWorld, robot.model);
             runMappingPhase(robot, o, setup, decide, contact);
-            writeMappingSnapshot(robot, o.outDir);
+            writeMappingSnapshot(robot, o.world, o.outDir);
 
             summary.unknown = toString(o.unknown);
             LegPlanner legs(robot, setup.goal, o.unknown, setup.planTime, o.progress, o.log, decide);

@@ -68,7 +68,7 @@ namespace arcnav
             }
 
             RgbImage errorPlot(const std::vector<std::pair<double, double>> &ekfError,
-                               const std::vector<std::pair<double, double>> &odometryError)
+                               const std::vector<std::pair<double, double>> &odometryError, PlotAxes *axes)
             {
                 const int w = 800, h = 400, margin = 30;
                 RgbImage image(w, h, 255, 255, 255);
@@ -87,6 +87,8 @@ namespace arcnav
                 auto Y = [&](double e) { return h - margin - (h - 2 * margin) * e / eMax; };
                 // Grid every 0.1 m (every 1 m when the error is large) and every 10 s.
                 const double step = eMax > 2.0 ? 1.0 : 0.1;
+                if (axes)
+                    *axes = {tMin, tMax, eMax, step, 10.0};
                 for (double e = 0.0; e <= eMax + 1e-9; e += step)
                     image.line(margin, Y(e), w - margin, Y(e), 225, 225, 225);
                 for (double t = std::ceil(tMin / 10.0) * 10.0; t <= tMax; t += 10.0)

@@ -67,10 +67,16 @@ namespace arcnav
             };
             TopView makeTopView(const Slice &slice, int scale);
 
+            /** \brief What an error plot spans: time left to right, error from 0 at the bottom, grid steps. */
+            struct PlotAxes
+            {
+                double tMin{0.0}, tMax{0.0}, eMax{0.0}, eStep{0.1}, tStep{10.0};
+            };
+
             /** \brief The position error over time, EKF (blue) and odometry only (red); 0 at the bottom, grid every
-                0.1 m. */
+                0.1 m (1 m above 2 m) and 10 s; \e axes gets the ranges. */
             RgbImage errorPlot(const std::vector<std::pair<double, double>> &ekfError,
-                               const std::vector<std::pair<double, double>> &odometryError);
+                               const std::vector<std::pair<double, double>> &odometryError, PlotAxes *axes = nullptr);
         } // namespace detail
     }     // namespace nav
 } // namespace arcnav

@@ -39,6 +39,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -52,6 +53,7 @@
 #include "Commands.h"
 #include "PlannerFactory.h"
 #include "arcnav/common/Error.h"
+#include "arcnav/figures/Caption.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/mapping/Slice.h"
 #include "arcnav/world/StateSpaces.h"
@@ -235,7 +237,17 @@ namespace arcnav_cli
             const auto ps = pixel(start), pg = pixel(goal);
             image.disc(ps.x(), ps.y(), 2.5 * a.scale, 0, 170, 0);
             image.disc(pg.x(), pg.y(), 2.5 * a.scale, 240, 140, 0);
-            arcnav::writePng(png, image);
+            arcnav::figures::Caption caption;
+            caption.title = std::filesystem::path(a.map).filename().string() + ": " + a.planner + " in " +
+                            arcnav::toString(kind) + ", body " + a.body + " (path length " +
+                            std::to_string(path.length()).substr(0, 5) + ")";
+            caption.legend = arcnav::figures::sliceLegend(slice.options);
+            caption.legend.push_back({"the path", {20, 80, 230}});
+            caption.legend.push_back({"start", {0, 170, 0}, arcnav::figures::LegendEntry::Mark::Dot});
+            caption.legend.push_back({"goal", {240, 140, 0}, arcnav::figures::LegendEntry::Mark::Dot});
+            caption.metresPerPixel = slice.resolution / a.scale;
+            caption.notes = {"north up; the slice is taken round the start's height"};
+            arcnav::writePng(png, arcnav::figures::annotate(image, caption));
         }
 
         void run(PlanArgs a)

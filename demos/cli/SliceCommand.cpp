@@ -36,11 +36,13 @@
 
 // arcnav slice: a height band as a ROS map_server map (.pgm + .yaml), the missed-voxel report and a PNG.
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "Commands.h"
 #include "arcnav/common/Error.h"
+#include "arcnav/figures/Caption.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/mapping/Slice.h"
 
@@ -87,7 +89,12 @@ namespace arcnav_cli
                 const std::string pgm = arcnav::writeMapServer(slice, a->output);
                 const std::string png = a->png.empty() ? stem(a->output) + ".png" : a->png;
                 const std::string report = a->report.empty() ? stem(a->output) + "_missed.csv" : a->report;
-                arcnav::writePng(png, arcnav::renderSlice(slice, a->scale));
+                arcnav::figures::Caption caption;
+                caption.title = std::filesystem::path(a->map).filename().string() + ": 2D slice";
+                caption.legend = arcnav::figures::sliceLegend(slice.options);
+                caption.metresPerPixel = slice.resolution / a->scale;
+                caption.notes = {"north up"};
+                arcnav::writePng(png, arcnav::figures::annotate(arcnav::renderSlice(slice, a->scale), caption));
                 arcnav::writeMissedReport(slice, report);
                 std::size_t occupied = 0, free = 0;
                 for (auto c : slice.cells)

@@ -37,7 +37,6 @@
 // arcnav: the command line of the 3D-world layer. Each subcommand lives in its own file and registers itself
 // in Commands.h; errors in user input are arcnav::Error, printed with the subcommand's name, exit code 1.
 
-
 #include <unistd.h>
 #include <cstdlib>
 #include <iostream>

@@ -155,6 +155,26 @@ namespace arcnav
             }
         } // namespace
 
+        std::vector<LegendEntry> sliceLegend(const SliceOptions &options, const std::string &band)
+        {
+            auto range = [](double lo, double hi)
+            {
+                char text[64];
+                std::snprintf(text, sizeof(text), "%.2f-%.2f m", lo, hi);
+                return std::string(text);
+            };
+            const std::string cut = range(options.bandMin, options.bandMax);
+            const std::string robot =
+                options.robotMin < options.robotMax ? range(options.robotMin, options.robotMax) : cut;
+            const std::string where = band.empty() ? "" : " " + band;
+            return {{"free in the 2D slice" + where + " (" + cut + ")", {255, 255, 255}, LegendEntry::Mark::Area},
+                    {"occupied in the slice", {0, 0, 0}, LegendEntry::Mark::Area},
+                    {"unknown", {205, 205, 205}, LegendEntry::Mark::Area},
+                    {"obstacles the slice misses within the robot's height (" + robot + "): table tops, overhangs",
+                     {230, 30, 30},
+                     LegendEntry::Mark::Area}};
+        }
+
         double scaleBarMetres(int widthPixels, double metresPerPixel)
         {
             if (!(metresPerPixel > 0.0) || widthPixels <= 0)

@@ -50,6 +50,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "arcnav/common/Error.h"
+#include "arcnav/figures/Caption.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/mapping/Slice.h"
 #include "arcnav/nav/Navigator.h"
@@ -80,6 +81,15 @@ namespace arcnav
                 g = std::uint8_t(200 * (1.0 - std::abs(2 * f - 1)));
                 b = std::uint8_t(255 * std::max(0.0, 1 - 2 * f));
             }
+
+            figures::Colour heightRgb(double z)
+            {
+                figures::Colour c;
+                heightColour(z, c.r, c.g, c.b);
+                return c;
+            }
+
+            using Mark = figures::LegendEntry::Mark;
 
             /** Height of the top of whatever static object is under (x, y) (0: only the floor) and its name. */
             double obstacleTopUnder(const sim::World &world, double x, double y, double above, std::string &name)
@@ -145,7 +155,16 @@ namespace arcnav
                     image.line(px(s[i - 1]), py(path[i - 1].z() - radius), px(s[i]), py(path[i].z() - radius), r, g, b,
                                1);
                 }
-                return image;
+                figures::Caption caption;
+                caption.title =
+                    "lab: aerial variant, side profile of the flight - sphere of " + fmt(radius) + " m, 2BIT* in R^3";
+                caption.legend = {{"the flying robot's centre, coloured by height", heightRgb(0.75)},
+                                  {"its lower edge (centre - radius)", heightRgb(0.5)},
+                                  {"tops of the objects under the path", {150, 150, 150}},
+                                  {"floor", {0, 0, 0}}};
+                caption.notes = {"x: distance along the path, 0 to " + fmt(total) + " m",
+                                 "y: height, 0 to " + fmt(zMax) + " m, grid every 0.25 m"};
+                return figures::annotate(image, caption);
             }
 
             /** The options checked against the lab (\e staticWorld) before the long work; the output folder made. */
@@ -257,7 +276,22 @@ namespace arcnav
                 const Eigen::Vector2d ps = view.pixel(o.start.head<2>()), pg = view.pixel(o.goal.head<2>());
                 view.image.disc(ps.x(), ps.y(), 5, 0, 160, 0);
                 view.image.disc(pg.x(), pg.y(), 5, 230, 90, 0);
-                return std::move(view.image);
+                figures::Caption caption;
+                caption.title =
+                    "lab: aerial variant, top view - flying robot (sphere of " + fmt(o.radius) +
+                    " m, R^3) and the ground robot (SE(2)), both planned by 2BIT* in the ground robot's map";
+                caption.legend = {{"free (2D slice over the ground robot's height)", {255, 255, 255}, Mark::Area},
+                                  {"occupied in the slice", {0, 0, 0}, Mark::Area},
+                                  {"unknown", {205, 205, 205}, Mark::Area},
+                                  {"ground robot's path", {60, 90, 230}},
+                                  {"flight at 0 m (blue)", heightRgb(0.0)},
+                                  {"flight at 0.75 m (green)", heightRgb(0.75)},
+                                  {"flight at 1.5 m and above (red)", heightRgb(1.5)},
+                                  {"start", {0, 160, 0}, Mark::Dot},
+                                  {"goal", {230, 90, 0}, Mark::Dot}};
+                caption.metresPerPixel = view.slice.resolution / view.scale;
+                caption.notes = {"north up; the flight's colour is its height"};
+                return figures::annotate(view.image, caption);
             }
 
             /** Outputs: the map, the path CSV, the top view coloured by height, the side profile. */

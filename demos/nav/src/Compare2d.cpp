@@ -46,6 +46,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "arcnav/common/Error.h"
+#include "arcnav/figures/Caption.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/mapping/Slice.h"
 #include "arcnav/nav/Navigator.h"
@@ -180,7 +181,23 @@ namespace arcnav
                 const Eigen::Vector2d s = view.pixel(result.start), g = view.pixel(result.goal);
                 view.image.disc(s.x(), s.y(), 5, 0, 160, 0);
                 view.image.disc(g.x(), g.y(), 5, 230, 90, 0);
-                return std::move(view.image);
+                using Mark = figures::LegendEntry::Mark;
+                figures::Caption caption;
+                caption.title = "lab: 2D slice against 3D map - the ground robot (" + fmt(2 * model.radius) +
+                                " m wide, " + fmt(model.height) + " m tall), 2BIT* in SE(2) on each";
+                caption.legend = {{"free in the 2D slice at the camera's height", {255, 255, 255}, Mark::Area},
+                                  {"occupied in the slice", {0, 0, 0}, Mark::Area},
+                                  {"unknown", {205, 205, 205}, Mark::Area},
+                                  {"obstacles the slice misses within the robot's height", {230, 30, 30}, Mark::Area},
+                                  {"plan on the 2D slice", {220, 40, 40}},
+                                  {"plan in the 3D map (the robot's 3D body)", {30, 80, 220}},
+                                  {"where the 2D plan's robot hits the true world", {255, 0, 255}, Mark::Dot},
+                                  {"table tops the slice cannot see (true outlines)", {240, 150, 0}},
+                                  {"start", {0, 160, 0}, Mark::Dot},
+                                  {"goal", {230, 90, 0}, Mark::Dot}};
+                caption.metresPerPixel = slice.resolution / view.scale;
+                caption.notes = {"north up"};
+                return figures::annotate(view.image, caption);
             }
         } // namespace
 

@@ -69,21 +69,6 @@ namespace arcnav
                            " m tall, camera at " + fmt(model.cameraHeight) + " m), 2BIT* in SE(2) with the 3D body";
                 }
 
-                /** The slice's cells as renderSlice() draws them. */
-                std::vector<LegendEntry> sliceLegend(const Slice &slice)
-                {
-                    return {{"free (2D slice at the camera's height, " + fmt(slice.options.bandMin) + "-" +
-                                 fmt(slice.options.bandMax) + " m)",
-                             {255, 255, 255},
-                             Mark::Area},
-                            {"occupied in the slice", {0, 0, 0}, Mark::Area},
-                            {"unknown", {205, 205, 205}, Mark::Area},
-                            {"obstacles the slice misses within the robot's height (" + fmt(slice.options.robotMin) +
-                                 "-" + fmt(slice.options.robotMax) + " m): table tops, overhangs",
-                             {230, 30, 30},
-                             Mark::Area}};
-                }
-
                 /** Planned blue, smoothed green, replanned purple, driven (truth) orange, EKF cyan; the person's
                     crossing magenta, start green, goal orange. */
                 RgbImage topView(const Slice &slice, const DemoRecord &record, const Accuracy &accuracy,
@@ -111,7 +96,7 @@ namespace arcnav
                     view.image.disc(g.x(), g.y(), 5, 230, 90, 0);
                     figures::Caption caption;
                     caption.title = title(summary.world, "top view after the run", robot.model);
-                    caption.legend = sliceLegend(slice);
+                    caption.legend = figures::sliceLegend(slice.options, "at the camera's height");
                     caption.legend.push_back({"first planned path (2BIT*)", {60, 90, 230}});
                     caption.legend.push_back({"planned path, smoothed", {20, 170, 60}});
                     if (!record.replanned.empty())
@@ -169,7 +154,7 @@ namespace arcnav
                 const Slice slice = makeSlice(*robot.tree, sensorBand(robot.model));
                 figures::Caption caption;
                 caption.title = title(world, "2D slice of the map after the mapping drive", robot.model);
-                caption.legend = sliceLegend(slice);
+                caption.legend = figures::sliceLegend(slice.options, "at the camera's height");
                 caption.metresPerPixel = slice.resolution / 4;
                 caption.notes = {"north up; what a 2D planner at the camera's height would see"};
                 writePng(outDir + "/slice_after_mapping.png", figures::annotate(renderSlice(slice, 4), caption));

@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "arcnav/common/Image.h"
+#include "arcnav/mapping/Slice.h"
 
 namespace arcnav
 {
@@ -88,6 +89,11 @@ namespace arcnav
         /** \brief The scale bar's length [m] for a picture \e widthPixels wide at \e metresPerPixel: 1, 2 or 5
             times a power of ten, the longest that fits in a fifth of the width. */
         double scaleBarMetres(int widthPixels, double metresPerPixel);
+
+        /** \brief The legend of renderSlice()'s colours for a slice cut with \e options: free, occupied, unknown,
+            and the obstacles within the robot's height that the slice misses; \e band names the band (e.g. "at the
+            camera's height"). */
+        std::vector<LegendEntry> sliceLegend(const SliceOptions &options, const std::string &band = "");
 
         /** \brief Height of the title bar and width of the legend panel that annotate() adds [pixels]. */
         constexpr int titleHeight = 30, legendWidth = 300;

@@ -55,7 +55,7 @@ namespace arcnav_cli
         {
             std::string world{"lab"}, goal, start, out{"arcnav_demo_out"}, aerialStart, aerialGoal, unknown{"hidden"};
             double aerialRadius{0.2};
-            bool shortMode{false}, quiet{false}, aerial{false};
+            bool shortMode{false}, quiet{false}, aerial{false}, animate{false};
             unsigned int seed{1};
             int mapStride{1};
             double planTime{-1.0}, waitTimeout{3.0}, personStop{-1.0}, maxDrive{-1.0};
@@ -100,10 +100,14 @@ namespace arcnav_cli
             "--fault", a->faults,
             "Inject bad sensor data KIND@START+DURATION [s of simulated time], repeatable: imu-nan, odom-nan, "
             "stamp-back, stamp-ahead, imu-missing, odom-missing, camera-missing, depth-nan, depth-zero, depth-max");
+        CLI::Option *animate =
+            sub->add_flag("--animate", a->animate,
+                          "Write the drive as a PNG sequence (a frame every second of simulated time) into OUT/drive");
         sub->add_flag("--quiet", a->quiet, "No progress bars");
         // The aerial variant flies in the lab after the ground robot's lab mapping drive: the ground robot's world,
         // goal and driving options do not apply to it, and its own options need it (an error rather than ignored).
-        for (CLI::Option *groundOnly : {world, goal, start, wait, personStop, stride, unknown, maxDrive, faults})
+        for (CLI::Option *groundOnly :
+             {world, goal, start, wait, personStop, stride, unknown, maxDrive, faults, animate})
             aerial->excludes(groundOnly);
         for (CLI::Option *aerialOnly : {aerialStart, aerialGoal, aerialRadius})
             aerialOnly->needs(aerial);
@@ -137,6 +141,7 @@ namespace arcnav_cli
                 o.mapStride = a->mapStride;
                 o.unknown = arcnav::nav::parseUnknownSpace(a->unknown);
                 o.maxDriveTime = a->maxDrive;
+                o.animate = a->animate;
                 for (const std::string &f : a->faults)
                     o.faults.push_back(arcnav::nav::parseSensorFault(f, "--fault"));
                 o.log = [](const std::string &line)

@@ -37,7 +37,8 @@ add_library(arcnav_nav STATIC
     src/Compare2d.cpp
     src/Aerial.cpp
     src/Plots.cpp
-    src/SensorFaults.cpp)
+    src/SensorFaults.cpp
+    src/DriveFrames.cpp)
 add_library(arcnav::nav ALIAS arcnav_nav)
 target_include_directories(arcnav_nav PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arcnav_nav PUBLIC arcnav::world arcnav_sim arcnav_ekf arcnav_control

@@ -45,6 +45,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -96,7 +97,7 @@ TEST(NavDemo, ShortRunReachesTheGoalWithoutCollisionsAndWritesEveryFile)
     const std::string dir = tmp("demo_short");
     std::filesystem::remove_all(dir);
     std::string out, err;
-    const int code = runCli("demo --short --quiet --out " + dir, out, err);
+    const int code = runCli("demo --short --quiet --animate --out " + dir, out, err);
     ASSERT_EQ(code, 0) << out << err;
     EXPECT_NE(out.find("collisions (true world)  0 static, 0 person contacts"), std::string::npos) << out;
     EXPECT_NE(out.find("goal reached             yes"), std::string::npos) << out;
@@ -135,6 +136,19 @@ TEST(NavDemo, ShortRunReachesTheGoalWithoutCollisionsAndWritesEveryFile)
     EXPECT_LT(ekfRmse, 0.2);
     EXPECT_LT(ekfRmse, odomRmse);
     EXPECT_NE(readAll(dir + "/slice.yaml").find("slice.pgm"), std::string::npos);
+    // The animation: a frame every simulated second, all of one size.
+    std::size_t frames = 0;
+    std::set<std::string> sizes; // the PNG header's width and height bytes
+    for (const auto &f : std::filesystem::directory_iterator(dir + "/drive"))
+        if (f.path().extension() == ".png")
+        {
+            ++frames;
+            sizes.insert(readAll(f.path().string()).substr(16, 8));
+        }
+    EXPECT_EQ(sizes.size(), 1u);
+    EXPECT_GE(frames, 25u);
+    EXPECT_LE(frames, 40u);
+    EXPECT_NE(out.find("animation                " + std::to_string(frames) + " frames"), std::string::npos) << out;
     // The gyro's bias is learned at standstill: at power-on and at the wait, close to the simulated one.
     const std::size_t bias = out.find("gyro yaw bias            ");
     ASSERT_NE(bias, std::string::npos) << out;

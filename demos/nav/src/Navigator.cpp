@@ -40,6 +40,7 @@
 #include "arcnav/nav/Navigator.h"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -53,6 +54,7 @@
 #include "DemoOutputs.h"
 #include "DemoSetup.h"
 #include "DemoStatistics.h"
+#include "DriveFrames.h"
 #include "Format.h"
 #include "LegPlanner.h"
 #include "MappingPhase.h"
@@ -127,6 +129,12 @@ namespace arcnav
             Robot robot(RobotModel(), setup.start, o.seed, o.shortMode, o.hiddenReach);
             robot.faults = SensorFaults(o.faults);
             robot.report = [&decide](double t, const std::string &what) { decide(t, what); };
+            std::optional<DriveFrames> frames;
+            if (o.animate)
+            {
+                frames.emplace(o.outDir + "/drive", setup.world, o.world, 1.0);
+                robot.frames = &*frames;
+            }
             robot.mapping.stride = o.mapStride;
             robot.mapping.clearStride = o.shortMode ? 1 : 2;
             WorldContact contact(setup.staticWorld, robot.model);
@@ -145,6 +153,12 @@ namespace arcnav
             }
 
             recordRun(robot, legs.timings(), follow, contact, summary);
+            if (frames)
+            {
+                summary.animationFrames = frames->frames();
+                summary.animationDir = o.outDir + "/drive";
+                robot.frames = nullptr;
+            }
             const Accuracy accuracy = recordAccuracy(robot, summary);
             summary.decisions = decide.lines();
             const DemoRecord record{first.plan.path, first.smoothed, follow.replanned,
@@ -208,6 +222,9 @@ namespace arcnav
               << " odometry samples rejected, " << s.framesRejected << " depth frames rejected, " << s.pixelsWithoutData
               << " pixels without data skipped; " << s.sensorStops << " stops for a silent sensor ("
               << fmt(s.blindSeconds, 1) << " s)\n";
+            if (s.animationFrames > 0)
+                o << "  animation                " << s.animationFrames << " frames, " << s.animationDir
+                  << "/frame_0001.png ...\n";
             o << "  goal reached             " << (s.goalReached ? "yes" : "NO: " + s.ending) << " (unknown space "
               << s.unknown << ")\n";
             o << "  mapping                  " << s.mapWidth << "x" << s.mapHeight << " frames, "

@@ -78,6 +78,7 @@ namespace arcnav
             {
                 follower_.setPath(toControlPath(path));
                 current_ = path;
+                robot_.followed = path;
                 const double initialLength = pathLength(path), t0 = robot_.sim.time();
                 nextLive_ = t0;
                 lastLiveFrame_ = t0;
@@ -286,6 +287,7 @@ namespace arcnav
             {
                 follower_.setPath(toControlPath(leg.smoothed));
                 current_ = leg.smoothed;
+                robot_.followed = leg.smoothed;
                 out_.replanned.push_back(leg.smoothed);
                 decide_(robot_.sim.time(), "new path (" + fmt(pathLength(leg.smoothed)) + " m), following");
             }

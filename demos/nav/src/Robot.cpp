@@ -41,6 +41,7 @@
 #include <limits>
 #include <utility>
 
+#include "DriveFrames.h"
 #include "Format.h"
 #include "Timing.h"
 
@@ -149,6 +150,8 @@ namespace arcnav
                                  report(t, what);
                          });
                 ekf.record(t);
+                if (frames)
+                    frames->record(*this, followed);
             }
 
             Eigen::Isometry3d Robot::trueOptical() const

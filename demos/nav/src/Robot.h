@@ -62,6 +62,8 @@ namespace arcnav
     {
         namespace detail
         {
+            class DriveFrames;
+
             /** \brief The floor the robot has come near: every point within \e reach (m) of a position added, on a
                 grid of 10 cm cells (a cell counts when its centre is within reach). */
             class Neighbourhood
@@ -112,6 +114,10 @@ namespace arcnav
                 SensorFaults faults;
                 /** \brief Where the stack says it refused bad data (time, sentence); may be empty. */
                 std::function<void(double, const std::string &)> report;
+                /** \brief When set, every step offers it a frame of the drive, with \e followed, the path being
+                    followed. */
+                DriveFrames *frames{nullptr};
+                std::vector<Eigen::Vector2d> followed;
                 /** \brief Depth frames refused (map and live), pixels without data skipped in frames used. */
                 std::size_t framesRejected{0}, pixelsWithoutData{0};
 

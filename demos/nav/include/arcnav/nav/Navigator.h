@@ -163,8 +163,10 @@ namespace arcnav
             double personStop{-1.0};
             double maxDriveTime{-1.0};       ///< give up following after this [s]; < 0: 60 s (short) or 150 s
             std::vector<SensorFault> faults; ///< bad sensor data to inject (none by default)
-            LogFunction log;                 ///< decisions and phase lines (may be empty)
-            Progress progress;               ///< progress bars (may be empty)
+            /** \brief Write the drive as a PNG sequence, a frame every second of simulated time, into outDir/drive. */
+            bool animate{false};
+            LogFunction log;   ///< decisions and phase lines (may be empty)
+            Progress progress; ///< progress bars (may be empty)
         };
 
         /** \brief Everything the demo measured. */
@@ -203,8 +205,10 @@ namespace arcnav
                 or too far ahead of the clock), depth frames without data or saturated (map and live), and the
                 pixels without data skipped in the frames that were used. */
             std::size_t imuRejected{0}, odometryRejected{0}, framesRejected{0}, pixelsWithoutData{0};
-            int sensorStops{0};       ///< stops because a sensor fell silent while following
-            double blindSeconds{0.0}; ///< simulated time stopped for a silent sensor [s]
+            std::size_t animationFrames{0}; ///< frames written (DemoOptions::animate)
+            std::string animationDir;       ///< where: outDir/drive
+            int sensorStops{0};             ///< stops because a sensor fell silent while following
+            double blindSeconds{0.0};       ///< simulated time stopped for a silent sensor [s]
             double mappingFrameMs{0.0}, fieldSeconds{0.0}, planSeconds{0.0}, smoothingMs{0.0}, controlStepUs{0.0};
             int mappingFrames{0};
             int mapWidth{0}, mapHeight{0}, mapStride{1};    ///< map frames and the pixel stride they were mapped at

@@ -39,6 +39,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <dynamicEDT3D/dynamicEDT3D.h>
 
@@ -145,29 +146,76 @@ namespace arcnav
 
         const int maxCells =
             int(std::ceil(maxDistance_ * inverseResolution_ + std::sqrt(3.0) + options.slackVoxels)) + 1;
-        DynamicEDT3D edt(maxCells * maxCells);
-        edt.initializeMap(nx, ny, nz, grid);
-        edt.update(false);
+        reachCells_ = maxCells + 1;
+        correction_ = std::sqrt(3.0) + options.slackVoxels;
+        edt_ = std::make_unique<DynamicEDT3D>(maxCells * maxCells);
+        edt_->initializeMap(nx, ny, nz, grid);
+        edt_->update(false);
         if (options.progress)
             options.progress("distance field", 0.8);
         buildBytes_ = cells * edtBytesPerCell + std::size_t(nx) * ny * 2 * sizeof(void *);
 
-        // Conservative distances, capped by the distance to the window's faces (nothing beyond is known).
-        const double correction = std::sqrt(3.0) + options.slackVoxels;
         field_.resize(cells);
-        for (int x = 0; x < nx; ++x)
-            for (int y = 0; y < ny; ++y)
-                for (int z = 0; z < nz; ++z)
-                {
-                    const int sq = edt.getSQCellDistance(x, y, z);
-                    double d = sq == 0 ? -correction : std::sqrt(double(sq)) - correction;
-                    const int face = std::min({x, y, z, nx - 1 - x, ny - 1 - y, nz - 1 - z});
-                    d = std::min(d, double(face));
-                    field_[(std::size_t(x) * ny + y) * nz + z] = float(std::min(d * res, maxDistance_));
-                }
+        refreshField(Eigen::Vector3i::Zero(), size_ - Eigen::Vector3i::Ones());
+        if (!options.incremental)
+            edt_.reset();
         buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (options.progress)
             options.progress("distance field", 1.0);
+    }
+
+    DistanceFieldEngine::~DistanceFieldEngine() = default;
+
+    void DistanceFieldEngine::refreshField(const Eigen::Vector3i &lo, const Eigen::Vector3i &hi)
+    {
+        // Conservative distances, capped by the distance to the window's faces (nothing beyond is known).
+        const int nx = size_.x(), ny = size_.y(), nz = size_.z();
+        for (int x = lo.x(); x <= hi.x(); ++x)
+            for (int y = lo.y(); y <= hi.y(); ++y)
+                for (int z = lo.z(); z <= hi.z(); ++z)
+                {
+                    const int sq = edt_->getSQCellDistance(x, y, z);
+                    double d = sq == 0 ? -correction_ : std::sqrt(double(sq)) - correction_;
+                    const int face = std::min({x, y, z, nx - 1 - x, ny - 1 - y, nz - 1 - z});
+                    d = std::min(d, double(face));
+                    field_[(std::size_t(x) * ny + y) * nz + z] = float(std::min(d * resolution_, maxDistance_));
+                }
+    }
+
+    std::size_t DistanceFieldEngine::update(const std::vector<VoxelChange> &changes)
+    {
+        if (!edt_)
+            throw std::logic_error("DistanceFieldEngine::update: the engine was not built with "
+                                   "DistanceFieldOptions::incremental");
+        Eigen::Vector3i lo = size_, hi = Eigen::Vector3i::Constant(-1);
+        std::size_t changed = 0;
+        for (const VoxelChange &c : changes)
+        {
+            const Eigen::Vector3i v(int(c.key[0]) - minKey_.x(), int(c.key[1]) - minKey_.y(),
+                                    int(c.key[2]) - minKey_.z());
+            if ((v.array() < 0).any() || (v.array() >= size_.array()).any())
+                continue;
+            const std::size_t i = (std::size_t(v.x()) * size_.y() + v.y()) * size_.z() + v.z();
+            const std::uint64_t bit = std::uint64_t(1) << (i & 63);
+            if (bool(occupied_[i >> 6] & bit) == c.occupied)
+                continue;
+            occupied_[i >> 6] ^= bit;
+            if (c.occupied)
+                edt_->occupyCell(v.x(), v.y(), v.z());
+            else
+                edt_->clearCell(v.x(), v.y(), v.z());
+            lo = lo.cwiseMin(v);
+            hi = hi.cwiseMax(v);
+            ++changed;
+        }
+        if (changed == 0)
+            return 0;
+        edt_->update(false);
+        // A change moves distances only as far as dynamicEDT3D propagates it.
+        const Eigen::Vector3i reach = Eigen::Vector3i::Constant(reachCells_);
+        refreshField((lo - reach).cwiseMax(Eigen::Vector3i::Zero()),
+                     (hi + reach).cwiseMin(size_ - Eigen::Vector3i::Ones()));
+        return changed;
     }
 
     double DistanceFieldEngine::lowerBoundDistance(const Eigen::Vector3d &p) const

@@ -43,8 +43,14 @@
 #include <optional>
 #include <vector>
 
+#include <memory>
+
+#include <octomap/OcTreeKey.h>
+
 #include "arcnav/common/Progress.h"
 #include "arcnav/world/CollisionEngine.h"
+
+class DynamicEDT3D;
 
 namespace arcnav
 {
@@ -62,6 +68,16 @@ namespace arcnav
         double slackVoxels{0.5};
         /** \brief Told how far the build is (label "distance field"). */
         Progress progress;
+        /** \brief Keep dynamicEDT3D's state after the build (29 bytes per window voxel) so that update() can apply
+            changes of the map without a rebuild. */
+        bool incremental{false};
+    };
+
+    /** \brief A voxel of the map that changed: its key in the map's octree and whether it is an obstacle now. */
+    struct VoxelChange
+    {
+        octomap::OcTreeKey key;
+        bool occupied;
     };
 
     /** \brief The fast engine: a Euclidean distance field (dynamicEDT3D) over a bounded window of the map, for the
@@ -78,6 +94,7 @@ namespace arcnav
     class DistanceFieldEngine : public CollisionEngine
     {
     public:
+        ~DistanceFieldEngine() override;
         /** \brief Build the field for \e body over \e map. Throws arcnav::Error if the window is empty or too big (over
          * 2^27 voxels). */
         DistanceFieldEngine(std::shared_ptr<const CollisionMap> map, Body body, double margin = 0.0,
@@ -143,6 +160,13 @@ namespace arcnav
             return buildSeconds_;
         }
 
+        /** \brief Applies \e changes of the map (voxels outside the window are ignored) through dynamicEDT3D's
+            incremental update, and refreshes the distance bounds within reach of them: afterwards the engine
+            answers as one built on the changed map does. The engine's CollisionMap is not changed (the caller owns
+            the map). Returns the voxels whose occupancy changed. Throws std::logic_error unless the engine was built
+            with DistanceFieldOptions::incremental. Not thread-safe against concurrent queries. */
+        std::size_t update(const std::vector<VoxelChange> &changes);
+
     private:
         bool occupiedCell(int x, int y, int z) const
         {
@@ -150,6 +174,8 @@ namespace arcnav
             return (occupied_[i >> 6] >> (i & 63)) & 1u;
         }
         bool refine(const Eigen::Vector3d &centre, double reach) const;
+        /** Recomputes field_ from the distance transform over window cells [lo, hi] (inclusive). */
+        void refreshField(const Eigen::Vector3i &lo, const Eigen::Vector3i &hi);
 
         std::vector<float> field_;
         std::vector<std::uint64_t> occupied_;
@@ -162,6 +188,9 @@ namespace arcnav
         double maxDistance_;
         std::size_t buildBytes_{0};
         double buildSeconds_{0.0};
+        double correction_{0.0};            ///< voxels taken off dynamicEDT3D's distances (sqrt(3) + slack)
+        int reachCells_{0};                 ///< how far (voxels) dynamicEDT3D propagates a change
+        std::unique_ptr<DynamicEDT3D> edt_; ///< kept when incremental
     };
 } // namespace arcnav
 

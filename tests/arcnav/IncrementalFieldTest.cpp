@@ -1,0 +1,150 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+// The distance field updated in place after the map changes answers as one rebuilt on the changed map.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include <ompl/util/RandomNumbers.h>
+
+#include "TestWorlds.h"
+#include "arcnav/world/CollisionMap.h"
+#include "arcnav/world/DistanceFieldEngine.h"
+#include "arcnav/world/FclEngine.h"
+
+using namespace arcnav;
+
+namespace
+{
+    /** Sets every voxel of the box [lo, hi] to \e occupied in \e tree and lists the changes. */
+    void setBox(octomap::OcTree &tree, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi, bool occupied,
+                std::vector<VoxelChange> &changes)
+    {
+        const double r = tree.getResolution();
+        for (double x = lo.x() + r / 2; x < hi.x(); x += r)
+            for (double y = lo.y() + r / 2; y < hi.y(); y += r)
+                for (double z = lo.z() + r / 2; z < hi.z(); z += r)
+                {
+                    const octomap::OcTreeKey key = tree.coordToKey(float(x), float(y), float(z));
+                    tree.setNodeValue(key, occupied ? 2.0f : -2.0f);
+                    changes.push_back({key, occupied});
+                }
+    }
+
+    Eigen::Isometry3d randomPose(ompl::RNG &rng)
+    {
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.translation() =
+            Eigen::Vector3d(rng.uniformReal(-1.9, 1.9), rng.uniformReal(-1.9, 1.9), rng.uniformReal(0.1, 1.9));
+        double q[4];
+        rng.quaternion(q);
+        T.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).toRotationMatrix();
+        return T;
+    }
+} // namespace
+
+TEST(IncrementalField, UpdatedFieldEqualsTheRebuiltOneAndStaysConservative)
+{
+    const auto source = arcnav_test::boxWorld();
+    octomap::OcTree tree(*source);
+    const Body body = Body::sphereSet({{{0.15, 0, 0}, 0.15}, {{-0.15, 0, 0.1}, 0.2}});
+    DistanceFieldOptions options;
+    options.window = Eigen::AlignedBox3d(Eigen::Vector3d(-2.4, -2.4, -0.4), Eigen::Vector3d(2.4, 2.4, 2.4));
+    options.incremental = true;
+    DistanceFieldEngine updated(std::make_shared<const CollisionMap>(tree, UnknownPolicy::Occupied), body, 0.05,
+                                options);
+    DistanceFieldOptions rebuilt = options;
+    rebuilt.incremental = false;
+
+    ompl::RNG rng(11);
+    std::size_t compared = 0, queried = 0, changedTotal = 0;
+    for (int frame = 0; frame < 6; ++frame)
+    {
+        // A "frame": boxes appear (an obstacle seen), others vanish (space seen free), inside the room.
+        std::vector<VoxelChange> changes;
+        for (int k = 0; k < 3; ++k)
+        {
+            const Eigen::Vector3d lo(rng.uniformReal(-1.9, 1.4), rng.uniformReal(-1.9, 1.4), rng.uniformReal(0.0, 1.5));
+            const Eigen::Vector3d size(rng.uniformReal(0.1, 0.5), rng.uniformReal(0.1, 0.5), rng.uniformReal(0.1, 0.5));
+            setBox(tree, lo, lo + size, k != 2, changes);
+        }
+        if (frame == 3) // the original box cleared away
+            setBox(tree, {0.7, -0.3, 0.2}, {1.3, 0.3, 0.8}, false, changes);
+        changedTotal += updated.update(changes);
+
+        const auto map = std::make_shared<const CollisionMap>(tree, UnknownPolicy::Occupied);
+        const DistanceFieldEngine fresh(map, body, 0.05, rebuilt);
+        const FclEngine exact(map, body, 0.05);
+        ASSERT_EQ(fresh.size(), updated.size());
+        int differences = 0, falseFree = 0, exactFree = 0;
+        for (int i = 0; i < 100000 / 6 + 1; ++i)
+        {
+            const Eigen::Vector3d p(rng.uniformReal(-2.3, 2.3), rng.uniformReal(-2.3, 2.3), rng.uniformReal(-0.3, 2.3));
+            differences += updated.lowerBoundDistance(p) != fresh.lowerBoundDistance(p);
+            ++compared;
+        }
+        for (int i = 0; i < 3000; ++i)
+        {
+            const Eigen::Isometry3d T = randomPose(rng);
+            const bool free = updated.isFree(T), e = exact.isFree(T);
+            differences += free != fresh.isFree(T);
+            falseFree += free && !e;
+            exactFree += e;
+            ++queried;
+        }
+        EXPECT_EQ(differences, 0) << "frame " << frame;
+        EXPECT_EQ(falseFree, 0) << "frame " << frame;
+        EXPECT_GT(exactFree, 500) << "frame " << frame;
+    }
+    EXPECT_GE(compared, 100000u);
+    EXPECT_GT(changedTotal, 100u);
+    // Changes outside the window and changes to what is already there do nothing.
+    std::vector<VoxelChange> none{{tree.coordToKey(10.0f, 10.0f, 1.0f), true}};
+    EXPECT_EQ(updated.update(none), 0u);
+    none = {{tree.coordToKey(-1.95f, -1.95f, 1.95f), false}}; // free already
+    EXPECT_EQ(updated.update(none), 0u);
+}
+
+TEST(IncrementalField, UpdateNeedsAnIncrementalEngine)
+{
+    const auto map = std::make_shared<const CollisionMap>(*arcnav_test::boxWorld(), UnknownPolicy::Occupied);
+    DistanceFieldEngine engine(map, Body::sphere(0.2));
+    EXPECT_THROW(engine.update({}), std::logic_error);
+}

@@ -136,6 +136,11 @@ TEST(NavDemo, ShortRunReachesTheGoalWithoutCollisionsAndWritesEveryFile)
     EXPECT_LT(ekfRmse, 0.2);
     EXPECT_LT(ekfRmse, odomRmse);
     EXPECT_NE(readAll(dir + "/slice.yaml").find("slice.pgm"), std::string::npos);
+    // The plans' count, rate and latency are reported.
+    const std::size_t plans = out.find("  plans                    ");
+    ASSERT_NE(plans, std::string::npos) << out;
+    EXPECT_GE(std::stoi(out.substr(plans + 27)), 1) << out;
+    EXPECT_NE(out.find("latency mean ", plans), std::string::npos) << out;
     // The animation: a frame every simulated second, all of one size.
     std::size_t frames = 0;
     std::set<std::string> sizes; // the PNG header's width and height bytes

@@ -114,6 +114,10 @@ namespace arcnav
                 summary.beamsPerFrame = mean(double(robot.mappedBeams), robot.mappingFrames);
                 summary.fieldSeconds = mean(timings.fieldSeconds, timings.fieldBuilds);
                 summary.planSeconds = mean(timings.planSeconds, timings.plans);
+                summary.plansMade = timings.legs;
+                summary.plansPerSecond = robot.sim.time() > 0.0 ? timings.legs / robot.sim.time() : 0.0;
+                summary.meanPlanLatency = mean(timings.latencySeconds, timings.legs);
+                summary.worstPlanLatency = timings.worstLatencySeconds;
                 summary.smoothingMs = mean(timings.smoothMs, timings.smoothings);
                 summary.controlStepUs = follow.controlStepUs;
             }

@@ -99,6 +99,17 @@ namespace arcnav
 
             PlanAndSmooth LegPlanner::plan(const Pose2 &from)
             {
+                const auto t0 = Clock::now();
+                PlanAndSmooth r = planLeg(from);
+                const double latency = secondsSince(t0);
+                timings_.latencySeconds += latency;
+                timings_.worstLatencySeconds = std::max(timings_.worstLatencySeconds, latency);
+                ++timings_.legs;
+                return r;
+            }
+
+            PlanAndSmooth LegPlanner::planLeg(const Pose2 &from)
+            {
                 const auto tf = Clock::now();
                 const World planning =
                     buildPlanningWorld(planningMap(robot_, policy_, goal_), robot_.model, EngineKind::Fast, progress_);

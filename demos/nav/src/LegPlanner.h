@@ -102,6 +102,9 @@ namespace arcnav
                 {
                     double planSeconds{0.0}, smoothMs{0.0}, fieldSeconds{0.0};
                     int plans{0}, smoothings{0}, fieldBuilds{0};
+                    /** Latency of plan(): the planning map, the distance field, the planner and the smoother. */
+                    double latencySeconds{0.0}, worstLatencySeconds{0.0};
+                    int legs{0}; ///< calls of plan()
                 };
 
                 /** \brief For \e robot (its map and clock), which must outlive this; \e budget per plan [s]. */
@@ -154,6 +157,7 @@ namespace arcnav
                 }
 
             private:
+                PlanAndSmooth planLeg(const Pose2 &from);
                 /** \brief " (the planning body touches ... at (x, y, z))", or "" when the body is free at \e at. */
                 std::string contactText(const Eigen::Vector2d &at) const;
                 /** \brief The leg from \e from (free) on \e planning: the goal, else a waypoint. */

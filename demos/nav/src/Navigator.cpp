@@ -234,6 +234,9 @@ namespace arcnav
             o << "  timings                  " << s.mappingFrames << " map frames, distance field "
               << fmt(s.fieldSeconds, 3) << " s, plan " << fmt(s.planSeconds, 3) << " s, smoothing "
               << fmt(s.smoothingMs) << " ms, control step " << fmt(s.controlStepUs, 1) << " us\n";
+            o << "  plans                    " << s.plansMade << " (" << fmt(s.plansPerSecond, 2)
+              << " per simulated second), latency mean " << fmt(s.meanPlanLatency, 3) << " s, worst "
+              << fmt(s.worstPlanLatency, 3) << " s\n";
             o << "  real time                " << fmt(s.simSeconds, 1) << " s simulated in " << fmt(s.wallSeconds, 1)
               << " s wall: " << (s.wallSeconds < s.simSeconds ? "faster" : "SLOWER") << " than real time ("
               << fmt(s.simSeconds / std::max(1e-9, s.wallSeconds), 1) << "x)\n";

@@ -210,6 +210,10 @@ namespace arcnav
             int sensorStops{0};             ///< stops because a sensor fell silent while following
             double blindSeconds{0.0};       ///< simulated time stopped for a silent sensor [s]
             double mappingFrameMs{0.0}, fieldSeconds{0.0}, planSeconds{0.0}, smoothingMs{0.0}, controlStepUs{0.0};
+            /** Plans (legs and replans) made, per simulated second, and their latency (planning map, distance
+                field, planner, smoother) [s]. */
+            int plansMade{0};
+            double plansPerSecond{0.0}, meanPlanLatency{0.0}, worstPlanLatency{0.0};
             int mappingFrames{0};
             int mapWidth{0}, mapHeight{0}, mapStride{1};    ///< map frames and the pixel stride they were mapped at
             double pixelsPerFrame{0.0}, beamsPerFrame{0.0}; ///< pixels mapped, beams cast (after discretising)

@@ -45,6 +45,7 @@
 #include "TestWorlds.h"
 #include "arcnav/common/Error.h"
 #include "arcnav/common/Image.h"
+#include "arcnav/common/Mesh.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/mapping/Mapper.h"
 #include "arcnav/mapping/PointCloudIO.h"
@@ -220,6 +221,14 @@ TEST(BadInput, NonsenseArgumentsAreRejected)
     expectError([] { parseSpaceKind("se7", "--space"); }, {"--space", "r3, se2 or se3"});
     expectError([] { parseEngineKind("quick", "--engine"); }, {"--engine", "exact or fast"});
     expectError([] { Body::parse("sphere:0", "--body"); }, {"--body", "radius"});
+    // Mesh files other than STL, OBJ, PLY and DAE never reach assimp (its OFF importer crashed on a fuzzed file).
+    {
+        const std::string off = arcnav_test::tempFile("tri.off");
+        std::ofstream(off) << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+        expectError([&] { loadTriangleMesh(off, MeshImport::AsStored); }, {"tri.off", ".stl, .obj, .ply or .dae"});
+        expectError([&] { Body::parse("mesh:" + off, "--body"); }, {"tri.off", ".dae"});
+        std::remove(off.c_str());
+    }
     // A needle-thin box would need more covering spheres than memory holds.
     expectError([] { Body::parse("box:8.5,0.03,6666666666661.1", "--body"); }, {"--body", "box size", "spheres"});
     EXPECT_NO_THROW(Body::parse("box:1,0.1,0.1", "--body"));

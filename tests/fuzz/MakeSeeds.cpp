@@ -203,7 +203,18 @@ namespace
         seed("mesh", "tri.ply", 2,
              "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
              "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-        seed("mesh", "tri.off", 3, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+        seed("mesh", "tri.dae", 3,
+             "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
+             "version=\"1.4.1\">\n<library_geometries><geometry id=\"g\"><mesh>\n"
+             "<source id=\"p\"><float_array id=\"a\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array>\n"
+             "<technique_common><accessor source=\"#a\" count=\"3\" stride=\"3\"><param name=\"X\" "
+             "type=\"float\"/><param name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/>"
+             "</accessor></technique_common></source>\n<vertices id=\"v\"><input semantic=\"POSITION\" "
+             "source=\"#p\"/></vertices>\n<triangles count=\"1\"><input semantic=\"VERTEX\" source=\"#v\" "
+             "offset=\"0\"/><p>0 1 2</p></triangles>\n</mesh></geometry></library_geometries>\n"
+             "<library_visual_scenes><visual_scene id=\"s\"><node><instance_geometry url=\"#g\"/></node>"
+             "</visual_scene></library_visual_scenes>\n<scene><instance_visual_scene url=\"#s\"/></scene>\n"
+             "</COLLADA>\n");
         for (const char *file : {"robot_box.stl", "robot_l.stl", "wall_window.obj"})
         {
             const fs::path p = source / "benchmarks/problems/meshes" / file;
@@ -307,6 +318,8 @@ int main(int argc, char **argv)
     const fs::path source = argv[2];
     try
     {
+        fs::remove_all(out); // the seeds of an earlier version go
+
         maps();
         clouds();
         depthImages();

@@ -448,7 +448,7 @@ namespace arcnav
                 {
                     throw Error(where, "",
                                 "cannot use the " + what + " mesh '" + path + "': " + e.expected() +
-                                    "; expected a readable mesh file with triangles (STL, OBJ, DAE, PLY, ...)");
+                                    "; expected a readable mesh file with triangles (STL, OBJ, PLY or DAE)");
                 }
             };
             const RobotGeometry robot = makeRobotGeometry(read(spec.robotMesh, spec.robotWhere, "robot"), spec.planar);

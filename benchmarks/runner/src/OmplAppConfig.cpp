@@ -179,7 +179,7 @@ namespace arcnav
             std::string meshPath(const Section &problem, const std::string &key, const std::string &baseDir,
                                  bool required)
             {
-                const std::string expected = "the path of a mesh file (STL, OBJ, DAE, PLY, ...; relative paths are "
+                const std::string expected = "the path of a mesh file (STL, OBJ, PLY or DAE; relative paths are "
                                              "resolved against the .cfg's folder)";
                 const std::string file = problem.string(key, expected, required);
                 if (file.empty())

@@ -56,7 +56,7 @@ namespace arcnav
             catch (const Error &e)
             {
                 throw Error(file, field,
-                            "expected a mesh file with triangles that assimp can read (.stl, .obj, .ply, .dae, ...)",
+                            "expected a mesh file with triangles that assimp can read (.stl, .obj, .ply or .dae)",
                             "'" + path + "': " + e.expected());
             }
             const double c = std::cos(yaw), s = std::sin(yaw);

@@ -53,7 +53,7 @@ namespace arcnav
         {
             /** The list of \e size numbers at \e key as a vector (\e fallback when absent and not \e required). */
             Eigen::VectorXd vector(YamlFields &f, const std::string &key, int size, bool required,
-                                   const Eigen::VectorXd &fallback, const Range &range = Range::any())
+                                   const Eigen::VectorXd &fallback, const Range &range = Range::finite())
             {
                 const std::vector<double> v = f.numbers(key, static_cast<std::size_t>(size), required, range);
                 return v.empty() ? fallback : Eigen::Map<const Eigen::VectorXd>(v.data(), size);
@@ -94,13 +94,13 @@ namespace arcnav
                 YamlFields f(node, file, path);
                 const std::string type = f.string("type", "");
                 const std::string name = f.string("name", path);
-                const double yaw = f.number("yaw", 0.0);
+                const double yaw = f.number("yaw", 0.0, Range::finite());
                 if (type == "box")
                 {
                     Box b;
                     b.name = name;
                     b.center_world = vector(f, "center", 3, true, Eigen::Vector3d::Zero());
-                    b.size = vector(f, "size", 3, true, Eigen::Vector3d::Ones(), Range::above(0.0));
+                    b.size = vector(f, "size", 3, true, Eigen::Vector3d::Ones(), Range::positive());
                     b.yaw = yaw;
                     world.boxes.push_back(b);
                     f.rejectUnread("of a box");
@@ -110,19 +110,19 @@ namespace arcnav
                     Cylinder c;
                     c.name = name;
                     c.center_world = vector(f, "center", 2, true, Eigen::Vector2d::Zero());
-                    c.zMin = f.number("z_min", 0.0);
-                    c.radius = f.requiredNumber("radius", Range::above(0.0));
-                    c.height = f.requiredNumber("height", Range::above(0.0));
+                    c.zMin = f.number("z_min", 0.0, Range::finite());
+                    c.radius = f.requiredNumber("radius", Range::positive());
+                    c.height = f.requiredNumber("height", Range::positive());
                     world.cylinders.push_back(c);
                     f.rejectUnread("of a cylinder");
                 }
                 else if (type == "table")
                 {
                     const Eigen::Vector2d center = vector(f, "center", 2, true, Eigen::Vector2d::Zero());
-                    const Eigen::Vector2d size = vector(f, "size", 2, true, Eigen::Vector2d::Ones(), Range::above(0.0));
-                    const double height = f.number("height", 0.75, Range::above(0.0));
-                    const double thickness = f.number("top_thickness", 0.04, Range::above(0.0));
-                    const double leg = f.number("leg_size", 0.05, Range::above(0.0));
+                    const Eigen::Vector2d size = vector(f, "size", 2, true, Eigen::Vector2d::Ones(), Range::positive());
+                    const double height = f.number("height", 0.75, Range::positive());
+                    const double thickness = f.number("top_thickness", 0.04, Range::positive());
+                    const double leg = f.number("leg_size", 0.05, Range::positive());
                     if (thickness >= height)
                         f.fail(f.get("top_thickness"), "top_thickness", "expected less than height");
                     addBox(world, name + ".top", center, height - thickness, height, size.x(), size.y(), yaw);
@@ -133,11 +133,11 @@ namespace arcnav
                 {
                     // The chair faces +x of its own frame (yaw); the back is at its -x edge.
                     const Eigen::Vector2d center = vector(f, "center", 2, true, Eigen::Vector2d::Zero());
-                    const double seat = f.number("seat_size", 0.45, Range::above(0.0));
-                    const double seatHeight = f.number("seat_height", 0.45, Range::above(0.0));
-                    const double thickness = f.number("seat_thickness", 0.04, Range::above(0.0));
-                    const double backHeight = f.number("back_height", 0.9, Range::above(0.0));
-                    const double leg = f.number("leg_size", 0.04, Range::above(0.0));
+                    const double seat = f.number("seat_size", 0.45, Range::positive());
+                    const double seatHeight = f.number("seat_height", 0.45, Range::positive());
+                    const double thickness = f.number("seat_thickness", 0.04, Range::positive());
+                    const double backHeight = f.number("back_height", 0.9, Range::positive());
+                    const double leg = f.number("leg_size", 0.04, Range::positive());
                     if (backHeight <= seatHeight)
                         f.fail(f.get("back_height"), "back_height", "expected more than seat_height");
                     addBox(world, name + ".seat", center, seatHeight - thickness, seatHeight, seat, seat, yaw);
@@ -151,8 +151,8 @@ namespace arcnav
                     // Four walls around the free rectangle [min, max].
                     const Eigen::Vector2d lo = vector(f, "min", 2, true, Eigen::Vector2d::Zero());
                     const Eigen::Vector2d hi = vector(f, "max", 2, true, Eigen::Vector2d::Ones());
-                    const double height = f.number("height", 2.5, Range::above(0.0));
-                    const double t = f.number("thickness", 0.1, Range::above(0.0));
+                    const double height = f.number("height", 2.5, Range::positive());
+                    const double t = f.number("thickness", 0.1, Range::positive());
                     if (!(hi.x() > lo.x() && hi.y() > lo.y()))
                         f.fail(f.get("max"), "max", "expected greater than min in x and y");
                     const double sx = hi.x() - lo.x() + 2 * t, mx = 0.5 * (lo.x() + hi.x());
@@ -174,7 +174,7 @@ namespace arcnav
                     if (meshPath.is_relative() && std::filesystem::exists(file))
                         meshPath = std::filesystem::path(file).parent_path() / meshPath;
                     const Eigen::Vector3d position = vector(f, "position", 3, false, Eigen::Vector3d::Zero());
-                    const double scale = f.number("scale", 1.0, Range::above(0.0));
+                    const double scale = f.number("scale", 1.0, Range::positive());
                     world.meshes.push_back(
                         loadMesh(meshPath.string(), name, scale, yaw, position, file, f.field("file")));
                     f.rejectUnread("of a mesh");
@@ -191,11 +191,11 @@ namespace arcnav
                 p.name = f.string("name", path);
                 p.start_world = vector(f, "start", 2, true, Eigen::Vector2d::Zero());
                 p.end_world = vector(f, "end", 2, true, Eigen::Vector2d::Zero());
-                p.speed = f.number("speed", p.speed, Range::above(0.0));
-                p.startTime = f.number("start_time", p.startTime);
+                p.speed = f.number("speed", p.speed, Range::positive());
+                p.startTime = f.number("start_time", p.startTime, Range::finite());
                 p.pingPong = f.boolean("ping_pong", p.pingPong);
-                p.radius = f.number("radius", p.radius, Range::above(0.0));
-                p.height = f.number("height", p.height, Range::above(0.0));
+                p.radius = f.number("radius", p.radius, Range::positive());
+                p.height = f.number("height", p.height, Range::positive());
                 p.stopAtFraction = f.number("stop_at", p.stopAtFraction);
                 if (p.stopAtFraction > 1.0)
                     f.fail(f.get("stop_at"), "stop_at", "expected a fraction of the segment in [0, 1] (or < 0: never)",

@@ -36,6 +36,8 @@
 
 #include "arcnav/common/Mesh.h"
 
+#include <cctype>
+#include <filesystem>
 #include <fstream>
 
 #include <assimp/Importer.hpp>
@@ -118,6 +120,15 @@ namespace arcnav
 
     TriangleMesh loadTriangleMesh(const std::string &path, MeshImport import)
     {
+        // Only the formats the project's worlds, bodies and OMPL.app problems use: assimp's other importers are
+        // not needed, and some of Debian's 5.2.4 crash on malformed files (its OFF importer did in the fuzz
+        // campaign, doc/reliability.md).
+        std::string ext = std::filesystem::path(path).extension().string();
+        for (auto &c : ext)
+            c = char(std::tolower(static_cast<unsigned char>(c)));
+        if (ext != ".stl" && ext != ".obj" && ext != ".ply" && ext != ".dae")
+            throw Error(path, "file", "expected a mesh file: .stl, .obj, .ply or .dae",
+                        ext.empty() ? "no extension" : "'" + ext + "'");
         if (!std::ifstream(path).good())
             throw Error(path, "file", "cannot open the mesh file (missing or unreadable)");
         Assimp::Importer importer;

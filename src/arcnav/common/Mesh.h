@@ -76,7 +76,7 @@ namespace arcnav
         OmplApp
     };
 
-    /** \brief Reads every triangle of a mesh file with assimp (.stl, .obj, .dae, .ply, ...), post-processed as
+    /** \brief Reads every triangle of a mesh file with assimp (.stl, .obj, .ply or .dae), post-processed as
         \e import says, in the frame of the file's root. Points and lines are skipped; every vertex assimp gives is
         kept, used by a triangle or not. Throws arcnav::Error naming the file when it is missing, assimp cannot read
         it, it holds no triangles or a vertex is not finite. */

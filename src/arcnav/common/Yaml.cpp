@@ -83,6 +83,13 @@ namespace arcnav
         return r;
     }
 
+    Range Range::positive()
+    {
+        Range r = above(0.0);
+        r.highOpen = true;
+        return r;
+    }
+
     Range Range::closed(double low, double high)
     {
         Range r;
@@ -114,9 +121,9 @@ namespace arcnav
         if (lowInf && highInf)
             return lowOpen && highOpen ? "a finite number" : "a number";
         if (highInf)
-            s << "a number " << (lowOpen ? "> " : ">= ") << low;
+            s << (highOpen ? "a finite number " : "a number ") << (lowOpen ? "> " : ">= ") << low;
         else if (lowInf)
-            s << "a number " << (highOpen ? "< " : "<= ") << high;
+            s << (lowOpen ? "a finite number " : "a number ") << (highOpen ? "< " : "<= ") << high;
         else
             s << "a number in " << (lowOpen ? "(" : "[") << low << ", " << high << (highOpen ? ")" : "]");
         return s.str();

@@ -73,6 +73,8 @@ namespace arcnav
         static Range atLeast(double low);
         /** \brief (low, inf]. */
         static Range above(double low);
+        /** \brief (0, inf): a size, a length, a speed. */
+        static Range positive();
         /** \brief [low, high]. */
         static Range closed(double low, double high);
         /** \brief (low, high]. */

@@ -35,14 +35,14 @@
 /* Authors: ARC Nav authors */
 
 // Meshes through the project's assimp wrapper, as worlds, bodies and OMPL.app problems load them: loadTriangleMesh.
-// The first byte picks the extension (STL, OBJ, PLY, OFF) and the import mode.
+// The first byte picks the extension (STL, OBJ, PLY, DAE: the formats loadTriangleMesh reads) and the import mode.
 #include "FuzzSupport.h"
 
 #include "arcnav/common/Mesh.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
-    static const char *const extensions[] = {".stl", ".obj", ".ply", ".off"};
+    static const char *const extensions[] = {".stl", ".obj", ".ply", ".dae"};
     const unsigned c = arcnav_fuzz::choose(data, size, 12);
     const std::string path = arcnav_fuzz::writeInput(data, size, extensions[c % 4]);
     const arcnav::MeshImport import = c / 4 == 0   ? arcnav::MeshImport::AsStored

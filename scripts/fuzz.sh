@@ -58,7 +58,7 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$ROOT/tests/fuzz/lsan.supp:print_suppressions=0"
 SUMMARY="$OUT/summary.md"
 {
-    echo "| target | seconds | executions | exec/s | edges (cov) | features (ft) | corpus | findings |"
+    echo "| target | seconds run | executions | exec/s | edges (cov) | features (ft) | corpus | findings |"
     echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
 } > "$SUMMARY"
 FOUND=0
@@ -70,6 +70,7 @@ for t in "${TARGETS[@]}"; do
     [ -d "$ROOT/tests/fuzz/regression/$t" ] && corpora+=("$ROOT/tests/fuzz/regression/$t")
     echo "== $t: ${PER_TARGET} s"
     log="$OUT/logs/$t.log"
+    started=$SECONDS
     set +e
     # shellcheck disable=SC2046
     "$bin" -max_total_time="$PER_TARGET" -timeout=2 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
@@ -77,13 +78,14 @@ for t in "${TARGETS[@]}"; do
         "${corpora[@]}" > "$log" 2>&1
     status=$?
     set -e
+    ran=$((SECONDS - started))
     stat_of() { sed -n "s/^stat::$1: *\([0-9]*\).*/\1/p" "$log" | tail -1; }
     last=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
     cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<< "$last")
     ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<< "$last")
     findings=$(find "$OUT/findings/$t" -type f | wc -l)
     corpus=$(find "$OUT/corpus/$t" -type f | wc -l)
-    echo "| $t | $PER_TARGET | $(stat_of number_of_executed_units) | $(stat_of average_exec_per_sec) | ${cov:-?} | ${ft:-?} | $corpus | $findings |" >> "$SUMMARY"
+    echo "| $t | $ran | $(stat_of number_of_executed_units) | $(stat_of average_exec_per_sec) | ${cov:-?} | ${ft:-?} | $corpus | $findings |" >> "$SUMMARY"
     if [ "$status" -ne 0 ] || [ "$findings" -gt 0 ]; then
         FOUND=1
         echo "   finding (exit $status): $OUT/findings/$t/ and $log" >&2

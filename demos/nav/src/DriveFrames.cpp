@@ -36,6 +36,7 @@
 
 #include "DriveFrames.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -87,25 +88,20 @@ namespace arcnav
                 {
                     // Nothing in the band yet: an empty canvas.
                 }
-                for (int row = 0; row < h; ++row)
-                    for (int col = 0; col < w; ++col)
-                    {
-                        int cx = 0, cy = 0;
-                        const double x = min_.x() + (col + 0.5) * cell, y = max_.y() - (row + 0.5) * cell;
-                        if (slice.width == 0 || !slice.cellOf(x, y, cx, cy))
-                            continue;
-                        const std::int8_t c = slice.at(cx, cy);
-                        const std::uint8_t v = c == 100 ? 0 : c == 0 ? 255 : 205;
-                        for (int dy = 0; dy < scale; ++dy)
-                            for (int dx = 0; dx < scale; ++dx)
-                                image.set(col * scale + dx, row * scale + dy, v, v, v);
-                    }
-                for (const MissedVoxel &m : slice.missed)
+                if (slice.width > 0)
                 {
-                    const Eigen::Vector2d p = pixel(m.centre.head<2>());
-                    for (int dy = 0; dy < scale; ++dy)
-                        for (int dx = 0; dx < scale; ++dx)
-                            image.set(int(p.x()) - scale / 2 + dx, int(p.y()) - scale / 2 + dy, 230, 30, 30);
+                    // The slice as renderSlice() draws it, placed on the canvas by its origin (same cell size).
+                    const RgbImage drawn = renderSlice(slice, scale);
+                    const Eigen::Vector2d topLeft =
+                        pixel({slice.origin.x(), slice.origin.y() + slice.height * slice.resolution});
+                    const int x0 = int(std::lround(topLeft.x())), y0 = int(std::lround(topLeft.y()));
+                    const std::vector<std::uint8_t> &px = drawn.data();
+                    for (int y = 0; y < drawn.height(); ++y)
+                        for (int x = 0; x < drawn.width(); ++x)
+                        {
+                            const std::uint8_t *c = &px[(std::size_t(y) * drawn.width() + x) * 3];
+                            image.set(x0 + x, y0 + y, c[0], c[1], c[2]);
+                        }
                 }
                 for (std::size_t i = 1; i < path.size(); ++i)
                 {

@@ -87,6 +87,7 @@ namespace arcnav
                         continue;
                     if (auto z = ekf::toMeasurement(m, odomSensor_, true))
                         measurements.push_back(*z);
+                    // Dead reckoning (midpoint heading), what odometry alone reports.
                     const double dt = m.t - drT_;
                     drT_ = m.t;
                     deadReckoned_ = deadReckon(deadReckoned_, m, dt);

@@ -137,7 +137,7 @@ namespace arcnav
                 if (t >= nextLive_ - 1e-9)
                 {
                     DepthImage frame = robot_.liveCamera.render(world_, robot_.trueOptical(), t);
-                    if (robot_.acceptFrame(frame, t, "live camera"))
+                    if (robot_.acceptFrame(frame, t, robot_.liveCamera, "live camera"))
                     {
                         const auto &K = robot_.liveCamera.params().intrinsics;
                         live_.clear();

@@ -168,7 +168,7 @@ namespace arcnav
             void Robot::mapFrame(const sim::World &world)
             {
                 DepthImage frame = mapCamera.render(world, trueOptical(), sim.time());
-                if (!acceptFrame(frame, sim.time(), "map camera"))
+                if (!acceptFrame(frame, sim.time(), mapCamera, "map camera"))
                     return;
                 const auto t0 = Clock::now();
                 // The camera's pixel rays run through pixel centres (u + 0.5 - cx): the mapper's pinhole model with
@@ -186,15 +186,15 @@ namespace arcnav
                 ++mappingFrames;
             }
 
-            bool Robot::acceptFrame(DepthImage &frame, double t, const char *camera)
+            bool Robot::acceptFrame(DepthImage &frame, double t, const sim::DepthCamera &camera, const char *name)
             {
                 if (!faults.apply(frame, t))
                     return false;
-                const DepthFrameCheck c = checkDepthFrame(frame, mapCamera.params().maxRange);
+                const DepthFrameCheck c = checkDepthFrame(frame, camera.params().maxRange);
                 auto once = [&](bool &reported, const std::string &what)
                 {
                     if (!reported && report)
-                        report(t, std::string(camera) + ": " + what + "; further ones are counted, not reported");
+                        report(t, std::string(name) + ": " + what + "; further ones are counted, not reported");
                     reported = true;
                 };
                 if (!c.usable())

@@ -133,9 +133,10 @@ namespace arcnav
                     (unknown voxels inside its cylinder) is marked free; what the frame hides joins \e hidden, and the
                    EKF's position \e visited. */
                 void mapFrame(const sim::World &world);
-                /** \brief The frame \e camera took at \e t, after the faults: false when there is none or it is
-                    unusable (checkDepthFrame: no data or saturated), which is counted and reported once per kind. */
-                bool acceptFrame(DepthImage &frame, double t, const char *camera);
+                /** \brief The frame \e camera (called \e name) took at \e t, after the faults: false when there is none
+                   or it is unusable (checkDepthFrame: no data or saturated), which is counted and reported once per
+                   kind. */
+                bool acceptFrame(DepthImage &frame, double t, const sim::DepthCamera &camera, const char *name);
 
             private:
                 bool reportedNoData_{false}, reportedSaturated_{false}, reportedPixels_{false};

@@ -321,32 +321,53 @@ int main(int argc, char **argv)
         DepthInsertOptions insert;
         insert.discretise = true;
         insert.clearStride = 1;
-        std::vector<double> updateMs, classifyMs, fieldMs, changed;
-        std::size_t builds = 0, differences = 0, compared = 0;
+        // Two worlds follow the same map: one classifies the whole map at each update, the other is given the
+        // map's changes (Mapper::recordChanges).
+        struct Way
+        {
+            const char *name{nullptr};
+            std::vector<double> updateMs, mapMs, fieldMs;
+            std::size_t differences{0};
+        };
+        Way whole, following;
+        whole.name = "classifying the whole map (update(map))";
+        following.name = "from the map's changes (update(map, changes))";
+        std::vector<double> changed;
+        std::size_t builds = 0, compared = 0;
         for (int run = 0; run < runs; ++run)
         {
             auto map = makeMap(model);
             Mapper mapper(*map, model);
-            IncrementalWorld world(body, SpaceKind::SE2, options, 1.0);
+            MapChanges changes;
+            mapper.recordChanges(&changes);
+            IncrementalWorld wholeWorld(body, SpaceKind::SE2, options, 1.0);
+            IncrementalWorld followingWorld(body, SpaceKind::SE2, options, 1.0);
             for (int i = 0; i < frames; ++i)
             {
                 mapper.insertDepthImage(images[i], K, poses[i], insert);
-                auto t = Clock::now();
-                const CollisionMap classified(*map, options.unknown);
-                const double classify = msSince(t);
-                const std::size_t before = world.statistics().builds;
-                t = Clock::now();
-                world.update(*map);
-                const double ms = msSince(t);
-                if (world.statistics().builds > before)
+                auto measureUpdate = [&](Way &way, IncrementalWorld &world, bool withChanges)
                 {
+                    const std::size_t before = world.statistics().builds;
+                    const auto t = Clock::now();
+                    if (withChanges)
+                        world.update(*map, changes);
+                    else
+                        world.update(*map);
+                    const double ms = msSince(t);
+                    if (world.statistics().builds > before)
+                        return false;
+                    const double mapMs = 1e3 * world.statistics().lastMapSeconds;
+                    way.updateMs.push_back(ms);
+                    way.mapMs.push_back(mapMs);
+                    way.fieldMs.push_back(std::max(0.0, ms - mapMs));
+                    return true;
+                };
+                const bool reused = measureUpdate(whole, wholeWorld, false);
+                if (measureUpdate(following, followingWorld, true) && reused)
+                    changed.push_back(double(followingWorld.statistics().lastChanged));
+                else
                     ++builds;
-                    continue;
-                }
-                updateMs.push_back(ms);
-                classifyMs.push_back(classify);
-                fieldMs.push_back(std::max(0.0, ms - classify));
-                changed.push_back(double(world.statistics().lastChanged));
+                changes.clear();
             }
             const World rebuilt = makeWorld(*map, body, SpaceKind::SE2, options);
             ompl::base::State *state = rebuilt.si->allocState();
@@ -354,22 +375,31 @@ int main(int argc, char **argv)
             for (int k = 0; k < 100000; ++k, ++compared)
             {
                 sampler->sampleUniform(state);
-                differences += world.world().si->isValid(state) != rebuilt.si->isValid(state);
+                const bool valid = rebuilt.si->isValid(state);
+                whole.differences += wholeWorld.world().si->isValid(state) != valid;
+                following.differences += followingWorld.world().si->isValid(state) != valid;
             }
             rebuilt.si->freeState(state);
             std::printf("  run %d of %d done (%zu leaves)\n", run + 1, runs, map->getNumLeafNodes());
         }
         const std::string rule(100, '-');
         std::printf("\narcnav planning-world benchmark: %d frames of %d x %d into a %.2f m map (the demo's mapping "
-                    "options), SE2 ground robot, one core, median of %zu updates (%d runs; %zu field builds left out)\n"
-                    "%s\n",
-                    frames, width, height, resolution, updateMs.size(), runs, builds, rule.c_str());
-        std::printf("update after a frame (IncrementalWorld::update)   %8.1f ms\n", median(updateMs));
-        std::printf("  of which classifying the map (CollisionMap)     %8.1f ms\n", median(classifyMs));
-        std::printf("  the rest: the field's diff and update, the space %8.1f ms\n", median(fieldMs));
+                    "options), SE2 ground robot, one core, medians of %zu updates (%d runs; %zu frames with a field "
+                    "build left out)\n%s\n",
+                    frames, width, height, resolution, following.updateMs.size(), runs, builds, rule.c_str());
+        for (const Way *way : {&whole, &following})
+        {
+            std::printf("update after a frame, %s\n", way->name);
+            std::printf("  whole update (IncrementalWorld::update)         %8.2f ms\n", median(way->updateMs));
+            std::printf("  of which the map (CollisionMap)                 %8.2f ms\n", median(way->mapMs));
+            std::printf("  the rest: the field and the space               %8.2f ms\n", median(way->fieldMs));
+            std::printf("  validity vs a world built on the final map: %zu differences in %zu states\n",
+                        way->differences, compared);
+        }
         std::printf("voxels changed per frame (obstacle status)         %8.0f\n", median(changed));
-        std::printf("validity vs a world built on the final map: %zu differences in %zu states\n%s\n", differences,
-                    compared, rule.c_str());
+        std::printf("update from changes vs classifying the whole map: %.1fx faster\n%s\n",
+                    median(whole.updateMs) / median(following.updateMs), rule.c_str());
+        const std::size_t differences = whole.differences + following.differences;
         return differences == 0 ? 0 : 1;
     }
 

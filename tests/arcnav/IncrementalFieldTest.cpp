@@ -46,6 +46,7 @@
 
 #include "TestWorlds.h"
 #include "arcnav/common/Error.h"
+#include "arcnav/mapping/Mapper.h"
 #include "arcnav/world/CollisionMap.h"
 #include "arcnav/world/DistanceFieldEngine.h"
 #include "arcnav/world/FclEngine.h"
@@ -69,6 +70,55 @@ namespace
                     tree.setNodeValue(key, occupied ? 2.0f : -2.0f);
                     changes.push_back({key, occupied});
                 }
+    }
+
+    /** A frame of a sensor in a 4 x 4 x 2 m room with two boxes: returns on the walls, the floor and the boxes'
+        faces seen from \e origin (no occlusion: beams also cross the boxes and clear parts of them, so voxels flip
+        between free and occupied from frame to frame), in the sensor frame at \e origin. */
+    PointCloud roomFrame(ompl::RNG &rng, const Eigen::Vector3d &origin, int points)
+    {
+        const Eigen::AlignedBox3d boxes[2] = {{Eigen::Vector3d(0.6, -0.4, 0.0), Eigen::Vector3d(1.2, 0.3, 0.7)},
+                                              {Eigen::Vector3d(-1.3, 0.5, 0.0), Eigen::Vector3d(-0.8, 1.4, 1.1)}};
+        PointCloud cloud;
+        for (int i = 0; i < points; ++i)
+        {
+            Eigen::Vector3d p;
+            const int what = rng.uniformInt(0, 9);
+            if (what < 4) // a box face
+            {
+                const Eigen::AlignedBox3d &b = boxes[what % 2];
+                p = Eigen::Vector3d(rng.uniformReal(b.min().x(), b.max().x()),
+                                    rng.uniformReal(b.min().y(), b.max().y()),
+                                    rng.uniformReal(b.min().z(), b.max().z()));
+                const int axis = rng.uniformInt(0, 2);
+                p[axis] = rng.uniformBool() ? b.min()[axis] : b.max()[axis];
+            }
+            else // a wall, the floor or the ceiling
+            {
+                p = Eigen::Vector3d(rng.uniformReal(-2.0, 2.0), rng.uniformReal(-2.0, 2.0), rng.uniformReal(0.0, 2.0));
+                const int axis = rng.uniformInt(0, 2);
+                p[axis] = axis == 2 ? (rng.uniformInt(0, 3) == 0 ? 1.99 : 0.01) : (rng.uniformBool() ? -1.99 : 1.99);
+            }
+            cloud.push_back(p - origin);
+        }
+        return cloud;
+    }
+
+    Eigen::Isometry3d at(const Eigen::Vector3d &origin)
+    {
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.translation() = origin;
+        return T;
+    }
+
+    /** -1 unknown, else 0 below the threshold, 1 at it, 2 above: octomap's two tests (>=, >) at once. */
+    int voxelClass(const octomap::OcTree &tree, const octomap::OcTreeKey &key)
+    {
+        const octomap::OcTreeNode *n = tree.search(key);
+        if (n == nullptr)
+            return -1;
+        const float t = tree.getOccupancyThresLog();
+        return int(n->getLogOdds() >= t) + int(n->getLogOdds() > t);
     }
 
     Eigen::Isometry3d randomPose(ompl::RNG &rng)
@@ -221,4 +271,134 @@ TEST(IncrementalWorld, FollowsAGrowingMapAsARebuiltWorldDoes)
         EXPECT_EQ(live.statistics().lastChanged, 0u); // nothing changed since
     }
     EXPECT_THROW(IncrementalWorld(body, SpaceKind::SE2, WorldOptions(), -1.0), Error);
+}
+
+TEST(MapChanges, TheMapperLogsExactlyTheVoxelsWhoseClassItChanged)
+{
+    octomap::OcTree tree(0.1);
+    Mapper mapper(tree);
+    MapChanges changes;
+    mapper.recordChanges(&changes);
+    ompl::RNG rng(3);
+    std::size_t logged = 0, flips = 0;
+    for (int frame = 0; frame < 6; ++frame)
+    {
+        const octomap::OcTree before(tree);
+        const Eigen::Vector3d origin(rng.uniformReal(-1.5, 1.5), rng.uniformReal(-1.5, 1.5), rng.uniformReal(0.3, 1.5));
+        mapper.insertPointCloud(roomFrame(rng, origin, 3000), at(origin));
+        // Every voxel the frame changed, from the trees: the mapper never prunes, so leaves are voxels.
+        std::vector<octomap::OcTreeKey> expected;
+        for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
+        {
+            ASSERT_EQ(it.getDepth(), tree.getTreeDepth());
+            if (voxelClass(before, it.getKey()) != voxelClass(tree, it.getKey()))
+                expected.push_back(it.getKey());
+        }
+        ASSERT_EQ(changes.size(), expected.size()) << "frame " << frame;
+        octomap::KeySet seen;
+        for (const MapChange &c : changes)
+        {
+            ASSERT_TRUE(seen.insert(c.key).second) << "a voxel logged twice in one frame";
+            ASSERT_NE(voxelClass(before, c.key), voxelClass(tree, c.key));
+            EXPECT_EQ(c.wasKnown, before.search(c.key) != nullptr);
+            if (c.wasKnown)
+            {
+                EXPECT_EQ(c.before, before.search(c.key)->getLogOdds());
+                ++flips;
+            }
+            EXPECT_EQ(c.after, tree.search(c.key)->getLogOdds());
+        }
+        logged += changes.size();
+        changes.clear();
+    }
+    EXPECT_GT(logged, 1000u);
+    EXPECT_GT(flips, 10u); // known voxels crossed the threshold too, not only new ones
+    mapper.recordChanges(nullptr);
+    mapper.insertPointCloud(roomFrame(rng, Eigen::Vector3d(0, 0, 1), 100), at(Eigen::Vector3d(0, 0, 1)));
+    EXPECT_TRUE(changes.empty());
+}
+
+TEST(MapChanges, AWorldFollowingTheMapsChangesAnswersAsOneBuiltAnew)
+{
+    // A robot maps a room frame by frame, the planning map overrides a few voxels (hidden space made occupied,
+    // one made free) that change from frame to frame; the world updated from the map's changes answers as a world
+    // built on the map from scratch, its map has the same obstacles and bounds, and it never calls free what FCL
+    // calls in collision.
+    const Body body = Body::sphereSet({{{0.0, 0.0, 0.25}, 0.2}, {{0.1, 0.0, 0.6}, 0.2}});
+    struct Case
+    {
+        SpaceKind kind;
+        UnknownPolicy unknown;
+    };
+    for (const Case c : {Case{SpaceKind::SE2, UnknownPolicy::Free}, Case{SpaceKind::SE3, UnknownPolicy::Occupied}})
+    {
+        SCOPED_TRACE(c.kind == SpaceKind::SE2 ? "SE2, unknown free" : "SE3, unknown occupied");
+        octomap::OcTree tree(0.1);
+        Mapper mapper(tree);
+        MapChanges changes;
+        mapper.recordChanges(&changes);
+        WorldOptions options;
+        options.unknown = c.unknown;
+        options.margin = 0.05;
+        options.height = 0.05;
+        IncrementalWorld live(body, c.kind, options, 1.0);
+        ompl::RNG rng(8);
+        std::size_t compared = 0, changed = 0;
+        int differences = 0, falseFree = 0, obstacleDifferences = 0;
+        for (int frame = 0; frame < 10; ++frame)
+        {
+            const Eigen::Vector3d origin(rng.uniformReal(-1.5, 1.5), rng.uniformReal(-1.5, 1.5),
+                                         rng.uniformReal(0.3, 1.5));
+            mapper.insertPointCloud(roomFrame(rng, origin, 2000), at(origin));
+            if (frame == 0)
+            {
+                const World &first = live.update(tree, changes); // classifies the whole map
+                EXPECT_EQ(live.statistics().builds, 1u);
+                EXPECT_EQ(&first, &live.world());
+                changes.clear();
+                continue;
+            }
+            // Overrides: a block of voxels (some unknown, some known) occupied, one voxel freed, a part of them
+            // kept from the frame before.
+            std::vector<VoxelChange> overrides;
+            for (int k = 0; k < 40; ++k)
+                overrides.push_back(
+                    {tree.coordToKey(float(rng.uniformReal(-2.5, 2.5)), float(rng.uniformReal(-2.5, 2.5)),
+                                     float(rng.uniformReal(0.0, 1.0))),
+                     k != 0});
+            const World &updated = live.update(tree, changes, overrides);
+            changes.clear();
+            changed += live.statistics().lastChanged;
+
+            const auto fresh = std::make_shared<const CollisionMap>(tree, c.unknown, overrides);
+            const World rebuiltWithOverrides = makeWorld(
+                fresh, std::make_shared<const DistanceFieldEngine>(fresh, body, options.margin), body, c.kind, options);
+            EXPECT_EQ(updated.map->bounds().min(), fresh->bounds().min()) << "frame " << frame;
+            EXPECT_EQ(updated.map->bounds().max(), fresh->bounds().max()) << "frame " << frame;
+            for (double x = -2.45; x < 2.5; x += 0.1)
+                for (double y = -2.45; y < 2.5; y += 0.1)
+                    for (double z = 0.05; z < 2.0; z += 0.1)
+                        obstacleDifferences += updated.map->isObstacle({x, y, z}) != fresh->isObstacle({x, y, z});
+            const FclEngine exact(fresh, body, options.margin);
+            ompl::base::State *state = rebuiltWithOverrides.si->allocState();
+            auto sampler = rebuiltWithOverrides.si->allocStateSampler();
+            for (int i = 0; i < 100000 / 9 + 1; ++i)
+            {
+                sampler->sampleUniform(state);
+                const bool v = rebuiltWithOverrides.si->isValid(state);
+                const bool u = updated.si->isValid(state);
+                differences += u != v;
+                if (u && i % 10 == 0)
+                    falseFree += !exact.isFree(poseFromState(c.kind, state, options.height));
+                ++compared;
+            }
+            rebuiltWithOverrides.si->freeState(state);
+        }
+        EXPECT_EQ(obstacleDifferences, 0);
+        EXPECT_EQ(differences, 0);
+        EXPECT_EQ(falseFree, 0);
+        EXPECT_GE(compared, 100000u);
+        EXPECT_EQ(live.statistics().builds, 1u); // the room stays inside the window
+        EXPECT_GT(changed, 100u);
+    }
 }

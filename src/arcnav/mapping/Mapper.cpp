@@ -230,7 +230,7 @@ namespace arcnav
             else if (beams.hit[i] && tree_.coordToKeyChecked(beams.ends[i], key))
                 voxels.markOccupied(key);
         }
-        voxels.apply(tree_, stats.freeVoxels, stats.occupiedVoxels);
+        voxels.apply(tree_, stats.freeVoxels, stats.occupiedVoxels, changes_);
         return stats;
     }
 

@@ -49,6 +49,7 @@
 
 #include "arcnav/common/Image.h"
 #include "arcnav/common/Progress.h"
+#include "arcnav/mapping/MapChange.h"
 #include "arcnav/mapping/PointCloudIO.h"
 
 namespace arcnav
@@ -198,6 +199,14 @@ namespace arcnav
             return model_;
         }
 
+        /** \brief From now on, each insertion appends to \e changes the voxels whose class it changed (MapChange), for
+            a consumer that follows the map without reading all of it (IncrementalWorld); null stops it. The caller
+            owns the vector and empties it when it has taken the changes. */
+        void recordChanges(MapChanges *changes)
+        {
+            changes_ = changes;
+        }
+
     private:
         InsertStats insertWorldPoints(const std::vector<octomap::point3d> &points_world,
                                       const octomap::point3d &origin);
@@ -205,6 +214,7 @@ namespace arcnav
         octomap::OcTree &tree_;
         SensorModel model_;
         std::unique_ptr<ScanVoxels> voxels_; // scratch memory, kept from scan to scan
+        MapChanges *changes_{nullptr};
     };
 
     /** \brief A 6D pose of octomap as an Eigen isometry. */

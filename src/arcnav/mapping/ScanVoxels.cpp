@@ -368,9 +368,10 @@ namespace arcnav
         class SortedUpdate
         {
         public:
-            explicit SortedUpdate(octomap::OcTree &tree)
-                : tree_(tree), depth_(tree.getTreeDepth()), hit_(tree.getProbHitLog()), miss_(tree.getProbMissLog()),
-                  clampMin_(tree.getClampingThresMinLog()), clampMax_(tree.getClampingThresMaxLog())
+            SortedUpdate(octomap::OcTree &tree, MapChanges *changes)
+                : tree_(tree), changes_(changes), depth_(tree.getTreeDepth()), hit_(tree.getProbHitLog()),
+                  miss_(tree.getProbMissLog()), clampMin_(tree.getClampingThresMinLog()),
+                  clampMax_(tree.getClampingThresMaxLog()), threshold_(tree.getOccupancyThresLog())
             {
             }
 
@@ -379,9 +380,12 @@ namespace arcnav
                 if (first == last)
                     return;
                 if (tree_.getRoot() == nullptr)
+                {
                     // Creates the root and the path to the first voxel, whose leaf starts at 0 (as a new one does)
                     // and gets its update below.
                     tree_.updateNode(key(*first), 0.0f, true);
+                    fresh_ = first;
+                }
                 descend(tree_.getRoot(), 0, first, last, false);
             }
 
@@ -415,8 +419,13 @@ namespace arcnav
             {
                 if (d == depth_) // one voxel: the keys are distinct
                 {
-                    if (created || !saturated(node, *first))
-                        tree_.updateNodeLogOdds(node, update(*first));
+                    const bool known = !created && first != fresh_;
+                    if (known && saturated(node, *first))
+                        return;
+                    const float before = node->getLogOdds();
+                    tree_.updateNodeLogOdds(node, update(*first));
+                    if (changes_ && (!known || classOf(before) != classOf(node->getLogOdds())))
+                        changes_->push_back({key(*first), known, before, node->getLogOdds()});
                     return;
                 }
                 if (!created && !tree_.nodeHasChildren(node))
@@ -447,17 +456,26 @@ namespace arcnav
                 node->updateOccupancyChildren();
             }
 
+            // Below, at or above the threshold: a change of class by either of octomap's tests (>= or >).
+            int classOf(float logOdds) const
+            {
+                return int(logOdds >= threshold_) + int(logOdds > threshold_);
+            }
+
             octomap::OcTree &tree_;
+            MapChanges *changes_;
             const unsigned int depth_;
-            const float hit_, miss_, clampMin_, clampMax_;
+            const float hit_, miss_, clampMin_, clampMax_, threshold_;
+            const std::uint64_t *fresh_{nullptr}; // the voxel whose leaf run() created
         };
     } // namespace
 
-    void ScanVoxels::apply(octomap::OcTree &tree, std::size_t &freeVoxels, std::size_t &occupiedVoxels)
+    void ScanVoxels::apply(octomap::OcTree &tree, std::size_t &freeVoxels, std::size_t &occupiedVoxels,
+                           MapChanges *changes)
     {
         sortedCodes();
         for (const std::uint64_t c : codes_)
             ++((c & 1) ? occupiedVoxels : freeVoxels);
-        SortedUpdate(tree).run(codes_.data(), codes_.data() + codes_.size());
+        SortedUpdate(tree, changes).run(codes_.data(), codes_.data() + codes_.size());
     }
 } // namespace arcnav

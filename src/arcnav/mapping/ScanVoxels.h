@@ -46,6 +46,8 @@
 
 #include <octomap/OcTree.h>
 
+#include "arcnav/mapping/MapChange.h"
+
 namespace arcnav
 {
     /** \brief An OcTreeKey as one integer: x | y << 16 | z << 32. */
@@ -155,8 +157,10 @@ namespace arcnav
             each, as OcTree::updateNode(key, occupied, lazy = true) would (saturated voxels, also pruned ones, are left
             alone; pruned nodes are expanded; new nodes created), in one descent in key order; the inner nodes on the
             updated paths get the maximum of their children (the rest of the tree is not visited). Counts the
-            voxels into \e freeVoxels and \e occupiedVoxels. */
-        void apply(octomap::OcTree &tree, std::size_t &freeVoxels, std::size_t &occupiedVoxels);
+            voxels into \e freeVoxels and \e occupiedVoxels, and appends to \e changes (unless null) the voxels whose
+            class changed. */
+        void apply(octomap::OcTree &tree, std::size_t &freeVoxels, std::size_t &occupiedVoxels,
+                   MapChanges *changes = nullptr);
 
     private:
         std::size_t cell(std::uint64_t relative) const

@@ -36,7 +36,9 @@
 
 #include "arcnav/world/CollisionMap.h"
 
+#include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 #include "arcnav/common/Error.h"
 
@@ -61,6 +63,25 @@ namespace arcnav
                 return root;
             }
         };
+
+        std::uint64_t pack(const octomap::OcTreeKey &k)
+        {
+            return std::uint64_t(k[0]) | std::uint64_t(k[1]) << 16 | std::uint64_t(k[2]) << 32;
+        }
+
+        octomap::OcTreeKey unpack(std::uint64_t p)
+        {
+            return octomap::OcTreeKey(octomap::key_type(p & 0xffff), octomap::key_type((p >> 16) & 0xffff),
+                                      octomap::key_type(p >> 32));
+        }
+
+        /** \brief Extends \e box (m) by the voxel \e key: key k spans [(k - 2^15) res, (k - 2^15 + 1) res). */
+        void extendByVoxel(Eigen::AlignedBox3d &box, const octomap::OcTreeKey &key, double res)
+        {
+            const Eigen::Array3d lo = (Eigen::Array3d(key[0], key[1], key[2]) - 32768.0) * res;
+            box.extend(lo.matrix());
+            box.extend((lo + res).matrix());
+        }
 
         /** \brief The keys the source's leaves span, [lo, hi). */
         struct KnownLeaves
@@ -128,18 +149,103 @@ namespace arcnav
         // The bounds of the source's leaves, as OcTree::getMetricMin/Max give them: key k starts at (k - 2^15) res.
         const double res = source.getResolution();
         const Eigen::Array3d offset = Eigen::Array3d::Constant(double(keys / 2));
-        bounds_ = Eigen::AlignedBox3d(((known.lo.cast<double>() - offset) * res).matrix(),
-                                      ((known.hi.cast<double>() - offset) * res).matrix());
-        const double half = 0.5 * source.getResolution();
-        for (const VoxelChange &c : overrides)
-        {
+        sourceBounds_ = Eigen::AlignedBox3d(((known.lo.cast<double>() - offset) * res).matrix(),
+                                            ((known.hi.cast<double>() - offset) * res).matrix());
+        overrides_ = sorted(overrides);
+        for (const auto &[packed, occupied] : overrides_)
             // Not lazy: the voxel's ancestors are updated on the way, instead of a pass over the whole tree after.
-            tree->setNodeValue(c.key, c.occupied ? occupiedLogOdds : freeLogOdds, false);
-            const octomap::point3d p = tree->keyToCoord(c.key);
-            bounds_.extend(Eigen::Vector3d(p.x() - half, p.y() - half, p.z() - half));
-            bounds_.extend(Eigen::Vector3d(p.x() + half, p.y() + half, p.z() + half));
+            tree->setNodeValue(unpack(packed), occupied ? occupiedLogOdds : freeLogOdds, false);
+        writable_ = std::move(tree);
+        tree_ = writable_;
+        setBounds();
+    }
+
+    CollisionMap::Overrides CollisionMap::sorted(const std::vector<VoxelChange> &overrides)
+    {
+        Overrides out;
+        out.reserve(overrides.size());
+        for (const VoxelChange &c : overrides)
+            out.emplace_back(pack(c.key), c.occupied);
+        // The last override of a voxel holds, as when they are set one after the other.
+        std::stable_sort(out.begin(), out.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+        Overrides last;
+        last.reserve(out.size());
+        for (const auto &o : out)
+        {
+            if (!last.empty() && last.back().first == o.first)
+                last.back() = o;
+            else
+                last.push_back(o);
         }
-        tree_ = std::move(tree);
+        return last;
+    }
+
+    void CollisionMap::setBounds()
+    {
+        bounds_ = sourceBounds_;
+        const double res = writable_->getResolution();
+        for (const auto &o : overrides_)
+            extendByVoxel(bounds_, unpack(o.first), res);
+    }
+
+    bool CollisionMap::sourceObstacle(const octomap::OcTree &source, const octomap::OcTreeKey &key) const
+    {
+        const Node *node = source.search(key);
+        return node == nullptr ? unknown_ == UnknownPolicy::Occupied
+                               : node->getLogOdds() > source.getOccupancyThresLog();
+    }
+
+    std::vector<VoxelChange> CollisionMap::update(const octomap::OcTree &source, const MapChanges &changes,
+                                                  const std::vector<VoxelChange> &overrides)
+    {
+        if (source.getResolution() != writable_->getResolution())
+            throw std::invalid_argument("CollisionMap::update: the source's resolution is not the map's");
+        std::vector<VoxelChange> out;
+        auto set = [&](const octomap::OcTreeKey &key, bool occupied)
+        {
+            writable_->setNodeValue(key, occupied ? occupiedLogOdds : freeLogOdds, false);
+            out.push_back({key, occupied});
+        };
+        auto overridden = [](const Overrides &o, std::uint64_t packed)
+        {
+            const auto it = std::lower_bound(o.begin(), o.end(), std::make_pair(packed, false));
+            return it != o.end() && it->first == packed ? &*it : nullptr;
+        };
+        const float threshold = source.getOccupancyThresLog();
+        const bool unknownIsObstacle = unknown_ == UnknownPolicy::Occupied;
+        const double res = writable_->getResolution();
+        // The source's changes, where no override (of before this update) hides them: each change starts from
+        // where the one before it (or the map as classified) left the voxel.
+        for (const MapChange &c : changes)
+        {
+            if (!c.wasKnown)
+                extendByVoxel(sourceBounds_, c.key, res);
+            if (overridden(overrides_, pack(c.key)))
+                continue;
+            const bool before = c.wasKnown ? c.before > threshold : unknownIsObstacle;
+            const bool after = c.after > threshold;
+            if (before != after)
+                set(c.key, after);
+        }
+        // Overrides that end give their voxels back to the source; new ones take theirs.
+        const Overrides next = sorted(overrides);
+        for (const auto &[packed, occupied] : overrides_)
+            if (!overridden(next, packed))
+            {
+                const octomap::OcTreeKey key = unpack(packed);
+                if (sourceObstacle(source, key) != occupied)
+                    set(key, !occupied);
+            }
+        for (const auto &[packed, occupied] : next)
+        {
+            const octomap::OcTreeKey key = unpack(packed);
+            const auto *old = overridden(overrides_, packed);
+            if ((old ? old->second : sourceObstacle(source, key)) != occupied)
+                set(key, occupied);
+        }
+        overrides_ = next;
+        setBounds();
+        return out;
     }
 
     bool CollisionMap::isObstacle(const Eigen::Vector3d &p) const

@@ -40,8 +40,13 @@
 #include <memory>
 #include <vector>
 
+#include <cstdint>
+#include <utility>
+
 #include <Eigen/Geometry>
 #include <octomap/OcTree.h>
+
+#include "arcnav/mapping/MapChange.h"
 
 namespace arcnav
 {
@@ -74,6 +79,15 @@ namespace arcnav
             include the overridden voxels. Throws arcnav::Error if the map has no known voxel. */
         CollisionMap(const octomap::OcTree &source, UnknownPolicy unknown,
                      const std::vector<VoxelChange> &overrides = {});
+
+        /** \brief Brings the map up to date in place with \e changes of \e source (the source's own changes since this
+            map was built or last updated: Mapper::recordChanges) and with \e overrides instead of the ones it had,
+            visiting only those voxels. Afterwards its obstacles and bounds are those of a CollisionMap built anew from
+            \e source with \e overrides (under UnknownPolicy::Free the tree may lack free leaves that a new one has;
+            they answer as unknown space, free, does). Returns the voxels whose obstacle status changed, in order (a
+            voxel may appear more than once). Changes missing from \e changes are not seen. */
+        std::vector<VoxelChange> update(const octomap::OcTree &source, const MapChanges &changes,
+                                        const std::vector<VoxelChange> &overrides);
 
         /** \brief The classified tree (occupied leaves +2 log-odds, free leaves -2, threshold 0.5). */
         const std::shared_ptr<const octomap::OcTree> &tree() const
@@ -108,8 +122,19 @@ namespace arcnav
         static constexpr float freeLogOdds = -2.0f;
 
     private:
-        std::shared_ptr<const octomap::OcTree> tree_;
-        Eigen::AlignedBox3d bounds_;
+        /** Overrides by packed key (x | y << 16 | z << 32), sorted. */
+        using Overrides = std::vector<std::pair<std::uint64_t, bool>>;
+        static Overrides sorted(const std::vector<VoxelChange> &overrides);
+        /** Whether the voxel \e key is an obstacle in \e source (a source leaf by its threshold, unknown space by
+            the policy). */
+        bool sourceObstacle(const octomap::OcTree &source, const octomap::OcTreeKey &key) const;
+        void setBounds();
+
+        std::shared_ptr<octomap::OcTree> writable_;
+        std::shared_ptr<const octomap::OcTree> tree_; ///< writable_, as the engines read it
+        Eigen::AlignedBox3d sourceBounds_;            ///< the source's known voxels
+        Eigen::AlignedBox3d bounds_;                  ///< sourceBounds_ and the overridden voxels
+        Overrides overrides_;
         UnknownPolicy unknown_;
     };
 } // namespace arcnav

@@ -80,31 +80,23 @@ namespace arcnav
         return window;
     }
 
-    const World &IncrementalWorld::update(const octomap::OcTree &map, const std::vector<VoxelChange> &overrides)
+    void IncrementalWorld::build()
     {
-        const auto start = std::chrono::steady_clock::now();
-        auto classified = std::make_shared<const CollisionMap>(map, options_.unknown, overrides);
-        checkHeight(*classified, kind_, options_);
-        const bool reuse = field_ && world_.map->resolution() == classified->resolution() &&
-                           field_->window().contains(windowFor(*classified, 0.0));
-        if (reuse)
-        {
-            stats_.lastChanged = field_->updateFrom(classified);
-        }
-        else
-        {
-            // Free the old field first: the build needs dynamicEDT3D's state for the whole new window.
-            world_ = World();
-            field_.reset();
-            WorldOptions options = options_;
-            options.field.window = windowFor(*classified, growth_);
-            field_ = std::make_shared<DistanceFieldEngine>(classified, body_, options_.margin, options.field);
-            stats_.lastChanged = 0;
-        }
-        world_ = makeWorld(classified, field_, body_, kind_, options_);
+        // Free the old field first: the build needs dynamicEDT3D's state for the whole new window.
+        world_ = World();
+        field_.reset();
+        WorldOptions options = options_;
+        options.field.window = windowFor(*map_, growth_);
+        field_ = std::make_shared<DistanceFieldEngine>(map_, body_, options_.margin, options.field);
+        stats_.lastChanged = 0;
+    }
+
+    void IncrementalWorld::record(bool reused, std::chrono::steady_clock::time_point start)
+    {
+        world_ = makeWorld(map_, field_, body_, kind_, options_);
         built_ = true;
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (reuse)
+        if (reused)
         {
             ++stats_.updates;
             stats_.updateSeconds += seconds;
@@ -115,6 +107,40 @@ namespace arcnav
             ++stats_.builds;
             stats_.buildSeconds += seconds;
         }
+    }
+
+    const World &IncrementalWorld::update(const octomap::OcTree &map, const std::vector<VoxelChange> &overrides)
+    {
+        const auto start = std::chrono::steady_clock::now();
+        auto classified = std::make_shared<CollisionMap>(map, options_.unknown, overrides);
+        stats_.lastMapSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        checkHeight(*classified, kind_, options_);
+        const bool reuse = field_ && map_->resolution() == classified->resolution() &&
+                           field_->window().contains(windowFor(*classified, 0.0));
+        map_ = std::move(classified);
+        if (reuse)
+            stats_.lastChanged = field_->updateFrom(map_);
+        else
+            build();
+        record(reuse, start);
+        return world_;
+    }
+
+    const World &IncrementalWorld::update(const octomap::OcTree &map, const MapChanges &changes,
+                                          const std::vector<VoxelChange> &overrides)
+    {
+        if (!field_ || map_->resolution() != map.getResolution())
+            return update(map, overrides);
+        const auto start = std::chrono::steady_clock::now();
+        const std::vector<VoxelChange> changed = map_->update(map, changes, overrides);
+        stats_.lastMapSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const bool reuse = field_->window().contains(windowFor(*map_, 0.0));
+        if (reuse)
+            stats_.lastChanged = field_->update(changed);
+        else
+            build();
+        checkHeight(*map_, kind_, options_); // the map and the field stay in step if this throws
+        record(reuse, start);
         return world_;
     }
 

@@ -37,6 +37,7 @@
 #ifndef ARCNAV_WORLD_INCREMENTAL_WORLD_
 #define ARCNAV_WORLD_INCREMENTAL_WORLD_
 
+#include <chrono>
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -68,6 +69,7 @@ namespace arcnav
             std::size_t builds{0};      ///< distance fields built (the first, and each time the map left the window)
             std::size_t updates{0};     ///< update() calls that reused the field
             std::size_t lastChanged{0}; ///< voxels changed by the last update()
+            double lastMapSeconds{0.0}; ///< wall time the last update() took to bring the map up to date
             double buildSeconds{0.0};   ///< wall time of the builds, summed
             double updateSeconds{0.0};  ///< wall time of the updates that reused the field, summed
             double worstUpdateSeconds{0.0};
@@ -82,7 +84,17 @@ namespace arcnav
             a window too large). */
         const World &update(const octomap::OcTree &map, const std::vector<VoxelChange> &overrides = {});
 
-        /** \brief The world of the last update() (throws std::logic_error before the first). */
+        /** \brief The world on \e map with \e overrides, where \e changes are all the changes of \e map since the
+            previous update() (Mapper::recordChanges): only the voxels they name and the overrides are visited
+            (CollisionMap::update), and their obstacle changes go to the field. The first update() classifies the
+            whole map, as does one at another resolution; one whose map outgrows the window builds the field again
+            from the map kept here. The answers equal those of makeWorld() on \e map with \e overrides as long as no
+            change of \e map is missing from \e changes. */
+        const World &update(const octomap::OcTree &map, const MapChanges &changes,
+                            const std::vector<VoxelChange> &overrides = {});
+
+        /** \brief The world of the last update() (throws std::logic_error before the first). update() brings this same
+            object up to date: copies of it share its map and its field, which follow too. */
         const World &world() const;
 
         const Statistics &statistics() const
@@ -95,10 +107,15 @@ namespace arcnav
         Eigen::AlignedBox3d windowFor(const CollisionMap &map, double growth) const;
 
     private:
+        /** Builds the field for map_ over a new window and makes the world. */
+        void build();
+        void record(bool reused, std::chrono::steady_clock::time_point start);
+
         Body body_;
         SpaceKind kind_;
         WorldOptions options_;
         double growth_;
+        std::shared_ptr<CollisionMap> map_;
         std::shared_ptr<DistanceFieldEngine> field_;
         World world_;
         bool built_{false};

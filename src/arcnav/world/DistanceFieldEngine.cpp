@@ -36,6 +36,7 @@
 
 #include "arcnav/world/DistanceFieldEngine.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -160,10 +161,17 @@ namespace arcnav
             }
         }
 
-        const int maxCells =
-            int(std::ceil(maxDistance_ * inverseResolution_ + std::sqrt(3.0) + options.slackVoxels)) + 1;
+        // dynamicEDT3D gives cells it does not reach maxCells^2: at least maxDistance after the correction.
+        const int maxCells = int(std::ceil(maxDistance_ * inverseResolution_ + std::sqrt(3.0) + options.slackVoxels));
         reachCells_ = maxCells + 1;
         correction_ = std::sqrt(3.0) + options.slackVoxels;
+        heightBand_ = options.heightBand;
+        bounds_.resize(std::size_t(maxCells) * maxCells + 1);
+        for (std::size_t sq = 0; sq < bounds_.size(); ++sq)
+        {
+            const double d = sq == 0 ? -correction_ : std::sqrt(double(sq)) - correction_;
+            bounds_[sq] = float(std::min(d * resolution_, maxDistance_));
+        }
         edt_ = std::make_unique<DynamicEDT3D>(maxCells * maxCells);
         edt_->initializeMap(nx, ny, nz, grid);
         edt_->update(false);
@@ -184,18 +192,24 @@ namespace arcnav
 
     void DistanceFieldEngine::refreshField(const Eigen::Vector3i &lo, const Eigen::Vector3i &hi)
     {
-        // Conservative distances, capped by the distance to the window's faces (nothing beyond is known).
+        // Conservative distances, capped by the distance to the window's faces (nothing beyond is known; in a height
+        // band nothing beyond the z faces matters). Squared cell distances are at most maxCells^2: their bounds come
+        // from a table.
+        const int band = heightBand_ ? std::numeric_limits<int>::max() / 2 : 0;
         const int nx = size_.x(), ny = size_.y(), nz = size_.z();
         for (int x = lo.x(); x <= hi.x(); ++x)
             for (int y = lo.y(); y <= hi.y(); ++y)
+            {
+                const int faceXY = std::min({x, y, nx - 1 - x, ny - 1 - y});
+                float *out = field_.data() + (std::size_t(x) * ny + y) * nz;
                 for (int z = lo.z(); z <= hi.z(); ++z)
                 {
                     const int sq = edt_->getSQCellDistance(x, y, z);
-                    double d = sq == 0 ? -correction_ : std::sqrt(double(sq)) - correction_;
-                    const int face = std::min({x, y, z, nx - 1 - x, ny - 1 - y, nz - 1 - z});
-                    d = std::min(d, double(face));
-                    field_[(std::size_t(x) * ny + y) * nz + z] = float(std::min(d * resolution_, maxDistance_));
+                    const float bound = std::size_t(sq) < bounds_.size() ? bounds_[std::size_t(sq)] : bounds_.back();
+                    const int face = std::min({faceXY, z + band, nz - 1 - z + band});
+                    out[z] = std::min(bound, float(double(face) * resolution_));
                 }
+            }
     }
 
     std::size_t DistanceFieldEngine::update(const std::vector<VoxelChange> &changes)

@@ -68,6 +68,11 @@ namespace arcnav
         double slackVoxels{0.5};
         /** \brief Told how far the build is (label "distance field"). */
         Progress progress;
+        /** \brief The window's z range is a band the body never leaves (a ground robot, SE2, whose spheres stay at
+           their heights): obstacles below and above it can never touch the body, so the distance bounds are not capped
+           at the window's z faces and are bounds on the distance to the obstacles inside the band. The window must then
+            hold every sphere's reach (radius and margin) in z. */
+        bool heightBand{false};
         /** \brief Keep dynamicEDT3D's state after the build (29 bytes per window voxel) so that update() can apply
             changes of the map without a rebuild. */
         bool incremental{false};
@@ -190,6 +195,8 @@ namespace arcnav
         double buildSeconds_{0.0};
         double correction_{0.0};            ///< voxels taken off dynamicEDT3D's distances (sqrt(3) + slack)
         int reachCells_{0};                 ///< how far (voxels) dynamicEDT3D propagates a change
+        bool heightBand_{false};            ///< DistanceFieldOptions::heightBand
+        std::vector<float> bounds_;         ///< the distance bound (m) of each squared cell distance
         std::unique_ptr<DynamicEDT3D> edt_; ///< kept when incremental
     };
 } // namespace arcnav

@@ -56,6 +56,7 @@ namespace arcnav
             throw Error("world", "margin", "expected a distance >= 0 m");
         options_.engine = EngineKind::Fast;
         options_.field.incremental = true;
+        options_.field.heightBand = kind_ == SpaceKind::SE2;
     }
 
     Eigen::AlignedBox3d IncrementalWorld::windowFor(const CollisionMap &map, double growth) const
@@ -67,15 +68,16 @@ namespace arcnav
         Eigen::AlignedBox3d window(map.bounds().min() - grow, map.bounds().max() + grow);
         if (kind_ == SpaceKind::SE2)
         {
-            // The body stays at its height: the band its spheres sweep, with the margin and two voxels.
+            // The body stays at its height: the band its spheres reach, with the margin and a quarter voxel for the
+            // engine's contact tolerance (DistanceFieldOptions::heightBand).
             double lo = std::numeric_limits<double>::infinity(), hi = -lo;
             for (const Sphere &s : body_.spheres())
             {
                 lo = std::min(lo, s.centre.z() - s.radius);
                 hi = std::max(hi, s.centre.z() + s.radius);
             }
-            window.min().z() = options_.height + lo - options_.margin - 2 * res;
-            window.max().z() = options_.height + hi + options_.margin + 2 * res;
+            window.min().z() = options_.height + lo - options_.margin - 0.25 * res;
+            window.max().z() = options_.height + hi + options_.margin + 0.25 * res;
         }
         return window;
     }

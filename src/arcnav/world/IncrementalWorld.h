@@ -54,12 +54,13 @@ namespace arcnav
     /** \brief A planning World that follows a changing map, as a robot's planner needs between sensor frames.
 
         Its distance field is built once, with DistanceFieldOptions::incremental, over a window larger than the map:
-        the map's bounds grown by the body's reach and \e growth in x and y (and in z, except for SE2, whose window
-        spans the body's height band only). Each update() classifies the new map (CollisionMap), applies the voxels
-        whose obstacle status changed to the field in place (DistanceFieldEngine::updateFrom) and makes a new
-        SpaceInformation with the new map's bounds. The field is built again only when the map outgrows the window
-        or changes resolution. Its validity answers equal those of makeWorld() on the same map
-        (IncrementalWorld.*). The engine is always the fast one. */
+        the map's bounds grown by the body's reach and \e growth in x and y, and in z too, except for SE2, whose
+        window is the band the body's spheres reach at their height (DistanceFieldOptions::heightBand). Each update()
+        brings its classified map up to date, from the map's changes (CollisionMap::update) or by classifying the
+        whole map, applies the voxels whose obstacle status changed to the field in place (DistanceFieldEngine::update)
+        and makes a new SpaceInformation with the map's bounds. The field is built again only when the map outgrows
+        the window or changes resolution. Its validity answers equal those of makeWorld() on the same map
+        (IncrementalWorld.*, MapChanges.*). The engine is always the fast one. */
     class IncrementalWorld
     {
     public:

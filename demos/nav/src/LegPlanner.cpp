@@ -86,7 +86,7 @@ namespace arcnav
                 return options;
             }
 
-            LegPlanner::LegPlanner(const Robot &robot, const Eigen::Vector2d &goal, UnknownSpace policy, double budget,
+            LegPlanner::LegPlanner(Robot &robot, const Eigen::Vector2d &goal, UnknownSpace policy, double budget,
                                    Progress progress, LogFunction log, DecisionLog &decide)
                 : robot_(robot), goal_(goal), target_(goal), policy_(policy), budget_(budget),
                   progress_(std::move(progress)), log_(std::move(log)), decide_(decide),
@@ -96,6 +96,13 @@ namespace arcnav
                                                                                : UnknownPolicy::Free,
                                               progress_))
             {
+                robot_.mapChanges.emplace(); // the planning world follows the map from its changes
+                robot_.mapChangesLost = false;
+            }
+
+            LegPlanner::~LegPlanner()
+            {
+                robot_.mapChanges.reset();
             }
 
             PlanAndSmooth LegPlanner::plan(const Pose2 &from)
@@ -148,7 +155,11 @@ namespace arcnav
                 timings_.mapSeconds += secondsSince(tm);
                 const std::size_t builds = world_.statistics().builds;
                 const auto tf = Clock::now();
-                const World &planning = world_.update(*robot_.tree, map.overrides);
+                const World &planning = robot_.mapChangesLost
+                                            ? world_.update(*robot_.tree, map.overrides)
+                                            : world_.update(*robot_.tree, *robot_.mapChanges, map.overrides);
+                robot_.mapChanges->clear();
+                robot_.mapChangesLost = false;
                 const double field = secondsSince(tf);
                 if (world_.statistics().builds > builds)
                 {

@@ -116,9 +116,13 @@ namespace arcnav
                     int legs{0}; ///< calls of plan()
                 };
 
-                /** \brief For \e robot (its map and clock), which must outlive this; \e budget per plan [s]. */
-                LegPlanner(const Robot &robot, const Eigen::Vector2d &goal, UnknownSpace policy, double budget,
+                /** \brief For \e robot (its map and clock), which must outlive this; \e budget per plan [s]. From now
+                    on the robot keeps its map's changes (Robot::mapChanges) for the planning world, until this ends. */
+                LegPlanner(Robot &robot, const Eigen::Vector2d &goal, UnknownSpace policy, double budget,
                            Progress progress, LogFunction log, DecisionLog &decide);
+                ~LegPlanner();
+                LegPlanner(const LegPlanner &) = delete;
+                LegPlanner &operator=(const LegPlanner &) = delete;
 
                 /** \brief The next leg from \e from (unsolved: no path to the goal nor to a waypoint). */
                 PlanAndSmooth plan(const Pose2 &from);
@@ -185,7 +189,7 @@ namespace arcnav
                 PlanAndSmooth attempt(const World &planning, const Pose2 &from, const Eigen::Vector2d &to);
                 PlanAndSmooth viaWaypoint(const World &planning, const Pose2 &from, bool goalFree);
 
-                const Robot &robot_;
+                Robot &robot_; ///< read, and its map's changes taken at each plan
                 Eigen::Vector2d goal_, target_;
                 UnknownSpace policy_;
                 double budget_;

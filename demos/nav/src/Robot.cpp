@@ -175,6 +175,7 @@ namespace arcnav
                 // the principal point half a pixel back.
                 const auto &k = mapCamera.params().intrinsics;
                 const Intrinsics K{k.fx, k.fy, k.cx - 0.5, k.cy - 0.5};
+                mapper->recordChanges(mapChanges ? &*mapChanges : nullptr);
                 const InsertStats stats = mapper->insertDepthImage(frame, K, estimatedOptical(), mapping);
                 hidden.addView(frame, K, estimatedOptical(), mapCamera.params().maxRange);
                 const Pose2 at = ekf.pose(sim.time());
@@ -182,6 +183,11 @@ namespace arcnav
                 mappedPixels += stats.pixels;
                 mappedBeams += stats.beams;
                 clearOwnVolume();
+                if (mapChanges && mapChanges->size() > maxMapChanges)
+                {
+                    *mapChanges = MapChanges();
+                    mapChangesLost = true;
+                }
                 mappingMs += 1e3 * secondsSince(t0);
                 ++mappingFrames;
             }
@@ -238,8 +244,12 @@ namespace arcnav
                             if (dx * dx + dy * dy > r * r)
                                 continue;
                             const octomap::point3d q(float(p.x + dx), float(p.y + dy), float(z));
-                            if (!tree->search(q))
-                                tree->updateNode(q, false);
+                            octomap::OcTreeKey key;
+                            if (!tree->coordToKeyChecked(q, key) || tree->search(key))
+                                continue;
+                            const octomap::OcTreeNode *n = tree->updateNode(key, false);
+                            if (mapChanges)
+                                mapChanges->push_back({key, false, 0.0f, n->getLogOdds()});
                         }
             }
         } // namespace detail

@@ -42,6 +42,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_set>
 
@@ -97,6 +98,12 @@ namespace arcnav
                 sim::DepthCamera mapCamera, liveCamera;
                 std::shared_ptr<octomap::OcTree> tree;
                 std::unique_ptr<Mapper> mapper;
+                /** \brief When set, the changes of \e tree since its follower (LegPlanner) last took them: the
+                    mapper's (Mapper::recordChanges) and the robot's own volume's. More than maxMapChanges of them are
+                    dropped and \e mapChangesLost set: the follower then reads the whole map. */
+                std::optional<MapChanges> mapChanges;
+                bool mapChangesLost{false};
+                static constexpr std::size_t maxMapChanges = std::size_t(1) << 22;
                 /** \brief What the map frames showed to lie behind surfaces, in the planning body's height band. */
                 HiddenSpace hidden;
                 /** \brief Where the robot has mapped from, grown by DemoOptions::hiddenReach. */

@@ -1,8 +1,9 @@
 # Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
 # arcnav_sim: YAML worlds of boxes, cylinders and meshes, a differential-drive robot with wheel encoders and an IMU,
 # a ray-cast depth camera and a crossing person. Depends on arcnav::common (YAML fields, meshes, boxes, depth images,
-# PNG files) and Eigen.
+# PNG files) and Eigen; the depth camera casts its rays on several threads.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 
 add_library(arcnav_sim STATIC
     src/World.cpp
@@ -17,7 +18,7 @@ add_library(arcnav_sim STATIC
     src/DepthPng.cpp)
 add_library(arcnav::sim ALIAS arcnav_sim)
 target_include_directories(arcnav_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcnav_sim PUBLIC arcnav::common Eigen3::Eigen)
+target_link_libraries(arcnav_sim PUBLIC arcnav::common Eigen3::Eigen PRIVATE Threads::Threads)
 target_compile_features(arcnav_sim PUBLIC cxx_std_17)
 target_compile_options(arcnav_sim PRIVATE -Wall -Wextra)
 set_target_properties(arcnav_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -44,8 +44,10 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <limits>
+#include <vector>
 
 using namespace arcnav;
 using namespace arcnav::sim;
@@ -276,6 +278,94 @@ TEST(DepthCamera, TiledRenderingEqualsOneRayPerPixelAgainstEverything)
             }
     }
     EXPECT_GT(valid, 6 * 212 * 120 / 2);
+}
+
+namespace
+{
+    /** Boxes (one turned, one closer than the minimum range), a cylinder and a crossing person on the floor. */
+    World boxesCylinderAndPerson()
+    {
+        World w;
+        const auto box = [&](double x, double y, double z, double sx, double sy, double sz, double yaw)
+        {
+            Box b;
+            b.center_world = Eigen::Vector3d(x, y, z);
+            b.size = Eigen::Vector3d(sx, sy, sz);
+            b.yaw = yaw;
+            w.boxes.push_back(b);
+        };
+        box(3.0, 1.0, 0.5, 1.0, 0.8, 1.0, 0.0);
+        box(4.0, -1.2, 0.4, 0.6, 1.5, 0.8, 0.7);
+        box(0.35, -0.25, 0.25, 0.1, 0.1, 0.1, 0.0); // 0.3 m ahead: too close
+        Cylinder c;
+        c.center_world = Eigen::Vector2d(2.5, -0.3);
+        c.radius = 0.3;
+        c.height = 1.2;
+        w.cylinders.push_back(c);
+        CrossingPerson p;
+        p.start_world = Eigen::Vector2d(3.5, -2.0);
+        p.end_world = Eigen::Vector2d(3.5, 2.0);
+        w.people.push_back(p);
+        return w;
+    }
+
+    bool sameBits(const DepthImage &a, const DepthImage &b)
+    {
+        return a.width == b.width && a.height == b.height && a.metres.size() == b.metres.size() &&
+               std::memcmp(a.metres.data(), b.metres.data(), a.metres.size() * sizeof(float)) == 0;
+    }
+} // namespace
+
+TEST(DepthCamera, ImageIsTheSameForAnyThreadCountAndDependsOnlyOnTheSeed)
+{
+    const World world = boxesCylinderAndPerson();
+    DepthCameraParams params;
+    params.noiseCoefficient = 0.01;
+    const Eigen::Isometry3d T_world_optical = cameraMount(0.0, 0.0, 0.25, 0.05);
+    const double time = 2.0;
+    std::vector<DepthImage> images;
+    for (const int threads : {1, 2, 3})
+    {
+        params.threads = threads;
+        images.push_back(DepthCamera(params).render(world, T_world_optical, time, 7));
+    }
+    // Every kind of pixel is there: surfaces, too close (-inf) and nothing in range (+inf).
+    int finite = 0, tooClose = 0, nothing = 0;
+    for (const float d : images[0].metres)
+    {
+        finite += std::isfinite(d) ? 1 : 0;
+        tooClose += d == -std::numeric_limits<float>::infinity() ? 1 : 0;
+        nothing += d == std::numeric_limits<float>::infinity() ? 1 : 0;
+    }
+    EXPECT_GT(finite, 100000);
+    EXPECT_GT(tooClose, 100);
+    EXPECT_GT(nothing, 10000);
+    EXPECT_TRUE(sameBits(images[0], images[1])) << "2 threads";
+    EXPECT_TRUE(sameBits(images[0], images[2])) << "3 threads";
+
+    // The same seed again: the same image; another seed, or no noise: another image.
+    params.threads = 0;
+    const DepthCamera camera(params);
+    EXPECT_TRUE(sameBits(camera.render(world, T_world_optical, time, 7), images[0]));
+    EXPECT_FALSE(sameBits(camera.render(world, T_world_optical, time, 8), images[0]));
+    params.noiseCoefficient = 0.0;
+    EXPECT_FALSE(sameBits(DepthCamera(params).render(world, T_world_optical, time, 7), images[0]));
+}
+
+TEST(DepthCamera, NegativeThreadCountIsRefusedNamingTheField)
+{
+    DepthCameraParams params;
+    params.threads = -1;
+    try
+    {
+        DepthCamera camera(params);
+        ADD_FAILURE() << "no arcnav::Error for threads = -1";
+    }
+    catch (const arcnav::Error &e)
+    {
+        EXPECT_EQ(e.field(), "threads");
+        EXPECT_NE(std::string(e.what()).find("-1"), std::string::npos) << e.what();
+    }
 }
 
 namespace

@@ -36,9 +36,17 @@
 
 #include "arcnav/sim/DepthCamera.h"
 
+#include "arcnav/common/Error.h"
+
+#include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <random>
+#include <string>
+#include <system_error>
+#include <thread>
 
 namespace arcnav
 {
@@ -84,6 +92,9 @@ namespace arcnav
 
         DepthCamera::DepthCamera(const DepthCameraParams &params) : params_(params)
         {
+            if (params_.threads < 0)
+                throw Error("depth camera", "threads", "expected an integer >= 0 (0: one per hardware thread)",
+                            std::to_string(params_.threads));
         }
 
         Eigen::Vector3d DepthCamera::ray_optical(int u, int v) const
@@ -170,6 +181,149 @@ namespace arcnav
             }
 
             constexpr int TILE = 16;
+
+            /** Casts the rays through the pixels of \a tileRect against \a tile into \a image, drawing the noise
+                (if any) from \a rng. */
+            void castTile(const DepthCamera &camera, const World &tile, const Eigen::Isometry3d &T_world_optical,
+                          const PixelRect &tileRect, std::mt19937 &rng, std::normal_distribution<double> &normal,
+                          DepthImage &image)
+            {
+                const DepthCameraParams &params = camera.params();
+                // No return, as REP 117 encodes it: +inf when nothing is within range, -inf when the nearest surface
+                // is closer than the minimum range; 0 for both with invalidAsZero (a raw 16-bit depth image).
+                const float nothing = params.invalidAsZero ? 0.0f : std::numeric_limits<float>::infinity();
+                const float tooClose = params.invalidAsZero ? 0.0f : -std::numeric_limits<float>::infinity();
+                const Eigen::Vector3d origin = T_world_optical.translation();
+                const Eigen::Matrix3d R = T_world_optical.linear();
+                for (int v = tileRect.v0; v < tileRect.v1; ++v)
+                    for (int u = tileRect.u0; u < tileRect.u1; ++u)
+                    {
+                        // The ray has z = 1 in the optical frame, so its parameter at the hit is the depth.
+                        const Eigen::Vector3d d_world = R * camera.ray_optical(u, v);
+                        const double depthHit = tile.raycastDistance(origin, d_world, 0.0, params.maxRange);
+                        float value = depthHit < params.minRange ? tooClose : nothing;
+                        if (depthHit >= params.minRange && depthHit <= params.maxRange)
+                        {
+                            double depth = depthHit;
+                            if (params.noiseCoefficient > 0.0)
+                                depth += params.noiseCoefficient * depth * depth * normal(rng);
+                            value = static_cast<float>(depth);
+                        }
+                        image.metres[static_cast<std::size_t>(v) * image.width + u] = value;
+                    }
+            }
+
+            /** One frame's primitives and their image footprints: the shared, read-only input of the tile rows. */
+            struct Footprints
+            {
+                std::vector<Cylinder> cylinders; ///< the world's and the people placed at the render time
+                std::vector<std::pair<PixelRect, std::size_t>> boxRects, cylinderRects;
+                std::vector<std::pair<PixelRect, std::array<Eigen::Vector3d, 3>>> triangleRects;
+            };
+
+            /** The image footprints, seen from T_optical_world, of the world's primitives and of its people at
+                \a time. */
+            Footprints footprints(const World &world, const Eigen::Isometry3d &T_optical_world, double time,
+                                  const DepthCameraParams &params)
+            {
+                const CameraIntrinsics &k = params.intrinsics;
+                Footprints f;
+                // People move: place them once for this frame, as cylinders.
+                f.cylinders = world.cylinders;
+                for (const CrossingPerson &p : world.people)
+                {
+                    Cylinder c;
+                    c.name = p.name;
+                    c.center_world = p.position(time);
+                    c.radius = p.radius;
+                    c.height = p.height;
+                    f.cylinders.push_back(c);
+                }
+                PixelRect rect;
+                for (std::size_t i = 0; i < world.boxes.size(); ++i)
+                    if (footprint(corners(world.boxes[i]), T_optical_world, k, params.maxRange, rect))
+                        f.boxRects.emplace_back(rect, i);
+                for (std::size_t i = 0; i < f.cylinders.size(); ++i)
+                    if (footprint(corners(f.cylinders[i]), T_optical_world, k, params.maxRange, rect))
+                        f.cylinderRects.emplace_back(rect, i);
+                // A mesh's triangles are primitives of their own: a tile tests only the few that cover it.
+                for (const MeshSolid &m : world.meshes)
+                    for (const Eigen::Vector3i &t : m.surface.triangles)
+                    {
+                        const std::array<Eigen::Vector3d, 3> corners{m.surface.vertices[t[0]], m.surface.vertices[t[1]],
+                                                                     m.surface.vertices[t[2]]};
+                        if (footprint(corners, T_optical_world, k, params.maxRange, rect))
+                            f.triangleRects.emplace_back(rect, corners);
+                    }
+                return f;
+            }
+
+            /** Fills the scratch world \a tile with the primitives whose footprints overlap \a tileRect. */
+            void gatherTile(const World &world, const Footprints &f, const PixelRect &tileRect, World &tile)
+            {
+                tile.boxes.clear();
+                tile.cylinders.clear();
+                for (const auto &[r, i] : f.boxRects)
+                    if (r.overlaps(tileRect))
+                        tile.boxes.push_back(world.boxes[i]);
+                for (const auto &[r, i] : f.cylinderRects)
+                    if (r.overlaps(tileRect))
+                        tile.cylinders.push_back(f.cylinders[i]);
+                if (world.meshes.empty())
+                    return;
+                // One mesh of the triangles over this tile, kept between tiles (with none it hits nothing).
+                tile.meshes.resize(1);
+                TriangleMesh &surface = tile.meshes[0].surface;
+                surface.vertices.clear();
+                surface.triangles.clear();
+                for (const auto &[r, corners] : f.triangleRects)
+                    if (r.overlaps(tileRect))
+                    {
+                        const int n = static_cast<int>(surface.vertices.size());
+                        surface.vertices.insert(surface.vertices.end(), corners.begin(), corners.end());
+                        surface.triangles.emplace_back(n, n + 1, n + 2);
+                    }
+                tile.meshes[0].updateBounds();
+            }
+
+            /** Runs \a work on \a threads threads, the calling one among them (so 1 runs it inline), and rethrows
+                on the calling thread the first exception any of them threw. When no more threads can be started,
+                the ones running do all the work: \a work takes its share from a common counter. */
+            template <typename Work>
+            void runOnThreads(int threads, const Work &work)
+            {
+                std::vector<std::exception_ptr> errors(threads);
+                auto guarded = [&](int i)
+                {
+                    try
+                    {
+                        work();
+                    }
+                    catch (...)
+                    {
+                        errors[i] = std::current_exception();
+                    }
+                };
+                std::vector<std::thread> workers;
+                workers.reserve(threads - 1);
+                for (int i = 1; i < threads; ++i)
+                {
+                    try
+                    {
+                        workers.emplace_back(guarded, i);
+                    }
+                    catch (const std::system_error &)
+                    {
+                        break;
+                    }
+                }
+                guarded(0);
+                for (std::thread &t : workers)
+                    t.join();
+                for (const std::exception_ptr &e : errors)
+                    if (e)
+                        std::rethrow_exception(e);
+            }
         } // namespace
 
         DepthImage DepthCamera::render(const World &world, const Eigen::Isometry3d &T_world_optical, double time,
@@ -181,95 +335,35 @@ namespace arcnav
             image.height = k.height;
             image.time = time;
             image.metres.assign(static_cast<std::size_t>(k.width) * k.height, 0.0f);
-            // No return, as REP 117 encodes it: +inf when nothing is within range, -inf when the nearest surface
-            // is closer than the minimum range; 0 for both with invalidAsZero (a raw 16-bit depth image).
-            const float nothing = params_.invalidAsZero ? 0.0f : std::numeric_limits<float>::infinity();
-            const float tooClose = params_.invalidAsZero ? 0.0f : -std::numeric_limits<float>::infinity();
-
-            // People move: place them once for this frame, as cylinders.
-            std::vector<Cylinder> cylinders = world.cylinders;
-            for (const CrossingPerson &p : world.people)
-            {
-                Cylinder c;
-                c.name = p.name;
-                c.center_world = p.position(time);
-                c.radius = p.radius;
-                c.height = p.height;
-                cylinders.push_back(c);
-            }
-
             // Each primitive's image footprint; rays are cast per tile against the primitives overlapping it only.
-            const Eigen::Isometry3d T_optical_world = T_world_optical.inverse();
-            std::vector<std::pair<PixelRect, std::size_t>> boxRects, cylinderRects;
-            PixelRect rect;
-            for (std::size_t i = 0; i < world.boxes.size(); ++i)
-                if (footprint(corners(world.boxes[i]), T_optical_world, k, params_.maxRange, rect))
-                    boxRects.emplace_back(rect, i);
-            for (std::size_t i = 0; i < cylinders.size(); ++i)
-                if (footprint(corners(cylinders[i]), T_optical_world, k, params_.maxRange, rect))
-                    cylinderRects.emplace_back(rect, i);
-            // A mesh's triangles are primitives of their own: a tile tests only the few that cover it.
-            std::vector<std::pair<PixelRect, std::array<Eigen::Vector3d, 3>>> triangleRects;
-            for (const MeshSolid &m : world.meshes)
-                for (const Eigen::Vector3i &t : m.surface.triangles)
-                {
-                    const std::array<Eigen::Vector3d, 3> corners{m.surface.vertices[t[0]], m.surface.vertices[t[1]],
-                                                                 m.surface.vertices[t[2]]};
-                    if (footprint(corners, T_optical_world, k, params_.maxRange, rect))
-                        triangleRects.emplace_back(rect, corners);
-                }
+            const Footprints f = footprints(world, T_world_optical.inverse(), time, params_);
 
-            std::mt19937 rng(seed);
-            std::normal_distribution<double> normal(0.0, 1.0);
-            const Eigen::Vector3d origin = T_world_optical.translation();
-            const Eigen::Matrix3d R = T_world_optical.linear();
-            World tile;
-            tile.floor = world.floor;
-            for (int tv = 0; tv < k.height; tv += TILE)
-                for (int tu = 0; tu < k.width; tu += TILE)
+            // Rows of tiles differ much in cost (the floor and the tables against the empty space above them), so
+            // each thread takes the next row from a common counter, with a scratch world of its own. Each row
+            // draws its noise from a generator of its own, so that the image does not depend on who cast what.
+            const int tileRows = (k.height + TILE - 1) / TILE;
+            std::atomic<int> nextRow{0};
+            auto castRows = [&]
+            {
+                World tile;
+                tile.floor = world.floor;
+                for (int row = nextRow++; row < tileRows; row = nextRow++)
                 {
-                    const PixelRect tileRect{tu, tv, std::min(tu + TILE, k.width), std::min(tv + TILE, k.height)};
-                    tile.boxes.clear();
-                    tile.cylinders.clear();
-                    for (const auto &[r, i] : boxRects)
-                        if (r.overlaps(tileRect))
-                            tile.boxes.push_back(world.boxes[i]);
-                    for (const auto &[r, i] : cylinderRects)
-                        if (r.overlaps(tileRect))
-                            tile.cylinders.push_back(cylinders[i]);
-                    if (!world.meshes.empty())
+                    std::seed_seq seeds{seed, static_cast<std::uint32_t>(row)};
+                    std::mt19937 rng(seeds);
+                    std::normal_distribution<double> normal(0.0, 1.0);
+                    const int tv = row * TILE;
+                    for (int tu = 0; tu < k.width; tu += TILE)
                     {
-                        // One mesh of the triangles over this tile, kept between tiles (with none it hits nothing).
-                        tile.meshes.resize(1);
-                        TriangleMesh &surface = tile.meshes[0].surface;
-                        surface.vertices.clear();
-                        surface.triangles.clear();
-                        for (const auto &[r, corners] : triangleRects)
-                            if (r.overlaps(tileRect))
-                            {
-                                const int n = static_cast<int>(surface.vertices.size());
-                                surface.vertices.insert(surface.vertices.end(), corners.begin(), corners.end());
-                                surface.triangles.emplace_back(n, n + 1, n + 2);
-                            }
-                        tile.meshes[0].updateBounds();
+                        const PixelRect tileRect{tu, tv, std::min(tu + TILE, k.width), std::min(tv + TILE, k.height)};
+                        gatherTile(world, f, tileRect, tile);
+                        castTile(*this, tile, T_world_optical, tileRect, rng, normal, image);
                     }
-                    for (int v = tileRect.v0; v < tileRect.v1; ++v)
-                        for (int u = tileRect.u0; u < tileRect.u1; ++u)
-                        {
-                            // The ray has z = 1 in the optical frame, so its parameter at the hit is the depth.
-                            const Eigen::Vector3d d_world = R * ray_optical(u, v);
-                            const double depthHit = tile.raycastDistance(origin, d_world, 0.0, params_.maxRange);
-                            float value = depthHit < params_.minRange ? tooClose : nothing;
-                            if (depthHit >= params_.minRange && depthHit <= params_.maxRange)
-                            {
-                                double depth = depthHit;
-                                if (params_.noiseCoefficient > 0.0)
-                                    depth += params_.noiseCoefficient * depth * depth * normal(rng);
-                                value = static_cast<float>(depth);
-                            }
-                            image.metres[static_cast<std::size_t>(v) * k.width + u] = value;
-                        }
                 }
+            };
+            const int threads =
+                params_.threads > 0 ? params_.threads : static_cast<int>(std::thread::hardware_concurrency());
+            runOnThreads(std::clamp(threads, 1, std::max(1, tileRows)), castRows);
             return image;
         }
     } // namespace sim

@@ -77,6 +77,9 @@ namespace arcnav
             double maxRange = 6.0;         ///< farther returns are invalid [m]
             double noiseCoefficient = 0.0; ///< depth noise stddev = this * depth^2 [1/m] (D455: about 0.002)
             bool invalidAsZero = false;    ///< write 0 for both kinds of "no return" (a raw 16-bit depth image)
+            /** \brief Threads that cast the image, >= 0 (0: std::thread::hardware_concurrency(), at least 1; 1: on
+                the calling thread). The image is the same for any count. */
+            int threads = 0;
         };
 
         /** \brief Rotation from the camera optical frame (x right, y down, z forward) to a body frame whose x is
@@ -92,12 +95,14 @@ namespace arcnav
         class DepthCamera
         {
         public:
-            /** \brief A camera with these settings. */
+            /** \brief A camera with these settings; throws arcnav::Error when DepthCameraParams::threads is
+                negative. */
             explicit DepthCamera(const DepthCameraParams &params = DepthCameraParams());
 
             /** \brief Renders the world seen from the optical frame T_world_optical at \a time; noise (if any) is
-                drawn from a generator seeded with \a seed. No return as REP 117 has it: +inf when nothing is within
-                maxRange, -inf when the surface is closer than minRange (0 for both with
+                drawn from one generator per row of tiles, seeded with \a seed and the row: the same \a seed gives the
+                same image, whatever DepthCameraParams::threads is. No return as REP 117 has it: +inf when nothing
+                is within maxRange, -inf when the surface is closer than minRange (0 for both with
                 DepthCameraParams::invalidAsZero). */
             DepthImage render(const World &world, const Eigen::Isometry3d &T_world_optical, double time = 0.0,
                               std::uint32_t seed = 0) const;

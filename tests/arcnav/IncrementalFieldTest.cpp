@@ -121,6 +121,26 @@ namespace
         return int(n->getLogOdds() >= t) + int(n->getLogOdds() > t);
     }
 
+    /** The two planning worlds a robot's map serves: a ground robot (unknown space free, as with hidden space) and
+        a flying one (unknown space occupied), 5 cm margin, SE2 at 5 cm up. */
+    struct WorldCase
+    {
+        SpaceKind kind;
+        UnknownPolicy unknown;
+        const char *name;
+
+        WorldOptions options() const
+        {
+            WorldOptions o;
+            o.unknown = unknown;
+            o.margin = 0.05;
+            o.height = 0.05;
+            return o;
+        }
+    };
+    const WorldCase worldCases[] = {{SpaceKind::SE2, UnknownPolicy::Free, "SE2, unknown free"},
+                                    {SpaceKind::SE3, UnknownPolicy::Occupied, "SE3, unknown occupied"}};
+
     Eigen::Isometry3d randomPose(ompl::RNG &rng)
     {
         Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -206,20 +226,12 @@ TEST(IncrementalWorld, FollowsAGrowingMapAsARebuiltWorldDoes)
 {
     // A robot's map: a known free region that grows as it explores, obstacles seen and cleared inside it.
     const Body body = Body::sphereSet({{{0.0, 0.0, 0.25}, 0.25}, {{0.1, 0.0, 0.6}, 0.2}});
-    struct Case
+    for (const WorldCase &c : worldCases)
     {
-        SpaceKind kind;
-        UnknownPolicy unknown;
-    };
-    for (const Case c : {Case{SpaceKind::SE2, UnknownPolicy::Free}, Case{SpaceKind::SE3, UnknownPolicy::Occupied}})
-    {
-        SCOPED_TRACE(c.kind == SpaceKind::SE2 ? "SE2, unknown free" : "SE3, unknown occupied");
+        SCOPED_TRACE(c.name);
         octomap::OcTree tree(0.1);
         arcnav_test::fill(tree, {-1, -1, 0}, {1, 1, 2}, false);
-        WorldOptions options;
-        options.unknown = c.unknown;
-        options.margin = 0.05;
-        options.height = 0.05;
+        const WorldOptions options = c.options();
         IncrementalWorld live(body, c.kind, options, 1.0);
         EXPECT_THROW(live.world(), std::logic_error);
 
@@ -325,22 +337,14 @@ TEST(MapChanges, AWorldFollowingTheMapsChangesAnswersAsOneBuiltAnew)
     // built on the map from scratch, its map has the same obstacles and bounds, and it never calls free what FCL
     // calls in collision.
     const Body body = Body::sphereSet({{{0.0, 0.0, 0.25}, 0.2}, {{0.1, 0.0, 0.6}, 0.2}});
-    struct Case
+    for (const WorldCase &c : worldCases)
     {
-        SpaceKind kind;
-        UnknownPolicy unknown;
-    };
-    for (const Case c : {Case{SpaceKind::SE2, UnknownPolicy::Free}, Case{SpaceKind::SE3, UnknownPolicy::Occupied}})
-    {
-        SCOPED_TRACE(c.kind == SpaceKind::SE2 ? "SE2, unknown free" : "SE3, unknown occupied");
+        SCOPED_TRACE(c.name);
         octomap::OcTree tree(0.1);
         Mapper mapper(tree);
         MapChanges changes;
         mapper.recordChanges(&changes);
-        WorldOptions options;
-        options.unknown = c.unknown;
-        options.margin = 0.05;
-        options.height = 0.05;
+        const WorldOptions options = c.options();
         IncrementalWorld live(body, c.kind, options, 1.0);
         ompl::RNG rng(8);
         std::size_t compared = 0, changed = 0;

@@ -36,6 +36,9 @@
 
 #include "DemoStatistics.h"
 
+#include <algorithm>
+#include <vector>
+
 #include "arcnav/mapping/MapIO.h"
 #include "Paths.h"
 
@@ -95,6 +98,14 @@ namespace arcnav
                 summary.replans = follow.replans;
                 summary.mapReplans = follow.mapReplans;
                 summary.drivingReplans = follow.drivingReplans;
+                std::vector<double> intervals;
+                for (std::size_t i = 1; i < follow.drivingReplanTimes.size(); ++i)
+                    intervals.push_back(follow.drivingReplanTimes[i] - follow.drivingReplanTimes[i - 1]);
+                if (!intervals.empty())
+                {
+                    std::nth_element(intervals.begin(), intervals.begin() + intervals.size() / 2, intervals.end());
+                    summary.replanIntervalSeconds = intervals[intervals.size() / 2];
+                }
                 summary.betterPaths = follow.betterPaths;
                 summary.personContacts = follow.personContacts;
                 summary.personContactsStanding = follow.personContactsStanding;

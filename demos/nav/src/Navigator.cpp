@@ -255,8 +255,11 @@ namespace arcnav
               << fmt(s.fieldBuildSeconds, 3) << " s each), " << s.fieldUpdates << " incremental updates (mean "
               << fmt(s.fieldUpdateMs, 1) << " ms, worst " << fmt(s.worstFieldUpdateMs, 1) << " ms)\n";
             o << "  plans                    " << s.plansMade << " (" << fmt(s.plansPerSecond, 2)
-              << " per simulated second), latency mean " << fmt(s.meanPlanLatency, 3) << " s, worst "
-              << fmt(s.worstPlanLatency, 3) << " s\n";
+              << " per simulated second";
+            if (s.replanIntervalSeconds > 0.0)
+                o << "; while driving one every " << fmt(s.replanIntervalSeconds, 2) << " s, median";
+            o << "), latency mean " << fmt(s.meanPlanLatency, 3) << " s, worst " << fmt(s.worstPlanLatency, 3)
+              << " s\n";
             o << "  real time                " << fmt(s.simSeconds, 1) << " s simulated in " << fmt(s.wallSeconds, 1)
               << " s wall: " << (s.wallSeconds < s.simSeconds ? "faster" : "SLOWER") << " than real time ("
               << fmt(s.simSeconds / std::max(1e-9, s.wallSeconds), 1) << "x)\n";

@@ -226,6 +226,7 @@ namespace arcnav
                 for (std::size_t i = from + 1; i < current_.size(); ++i)
                     remaining += (current_[i] - current_[i - 1]).norm();
                 ++out_.drivingReplans;
+                out_.drivingReplanTimes.push_back(t);
                 const auto leg = legs_.better(p, remaining, options_.replanTime);
                 if (!leg)
                     return;

@@ -67,14 +67,15 @@ namespace arcnav
                 bool goalReached{false};
                 std::string ending; ///< why following ended: the goal reached, or the decision that gave up
                 int waits{0}, replans{0};
-                int mapReplans{0};             ///< new legs because a map frame showed the path blocked
-                int drivingReplans{0};         ///< plans on the latest map while driving (DemoOptions::replanPeriod)
-                int betterPaths{0};            ///< of those, taken because they were better
-                int personContacts{0};         ///< entries into the moving person
-                int personContactsStanding{0}; ///< of those, while the robot stood (below 5 cm/s)
-                int sensorStops{0};            ///< stops because a sensor fell silent
-                double blindSeconds{0.0};      ///< time stopped for a silent sensor [s]
-                double controlStepUs{0.0};     ///< mean time of a control step [us]
+                int mapReplans{0};     ///< new legs because a map frame showed the path blocked
+                int drivingReplans{0}; ///< plans on the latest map while driving (DemoOptions::replanPeriod)
+                std::vector<double> drivingReplanTimes;              ///< when they were made (simulated time [s])
+                int betterPaths{0};                                  ///< of those, taken because they were better
+                int personContacts{0};                               ///< entries into the moving person
+                int personContactsStanding{0};                       ///< of those, while the robot stood (below 5 cm/s)
+                int sensorStops{0};                                  ///< stops because a sensor fell silent
+                double blindSeconds{0.0};                            ///< time stopped for a silent sensor [s]
+                double controlStepUs{0.0};                           ///< mean time of a control step [us]
                 std::vector<std::vector<Eigen::Vector2d>> replanned; ///< every later leg's smoothed path
                 std::vector<std::string> monitorLog;                 ///< the blockage monitor's own log
             };

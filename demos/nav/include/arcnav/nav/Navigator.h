@@ -235,6 +235,8 @@ namespace arcnav
                 field, planner, smoother) [s]. */
             int plansMade{0};
             double plansPerSecond{0.0}, meanPlanLatency{0.0}, worstPlanLatency{0.0};
+            /** Median simulated time between consecutive replans while driving [s] (0 with fewer than two). */
+            double replanIntervalSeconds{0.0};
             int mappingFrames{0};
             int mapWidth{0}, mapHeight{0}, mapStride{1};    ///< map frames and the pixel stride they were mapped at
             double pixelsPerFrame{0.0}, beamsPerFrame{0.0}; ///< pixels mapped, beams cast (after discretising)

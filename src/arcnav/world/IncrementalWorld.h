@@ -76,8 +76,9 @@ namespace arcnav
             double worstUpdateSeconds{0.0};
         };
 
-        /** \brief A world of \e kind for \e body with \e options (the engine is made fast; options.field.window
-            and options.field.incremental are set here) whose window extends \e growth (m, >= 0) beyond the map. */
+        /** \brief A world of \e kind for \e body with \e options (the engine is made fast; options.field.window,
+            options.field.incremental and options.field.heightBand are set here) whose window extends \e growth (m, >=
+           0) beyond the map. */
         IncrementalWorld(Body body, SpaceKind kind, WorldOptions options, double growth = 1.0);
 
         /** \brief The world on \e map with the voxels of \e overrides made occupied or free (CollisionMap). Throws
@@ -108,8 +109,9 @@ namespace arcnav
         Eigen::AlignedBox3d windowFor(const CollisionMap &map, double growth) const;
 
     private:
-        /** Builds the field for map_ over a new window and makes the world. */
+        /** Builds the field for map_ over a new window. */
         void build();
+        /** Makes the world on map_ and the field, and counts the update that began at \e start. */
         void record(bool reused, std::chrono::steady_clock::time_point start);
 
         Body body_;

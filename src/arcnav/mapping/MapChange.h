@@ -37,12 +37,25 @@
 #ifndef ARCNAV_MAPPING_MAP_CHANGE_
 #define ARCNAV_MAPPING_MAP_CHANGE_
 
+#include <cstdint>
 #include <vector>
 
 #include <octomap/OcTreeKey.h>
 
 namespace arcnav
 {
+    /** \brief An OcTreeKey as one integer: x | y << 16 | z << 32. */
+    inline std::uint64_t packKey(const octomap::OcTreeKey &k)
+    {
+        return std::uint64_t(k[0]) | (std::uint64_t(k[1]) << 16) | (std::uint64_t(k[2]) << 32);
+    }
+
+    /** \brief The key packKey() packed. */
+    inline octomap::OcTreeKey unpackKey(std::uint64_t packed)
+    {
+        return octomap::OcTreeKey(std::uint16_t(packed), std::uint16_t(packed >> 16), std::uint16_t(packed >> 32));
+    }
+
     /** \brief A voxel (full depth) whose class an update of the map changed: it became known, or its log-odds
         crossed the map's occupancy threshold (with either of octomap's tests, >= or >). Its log-odds before the
         update (if it was known) and after it are given, so that a consumer decides with its own rule. */

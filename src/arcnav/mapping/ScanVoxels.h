@@ -50,18 +50,6 @@
 
 namespace arcnav
 {
-    /** \brief An OcTreeKey as one integer: x | y << 16 | z << 32. */
-    inline std::uint64_t packKey(const octomap::OcTreeKey &k)
-    {
-        return std::uint64_t(k[0]) | (std::uint64_t(k[1]) << 16) | (std::uint64_t(k[2]) << 32);
-    }
-
-    /** \brief The key packKey() packed. */
-    inline octomap::OcTreeKey unpackKey(std::uint64_t packed)
-    {
-        return octomap::OcTreeKey(std::uint16_t(packed), std::uint16_t(packed >> 16), std::uint16_t(packed >> 32));
-    }
-
     /** \brief The Morton code of (x, y, z), each of \e bits bits: bit 3 b + a of the code is bit b of coordinate a,
         so that at every level the three bits are octomap's child index (computeChildIdx) and sorted codes are the
         octree's depth-first order. */

@@ -64,17 +64,6 @@ namespace arcnav
             }
         };
 
-        std::uint64_t pack(const octomap::OcTreeKey &k)
-        {
-            return std::uint64_t(k[0]) | std::uint64_t(k[1]) << 16 | std::uint64_t(k[2]) << 32;
-        }
-
-        octomap::OcTreeKey unpack(std::uint64_t p)
-        {
-            return octomap::OcTreeKey(octomap::key_type(p & 0xffff), octomap::key_type((p >> 16) & 0xffff),
-                                      octomap::key_type(p >> 32));
-        }
-
         /** \brief Extends \e box (m) by the voxel \e key: key k spans [(k - 2^15) res, (k - 2^15 + 1) res). */
         void extendByVoxel(Eigen::AlignedBox3d &box, const octomap::OcTreeKey &key, double res)
         {
@@ -154,7 +143,7 @@ namespace arcnav
         overrides_ = sorted(overrides);
         for (const auto &[packed, occupied] : overrides_)
             // Not lazy: the voxel's ancestors are updated on the way, instead of a pass over the whole tree after.
-            tree->setNodeValue(unpack(packed), occupied ? occupiedLogOdds : freeLogOdds, false);
+            tree->setNodeValue(unpackKey(packed), occupied ? occupiedLogOdds : freeLogOdds, false);
         writable_ = std::move(tree);
         tree_ = writable_;
         setBounds();
@@ -165,7 +154,7 @@ namespace arcnav
         Overrides out;
         out.reserve(overrides.size());
         for (const VoxelChange &c : overrides)
-            out.emplace_back(pack(c.key), c.occupied);
+            out.emplace_back(packKey(c.key), c.occupied);
         // The last override of a voxel holds, as when they are set one after the other.
         std::stable_sort(out.begin(), out.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
         Overrides last;
@@ -185,7 +174,7 @@ namespace arcnav
         bounds_ = sourceBounds_;
         const double res = writable_->getResolution();
         for (const auto &o : overrides_)
-            extendByVoxel(bounds_, unpack(o.first), res);
+            extendByVoxel(bounds_, unpackKey(o.first), res);
     }
 
     bool CollisionMap::sourceObstacle(const octomap::OcTree &source, const octomap::OcTreeKey &key) const
@@ -220,7 +209,7 @@ namespace arcnav
         {
             if (!c.wasKnown)
                 extendByVoxel(sourceBounds_, c.key, res);
-            if (overridden(overrides_, pack(c.key)))
+            if (overridden(overrides_, packKey(c.key)))
                 continue;
             const bool before = c.wasKnown ? c.before > threshold : unknownIsObstacle;
             const bool after = c.after > threshold;
@@ -232,13 +221,13 @@ namespace arcnav
         for (const auto &[packed, occupied] : overrides_)
             if (!overridden(next, packed))
             {
-                const octomap::OcTreeKey key = unpack(packed);
+                const octomap::OcTreeKey key = unpackKey(packed);
                 if (sourceObstacle(source, key) != occupied)
                     set(key, !occupied);
             }
         for (const auto &[packed, occupied] : next)
         {
-            const octomap::OcTreeKey key = unpack(packed);
+            const octomap::OcTreeKey key = unpackKey(packed);
             const auto *old = overridden(overrides_, packed);
             if ((old ? old->second : sourceObstacle(source, key)) != occupied)
                 set(key, occupied);

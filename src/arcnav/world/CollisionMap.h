@@ -122,7 +122,7 @@ namespace arcnav
         static constexpr float freeLogOdds = -2.0f;
 
     private:
-        /** Overrides by packed key (x | y << 16 | z << 32), sorted. */
+        /** Overrides by packed key (packKey), sorted. */
         using Overrides = std::vector<std::pair<std::uint64_t, bool>>;
         static Overrides sorted(const std::vector<VoxelChange> &overrides);
         /** Whether the voxel \e key is an obstacle in \e source (a source leaf by its threshold, unknown space by

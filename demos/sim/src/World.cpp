@@ -64,7 +64,6 @@ namespace arcnav
                 return tNear <= tFar;
             }
 
-            /** Entry parameter of the ray into a box, or INF. Inside the box counts as a hit at tMin. */
             /** cos and sin of a box's yaw: most boxes are not turned, and the depth camera asks per ray. */
             void yawCosSin(double yaw, double &c, double &s)
             {
@@ -80,6 +79,7 @@ namespace arcnav
                 }
             }
 
+            /** Entry parameter of the ray into a box, or INF. Inside the box counts as a hit at tMin. */
             double rayBox(const Box &box, const Eigen::Vector3d &o, const Eigen::Vector3d &d, double tMin, double tMax)
             {
                 double c, s;

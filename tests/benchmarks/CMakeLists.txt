@@ -54,3 +54,14 @@ set_tests_properties(benchmarks.report_statistics benchmarks.malformed_configs b
     benchmarks.cfg_sweep PROPERTIES LABELS benchmarks)
 set_tests_properties(benchmarks.cfg_sweep PROPERTIES TIMEOUT 300)
 set_tests_properties(benchmarks.tiny_sweep PROPERTIES TIMEOUT 300)
+
+# The MotionBenchMaker converter and driver without VAMP (a point robot as collision checker).
+if(TARGET arcnav_mbm_core)
+    add_executable(mbm_point_driver MbmPointDriver.cpp)
+    target_link_libraries(mbm_point_driver PRIVATE arcnav_mbm_core)
+    target_compile_options(mbm_point_driver PRIVATE -Wall -Wextra)
+    add_test(NAME benchmarks.mbm_tools
+        COMMAND ${ARCNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_mbm.py --driver $<TARGET_FILE:mbm_point_driver>
+                --work ${CMAKE_CURRENT_BINARY_DIR}/mbm_tools)
+    set_tests_properties(benchmarks.mbm_tools PROPERTIES LABELS benchmarks TIMEOUT 300)
+endif()

@@ -8,7 +8,9 @@ add_library(arcnav_control STATIC
     src/RegulatedPurePursuit.cpp
     src/ControllerConfig.cpp
     src/BlockageMonitor.cpp
-    src/LocalObstacleGrid.cpp)
+    src/LocalObstacleGrid.cpp
+    src/CollisionMonitor.cpp
+    src/ObstacleTracker.cpp)
 add_library(arcnav::control ALIAS arcnav_control)
 target_include_directories(arcnav_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arcnav_control PUBLIC arcnav::common Eigen3::Eigen)

@@ -12,6 +12,7 @@ add_library(arcnav_sim STATIC
     src/BuiltinWorlds.cpp
     src/IndoorWorlds.cpp
     src/Person.cpp
+    src/SafetyLidar.cpp
     src/DiffDriveSimulator.cpp
     src/DepthCamera.cpp
     src/DriveScript.cpp

@@ -17,7 +17,7 @@ set(_stack_tests
     sim_person_test.cpp
     sim_indoor_worlds_test.cpp)
 if(TARGET arcnav_control)
-    list(APPEND _stack_tests control_test.cpp)
+    list(APPEND _stack_tests control_test.cpp control_safety_test.cpp)
 endif()
 
 add_executable(stack_tests ${_stack_tests})

@@ -113,6 +113,19 @@ namespace arcnav
             return best;
         }
 
+        std::vector<Eigen::Vector2d> LocalObstacleGrid::points() const
+        {
+            std::vector<Eigen::Vector2d> out;
+            out.reserve(cells_.size());
+            for (const std::uint64_t k : cells_)
+            {
+                const auto ix = static_cast<std::int32_t>(k >> 32);
+                const auto iy = static_cast<std::int32_t>(k & 0xffffffffu);
+                out.emplace_back((ix + 0.5) * params_.resolution, (iy + 0.5) * params_.resolution);
+            }
+            return out;
+        }
+
         ClearanceFunction LocalObstacleGrid::clearanceFunction() const
         {
             return [this](double x, double y) { return clearance(x, y); };

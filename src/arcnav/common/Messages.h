@@ -38,6 +38,7 @@
 #define ARCNAV_COMMON_MESSAGES_
 
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -103,6 +104,19 @@ namespace arcnav
         {
             return varOrientation(0) >= 0.0;
         }
+    };
+
+    /** \brief A planar laser scan (sensor_msgs/LaserScan): ranges [m] of beams at angleMin + i * angleIncrement
+        [rad] in the sensor's frame (x forward, counter-clockwise); a beam without a return within range is +inf
+        (REP 117). */
+    struct LaserScan
+    {
+        double t = 0.0;              ///< time stamp [s]
+        double angleMin = 0.0;       ///< first beam's angle [rad]
+        double angleIncrement = 0.0; ///< [rad]
+        double rangeMin = 0.0;       ///< returns nearer than this are not reported [m]
+        double rangeMax = 0.0;       ///< [m]
+        std::vector<float> ranges;   ///< one per beam [m]
     };
 
     /** \brief Dead reckoning: \e pose moved by the planar part of \e twist over \e dt seconds, at the midpoint

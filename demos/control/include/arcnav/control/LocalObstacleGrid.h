@@ -44,6 +44,7 @@
 
 #include <cstdint>
 #include <unordered_set>
+#include <vector>
 
 namespace arcnav
 {
@@ -88,6 +89,9 @@ namespace arcnav
 
             /** \brief clearance() as a callback (refers to this grid, which must outlive it). */
             ClearanceFunction clearanceFunction() const;
+
+            /** \brief The occupied cells' centres [m, world frame]. */
+            std::vector<Eigen::Vector2d> points() const;
 
             /** \brief Number of occupied cells. */
             std::size_t size() const

@@ -1,0 +1,179 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+
+#ifndef ARCNAV_CONTROL_COLLISION_MONITOR_
+#define ARCNAV_CONTROL_COLLISION_MONITOR_
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "arcnav/common/Messages.h"
+
+namespace arcnav
+{
+    namespace control
+    {
+        /** \brief Parameters of CollisionMonitor; every one has a default (doc/stack.md lists them). */
+        struct CollisionMonitorParams
+        {
+            double footprintRadius = 0.30; ///< the robot's round footprint [m]
+            /** \brief Stop zone: the footprint grown by this [m]. A command that brings an obstacle into it (or,
+                inside it, nearer) within the approach horizon is stopped or slowed. */
+            double stopMargin = 0.05;
+            /** \brief Slowdown zone: the footprint grown by this [m]; an obstacle in it ahead of the motion slows
+                the robot to slowdownRatio. */
+            double slowdownMargin = 0.10;
+            double slowdownRatio = 0.5; ///< speed factor in the slowdown zones, in (0, 1]
+            /** \brief A moving obstacle predicted within this of the footprint [m] within the horizon slows the robot
+                to slowdownRatio. */
+            double movingSlowdownMargin = 0.5;
+            /** \brief Approach check: the commanded motion (from the current velocity within the acceleration
+                limits) and the moving obstacles' predicted motion must keep out of the stop zone this long [s]; a
+                static obstacle sooner scales the command by time to collision / this (Nav2's approach polygon),
+                a moving one stops the robot, or makes it give way when it comes at the standing robot. */
+            double timeBeforeCollision = 1.5;
+            double simulationStep = 0.05;  ///< step of the predicted motion [s]
+            double maxLinearAccel = 1.0;   ///< the base's limits for the predicted motion [m/s^2]
+            double maxAngularAccel = 3.2;  ///< [rad/s^2]
+            double minApproachSpeed = 0.05; ///< an approach slower than this stops the robot [m/s]
+            double giveWaySpeed = 0.25;    ///< speed of a give-way motion, forward or back [m/s]
+            double giveWayTurnRate = 0.8;  ///< its turn rates: -this, 0, +this [rad/s]
+        };
+
+        /** \brief An obstacle that moves (a track): where it is at the monitor's time, its velocity and size. */
+        struct MovingObstacle
+        {
+            int id{-1};
+            Eigen::Vector2d position_world{Eigen::Vector2d::Zero()}; ///< [m]
+            Eigen::Vector2d velocity_world{Eigen::Vector2d::Zero()}; ///< [m/s]
+            double radius{0.25};                                     ///< [m]
+        };
+
+        /** \brief What the monitor did with a command. */
+        enum class MonitorAction
+        {
+            Pass,     ///< the command goes to the wheels as it is
+            Slowdown, ///< an obstacle in a slowdown zone: the speed scaled by slowdownRatio
+            Approach, ///< a static obstacle within the approach horizon: the command scaled
+            Stop,     ///< zero command: a contact predicted, and standing is safe
+            GiveWay   ///< a moving obstacle comes at the standing robot: a motion away from it
+        };
+
+        /** \brief Name of an action, for logs ("pass", "slow down", ...). */
+        const char *toString(MonitorAction action);
+
+        /** \brief The monitor's answer for one command. */
+        struct MonitorDecision
+        {
+            MonitorAction action{MonitorAction::Pass};
+            VelocityCommand command;                                        ///< what to send to the wheels
+            double clearance{std::numeric_limits<double>::infinity()};      ///< footprint to nearest obstacle now [m]
+            double timeToCollision{std::numeric_limits<double>::infinity()}; ///< along the command [s]
+            int obstacle{-1};   ///< the moving obstacle that decided (-1: the static points, or none)
+            std::string reason; ///< one sentence
+        };
+
+        /** \brief The stage between the controller and the wheels, as Nav2's Collision Monitor: it checks each
+            velocity command against the live obstacle points (static and moving alike: whatever the sensors return
+            now, independent of the map and the planner) and the moving obstacles' predicted motion, with stop and
+            slowdown zones round the round footprint and an approach check (time to collision along the commanded
+            motion); it logs each change of its decision. */
+        class CollisionMonitor
+        {
+        public:
+            explicit CollisionMonitor(const CollisionMonitorParams &params = CollisionMonitorParams());
+
+            /** \brief The obstacles sensed at time \e t: live points [m, world frame, in the robot's height band]
+                and the moving obstacles (their positions at \e t). Points within a moving obstacle's radius + 0.1 m
+                belong to it and are not static. */
+            void setObstacles(double t, const std::vector<Eigen::Vector2d> &points_world,
+                              std::vector<MovingObstacle> moving);
+
+            /** \brief The command to send at time \e t for \e command, the robot at \e pose moving at \e current. A
+                zero command is checked too: a moving obstacle that would reach the standing robot makes it give way
+                when a give-way motion keeps clear longer. */
+            MonitorDecision check(double t, const Pose2 &pose, const VelocityCommand &current,
+                                  const VelocityCommand &command);
+
+            /** \brief check() without logging: what the monitor would do with \e command. */
+            MonitorDecision evaluate(double t, const Pose2 &pose, const VelocityCommand &current,
+                                     const VelocityCommand &command) const;
+
+            /** \brief Each change of decision: "12.35 s: stop (...)". */
+            const std::vector<std::string> &log() const
+            {
+                return log_;
+            }
+            const CollisionMonitorParams &params() const
+            {
+                return params_;
+            }
+
+        private:
+            /** \brief The predicted motion under a command: when it first enters the stop zone (or, inside it, comes
+                nearer), its least clearance, and to what. */
+            struct Prediction
+            {
+                double timeToCollision{std::numeric_limits<double>::infinity()};
+                double minClearance{std::numeric_limits<double>::infinity()};
+                double minMovingClearance{std::numeric_limits<double>::infinity()};
+                int obstacle{-1};     ///< the moving obstacle hit first (-1: static or none)
+            };
+            Prediction predict(double t, const Pose2 &pose, const VelocityCommand &current,
+                               const VelocityCommand &command) const;
+            /** \brief Footprint clearance at \e c [m] at \e t to the static points and the moving obstacles; \e id the
+                nearest moving obstacle when it is the nearest thing (else -1); \e moving the moving ones' alone. */
+            double clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving) const;
+            /** \brief The best give-way motion at \e t, or none better than standing (\e standing). */
+            MonitorDecision giveWay(double t, const Pose2 &pose, const VelocityCommand &current,
+                                    const Prediction &standing) const;
+            void record(double t, const MonitorDecision &d);
+
+            CollisionMonitorParams params_;
+            double stamp_{0.0};
+            std::vector<Eigen::Vector2d> points_;
+            std::vector<MovingObstacle> moving_;
+            MonitorAction last_{MonitorAction::Pass};
+            std::vector<std::string> log_;
+        };
+    } // namespace control
+} // namespace arcnav
+
+#endif

@@ -1,0 +1,294 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+
+#include "arcnav/control/CollisionMonitor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace arcnav
+{
+    namespace control
+    {
+        namespace
+        {
+            std::string fmt(double x, int digits = 2)
+            {
+                std::ostringstream o;
+                o.setf(std::ios::fixed);
+                o.precision(digits);
+                o << x;
+                return o.str();
+            }
+
+            bool isZero(const VelocityCommand &c)
+            {
+                return std::abs(c.v) < 1e-6 && std::abs(c.w) < 1e-6;
+            }
+
+            double towards(double target, double current, double maxStep)
+            {
+                return current + std::clamp(target - current, -maxStep, maxStep);
+            }
+
+            VelocityCommand scaled(const VelocityCommand &c, double ratio)
+            {
+                return {c.v * ratio, c.w * ratio};
+            }
+        } // namespace
+
+        const char *toString(MonitorAction action)
+        {
+            switch (action)
+            {
+                case MonitorAction::Pass:
+                    return "pass";
+                case MonitorAction::Slowdown:
+                    return "slow down";
+                case MonitorAction::Approach:
+                    return "approach";
+                case MonitorAction::Stop:
+                    return "stop";
+                case MonitorAction::GiveWay:
+                    return "give way";
+            }
+            return "?";
+        }
+
+        CollisionMonitor::CollisionMonitor(const CollisionMonitorParams &params) : params_(params)
+        {
+        }
+
+        void CollisionMonitor::setObstacles(double t, const std::vector<Eigen::Vector2d> &points_world,
+                                            std::vector<MovingObstacle> moving)
+        {
+            stamp_ = t;
+            moving_ = std::move(moving);
+            points_.clear();
+            for (const Eigen::Vector2d &p : points_world)
+            {
+                bool onTrack = false;
+                for (const MovingObstacle &m : moving_)
+                    onTrack = onTrack || (p - m.position_world).norm() < m.radius + 0.1;
+                if (!onTrack)
+                    points_.push_back(p);
+            }
+        }
+
+        double CollisionMonitor::clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving) const
+        {
+            double best = std::numeric_limits<double>::infinity();
+            for (const Eigen::Vector2d &p : points_)
+                best = std::min(best, (p - c).squaredNorm());
+            best = std::sqrt(best) - params_.footprintRadius;
+            id = -1;
+            moving = std::numeric_limits<double>::infinity();
+            for (const MovingObstacle &m : moving_)
+            {
+                const Eigen::Vector2d at = m.position_world + (t - stamp_) * m.velocity_world;
+                const double d = (at - c).norm() - m.radius - params_.footprintRadius;
+                moving = std::min(moving, d);
+                if (d < best)
+                {
+                    best = d;
+                    id = m.id;
+                }
+            }
+            return best;
+        }
+
+        CollisionMonitor::Prediction CollisionMonitor::predict(double t, const Pose2 &pose,
+                                                               const VelocityCommand &current,
+                                                               const VelocityCommand &command) const
+        {
+            Prediction p;
+            const double dt = params_.simulationStep;
+            const int steps = std::max(1, int(std::ceil(params_.timeBeforeCollision / dt)));
+            Pose2 x = pose;
+            VelocityCommand v = current;
+            int id = -1;
+            double moving = 0.0;
+            double previous = clearanceAt({x.x, x.y}, t, id, moving);
+            for (int k = 1; k <= steps; ++k)
+            {
+                v.v = towards(command.v, v.v, params_.maxLinearAccel * dt);
+                v.w = towards(command.w, v.w, params_.maxAngularAccel * dt);
+                x.yaw += 0.5 * v.w * dt;
+                x.x += v.v * dt * std::cos(x.yaw);
+                x.y += v.v * dt * std::sin(x.yaw);
+                x.yaw += 0.5 * v.w * dt;
+                const double c = clearanceAt({x.x, x.y}, t + k * dt, id, moving);
+                p.minClearance = std::min(p.minClearance, c);
+                p.minMovingClearance = std::min(p.minMovingClearance, moving);
+                // Entering the stop zone, or coming nearer inside it: a standing robot in the zone is no contact.
+                if (c < params_.stopMargin && c < previous - 1e-4 && !std::isfinite(p.timeToCollision))
+                {
+                    p.timeToCollision = k * dt;
+                    p.obstacle = id;
+                }
+                previous = c;
+            }
+            return p;
+        }
+
+        MonitorDecision CollisionMonitor::giveWay(double t, const Pose2 &pose, const VelocityCommand &current,
+                                                  const Prediction &standing) const
+        {
+            MonitorDecision best;
+            best.action = MonitorAction::Stop;
+            best.timeToCollision = standing.timeToCollision;
+            double bestClearance = standing.minClearance;
+            for (const double v : {-params_.giveWaySpeed, params_.giveWaySpeed})
+                for (const double w : {-params_.giveWayTurnRate, 0.0, params_.giveWayTurnRate})
+                {
+                    const Prediction p = predict(t, pose, current, {v, w});
+                    const bool later = p.timeToCollision > best.timeToCollision + 1e-9;
+                    const bool same = std::abs(p.timeToCollision - best.timeToCollision) < 1e-9 ||
+                                      (std::isinf(p.timeToCollision) && std::isinf(best.timeToCollision));
+                    if (later || (same && p.minClearance > bestClearance + 0.02))
+                    {
+                        best.action = MonitorAction::GiveWay;
+                        best.command = {v, w};
+                        best.timeToCollision = p.timeToCollision;
+                        bestClearance = p.minClearance;
+                    }
+                }
+            return best;
+        }
+
+        MonitorDecision CollisionMonitor::check(double t, const Pose2 &pose, const VelocityCommand &current,
+                                                const VelocityCommand &command)
+        {
+            const MonitorDecision d = evaluate(t, pose, current, command);
+            record(t, d);
+            return d;
+        }
+
+        MonitorDecision CollisionMonitor::evaluate(double t, const Pose2 &pose, const VelocityCommand &current,
+                                                   const VelocityCommand &command) const
+        {
+            MonitorDecision d;
+            d.command = command;
+            int nearestId = -1;
+            double moving = 0.0;
+            d.clearance = clearanceAt({pose.x, pose.y}, t, nearestId, moving);
+            const Prediction p = predict(t, pose, current, command);
+            d.timeToCollision = p.timeToCollision;
+            d.obstacle = p.obstacle;
+            const double horizon = params_.timeBeforeCollision;
+            if (p.timeToCollision < horizon && (p.obstacle >= 0 || isZero(command)))
+            {
+                // A moving obstacle: slowing down may keep the robot in its way. Stand, if standing is safe.
+                const Prediction standing = isZero(command) ? p : predict(t, pose, current, {0.0, 0.0});
+                if (standing.timeToCollision >= horizon)
+                {
+                    d.action = MonitorAction::Stop;
+                    d.command = {0.0, 0.0};
+                    d.reason = "obstacle " + std::to_string(p.obstacle) + " (moving) predicted in the stop zone in " +
+                               fmt(p.timeToCollision) + " s; it passes the standing robot";
+                }
+                else
+                {
+                    MonitorDecision g = giveWay(t, pose, current, standing);
+                    g.clearance = d.clearance;
+                    g.obstacle = standing.obstacle;
+                    g.reason = "obstacle " + std::to_string(standing.obstacle) +
+                               " (moving) comes at the standing robot (stop zone in " +
+                               fmt(standing.timeToCollision) + " s): " +
+                               (g.action == MonitorAction::GiveWay
+                                    ? "move at " + fmt(g.command.v) + " m/s, " + fmt(g.command.w) + " rad/s"
+                                    : std::string("no motion keeps clear longer: stand"));
+                    if (g.action == MonitorAction::Stop)
+                        g.command = {0.0, 0.0};
+                    d = g;
+                }
+            }
+            else if (p.timeToCollision < horizon)
+            {
+                const double ratio = p.timeToCollision / horizon;
+                d.command = scaled(command, ratio);
+                d.action = std::abs(d.command.v) < params_.minApproachSpeed ? MonitorAction::Stop
+                                                                             : MonitorAction::Approach;
+                if (d.action == MonitorAction::Stop)
+                    d.command = {0.0, 0.0};
+                d.reason = "a static obstacle in the stop zone in " + fmt(p.timeToCollision) + " s along the command" +
+                           (d.action == MonitorAction::Stop ? std::string(": stop")
+                                                            : ": speed x" + fmt(ratio));
+            }
+            else if (!isZero(command))
+            {
+                // Slowdown zones: a moving obstacle predicted near, or a static point near and ahead of the motion.
+                // Hysteresis: once slowing down, the zone is 0.15 m wider until the robot leaves it, so that a
+                // prediction at its edge does not switch the speed at every step.
+                const double grow = last_ == MonitorAction::Slowdown ? 0.15 : 0.0;
+                const double movingMargin = params_.movingSlowdownMargin + grow;
+                bool slow = p.minMovingClearance < movingMargin;
+                if (!slow && std::abs(command.v) > 1e-6)
+                {
+                    const Eigen::Vector2d at(pose.x, pose.y);
+                    const Eigen::Vector2d ahead =
+                        (command.v > 0 ? 1.0 : -1.0) * Eigen::Vector2d(std::cos(pose.yaw), std::sin(pose.yaw));
+                    for (const Eigen::Vector2d &q : points_)
+                        if ((q - at).dot(ahead) > 0.0 &&
+                            (q - at).norm() - params_.footprintRadius < params_.slowdownMargin + grow)
+                        {
+                            slow = true;
+                            break;
+                        }
+                }
+                if (slow)
+                {
+                    d.action = MonitorAction::Slowdown;
+                    d.command.v = command.v * params_.slowdownRatio;
+                    d.reason = p.minMovingClearance < movingMargin
+                                   ? "a moving obstacle predicted " + fmt(p.minMovingClearance) + " m from the footprint"
+                                   : "an obstacle in the slowdown zone ahead";
+                }
+            }
+            return d;
+        }
+
+        void CollisionMonitor::record(double t, const MonitorDecision &d)
+        {
+            if (d.action == last_)
+                return;
+            last_ = d.action;
+            log_.push_back(fmt(t) + " s: " + toString(d.action) + (d.reason.empty() ? "" : " (" + d.reason + ")"));
+        }
+    } // namespace control
+} // namespace arcnav

@@ -1,0 +1,250 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+
+// The safety stage's parts: the collision monitor's zones, approach check and give-way, the moving-obstacle
+// tracker, the safety lidar.
+#include "arcnav/control/CollisionMonitor.h"
+#include "arcnav/control/ObstacleTracker.h"
+#include "arcnav/sim/SafetyLidar.h"
+#include "arcnav/sim/World.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace arcnav;
+
+namespace
+{
+    /** A wall across the x axis at \a x, from y = -1 to 1, as points every 5 cm. */
+    std::vector<Eigen::Vector2d> wallAt(double x)
+    {
+        std::vector<Eigen::Vector2d> points;
+        for (double y = -1.0; y <= 1.0 + 1e-9; y += 0.05)
+            points.emplace_back(x, y);
+        return points;
+    }
+
+    /** The half of a circle of \a radius round \a centre that faces \a viewer, as points every 0.1 rad. */
+    std::vector<Eigen::Vector2d> visibleArc(const Eigen::Vector2d &centre, double radius, const Eigen::Vector2d &viewer)
+    {
+        std::vector<Eigen::Vector2d> points;
+        const Eigen::Vector2d towards = viewer - centre;
+        const double facing = std::atan2(towards.y(), towards.x());
+        for (double a = -M_PI / 2; a <= M_PI / 2 + 1e-9; a += 0.1)
+            points.push_back(centre + radius * Eigen::Vector2d(std::cos(facing + a), std::sin(facing + a)));
+        return points;
+    }
+
+    control::MovingObstacle person(const Eigen::Vector2d &at, const Eigen::Vector2d &velocity)
+    {
+        return {7, at, velocity, 0.25};
+    }
+
+    const Pose2 origin{0.0, 0.0, 0.0};
+} // namespace
+
+TEST(CollisionMonitor, StopsAtAnObstacleInTheStopZoneOnlyWhenTheCommandApproachesIt)
+{
+    control::CollisionMonitor monitor;
+    monitor.setObstacles(0.0, wallAt(0.33), {}); // 3 cm from the footprint: inside the 5 cm stop zone
+    const auto forward = monitor.check(0.0, origin, {0.0, 0.0}, {0.3, 0.0});
+    EXPECT_EQ(forward.action, control::MonitorAction::Stop);
+    EXPECT_EQ(forward.command.v, 0.0);
+    EXPECT_NEAR(forward.clearance, 0.03, 1e-9);
+    // Backing away, or turning on the spot (the round footprint does not move), is let through.
+    EXPECT_EQ(monitor.check(0.1, origin, {0.0, 0.0}, {-0.2, 0.0}).action, control::MonitorAction::Pass);
+    const auto turn = monitor.check(0.2, origin, {0.0, 0.0}, {0.0, 1.0});
+    EXPECT_EQ(turn.action, control::MonitorAction::Pass);
+    EXPECT_EQ(turn.command.w, 1.0);
+    EXPECT_EQ(monitor.log().size(), 2u); // stop, then pass: each change once
+}
+
+TEST(CollisionMonitor, ApproachScalesTheCommandByTheTimeToCollision)
+{
+    control::CollisionMonitor monitor;
+    monitor.setObstacles(0.0, wallAt(1.0), {});
+    // At 0.5 m/s the stop zone (0.35 m from the centre) meets the wall after 0.65 m: 1.3 s, inside the 1.5 s horizon.
+    const auto d = monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.0});
+    EXPECT_EQ(d.action, control::MonitorAction::Approach);
+    EXPECT_NEAR(d.timeToCollision, 1.3, 0.051);
+    EXPECT_NEAR(d.command.v, 0.5 * d.timeToCollision / 1.5, 1e-9);
+    // Far away, or driving parallel to it, nothing happens.
+    monitor.setObstacles(0.0, wallAt(3.0), {});
+    EXPECT_EQ(monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.0}).action, control::MonitorAction::Pass);
+    monitor.setObstacles(0.0, wallAt(1.0), {});
+    EXPECT_EQ(monitor.check(0.0, {0.0, 0.0, M_PI / 2}, {0.5, 0.0}, {0.5, 0.0}).action, control::MonitorAction::Pass);
+}
+
+TEST(CollisionMonitor, SlowsDownForAnObstacleInTheSlowdownZoneAhead)
+{
+    control::CollisionMonitor monitor;
+    // A post 0.17 m ahead and 0.36 m to the side: 0.098 m from the footprint; driving past it keeps 0.06 m, out of
+    // the stop zone.
+    monitor.setObstacles(0.0, {{0.17, 0.36}}, {});
+    const auto d = monitor.check(0.0, origin, {0.2, 0.0}, {0.2, 0.0});
+    EXPECT_EQ(d.action, control::MonitorAction::Slowdown);
+    EXPECT_NEAR(d.command.v, 0.1, 1e-9);
+    // Behind the robot it does not slow it.
+    monitor.setObstacles(0.0, {{-0.17, 0.36}}, {});
+    EXPECT_EQ(monitor.check(0.0, origin, {0.2, 0.0}, {0.2, 0.0}).action, control::MonitorAction::Pass);
+}
+
+TEST(CollisionMonitor, StopsForAPersonAboutToCrossAndDrivesOnOnceThePredictionClears)
+{
+    control::CollisionMonitor monitor;
+    // 1 m ahead and 1 m to the right, walking left at 1 m/s: it crosses the robot's way in about a second.
+    monitor.setObstacles(0.0, {}, {person({1.0, -1.0}, {0.0, 1.0})});
+    const auto d = monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.0});
+    EXPECT_EQ(d.action, control::MonitorAction::Stop);
+    EXPECT_EQ(d.obstacle, 7);
+    EXPECT_EQ(d.command.v, 0.0);
+    // Without its predicted motion (standing there) the person is not in the way.
+    monitor.setObstacles(0.0, {}, {person({1.0, -1.0}, {0.0, 0.0})});
+    EXPECT_NE(monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.0}).action, control::MonitorAction::Stop);
+    // Once past (1 m to the left, walking away), the robot drives on at full speed.
+    monitor.setObstacles(0.0, {}, {person({1.0, 1.2}, {0.0, 1.0})});
+    const auto later = monitor.check(0.0, origin, {0.0, 0.0}, {0.5, 0.0});
+    EXPECT_EQ(later.action, control::MonitorAction::Pass);
+    EXPECT_EQ(later.command.v, 0.5);
+}
+
+TEST(CollisionMonitor, GivesWayToAPersonWalkingIntoTheStandingRobot)
+{
+    control::CollisionMonitor monitor;
+    // Head-on at 1 m/s from 1.2 m: the standing robot would be walked into.
+    monitor.setObstacles(0.0, {}, {person({1.2, 0.0}, {-1.0, 0.0})});
+    const auto d = monitor.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0});
+    ASSERT_EQ(d.action, control::MonitorAction::GiveWay) << d.reason;
+    EXPECT_NE(d.command.v, 0.0);
+    EXPECT_NE(d.command.w, 0.0); // out of its line, not only back along it
+    // With a wall right behind the robot and beside it, it does not back into them.
+    std::vector<Eigen::Vector2d> box = wallAt(-0.36);
+    for (double x = -0.36; x <= 1.0; x += 0.05)
+    {
+        box.emplace_back(x, 0.36);
+        box.emplace_back(x, -0.36);
+    }
+    monitor.setObstacles(0.0, box, {person({1.2, 0.0}, {-1.0, 0.0})});
+    const auto boxed = monitor.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0});
+    EXPECT_EQ(boxed.action, control::MonitorAction::Stop) << boxed.reason;
+    EXPECT_EQ(boxed.command.v, 0.0);
+}
+
+TEST(ObstacleTracker, EstimatesTheVelocityOfAWalkingPersonFromTheVisibleSideOfItsBody)
+{
+    control::ObstacleTracker tracker;
+    const Eigen::Vector2d viewer(0.0, -3.0), velocity(0.8, 0.0);
+    for (int k = 0; k <= 20; ++k)
+    {
+        const double t = 0.1 * k;
+        tracker.update(t, visibleArc(Eigen::Vector2d(-1.0, 0.0) + t * velocity, 0.25, viewer));
+    }
+    ASSERT_EQ(tracker.tracks().size(), 1u);
+    const control::Track &track = tracker.tracks().front();
+    EXPECT_TRUE(track.confirmed);
+    EXPECT_TRUE(track.hasMoved);
+    EXPECT_NEAR(track.velocity().x(), 0.8, 0.1);
+    EXPECT_NEAR(track.velocity().y(), 0.0, 0.1);
+    const auto moving = tracker.moving(2.5);
+    ASSERT_EQ(moving.size(), 1u);
+    EXPECT_NEAR(moving.front().position_world.x(), -1.0 + 2.5 * 0.8, 0.15); // predicted half a second on
+}
+
+TEST(ObstacleTracker, StandingObjectsAreNotMovingTracksAndUnseenTracksAreDropped)
+{
+    control::ObstacleTracker tracker;
+    const Eigen::Vector2d viewer(0.0, -3.0);
+    for (int k = 0; k <= 10; ++k)
+    {
+        std::vector<Eigen::Vector2d> points = visibleArc({-1.0, 0.0}, 0.2, viewer);
+        const std::vector<Eigen::Vector2d> walker = visibleArc({1.0 + 0.1 * k, 0.0}, 0.25, viewer);
+        points.insert(points.end(), walker.begin(), walker.end());
+        points.push_back({3.0, 3.0}); // a lone point is noise, no cluster
+        tracker.update(0.1 * k, points);
+    }
+    ASSERT_EQ(tracker.tracks().size(), 2u);
+    EXPECT_EQ(tracker.moving(1.0).size(), 1u);
+    EXPECT_GT(tracker.moving(1.0).front().position_world.x(), 1.5);
+    tracker.update(1.6, {});
+    EXPECT_EQ(tracker.tracks().size(), 2u);
+    tracker.update(2.2, {});
+    EXPECT_TRUE(tracker.tracks().empty());
+}
+
+TEST(ObstacleTracker, AWallIsNoTrack)
+{
+    control::ObstacleTracker tracker;
+    for (int k = 0; k < 5; ++k)
+        tracker.update(0.1 * k, wallAt(2.0));
+    EXPECT_TRUE(tracker.tracks().empty());
+}
+
+TEST(SafetyLidar, SeesAPersonAllRoundAtTheRightRange)
+{
+    sim::World world;
+    world.floor = true;
+    sim::CrossingPerson p;
+    p.start_world = {0.0, -2.0};
+    p.end_world = {0.0, 2.0};
+    p.speed = 1.0;
+    p.pingPong = false;
+    world.people.push_back(p);
+    sim::SafetyLidarParams params;
+    params.rangeNoise = 0.0;
+    sim::SafetyLidar lidar(params);
+    // The robot at (-1, 0) facing east; the person at (0, -2) at t = 0: behind-right of it.
+    const LaserScan s = lidar.scan(world, {-1.0, 0.0, M_PI}, 0.0);
+    ASSERT_EQ(int(s.ranges.size()), params.beams);
+    double nearest = INFINITY;
+    int beam = -1;
+    for (int i = 0; i < int(s.ranges.size()); ++i)
+        if (s.ranges[i] < nearest)
+        {
+            nearest = s.ranges[i];
+            beam = i;
+        }
+    EXPECT_NEAR(nearest, std::sqrt(5.0) - 0.25, 0.02);
+    const double bearing = std::remainder(M_PI + s.angleMin + beam * s.angleIncrement, 2.0 * M_PI);
+    EXPECT_NEAR(bearing, std::atan2(-2.0, 1.0), 0.03);
+    // The floor is below the scan plane: no other return.
+    int returns = 0;
+    for (float r : s.ranges)
+        returns += std::isfinite(r) ? 1 : 0;
+    EXPECT_LT(returns, 20);
+}

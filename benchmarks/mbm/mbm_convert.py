@@ -214,7 +214,7 @@ def convert(archive_path, robot, joints, progress=sys.stderr):
                 raise ConvertError("%s: a second %s %d of family %s" % (where, kind, index, family))
             table[family][index] = scene_objects(data, where) if kind == "scene" else request_states(data, joints,
                                                                                                        where)
-            if progress and (i + 1) % 100 == 0:
+            if progress and progress.isatty() and (i + 1) % 100 == 0:
                 progress.write("\rread %d of %d files" % (i + 1, len(members)))
         if progress and members:
             progress.write("\rread %d of %d files\n" % (len(members), len(members)))

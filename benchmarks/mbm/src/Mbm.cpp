@@ -154,14 +154,20 @@ namespace arcnav
                 return o.str();
             }
 
-            /** \brief Watches a problem definition from the planner's own termination checks: the first exact
-                solution (time, cost, path) and each improvement of the best exact cost. */
+            /** \brief Watches a run for exact solutions, the same way for every planner: the planner's own termination
+                checks look at the problem definition (planners that put each solution there as they find it), and the
+                problem definition's intermediate-solution callback reports the solutions of planners that call it
+                (BIT* and its family keep theirs until solve() returns). Records the first exact solution (time, cost,
+                path) and each improvement of the best cost. */
             class SolutionWatch
             {
             public:
                 SolutionWatch(ob::ProblemDefinitionPtr pdef, ob::OptimizationObjectivePtr objective)
                     : pdef_(std::move(pdef)), objective_(std::move(objective))
                 {
+                    pdef_->setIntermediateSolutionCallback(
+                        [this](const ob::Planner *, const std::vector<const ob::State *> &states, const ob::Cost &)
+                        { reported(states); });
                 }
 
                 void start()
@@ -169,7 +175,7 @@ namespace arcnav
                     start_ = Clock::now();
                 }
 
-                /** \brief Looks at the problem definition; returns whether it holds an exact solution. */
+                /** \brief Looks at the problem definition; returns whether an exact solution has been seen. */
                 bool look()
                 {
                     const std::size_t count = pdef_->getSolutionCount();
@@ -178,23 +184,8 @@ namespace arcnav
                     seen_ = count;
                     const double now = seconds(start_, Clock::now());
                     for (const ob::PlannerSolution &s : pdef_->getSolutions())
-                    {
-                        if (s.approximate_ || !s.path_)
-                            continue;
-                        const double cost = s.path_->cost(objective_).value();
-                        if (!haveExact_)
-                        {
-                            haveExact_ = true;
-                            firstTime_ = now;
-                            firstCost_ = cost;
-                            firstPath_ = s.path_;
-                        }
-                        if (cost < best_)
-                        {
-                            best_ = cost;
-                            progress_.emplace_back(now, cost);
-                        }
-                    }
+                        if (!s.approximate_ && s.path_)
+                            record(now, s.path_);
                     return haveExact_;
                 }
 
@@ -224,6 +215,38 @@ namespace arcnav
                 }
 
             private:
+                /** \brief A solution from the callback, as a path from the start (planners differ in the order). */
+                void reported(const std::vector<const ob::State *> &states)
+                {
+                    const double now = seconds(start_, Clock::now());
+                    const ob::SpaceInformationPtr &si = pdef_->getSpaceInformation();
+                    auto path = std::make_shared<og::PathGeometric>(si);
+                    for (const ob::State *state : states)
+                        path->append(state);
+                    if (path->getStateCount() > 1u &&
+                        si->distance(path->getState(0), pdef_->getStartState(0)) >
+                            si->distance(path->getState(path->getStateCount() - 1u), pdef_->getStartState(0)))
+                        path->reverse();
+                    record(now, path);
+                }
+
+                void record(double now, const ob::PathPtr &path)
+                {
+                    const double cost = path->cost(objective_).value();
+                    if (!haveExact_)
+                    {
+                        haveExact_ = true;
+                        firstTime_ = now;
+                        firstCost_ = cost;
+                        firstPath_ = path;
+                    }
+                    if (cost < best_)
+                    {
+                        best_ = cost;
+                        progress_.emplace_back(now, cost);
+                    }
+                }
+
                 ob::ProblemDefinitionPtr pdef_;
                 ob::OptimizationObjectivePtr objective_;
                 Clock::time_point start_{};
@@ -334,11 +357,11 @@ namespace arcnav
                 auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
                 pdef->setOptimizationObjective(objective);
 
+                SolutionWatch watch(pdef, objective);
                 ob::PlannerPtr planner = planners::makePlanner(plannerName, si);
                 planner->setProblemDefinition(pdef);
                 planner->setup();
 
-                SolutionWatch watch(pdef, objective);
                 const bool stopAtFirst = options.stopAtFirst;
                 ob::PlannerTerminationCondition ptc([&watch, stopAtFirst] { return watch.look() && stopAtFirst; });
                 ob::PlannerTerminationCondition limit =

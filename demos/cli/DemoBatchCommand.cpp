@@ -41,11 +41,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <random>
 #include <sstream>
+#include <vector>
 
 #include "arcnav/common/Error.h"
 #include "arcnav/nav/Navigator.h"
@@ -59,15 +61,15 @@ namespace arcnav_cli
         struct BatchArgs
         {
             unsigned int worlds{10}, seed{1};
-            int maxRooms{3};
+            int maxRooms{3}, walkers{3};
             double maxRoomSize{20.0}, maxDrive{-1.0};
             std::string out{"arcnav_batch_out"}, unknown{"hidden"};
-            bool shortMode{false};
+            bool shortMode{false}, noMonitor{false}, noTracking{false};
         };
 
-        /** One run's outcome: "reached", "collision", "not reached" (the drive ended short of the goal), "skipped"
-            (no start in the world: no run) or "stopped"
-            (the demo gave up with an error), and why. */
+        /** One run's outcome: "reached", "collision" (with the static world), "contact" (the robot moved into a
+            person: not a success, whether it reached the goal or not), "not reached" (the drive ended short of the
+            goal), "skipped" (no start in the world: no run) or "stopped" (the demo gave up with an error), and why. */
         struct Outcome
         {
             std::string kind, reason;
@@ -87,6 +89,8 @@ namespace arcnav_cli
             o.seed = seed;
             o.unknown = arcnav::nav::parseUnknownSpace(a.unknown);
             o.maxDriveTime = a.maxDrive;
+            o.collisionMonitor = !a.noMonitor;
+            o.tracking = !a.noTracking;
             Outcome r;
             try
             {
@@ -97,8 +101,16 @@ namespace arcnav_cli
                 return {"stopped", e.what(), {}};
             }
             const auto &s = r.summary;
-            r.kind = s.collisions > 0 ? "collision" : s.goalReached ? "reached" : "not reached";
-            r.reason = s.goalReached && s.collisions == 0 ? "" : s.ending.empty() ? "no reason given" : s.ending;
+            r.kind = s.collisions > 0              ? "collision"
+                     : s.personContactsMoving > 0 ? "contact"
+                     : s.goalReached              ? "reached"
+                                                  : "not reached";
+            if (r.kind == "reached")
+                return r;
+            r.reason = s.ending.empty() ? "no reason given" : s.ending;
+            if (r.kind == "contact")
+                r.reason = std::to_string(s.personContactsMoving) + " person contact" +
+                           (s.personContactsMoving == 1 ? "" : "s") + " while moving; " + r.reason;
             return r;
         }
 
@@ -139,6 +151,57 @@ namespace arcnav_cli
             return "\"" + text + "\"";
         }
 
+        /** A distance for the report: empty when there is none (infinity). */
+        std::string metres(double d)
+        {
+            if (!std::isfinite(d))
+                return "";
+            std::ostringstream o;
+            o << std::fixed << std::setprecision(3) << d;
+            return o.str();
+        }
+
+        /** What the batch prints after the outcomes: contacts, closest approaches, reach rate, time to goal. */
+        struct Totals
+        {
+            int collisions{0}, contactsMoving{0}, contactsStanding{0}, runsWithMovingContact{0};
+            double closest{INFINITY}, closestMoving{INFINITY};
+            std::vector<double> reachedSeconds;
+
+            void add(const Outcome &r)
+            {
+                const auto &s = r.summary;
+                collisions += s.collisions;
+                contactsMoving += s.personContactsMoving;
+                contactsStanding += s.personContactsStanding;
+                runsWithMovingContact += s.personContactsMoving > 0 ? 1 : 0;
+                closest = std::min(closest, s.minPersonClearance);
+                closestMoving = std::min(closestMoving, s.minPersonClearanceMoving);
+                if (s.goalReached)
+                    reachedSeconds.push_back(s.simSeconds);
+            }
+
+            void print(std::ostream &out, int runs) const
+            {
+                out << "  static collisions " << collisions << "\n  person contacts   " << contactsMoving
+                    << " while the robot moved (in " << runsWithMovingContact << " runs), " << contactsStanding
+                    << " while it stood\n";
+                if (std::isfinite(closest))
+                    out << "  closest approach  " << metres(closest) << " m to a person (robot edge to person edge), "
+                        << (std::isfinite(closestMoving) ? metres(closestMoving) + " m" : std::string("n/a"))
+                        << " while moving\n";
+                out << "  goal reached      " << reachedSeconds.size() << " of " << runs << " runs";
+                if (!reachedSeconds.empty())
+                {
+                    std::vector<double> t = reachedSeconds;
+                    std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
+                    out << ", median simulated time " << std::fixed << std::setprecision(1) << t[t.size() / 2]
+                        << " s" << std::defaultfloat;
+                }
+                out << "\n";
+            }
+        };
+
         void run(const BatchArgs &a)
         {
             arcnav::nav::parseUnknownSpace(a.unknown); // before the first world
@@ -146,6 +209,9 @@ namespace arcnav_cli
                 throw arcnav::Error("--worlds", "count", "expected at least 1 world");
             arcnav::sim::IndoorWorldOptions worldOptions;
             worldOptions.maxRooms = a.maxRooms;
+            worldOptions.people = a.walkers > 0 ? 0 : 1;
+            if (a.walkers < 0)
+                throw arcnav::Error("--walkers", "count", "expected 0 or more walkers");
             worldOptions.maxRoomSize = a.maxRoomSize;
             if (a.maxRooms < 1)
                 throw arcnav::Error("--max-rooms", "count", "expected at least 1 room");
@@ -156,21 +222,31 @@ namespace arcnav_cli
             std::ofstream report(a.out + "/report.csv");
             if (!report)
                 throw arcnav::Error(a.out + "/report.csv", "", "cannot open the file for writing");
-            report << "world_seed,start_x,start_y,start_yaw,goal_x,goal_y,outcome,collisions,sim_s,wall_s,"
+            report << "world_seed,start_x,start_y,start_yaw,goal_x,goal_y,outcome,collisions,person_contacts_moving,"
+                      "person_contacts_standing,closest_person_m,closest_person_moving_m,goal_reached,sim_s,wall_s,"
                       "path_m,ekf_rmse_m,ekf_max_m,reason\n";
             std::map<std::string, int> counts;
-            int collisions = 0;
+            Totals totals;
             for (unsigned int i = 0; i < a.worlds; ++i)
             {
                 const unsigned int seed = a.seed + i;
                 const auto generated = arcnav::sim::generateIndoorWorld(seed, worldOptions);
                 const std::string world = a.out + "/world_" + std::to_string(seed) + ".yaml";
-                std::ofstream(world) << generated.yaml;
                 // Start and goal: free for the planning body and connected for it in the true world.
                 const arcnav::sim::FreeSpaceGrid grid(generated.world, planningEnvelope());
                 std::mt19937 rng(seed);
                 const auto start = openStart(generated.world, grid, rng);
                 const auto goal = start ? grid.randomReachable(*start, rng) : std::nullopt;
+                // People that behave like people, placed for this start and goal (or the generator's straight
+                // walker with --walkers 0).
+                std::string yaml = generated.yaml;
+                if (a.walkers > 0 && start && goal)
+                {
+                    arcnav::sim::WalkerOptions w;
+                    w.count = a.walkers;
+                    yaml += arcnav::sim::peopleYaml(arcnav::sim::generateWalkers(generated.world, *start, *goal, rng, w));
+                }
+                std::ofstream(world) << yaml;
                 Outcome r;
                 Eigen::Vector3d pose = Eigen::Vector3d::Zero();
                 if (!start || !goal)
@@ -183,18 +259,24 @@ namespace arcnav_cli
                     r = runOne(a, seed, world, pose, *goal, a.out + "/run_" + std::to_string(seed));
                 }
                 ++counts[r.kind];
-                collisions += r.summary.collisions;
+                totals.add(r);
                 std::cerr << "world " << seed << ": " << r.kind << (r.reason.empty() ? "" : " (" + r.reason + ")")
                           << "\n";
                 report << seed << ',' << pose.x() << ',' << pose.y() << ',' << pose.z() << ','
                        << (goal ? goal->x() : NAN) << ',' << (goal ? goal->y() : NAN) << ',' << r.kind << ','
-                       << r.summary.collisions << ',' << r.summary.simSeconds << ',' << r.summary.wallSeconds << ','
+                       << r.summary.collisions << ',' << r.summary.personContactsMoving << ','
+                       << r.summary.personContactsStanding << ',' << metres(r.summary.minPersonClearance) << ','
+                       << metres(r.summary.minPersonClearanceMoving) << ',' << (r.summary.goalReached ? 1 : 0) << ','
+                       << r.summary.simSeconds << ',' << r.summary.wallSeconds << ','
                        << r.summary.smoothedLength << ',' << r.summary.ekfRmse << ',' << r.summary.ekfMaxError << ','
                        << csvField(r.reason) << '\n';
             }
             std::cout << "arcnav demo-batch: " << a.worlds << " generated worlds (seeds " << a.seed << ".."
                       << a.seed + a.worlds - 1 << "), each goal reachable for the planning body; unknown space "
-                      << a.unknown << "\n";
+                      << a.unknown << "; "
+                      << (a.walkers > 0 ? std::to_string(a.walkers) + " walkers per world" : std::string("one straight walker"))
+                      << "; collision monitor " << (a.noMonitor ? "off" : "on") << ", tracking "
+                      << (a.noTracking ? "off" : "on") << "\n";
             // Percentages of the runs: a world without a start (skipped) has none.
             const int runs = int(a.worlds) - counts["skipped"];
             for (const auto &[kind, n] : counts)
@@ -205,7 +287,8 @@ namespace arcnav_cli
                                       : " (" + std::to_string(std::lround(100.0 * n / std::max(1, runs))) + " % of " +
                                             std::to_string(runs) + " runs)")
                               << "\n";
-            std::cout << "  static collisions " << collisions << "\n  report      " << a.out << "/report.csv\n";
+            totals.print(std::cout, runs);
+            std::cout << "  report            " << a.out << "/report.csv\n";
         }
     } // namespace
 
@@ -220,10 +303,16 @@ namespace arcnav_cli
         sub->add_option("--max-rooms", a->maxRooms, "At most this many rooms per world (default 3)");
         sub->add_option("--max-room-size", a->maxRoomSize, "Rooms' sides at most [m] (default 20; at least 6)");
         sub->add_option("--out", a->out, "Output folder: worlds, runs, report.csv (default arcnav_batch_out)");
+        sub->add_option("--walkers", a->walkers,
+                        "People per world that set off at random times and walk head-on, across the robot's way and "
+                        "between random places, stopping and turning (default 3; 0: one straight walker as the "
+                        "world generator places it)");
         sub->add_flag("--short", a->shortMode, "The demo's quick mode (downscaled camera, shorter budgets)");
         sub->add_option("--max-drive", a->maxDrive,
                         "Give up a run after driving this long [s] (default: the demo's, 60 with --short, else 150)")
             ->check(CLI::PositiveNumber);
+        sub->add_flag("--no-collision-monitor", a->noMonitor, "As arcnav demo: commands go to the wheels unchecked");
+        sub->add_flag("--no-tracking", a->noTracking, "As arcnav demo: nothing that moves is tracked");
         sub->add_option("--unknown", a->unknown, "Unknown space: hidden (default) or occupied, as arcnav demo");
         sub->callback([a] { run(*a); });
     }

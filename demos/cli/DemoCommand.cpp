@@ -55,7 +55,7 @@ namespace arcnav_cli
         {
             std::string world{"lab"}, goal, start, out{"arcnav_demo_out"}, aerialStart, aerialGoal, unknown{"hidden"};
             double aerialRadius{0.2};
-            bool shortMode{false}, quiet{false}, aerial{false}, animate{false};
+            bool shortMode{false}, quiet{false}, aerial{false}, animate{false}, noMonitor{false}, noTracking{false};
             unsigned int seed{1};
             int mapStride{1};
             double planTime{-1.0}, waitTimeout{3.0}, personStop{-1.0}, maxDrive{-1.0};
@@ -110,11 +110,17 @@ namespace arcnav_cli
         CLI::Option *animate =
             sub->add_flag("--animate", a->animate,
                           "Write the drive as a PNG sequence (a frame every second of simulated time) into OUT/drive");
+        CLI::Option *noMonitor = sub->add_flag(
+            "--no-collision-monitor", a->noMonitor,
+            "Send the controller's commands to the wheels unchecked (no stop/slowdown zones, approach check, give-way)");
+        CLI::Option *noTracking = sub->add_flag(
+            "--no-tracking", a->noTracking,
+            "Track nothing that moves: no predicted motion for the monitor, people's points go into the map");
         sub->add_flag("--quiet", a->quiet, "No progress bars");
         // The aerial variant flies in the lab after the ground robot's lab mapping drive: the ground robot's world,
         // goal and driving options do not apply to it, and its own options need it (an error rather than ignored).
         for (CLI::Option *groundOnly : {world, goal, start, wait, replanPeriod, replanTime, personStop, stride, unknown,
-                                        maxDrive, faults, animate})
+                                        maxDrive, faults, animate, noMonitor, noTracking})
             aerial->excludes(groundOnly);
         for (CLI::Option *aerialOnly : {aerialStart, aerialGoal, aerialRadius})
             aerialOnly->needs(aerial);
@@ -123,6 +129,8 @@ namespace arcnav_cli
             {
                 arcnav::nav::DemoOptions o;
                 o.world = a->world;
+                o.collisionMonitor = !a->noMonitor;
+                o.tracking = !a->noTracking;
                 if (!a->goal.empty())
                 {
                     const auto v = parseNumbers(a->goal, "--goal");

@@ -24,6 +24,7 @@ add_library(arcnav_nav STATIC
     src/PersonCrossing.cpp
     src/PathFollowing.cpp
     src/WorldContact.cpp
+    src/Safety.cpp
     src/DemoStatistics.cpp
     src/DemoOutputs.cpp
     src/Robot.cpp

@@ -108,7 +108,10 @@ TEST(NavDemo, ShortRunReachesTheGoalWithoutCollisionsAndWritesEveryFile)
     std::string out, err;
     const int code = runCli("demo --short --quiet --animate --out " + dir, out, err);
     ASSERT_EQ(code, 0) << out << err;
-    EXPECT_NE(out.find("collisions (true world)  0 static, 0 person contacts"), std::string::npos) << out;
+    EXPECT_NE(out.find("collisions (true world)  0 static, 0 person contacts (0 while the robot moved, 0 while it stood"),
+              std::string::npos)
+        << out;
+    EXPECT_NE(out.find("closest to a person      "), std::string::npos) << out;
     EXPECT_NE(out.find("goal reached             yes"), std::string::npos) << out;
     // The person crosses the planned path ahead of the robot: it stops, waits and goes on (no replan needed).
     const std::size_t waits = out.find("waits / replans          ");
@@ -471,21 +474,26 @@ TEST(NavDemo, BatchCommandRunsGeneratedWorldsAndCountsEveryOutcomeWithItsReason)
     std::string line;
     std::getline(report, line);
     EXPECT_EQ(line.rfind("world_seed,", 0), 0u) << line;
+    // Every contact is counted: person contacts while the robot moved and while it stood, the closest approach.
+    EXPECT_NE(line.find(",outcome,collisions,person_contacts_moving,person_contacts_standing,closest_person_m,"
+                        "closest_person_moving_m,goal_reached,"),
+              std::string::npos)
+        << line;
     int rows = 0;
     while (std::getline(report, line))
     {
         ++rows;
         const bool reached = line.find(",reached,") != std::string::npos;
-        const bool failed =
-            line.find(",not reached,") != std::string::npos || line.find(",stopped,") != std::string::npos ||
-            line.find(",skipped,") != std::string::npos || line.find(",collision,") != std::string::npos;
+        const bool failed = line.find(",not reached,") != std::string::npos ||
+                            line.find(",stopped,") != std::string::npos || line.find(",skipped,") != std::string::npos ||
+                            line.find(",collision,") != std::string::npos || line.find(",contact,") != std::string::npos;
         EXPECT_TRUE(reached != failed) << line;
         // A failure names its reason (the last field, quoted and not empty); a success has none.
         EXPECT_EQ(line.substr(line.size() - 2) == "\"\"", reached) << line;
     }
     EXPECT_EQ(rows, 2);
     int counted = 0;
-    for (const char *kind : {"reached ", "not reached ", "stopped ", "collision ", "skipped "})
+    for (const char *kind : {"reached ", "not reached ", "stopped ", "collision ", "contact ", "skipped "})
     {
         const auto at = out.find(std::string("  ") + kind);
         if (at != std::string::npos)
@@ -493,6 +501,9 @@ TEST(NavDemo, BatchCommandRunsGeneratedWorldsAndCountsEveryOutcomeWithItsReason)
     }
     EXPECT_EQ(counted, 2) << out;
     EXPECT_NE(out.find("static collisions 0"), std::string::npos) << out;
+    EXPECT_NE(out.find("  person contacts   "), std::string::npos) << out;
+    EXPECT_NE(out.find(" while the robot moved (in "), std::string::npos) << out;
+    EXPECT_NE(out.find("  goal reached      "), std::string::npos) << out;
     EXPECT_TRUE(std::ifstream(dir + "/world_1.yaml").good());
 }
 

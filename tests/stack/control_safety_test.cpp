@@ -147,12 +147,17 @@ TEST(CollisionMonitor, StopsForAPersonAboutToCrossAndDrivesOnOnceThePredictionCl
 TEST(CollisionMonitor, GivesWayToAPersonWalkingIntoTheStandingRobot)
 {
     control::CollisionMonitor monitor;
-    // Head-on at 1 m/s from 1.2 m: the standing robot would be walked into.
-    monitor.setObstacles(0.0, {}, {person({1.2, 0.0}, {-1.0, 0.0})});
+    // Head-on at 1 m/s from 3 m: the standing robot would be walked into in 2.4 s.
+    monitor.setObstacles(0.0, {}, {person({3.0, 0.0}, {-1.0, 0.0})});
     const auto d = monitor.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0});
     ASSERT_EQ(d.action, control::MonitorAction::GiveWay) << d.reason;
     EXPECT_NE(d.command.v, 0.0);
     EXPECT_NE(d.command.w, 0.0); // out of its line, not only back along it
+    // From 1.2 m no motion gets out of its way in time: the robot stands rather than move into the person.
+    monitor.setObstacles(0.0, {}, {person({1.2, 0.0}, {-1.0, 0.0})});
+    const auto late = monitor.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0});
+    EXPECT_EQ(late.action, control::MonitorAction::Stop) << late.reason;
+    EXPECT_EQ(late.command.v, 0.0);
     // With a wall right behind the robot and beside it, it does not back into them.
     std::vector<Eigen::Vector2d> box = wallAt(-0.36);
     for (double x = -0.36; x <= 1.0; x += 0.05)
@@ -160,7 +165,7 @@ TEST(CollisionMonitor, GivesWayToAPersonWalkingIntoTheStandingRobot)
         box.emplace_back(x, 0.36);
         box.emplace_back(x, -0.36);
     }
-    monitor.setObstacles(0.0, box, {person({1.2, 0.0}, {-1.0, 0.0})});
+    monitor.setObstacles(0.0, box, {person({3.0, 0.0}, {-1.0, 0.0})});
     const auto boxed = monitor.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0});
     EXPECT_EQ(boxed.action, control::MonitorAction::Stop) << boxed.reason;
     EXPECT_EQ(boxed.command.v, 0.0);
@@ -173,7 +178,7 @@ TEST(ObstacleTracker, EstimatesTheVelocityOfAWalkingPersonFromTheVisibleSideOfIt
     for (int k = 0; k <= 20; ++k)
     {
         const double t = 0.1 * k;
-        tracker.update(t, visibleArc(Eigen::Vector2d(-1.0, 0.0) + t * velocity, 0.25, viewer));
+        tracker.update(t, visibleArc(Eigen::Vector2d(-1.0, 0.0) + t * velocity, 0.25, viewer), viewer);
     }
     ASSERT_EQ(tracker.tracks().size(), 1u);
     const control::Track &track = tracker.tracks().front();
@@ -196,14 +201,14 @@ TEST(ObstacleTracker, StandingObjectsAreNotMovingTracksAndUnseenTracksAreDropped
         const std::vector<Eigen::Vector2d> walker = visibleArc({1.0 + 0.1 * k, 0.0}, 0.25, viewer);
         points.insert(points.end(), walker.begin(), walker.end());
         points.push_back({3.0, 3.0}); // a lone point is noise, no cluster
-        tracker.update(0.1 * k, points);
+        tracker.update(0.1 * k, points, viewer);
     }
     ASSERT_EQ(tracker.tracks().size(), 2u);
     EXPECT_EQ(tracker.moving(1.0).size(), 1u);
     EXPECT_GT(tracker.moving(1.0).front().position_world.x(), 1.5);
-    tracker.update(1.6, {});
+    tracker.update(1.6, {}, viewer);
     EXPECT_EQ(tracker.tracks().size(), 2u);
-    tracker.update(2.2, {});
+    tracker.update(2.2, {}, viewer);
     EXPECT_TRUE(tracker.tracks().empty());
 }
 
@@ -211,7 +216,7 @@ TEST(ObstacleTracker, AWallIsNoTrack)
 {
     control::ObstacleTracker tracker;
     for (int k = 0; k < 5; ++k)
-        tracker.update(0.1 * k, wallAt(2.0));
+        tracker.update(0.1 * k, wallAt(2.0), Eigen::Vector2d::Zero());
     EXPECT_TRUE(tracker.tracks().empty());
 }
 
@@ -247,4 +252,20 @@ TEST(SafetyLidar, SeesAPersonAllRoundAtTheRightRange)
     for (float r : s.ranges)
         returns += std::isfinite(r) ? 1 : 0;
     EXPECT_LT(returns, 20);
+}
+
+TEST(ObstacleTracker, TheCentreOfAStandingPersonStaysPutAsTheViewpointGoesRoundIt)
+{
+    control::ObstacleTracker tracker;
+    for (int k = 0; k <= 30; ++k)
+    {
+        const double a = M_PI * k / 30.0; // half way round it, at 2 m
+        const Eigen::Vector2d viewer = 2.0 * Eigen::Vector2d(std::cos(a), std::sin(a));
+        tracker.update(0.1 * k, visibleArc({0.0, 0.0}, 0.25, viewer), viewer);
+    }
+    ASSERT_EQ(tracker.tracks().size(), 1u);
+    EXPECT_LT(tracker.tracks().front().position().norm(), 0.05);
+    EXPECT_NEAR(tracker.tracks().front().radius, 0.3, 0.06); // its radius, and a 5 cm margin
+    EXPECT_FALSE(tracker.tracks().front().hasMoved);
+    EXPECT_TRUE(tracker.moving(3.0).empty());
 }

@@ -122,11 +122,14 @@ namespace arcnav
             {
                 const Eigen::Vector2d at = m.position_world + (t - stamp_) * m.velocity_world;
                 const double d = (at - c).norm() - m.radius - params_.footprintRadius;
-                moving = std::min(moving, d);
+                // One that stands is an obstacle like a wall (approach, not stop-and-wait or give-way).
+                const bool walks = m.velocity_world.norm() > 0.05;
+                if (walks)
+                    moving = std::min(moving, d);
                 if (d < best)
                 {
                     best = d;
-                    id = m.id;
+                    id = walks ? m.id : -1;
                 }
             }
             return best;
@@ -134,11 +137,12 @@ namespace arcnav
 
         CollisionMonitor::Prediction CollisionMonitor::predict(double t, const Pose2 &pose,
                                                                const VelocityCommand &current,
-                                                               const VelocityCommand &command) const
+                                                               const VelocityCommand &command, double horizon,
+                                                               Pose2 *end, VelocityCommand *endVelocity) const
         {
             Prediction p;
             const double dt = params_.simulationStep;
-            const int steps = std::max(1, int(std::ceil(params_.timeBeforeCollision / dt)));
+            const int steps = std::max(1, int(std::ceil(horizon / dt - 1e-9)));
             Pose2 x = pose;
             VelocityCommand v = current;
             int id = -1;
@@ -163,29 +167,41 @@ namespace arcnav
                 }
                 previous = c;
             }
+            if (end)
+                *end = x;
+            if (endVelocity)
+                *endVelocity = v;
             return p;
         }
 
-        MonitorDecision CollisionMonitor::giveWay(double t, const Pose2 &pose, const VelocityCommand &current,
-                                                  const Prediction &standing) const
+        MonitorDecision CollisionMonitor::giveWay(double t, const Pose2 &pose, const VelocityCommand &current) const
         {
             MonitorDecision best;
             best.action = MonitorAction::Stop;
-            best.timeToCollision = standing.timeToCollision;
-            double bestClearance = standing.minClearance;
-            for (const double v : {-params_.giveWaySpeed, params_.giveWaySpeed})
-                for (const double w : {-params_.giveWayTurnRate, 0.0, params_.giveWayTurnRate})
+            double bestClearance = -std::numeric_limits<double>::infinity();
+            const double fast = params_.giveWaySpeed, slow = 0.5 * params_.giveWaySpeed;
+            for (const double v : {fast, slow, -slow})
+                for (const double w : {0.0, params_.giveWayTurnRate, -params_.giveWayTurnRate})
                 {
-                    const Prediction p = predict(t, pose, current, {v, w});
-                    const bool later = p.timeToCollision > best.timeToCollision + 1e-9;
-                    const bool same = std::abs(p.timeToCollision - best.timeToCollision) < 1e-9 ||
-                                      (std::isinf(p.timeToCollision) && std::isinf(best.timeToCollision));
-                    if (later || (same && p.minClearance > bestClearance + 0.02))
+                    const double horizon = params_.giveWayHorizon;
+                    Pose2 end;
+                    VelocityCommand endVelocity;
+                    const Prediction p = predict(t, pose, current, {v, w}, horizon, &end, &endVelocity);
+                    // Only a motion that keeps clear of everything: moving into someone is worse than standing.
+                    if (!std::isinf(p.timeToCollision))
+                        continue;
+                    // Out of the way: standing where the motion ends, still clear for another horizon (backing off
+                    // before someone walking on only puts the contact off). The motion already under way is kept
+                    // while it stays clear (no switching between two).
+                    const Prediction after = predict(t + horizon, end, endVelocity, {0.0, 0.0}, horizon);
+                    const double score = (std::isinf(after.timeToCollision) ? 100.0 : 0.0) +
+                                         std::min(p.minClearance, after.minClearance);
+                    const bool same = last_ == MonitorAction::GiveWay && lastGiveWay_.v == v && lastGiveWay_.w == w;
+                    if (same || score > bestClearance + 1e-9)
                     {
                         best.action = MonitorAction::GiveWay;
                         best.command = {v, w};
-                        best.timeToCollision = p.timeToCollision;
-                        bestClearance = p.minClearance;
+                        bestClearance = same ? std::numeric_limits<double>::infinity() : score;
                     }
                 }
             return best;
@@ -207,38 +223,43 @@ namespace arcnav
             int nearestId = -1;
             double moving = 0.0;
             d.clearance = clearanceAt({pose.x, pose.y}, t, nearestId, moving);
-            const Prediction p = predict(t, pose, current, command);
+            const Prediction p = predict(t, pose, current, command, params_.timeBeforeCollision);
             d.timeToCollision = p.timeToCollision;
             d.obstacle = p.obstacle;
             const double horizon = params_.timeBeforeCollision;
-            if (p.timeToCollision < horizon && (p.obstacle >= 0 || isZero(command)))
+            // Would a moving obstacle walk into the robot if it stood? (After giving way, until it keeps 0.2 m more
+            // than the stop margin: the robot does not step back into its way.)
+            const Prediction standing = predict(t, pose, current, {0.0, 0.0}, params_.giveWayHorizon);
+            const bool walkedInto =
+                standing.timeToCollision < params_.giveWayHorizon ||
+                (last_ == MonitorAction::GiveWay && standing.minMovingClearance < params_.stopMargin + 0.2);
+            const bool moves = !isZero(command);
+            // Giving way takes time: look at the command over the give-way horizon, not the approach horizon.
+            const Prediction later = moves ? predict(t, pose, current, command, params_.giveWayHorizon) : p;
+            const bool meets = later.obstacle >= 0 && later.timeToCollision < params_.giveWayHorizon;
+            if (walkedInto && (!moves || meets))
             {
-                // A moving obstacle: slowing down may keep the robot in its way. Stand, if standing is safe.
-                const Prediction standing = isZero(command) ? p : predict(t, pose, current, {0.0, 0.0});
-                if (standing.timeToCollision >= horizon)
-                {
-                    d.action = MonitorAction::Stop;
-                    d.command = {0.0, 0.0};
-                    d.reason = "obstacle " + std::to_string(p.obstacle) + " (moving) predicted in the stop zone in " +
-                               fmt(p.timeToCollision) + " s; it passes the standing robot";
-                }
-                else
-                {
-                    MonitorDecision g = giveWay(t, pose, current, standing);
-                    g.clearance = d.clearance;
-                    g.obstacle = standing.obstacle;
-                    g.reason = "obstacle " + std::to_string(standing.obstacle) +
-                               " (moving) comes at the standing robot (stop zone in " +
-                               fmt(standing.timeToCollision) + " s): " +
-                               (g.action == MonitorAction::GiveWay
-                                    ? "move at " + fmt(g.command.v) + " m/s, " + fmt(g.command.w) + " rad/s"
-                                    : std::string("no motion keeps clear longer: stand"));
-                    if (g.action == MonitorAction::Stop)
-                        g.command = {0.0, 0.0};
-                    d = g;
-                }
+                MonitorDecision g = giveWay(t, pose, current);
+                g.clearance = d.clearance;
+                g.timeToCollision = standing.timeToCollision;
+                g.obstacle = standing.obstacle;
+                g.reason = "obstacle " + std::to_string(standing.obstacle) +
+                           " (moving) comes at the standing robot (stop zone in " + fmt(standing.timeToCollision) +
+                           " s): " +
+                           (g.action == MonitorAction::GiveWay
+                                ? "move at " + fmt(g.command.v) + " m/s, " + fmt(g.command.w) + " rad/s"
+                                : std::string("no motion keeps clear: stand"));
+                d = g;
             }
-            else if (p.timeToCollision < horizon)
+            else if (p.timeToCollision < horizon && p.obstacle >= 0)
+            {
+                // A moving obstacle that passes the standing robot: slowing down may keep the robot in its way.
+                d.action = MonitorAction::Stop;
+                d.command = {0.0, 0.0};
+                d.reason = "obstacle " + std::to_string(p.obstacle) + " (moving) predicted in the stop zone in " +
+                           fmt(p.timeToCollision) + " s; it passes the standing robot";
+            }
+            else if (p.timeToCollision < horizon && moves)
             {
                 const double ratio = p.timeToCollision / horizon;
                 d.command = scaled(command, ratio);
@@ -285,6 +306,8 @@ namespace arcnav
 
         void CollisionMonitor::record(double t, const MonitorDecision &d)
         {
+            if (d.action == MonitorAction::GiveWay)
+                lastGiveWay_ = d.command;
             if (d.action == last_)
                 return;
             last_ = d.action;

@@ -66,7 +66,8 @@ namespace arcnav
         {
         }
 
-        std::vector<ObstacleTracker::Cluster> ObstacleTracker::cluster(const std::vector<Eigen::Vector2d> &pts) const
+        std::vector<ObstacleTracker::Cluster> ObstacleTracker::cluster(const std::vector<Eigen::Vector2d> &pts,
+                                                                       const Eigen::Vector2d &viewpoint) const
         {
             // Union-find over a grid of clusterDistance cells: only neighbouring cells can hold points that close.
             const double d = params_.clusterDistance;
@@ -106,8 +107,13 @@ namespace arcnav
                 double extent = 0.0;
                 for (const int k : idx)
                     extent = std::max(extent, (pts[k] - c).norm());
-                if (extent <= params_.maxClusterExtent)
-                    out.push_back({c, extent, int(idx.size())});
+                if (extent > params_.maxClusterExtent)
+                    continue;
+                const double radius = extent / std::sqrt(1.0 + 4.0 / (M_PI * M_PI));
+                const Eigen::Vector2d away = c - viewpoint;
+                if (away.norm() > 1e-6)
+                    c += away.normalized() * (2.0 / M_PI) * radius;
+                out.push_back({c, radius, int(idx.size())});
             }
             // A stable order (by position), so that the same points give the same tracks.
             std::sort(out.begin(), out.end(), [](const Cluster &a, const Cluster &b)
@@ -150,21 +156,23 @@ namespace arcnav
             track.radius = std::max(params_.minRadius, 0.7 * track.radius + 0.3 * (c.extent + 0.05));
             ++track.hits;
             track.confirmed = track.hits >= params_.confirmHits;
-            const double speed = track.velocity().norm();
-            if (track.confirmed && speed >= params_.movingSpeed)
-                track.hasMoved = true;
-            if (speed < params_.standingSpeed)
+            // Standing or walking from where the track has been, not from its velocity: the filter's velocity of a
+            // cluster whose visible side changes is noisy.
+            if ((track.position() - track.anchor).norm() > params_.anchorDistance)
             {
-                if (track.standingSince < 0.0)
-                    track.standingSince = t;
+                track.anchor = track.position();
+                track.standingSince = t;
+                ++track.moves;
             }
-            else
-                track.standingSince = -1.0;
+            track.hasMoved = track.hasMoved || (track.confirmed && track.moves >= 2 &&
+                                                (track.position() - track.birth).norm() >= params_.minTravel &&
+                                                track.velocity().norm() <= params_.maxSpeed);
         }
 
-        void ObstacleTracker::update(double t, const std::vector<Eigen::Vector2d> &points_world)
+        void ObstacleTracker::update(double t, const std::vector<Eigen::Vector2d> &points_world,
+                                     const Eigen::Vector2d &viewpoint_world)
         {
-            const std::vector<Cluster> clusters = cluster(points_world);
+            const std::vector<Cluster> clusters = cluster(points_world, viewpoint_world);
             for (Track &track : tracks_)
                 predictTo(track, t);
             // Greedy nearest-first association within the gate (grown by the track's uncertainty).
@@ -203,6 +211,8 @@ namespace arcnav
                     tr.stamp = tr.lastSeen = t;
                     tr.radius = std::max(params_.minRadius, clusters[j].extent + 0.05);
                     tr.hits = 1;
+                    tr.anchor = tr.birth = clusters[j].centre;
+                    tr.standingSince = t;
                     tracks_.push_back(tr);
                 }
         }
@@ -214,7 +224,9 @@ namespace arcnav
                 if (tr.confirmed && tr.hasMoved)
                 {
                     const double dt = std::max(0.0, t - tr.stamp);
-                    out.push_back({tr.id, tr.position() + dt * tr.velocity(), tr.velocity(), tr.radius});
+                    const bool stands = tr.lastSeen - tr.standingSince >= params_.standingTime;
+                    const Eigen::Vector2d v = stands ? Eigen::Vector2d::Zero() : tr.velocity();
+                    out.push_back({tr.id, tr.position() + dt * v, v, tr.radius});
                 }
             return out;
         }

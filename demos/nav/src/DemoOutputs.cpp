@@ -137,14 +137,15 @@ namespace arcnav
                     return figures::annotate(plot, caption);
                 }
 
-                void writeDecisions(const std::string &file, const DemoSummary &summary,
-                                    const std::vector<std::string> &monitorLog)
+                void writeDecisions(const std::string &file, const DemoSummary &summary, const DemoRecord &record)
                 {
                     std::ofstream f(file);
                     for (const auto &d : summary.decisions)
                         f << d << '\n';
-                    for (const auto &d : monitorLog)
+                    for (const auto &d : record.monitorLog)
                         f << "monitor: " << d << '\n';
+                    for (const auto &d : record.collisionMonitorLog)
+                        f << "collision monitor: " << d << '\n';
                 }
             } // namespace
 
@@ -181,7 +182,7 @@ namespace arcnav
                 wrote("top_view.png");
                 writePng(out + "ekf_error.png", errorImage(accuracy, robot, summary));
                 wrote("ekf_error.png");
-                writeDecisions(out + "decisions.log", summary, record.monitorLog);
+                writeDecisions(out + "decisions.log", summary, record);
                 wrote("decisions.log");
             }
         } // namespace detail

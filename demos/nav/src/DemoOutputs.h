@@ -62,7 +62,8 @@ namespace arcnav
                 std::vector<std::vector<Eigen::Vector2d>> replanned; ///< every later leg
                 Pose2 start;
                 Eigen::Vector2d goal{0.0, 0.0};
-                std::vector<std::string> monitorLog; ///< the blockage monitor's log
+                std::vector<std::string> monitorLog;          ///< the blockage monitor's log
+                std::vector<std::string> collisionMonitorLog; ///< the collision monitor's: each change of decision
             };
 
             /** \brief The map as mapped, before planning (so that a failed plan leaves something to look at):

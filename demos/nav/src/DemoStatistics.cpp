@@ -91,7 +91,7 @@ namespace arcnav
             }
 
             void recordRun(const Robot &robot, const LegPlanner::Timings &timings, const FollowOutcome &follow,
-                           const WorldContact &contact, DemoSummary &summary)
+                           const WorldContact &contact, const PersonContact &people, DemoSummary &summary)
             {
                 summary.goalReached = follow.goalReached;
                 summary.waits = follow.waits;
@@ -107,8 +107,11 @@ namespace arcnav
                     summary.replanIntervalSeconds = intervals[intervals.size() / 2];
                 }
                 summary.betterPaths = follow.betterPaths;
-                summary.personContacts = follow.personContacts;
-                summary.personContactsStanding = follow.personContactsStanding;
+                summary.personContactsMoving = people.whileMoving();
+                summary.personContactsStanding = people.whileStanding();
+                summary.personContacts = summary.personContactsMoving + summary.personContactsStanding;
+                summary.minPersonClearance = people.minClearance();
+                summary.minPersonClearanceMoving = people.minClearanceMoving();
                 summary.sensorStops = follow.sensorStops;
                 summary.blindSeconds = follow.blindSeconds;
                 summary.imuRejected = robot.ekf.imuGuard().counts().total();

@@ -67,7 +67,7 @@ namespace arcnav
 
             /** \brief The driving, contact, mapping and timing figures of the finished run into \e summary. */
             void recordRun(const Robot &robot, const LegPlanner::Timings &timings, const FollowOutcome &follow,
-                           const WorldContact &contact, DemoSummary &summary);
+                           const WorldContact &contact, const PersonContact &people, DemoSummary &summary);
 
             /** \brief The EKF's and odometry's errors and the map's size into \e summary; the errors over time. */
             Accuracy recordAccuracy(const Robot &robot, DemoSummary &summary);

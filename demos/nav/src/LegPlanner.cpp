@@ -45,6 +45,7 @@
 #include <utility>
 
 #include "Format.h"
+#include "Safety.h"
 #include "Paths.h"
 #include "Timing.h"
 #include "Waypoints.h"
@@ -55,7 +56,45 @@ namespace arcnav
     {
         namespace detail
         {
+            namespace
+            {
+                /** Something that moves and has stood still for a while (Safety::standing) is an obstacle for the
+                    planner, as occupied overrides of its disc up to the planning body's top: the map itself never
+                    holds it, so once it walks on the space is free again. */
+                void addStandingTracks(const Robot &robot, PlanningMap &map)
+                {
+                    if (!robot.safety)
+                        return;
+                    const double res = robot.tree->getResolution();
+                    const double top = robot.model.planningExtent().zMax + res;
+                    // The track's centre is that of the side the sensors see, nearer the robot than the body's: the disc
+                    // is grown to cover the far side.
+                    const double grow = 0.15;
+                    for (const control::MovingObstacle &m : robot.safety->standing(robot.sim.time()))
+                        for (double z = 0.5 * res; z < top; z += res)
+                        {
+                            const double r = m.radius + grow;
+                            for (double dx = -r; dx <= r; dx += res)
+                                for (double dy = -r; dy <= r; dy += res)
+                                {
+                                    octomap::OcTreeKey key;
+                                    const octomap::point3d q(float(m.position_world.x() + dx),
+                                                             float(m.position_world.y() + dy), float(z));
+                                    if (dx * dx + dy * dy <= r * r && robot.tree->coordToKeyChecked(q, key))
+                                        map.overrides.push_back({key, true});
+                                }
+                        }
+                }
+            } // namespace
+
             PlanningMap planningMap(const Robot &robot, UnknownSpace policy, const Eigen::Vector2d &goal)
+            {
+                PlanningMap map = hiddenOverrides(robot, policy, goal);
+                addStandingTracks(robot, map);
+                return map;
+            }
+
+            PlanningMap hiddenOverrides(const Robot &robot, UnknownSpace policy, const Eigen::Vector2d &goal)
             {
                 if (policy == UnknownSpace::Occupied)
                     return {{}, UnknownPolicy::Occupied, 0};

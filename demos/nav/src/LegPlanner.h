@@ -74,8 +74,11 @@ namespace arcnav
                 std::size_t hidden; ///< unknown voxels made occupied
             };
 
-            /** \brief The planning map of \e robot under \e policy for a leg to \e goal. */
+            /** \brief The planning map of \e robot under \e policy for a leg to \e goal: hiddenOverrides() and the
+                discs of the moving tracks that stand (Safety::standing) occupied. */
             PlanningMap planningMap(const Robot &robot, UnknownSpace policy, const Eigen::Vector2d &goal);
+            /** \brief The overrides of unknown space alone (see PlanningMap). */
+            PlanningMap hiddenOverrides(const Robot &robot, UnknownSpace policy, const Eigen::Vector2d &goal);
 
             /** \brief The options of the SE(2) planning world for \e model's planning body and margin, with unknown
                 space \e unknown and the fast engine. */

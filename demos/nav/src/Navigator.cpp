@@ -61,6 +61,7 @@
 #include "PathFollowing.h"
 #include "PersonCrossing.h"
 #include "Robot.h"
+#include "Safety.h"
 #include "Timing.h"
 #include "WorldContact.h"
 
@@ -138,10 +139,19 @@ namespace arcnav
             robot.mapping.stride = o.mapStride;
             robot.mapping.clearStride = o.shortMode ? 1 : 2;
             WorldContact contact(setup.staticWorld, robot.model);
+            PersonContact people(setup.world, robot.model, [&decide](double t, const std::string &what)
+                                 { decide(t, what); });
+            robot.people = &people;
+            Safety safety(robot.model, o.collisionMonitor, o.tracking,
+                          [&decide](double t, const std::string &what) { decide(t, what); });
+            robot.safety = &safety;
+            robot.world = &setup.world;
             runMappingPhase(robot, o, setup, decide, contact);
             writeMappingSnapshot(robot, o.world, o.outDir);
 
             summary.unknown = toString(o.unknown);
+            summary.collisionMonitor = o.collisionMonitor;
+            summary.tracking = o.tracking;
             LegPlanner legs(robot, setup.goal, o.unknown, setup.planTime, o.progress, o.log, decide);
             const PlanAndSmooth first = firstLeg(legs, robot, setup, o, decide, summary);
             FollowOutcome follow;
@@ -168,7 +178,16 @@ namespace arcnav
                 summary.ending = follow.ending;
             }
 
-            recordRun(robot, legs.timings(), follow, contact, summary);
+            robot.people = nullptr;
+            robot.safety = nullptr;
+            recordRun(robot, legs.timings(), follow, contact, people, summary);
+            const SafetyCounts &safe = safety.counts();
+            summary.monitorStops = safe.stops;
+            summary.monitorGiveWays = safe.giveWays;
+            summary.monitorSlowdowns = safe.slowdowns;
+            summary.monitorApproaches = safe.approaches;
+            summary.movingTracks = safe.movingTracks;
+            summary.pixelsMasked = safe.pixelsMasked;
             if (frames)
             {
                 summary.animationFrames = frames->frames();
@@ -177,8 +196,8 @@ namespace arcnav
             }
             const Accuracy accuracy = recordAccuracy(robot, summary);
             summary.decisions = decide.lines();
-            const DemoRecord record{first.plan.path, first.smoothed, follow.replanned,
-                                    setup.start,     setup.goal,     follow.monitorLog};
+            const DemoRecord record{first.plan.path, first.smoothed, follow.replanned, setup.start,
+                                    setup.goal,      follow.monitorLog, safety.monitorLog()};
             writeDemoOutputs(robot, record, accuracy, o.outDir, summary);
 
             rusage usage{};
@@ -228,10 +247,23 @@ namespace arcnav
                 o << fmt(s.minBandClearance, 3) << " m (robot vs mapped obstacles, smoothed path); ";
             o << fmt(s.minMapClearance, 3) << " m (planning body vs map incl. floor); " << fmt(s.minWorldClearance, 3)
               << " m (true world vs robot, driven)\n";
-            o << "  collisions (true world)  " << s.collisions << " static, " << s.personContacts << " person contacts";
-            if (s.personContactsStanding > 0)
-                o << " (" << s.personContactsStanding << " while the robot stood: the person walked into it)";
-            o << "\n";
+            o << "  collisions (true world)  " << s.collisions << " static, " << s.personContacts << " person contacts ("
+              << s.personContactsMoving << " while the robot moved, " << s.personContactsStanding
+              << " while it stood: the person walked into it)\n";
+            if (std::isfinite(s.minPersonClearance))
+                o << "  closest to a person      " << fmt(s.minPersonClearance, 3) << " m (robot edge to person edge); "
+                  << (std::isfinite(s.minPersonClearanceMoving) ? fmt(s.minPersonClearanceMoving, 3) + " m"
+                                                                : std::string("n/a"))
+                  << " while moving\n";
+            o << "  safety                   collision monitor "
+              << (s.collisionMonitor ? std::to_string(s.monitorStops) + " stops, " + std::to_string(s.monitorGiveWays) +
+                                           " give-ways, " + std::to_string(s.monitorSlowdowns) + " slowdowns, " +
+                                           std::to_string(s.monitorApproaches) + " approach slowdowns"
+                                     : std::string("off"))
+              << "; " << (s.tracking ? std::to_string(s.movingTracks) + " moving tracks, " +
+                                           std::to_string(s.pixelsMasked) + " pixels on them kept out of the map"
+                                     : std::string("tracking off"))
+              << "\n";
             o << "  waits / replans          " << s.waits << " / " << s.replans << " (after waits), " << s.mapReplans
               << " (the map blocked the path), " << s.drivingReplans << " on the latest map while driving ("
               << s.betterPaths << " better, taken)\n";

@@ -36,11 +36,13 @@
 
 #include "PathFollowing.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "Format.h"
 #include "MappingDrive.h"
 #include "Paths.h"
+#include "Safety.h"
 #include "Timing.h"
 
 namespace arcnav
@@ -107,9 +109,25 @@ namespace arcnav
                     if (blocked && !replanOnNewMap(p, t))
                         break;
                     const auto tc = Clock::now();
-                    const control::FollowResult step = follower_.computeVelocity(
-                        {p.x, p.y, p.yaw}, {robot_.ekf.forwardSpeed(), robot_.ekf.yawRate()}, controlPeriod);
-                    const control::NavigationAction action = monitor_.update(t, step.status);
+                    const VelocityCommand current{robot_.ekf.forwardSpeed(), robot_.ekf.yawRate()};
+                    const control::FollowResult step = follower_.computeVelocity({p.x, p.y, p.yaw}, current, controlPeriod);
+                    // The collision monitor stopping the follower's command is a blockage like the follower's own:
+                    // the blockage monitor waits for it to clear, and replans after its timeout.
+                    // Once it has stopped the robot, the way counts as clear only when driving on (at least 0.25 m/s,
+                    // even where the follower would first turn on the spot) is: a turn on the spot is always clear.
+                    const bool latched = !stoppedBy_.empty();
+                    stoppedBy_.clear();
+                    if (robot_.safety && robot_.safety->monitoring())
+                    {
+                        VelocityCommand probe = step.command;
+                        if (latched && lastAction_ == control::NavigationAction::Wait)
+                            probe.v = std::max(probe.v, 0.25);
+                        const control::MonitorDecision d = robot_.safety->preview(t, p, current, probe);
+                        if (d.action == control::MonitorAction::Stop || d.action == control::MonitorAction::GiveWay)
+                            stoppedBy_ = d.reason;
+                    }
+                    const control::NavigationAction action =
+                        monitor_.update(t, stoppedBy_.empty() ? step.status : control::FollowStatus::Blocked);
                     controlSeconds_ += secondsSince(tc);
                     ++controlSteps_;
                     reportChange(action, step, t);
@@ -118,10 +136,11 @@ namespace arcnav
                         break;
                     if (next == Next::Again)
                         continue;
+                    doing(std::string("status ") + control::toString(step.status));
                     robot_.step(controlPeriod, action == control::NavigationAction::Continue
                                                    ? VelocityCommand{step.command.v, step.command.w}
                                                    : VelocityCommand{0.0, 0.0});
-                    checkTruth(control::toString(step.status));
+                    checkTruth();
                     if (options_.progress && controlSteps_ % 10 == 0)
                         options_.progress("driving", initialLength > 0 ? 1.0 - step.remaining / initialLength : 0.0);
                 }
@@ -138,19 +157,7 @@ namespace arcnav
 
             bool PathFollowing::sense(double t)
             {
-                if (t >= nextLive_ - 1e-9)
-                {
-                    DepthImage frame = robot_.liveCamera.render(world_, robot_.trueOptical(), t);
-                    if (robot_.acceptFrame(frame, t, robot_.liveCamera, "live camera"))
-                    {
-                        const auto &K = robot_.liveCamera.params().intrinsics;
-                        live_.clear();
-                        live_.addDepthImage(frame.metres.data(), frame.width, frame.height, K.fx, K.fy, K.cx, K.cy,
-                                            robot_.estimatedOptical());
-                        lastLiveFrame_ = t;
-                    }
-                    nextLive_ += livePeriod;
-                }
+                senseLive(t);
                 if (t >= nextMap_ - 1e-9)
                 {
                     robot_.mapFrame(world_); // map along the way: the replan sees what changed
@@ -167,6 +174,67 @@ namespace arcnav
                     }
                 }
                 return false;
+            }
+
+            void PathFollowing::senseLive(double t)
+            {
+                if (t >= nextLive_ - 1e-9)
+                {
+                    DepthImage frame = robot_.liveCamera.render(world_, robot_.trueOptical(), t);
+                    if (robot_.acceptFrame(frame, t, robot_.liveCamera, "live camera"))
+                    {
+                        const auto &K = robot_.liveCamera.params().intrinsics;
+                        live_.clear();
+                        live_.addDepthImage(frame.metres.data(), frame.width, frame.height, K.fx, K.fy, K.cx, K.cy,
+                                            robot_.estimatedOptical());
+                        if (robot_.safety)
+                            robot_.safety->setLiveFrame(t, live_.points(), frame, K.fx, K.fy, K.cx, K.cy,
+                                                        robot_.estimatedOptical());
+                        lastLiveFrame_ = t;
+                    }
+                    nextLive_ += livePeriod;
+                }
+            }
+
+            void PathFollowing::standFor(double seconds)
+            {
+                const double end = robot_.sim.time() + seconds;
+                doing("waiting for the goal to clear");
+                while (robot_.sim.time() < end - 1e-9)
+                {
+                    const double t = robot_.sim.time();
+                    if (events_)
+                        events_(t);
+                    senseLive(t);
+                    if (t >= nextMap_ - 1e-9)
+                    {
+                        robot_.mapFrame(world_);
+                        nextMap_ += mapPeriod;
+                    }
+                    robot_.step(controlPeriod, {0.0, 0.0});
+                    checkTruth();
+                }
+            }
+
+            PlanAndSmooth PathFollowing::planWaitingForGoal(const Pose2 &from)
+            {
+                PlanAndSmooth r = legs_.plan(from);
+                const double t0 = robot_.sim.time();
+                // The planning body round the goal, and a margin: a track there holds the goal.
+                const double reach = robot_.model.planningExtent().radius + robot_.model.planningMargin + 0.1;
+                int holder = -1;
+                while (!r.plan.solved && robot_.safety &&
+                       (holder = robot_.safety->movingNear(legs_.goal(), reach, robot_.sim.time())) >= 0 &&
+                       robot_.sim.time() - t0 < goalPatience)
+                {
+                    if (robot_.sim.time() == t0)
+                        decide_(t0, "no path, and track " + std::to_string(holder) +
+                                        " (something that moves) is at the goal: wait for it to leave, up to " +
+                                        fmt(goalPatience, 0) + " s");
+                    standFor(1.0);
+                    r = legs_.plan(robot_.ekf.pose(robot_.sim.time()));
+                }
+                return r;
             }
 
             std::string PathFollowing::silentSensor(double t) const
@@ -191,9 +259,10 @@ namespace arcnav
                     decide_(t, sensor + " silent: stop until it is back");
                     silent_ = sensor;
                 }
+                doing(sensor + " silent");
                 robot_.step(controlPeriod, {0.0, 0.0});
                 out_.blindSeconds += controlPeriod;
-                checkTruth(sensor + " silent");
+                checkTruth();
             }
 
             std::size_t PathFollowing::nearestOnPath(const Pose2 &p) const
@@ -239,7 +308,7 @@ namespace arcnav
 
             bool PathFollowing::replanOnNewMap(const Pose2 &p, double t)
             {
-                const PlanAndSmooth r = legs_.plan(p);
+                const PlanAndSmooth r = planWaitingForGoal(p);
                 if (!r.plan.solved)
                 {
                     giveUp("goal unreachable on the map at " + fmt(t, 1) + " s: " + legs_.failure());
@@ -263,8 +332,10 @@ namespace arcnav
                 if (action == lastAction_)
                     return;
                 if (action == control::NavigationAction::Wait)
-                    decide_(t, "path ahead blocked in the live depth frame (clearance " + fmt(step.clearance) +
-                                   " m): stop and wait up to " + fmt(options_.waitTimeout, 1) + " s");
+                    decide_(t, (stoppedBy_.empty() ? "path ahead blocked in the live depth frame (clearance " +
+                                                         fmt(step.clearance) + " m)"
+                                                   : "the collision monitor stops the robot: " + stoppedBy_) +
+                                   ": stop and wait up to " + fmt(options_.waitTimeout, 1) + " s");
                 else if (action == control::NavigationAction::Continue &&
                          lastAction_ == control::NavigationAction::Wait)
                     decide_(t, "path ahead clear again: continue");
@@ -295,9 +366,10 @@ namespace arcnav
             {
                 // A waypoint: look around, then the next leg.
                 decide_(t, "waypoint reached: turn on the spot to map, then plan on");
+                doing("turning on the spot at a waypoint");
                 mappingDrive(robot_, world_, MappingDrive{0.0, 0.0, false, 0.0}, mapFramePeriod(options_.shortMode),
                              {});
-                const PlanAndSmooth r = legs_.plan(robot_.ekf.pose(robot_.sim.time()));
+                const PlanAndSmooth r = planWaitingForGoal(robot_.ekf.pose(robot_.sim.time()));
                 if (!r.plan.solved)
                 {
                     giveUp("goal unreachable from the waypoint: " + legs_.failure());
@@ -312,7 +384,7 @@ namespace arcnav
             {
                 decide_(t, "blocked for " + fmt(options_.waitTimeout, 1) + " s: replan on the updated map");
                 robot_.mapFrame(world_);
-                const PlanAndSmooth r = legs_.plan(p);
+                const PlanAndSmooth r = planWaitingForGoal(p);
                 if (r.plan.solved)
                     follow(r);
                 else
@@ -335,28 +407,18 @@ namespace arcnav
                 lastAction_ = control::NavigationAction::Continue;
             }
 
-            void PathFollowing::checkTruth(const std::string &status)
+            void PathFollowing::doing(const std::string &what)
             {
-                // The true body against the true world: static geometry and the person, separately.
+                if (robot_.people)
+                    robot_.people->status = what;
+            }
+
+            void PathFollowing::checkTruth()
+            {
+                // The true body against the true static world; the people are checked at every step (PersonContact).
                 const Pose2 truth = robot_.sim.pose();
-                const RobotModel &model = robot_.model;
                 if (contact_.enters(truth.x, truth.y))
                     decide_(robot_.sim.time(), "COLLISION with the static world");
-                const bool touch =
-                    world_.collides(truth.x, truth.y, model.radius, 0.02, model.height, robot_.sim.time()) &&
-                    !contact_.inside();
-                if (touch && !inPerson_)
-                {
-                    // Whether the robot drove into the person or stood while the person walked into it.
-                    const double speed = std::abs(robot_.sim.velocity().v);
-                    ++out_.personContacts;
-                    out_.personContactsStanding += speed < 0.05 ? 1 : 0;
-                    decide_(robot_.sim.time(),
-                            "contact with the crossing person (robot " +
-                                (speed < 0.05 ? std::string("standing") : "at " + fmt(speed) + " m/s") + ", status " +
-                                status + ")");
-                }
-                inPerson_ = touch;
             }
         } // namespace detail
     }     // namespace nav

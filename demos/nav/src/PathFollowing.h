@@ -71,8 +71,6 @@ namespace arcnav
                 int drivingReplans{0}; ///< plans on the latest map while driving (DemoOptions::replanPeriod)
                 std::vector<double> drivingReplanTimes;              ///< when they were made (simulated time [s])
                 int betterPaths{0};                                  ///< of those, taken because they were better
-                int personContacts{0};                               ///< entries into the moving person
-                int personContactsStanding{0};                       ///< of those, while the robot stood (below 5 cm/s)
                 int sensorStops{0};                                  ///< stops because a sensor fell silent
                 double blindSeconds{0.0};                            ///< time stopped for a silent sensor [s]
                 double controlStepUs{0.0};                           ///< mean time of a control step [us]
@@ -84,7 +82,7 @@ namespace arcnav
                 0.1 s), mapping every 1 s and replanning when a map frame shows the path blocked, or on the latest map
                every DemoOptions::replanPeriod to take a better path; the blockage monitor decides when to wait and when
                to replan, a waypoint reached is looked around from and planned on from; the true body is checked against
-               the static world and the person. */
+               the static world (the people: PersonContact, at every step). */
             class PathFollowing
             {
             public:
@@ -107,6 +105,16 @@ namespace arcnav
 
                 /** \brief Live frames and map frames due at \e t; true when a map frame shows the path blocked. */
                 bool sense(double t);
+                /** \brief The live frame due at \e t (the follower's obstacle grid and the safety stage). */
+                void senseLive(double t);
+                /** \brief Stand for \e seconds, sensing and mapping. */
+                void standFor(double seconds);
+                /** \brief A leg from \e from; while there is none and a moving track holds the goal, stand (a second
+                    at a time, for up to goalPatience) and plan again: a goal blocked by something that moves is
+                    waited for. */
+                PlanAndSmooth planWaitingForGoal(const Pose2 &from);
+                /** \brief How long the robot waits for something that moves to leave the goal [s]. */
+                static constexpr double goalPatience = 30.0;
                 /** \brief The sensor that has given nothing usable for too long at \e t (empty: none): odometry or
                     the IMU for 0.25 s, the live camera for 0.5 s. The robot then stands until it is back. */
                 std::string silentSensor(double t) const;
@@ -128,8 +136,10 @@ namespace arcnav
                 void resume();
                 /** \brief End following: \e reason becomes the outcome's ending and a decision. */
                 void giveUp(const std::string &reason);
-                /** \brief The true body against the true world after a step; \e status names what the robot did. */
-                void checkTruth(const std::string &status);
+                /** \brief The true body against the true static world after a step. */
+                void checkTruth();
+                /** \brief What the robot does next, for the people's contact check (PersonContact::status). */
+                void doing(const std::string &what);
 
                 Robot &robot_;
                 const sim::World &world_;
@@ -146,8 +156,8 @@ namespace arcnav
                 double nextLive_{0.0}, nextMap_{0.0}, nextReplan_{0.0}, controlSeconds_{0.0};
                 double lastLiveFrame_{0.0}; ///< when the live camera last gave a usable frame
                 std::string silent_;        ///< the sensor the robot stands for (empty: driving)
+                std::string stoppedBy_;     ///< why the collision monitor stops this step's command (empty: it does not)
                 int controlSteps_{0};
-                bool inPerson_{false};
                 FollowOutcome out_;
                 std::vector<Eigen::Vector2d> current_; ///< the path being followed
             };

@@ -81,8 +81,8 @@ namespace arcnav
             {
                 Crossing c;
                 const double routeLength = (person.end_world - person.start_world).norm();
-                if (routeLength <= 0.0)
-                    return c;
+                if (routeLength <= 0.0 || person.route.size() >= 2)
+                    return c; // a walker keeps to its own route and pauses
                 const double walked = person.distanceWalked(now);
                 double along = 0.0;
                 for (std::size_t i = 1; i < path.size(); ++i)

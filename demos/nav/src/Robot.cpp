@@ -44,6 +44,8 @@
 #include "DriveFrames.h"
 #include "Format.h"
 #include "Timing.h"
+#include "Safety.h"
+#include "WorldContact.h"
 
 namespace arcnav
 {
@@ -134,8 +136,16 @@ namespace arcnav
                 mapper = std::make_unique<Mapper>(*tree, sensor);
             }
 
-            void Robot::step(double dt, const VelocityCommand &command)
+            void Robot::step(double dt, const VelocityCommand &wanted)
             {
+                VelocityCommand command = wanted;
+                if (safety && world)
+                {
+                    const double now = sim.time();
+                    const Pose2 at = ekf.pose(now);
+                    safety->sense(now, sim.pose(), at, ekf.yawRate(), *world, *tree);
+                    command = safety->filter(now, at, {ekf.forwardSpeed(), ekf.yawRate()}, wanted);
+                }
                 ekf.command(sim.time(), command);
                 sim.advance(dt, command);
                 const double t = sim.time();
@@ -150,6 +160,8 @@ namespace arcnav
                                  report(t, what);
                          });
                 ekf.record(t);
+                if (people)
+                    people->check(sim.pose().x, sim.pose().y, sim.velocity().v, t);
                 if (frames)
                     frames->record(*this, followed);
             }
@@ -171,9 +183,12 @@ namespace arcnav
                 if (!acceptFrame(frame, sim.time(), mapCamera, "map camera"))
                     return;
                 const auto t0 = Clock::now();
+                const auto &k = mapCamera.params().intrinsics;
+                // What moves does not become a static obstacle: the pixels on moving tracks are left out.
+                if (safety)
+                    safety->mask(frame, k.fx, k.fy, k.cx, k.cy, estimatedOptical(), sim.time());
                 // The camera's pixel rays run through pixel centres (u + 0.5 - cx): the mapper's pinhole model with
                 // the principal point half a pixel back.
-                const auto &k = mapCamera.params().intrinsics;
                 const Intrinsics K{k.fx, k.fy, k.cx - 0.5, k.cy - 0.5};
                 mapper->recordChanges(mapChanges ? &*mapChanges : nullptr);
                 const InsertStats stats = mapper->insertDepthImage(frame, K, estimatedOptical(), mapping);

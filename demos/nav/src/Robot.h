@@ -64,6 +64,8 @@ namespace arcnav
         namespace detail
         {
             class DriveFrames;
+            class PersonContact;
+            class Safety;
 
             /** \brief The floor the robot has come near: every point within \e reach (m) of a position added, on a
                 grid of 10 cm cells (a cell counts when its centre is within reach). */
@@ -125,12 +127,19 @@ namespace arcnav
                     followed. */
                 DriveFrames *frames{nullptr};
                 std::vector<Eigen::Vector2d> followed;
+                /** \brief When set, every step checks the true body against the world's people with it. */
+                PersonContact *people{nullptr};
+                /** \brief When set (with \e world, the true world its sensors see), every step senses with it and
+                    passes the command through its collision monitor, and map frames keep moving tracks out. */
+                Safety *safety{nullptr};
+                const sim::World *world{nullptr};
                 /** \brief Depth frames refused (map and live), pixels without data skipped in frames used. */
                 std::size_t framesRejected{0}, pixelsWithoutData{0};
 
                 Robot(const RobotModel &m, const Pose2 &start, std::uint32_t seed, bool downscaled,
                       double reach = DemoOptions{}.hiddenReach);
-                /** \brief Advance the simulator by \e dt holding \e command and fuse the new messages. */
+                /** \brief Advance the simulator by \e dt holding \e command (after the safety stage, if set) and fuse
+                    the new messages. */
                 void step(double dt, const VelocityCommand &command);
                 /** \brief The optical frame at the true pose (for rendering) and at the estimated pose (for mapping).
                  */

@@ -37,7 +37,10 @@
 #include "WorldContact.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+
+#include "Format.h"
 
 namespace arcnav
 {
@@ -58,6 +61,38 @@ namespace arcnav
                 collisions_ += entered ? 1 : 0;
                 inside_ = hit;
                 return entered;
+            }
+
+            PersonContact::PersonContact(const sim::World &world, const RobotModel &model,
+                                         std::function<void(double, const std::string &)> report)
+                : world_(world), model_(model), report_(std::move(report)),
+                  minClearance_(std::numeric_limits<double>::infinity()),
+                  minClearanceMoving_(std::numeric_limits<double>::infinity())
+            {
+            }
+
+            void PersonContact::check(double x, double y, double speed, double t)
+            {
+                inside_.resize(world_.people.size(), false);
+                const bool moving = std::abs(speed) >= standingSpeed;
+                for (std::size_t i = 0; i < world_.people.size(); ++i)
+                {
+                    const sim::CrossingPerson &person = world_.people[i];
+                    const double c = (person.position(t) - Eigen::Vector2d(x, y)).norm() - person.radius - model_.radius;
+                    minClearance_ = std::min(minClearance_, c);
+                    if (moving)
+                        minClearanceMoving_ = std::min(minClearanceMoving_, c);
+                    const bool touch = c < 0.0;
+                    if (touch && !inside_[i])
+                    {
+                        (moving ? moving_ : standing_) += 1;
+                        if (report_)
+                            report_(t, "contact with " + person.name + " (robot " +
+                                           (moving ? "at " + fmt(std::abs(speed)) + " m/s" : std::string("standing")) +
+                                           ", " + status + ")");
+                    }
+                    inside_[i] = touch;
+                }
             }
         } // namespace detail
     }     // namespace nav

@@ -39,6 +39,10 @@
 #ifndef ARCNAV_NAV_WORLD_CONTACT_
 #define ARCNAV_NAV_WORLD_CONTACT_
 
+#include <functional>
+#include <string>
+#include <vector>
+
 #include "arcnav/nav/Navigator.h"
 #include "arcnav/sim/World.h"
 
@@ -83,6 +87,54 @@ namespace arcnav
                 double minClearance_;
                 int collisions_{0};
                 bool inside_{false};
+            };
+
+            /** \brief The true robot body against the world's people at every simulator step, whatever the robot is
+                doing (mapping drive, following, waiting): each entry into a person is a contact, counted as "while
+                moving" when the robot's true forward speed is at least standingSpeed, else "while standing" (a
+                turn on the spot does not move the round body: the person walked into it); and the closest
+                approach to any person, overall and while moving. */
+            class PersonContact
+            {
+            public:
+                /** \brief Below this forward speed [m/s] the robot stands. */
+                static constexpr double standingSpeed = 0.05;
+
+                /** \brief Against the people of \e world (which must outlive this; they are placed at each check's
+                    time); \e report is told of each contact (time, sentence; may be empty). */
+                PersonContact(const sim::World &world, const RobotModel &model,
+                              std::function<void(double, const std::string &)> report);
+                /** \brief The true body at (x, y) with forward speed \e speed at time \e t. */
+                void check(double x, double y, double speed, double t);
+                /** \brief What the robot does now, named in the contact's sentence. */
+                std::string status{"mapping drive"};
+
+                int whileMoving() const
+                {
+                    return moving_;
+                }
+                int whileStanding() const
+                {
+                    return standing_;
+                }
+                /** \brief Closest approach, robot edge to person edge [m] (negative: in contact); infinity when the
+                    world has no people (or the robot never moved, for the second). */
+                double minClearance() const
+                {
+                    return minClearance_;
+                }
+                double minClearanceMoving() const
+                {
+                    return minClearanceMoving_;
+                }
+
+            private:
+                const sim::World &world_;
+                RobotModel model_;
+                std::function<void(double, const std::string &)> report_;
+                std::vector<bool> inside_;
+                int moving_{0}, standing_{0};
+                double minClearance_, minClearanceMoving_;
             };
         } // namespace detail
     }     // namespace nav

@@ -291,6 +291,130 @@ namespace arcnav
             return out;
         }
 
+        namespace
+        {
+            /** Whether a person walks from a to b without touching a static object (every 0.1 m free). */
+            bool legFree(const FreeSpaceGrid &grid, const Eigen::Vector2d &a, const Eigen::Vector2d &b)
+            {
+                const int steps = std::max(1, int(std::ceil((b - a).norm() / 0.1)));
+                for (int k = 0; k <= steps; ++k)
+                    if (!grid.isFree(a + (b - a) * (double(k) / steps)))
+                        return false;
+                return true;
+            }
+
+            bool routeFree(const FreeSpaceGrid &grid, const std::vector<Eigen::Vector2d> &route)
+            {
+                for (std::size_t i = 1; i < route.size(); ++i)
+                    if (!legFree(grid, route[i - 1], route[i]))
+                        return false;
+                return true;
+            }
+
+            /** A point drawn uniformly within \e radius of \e centre. */
+            Eigen::Vector2d near(const Eigen::Vector2d &centre, double radius, std::mt19937 &rng)
+            {
+                std::uniform_real_distribution<double> u(0.0, 1.0);
+                const double r = radius * std::sqrt(u(rng)), a = 2.0 * M_PI * u(rng);
+                return centre + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+            }
+
+            /** The route of walker \e kind (0 head-on, 1 from the side, 2 wandering), or empty. */
+            std::vector<Eigen::Vector2d> drawRoute(int kind, const FreeSpaceGrid &grid, const Eigen::Vector2d &start,
+                                                   const Eigen::Vector2d &goal, std::mt19937 &rng)
+            {
+                std::uniform_real_distribution<double> u(0.0, 1.0);
+                const Eigen::Vector2d line = goal - start;
+                const double length = line.norm();
+                const Eigen::Vector2d along = length > 1e-6 ? Eigen::Vector2d(line / length) : Eigen::Vector2d(1, 0);
+                const Eigen::Vector2d across(-along.y(), along.x());
+                std::vector<Eigen::Vector2d> route;
+                if (kind == 0)
+                {
+                    // From near the goal towards the robot, as far along its way as the furniture lets it.
+                    route = {near(goal, 1.5, rng), near(start + (0.3 + 0.4 * u(rng)) * line, 1.0, rng),
+                             near(start, 1.5, rng)};
+                    if (!routeFree(grid, route))
+                        route.pop_back();
+                }
+                else if (kind == 1)
+                {
+                    const Eigen::Vector2d mid = start + (0.2 + 0.6 * u(rng)) * line;
+                    const double side = 1.5 + 2.0 * u(rng), other = 1.5 + 2.0 * u(rng);
+                    route = {mid - side * across, near(mid, 0.3, rng), mid + other * across};
+                }
+                else
+                {
+                    // Between places 1.5-4 m apart, turning at the middle one.
+                    const auto a = grid.randomFree(rng);
+                    if (!a)
+                        return {};
+                    route = {*a};
+                    for (int i = 0; i < 2; ++i)
+                        route.push_back(near(route.back(), 4.0, rng));
+                }
+                if (route.size() < 2 || !routeFree(grid, route))
+                    return {};
+                return route;
+            }
+        } // namespace
+
+        std::vector<CrossingPerson> generateWalkers(const World &world, const Eigen::Vector2d &start,
+                                                    const Eigen::Vector2d &goal, std::mt19937 &rng,
+                                                    const WalkerOptions &o)
+        {
+            const FreeSpaceGrid grid(world, FootprintBody{0.3, 0.0, 1.75}, 0.1);
+            std::uniform_real_distribution<double> u(0.0, 1.0);
+            std::vector<CrossingPerson> people;
+            for (int i = 0; i < o.count; ++i)
+            {
+                std::vector<Eigen::Vector2d> route;
+                for (int attempt = 0; attempt < 300 && route.empty(); ++attempt)
+                    route = drawRoute(i % 3, grid, start, goal, rng);
+                if (route.empty())
+                    continue;
+                CrossingPerson p;
+                p.name = "walker_" + std::to_string(i);
+                p.route = route;
+                p.start_world = route.front();
+                p.end_world = route.back();
+                p.speed = o.minSpeed + (o.maxSpeed - o.minSpeed) * u(rng);
+                p.startTime = o.minStartTime + (o.maxStartTime - o.minStartTime) * u(rng);
+                p.pingPong = true;
+                // It stops at its middle point, or just turns there.
+                p.pauses = {0.0, u(rng) < 0.5 ? o.maxPause * u(rng) : 0.0, 0.5 + o.maxPause * u(rng)};
+                people.push_back(p);
+            }
+            return people;
+        }
+
+        std::string peopleYaml(const std::vector<CrossingPerson> &people)
+        {
+            std::ostringstream y;
+            y << std::fixed << std::setprecision(3);
+            for (std::size_t i = 0; i < people.size(); ++i)
+            {
+                const CrossingPerson &p = people[i];
+                y << (i == 0 ? "people:\n" : "") << "  - {name: " << p.name << ", ";
+                if (p.route.size() >= 2)
+                {
+                    y << "route: [";
+                    for (std::size_t k = 0; k < p.route.size(); ++k)
+                        y << (k ? ", " : "") << "[" << p.route[k].x() << ", " << p.route[k].y() << "]";
+                    y << "], pauses: [";
+                    for (std::size_t k = 0; k < p.pauses.size(); ++k)
+                        y << (k ? ", " : "") << p.pauses[k];
+                    y << "]";
+                }
+                else
+                    y << "start: [" << p.start_world.x() << ", " << p.start_world.y() << "], end: [" << p.end_world.x()
+                      << ", " << p.end_world.y() << "]";
+                y << ", speed: " << p.speed << ", start_time: " << p.startTime
+                  << ", ping_pong: " << (p.pingPong ? "true" : "false") << "}\n";
+            }
+            return y.str();
+        }
+
         FreeSpaceGrid::FreeSpaceGrid(const World &world, const FootprintBody &body, double resolution)
             : resolution_(resolution)
         {

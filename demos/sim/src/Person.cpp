@@ -63,8 +63,45 @@ namespace arcnav
             return speed * tau;
         }
 
+        namespace
+        {
+            /** Where a walker on \e route is \e tau seconds after it set off (see CrossingPerson). */
+            Eigen::Vector2d walk(const std::vector<Eigen::Vector2d> &route, const std::vector<double> &pauses,
+                                 double speed, bool pingPong, double tau)
+            {
+                // One pass: pause at each point, then its leg; back the same way with pingPong.
+                std::vector<int> order;
+                for (int i = 0; i < int(route.size()); ++i)
+                    order.push_back(i);
+                if (pingPong)
+                    for (int i = int(route.size()) - 2; i >= 1; --i)
+                        order.push_back(i);
+                auto pause = [&](int i) { return i < int(pauses.size()) ? std::max(0.0, pauses[i]) : 0.0; };
+                double cycle = 0.0;
+                const std::size_t legs = pingPong ? order.size() : order.size() - 1;
+                for (std::size_t k = 0; k < legs; ++k)
+                    cycle += pause(order[k]) + (route[order[(k + 1) % order.size()]] - route[order[k]]).norm() / speed;
+                if (pingPong && cycle > 0.0)
+                    tau = std::fmod(tau, cycle);
+                for (std::size_t k = 0; k < legs; ++k)
+                {
+                    const Eigen::Vector2d &a = route[order[k]], &b = route[order[(k + 1) % order.size()]];
+                    tau -= pause(order[k]);
+                    if (tau <= 0.0)
+                        return a;
+                    const double duration = (b - a).norm() / speed;
+                    if (tau < duration)
+                        return a + (b - a) * (tau / duration);
+                    tau -= duration;
+                }
+                return route[order.back()];
+            }
+        } // namespace
+
         Eigen::Vector2d CrossingPerson::position(double t) const
         {
+            if (route.size() >= 2)
+                return walk(route, pauses, speed, pingPong, std::max(0.0, t - startTime));
             const Eigen::Vector2d delta = end_world - start_world;
             const double length = delta.norm();
             if (length <= 0.0)

@@ -189,8 +189,29 @@ namespace arcnav
                 YamlFields f(node, file, path);
                 CrossingPerson p;
                 p.name = f.string("name", path);
-                p.start_world = vector(f, "start", 2, true, Eigen::Vector2d::Zero());
-                p.end_world = vector(f, "end", 2, true, Eigen::Vector2d::Zero());
+                const YAML::Node route = f.get("route");
+                if (route)
+                {
+                    // A walker: its route's points, each a list of two numbers.
+                    if (!route.IsSequence() || route.size() < 2)
+                        f.fail(route, "route", "expected a list of at least 2 points [x, y]", describe(route));
+                    for (std::size_t i = 0; i < route.size(); ++i)
+                    {
+                        const std::string name = "route[" + std::to_string(i) + "]";
+                        if (!route[i].IsSequence() || route[i].size() != 2)
+                            f.fail(route[i], "route", name + ": expected a point [x, y]", describe(route[i]));
+                        p.route.emplace_back(f.toNumber(route[i][0], name + "[0]", Range::finite()),
+                                             f.toNumber(route[i][1], name + "[1]", Range::finite()));
+                    }
+                    p.start_world = p.route.front();
+                    p.end_world = p.route.back();
+                }
+                else
+                {
+                    p.start_world = vector(f, "start", 2, true, Eigen::Vector2d::Zero());
+                    p.end_world = vector(f, "end", 2, true, Eigen::Vector2d::Zero());
+                }
+                p.pauses = f.numbers("pauses", 0, false, Range::atLeast(0.0));
                 p.speed = f.number("speed", p.speed, Range::positive());
                 p.startTime = f.number("start_time", p.startTime, Range::finite());
                 p.pingPong = f.boolean("ping_pong", p.pingPong);

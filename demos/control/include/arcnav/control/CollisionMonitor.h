@@ -73,8 +73,15 @@ namespace arcnav
             double maxLinearAccel = 1.0;   ///< the base's limits for the predicted motion [m/s^2]
             double maxAngularAccel = 3.2;  ///< [rad/s^2]
             double minApproachSpeed = 0.05; ///< an approach slower than this stops the robot [m/s]
-            double giveWaySpeed = 0.25;    ///< speed of a give-way motion, forward or back [m/s]
-            double giveWayTurnRate = 0.8;  ///< its turn rates: -this, 0, +this [rad/s]
+            /** \brief Give-way: a moving obstacle predicted to walk into the standing robot within this [s] makes it
+                move out of the way, with the motion (of the candidates: forward at giveWaySpeed or half of it, or
+                back at half of it, each straight or turning at +-giveWayTurnRate) that keeps out of the stop zone of
+                every obstacle, static and moving, over this horizon, preferring one after which the robot can stand
+                for another horizon out of the way, then the most clearance; when none keeps clear, the robot
+                stands. */
+            double giveWayHorizon = 3.0;
+            double giveWaySpeed = 0.5;    ///< [m/s]
+            double giveWayTurnRate = 1.0; ///< [rad/s]
         };
 
         /** \brief An obstacle that moves (a track): where it is at the monitor's time, its velocity and size. */
@@ -157,13 +164,13 @@ namespace arcnav
                 int obstacle{-1};     ///< the moving obstacle hit first (-1: static or none)
             };
             Prediction predict(double t, const Pose2 &pose, const VelocityCommand &current,
-                               const VelocityCommand &command) const;
+                               const VelocityCommand &command, double horizon, Pose2 *end = nullptr,
+                               VelocityCommand *endVelocity = nullptr) const;
             /** \brief Footprint clearance at \e c [m] at \e t to the static points and the moving obstacles; \e id the
                 nearest moving obstacle when it is the nearest thing (else -1); \e moving the moving ones' alone. */
             double clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving) const;
-            /** \brief The best give-way motion at \e t, or none better than standing (\e standing). */
-            MonitorDecision giveWay(double t, const Pose2 &pose, const VelocityCommand &current,
-                                    const Prediction &standing) const;
+            /** \brief The best give-way motion at \e t (action GiveWay), or Stop when none keeps clear. */
+            MonitorDecision giveWay(double t, const Pose2 &pose, const VelocityCommand &current) const;
             void record(double t, const MonitorDecision &d);
 
             CollisionMonitorParams params_;
@@ -171,6 +178,7 @@ namespace arcnav
             std::vector<Eigen::Vector2d> points_;
             std::vector<MovingObstacle> moving_;
             MonitorAction last_{MonitorAction::Pass};
+            VelocityCommand lastGiveWay_; ///< the last give-way motion
             std::vector<std::string> log_;
         };
     } // namespace control

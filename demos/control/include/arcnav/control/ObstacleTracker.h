@@ -59,8 +59,10 @@ namespace arcnav
             double accelerationNoise = 1.5; ///< white acceleration of the constant-velocity model [m/s^2]
             int confirmHits = 3;            ///< updates before a track counts
             double maxUnseen = 1.0;         ///< a track not seen this long is dropped [s]
-            double movingSpeed = 0.3;       ///< a confirmed track at least this fast has moved [m/s]
-            double standingSpeed = 0.15;    ///< below this a track stands [m/s]
+            double anchorDistance = 0.25;   ///< a track this far from its spot has left it [m]
+            double standingTime = 0.5;      ///< a track that stays on its spot this long stands: no velocity [s]
+            double minTravel = 0.6;         ///< a track moves once this far from where it was first seen [m]
+            double maxSpeed = 1.8;          ///< faster than people walk: a cluster that jumps, not one that moves [m/s]
             double minRadius = 0.2;         ///< the smallest radius given to a track [m]
         };
 
@@ -75,8 +77,14 @@ namespace arcnav
             double radius{0.25};                            ///< its cluster's extent [m]
             int hits{0};                                    ///< updates so far
             bool confirmed{false};                          ///< hits >= confirmHits
-            bool hasMoved{false};  ///< was confirmed at movingSpeed or faster once: it is something that moves
-            double standingSince{-1.0}; ///< since when it stands (below standingSpeed; < 0: it walks)
+            /** \brief It is something that moves: confirmed, it has left its spot (anchorDistance from where it was)
+                at least twice and it is minTravel from where it was first seen, no faster than maxSpeed (a cluster
+                whose centre only jumps about, as a piece of wall sampled by different beams, has not moved). */
+            bool hasMoved{false};
+            Eigen::Vector2d birth{Eigen::Vector2d::Zero()}; ///< where it was first seen [m]
+            Eigen::Vector2d anchor{Eigen::Vector2d::Zero()}; ///< where it was when it last left its spot [m]
+            double standingSince{0.0}; ///< since when it has stayed within anchorDistance of \e anchor [s]
+            int moves{0};              ///< how often it left its spot
 
             Eigen::Vector2d position() const
             {
@@ -97,8 +105,10 @@ namespace arcnav
         public:
             explicit ObstacleTracker(const ObstacleTrackerParams &params = ObstacleTrackerParams());
 
-            /** \brief The points [m, world frame] of a frame at time \e t. */
-            void update(double t, const std::vector<Eigen::Vector2d> &points_world);
+            /** \brief The points [m, world frame] of a frame at time \e t, seen from \e viewpoint_world (the sensors'
+                position). */
+            void update(double t, const std::vector<Eigen::Vector2d> &points_world,
+                        const Eigen::Vector2d &viewpoint_world);
 
             /** \brief Every live track (tentative ones included). */
             const std::vector<Track> &tracks() const
@@ -106,17 +116,23 @@ namespace arcnav
                 return tracks_;
             }
 
-            /** \brief The confirmed tracks that have moved, predicted to time \e t, for the collision monitor. */
+            /** \brief The confirmed tracks that have moved, predicted to time \e t, for the collision monitor; one
+                that stands (standingTime on its spot) with no velocity: its filter's velocity is noise. */
             std::vector<MovingObstacle> moving(double t) const;
 
-            /** \brief The clusters' centres and extents of the last frame (for pictures and tests). */
+            /** \brief A cluster of a frame: the centre of the body whose visible side it is, its radius, its points. */
             struct Cluster
             {
                 Eigen::Vector2d centre;
                 double extent;
                 int points;
             };
-            std::vector<Cluster> cluster(const std::vector<Eigen::Vector2d> &points_world) const;
+            /** \brief The clusters of \e points_world seen from \e viewpoint_world. The sensors see the near half of a
+                round body: its points' mean lies 2r/pi nearer the viewpoint than the body's centre, and their
+                farthest from that mean sqrt(1 + 4/pi^2) r away; the centre is put back and the radius taken from
+                that, so that the centre stays put as the robot walks round a standing person. */
+            std::vector<Cluster> cluster(const std::vector<Eigen::Vector2d> &points_world,
+                                         const Eigen::Vector2d &viewpoint_world) const;
 
             const ObstacleTrackerParams &params() const
             {

@@ -39,6 +39,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -179,6 +180,13 @@ namespace arcnav
             double maxDriveTime{-1.0};       ///< give up following after this [s]; < 0: 60 s (short) or 150 s
             std::vector<SensorFault> faults; ///< bad sensor data to inject (none by default)
             std::vector<DroppedBox> drops;   ///< boxes that appear while the robot follows its path (none)
+            /** \brief The collision monitor between the controller and the wheels (stop and slowdown zones, the
+                approach check, giving way); false: commands go to the wheels unchecked. */
+            bool collisionMonitor{true};
+            /** \brief Track what moves (safety lidar and live depth points the map does not explain): the tracks'
+                predicted motion feeds the collision monitor, their points are kept out of the map, and a goal they
+                hold is waited for; false: none of that. */
+            bool tracking{true};
             /** \brief Write the drive as a PNG sequence, a frame every second of simulated time, into outDir/drive. */
             bool animate{false};
             LogFunction log;   ///< decisions and phase lines (may be empty)
@@ -207,15 +215,26 @@ namespace arcnav
                 total turning [rad]. */
             double maxCurvatureBefore{0.0}, maxCurvatureAfter{0.0}, turningBefore{0.0}, turningAfter{0.0};
             int collisions{0};     ///< entries of the true body into static geometry along the driven trajectory
-            int personContacts{0}; ///< entries into the moving person
-            int personContactsStanding{0}; ///< of those, while the robot stood (below 5 cm/s): the person walked in
+            /** Entries of the true body into a person, over the whole run (mapping drive included): all of them, those
+                while the robot moved (forward speed at least 5 cm/s: a run with one is not a success) and those while
+                it stood (the person walked into it). */
+            int personContacts{0}, personContactsMoving{0}, personContactsStanding{0};
+            /** Closest approach of the robot's edge to a person's [m], over the run and while the robot moved
+                (negative: in contact; infinity: no people, or never moved). */
+            double minPersonClearance{std::numeric_limits<double>::infinity()};
+            double minPersonClearanceMoving{std::numeric_limits<double>::infinity()};
             int waits{0}, replans{0};
+            /** The collision monitor's decisions (onsets of each) and the tracker's moving tracks; map-frame pixels on
+                moving tracks kept out of the map. */
+            int monitorStops{0}, monitorGiveWays{0}, monitorSlowdowns{0}, monitorApproaches{0}, movingTracks{0};
+            std::size_t pixelsMasked{0};
             bool personCrossesPath{false};            ///< the person's route crosses the first planned path ahead
             Eigen::Vector2d personCrossing{0.0, 0.0}; ///< where [m]
             double personCrossingAlong{0.0};          ///< how far along the planned path [m]
             bool goalReached{false};
             std::string ending;  ///< why the run ended: "goal reached", "goal unreachable: ...", "timeout: ..."
             std::string unknown; ///< the unknown-space policy, toString(UnknownSpace)
+            bool collisionMonitor{true}, tracking{true}; ///< DemoOptions' switches of the safety stage
             int mapReplans{0};   ///< new legs because a map frame showed the path blocked
             int drivingReplans{0}, betterPaths{0}; ///< plans on the latest map while driving, and those taken
             /** Bad sensor data refused: IMU and odometry samples (non-finite, stamped before the sensor's last one,

@@ -82,6 +82,29 @@ namespace arcnav
             columns, crates; people crossing. The same seed and options give the same world (and YAML text). */
         IndoorWorld generateIndoorWorld(std::uint32_t seed, const IndoorWorldOptions &options = {});
 
+        /** \brief How generateWalkers() places people. */
+        struct WalkerOptions
+        {
+            int count = 3;              ///< walkers: head-on, from the side, wandering, then again in that order
+            double minSpeed = 0.6;      ///< [m/s]
+            double maxSpeed = 1.3;      ///< [m/s]
+            double minStartTime = 0.0;  ///< each sets off at a time drawn from [minStartTime, maxStartTime] [s]
+            double maxStartTime = 45.0; ///< [s]
+            double maxPause = 4.0;      ///< a stop lasts up to this [s]
+        };
+
+        /** \brief People that behave like people for a robot going from \e start to \e goal in \e world: walkers
+            (CrossingPerson::route) that set off at random times from anywhere on the open floor and walk back and
+            forth: the first from near the goal towards the start (head-on), the second across the start-goal line
+            (from the side), the third between random places; each stops on its way (a pause at a route point)
+            or turns (a route with a corner). Every leg keeps a person's footprint off the static objects. */
+        std::vector<CrossingPerson> generateWalkers(const World &world, const Eigen::Vector2d &start,
+                                                    const Eigen::Vector2d &goal, std::mt19937 &rng,
+                                                    const WalkerOptions &options = {});
+
+        /** \brief The YAML "people:" section of \e people (walkers with their routes and pauses). */
+        std::string peopleYaml(const std::vector<CrossingPerson> &people);
+
         /** \brief A robot body for free-space questions: a vertical cylinder. */
         struct FootprintBody
         {

@@ -41,6 +41,7 @@
 
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace arcnav
 {
@@ -49,7 +50,10 @@ namespace arcnav
         /** \brief A person, modelled as a vertical cylinder, walking along the segment start -> end at constant
             speed from startTime on; back and forth when pingPong, else stopping at the end. Optionally the person
             stops at a fraction of the segment (first pass) for stopDuration seconds (infinity: for good), e.g. to
-            stand in the robot's way. Position is a pure function of time. */
+            stand in the robot's way. With a \e route of two or more points the person is a walker instead: it
+            stands at route[0] until startTime, then walks the route's legs at \e speed, standing \e pauses[i]
+            seconds at route[i] (it stops, then turns to the next leg); with pingPong it walks the route back and
+            starts again, else it stays at the last point. Position is a pure function of time. */
         struct CrossingPerson
         {
             std::string name = "person";                           ///< for diagnostics
@@ -64,6 +68,11 @@ namespace arcnav
             double stopAtFraction = -1.0;
             /** \brief How long to stand still there [s]. */
             double stopDuration = std::numeric_limits<double>::infinity();
+
+            /** \brief A walker's route (two or more points, else the segment start -> end) [m]. */
+            std::vector<Eigen::Vector2d> route;
+            /** \brief How long it stands at each route point [s] (missing ones: 0). */
+            std::vector<double> pauses;
 
             /** \brief Position of the axis at time t [s]. */
             Eigen::Vector2d position(double t) const;

@@ -1,0 +1,284 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+
+#include "Safety.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "Format.h"
+
+namespace arcnav
+{
+    namespace nav
+    {
+        namespace detail
+        {
+            namespace
+            {
+                /** The band of a live frame's points the tracker looks at [m]: above the floor filter, up to a
+                    person's shoulders. */
+                constexpr double trackZMin = 0.1, trackZMax = 1.6;
+                constexpr int trackStride = 4; ///< every n-th pixel and row of the live frame
+
+                control::CollisionMonitorParams monitorParams(const RobotModel &model)
+                {
+                    control::CollisionMonitorParams p;
+                    p.footprintRadius = model.radius;
+                    return p;
+                }
+            } // namespace
+
+            Safety::Safety(const RobotModel &model, bool monitor, bool tracking,
+                           std::function<void(double, const std::string &)> report)
+                : model_(model), monitor_(monitor), tracking_(tracking), report_(std::move(report)),
+                  monitorStage_(monitorParams(model))
+            {
+            }
+
+            bool Safety::explained(const octomap::OcTree &map, const Eigen::Vector3d &p) const
+            {
+                octomap::OcTreeKey key;
+                if (!map.coordToKeyChecked(octomap::point3d(float(p.x()), float(p.y()), float(p.z())), key))
+                    return true;
+                // Near the robot unknown space explains nothing: a person walks in from where the map has not looked
+                // yet. Farther away the scan's beams are too far apart to tell a wall's piece from a person; and
+                // while the robot turns, the camera's view sweeps along the walls, whose unmapped rest would seem to
+                // move.
+                const octomap::OcTreeNode *n = map.search(key);
+                if (n == nullptr ? turning_ || (p.head<2>() - robotAt_).norm() > unknownReach : map.isNodeOccupied(n))
+                    return true;
+                for (int dx = -1; dx <= 1; ++dx)
+                    for (int dy = -1; dy <= 1; ++dy)
+                        for (int dz = -1; dz <= 1; ++dz)
+                        {
+                            octomap::OcTreeKey k = key;
+                            k[0] = octomap::key_type(int(k[0]) + dx);
+                            k[1] = octomap::key_type(int(k[1]) + dy);
+                            k[2] = octomap::key_type(int(k[2]) + dz);
+                            const octomap::OcTreeNode *m = map.search(k);
+                            if (m != nullptr && map.isNodeOccupied(m))
+                                return true;
+                        }
+                return false;
+            }
+
+            void Safety::sense(double t, const Pose2 &truePose, const Pose2 &estimated, double yawRate,
+                               const sim::World &world, const octomap::OcTree &map)
+            {
+                if (t < nextScan_ - 1e-9)
+                    return;
+                nextScan_ = t + scanPeriod;
+                robotAt_ = Eigen::Vector2d(estimated.x, estimated.y);
+                turning_ = std::abs(yawRate) > 0.2;
+                const LaserScan s = lidar_.scan(world, truePose, t);
+                scan_.clear();
+                for (std::size_t i = 0; i < s.ranges.size(); ++i)
+                {
+                    if (!std::isfinite(s.ranges[i]))
+                        continue;
+                    const double a = estimated.yaw + s.angleMin + double(i) * s.angleIncrement;
+                    scan_.emplace_back(estimated.x + s.ranges[i] * std::cos(a), estimated.y + s.ranges[i] * std::sin(a));
+                }
+                if (t - liveStamp_ > 0.3)
+                {
+                    // The live frame is old (the mapping drive has none): the scan alone.
+                    live_.clear();
+                    liveCandidates_.clear();
+                }
+                if (tracking_)
+                    updateTracks(t, map);
+                std::vector<Eigen::Vector2d> points = scan_;
+                points.insert(points.end(), live_.begin(), live_.end());
+                monitorStage_.setObstacles(t, points, tracking_ ? tracker_.moving(t) : std::vector<control::MovingObstacle>());
+            }
+
+            void Safety::updateTracks(double t, const octomap::OcTree &map)
+            {
+                std::vector<Eigen::Vector2d> candidates, mapped;
+                const double lidarHeight = lidar_.params().height;
+                for (const Eigen::Vector2d &p : scan_)
+                {
+                    if ((p - robotAt_).norm() > trackRange)
+                        continue;
+                    (explained(map, Eigen::Vector3d(p.x(), p.y(), lidarHeight)) ? mapped : candidates).push_back(p);
+                }
+                for (const Eigen::Vector3d &p : liveCandidates_)
+                    if ((p.head<2>() - robotAt_).norm() <= trackRange && !explained(map, p))
+                        candidates.push_back(p.head<2>());
+                // What stands free: a point beside a mapped one is more of a mapped surface (a wall's piece the map
+                // has not filled in yet), not someone walking. (A person this near a wall is not tracked: it stays
+                // an obstacle of the live points, and the map may keep it.)
+                std::vector<Eigen::Vector2d> unexplained;
+                for (const Eigen::Vector2d &p : candidates)
+                {
+                    bool beside = false;
+                    for (const Eigen::Vector2d &q : mapped)
+                        if ((p - q).squaredNorm() < besideMapped * besideMapped)
+                        {
+                            beside = true;
+                            break;
+                        }
+                    if (!beside)
+                        unexplained.push_back(p);
+                }
+                liveCandidates_.clear(); // each live frame is used once
+                tracker_.update(t, unexplained, robotAt_);
+                for (const control::Track &tr : tracker_.tracks())
+                    if (tr.confirmed && tr.hasMoved &&
+                        std::find(reported_.begin(), reported_.end(), tr.id) == reported_.end())
+                    {
+                        reported_.push_back(tr.id);
+                        ++counts_.movingTracks;
+                        if (report_)
+                            report_(t, "track " + std::to_string(tr.id) + ": something moves at (" +
+                                           fmt(tr.position().x()) + ", " + fmt(tr.position().y()) + "), " +
+                                           fmt(tr.velocity().norm()) + " m/s: kept out of the map, its motion predicted");
+                    }
+            }
+
+            void Safety::setLiveFrame(double t, const std::vector<Eigen::Vector2d> &points, const DepthImage &frame,
+                                      double fx, double fy, double cx, double cy,
+                                      const Eigen::Isometry3d &T_world_optical)
+            {
+                liveStamp_ = t;
+                live_ = points;
+                liveCandidates_.clear();
+                if (!tracking_)
+                    return;
+                for (int v = 0; v < frame.height; v += trackStride)
+                    for (int u = 0; u < frame.width; u += trackStride)
+                    {
+                        const float z = frame.at(u, v);
+                        if (!std::isfinite(z) || z <= 0.0f || z > 4.0f)
+                            continue;
+                        const Eigen::Vector3d p =
+                            T_world_optical * Eigen::Vector3d((u + 0.5 - cx) / fx * z, (v + 0.5 - cy) / fy * z, z);
+                        if (p.z() >= trackZMin && p.z() <= trackZMax)
+                            liveCandidates_.push_back(p);
+                    }
+            }
+
+            control::MonitorDecision Safety::preview(double t, const Pose2 &pose, const VelocityCommand &current,
+                                                     const VelocityCommand &command) const
+            {
+                if (!monitor_)
+                {
+                    control::MonitorDecision d;
+                    d.command = command;
+                    return d;
+                }
+                return monitorStage_.evaluate(t, pose, current, command);
+            }
+
+            VelocityCommand Safety::filter(double t, const Pose2 &pose, const VelocityCommand &current,
+                                           const VelocityCommand &command)
+            {
+                if (!monitor_)
+                    return command;
+                const control::MonitorDecision d = monitorStage_.check(t, pose, current, command);
+                if (d.action != last_)
+                {
+                    using control::MonitorAction;
+                    counts_.stops += d.action == MonitorAction::Stop ? 1 : 0;
+                    counts_.giveWays += d.action == MonitorAction::GiveWay ? 1 : 0;
+                    counts_.slowdowns += d.action == MonitorAction::Slowdown ? 1 : 0;
+                    counts_.approaches += d.action == MonitorAction::Approach ? 1 : 0;
+                    // Stops and give-ways that change what the robot does go to the decisions; every change is in
+                    // the monitor's own log.
+                    const bool moving = std::abs(command.v) > 1e-6 || std::abs(command.w) > 1e-6;
+                    if ((d.action == MonitorAction::Stop && moving) || d.action == MonitorAction::GiveWay)
+                        if (report_)
+                            report_(t, std::string("collision monitor: ") + control::toString(d.action) + " (" +
+                                           d.reason + ")");
+                    last_ = d.action;
+                }
+                return d.command;
+            }
+
+            void Safety::mask(DepthImage &frame, double fx, double fy, double cx, double cy,
+                              const Eigen::Isometry3d &T_world_optical, double t)
+            {
+                if (!tracking_)
+                    return;
+                const std::vector<control::MovingObstacle> moving = tracker_.moving(t);
+                if (moving.empty())
+                    return;
+                for (int v = 0; v < frame.height; ++v)
+                    for (int u = 0; u < frame.width; ++u)
+                    {
+                        float &z = frame.metres[std::size_t(v) * frame.width + u];
+                        if (!std::isfinite(z) || z <= 0.0f)
+                            continue;
+                        const Eigen::Vector3d p =
+                            T_world_optical * Eigen::Vector3d((u + 0.5 - cx) / fx * z, (v + 0.5 - cy) / fy * z, z);
+                        if (p.z() < 0.5 * trackZMin || p.z() > 2.2)
+                            continue;
+                        for (const control::MovingObstacle &m : moving)
+                            if ((p.head<2>() - m.position_world).norm() < m.radius + 0.1)
+                            {
+                                z = std::numeric_limits<float>::quiet_NaN();
+                                ++counts_.pixelsMasked;
+                                break;
+                            }
+                    }
+            }
+
+            std::vector<control::MovingObstacle> Safety::standing(double t) const
+            {
+                std::vector<control::MovingObstacle> out;
+                if (!tracking_)
+                    return out;
+                for (const control::Track &tr : tracker_.tracks())
+                    if (tr.confirmed && tr.hasMoved && t - tr.standingSince >= standAfter)
+                        out.push_back({tr.id, tr.position(), Eigen::Vector2d::Zero(), tr.radius});
+                return out;
+            }
+
+            int Safety::movingNear(const Eigen::Vector2d &p, double reach, double t) const
+            {
+                if (!tracking_)
+                    return -1;
+                for (const control::MovingObstacle &m : tracker_.moving(t))
+                    if ((m.position_world - p).norm() < m.radius + reach)
+                        return m.id;
+                return -1;
+            }
+        } // namespace detail
+    }     // namespace nav
+} // namespace arcnav

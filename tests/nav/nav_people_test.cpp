@@ -1,0 +1,170 @@
+/*********************************************************************
+ * Software License Agreement (BSD License)
+ *
+ *  Copyright (c) 2026, ARC Nav authors
+ *  All rights reserved.
+ *
+ *  Redistribution and use in source and binary forms, with or without
+ *  modification, are permitted provided that the following conditions
+ *  are met:
+ *
+ *   * Redistributions of source code must retain the above copyright
+ *     notice, this list of conditions and the following disclaimer.
+ *   * Redistributions in binary form must reproduce the above
+ *     copyright notice, this list of conditions and the following
+ *     disclaimer in the documentation and/or other materials provided
+ *     with the distribution.
+ *   * Neither the name of the copyright holder nor the names of its
+ *     contributors may be used to endorse or promote products derived
+ *     from this software without specific prior written permission.
+ *
+ *  THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ *  "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ *  LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ *  FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ *  COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ *  INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ *  BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES;
+ *  LOSS OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER
+ *  CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ *  LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ *  ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ *  POSSIBILITY OF SUCH DAMAGE.
+ *********************************************************************/
+
+/* Authors: ARC Nav authors */
+
+
+// People around the robot: crossing from outside the camera's view, head-on, walking into the standing robot, a
+// crowd, pacing across the goal. The robot never drives into a person, gives way where it can, and reaches its goal.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "arcnav/mapping/MapIO.h"
+#include "arcnav/nav/Navigator.h"
+
+namespace
+{
+    std::string tmp(const std::string &name)
+    {
+        return std::string(ARCNAV_NAV_TEST_TMP) + "/" + name;
+    }
+
+    /** The short demo in a 12 x 6 m room with \e people (YAML lines), from (2, 3) facing east to (9, 3): its mapping
+        drive ends at about 21 s at (4.5, 3), then it follows the 4.5 m path. */
+    arcnav::nav::DemoOptions peopleRun(const std::string &name, const std::string &people)
+    {
+        const std::string dir = tmp("people_" + name);
+        std::filesystem::create_directories(dir);
+        std::ofstream(dir + "/world.yaml") << "name: " << name << "\nobjects:\n"
+                                           << "  - {type: room, min: [0, 0], max: [12, 6], height: 2.0}\n"
+                                           << "people:\n"
+                                           << people;
+        arcnav::nav::DemoOptions o;
+        o.world = dir + "/world.yaml";
+        o.shortMode = true;
+        o.outDir = dir + "/out";
+        o.hasStart = o.hasGoal = true;
+        o.start = Eigen::Vector3d(2.0, 3.0, 0.0);
+        o.goal = Eigen::Vector2d(9.0, 3.0);
+        return o;
+    }
+
+    /** The collision monitor's stop margin: the closest a person may come while the robot moves [m]. */
+    constexpr double stopMargin = 0.05;
+
+    const char *sideWalker =
+        "  - {name: side_walker, start: [6.5, 0.4], end: [6.5, 5.6], speed: 1.2, start_time: 23.0, ping_pong: false}\n";
+} // namespace
+
+TEST(NavPeople, ContactWhileMovingIsCountedWhenNothingChecksTheCommands)
+{
+    // Without the collision monitor the robot drives at full speed into a person who crosses from its side.
+    arcnav::nav::DemoOptions o = peopleRun("side_unchecked", sideWalker);
+    o.collisionMonitor = o.tracking = false;
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(o);
+    EXPECT_GE(s.personContactsMoving, 1);
+    EXPECT_EQ(s.personContacts, s.personContactsMoving + s.personContactsStanding);
+    EXPECT_LT(s.minPersonClearanceMoving, 0.0);
+    bool logged = false;
+    for (const std::string &d : s.decisions)
+        logged = logged || d.find("contact with side_walker (robot at ") != std::string::npos;
+    EXPECT_TRUE(logged) << ::testing::PrintToString(s.decisions);
+}
+
+TEST(NavPeople, PersonCrossingFromOutsideTheCameraViewIsNotDrivenInto)
+{
+    // The walker comes from the robot's right at 1.2 m/s, outside the camera's 87 degree view until about a second
+    // before it would meet the robot: the safety lidar tracks it, the monitor stops or steers the robot.
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(peopleRun("side", sideWalker));
+    EXPECT_EQ(s.personContacts, 0) << ::testing::PrintToString(s.decisions);
+    EXPECT_GE(s.minPersonClearanceMoving, stopMargin);
+    EXPECT_GE(s.movingTracks, 1);
+    EXPECT_TRUE(s.goalReached) << s.ending;
+    EXPECT_EQ(s.collisions, 0);
+}
+
+TEST(NavPeople, PersonWalkingHeadOnIsGivenWay)
+{
+    // The walker comes down the robot's path towards it at 1 m/s and walks on through where the robot was.
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(peopleRun(
+        "head_on",
+        "  - {name: oncoming, start: [11.0, 3.0], end: [1.0, 3.0], speed: 1.0, start_time: 22.0, ping_pong: false}\n"));
+    EXPECT_EQ(s.personContacts, 0) << ::testing::PrintToString(s.decisions);
+    EXPECT_GE(s.monitorGiveWays, 1);
+    EXPECT_GE(s.minPersonClearanceMoving, stopMargin);
+    EXPECT_TRUE(s.goalReached) << s.ending;
+    EXPECT_EQ(s.collisions, 0);
+}
+
+TEST(NavPeople, PersonWalkingIntoTheStandingRobotIsGivenWay)
+{
+    // While the robot stands still at power-on, the walker comes from its right, straight at it.
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(peopleRun(
+        "walked_into",
+        "  - {name: walker, start: [2.0, 0.4], end: [2.0, 5.6], speed: 0.8, start_time: 0.5, ping_pong: false}\n"));
+    EXPECT_EQ(s.personContacts, 0) << ::testing::PrintToString(s.decisions);
+    EXPECT_GE(s.monitorGiveWays, 1);
+    EXPECT_TRUE(s.goalReached) << s.ending;
+    EXPECT_EQ(s.collisions, 0);
+}
+
+TEST(NavPeople, CrowdOfThreeIsNeverDrivenInto)
+{
+    // Three walkers cross and stop on the robot's way, one coming along it. They do not look where they go: one that
+    // stops, turns and walks into the robot as it backs away is not what its track predicted, and may touch it
+    // while it stands (at most one of them).
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(peopleRun(
+        "crowd",
+        "  - {name: a, route: [[6.0, 0.5], [6.3, 3.0], [6.0, 5.5]], pauses: [0, 1.5, 0], speed: 1.0, start_time: 22.0}\n"
+        "  - {name: b, route: [[10.5, 2.5], [4.0, 3.4]], speed: 0.9, start_time: 20.0, ping_pong: false}\n"
+        "  - {name: c, route: [[7.5, 5.5], [7.8, 1.0], [9.5, 1.5]], pauses: [0, 0, 2], speed: 1.2, start_time: 24.0}\n"));
+    EXPECT_EQ(s.personContactsMoving, 0) << ::testing::PrintToString(s.decisions);
+    EXPECT_LE(s.personContactsStanding, 1) << ::testing::PrintToString(s.decisions);
+    EXPECT_GE(s.movingTracks, 3);
+    EXPECT_TRUE(s.goalReached) << s.ending;
+    EXPECT_EQ(s.collisions, 0);
+}
+
+TEST(NavPeople, PersonPacingAcrossTheGoalLeavesNoTrailAndTheGoalIsReachedOnceItStepsAside)
+{
+    // The walker paces across the goal from the robot's mapping drive on, standing on the goal 2.5 s each time,
+    // then steps aside for good at about 39 s. Its trail does not stay in the map: the goal is reached.
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(peopleRun(
+        "pacing", "  - {name: pacer, route: [[9.0, 1.0], [9.0, 3.0], [9.0, 5.0], [9.0, 3.0], [9.0, 1.0], [9.0, 3.0], "
+                  "[9.0, 5.0], [9.0, 3.0], [9.0, 1.0], [11.0, 0.8]], pauses: [0, 2.5, 0, 2.5, 0, 2.5, 0, 2.5, 0, 0], "
+                  "speed: 0.8, start_time: 10.0, ping_pong: false}\n"));
+    EXPECT_TRUE(s.goalReached) << s.ending << ::testing::PrintToString(s.decisions);
+    EXPECT_EQ(s.personContactsMoving, 0) << ::testing::PrintToString(s.decisions);
+    EXPECT_GE(s.pixelsMasked, 1000u);
+    // No occupied voxel where the walker paced, in the planning body's band (z 0.06-1.17 m).
+    const auto tree = arcnav::loadMap(tmp("people_pacing/out/map.bt"));
+    std::size_t trail = 0;
+    for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it)
+        trail += tree->isNodeOccupied(*it) && std::abs(it.getX() - 9.0) < 0.3 && it.getY() > 1.3 &&
+                 it.getY() < 4.7 && it.getZ() > 0.06 && it.getZ() < 1.17;
+    EXPECT_EQ(trail, 0u);
+}

@@ -259,6 +259,69 @@ namespace arcnav
                 std::vector<std::pair<double, double>> progress_;
             };
 
+            /** \brief Collision checks of one solve(): counts and the time they took. */
+            struct CheckTally
+            {
+                unsigned long states{0u};
+                unsigned long motions{0u};
+                Clock::duration time{};
+            };
+
+            /** \brief A validity checker that counts and times the checks of another. */
+            class CountingValidityChecker : public ob::StateValidityChecker
+            {
+            public:
+                CountingValidityChecker(const ob::SpaceInformationPtr &si, ob::StateValidityCheckerPtr inner,
+                                        CheckTally &tally)
+                    : ob::StateValidityChecker(si), inner_(std::move(inner)), tally_(tally)
+                {
+                }
+                bool isValid(const ob::State *state) const override
+                {
+                    const auto t = Clock::now();
+                    const bool valid = inner_->isValid(state);
+                    tally_.time += Clock::now() - t;
+                    ++tally_.states;
+                    return valid;
+                }
+
+            private:
+                ob::StateValidityCheckerPtr inner_;
+                CheckTally &tally_;
+            };
+
+            /** \brief A motion validator that counts and times the checks of another. */
+            class CountingMotionValidator : public ob::MotionValidator
+            {
+            public:
+                CountingMotionValidator(const ob::SpaceInformationPtr &si, ob::MotionValidatorPtr inner,
+                                        CheckTally &tally)
+                    : ob::MotionValidator(si), inner_(std::move(inner)), tally_(tally)
+                {
+                }
+                bool checkMotion(const ob::State *a, const ob::State *b) const override
+                {
+                    const auto t = Clock::now();
+                    const bool valid = inner_->checkMotion(a, b);
+                    tally_.time += Clock::now() - t;
+                    ++tally_.motions;
+                    return valid;
+                }
+                bool checkMotion(const ob::State *a, const ob::State *b,
+                                 std::pair<ob::State *, double> &lastValid) const override
+                {
+                    const auto t = Clock::now();
+                    const bool valid = inner_->checkMotion(a, b, lastValid);
+                    tally_.time += Clock::now() - t;
+                    ++tally_.motions;
+                    return valid;
+                }
+
+            private:
+                ob::MotionValidatorPtr inner_;
+                CheckTally &tally_;
+            };
+
             /** \brief Whether a path is a real solution: it starts at the start, ends in the goal, and every state and
                 motion passes the space information's checkers (the problem's own collision checker). */
             bool validSolution(const ob::PathPtr &path, const ob::ProblemDefinitionPtr &pdef)
@@ -344,7 +407,7 @@ namespace arcnav
             };
 
             RunResult runOnce(const std::string &plannerName, const Problem &problem, const ob::SpaceInformationPtr &si,
-                              const Options &options, Watchdog &watchdog)
+                              const Options &options, Watchdog &watchdog, CheckTally &tally)
             {
                 auto pdef = std::make_shared<ob::ProblemDefinition>(si);
                 ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
@@ -369,6 +432,7 @@ namespace arcnav
 
                 watchdog.arm(options.timeLimit,
                              plannerName + " on " + problem.family + " problem " + std::to_string(problem.index));
+                tally = CheckTally{};
                 watch.start();
                 const auto began = Clock::now();
                 const ob::PlannerStatus status = planner->solve(limit);
@@ -377,6 +441,9 @@ namespace arcnav
                 watch.look();
 
                 RunResult r;
+                r.stateChecks = tally.states;
+                r.motionChecks = tally.motions;
+                r.checkSeconds = std::chrono::duration<double>(tally.time).count();
                 r.problem = problem.index;
                 r.status = status.asString();
                 r.time = seconds(began, ended);
@@ -460,6 +527,8 @@ namespace arcnav
                    "                         whole limit\n"
                    "  --out DIR              output folder (default mbm_out)\n"
                    "  --seed N               OMPL's random seed (default 1)\n"
+                   "  --count-checks         count and time every collision check (adds two clock readings per\n"
+                   "                         check; the log and summary then split each run's time)\n"
                    "  --quiet                no progress bar\n";
         }
 
@@ -482,6 +551,7 @@ namespace arcnav
             app.add_option("--out", o.outDir);
             app.add_option("--seed", o.seed);
             app.add_flag("--quiet", quiet);
+            app.add_flag("--count-checks", o.countChecks);
             std::vector<std::string> reversed(args.rbegin(), args.rend());
             try
             {
@@ -676,6 +746,7 @@ namespace arcnav
                 results.planners.emplace_back(name, std::vector<RunResult>{});
             ProgressBar bar(progress, options.progress);
             Watchdog watchdog(30.0);
+            CheckTally tally;
             const auto began = Clock::now();
             const std::size_t total = problems.size() * options.planners.size() * options.runs;
             std::size_t done = 0u;
@@ -688,6 +759,14 @@ namespace arcnav
                     continue;
                 }
                 const ob::SpaceInformationPtr si = backend.prepare(problem);
+                if (options.countChecks)
+                {
+                    si->setStateValidityChecker(
+                        std::make_shared<CountingValidityChecker>(si, si->getStateValidityChecker(), tally));
+                    si->setMotionValidator(
+                        std::make_shared<CountingMotionValidator>(si, si->getMotionValidator(), tally));
+                    si->setup();
+                }
                 ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
                 for (std::size_t i = 0u; i < problem.start.size(); ++i)
                 {
@@ -706,7 +785,7 @@ namespace arcnav
                         if (options.progress)
                             bar.show(family + " " + planner.first, static_cast<double>(done) / total,
                                      "problem " + std::to_string(problem.index));
-                        RunResult r = runOnce(planner.first, problem, si, options, watchdog);
+                        RunResult r = runOnce(planner.first, problem, si, options, watchdog, tally);
                         r.run = run;
                         planner.second.push_back(std::move(r));
                         ++done;
@@ -761,6 +840,8 @@ namespace arcnav
                                                 "valid BOOLEAN"};
             for (double mark : options.marks)
                 columns.push_back("cost_at_" + markName(mark) + " REAL");
+            if (options.countChecks)
+                columns.insert(columns.end(), {"state_checks INTEGER", "motion_checks INTEGER", "check_time REAL"});
             std::sort(columns.begin(), columns.end());
             for (const auto &planner : results.planners)
             {
@@ -789,6 +870,9 @@ namespace arcnav
                     values["status ENUM"] = std::to_string(status);
                     for (std::size_t m = 0u; m < options.marks.size(); ++m)
                         values["cost_at_" + markName(options.marks[m]) + " REAL"] = real(r.costAtMarks[m]);
+                    values["state_checks INTEGER"] = std::to_string(r.stateChecks);
+                    values["motion_checks INTEGER"] = std::to_string(r.motionChecks);
+                    values["check_time REAL"] = real(r.checkSeconds);
                     for (const std::string &c : columns)
                         out << values[c] << "; ";
                     out << "\n";
@@ -842,6 +926,29 @@ namespace arcnav
                     }
                     t << " " << std::fixed << std::setprecision(0) << (solved ? 100.0 * valid / solved : 0.0)
                       << " % |\n";
+                }
+            if (!options.countChecks)
+                return t.str();
+            t << "\nCollision checks during solve() (medians over runs; \"other\" is solve() time outside the "
+                 "checks)\n\n| family | planner | solve time | state checks | motion checks | check time | other | "
+                 "checks' share |\n|---|---|---|---|---|---|---|---|\n";
+            for (const FamilyResults &f : families)
+                for (const auto &planner : f.planners)
+                {
+                    std::vector<double> time, states, motions, check, other, share;
+                    for (const RunResult &r : planner.second)
+                    {
+                        time.push_back(r.time);
+                        states.push_back(static_cast<double>(r.stateChecks));
+                        motions.push_back(static_cast<double>(r.motionChecks));
+                        check.push_back(r.checkSeconds);
+                        other.push_back(r.time - r.checkSeconds);
+                        share.push_back(r.time > 0.0 ? r.checkSeconds / r.time : 0.0);
+                    }
+                    t << "| " << f.family << " | " << planner.first << " | " << formatTime(quantile(time, 0.5)) << " | "
+                      << std::setprecision(0) << quantile(states, 0.5) << " | " << quantile(motions, 0.5) << " | "
+                      << formatTime(quantile(check, 0.5)) << " | " << formatTime(quantile(other, 0.5)) << " | "
+                      << 100.0 * quantile(share, 0.5) << " % |\n";
                 }
             return t.str();
         }

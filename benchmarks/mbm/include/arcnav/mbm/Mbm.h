@@ -74,6 +74,10 @@ namespace arcnav
             /** \brief Stop each run at its first exact solution (mode "first"), or plan for the whole limit
                 ("anytime"). */
             bool stopAtFirst{true};
+            /** \brief Count and time every collision check of each solve() (state checks and motion checks): the log
+                then tells the checks' share of each run from the planner's own work. Costs two clock readings per
+                check, so the headline timings are measured without it. */
+            bool countChecks{false};
             std::string outDir{"mbm_out"};
             std::uint32_t seed{1u};
             bool progress{true};
@@ -180,6 +184,10 @@ namespace arcnav
             bool firstValid{false};
             bool valid{false};
             unsigned int states{0u};
+            /** \brief With Options::countChecks: state and motion checks during solve(), and the seconds they took. */
+            unsigned long stateChecks{0u};
+            unsigned long motionChecks{0u};
+            double checkSeconds{0.0};
             /** \brief (seconds, best cost) at each improvement seen. */
             std::vector<std::pair<double, double>> progress;
         };

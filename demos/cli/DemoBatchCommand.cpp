@@ -269,7 +269,8 @@ namespace arcnav_cli
                        << metres(r.summary.minPersonClearanceMoving) << ',' << (r.summary.goalReached ? 1 : 0) << ','
                        << r.summary.simSeconds << ',' << r.summary.wallSeconds << ','
                        << r.summary.smoothedLength << ',' << r.summary.ekfRmse << ',' << r.summary.ekfMaxError << ','
-                       << csvField(r.reason) << '\n';
+                       << csvField(r.reason) << '\n'
+                       << std::flush; // a batch stopped part way keeps the rows of its runs
             }
             std::cout << "arcnav demo-batch: " << a.worlds << " generated worlds (seeds " << a.seed << ".."
                       << a.seed + a.worlds - 1 << "), each goal reachable for the planning body; unknown space "

@@ -380,7 +380,7 @@ namespace arcnav
                 p.end_world = route.back();
                 p.speed = o.minSpeed + (o.maxSpeed - o.minSpeed) * u(rng);
                 p.startTime = o.minStartTime + (o.maxStartTime - o.minStartTime) * u(rng);
-                p.pingPong = true;
+                p.pingPong = false; // once along its route, then it stays where it ends
                 // It stops at its middle point, or just turns there.
                 p.pauses = {0.0, u(rng) < 0.5 ? o.maxPause * u(rng) : 0.0, 0.5 + o.maxPause * u(rng)};
                 people.push_back(p);

@@ -88,16 +88,17 @@ namespace arcnav
             int count = 3;              ///< walkers: head-on, from the side, wandering, then again in that order
             double minSpeed = 0.6;      ///< [m/s]
             double maxSpeed = 1.3;      ///< [m/s]
-            double minStartTime = 0.0;  ///< each sets off at a time drawn from [minStartTime, maxStartTime] [s]
+            double minStartTime = 15.0; ///< each sets off at a time drawn from [minStartTime, maxStartTime] [s]
             double maxStartTime = 45.0; ///< [s]
             double maxPause = 4.0;      ///< a stop lasts up to this [s]
         };
 
         /** \brief People that behave like people for a robot going from \e start to \e goal in \e world: walkers
-            (CrossingPerson::route) that set off at random times from anywhere on the open floor and walk back and
-            forth: the first from near the goal towards the start (head-on), the second across the start-goal line
-            (from the side), the third between random places; each stops on its way (a pause at a route point)
-            or turns (a route with a corner). Every leg keeps a person's footprint off the static objects. */
+            (CrossingPerson::route) that set off at random times (while the robot maps and drives) and walk their
+            route once, then stay where it ends: the first from near the goal towards the start (head-on), the
+            second across the start-goal line (from the side), the third between random places on the open floor;
+            each stops on its way (a pause at a route point) or turns (a route with a corner). Every leg keeps a
+            person's footprint off the static objects. */
         std::vector<CrossingPerson> generateWalkers(const World &world, const Eigen::Vector2d &start,
                                                     const Eigen::Vector2d &goal, std::mt19937 &rng,
                                                     const WalkerOptions &options = {});

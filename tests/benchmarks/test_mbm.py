@@ -229,6 +229,24 @@ def test_driver_runs(exe, problems, work):
     conn.close()
 
 
+def test_driver_counts(exe, problems, work):
+    out = os.path.join(work, "counted")
+    result = driver(exe, "--problems-file", problems, "--families", "shelf", "--planners", "RRTConnect,BITstar2",
+                    "--count-checks", "--out", out, "--quiet")
+    check(result.returncode == 0 and "| shelf | BITstar2 |" in result.stdout.split("Collision checks")[-1],
+          "--count-checks summary: " + result.stdout + result.stderr)
+    db = os.path.join(work, "counted.db")
+    subprocess.run([MERGE, "-o", db, out], check=True, capture_output=True)
+    conn, cur = load(db)
+    rows = cur.execute("SELECT state_checks, motion_checks, check_time, time FROM runs").fetchall()
+    check(len(rows) == 4, "counted runs %r" % rows)
+    # Start and goal are checked at setup; every solve checks at least one motion (the wall blocks the straight line).
+    for states, motions, check_time, time in rows:
+        check(motions >= 1 and states >= 0 and 0 < check_time <= time, "counts %r" % [states, motions, check_time,
+                                                                                     time])
+    conn.close()
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--driver", required=True)
@@ -244,6 +262,7 @@ def main():
     json.dump(doc, open(os.path.join(args.work, "panda.json"), "w"))
     test_driver_arguments(args.driver, problems)
     test_driver_runs(args.driver, problems, args.work)
+    test_driver_counts(args.driver, problems, args.work)
     print("mbm tools: OK")
 
 

@@ -46,6 +46,7 @@
 #include "Bands.h"
 #include "Format.h"
 #include "Robot.h"
+#include "Safety.h"
 
 namespace arcnav
 {
@@ -113,6 +114,37 @@ namespace arcnav
                     const Eigen::Vector2d a = pixel(driven_[i - 1]), b = pixel(driven_[i]);
                     image.line(a.x(), a.y(), b.x(), b.y(), 230, 120, 0, 2);
                 }
+                // The true people (grey discs), the safety lidar's scan (dots), the moving tracks (magenta rings) and
+                // their motion predicted over the collision monitor's approach horizon (magenta lines).
+                if (robot.world)
+                    for (const sim::CrossingPerson &person : robot.world->people)
+                    {
+                        const Eigen::Vector2d p = pixel(person.position(t));
+                        image.disc(p.x(), p.y(), person.radius / cell * scale, 140, 140, 140);
+                    }
+                if (robot.safety)
+                {
+                    for (const Eigen::Vector2d &q : robot.safety->scanPoints())
+                    {
+                        const Eigen::Vector2d p = pixel(q);
+                        image.disc(p.x(), p.y(), 1.5, 120, 0, 160);
+                    }
+                    const double horizon = control::CollisionMonitorParams().timeBeforeCollision;
+                    for (const control::MovingObstacle &m : robot.safety->tracker().moving(t))
+                    {
+                        const Eigen::Vector2d p = pixel(m.position_world),
+                                              q = pixel(m.position_world + horizon * m.velocity_world);
+                        const double r = m.radius / cell * scale;
+                        for (int k = 0; k < 48; ++k)
+                        {
+                            const double a0 = 2.0 * M_PI * k / 48, a1 = 2.0 * M_PI * (k + 1) / 48;
+                            image.line(p.x() + r * std::cos(a0), p.y() + r * std::sin(a0), p.x() + r * std::cos(a1),
+                                       p.y() + r * std::sin(a1), 230, 0, 200, 2);
+                        }
+                        image.line(p.x(), p.y(), q.x(), q.y(), 230, 0, 200, 2);
+                        image.disc(q.x(), q.y(), 3.0, 230, 0, 200);
+                    }
+                }
                 const Eigen::Vector2d at = pixel(driven_.back());
                 image.disc(at.x(), at.y(), robot.model.radius / cell * scale, 0, 120, 220);
                 const double yaw = robot.sim.pose().yaw;
@@ -129,6 +161,9 @@ namespace arcnav
                                    {230, 30, 30},
                                    Mark::Area},
                                   {"the robot (true pose, white: heading)", {0, 120, 220}, Mark::Dot},
+                                  {"people (true)", {140, 140, 140}, Mark::Dot},
+                                  {"safety lidar returns", {120, 0, 160}, Mark::Dot},
+                                  {"moving tracks and their motion predicted over 1.5 s", {230, 0, 200}},
                                   {"driven so far", {230, 120, 0}},
                                   {"the path it follows, smoothed", {20, 170, 60}}};
                 caption.metresPerPixel = cell / scale;

@@ -156,6 +156,9 @@ def test_driver_arguments(exe, problems):
         (["--problems-file", problems, "--time", "0"], "--time"),
         (["--problems-file", problems, "--runs", "0"], "--runs"),
         (["--problems-file", problems, "--planners", "NoSuchPlanner"], "NoSuchPlanner"),
+        (["--problems-file", problems, "--planners", "BITstar2:no_such_parameter=1"], "no_such_parameter"),
+        (["--problems-file", problems, "--planners", "BITstar2:samples_per_batch=-3"], "samples_per_batch"),
+        (["--problems-file", problems, "--planners", "BITstar2:samples_per_batch"], "NAME:key=value"),
         (["--problems-file", problems, "--families", "nope"], "box, shelf"),
         (["--problems-file", problems, "--problems", "3:1"], "--problems"),
         (["--problems-file", problems, "--families", "box", "--problems", "1:2"], "leaves problems of family box"),
@@ -231,13 +234,16 @@ def test_driver_runs(exe, problems, work):
 
 def test_driver_counts(exe, problems, work):
     out = os.path.join(work, "counted")
-    result = driver(exe, "--problems-file", problems, "--families", "shelf", "--planners", "RRTConnect,BITstar2",
+    variant = "BITstar2:samples_per_batch=20"
+    result = driver(exe, "--problems-file", problems, "--families", "shelf", "--planners", "RRTConnect," + variant,
                     "--count-checks", "--out", out, "--quiet")
-    check(result.returncode == 0 and "| shelf | BITstar2 |" in result.stdout.split("Collision checks")[-1],
+    check(result.returncode == 0 and "| shelf | %s |" % variant in result.stdout.split("Collision checks")[-1],
           "--count-checks summary: " + result.stdout + result.stderr)
     db = os.path.join(work, "counted.db")
     subprocess.run([MERGE, "-o", db, out], check=True, capture_output=True)
     conn, cur = load(db)
+    names = {n for (n,) in cur.execute("SELECT name FROM plannerConfigs")}
+    check(names == {"geometric_RRTConnect", "geometric_" + variant}, "planner names %r" % names)
     rows = cur.execute("SELECT state_checks, motion_checks, check_time, time FROM runs").fetchall()
     check(len(rows) == 4, "counted runs %r" % rows)
     # Start and goal are checked at setup; every solve checks at least one motion (the wall blocks the straight line).

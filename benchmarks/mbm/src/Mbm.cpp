@@ -57,6 +57,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/config.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -421,7 +422,8 @@ namespace arcnav
                 pdef->setOptimizationObjective(objective);
 
                 SolutionWatch watch(pdef, objective);
-                ob::PlannerPtr planner = planners::makePlanner(plannerName, si);
+                const PlannerSpec spec = parsePlannerSpec(plannerName);
+                ob::PlannerPtr planner = planners::makePlanner(spec.name, si, spec.parameters);
                 planner->setProblemDefinition(pdef);
                 planner->setup();
 
@@ -519,7 +521,8 @@ namespace arcnav
                    "  --problems-file FILE   the problems (required)\n"
                    "  --families A,B,...     families to run (default: all)\n"
                    "  --problems A:B         problems [A, B) of each family, 0-based in index order (default: all)\n"
-                   "  --planners A,B,...     registry planner names (default: BITstar2,RRTConnect,BITstar)\n"
+                   "  --planners A,B,...     registry planner names, each with optional parameters as\n"
+                   "                         NAME:key=value:key=value (default: BITstar2,RRTConnect,BITstar)\n"
                    "  --time SECONDS         limit of each run (default 1)\n"
                    "  --runs N               runs of each planner on each problem (default 1)\n"
                    "  --marks T1,T2,...      seconds at which the log gives the best cost (default 0.001,0.01,0.1,1)\n"
@@ -589,8 +592,10 @@ namespace arcnav
             if (!plannerList.empty())
             {
                 o.planners.clear();
-                for (const std::string &name : splitList(plannerList))
+                for (const std::string &entry : splitList(plannerList))
                 {
+                    PlannerSpec spec = parsePlannerSpec(entry);
+                    const std::string &name = spec.name;
                     const std::string canonical = planners::canonicalPlannerName(name);
                     if (canonical.empty())
                         throw Error("--planners", "",
@@ -601,7 +606,10 @@ namespace arcnav
                                     "expected a planner this OMPL (" + omplVersion() +
                                         ") has: " + joined(planners::availablePlanners()),
                                     "'" + name + "'");
-                    o.planners.push_back(canonical);
+                    std::string full = canonical;
+                    for (const auto &kv : spec.parameters)
+                        full += ":" + kv.first + "=" + kv.second;
+                    o.planners.push_back(full);
                 }
                 if (o.planners.empty())
                     throw Error("--planners", "", "expected at least one planner name");
@@ -620,6 +628,24 @@ namespace arcnav
                 }
             }
             return o;
+        }
+
+        PlannerSpec parsePlannerSpec(const std::string &text)
+        {
+            PlannerSpec spec;
+            std::stringstream in(text);
+            std::string part;
+            std::getline(in, spec.name, ':');
+            while (std::getline(in, part, ':'))
+            {
+                const auto eq = part.find('=');
+                if (eq == std::string::npos || eq == 0u || eq + 1u == part.size())
+                    throw Error("--planners", "", "expected NAME or NAME:key=value:key=value", "'" + text + "'");
+                spec.parameters[part.substr(0, eq)] = part.substr(eq + 1u);
+            }
+            if (spec.name.empty())
+                throw Error("--planners", "", "expected NAME or NAME:key=value:key=value", "'" + text + "'");
+            return spec;
         }
 
         ProblemFile loadProblems(const std::string &path, unsigned int dimension)
@@ -955,6 +981,24 @@ namespace arcnav
 
         unsigned int runBenchmark(const Options &options, Backend &backend, std::ostream &out, std::ostream &progress)
         {
+            // Every planner and its parameters, made once on a stand-in space before anything runs (after the caller
+            // seeded OMPL: making a planner starts its random number generator).
+            {
+                auto si = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::RealVectorStateSpace>(1u));
+                for (const std::string &entry : options.planners)
+                {
+                    const PlannerSpec spec = parsePlannerSpec(entry);
+                    try
+                    {
+                        planners::makePlanner(spec.name, si, spec.parameters);
+                    }
+                    catch (const std::exception &e)
+                    {
+                        throw Error("--planners", "", std::string("expected parameters the planner takes: ") + e.what(),
+                                    "'" + entry + "'");
+                    }
+                }
+            }
             const ProblemFile file = loadProblems(options.problemsFile, backend.dimension());
             if (!file.robot.empty() && file.robot != backend.robot())
                 throw Error(options.problemsFile, "robot", "expected problems for " + backend.robot(),

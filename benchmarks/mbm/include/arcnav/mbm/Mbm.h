@@ -63,7 +63,8 @@ namespace arcnav
             /** \brief Problems [firstProblem, lastProblem) of each family in index order; lastProblem 0: to the end. */
             unsigned int firstProblem{0u};
             unsigned int lastProblem{0u};
-            /** \brief Registry names of the planners. */
+            /** \brief The planners: a registry name, optionally with parameters ("BITstar2:samples_per_batch=50"),
+                which is also the planner's name in the logs (variants of one planner side by side). */
             std::vector<std::string> planners{"BITstar2", "RRTConnect", "BITstar"};
             /** \brief Seconds per run. */
             double timeLimit{1.0};
@@ -96,6 +97,16 @@ namespace arcnav
             and what it expects; HelpRequested for --help. Planner names are checked against the registry and given in
             its spelling. */
         Options parseArguments(const std::vector<std::string> &args);
+
+        /** \brief A planner of the options: its registry name and parameters ("NAME:key=value:key=value"). */
+        struct PlannerSpec
+        {
+            std::string name;
+            std::map<std::string, std::string> parameters;
+        };
+
+        /** \brief Splits "NAME:key=value:..." (arcnav::Error naming --planners for a malformed one). */
+        PlannerSpec parsePlannerSpec(const std::string &text);
 
         /** \brief An obstacle of a scene. Orientation: static-frame x-y-z Euler angles (R = Rz(c) Ry(b) Rx(a)). */
         struct Obstacle

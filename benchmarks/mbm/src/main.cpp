@@ -87,6 +87,11 @@ namespace
             using Kind = arcnav::mbm::Obstacle::Kind;
             namespace factory = vamp::collision::factory;
             vamp::collision::Environment<float> env;
+            // As VAMP's own environment builder does: shapes whose axis is the z axis go to the lists VAMP checks
+            // with its z-aligned tests, and every list is sorted by distance from the robot's base, which VAMP's
+            // checks require (they stop at the first obstacle farther than the robot's spheres reach).
+            const auto addCuboid = [&env](const vamp::collision::Cuboid<float> &c)
+            { (c.axis_3_z == 1.0f ? env.z_aligned_cuboids : env.cuboids).push_back(c); };
             for (const arcnav::mbm::Obstacle &o : problem.obstacles)
             {
                 const auto position = floats(o.position);
@@ -95,14 +100,18 @@ namespace
                 if (o.kind == Kind::Sphere)
                     env.spheres.push_back(factory::sphere::array(position, radius));
                 else if (o.kind == Kind::Box)
-                    env.cuboids.push_back(factory::cuboid::array(position, euler, floats(o.halfExtents)));
+                    addCuboid(factory::cuboid::array(position, euler, floats(o.halfExtents)));
                 else if (problem.family == "box")
                     // The box family's top-down grasp of the can: a capsule's round caps would overapproximate it.
-                    env.cuboids.push_back(
+                    addCuboid(
                         factory::cuboid::array(position, euler, {radius, radius, static_cast<float>(o.length / 2.0)}));
                 else
-                    env.capsules.push_back(
-                        factory::capsule::center::array(position, euler, radius, static_cast<float>(o.length)));
+                {
+                    const auto capsule =
+                        factory::capsule::center::array(position, euler, radius, static_cast<float>(o.length));
+                    (capsule.xv == 0.0f && capsule.yv == 0.0f ? env.z_aligned_capsules : env.capsules)
+                        .push_back(capsule);
+                }
             }
             env.sort();
             environment_ = std::make_shared<Environment>(env);

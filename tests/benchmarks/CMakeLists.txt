@@ -65,3 +65,9 @@ if(TARGET arcnav_mbm_core)
                 --work ${CMAKE_CURRENT_BINARY_DIR}/mbm_tools)
     set_tests_properties(benchmarks.mbm_tools PROPERTIES LABELS benchmarks TIMEOUT 300)
 endif()
+
+# The problems after OMPL's demo benchmarks (kinematic chain, hypercube corridor).
+add_executable(benchmark_demo_problems_test OmplDemoProblemsTest.cpp)
+target_link_libraries(benchmark_demo_problems_test PRIVATE arcnav_benchmark_core GTest::gtest_main)
+target_compile_options(benchmark_demo_problems_test PRIVATE -Wall -Wextra)
+gtest_discover_tests(benchmark_demo_problems_test TEST_PREFIX "benchmarks." PROPERTIES LABELS benchmarks)

@@ -69,6 +69,8 @@ namespace arcnav
                     {"dubins_boxes", {"seed", "turning_radius"}},
                     {"reeds_shepp_boxes", {"seed", "turning_radius"}},
                     {"grid_map", {"map_file"}},
+                    {"kinematic_chain", {"links", "gap", "wall_segments"}},
+                    {"hypercube_corridor", {"dimension", "width"}},
                     {"octomap", {"map", "robot", "space", "height", "engine", "unknown", "margin", "start", "goal"}},
                     {"sim_world",
                      {"world", "resolution", "robot", "space", "height", "engine", "unknown", "margin", "start",
@@ -175,8 +177,26 @@ namespace arcnav
                 p.timeLimit = r.number("time_limit", defaultTime, Range::openClosed(0.0, 1e6));
                 const auto &f = fields->second;
                 auto uses = [&f](const char *field) { return std::find(f.begin(), f.end(), field) != f.end(); };
-                if (uses("dimension"))
+                if (p.kind == "hypercube_corridor") // its own checker: no 16-coordinate position buffer
+                    p.dimension = static_cast<unsigned int>(r.requiredInteger("dimension", 2, 1000));
+                else if (uses("dimension"))
                     p.dimension = static_cast<unsigned int>(r.requiredInteger("dimension", 2, 16));
+                if (p.kind == "kinematic_chain")
+                {
+                    p.links = static_cast<unsigned int>(r.requiredInteger("links", 2, 1000));
+                    const double fallback = std::log(static_cast<double>(p.links)) / p.links;
+                    p.chainGap = r.number("gap", fallback, Range::openClosed(0.0, 0.5));
+                    p.wallSegments = static_cast<unsigned int>(
+                        r.integer("wall_segments", p.links - 1, 1, static_cast<long long>(p.links) - 1));
+                }
+                if (p.kind == "hypercube_corridor")
+                {
+                    p.corridorWidth = r.number("width", 0.1, Range::openClosed(0.0, 0.5));
+                    if (p.corridorWidth >= 0.5)
+                        r.fail(r.get("width"), "width",
+                               "expected a half-width below 0.5 (the tubes of two edges would cover the cube), got " +
+                                   std::to_string(p.corridorWidth));
+                }
                 if (uses("seed"))
                     p.seed = static_cast<std::uint32_t>(r.integer("seed", 1, 0, 4294967295ul));
                 p.numBoxes = static_cast<unsigned int>(r.integer("num_boxes", 0, 0, 100000));

@@ -47,6 +47,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <arcnav/problems/OmplDemoProblems.h>
+
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/goals/GoalState.h>
@@ -341,6 +343,16 @@ namespace arcnav
                         throw fail("map_file '" + spec.mapFile + "': " + e.what());
                     }
                 }
+                else if (spec.kind == "kinematic_chain")
+                {
+                    problems::KinematicChainOptions options;
+                    options.links = spec.links;
+                    options.gap = spec.chainGap;
+                    options.wallSegments = spec.wallSegments;
+                    p = problems::makeKinematicChain(options);
+                }
+                else if (spec.kind == "hypercube_corridor")
+                    p = problems::makeHypercubeCorridor(spec.dimension, spec.corridorWidth);
                 else if (spec.kind == "octomap" || spec.kind == "sim_world")
                     p = makeMap3dProblem(spec);
                 else

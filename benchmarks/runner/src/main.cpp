@@ -112,6 +112,9 @@ int main(int argc, char **argv)
             std::cout << "planners this build can run:";
             for (const auto &p : ab::availablePlanners())
                 std::cout << " " << p;
+            std::cout << "\nproblem kinds:";
+            for (const auto &k : ab::problemKinds())
+                std::cout << " " << k;
             std::cout << "\n";
             return 0;
         }

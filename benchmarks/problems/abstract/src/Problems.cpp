@@ -359,6 +359,10 @@ namespace arcnav
 
         bool Problem::validState(const ob::State *state) const
         {
+            if (trueValidity)
+                return trueValidity(state);
+            if (!world)
+                throw std::logic_error("problem '" + name + "' has no ground truth to check a state against");
             PositionBuffer p;
             position(state, p.data());
             return world->insideBounds(p.data(), margin) && world->isFree(p.data(), 0.0);

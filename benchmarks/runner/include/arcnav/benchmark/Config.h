@@ -107,8 +107,8 @@ namespace arcnav
             /** \brief Unique name within the set; becomes the experiment name in the log and the database. */
             std::string name;
             /** \brief random_boxes, wall_gap, start_enclosure, goal_enclosure, double_enclosure, se2_boxes,
-                se3_boxes, dubins_boxes, reeds_shepp_boxes, grid_map, octomap or sim_world; se3_mesh or se2_mesh for the
-                problem of a .cfg file. */
+                se3_boxes, dubins_boxes, reeds_shepp_boxes, grid_map, kinematic_chain, hypercube_corridor, octomap or
+                sim_world; se3_mesh or se2_mesh for the problem of a .cfg file. */
             std::string kind;
             /** \brief Where the entry was read ("file:line"), for messages raised after parsing. */
             std::string where;
@@ -121,6 +121,13 @@ namespace arcnav
             double enclosureHalfSize{0.1};
             double opening{0.05};
             double turningRadius{0.08};
+            /** \brief kinematic_chain: links, the channel's half-width (0: log(N) / N) and wall segments per side
+                (0: N - 1). */
+            unsigned int links{10u};
+            double chainGap{0.0};
+            unsigned int wallSegments{0u};
+            /** \brief hypercube_corridor: the tube's half-width. */
+            double corridorWidth{0.1};
             /** \brief grid_map: the ASCII map file, resolved against the configuration file's folder. */
             std::string mapFile;
             /** \brief Seconds per run (the set's time_limit unless the problem overrides it). */

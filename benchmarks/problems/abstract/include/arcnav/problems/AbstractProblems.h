@@ -134,6 +134,10 @@ namespace arcnav
             std::shared_ptr<const BoxWorld> world;
             /** \brief Extracts the position of a state. */
             PositionFn position;
+            /** \brief Ground truth for one state in problems whose obstacles are not boxes in a position space (the
+                kinematic chain, the hypercube corridor): then `world` and `position` are empty and validState() asks
+                this instead. Empty for the box problems. */
+            std::function<bool(const ompl::base::State *)> trueValidity;
             /** \brief How much the planner's checker inflates each box (and what the re-validation allows
                 outside the bounds, for curves such as Dubins that may bulge between checked states). */
             double margin{0.0};
@@ -162,7 +166,15 @@ namespace arcnav
                 return setup->getStateSpace();
             }
 
-            /** \brief Ground truth for one state: inside the bounds (within margin) and outside every true box. */
+            /** \brief Whether the problem carries ground truth (true obstacles) to re-validate a path with: a box
+                world or a trueValidity function. Problems without it (the .cfg meshes) are checked by their own
+                validity checker only (the runner's valid_at_4x_resolution). */
+            bool hasGroundTruth() const
+            {
+                return static_cast<bool>(trueValidity) || world != nullptr;
+            }
+            /** \brief Ground truth for one state: inside the bounds (within margin) and outside every true box, or
+                trueValidity() where the problem has it. Throws std::logic_error without ground truth. */
             bool validState(const ompl::base::State *state) const;
             /** \brief Ground truth for the motion from a to b (in that order): every state
                 space->interpolate(a, b, t) at steps of at most `resolution` (state-space distance) is valid. */

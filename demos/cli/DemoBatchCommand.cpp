@@ -101,7 +101,7 @@ namespace arcnav_cli
                 return {"stopped", e.what(), {}};
             }
             const auto &s = r.summary;
-            r.kind = s.collisions > 0              ? "collision"
+            r.kind = s.collisions > 0             ? "collision"
                      : s.personContactsMoving > 0 ? "contact"
                      : s.goalReached              ? "reached"
                                                   : "not reached";
@@ -195,8 +195,8 @@ namespace arcnav_cli
                 {
                     std::vector<double> t = reachedSeconds;
                     std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
-                    out << ", median simulated time " << std::fixed << std::setprecision(1) << t[t.size() / 2]
-                        << " s" << std::defaultfloat;
+                    out << ", median simulated time " << std::fixed << std::setprecision(1) << t[t.size() / 2] << " s"
+                        << std::defaultfloat;
                 }
                 out << "\n";
             }
@@ -244,7 +244,8 @@ namespace arcnav_cli
                 {
                     arcnav::sim::WalkerOptions w;
                     w.count = a.walkers;
-                    yaml += arcnav::sim::peopleYaml(arcnav::sim::generateWalkers(generated.world, *start, *goal, rng, w));
+                    yaml +=
+                        arcnav::sim::peopleYaml(arcnav::sim::generateWalkers(generated.world, *start, *goal, rng, w));
                 }
                 std::ofstream(world) << yaml;
                 Outcome r;
@@ -267,15 +268,15 @@ namespace arcnav_cli
                        << r.summary.collisions << ',' << r.summary.personContactsMoving << ','
                        << r.summary.personContactsStanding << ',' << metres(r.summary.minPersonClearance) << ','
                        << metres(r.summary.minPersonClearanceMoving) << ',' << (r.summary.goalReached ? 1 : 0) << ','
-                       << r.summary.simSeconds << ',' << r.summary.wallSeconds << ','
-                       << r.summary.smoothedLength << ',' << r.summary.ekfRmse << ',' << r.summary.ekfMaxError << ','
-                       << csvField(r.reason) << '\n'
+                       << r.summary.simSeconds << ',' << r.summary.wallSeconds << ',' << r.summary.smoothedLength << ','
+                       << r.summary.ekfRmse << ',' << r.summary.ekfMaxError << ',' << csvField(r.reason) << '\n'
                        << std::flush; // a batch stopped part way keeps the rows of its runs
             }
             std::cout << "arcnav demo-batch: " << a.worlds << " generated worlds (seeds " << a.seed << ".."
                       << a.seed + a.worlds - 1 << "), each goal reachable for the planning body; unknown space "
                       << a.unknown << "; "
-                      << (a.walkers > 0 ? std::to_string(a.walkers) + " walkers per world" : std::string("one straight walker"))
+                      << (a.walkers > 0 ? std::to_string(a.walkers) + " walkers per world"
+                                        : std::string("one straight walker"))
                       << "; collision monitor " << (a.noMonitor ? "off" : "on") << ", tracking "
                       << (a.noTracking ? "off" : "on") << "\n";
             // Percentages of the runs: a world without a start (skipped) has none.

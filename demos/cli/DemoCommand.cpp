@@ -110,9 +110,9 @@ namespace arcnav_cli
         CLI::Option *animate =
             sub->add_flag("--animate", a->animate,
                           "Write the drive as a PNG sequence (a frame every second of simulated time) into OUT/drive");
-        CLI::Option *noMonitor = sub->add_flag(
-            "--no-collision-monitor", a->noMonitor,
-            "Send the controller's commands to the wheels unchecked (no stop/slowdown zones, approach check, give-way)");
+        CLI::Option *noMonitor = sub->add_flag("--no-collision-monitor", a->noMonitor,
+                                               "Send the controller's commands to the wheels unchecked (no "
+                                               "stop/slowdown zones, approach check, give-way)");
         CLI::Option *noTracking = sub->add_flag(
             "--no-tracking", a->noTracking,
             "Track nothing that moves: no predicted motion for the monitor, people's points go into the map");

@@ -34,7 +34,6 @@
 
 /* Authors: ARC Nav authors */
 
-
 // People around the robot: crossing from outside the camera's view, head-on, walking into the standing robot, a
 // crowd, pacing across the goal. The robot never drives into a person, gives way where it can, and reaches its goal.
 #include <gtest/gtest.h>
@@ -138,10 +137,11 @@ TEST(NavPeople, CrowdOfThreeIsNeverDrivenInto)
     // stops, turns and walks into the robot as it backs away is not what its track predicted, and may touch it
     // while it stands (at most one of them).
     const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(peopleRun(
-        "crowd",
-        "  - {name: a, route: [[6.0, 0.5], [6.3, 3.0], [6.0, 5.5]], pauses: [0, 1.5, 0], speed: 1.0, start_time: 22.0}\n"
-        "  - {name: b, route: [[10.5, 2.5], [4.0, 3.4]], speed: 0.9, start_time: 20.0, ping_pong: false}\n"
-        "  - {name: c, route: [[7.5, 5.5], [7.8, 1.0], [9.5, 1.5]], pauses: [0, 0, 2], speed: 1.2, start_time: 24.0}\n"));
+        "crowd", "  - {name: a, route: [[6.0, 0.5], [6.3, 3.0], [6.0, 5.5]], pauses: [0, 1.5, 0], speed: 1.0, "
+                 "start_time: 22.0}\n"
+                 "  - {name: b, route: [[10.5, 2.5], [4.0, 3.4]], speed: 0.9, start_time: 20.0, ping_pong: false}\n"
+                 "  - {name: c, route: [[7.5, 5.5], [7.8, 1.0], [9.5, 1.5]], pauses: [0, 0, 2], speed: 1.2, "
+                 "start_time: 24.0}\n"));
     EXPECT_EQ(s.personContactsMoving, 0) << ::testing::PrintToString(s.decisions);
     EXPECT_LE(s.personContactsStanding, 1) << ::testing::PrintToString(s.decisions);
     EXPECT_GE(s.movingTracks, 3);
@@ -164,7 +164,7 @@ TEST(NavPeople, PersonPacingAcrossTheGoalLeavesNoTrailAndTheGoalIsReachedOnceItS
     const auto tree = arcnav::loadMap(tmp("people_pacing/out/map.bt"));
     std::size_t trail = 0;
     for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it)
-        trail += tree->isNodeOccupied(*it) && std::abs(it.getX() - 9.0) < 0.3 && it.getY() > 1.3 &&
-                 it.getY() < 4.7 && it.getZ() > 0.06 && it.getZ() < 1.17;
+        trail += tree->isNodeOccupied(*it) && std::abs(it.getX() - 9.0) < 0.3 && it.getY() > 1.3 && it.getY() < 4.7 &&
+                 it.getZ() > 0.06 && it.getZ() < 1.17;
     EXPECT_EQ(trail, 0u);
 }

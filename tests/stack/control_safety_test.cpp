@@ -34,7 +34,6 @@
 
 /* Authors: ARC Nav authors */
 
-
 // The safety stage's parts: the collision monitor's zones, approach check and give-way, the moving-obstacle
 // tracker, the safety lidar.
 #include "arcnav/control/CollisionMonitor.h"

@@ -34,7 +34,6 @@
 
 /* Authors: ARC Nav authors */
 
-
 #include "arcnav/control/CollisionMonitor.h"
 
 #include <algorithm>
@@ -263,13 +262,12 @@ namespace arcnav
             {
                 const double ratio = p.timeToCollision / horizon;
                 d.command = scaled(command, ratio);
-                d.action = std::abs(d.command.v) < params_.minApproachSpeed ? MonitorAction::Stop
-                                                                             : MonitorAction::Approach;
+                d.action =
+                    std::abs(d.command.v) < params_.minApproachSpeed ? MonitorAction::Stop : MonitorAction::Approach;
                 if (d.action == MonitorAction::Stop)
                     d.command = {0.0, 0.0};
                 d.reason = "a static obstacle in the stop zone in " + fmt(p.timeToCollision) + " s along the command" +
-                           (d.action == MonitorAction::Stop ? std::string(": stop")
-                                                            : ": speed x" + fmt(ratio));
+                           (d.action == MonitorAction::Stop ? std::string(": stop") : ": speed x" + fmt(ratio));
             }
             else if (!isZero(command))
             {
@@ -296,9 +294,10 @@ namespace arcnav
                 {
                     d.action = MonitorAction::Slowdown;
                     d.command.v = command.v * params_.slowdownRatio;
-                    d.reason = p.minMovingClearance < movingMargin
-                                   ? "a moving obstacle predicted " + fmt(p.minMovingClearance) + " m from the footprint"
-                                   : "an obstacle in the slowdown zone ahead";
+                    d.reason =
+                        p.minMovingClearance < movingMargin
+                            ? "a moving obstacle predicted " + fmt(p.minMovingClearance) + " m from the footprint"
+                            : "an obstacle in the slowdown zone ahead";
                 }
             }
             return d;

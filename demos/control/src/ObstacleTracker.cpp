@@ -34,7 +34,6 @@
 
 /* Authors: ARC Nav authors */
 
-
 #include "arcnav/control/ObstacleTracker.h"
 
 #include <algorithm>
@@ -116,8 +115,11 @@ namespace arcnav
                 out.push_back({c, radius, int(idx.size())});
             }
             // A stable order (by position), so that the same points give the same tracks.
-            std::sort(out.begin(), out.end(), [](const Cluster &a, const Cluster &b)
-                      { return a.centre.x() != b.centre.x() ? a.centre.x() < b.centre.x() : a.centre.y() < b.centre.y(); });
+            std::sort(out.begin(), out.end(),
+                      [](const Cluster &a, const Cluster &b) {
+                          return a.centre.x() != b.centre.x() ? a.centre.x() < b.centre.x()
+                                                              : a.centre.y() < b.centre.y();
+                      });
             return out;
         }
 

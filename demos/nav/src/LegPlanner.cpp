@@ -67,8 +67,8 @@ namespace arcnav
                         return;
                     const double res = robot.tree->getResolution();
                     const double top = robot.model.planningExtent().zMax + res;
-                    // The track's centre is that of the side the sensors see, nearer the robot than the body's: the disc
-                    // is grown to cover the far side.
+                    // The track's centre is that of the side the sensors see, nearer the robot than the body's: the
+                    // disc is grown to cover the far side.
                     const double grow = 0.15;
                     for (const control::MovingObstacle &m : robot.safety->standing(robot.sim.time()))
                         for (double z = 0.5 * res; z < top; z += res)

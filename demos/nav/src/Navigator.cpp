@@ -139,8 +139,8 @@ namespace arcnav
             robot.mapping.stride = o.mapStride;
             robot.mapping.clearStride = o.shortMode ? 1 : 2;
             WorldContact contact(setup.staticWorld, robot.model);
-            PersonContact people(setup.world, robot.model, [&decide](double t, const std::string &what)
-                                 { decide(t, what); });
+            PersonContact people(setup.world, robot.model,
+                                 [&decide](double t, const std::string &what) { decide(t, what); });
             robot.people = &people;
             Safety safety(robot.model, o.collisionMonitor, o.tracking,
                           [&decide](double t, const std::string &what) { decide(t, what); });
@@ -196,7 +196,7 @@ namespace arcnav
             }
             const Accuracy accuracy = recordAccuracy(robot, summary);
             summary.decisions = decide.lines();
-            const DemoRecord record{first.plan.path, first.smoothed, follow.replanned, setup.start,
+            const DemoRecord record{first.plan.path, first.smoothed,    follow.replanned,   setup.start,
                                     setup.goal,      follow.monitorLog, safety.monitorLog()};
             writeDemoOutputs(robot, record, accuracy, o.outDir, summary);
 
@@ -247,9 +247,9 @@ namespace arcnav
                 o << fmt(s.minBandClearance, 3) << " m (robot vs mapped obstacles, smoothed path); ";
             o << fmt(s.minMapClearance, 3) << " m (planning body vs map incl. floor); " << fmt(s.minWorldClearance, 3)
               << " m (true world vs robot, driven)\n";
-            o << "  collisions (true world)  " << s.collisions << " static, " << s.personContacts << " person contacts ("
-              << s.personContactsMoving << " while the robot moved, " << s.personContactsStanding
-              << " while it stood: the person walked into it)\n";
+            o << "  collisions (true world)  " << s.collisions << " static, " << s.personContacts
+              << " person contacts (" << s.personContactsMoving << " while the robot moved, "
+              << s.personContactsStanding << " while it stood: the person walked into it)\n";
             if (std::isfinite(s.minPersonClearance))
                 o << "  closest to a person      " << fmt(s.minPersonClearance, 3) << " m (robot edge to person edge); "
                   << (std::isfinite(s.minPersonClearanceMoving) ? fmt(s.minPersonClearanceMoving, 3) + " m"
@@ -260,9 +260,10 @@ namespace arcnav
                                            " give-ways, " + std::to_string(s.monitorSlowdowns) + " slowdowns, " +
                                            std::to_string(s.monitorApproaches) + " approach slowdowns"
                                      : std::string("off"))
-              << "; " << (s.tracking ? std::to_string(s.movingTracks) + " moving tracks, " +
-                                           std::to_string(s.pixelsMasked) + " pixels on them kept out of the map"
-                                     : std::string("tracking off"))
+              << "; "
+              << (s.tracking ? std::to_string(s.movingTracks) + " moving tracks, " + std::to_string(s.pixelsMasked) +
+                                   " pixels on them kept out of the map"
+                             : std::string("tracking off"))
               << "\n";
             o << "  waits / replans          " << s.waits << " / " << s.replans << " (after waits), " << s.mapReplans
               << " (the map blocked the path), " << s.drivingReplans << " on the latest map while driving ("

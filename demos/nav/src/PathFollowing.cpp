@@ -110,7 +110,8 @@ namespace arcnav
                         break;
                     const auto tc = Clock::now();
                     const VelocityCommand current{robot_.ekf.forwardSpeed(), robot_.ekf.yawRate()};
-                    const control::FollowResult step = follower_.computeVelocity({p.x, p.y, p.yaw}, current, controlPeriod);
+                    const control::FollowResult step =
+                        follower_.computeVelocity({p.x, p.y, p.yaw}, current, controlPeriod);
                     // The collision monitor stopping the follower's command is a blockage like the follower's own:
                     // the blockage monitor waits for it to clear, and replans after its timeout.
                     // Once it has stopped the robot, the way counts as clear only when driving on (at least 0.25 m/s,

@@ -156,7 +156,7 @@ namespace arcnav
                 double nextLive_{0.0}, nextMap_{0.0}, nextReplan_{0.0}, controlSeconds_{0.0};
                 double lastLiveFrame_{0.0}; ///< when the live camera last gave a usable frame
                 std::string silent_;        ///< the sensor the robot stands for (empty: driving)
-                std::string stoppedBy_;     ///< why the collision monitor stops this step's command (empty: it does not)
+                std::string stoppedBy_; ///< why the collision monitor stops this step's command (empty: it does not)
                 int controlSteps_{0};
                 FollowOutcome out_;
                 std::vector<Eigen::Vector2d> current_; ///< the path being followed

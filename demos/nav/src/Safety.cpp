@@ -34,7 +34,6 @@
 
 /* Authors: ARC Nav authors */
 
-
 #include "Safety.h"
 
 #include <algorithm>
@@ -113,7 +112,8 @@ namespace arcnav
                     if (!std::isfinite(s.ranges[i]))
                         continue;
                     const double a = estimated.yaw + s.angleMin + double(i) * s.angleIncrement;
-                    scan_.emplace_back(estimated.x + s.ranges[i] * std::cos(a), estimated.y + s.ranges[i] * std::sin(a));
+                    scan_.emplace_back(estimated.x + s.ranges[i] * std::cos(a),
+                                       estimated.y + s.ranges[i] * std::sin(a));
                 }
                 if (t - liveStamp_ > 0.3)
                 {
@@ -125,7 +125,8 @@ namespace arcnav
                     updateTracks(t, map);
                 std::vector<Eigen::Vector2d> points = scan_;
                 points.insert(points.end(), live_.begin(), live_.end());
-                monitorStage_.setObstacles(t, points, tracking_ ? tracker_.moving(t) : std::vector<control::MovingObstacle>());
+                monitorStage_.setObstacles(t, points,
+                                           tracking_ ? tracker_.moving(t) : std::vector<control::MovingObstacle>());
             }
 
             void Safety::updateTracks(double t, const octomap::OcTree &map)
@@ -168,7 +169,8 @@ namespace arcnav
                         if (report_)
                             report_(t, "track " + std::to_string(tr.id) + ": something moves at (" +
                                            fmt(tr.position().x()) + ", " + fmt(tr.position().y()) + "), " +
-                                           fmt(tr.velocity().norm()) + " m/s: kept out of the map, its motion predicted");
+                                           fmt(tr.velocity().norm()) +
+                                           " m/s: kept out of the map, its motion predicted");
                     }
             }
 

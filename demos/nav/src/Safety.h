@@ -34,7 +34,6 @@
 
 /* Authors: ARC Nav authors */
 
-
 // The robot's safety stage: the safety lidar, the moving-obstacle tracker and the collision monitor between the
 // commands and the wheels.
 
@@ -65,7 +64,7 @@ namespace arcnav
             struct SafetyCounts
             {
                 int stops{0}, giveWays{0}, slowdowns{0}, approaches{0}; ///< onsets of each monitor action
-                int tracks{0}, movingTracks{0};                          ///< confirmed tracks, of them moving
+                int movingTracks{0};                                    ///< tracks found to move
                 std::size_t pixelsMasked{0}; ///< map-frame pixels on moving tracks kept out of the map
             };
 
@@ -129,8 +128,8 @@ namespace arcnav
                     return scan_;
                 }
 
-                /** \brief Points farther than this from the robot are not tracked [m]: the scan's beams (1 degree apart)
-                    are 10 cm apart there, and a person stays a cluster. */
+                /** \brief Points farther than this from the robot are not tracked [m]: the scan's beams (1 degree
+                   apart) are 10 cm apart there, and a person stays a cluster. */
                 static constexpr double trackRange = 6.0;
                 /** \brief Unknown space this near the robot explains no point [m] while the robot does not turn (faster
                     than 0.2 rad/s); farther away, or while it turns, it does. */

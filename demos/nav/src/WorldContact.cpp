@@ -78,7 +78,8 @@ namespace arcnav
                 for (std::size_t i = 0; i < world_.people.size(); ++i)
                 {
                     const sim::CrossingPerson &person = world_.people[i];
-                    const double c = (person.position(t) - Eigen::Vector2d(x, y)).norm() - person.radius - model_.radius;
+                    const double c =
+                        (person.position(t) - Eigen::Vector2d(x, y)).norm() - person.radius - model_.radius;
                     minClearance_ = std::min(minClearance_, c);
                     if (moving)
                         minClearanceMoving_ = std::min(minClearanceMoving_, c);

@@ -34,7 +34,6 @@
 
 /* Authors: ARC Nav authors */
 
-
 #ifndef ARCNAV_CONTROL_COLLISION_MONITOR_
 #define ARCNAV_CONTROL_COLLISION_MONITOR_
 
@@ -69,9 +68,9 @@ namespace arcnav
                 static obstacle sooner scales the command by time to collision / this (Nav2's approach polygon),
                 a moving one stops the robot, or makes it give way when it comes at the standing robot. */
             double timeBeforeCollision = 1.5;
-            double simulationStep = 0.05;  ///< step of the predicted motion [s]
-            double maxLinearAccel = 1.0;   ///< the base's limits for the predicted motion [m/s^2]
-            double maxAngularAccel = 3.2;  ///< [rad/s^2]
+            double simulationStep = 0.05;   ///< step of the predicted motion [s]
+            double maxLinearAccel = 1.0;    ///< the base's limits for the predicted motion [m/s^2]
+            double maxAngularAccel = 3.2;   ///< [rad/s^2]
             double minApproachSpeed = 0.05; ///< an approach slower than this stops the robot [m/s]
             /** \brief Give-way: a moving obstacle predicted to walk into the standing robot within this [s] makes it
                 move out of the way, with the motion (of the candidates: forward at giveWaySpeed or half of it, or
@@ -110,8 +109,8 @@ namespace arcnav
         struct MonitorDecision
         {
             MonitorAction action{MonitorAction::Pass};
-            VelocityCommand command;                                        ///< what to send to the wheels
-            double clearance{std::numeric_limits<double>::infinity()};      ///< footprint to nearest obstacle now [m]
+            VelocityCommand command;                                         ///< what to send to the wheels
+            double clearance{std::numeric_limits<double>::infinity()};       ///< footprint to nearest obstacle now [m]
             double timeToCollision{std::numeric_limits<double>::infinity()}; ///< along the command [s]
             int obstacle{-1};   ///< the moving obstacle that decided (-1: the static points, or none)
             std::string reason; ///< one sentence
@@ -161,7 +160,7 @@ namespace arcnav
                 double timeToCollision{std::numeric_limits<double>::infinity()};
                 double minClearance{std::numeric_limits<double>::infinity()};
                 double minMovingClearance{std::numeric_limits<double>::infinity()};
-                int obstacle{-1};     ///< the moving obstacle hit first (-1: static or none)
+                int obstacle{-1}; ///< the moving obstacle hit first (-1: static or none)
             };
             Prediction predict(double t, const Pose2 &pose, const VelocityCommand &current,
                                const VelocityCommand &command, double horizon, Pose2 *end = nullptr,

@@ -34,7 +34,6 @@
 
 /* Authors: ARC Nav authors */
 
-
 #ifndef ARCNAV_CONTROL_OBSTACLE_TRACKER_
 #define ARCNAV_CONTROL_OBSTACLE_TRACKER_
 
@@ -81,7 +80,7 @@ namespace arcnav
                 at least twice and it is minTravel from where it was first seen, no faster than maxSpeed (a cluster
                 whose centre only jumps about, as a piece of wall sampled by different beams, has not moved). */
             bool hasMoved{false};
-            Eigen::Vector2d birth{Eigen::Vector2d::Zero()}; ///< where it was first seen [m]
+            Eigen::Vector2d birth{Eigen::Vector2d::Zero()};  ///< where it was first seen [m]
             Eigen::Vector2d anchor{Eigen::Vector2d::Zero()}; ///< where it was when it last left its spot [m]
             double standingSince{0.0}; ///< since when it has stayed within anchorDistance of \e anchor [s]
             int moves{0};              ///< how often it left its spot

@@ -214,7 +214,7 @@ namespace arcnav
             /** Shape of the planner's and the smoothed path, both resampled every 0.1 m: largest curvature [1/m] and
                 total turning [rad]. */
             double maxCurvatureBefore{0.0}, maxCurvatureAfter{0.0}, turningBefore{0.0}, turningAfter{0.0};
-            int collisions{0};     ///< entries of the true body into static geometry along the driven trajectory
+            int collisions{0}; ///< entries of the true body into static geometry along the driven trajectory
             /** Entries of the true body into a person, over the whole run (mapping drive included): all of them, those
                 while the robot moved (forward speed at least 5 cm/s: a run with one is not a success) and those while
                 it stood (the person walked into it). */
@@ -235,8 +235,8 @@ namespace arcnav
             std::string ending;  ///< why the run ended: "goal reached", "goal unreachable: ...", "timeout: ..."
             std::string unknown; ///< the unknown-space policy, toString(UnknownSpace)
             bool collisionMonitor{true}, tracking{true}; ///< DemoOptions' switches of the safety stage
-            int mapReplans{0};   ///< new legs because a map frame showed the path blocked
-            int drivingReplans{0}, betterPaths{0}; ///< plans on the latest map while driving, and those taken
+            int mapReplans{0};                           ///< new legs because a map frame showed the path blocked
+            int drivingReplans{0}, betterPaths{0};       ///< plans on the latest map while driving, and those taken
             /** Bad sensor data refused: IMU and odometry samples (non-finite, stamped before the sensor's last one,
                 or too far ahead of the clock), depth frames without data or saturated (map and live), and the
                 pixels without data skipped in the frames that were used. */

@@ -22,7 +22,7 @@ SIM, EST, WORLD, PLAN, CTRL, ORCH = "#dde8f6", "#e3f2dc", "#fbe7cf", "#f6dede", 
 BOXES = {
     "sim": (0.0, 6.6, 4.2, 1.9, SIM, "arcnav_sim  (demos/sim)",
             ["World (YAML: boxes, cylinders, tables,", "chairs, rooms, people), DiffDriveSimulator,",
-             "DepthCamera (ray cast), crossing person"]),
+             "DepthCamera, SafetyLidar, people, walkers"]),
     "ekf": (0.0, 3.7, 4.2, 1.6, EST, "arcnav_ekf  (demos/ekf)",
             ["15-D EKF, robot_localization keys,", "2D mode, gates, late measurements"]),
     "mapper": (5.8, 6.6, 4.2, 1.9, WORLD, "Mapper  (src/arcnav, 3D-world layer)",
@@ -40,6 +40,10 @@ BOXES = {
             ["20 Hz, speed by curvature / clearance,", "path checked 1 m ahead -> blocked"]),
     "monitor": (11.6, 0.6, 4.2, 1.6, CTRL, "BlockageMonitor  (demos/control)",
                 ["continue / wait / replan / done,", "resume delay, wait timeout"]),
+    "safety": (4.6, -2.9, 6.6, 1.9, CTRL, "CollisionMonitor + ObstacleTracker  (demos/control)",
+               ["every command vs the safety lidar (360 deg, 10 Hz) and live depth points,",
+                "tracks (Kalman filter) predicted: stop / slow down / approach / give way;",
+                "moving tracks kept out of the map, standing ones obstacles for the planner"]),
 }
 
 
@@ -73,7 +77,7 @@ ARROWS = [
 def main():
     fig, ax = plt.subplots(figsize=(15.5, 9.6))
     ax.set_xlim(-1.2, 17.4)
-    ax.set_ylim(-1.0, 9.4)
+    ax.set_ylim(-3.3, 9.4)
     ax.axis("off")
     for name, (x, y, w, h, colour, title, lines) in BOXES.items():
         ax.add_patch(FancyBboxPatch((x, y), w, h, boxstyle="round,pad=0.05,rounding_size=0.12", fc=colour,
@@ -96,15 +100,18 @@ def main():
             my -= 0.55
         ax.text(mx, my + 0.12, label, ha="center", va="bottom", fontsize=8.5, color="#1a3d7c",
                 bbox=dict(fc="white", ec="none", alpha=0.8, pad=0.5))
-    # The command loop: follower -> base (the simulator, or a robot).
-    ax.add_patch(FancyArrowPatch((7.9, 0.6), (7.9, -0.5), arrowstyle="-", lw=1.4, color="#333333"))
-    ax.add_patch(FancyArrowPatch((7.9, -0.5), (-0.9, -0.5), arrowstyle="-", lw=1.4, color="#333333"))
-    ax.add_patch(FancyArrowPatch((-0.9, -0.5), (-0.9, 8.0), arrowstyle="-", lw=1.4, color="#333333"))
+    # The command loop: follower -> safety stage -> base (the simulator, or a robot).
+    ax.add_patch(FancyArrowPatch((7.9, 0.6), (7.9, -1.0), arrowstyle="-|>", mutation_scale=14, lw=1.4,
+                                 color="#333333"))
+    ax.add_patch(FancyArrowPatch((4.6, -1.95), (-0.9, -1.95), arrowstyle="-", lw=1.4, color="#333333"))
+    ax.add_patch(FancyArrowPatch((-0.9, -1.95), (-0.9, 8.0), arrowstyle="-", lw=1.4, color="#333333"))
     ax.add_patch(FancyArrowPatch((-0.9, 8.0), (0.0, 8.0), arrowstyle="-|>", mutation_scale=14, lw=1.4,
                                  color="#333333"))
-    ax.text(3.3, -0.42, "velocity command (v, w); zero while waiting", ha="center", va="bottom", fontsize=8.5,
+    ax.text(6.0, -0.45, "velocity command (v, w); zero while waiting", ha="center", va="bottom", fontsize=8.5,
             color="#1a3d7c")
-    ax.text(13.0, -0.5, "arcnav_nav (demos/nav) orchestrates: when to map, plan, smooth, follow, wait, replan",
+    ax.text(1.85, -1.87, "checked command to the wheels", ha="center", va="bottom", fontsize=8.5,
+            color="#1a3d7c")
+    ax.text(14.2, -1.95, "arcnav_nav (demos/nav) orchestrates: when to map,\nplan, smooth, follow, wait, replan",
             ha="center", va="center", fontsize=9, style="italic", color="#444444")
     ax.text(7.9, 9.05, "ARC Nav: the navigation stack of `arcnav demo` (which component feeds which)", ha="center",
             fontsize=13, weight="bold")

@@ -266,6 +266,9 @@ namespace arcnav
                 unsigned long states{0u};
                 unsigned long motions{0u};
                 Clock::duration time{};
+                /** \brief Inside a motion check: a motion validator that checks its states through the space
+                    information (OMPL's discrete one) makes state checks that belong to the motion. */
+                bool inMotion{false};
             };
 
             /** \brief A validity checker that counts and times the checks of another. */
@@ -279,6 +282,8 @@ namespace arcnav
                 }
                 bool isValid(const ob::State *state) const override
                 {
+                    if (tally_.inMotion)
+                        return inner_->isValid(state);
                     const auto t = Clock::now();
                     const bool valid = inner_->isValid(state);
                     tally_.time += Clock::now() - t;
@@ -303,7 +308,9 @@ namespace arcnav
                 bool checkMotion(const ob::State *a, const ob::State *b) const override
                 {
                     const auto t = Clock::now();
+                    tally_.inMotion = true;
                     const bool valid = inner_->checkMotion(a, b);
+                    tally_.inMotion = false;
                     tally_.time += Clock::now() - t;
                     ++tally_.motions;
                     return valid;
@@ -312,7 +319,9 @@ namespace arcnav
                                  std::pair<ob::State *, double> &lastValid) const override
                 {
                     const auto t = Clock::now();
+                    tally_.inMotion = true;
                     const bool valid = inner_->checkMotion(a, b, lastValid);
+                    tally_.inMotion = false;
                     tally_.time += Clock::now() - t;
                     ++tally_.motions;
                     return valid;

@@ -108,8 +108,9 @@ TEST(NavDemo, ShortRunReachesTheGoalWithoutCollisionsAndWritesEveryFile)
     std::string out, err;
     const int code = runCli("demo --short --quiet --animate --out " + dir, out, err);
     ASSERT_EQ(code, 0) << out << err;
-    EXPECT_NE(out.find("collisions (true world)  0 static, 0 person contacts (0 while the robot moved, 0 while it stood"),
-              std::string::npos)
+    EXPECT_NE(
+        out.find("collisions (true world)  0 static, 0 person contacts (0 while the robot moved, 0 while it stood"),
+        std::string::npos)
         << out;
     EXPECT_NE(out.find("closest to a person      "), std::string::npos) << out;
     EXPECT_NE(out.find("goal reached             yes"), std::string::npos) << out;
@@ -484,9 +485,10 @@ TEST(NavDemo, BatchCommandRunsGeneratedWorldsAndCountsEveryOutcomeWithItsReason)
     {
         ++rows;
         const bool reached = line.find(",reached,") != std::string::npos;
-        const bool failed = line.find(",not reached,") != std::string::npos ||
-                            line.find(",stopped,") != std::string::npos || line.find(",skipped,") != std::string::npos ||
-                            line.find(",collision,") != std::string::npos || line.find(",contact,") != std::string::npos;
+        const bool failed =
+            line.find(",not reached,") != std::string::npos || line.find(",stopped,") != std::string::npos ||
+            line.find(",skipped,") != std::string::npos || line.find(",collision,") != std::string::npos ||
+            line.find(",contact,") != std::string::npos;
         EXPECT_TRUE(reached != failed) << line;
         // A failure names its reason (the last field, quoted and not empty); a success has none.
         EXPECT_EQ(line.substr(line.size() - 2) == "\"\"", reached) << line;

@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // Includes what a program planning with OMPL's VAMP integration includes (see CMakeLists.txt here).

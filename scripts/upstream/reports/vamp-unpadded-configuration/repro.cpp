@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // OMPL 2.0.2's ompl::vamp::ompl_to_vamp() fills a buffer of Robot::dimension floats (7 for the Panda) and builds a

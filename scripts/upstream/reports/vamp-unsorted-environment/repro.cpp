@@ -32,7 +32,6 @@
  *  POSSIBILITY OF SUCH DAMAGE.
  *********************************************************************/
 
-
 /* Authors: ARC Nav authors */
 
 // VAMP's collision checks walk each obstacle list of an environment and stop at the first obstacle farther from the

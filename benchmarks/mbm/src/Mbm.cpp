@@ -61,6 +61,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/config.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/tools/benchmark/MachineSpecs.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include "arcnav/common/Error.h"
@@ -416,17 +417,20 @@ namespace arcnav
                 std::thread thread_;
             };
 
+            /** \brief A configuration of the problem as a state of the space. */
+            ob::ScopedState<> configuration(const ob::SpaceInformationPtr &si, const std::vector<double> &values)
+            {
+                ob::ScopedState<> state(si->getStateSpace());
+                for (std::size_t i = 0u; i < values.size(); ++i)
+                    state[i] = values[i];
+                return state;
+            }
+
             RunResult runOnce(const std::string &plannerName, const Problem &problem, const ob::SpaceInformationPtr &si,
                               const Options &options, Watchdog &watchdog, CheckTally &tally)
             {
                 auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-                ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
-                for (std::size_t i = 0u; i < problem.start.size(); ++i)
-                {
-                    start[i] = problem.start[i];
-                    goal[i] = problem.goals.front()[i];
-                }
-                pdef->setStartAndGoalStates(start, goal);
+                pdef->setStartAndGoalStates(configuration(si, problem.start), configuration(si, problem.goals.front()));
                 auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
                 pdef->setOptimizationObjective(objective);
 
@@ -456,7 +460,7 @@ namespace arcnav
                 r.motionChecks = tally.motions;
                 r.checkSeconds = std::chrono::duration<double>(tally.time).count();
                 r.problem = problem.index;
-                r.status = status.asString();
+                r.status = static_cast<ob::PlannerStatus::StatusType>(status);
                 r.time = seconds(began, ended);
                 r.solved = watch.haveExact();
                 r.firstTime = watch.firstTime();
@@ -482,14 +486,8 @@ namespace arcnav
                 return r;
             }
 
-            std::string hostName()
-            {
-                std::ifstream in("/etc/hostname");
-                std::string name;
-                std::getline(in, name);
-                return name.empty() ? "UNKNOWN" : name;
-            }
-
+            /** \brief "2 x <model>": the processor in one line, for the summary (the log carries OMPL's own
+                description). */
             std::string cpuInfo()
             {
                 std::ifstream in("/proc/cpuinfo");
@@ -802,13 +800,8 @@ namespace arcnav
                         std::make_shared<CountingMotionValidator>(si, si->getMotionValidator(), tally));
                     si->setup();
                 }
-                ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
-                for (std::size_t i = 0u; i < problem.start.size(); ++i)
-                {
-                    start[i] = problem.start[i];
-                    goal[i] = problem.goals.front()[i];
-                }
-                if (!si->isValid(start.get()) || !si->isValid(goal.get()))
+                if (!si->isValid(configuration(si, problem.start).get()) ||
+                    !si->isValid(configuration(si, problem.goals.front()).get()))
                 {
                     results.invalidProblems.push_back(problem.index);
                     done += options.planners.size() * options.runs;
@@ -848,10 +841,10 @@ namespace arcnav
             out << "mode STRING = " << (options.stopAtFirst ? "first" : "anytime") << "\n";
             out << "invalid_problems INTEGER = " << results.invalidProblems.size() << "\n";
             out << "dimension INTEGER = " << backend.dimension() << "\n";
-            out << "Running on " << hostName() << "\n";
+            out << "Running on " << ompl::machine::getHostname() << "\n";
             out << "Starting at " << nowText() << "\n";
             out << "<<<|\n" << backend.description() << "\n|>>>\n";
-            out << "<<<|\n" << cpuInfo() << "\n|>>>\n";
+            out << "<<<|\n" << ompl::machine::getCPUInfo() << "|>>>\n";
             out << options.seed << " is the random seed\n";
             out << options.timeLimit << " seconds per run\n";
             out << "0 MB per run\n";
@@ -898,11 +891,7 @@ namespace arcnav
                         {"time REAL", real(r.time)},
                         {"time_first_solution REAL", real(r.firstTime)},
                         {"valid BOOLEAN", r.valid ? "1" : "0"}};
-                    int status = 0;
-                    for (int i = 0; i < ob::PlannerStatus::TYPE_COUNT; ++i)
-                        if (ob::PlannerStatus(static_cast<ob::PlannerStatus::StatusType>(i)).asString() == r.status)
-                            status = i;
-                    values["status ENUM"] = std::to_string(status);
+                    values["status ENUM"] = std::to_string(static_cast<int>(r.status));
                     for (std::size_t m = 0u; m < options.marks.size(); ++m)
                         values["cost_at_" + markName(options.marks[m]) + " REAL"] = real(r.costAtMarks[m]);
                     values["state_checks INTEGER"] = std::to_string(r.stateChecks);

@@ -48,6 +48,7 @@
 #include <string>
 #include <vector>
 
+#include <ompl/base/PlannerStatus.h>
 #include <ompl/base/SpaceInformation.h>
 
 namespace arcnav
@@ -179,7 +180,7 @@ namespace arcnav
         {
             int problem{0};
             unsigned int run{0u};
-            std::string status;
+            ompl::base::PlannerStatus::StatusType status{ompl::base::PlannerStatus::UNKNOWN};
             /** \brief Seconds solve() took. */
             double time{0.0};
             bool solved{false};

@@ -143,3 +143,45 @@ TEST(FreeSpaceGrid, AClosedRoomIsUnreachableFromOutside)
         EXPECT_LT(p->x(), 4.0);
     }
 }
+
+TEST(Walkers, GeneratedWalkersStandAWhileWhereTheirRouteEndsThenWalkBack)
+{
+    const WalkerOptions options;
+    int walkers = 0;
+    for (std::uint32_t seed = 1; seed <= 6; ++seed)
+    {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const IndoorWorld g = generateIndoorWorld(seed);
+        const FreeSpaceGrid grid(g.world, FootprintBody());
+        std::mt19937 rng(seed);
+        const auto start = grid.randomFree(rng);
+        ASSERT_TRUE(start.has_value());
+        const auto goal = grid.randomReachable(*start, rng);
+        ASSERT_TRUE(goal.has_value());
+        for (const CrossingPerson &p : generateWalkers(g.world, *start, *goal, rng, options))
+        {
+            SCOPED_TRACE(p.name);
+            ++walkers;
+            ASSERT_GE(p.route.size(), 2u);
+            // Over five minutes after it sets off: it never stands longer than a pause, it reaches the end of its
+            // route and comes back to where it set off.
+            const double dt = 0.1;
+            double stood = 0.0, longest = 0.0;
+            bool reachedEnd = false, back = false;
+            Eigen::Vector2d last = p.position(p.startTime);
+            for (double t = p.startTime + dt; t < p.startTime + 300.0; t += dt)
+            {
+                const Eigen::Vector2d at = p.position(t);
+                stood = (at - last).norm() < 1e-9 ? stood + dt : 0.0;
+                longest = std::max(longest, stood);
+                last = at;
+                reachedEnd = reachedEnd || (at - p.route.back()).norm() < 1e-6;
+                back = back || (reachedEnd && (at - p.route.front()).norm() < 1e-6);
+            }
+            EXPECT_LE(longest, std::max(options.maxEndPause, options.maxPause) + 2.0 * dt);
+            EXPECT_TRUE(reachedEnd);
+            EXPECT_TRUE(back);
+        }
+    }
+    EXPECT_GE(walkers, 10);
+}

@@ -380,9 +380,16 @@ namespace arcnav
                 p.end_world = route.back();
                 p.speed = o.minSpeed + (o.maxSpeed - o.minSpeed) * u(rng);
                 p.startTime = o.minStartTime + (o.maxStartTime - o.minStartTime) * u(rng);
-                p.pingPong = false; // once along its route, then it stays where it ends
-                // It stops at its middle point, or just turns there.
-                p.pauses = {0.0, u(rng) < 0.5 ? o.maxPause * u(rng) : 0.0, 0.5 + o.maxPause * u(rng)};
+                // Between two places: it stands a while at each end, then walks back (nobody stands in a doorway
+                // for good); or, without walkOn, once along its route and it stays where it ends.
+                p.pingPong = o.walkOn;
+                auto endPause = [&]() { return o.minEndPause + (o.maxEndPause - o.minEndPause) * u(rng); };
+                // It stops at its middle point (a route of three), or just turns there.
+                const double middle = u(rng) < 0.5 ? o.maxPause * u(rng) : 0.0;
+                p.pauses = {o.walkOn ? endPause() : 0.0};
+                if (route.size() > 2)
+                    p.pauses.push_back(middle);
+                p.pauses.push_back(o.walkOn ? endPause() : 0.5 + o.maxPause * u(rng));
                 people.push_back(p);
             }
             return people;

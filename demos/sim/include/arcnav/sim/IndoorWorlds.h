@@ -90,15 +90,21 @@ namespace arcnav
             double maxSpeed = 1.3;      ///< [m/s]
             double minStartTime = 15.0; ///< each sets off at a time drawn from [minStartTime, maxStartTime] [s]
             double maxStartTime = 45.0; ///< [s]
-            double maxPause = 4.0;      ///< a stop lasts up to this [s]
+            double maxPause = 4.0;      ///< a stop on the way lasts up to this [s]
+            /** \brief At each end of its route a walker stands for a time drawn from [minEndPause, maxEndPause],
+                then walks the route back (a person going between two places); with walkOn false it stays at the
+                route's end for good (the walkers of old). [s] */
+            double minEndPause = 2.0;
+            double maxEndPause = 8.0;
+            bool walkOn = true;
         };
 
         /** \brief People that behave like people for a robot going from \e start to \e goal in \e world: walkers
             (CrossingPerson::route) that set off at random times (while the robot maps and drives) and walk their
-            route once, then stay where it ends: the first from near the goal towards the start (head-on), the
-            second across the start-goal line (from the side), the third between random places on the open floor;
-            each stops on its way (a pause at a route point) or turns (a route with a corner). Every leg keeps a
-            person's footprint off the static objects. */
+            route, stand a while at its end and walk it back, again and again (WalkerOptions::walkOn): the first from
+           near the goal towards the start (head-on), the second across the start-goal line (from the side), the third
+           between random places on the open floor; each stops on its way (a pause at a route point) or turns (a route
+           with a corner). Every leg keeps a person's footprint off the static objects. */
         std::vector<CrossingPerson> generateWalkers(const World &world, const Eigen::Vector2d &start,
                                                     const Eigen::Vector2d &goal, std::mt19937 &rng,
                                                     const WalkerOptions &options = {});

@@ -166,9 +166,14 @@ namespace arcnav
                 track.standingSince = t;
                 ++track.moves;
             }
-            track.hasMoved = track.hasMoved || (track.confirmed && track.moves >= 2 &&
-                                                (track.position() - track.birth).norm() >= params_.minTravel &&
-                                                track.velocity().norm() <= params_.maxSpeed);
+            const double speed = track.velocity().norm();
+            const bool travelled = track.moves >= 2 && (track.position() - track.birth).norm() >= params_.minTravel;
+            // Setting off from standing: one leave of its spot at a speed well above the velocity's uncertainty
+            // (a jumping cluster's filter stays unsure of its speed; a walker's is sure after a few frames).
+            const double sigma = std::sqrt(0.5 * track.P.bottomRightCorner<2, 2>().trace());
+            const bool setsOff =
+                track.moves >= 1 && speed >= params_.startSpeed && speed >= params_.startSigmas * sigma;
+            track.hasMoved = track.hasMoved || (track.confirmed && (travelled || setsOff) && speed <= params_.maxSpeed);
         }
 
         void ObstacleTracker::update(double t, const std::vector<Eigen::Vector2d> &points_world,

@@ -61,8 +61,12 @@ namespace arcnav
             double anchorDistance = 0.25;   ///< a track this far from its spot has left it [m]
             double standingTime = 0.5;      ///< a track that stays on its spot this long stands: no velocity [s]
             double minTravel = 0.6;         ///< a track moves once this far from where it was first seen [m]
-            double maxSpeed = 1.8;          ///< faster than people walk: a cluster that jumps, not one that moves [m/s]
-            double minRadius = 0.2;         ///< the smallest radius given to a track [m]
+            /** \brief Or sooner, when its filter's speed is at least startSpeed and startSigmas standard deviations of
+                its velocity estimate, and it has left its spot once (someone setting off from standing) [m/s]. */
+            double startSpeed = 0.4;
+            double startSigmas = 2.0;
+            double maxSpeed = 1.8;  ///< faster than people walk: a cluster that jumps, not one that moves [m/s]
+            double minRadius = 0.2; ///< the smallest radius given to a track [m]
         };
 
         /** \brief One tracked obstacle: a constant-velocity Kalman filter on its cluster's centre. */
@@ -78,7 +82,9 @@ namespace arcnav
             bool confirmed{false};                          ///< hits >= confirmHits
             /** \brief It is something that moves: confirmed, it has left its spot (anchorDistance from where it was)
                 at least twice and it is minTravel from where it was first seen, no faster than maxSpeed (a cluster
-                whose centre only jumps about, as a piece of wall sampled by different beams, has not moved). */
+                whose centre only jumps about, as a piece of wall sampled by different beams, has not moved); or,
+                from standing, it has left its spot once with a speed its filter is sure of (startSpeed,
+                startSigmas). */
             bool hasMoved{false};
             Eigen::Vector2d birth{Eigen::Vector2d::Zero()};  ///< where it was first seen [m]
             Eigen::Vector2d anchor{Eigen::Vector2d::Zero()}; ///< where it was when it last left its spot [m]

@@ -43,7 +43,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 using namespace arcnav;
@@ -170,6 +172,38 @@ TEST(CollisionMonitor, GivesWayToAPersonWalkingIntoTheStandingRobot)
     EXPECT_EQ(boxed.command.v, 0.0);
 }
 
+TEST(CollisionMonitor, DoesNotDriveOnWhereAPersonWhoMayStopWouldStand)
+{
+    control::CollisionMonitor monitor;
+    // On the way 1 m ahead, walking off it at 1 m/s: at constant velocity it is gone before the robot arrives, but
+    // a person who stops there now would be driven into.
+    monitor.setObstacles(0.0, {}, {person({1.0, 0.1}, {0.0, 1.0})});
+    const auto d = monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.0});
+    EXPECT_EQ(d.action, control::MonitorAction::Stop) << d.reason;
+    EXPECT_EQ(d.obstacle, 7);
+    EXPECT_EQ(d.command.v, 0.0);
+    // Once it is well off the way, the robot drives on.
+    monitor.setObstacles(0.5, {}, {person({1.0, 0.9}, {0.0, 1.0})});
+    EXPECT_GT(monitor.check(0.5, origin, {0.0, 0.0}, {0.5, 0.0}).command.v, 0.0);
+}
+
+TEST(CollisionMonitor, GivesWayWithAStepAsideWhenThereIsNoRoomForMore)
+{
+    control::CollisionMonitor monitor;
+    // Head-on at 1 m/s from 3 m, walls 1.2 m to either side: any motion kept up for the whole give-way horizon
+    // ends in a wall or in the person's way; a step aside, then standing, keeps clear.
+    std::vector<Eigen::Vector2d> walls;
+    for (double x = -1.0; x <= 3.0; x += 0.05)
+    {
+        walls.emplace_back(x, 1.2);
+        walls.emplace_back(x, -1.2);
+    }
+    monitor.setObstacles(0.0, walls, {person({3.0, 0.0}, {-1.0, 0.0})});
+    const auto d = monitor.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0});
+    ASSERT_EQ(d.action, control::MonitorAction::GiveWay) << d.reason;
+    EXPECT_NE(d.command.w, 0.0);
+}
+
 TEST(ObstacleTracker, EstimatesTheVelocityOfAWalkingPersonFromTheVisibleSideOfItsBody)
 {
     control::ObstacleTracker tracker;
@@ -209,6 +243,30 @@ TEST(ObstacleTracker, StandingObjectsAreNotMovingTracksAndUnseenTracksAreDropped
     EXPECT_EQ(tracker.tracks().size(), 2u);
     tracker.update(2.2, {}, viewer);
     EXPECT_TRUE(tracker.tracks().empty());
+}
+
+TEST(ObstacleTracker, APersonSettingOffFromStandingMovesWithinItsFirstStepsAndOneWhoFidgetsStands)
+{
+    // Stands 3 s (its centre jittering by 3 cm, as a person shifting their weight), then walks at 1 m/s.
+    control::ObstacleTracker tracker;
+    const Eigen::Vector2d viewer(0.0, -3.0), spot(-1.0, 0.0), velocity(1.0, 0.0);
+    std::mt19937 rng(3);
+    std::normal_distribution<double> jitter(0.0, 0.03);
+    double walkedWhenMoving = -1.0;
+    for (int k = 0; k <= 60 && walkedWhenMoving < 0.0; ++k)
+    {
+        const double t = 0.1 * k, walked = std::max(0.0, t - 3.0) * velocity.norm();
+        const Eigen::Vector2d at = spot + walked * velocity.normalized() + Eigen::Vector2d(jitter(rng), jitter(rng));
+        tracker.update(t, visibleArc(at, 0.25, viewer), viewer);
+        if (!tracker.moving(t).empty())
+        {
+            ASSERT_GT(t, 3.0) << "a standing person is no moving track";
+            walkedWhenMoving = walked;
+        }
+    }
+    ASSERT_GE(walkedWhenMoving, 0.0);
+    // Before it has walked half a metre (0.6 m of travel alone would take till it is well on its way).
+    EXPECT_LT(walkedWhenMoving, 0.45);
 }
 
 TEST(ObstacleTracker, AWallIsNoTrack)

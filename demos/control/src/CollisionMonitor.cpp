@@ -109,7 +109,8 @@ namespace arcnav
             }
         }
 
-        double CollisionMonitor::clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving) const
+        double CollisionMonitor::clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving,
+                                             bool uncertain) const
         {
             double best = std::numeric_limits<double>::infinity();
             for (const Eigen::Vector2d &p : points_)
@@ -117,14 +118,25 @@ namespace arcnav
             best = std::sqrt(best) - params_.footprintRadius;
             id = -1;
             moving = std::numeric_limits<double>::infinity();
+            const double tau = std::max(0.0, t - stamp_);
+            const double growth =
+                uncertain ? std::min(params_.predictionGrowth * tau, params_.maxPredictionGrowth) : 0.0;
             for (const MovingObstacle &m : moving_)
             {
-                const Eigen::Vector2d at = m.position_world + (t - stamp_) * m.velocity_world;
-                const double d = (at - c).norm() - m.radius - params_.footprintRadius;
+                const Eigen::Vector2d way = tau * m.velocity_world;
+                const double size = m.radius + params_.footprintRadius;
                 // One that stands is an obstacle like a wall (approach, not stop-and-wait or give-way).
                 const bool walks = m.velocity_world.norm() > 0.05;
+                double d = (m.position_world + way - c).norm() - size;
                 if (walks)
+                {
                     moving = std::min(moving, d);
+                    // Anywhere from where it is now to where constant velocity takes it (it may stop), within a
+                    // growing disc (it may turn).
+                    const double along = std::clamp((c - m.position_world).dot(way) / way.squaredNorm(), 0.0, 1.0);
+                    if (uncertain)
+                        d = (m.position_world + along * way - c).norm() - size - growth;
+                }
                 if (d < best)
                 {
                     best = d;
@@ -137,7 +149,8 @@ namespace arcnav
         CollisionMonitor::Prediction CollisionMonitor::predict(double t, const Pose2 &pose,
                                                                const VelocityCommand &current,
                                                                const VelocityCommand &command, double horizon,
-                                                               Pose2 *end, VelocityCommand *endVelocity) const
+                                                               Pose2 *end, VelocityCommand *endVelocity, double moveFor,
+                                                               bool uncertain) const
         {
             Prediction p;
             const double dt = params_.simulationStep;
@@ -146,16 +159,17 @@ namespace arcnav
             VelocityCommand v = current;
             int id = -1;
             double moving = 0.0;
-            double previous = clearanceAt({x.x, x.y}, t, id, moving);
+            double previous = clearanceAt({x.x, x.y}, t, id, moving, uncertain);
             for (int k = 1; k <= steps; ++k)
             {
-                v.v = towards(command.v, v.v, params_.maxLinearAccel * dt);
-                v.w = towards(command.w, v.w, params_.maxAngularAccel * dt);
+                const bool driving = (k - 1) * dt < moveFor - 1e-9;
+                v.v = towards(driving ? command.v : 0.0, v.v, params_.maxLinearAccel * dt);
+                v.w = towards(driving ? command.w : 0.0, v.w, params_.maxAngularAccel * dt);
                 x.yaw += 0.5 * v.w * dt;
                 x.x += v.v * dt * std::cos(x.yaw);
                 x.y += v.v * dt * std::sin(x.yaw);
                 x.yaw += 0.5 * v.w * dt;
-                const double c = clearanceAt({x.x, x.y}, t + k * dt, id, moving);
+                const double c = clearanceAt({x.x, x.y}, t + k * dt, id, moving, uncertain);
                 p.minClearance = std::min(p.minClearance, c);
                 p.minMovingClearance = std::min(p.minMovingClearance, moving);
                 // Entering the stop zone, or coming nearer inside it: a standing robot in the zone is no contact.
@@ -179,30 +193,35 @@ namespace arcnav
             best.action = MonitorAction::Stop;
             double bestClearance = -std::numeric_limits<double>::infinity();
             const double fast = params_.giveWaySpeed, slow = 0.5 * params_.giveWaySpeed;
+            const double horizon = params_.giveWayHorizon;
             for (const double v : {fast, slow, -slow})
                 for (const double w : {0.0, params_.giveWayTurnRate, -params_.giveWayTurnRate})
-                {
-                    const double horizon = params_.giveWayHorizon;
-                    Pose2 end;
-                    VelocityCommand endVelocity;
-                    const Prediction p = predict(t, pose, current, {v, w}, horizon, &end, &endVelocity);
-                    // Only a motion that keeps clear of everything: moving into someone is worse than standing.
-                    if (!std::isinf(p.timeToCollision))
-                        continue;
-                    // Out of the way: standing where the motion ends, still clear for another horizon (backing off
-                    // before someone walking on only puts the contact off). The motion already under way is kept
-                    // while it stays clear (no switching between two).
-                    const Prediction after = predict(t + horizon, end, endVelocity, {0.0, 0.0}, horizon);
-                    const double score = (std::isinf(after.timeToCollision) ? 100.0 : 0.0) +
-                                         std::min(p.minClearance, after.minClearance);
-                    const bool same = last_ == MonitorAction::GiveWay && lastGiveWay_.v == v && lastGiveWay_.w == w;
-                    if (same || score > bestClearance + 1e-9)
+                    // A step aside and standing (in a furnished room there is often no room for more), or the
+                    // motion for the whole horizon.
+                    for (const double share : {1.0 / 3.0, 2.0 / 3.0, 1.0})
                     {
-                        best.action = MonitorAction::GiveWay;
-                        best.command = {v, w};
-                        bestClearance = same ? std::numeric_limits<double>::infinity() : score;
+                        const double moveFor = share * horizon;
+                        Pose2 end;
+                        VelocityCommand endVelocity;
+                        const Prediction p = predict(t, pose, current, {v, w}, horizon, &end, &endVelocity, moveFor);
+                        // Only a motion that keeps clear of everything: moving into someone is worse than standing.
+                        if (!std::isinf(p.timeToCollision))
+                            continue;
+                        // Out of the way: standing where the motion ends, still clear for another horizon (backing
+                        // off before someone walking on only puts the contact off); the shorter step; the more
+                        // clearance. The motion already under way is kept while it stays clear (no switching
+                        // between two).
+                        const Prediction after = predict(t + horizon, end, endVelocity, {0.0, 0.0}, horizon);
+                        const double score = (std::isinf(after.timeToCollision) ? 100.0 : 0.0) + (1.0 - share) +
+                                             std::min(1.0, std::min(p.minClearance, after.minClearance));
+                        const bool same = last_ == MonitorAction::GiveWay && lastGiveWay_.v == v && lastGiveWay_.w == w;
+                        if (same || score > bestClearance + 1e-9)
+                        {
+                            best.action = MonitorAction::GiveWay;
+                            best.command = {v, w};
+                            bestClearance = same ? std::numeric_limits<double>::infinity() : score;
+                        }
                     }
-                }
             return best;
         }
 
@@ -221,8 +240,12 @@ namespace arcnav
             d.command = command;
             int nearestId = -1;
             double moving = 0.0;
-            d.clearance = clearanceAt({pose.x, pose.y}, t, nearestId, moving);
-            const Prediction p = predict(t, pose, current, command, params_.timeBeforeCollision);
+            d.clearance = clearanceAt({pose.x, pose.y}, t, nearestId, moving, false);
+            // The command's own motion against the people's uncertain prediction (they may stop or turn); standing
+            // and the give-way motions against their constant-velocity line (else no way out would ever be clear).
+            const double inf = std::numeric_limits<double>::infinity();
+            const Prediction p =
+                predict(t, pose, current, command, params_.timeBeforeCollision, nullptr, nullptr, inf, true);
             d.timeToCollision = p.timeToCollision;
             d.obstacle = p.obstacle;
             const double horizon = params_.timeBeforeCollision;
@@ -234,7 +257,8 @@ namespace arcnav
                 (last_ == MonitorAction::GiveWay && standing.minMovingClearance < params_.stopMargin + 0.2);
             const bool moves = !isZero(command);
             // Giving way takes time: look at the command over the give-way horizon, not the approach horizon.
-            const Prediction later = moves ? predict(t, pose, current, command, params_.giveWayHorizon) : p;
+            const Prediction later =
+                moves ? predict(t, pose, current, command, params_.giveWayHorizon, nullptr, nullptr, inf, true) : p;
             const bool meets = later.obstacle >= 0 && later.timeToCollision < params_.giveWayHorizon;
             if (walkedInto && (!moves || meets))
             {

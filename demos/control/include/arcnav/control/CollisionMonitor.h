@@ -74,13 +74,20 @@ namespace arcnav
             double minApproachSpeed = 0.05; ///< an approach slower than this stops the robot [m/s]
             /** \brief Give-way: a moving obstacle predicted to walk into the standing robot within this [s] makes it
                 move out of the way, with the motion (of the candidates: forward at giveWaySpeed or half of it, or
-                back at half of it, each straight or turning at +-giveWayTurnRate) that keeps out of the stop zone of
-                every obstacle, static and moving, over this horizon, preferring one after which the robot can stand
-                for another horizon out of the way, then the most clearance; when none keeps clear, the robot
-                stands. */
+                back at half of it, each straight or turning at +-giveWayTurnRate, for the whole horizon or a step of
+                a third or two thirds of it and then standing) that keeps out of the stop zone of every obstacle,
+                static and moving, over this horizon, preferring one after which the robot can stand for another
+                horizon out of the way, then the shortest step, then the most clearance; when none keeps clear, the
+                robot stands. */
             double giveWayHorizon = 3.0;
             double giveWaySpeed = 0.5;    ///< [m/s]
             double giveWayTurnRate = 1.0; ///< [rad/s]
+            /** \brief Where a moving obstacle may be \e tau seconds ahead, for the commanded motion's check:
+                anywhere between where it is now and where constant velocity takes it (it may slow down or stop),
+                within a disc grown by predictionGrowth per second of \e tau up to maxPredictionGrowth (it may
+                turn). Standing and the give-way motions are checked against the constant-velocity line. [m/s] */
+            double predictionGrowth = 0.2;
+            double maxPredictionGrowth = 0.3; ///< [m]
         };
 
         /** \brief An obstacle that moves (a track): where it is at the monitor's time, its velocity and size. */
@@ -162,12 +169,16 @@ namespace arcnav
                 double minMovingClearance{std::numeric_limits<double>::infinity()};
                 int obstacle{-1}; ///< the moving obstacle hit first (-1: static or none)
             };
+            /** \brief The motion under \e command for \e moveFor seconds, then standing, over \e horizon. */
             Prediction predict(double t, const Pose2 &pose, const VelocityCommand &current,
                                const VelocityCommand &command, double horizon, Pose2 *end = nullptr,
-                               VelocityCommand *endVelocity = nullptr) const;
-            /** \brief Footprint clearance at \e c [m] at \e t to the static points and the moving obstacles; \e id the
-                nearest moving obstacle when it is the nearest thing (else -1); \e moving the moving ones' alone. */
-            double clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving) const;
+                               VelocityCommand *endVelocity = nullptr,
+                               double moveFor = std::numeric_limits<double>::infinity(), bool uncertain = false) const;
+            /** \brief Footprint clearance at \e c [m] at \e t to the static points and the moving obstacles
+                (\e uncertain: each anywhere it may be, see predictionGrowth; else at constant velocity); \e id the
+                nearest moving obstacle when it is the nearest thing (else -1); \e moving the moving ones' alone, at
+                constant velocity. */
+            double clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving, bool uncertain) const;
             /** \brief The best give-way motion at \e t (action GiveWay), or Stop when none keeps clear. */
             MonitorDecision giveWay(double t, const Pose2 &pose, const VelocityCommand &current) const;
             void record(double t, const MonitorDecision &d);

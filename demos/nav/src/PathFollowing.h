@@ -114,7 +114,7 @@ namespace arcnav
                     waited for. */
                 PlanAndSmooth planWaitingForGoal(const Pose2 &from);
                 /** \brief How long the robot waits for something that moves to leave the goal [s]. */
-                static constexpr double goalPatience = 30.0;
+                static constexpr double goalPatience = 60.0;
                 /** \brief The sensor that has given nothing usable for too long at \e t (empty: none): odometry or
                     the IMU for 0.25 s, the live camera for 0.5 s. The robot then stands until it is back. */
                 std::string silentSensor(double t) const;

@@ -41,3 +41,7 @@ target_compile_options(arcnav_benchmark_core PRIVATE -Wall -Wextra)
 add_executable(arcnav_benchmark src/main.cpp)
 target_link_libraries(arcnav_benchmark PRIVATE arcnav_benchmark_core CLI11::CLI11)
 target_compile_options(arcnav_benchmark PRIVATE -Wall -Wextra)
+
+add_executable(arcnav_first_solution src/first_solution_main.cpp)
+target_link_libraries(arcnav_first_solution PRIVATE arcnav_benchmark_core CLI11::CLI11)
+target_compile_options(arcnav_first_solution PRIVATE -Wall -Wextra)

@@ -57,82 +57,16 @@
 #include <ompl/base/samplers/InformedStateSampler.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "ScriptedSampler.h"
 #include "TestSupport.h"
 
 using namespace arcnav;
+using arcnav::test::Script;
+using arcnav::test::ScriptedObjective;
 namespace ob = ompl::base;
 
 namespace
 {
-    // Uniform samples of the unit square from a seeded generator, each handed out once, and only when it lies in
-    // the informed set of the cost asked for; every sample handed out is recorded.
-    struct Script
-    {
-        std::vector<std::array<double, 2>> samples;
-        std::size_t next{0u};
-        std::vector<std::array<double, 2>> handedOut;
-    };
-
-    class ScriptedSampler : public ob::InformedSampler
-    {
-    public:
-        ScriptedSampler(const ob::ProblemDefinitionPtr &pdef, unsigned int maxCalls, std::shared_ptr<Script> script)
-            : ob::InformedSampler(pdef, maxCalls), script_(std::move(script))
-        {
-        }
-
-        bool sampleUniform(ob::State *state, const ob::Cost &maxCost) override
-        {
-            return sampleUniform(state, opt_->identityCost(), maxCost);
-        }
-
-        bool sampleUniform(ob::State *state, const ob::Cost &minCost, const ob::Cost &maxCost) override
-        {
-            if (script_->next >= script_->samples.size())
-                return false;
-            const auto &sample = script_->samples[script_->next++];
-            auto *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
-            values[0] = sample[0];
-            values[1] = sample[1];
-            const ob::Cost bound = heuristicSolnCost(state);
-            if (!opt_->isCostBetterThan(bound, maxCost) || opt_->isCostBetterThan(bound, minCost))
-                return false;
-            script_->handedOut.push_back(sample);
-            return true;
-        }
-
-        bool hasInformedMeasure() const override
-        {
-            return false;
-        }
-
-        double getInformedMeasure(const ob::Cost &) const override
-        {
-            return space_->getMeasure();
-        }
-
-    private:
-        std::shared_ptr<Script> script_;
-    };
-
-    class ScriptedObjective : public ob::PathLengthOptimizationObjective
-    {
-    public:
-        ScriptedObjective(const ob::SpaceInformationPtr &si, std::shared_ptr<Script> script)
-            : ob::PathLengthOptimizationObjective(si), script_(std::move(script))
-        {
-        }
-
-        ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr &pdef,
-                                                         unsigned int maxNumberCalls) const override
-        {
-            return std::make_shared<ScriptedSampler>(pdef, maxNumberCalls, script_);
-        }
-
-    private:
-        std::shared_ptr<Script> script_;
-    };
-
     struct Box
     {
         double x0, y0, x1, y1;

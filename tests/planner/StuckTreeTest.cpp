@@ -35,13 +35,16 @@
 /* Authors: ARC Nav authors */
 
 // A tree that cannot grow through the batch's uniform samples (it sits in a small room) grows by draws near its own
-// vertices, never through a wall, and leaves the room through a door that faces away from the goal.
+// vertices, never through a wall, and leaves the room through a door that faces away from the goal. A batch that
+// brings no valid sample does not make a tree stuck, unless no batch has brought one yet.
 #include <string>
 #include <vector>
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "ScriptedSampler.h"
 #include "TestSupport.h"
 
 using namespace arcnav;
@@ -133,4 +136,63 @@ TEST(BITstar2StuckTree, LeavesASmallRoomThroughADoorFacingAwayFromTheGoal)
         ASSERT_NE(path, nullptr);
         EXPECT_TRUE(test::isValidSolution(problem, *path)) << "query " << query;
     }
+}
+
+namespace
+{
+    // The unit square cut by a wall at x in (0.4, 0.6) with an island in it, [0.48, 0.52]^2, that neither side
+    // reaches: the start on the left, the goal on the right. The scripted sampler gives out `samples` and then none,
+    // and the run stops at its 30th batch. Returns the forward tree's vertices.
+    std::size_t forwardVerticesAfterThirtyBatches(const std::vector<std::array<double, 2>> &samples)
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(2u);
+        space->setBounds(0.0, 1.0);
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        si->setStateValidityChecker(
+            [](const ob::State *state)
+            {
+                const auto *x = state->as<ob::RealVectorStateSpace::StateType>()->values;
+                const bool island = x[0] >= 0.48 && x[0] <= 0.52 && x[1] >= 0.48 && x[1] <= 0.52;
+                return x[0] <= 0.4 || x[0] >= 0.6 || island;
+            });
+        si->setStateValidityCheckingResolution(0.005);
+        si->setup();
+        auto script = std::make_shared<test::Script>();
+        script->samples = samples;
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+        ob::ScopedState<> start(si), goal(si);
+        start[0] = 0.2;
+        start[1] = 0.5;
+        goal[0] = 0.8;
+        goal[1] = 0.5;
+        pdef->setStartAndGoalStates(start, goal);
+        pdef->setOptimizationObjective(std::make_shared<test::ScriptedObjective>(si, script));
+
+        auto planner = std::make_shared<test::Planner>(si);
+        planner->setProblemDefinition(pdef);
+        const ob::PlannerTerminationCondition thirtyBatches(
+            [&] { return test::progressDouble(*planner, "batches INTEGER") >= 30.0; });
+        const PlannerStatus status = planner->solve(test::either(thirtyBatches, test::safetyCap(kCap)));
+        EXPECT_EQ(PlannerStatus::StatusType(status), PlannerStatus::TIMEOUT) << status.asString();
+        EXPECT_GE(planner->numBatches(), 30u) << "stopped by the safety cap";
+        EXPECT_EQ(script->handedOut.size(), samples.size());
+        return static_cast<std::size_t>(test::progressDouble(*planner, "forward vertices INTEGER"));
+    }
+} // namespace
+
+TEST(BITstar2StuckTree, BatchesWithoutValidSamplesDoNotMakeATreeStuck)
+{
+    // The first batch brings one valid sample, on the island: neither tree reaches it, so both are stuck and draw
+    // once, at the second batch. The later batches bring nothing, which says nothing about the trees: no more draws
+    // (drawing at every batch, the forward tree holds about 2600 vertices here).
+    const std::size_t vertices = forwardVerticesAfterThirtyBatches({{0.5, 0.5}});
+    EXPECT_GT(vertices, 1u) << "the forward tree never drew";
+    EXPECT_LE(vertices, 1u + 100u) << "the forward tree drew in more than one batch";
+}
+
+TEST(BITstar2StuckTree, DrawsWhileNoBatchHasBroughtAValidSample)
+{
+    // No batch brings a valid sample (the script is empty): the draws are the only source of states and go on at
+    // every batch.
+    EXPECT_GT(forwardVerticesAfterThirtyBatches({}), 1u + 100u);
 }

@@ -169,8 +169,9 @@ namespace ompl
             /** \brief Get the inflation factor used before the first solution. */
             double getInitialInflationFactor() const;
 
-            /** \brief Before the first solution, the draws per batch near a tree that did not grow in the last batch
-                (a tree in a cavity): each draw is a state near a random vertex of that tree, kept as that vertex's
+            /** \brief Before the first solution, the draws per batch near a tree that gained no vertex in the last
+                batch although the batch brought valid samples, or while no batch has brought one (a tree in a
+                cavity): each draw is a state near a random vertex of that tree, kept as that vertex's
                 child when the motion between them is valid. In [0, 10^6]; 0 switches this off
                 (stuck_tree_draws_per_batch). */
             void setStuckTreeDrawsPerBatch(unsigned int draws);
@@ -261,9 +262,9 @@ namespace ompl
                 look-ups of the new samples (of every state in a full search). */
             void queueBatchSearch();
 
-            /** \brief Before the first solution, grow each tree that did not grow in the last batch by draws near
-                its vertices. */
-            void growStuckTrees(const base::PlannerTerminationCondition &ptc);
+            /** \brief Before the first solution, grow each tree that gained no vertex in the last batch, which
+                brought \e endedBatchSamples valid samples, by draws near its vertices. */
+            void growStuckTrees(std::size_t endedBatchSamples, const base::PlannerTerminationCondition &ptc);
 
             /** \brief Draw states near random vertices of the tree in \e direction and keep each valid one whose
                 motion to its vertex is valid, as that vertex's child; adapt the draws' reach. */
@@ -460,6 +461,15 @@ namespace ompl
 
             /** \brief Roots added since the last batch started, to be expanded when the next one starts. */
             std::vector<std::pair<bitstar2::State *, Direction>> pendingRoots_;
+
+            /** \brief The index in the graph's states from which the current batch's look-ups are queued. */
+            std::size_t lookupFrom_{0u};
+
+            /** \brief The valid uniform samples of the latest batch (addSamples()). */
+            std::size_t batchSamples_{0u};
+
+            /** \brief The valid uniform samples of all batches so far. */
+            std::size_t uniformSamples_{0u};
 
             /** \brief The reach of the draws near each tree's vertices (0 until a tree is first stuck). */
             double stuckReach_[2]{0.0, 0.0};

@@ -128,7 +128,8 @@ namespace ompl
                     starts). The list contains \e state itself. */
                 const std::vector<State *> &neighbours(State *state, std::size_t batch);
 
-                /** \brief Free the cached neighbour lists, so that the cache holds the current batch's only. */
+                /** \brief Free the cached neighbour lists, so that the cache holds the current batch's only. Costs
+                    the number of lists cached, not the number of states. */
                 void releaseNeighbours();
 
             private:
@@ -140,6 +141,9 @@ namespace ompl
 
                 /** \brief All states, for neighbour queries. */
                 std::unique_ptr<NearestNeighbors<State *>> nearest_;
+
+                /** \brief The states whose neighbour list is cached (those releaseNeighbours() frees). */
+                std::vector<State *> cached_;
 
                 /** \brief The id of the next state added. */
                 std::size_t nextId_{0u};

@@ -232,6 +232,9 @@ namespace ompl
             pendingRoots_.clear();
             std::unordered_map<std::uint64_t, bool>().swap(checkedEdges_);
             stuckReach_[0] = 0.0;
+            batchSamples_ = 0u;
+            uniformSamples_ = 0u;
+            lookupFrom_ = 0u;
             stuckReach_[1] = 0.0;
             const base::Cost infinite{std::numeric_limits<double>::infinity()};
             bestCost_ = opt_ ? opt_->infiniteCost() : infinite;
@@ -407,14 +410,18 @@ namespace ompl
         {
             ++batches_;
             queue_.clear();
+            // The batch's new states are appended from here on; a prune moves the states and marks survivors
+            // anywhere (prune() then scans from the start).
+            lookupFrom_ = graph_.size();
             if (usePruning_ && bestMeeting_ != nullptr && improvedSinceLastPrune())
                 prune();
             // New goal states and new samples are marked with this batch (so are the survivors of pruned subtrees).
             if (batches_ > 1u)
                 addNewGoalStates(maxGoalStatesPerBatch_);
+            const std::size_t endedBatchSamples = batchSamples_;
             addSamples(ptc);
             graph_.updateConnectionLimits(sampler_->getInformedMeasure(bestCost_), rewireFactor_);
-            growStuckTrees(ptc);
+            growStuckTrees(endedBatchSamples, ptc);
             // From here on, the trees' growth counts what this batch's search adds (the draws above do not count).
             for (auto &tree : trees_)
                 tree.resetGrowth();
@@ -443,13 +450,18 @@ namespace ompl
                     std::min<std::size_t>(samplesPerBatch_, std::size_t{INITIAL_BATCH_SIZE} << doublings));
             }
             base::State *sample = si_->allocState();
+            batchSamples_ = 0u;
             for (unsigned int i = 0u; i < batchSize && !ptc; ++i)
             {
                 if (!sampler_->sampleUniform(sample, bestCost_))
                     continue;
                 ++stateChecks_;
                 if (si_->isValid(sample))
+                {
                     addState(sample);
+                    ++batchSamples_;
+                    ++uniformSamples_;
+                }
             }
             si_->freeState(sample);
         }
@@ -479,9 +491,10 @@ namespace ompl
             }
             // Neighbour lists of earlier batches are stale: free them, so the cache holds this batch's only.
             graph_.releaseNeighbours();
-            for (const auto &state : graph_.states())
-                if (fullSearch || state->batchAdded == batches_.load())
-                    queueLookup(state.get());
+            const auto &states = graph_.states();
+            for (std::size_t i = fullSearch ? 0u : lookupFrom_; i < states.size(); ++i)
+                if (fullSearch || states[i]->batchAdded == batches_.load())
+                    queueLookup(states[i].get());
         }
 
         void BITstar2::queueLookup(bitstar2::State *sample)
@@ -494,21 +507,26 @@ namespace ompl
             queue_.push(QueueEntry{sample, nullptr, Direction::FORWARD, key, QueueEntry::Kind::LOOKUP});
         }
 
-        void BITstar2::growStuckTrees(const base::PlannerTerminationCondition &ptc)
+        void BITstar2::growStuckTrees(std::size_t endedBatchSamples, const base::PlannerTerminationCondition &ptc)
         {
-            // Before the first solution, a tree that gained no vertex in the last batch has searched every edge the
-            // graph offers it: it sits in a cavity whose way out no sample has hit yet (BFMT*'s extended mode
-            // starts at the same point). Uniform samples reach a small cavity's way out too rarely; draws near the
-            // tree's own vertices, kept when the motion to that vertex is valid, grow it through the opening as a
-            // random tree would. These states are not uniform: they are added only before the first solution,
-            // finitely many, next to the uniform samples of every batch (doc/2bitstar.md, "Asymptotic
-            // optimality").
+            // Before the first solution, a tree that gained no vertex in a batch that brought new valid samples has
+            // searched every edge the graph offers it, new samples included: it sits in a cavity whose way out no
+            // sample has hit yet (BFMT*'s extended mode starts at the same point). A batch without a valid sample
+            // says nothing about the tree: where the free space is a sliver of the space (a thin corridor), most
+            // batches bring none, and draws there would only slow the uniform stream that solves it. While no
+            // batch has brought a valid sample at all, the draws are the only source of states (a long kinematic
+            // chain's free space, which uniform samples do not hit). Uniform samples reach a small cavity's way
+            // out too rarely; draws near the tree's own vertices, kept when the motion to that vertex is valid,
+            // grow it through the opening as a random tree would. These states are not uniform: they are added
+            // only before the first solution, finitely many, next to the uniform samples of every batch
+            // (doc/2bitstar.md, "Asymptotic optimality").
             if (bestMeeting_ != nullptr || stuckTreeDraws_ == 0u || batches_ <= 1u)
                 return;
             // Both are decided before either grows: a draw kept by one tree may connect to the other.
             bool stuck[2];
             for (auto d : {Direction::FORWARD, Direction::REVERSE})
-                stuck[index(d)] = tree(d).growth() == 0u && !tree(d).vertices().empty();
+                stuck[index(d)] = tree(d).growth() == 0u && (endedBatchSamples > 0u || uniformSamples_ == 0u) &&
+                                  !tree(d).vertices().empty();
             for (auto d : {Direction::FORWARD, Direction::REVERSE})
                 if (stuck[index(d)])
                     growStuckTree(d, ptc);
@@ -831,6 +849,7 @@ namespace ompl
 
             disconnectPrunableStates(remove);
             graph_.removeStates(remove);
+            lookupFrom_ = 0u;
             for (auto &tree : trees_)
                 tree.rebuildNearestNeighbors();
             for (bitstar2::State *s : tree(Direction::FORWARD).vertices())

@@ -58,6 +58,7 @@ namespace ompl
                 if (nearest_)
                     nearest_->clear();
                 states_.clear();
+                cached_.clear();
                 nextId_ = 0u;
                 radius_ = 0.0;
                 k_ = 0u;
@@ -75,6 +76,8 @@ namespace ompl
 
             void RandomGeometricGraph::removeLastState()
             {
+                if (!cached_.empty() && cached_.back() == states_.back().get())
+                    cached_.pop_back();
                 nearest_->remove(states_.back().get());
                 states_.pop_back();
             }
@@ -87,6 +90,7 @@ namespace ompl
                     if (!remove[state->id()])
                         survivors.push_back(std::move(state));
                 states_ = std::move(survivors);
+                cached_.clear();
 
                 std::vector<State *> all;
                 all.reserve(states_.size());
@@ -123,14 +127,19 @@ namespace ompl
                     else
                         nearest_->nearestR(state, radius_, state->neighbours);
                     state->neighboursBatch = batch;
+                    cached_.push_back(state);
                 }
                 return state->neighbours;
             }
 
             void RandomGeometricGraph::releaseNeighbours()
             {
-                for (const auto &state : states_)
+                for (State *state : cached_)
+                {
                     std::vector<State *>().swap(state->neighbours);
+                    state->neighboursBatch = std::numeric_limits<std::size_t>::max();
+                }
+                cached_.clear();
             }
         } // namespace bitstar2
     }     // namespace geometric

@@ -187,21 +187,6 @@ TEST(CollisionMonitor, DoesNotDriveOnWhereAPersonWhoMayStopWouldStand)
     EXPECT_GT(monitor.check(0.5, origin, {0.0, 0.0}, {0.5, 0.0}).command.v, 0.0);
 }
 
-TEST(CollisionMonitor, SlowsPastAPersonWhoPausedAsTheyMaySetOffAgain)
-{
-    control::CollisionMonitor monitor;
-    // Standing 0.07 m beside the footprint's way ahead: a post there is passed at full speed; a person who has
-    // walked and paused there may step out, and the robot slows on its approach.
-    control::MovingObstacle paused = person({1.2, 0.62}, {0.0, 0.0});
-    monitor.setObstacles(0.0, {}, {paused});
-    EXPECT_EQ(monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.0}).action, control::MonitorAction::Pass);
-    paused.paused = true;
-    monitor.setObstacles(0.1, {}, {paused});
-    const auto d = monitor.check(0.1, origin, {0.5, 0.0}, {0.5, 0.0});
-    EXPECT_EQ(d.action, control::MonitorAction::Approach) << d.reason;
-    EXPECT_LT(d.command.v, 0.5);
-}
-
 TEST(CollisionMonitor, GivesWayWithAStepAsideWhenThereIsNoRoomForMore)
 {
     control::CollisionMonitor monitor;

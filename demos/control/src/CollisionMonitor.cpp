@@ -137,8 +137,6 @@ namespace arcnav
                     if (uncertain)
                         d = (m.position_world + along * way - c).norm() - size - growth;
                 }
-                else if (m.paused)
-                    d -= growth; // it may set off again
                 if (d < best)
                 {
                     best = d;

@@ -233,7 +233,7 @@ namespace arcnav
                     const double dt = std::max(0.0, t - tr.stamp);
                     const bool stands = tr.lastSeen - tr.standingSince >= params_.standingTime;
                     const Eigen::Vector2d v = stands ? Eigen::Vector2d::Zero() : tr.velocity();
-                    out.push_back({tr.id, tr.position() + dt * v, v, tr.radius, stands});
+                    out.push_back({tr.id, tr.position() + dt * v, v, tr.radius});
                 }
             return out;
         }

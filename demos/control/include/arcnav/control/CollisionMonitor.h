@@ -85,8 +85,7 @@ namespace arcnav
             /** \brief Where a moving obstacle may be \e tau seconds ahead, for the commanded motion's check:
                 anywhere between where it is now and where constant velocity takes it (it may slow down or stop),
                 within a disc grown by predictionGrowth per second of \e tau up to maxPredictionGrowth (it may
-                turn); one that has paused (MovingObstacle::paused) in a disc growing as fast (it may set off).
-                Standing and the give-way motions are checked against the constant-velocity line. [m/s] */
+                turn). Standing and the give-way motions are checked against the constant-velocity line. [m/s] */
             double predictionGrowth = 0.2;
             double maxPredictionGrowth = 0.3; ///< [m]
         };
@@ -98,8 +97,6 @@ namespace arcnav
             Eigen::Vector2d position_world{Eigen::Vector2d::Zero()}; ///< [m]
             Eigen::Vector2d velocity_world{Eigen::Vector2d::Zero()}; ///< [m/s]
             double radius{0.25};                                     ///< [m]
-            /** \brief It has moved and stands now (velocity zero): it may set off again at any moment. */
-            bool paused{false};
         };
 
         /** \brief What the monitor did with a command. */

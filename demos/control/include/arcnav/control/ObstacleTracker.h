@@ -122,8 +122,7 @@ namespace arcnav
             }
 
             /** \brief The confirmed tracks that have moved, predicted to time \e t, for the collision monitor; one
-                that stands (standingTime on its spot) with no velocity (its filter's velocity is noise) and
-                MovingObstacle::paused. */
+                that stands (standingTime on its spot) with no velocity: its filter's velocity is noise. */
             std::vector<MovingObstacle> moving(double t) const;
 
             /** \brief A cluster of a frame: the centre of the body whose visible side it is, its radius, its points. */

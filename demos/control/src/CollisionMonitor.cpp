@@ -119,8 +119,6 @@ namespace arcnav
             id = -1;
             moving = std::numeric_limits<double>::infinity();
             const double tau = std::max(0.0, t - stamp_);
-            const double growth =
-                uncertain ? std::min(params_.predictionGrowth * tau, params_.maxPredictionGrowth) : 0.0;
             for (const MovingObstacle &m : moving_)
             {
                 const Eigen::Vector2d way = tau * m.velocity_world;
@@ -133,8 +131,13 @@ namespace arcnav
                     moving = std::min(moving, d);
                     // Anywhere from where it is now to where constant velocity takes it (it may stop), within a
                     // growing disc (it may turn).
-                    const double along = std::clamp((c - m.position_world).dot(way) / way.squaredNorm(), 0.0, 1.0);
-                    if (uncertain)
+                    const double length2 = way.squaredNorm();
+                    const double along =
+                        length2 > 1e-12 ? std::clamp((c - m.position_world).dot(way) / length2, 0.0, 1.0) : 0.0;
+                    // A turn takes it off the line by about its speed times the time times the turn's angle.
+                    const double growth =
+                        std::min(params_.predictionGrowth * m.velocity_world.norm() * tau, params_.maxPredictionGrowth);
+                    if (uncertain && m.velocity_world.norm() >= params_.minUncertainSpeed)
                         d = (m.position_world + along * way - c).norm() - size - growth;
                 }
                 if (d < best)

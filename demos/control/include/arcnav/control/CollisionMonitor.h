@@ -84,10 +84,14 @@ namespace arcnav
             double giveWayTurnRate = 1.0; ///< [rad/s]
             /** \brief Where a moving obstacle may be \e tau seconds ahead, for the commanded motion's check:
                 anywhere between where it is now and where constant velocity takes it (it may slow down or stop),
-                within a disc grown by predictionGrowth per second of \e tau up to maxPredictionGrowth (it may
-                turn). Standing and the give-way motions are checked against the constant-velocity line. [m/s] */
-            double predictionGrowth = 0.2;
+                within a disc grown by predictionGrowth times its speed times \e tau, up to maxPredictionGrowth (it
+                may turn: a turn of 0.25 rad takes it about that far off its line). Standing and the give-way motions
+                are checked against the constant-velocity line. [rad] */
+            double predictionGrowth = 0.25;
             double maxPredictionGrowth = 0.3; ///< [m]
+            /** \brief A track slower than this keeps its constant-velocity prediction: its filter's speed is no surer
+                than that of someone standing whose visible side changes as the robot drives round them. [m/s] */
+            double minUncertainSpeed = 0.4;
         };
 
         /** \brief An obstacle that moves (a track): where it is at the monitor's time, its velocity and size. */

@@ -114,6 +114,9 @@ TEST(BITstar2, RepeatedSolveNeverRaisesCost)
 {
     const problems::Problem problem = problems::makeRandomBoxWorld(2u, 2u);
     auto planner = test::makePlanner(problem);
+    // The search's own improvements: a shortened first solution leaves few within these slices (costs never
+    // rising with shortcuts is checked on every optimizing planner of the registry, OptimizingPlannersTest.cpp).
+    planner->setSolutionShortcuts(0u);
     const ob::ProblemDefinitionPtr pdef = problem.pdef();
 
     // Costs the planner reports through the intermediate-solution callback (called from the solving thread).

@@ -165,6 +165,7 @@ namespace
         planner->setProblemDefinition(pdef);
         planner->setUseKNearest(kNearest);
         planner->setRewireFactor(rewireFactor);
+        planner->setSolutionShortcuts(0u); // the graph's own solution: a shortened one may undercut it
         std::size_t dryBatch = 0u;
         const ob::PlannerTerminationCondition searched(
             [&]

@@ -48,6 +48,7 @@
 
 #include "ompl/base/Planner.h"
 #include "ompl/base/samplers/InformedStateSampler.h"
+#include "ompl/geometric/PathGeometric.h"
 #include "ompl/util/RandomNumbers.h"
 
 #include "ompl/geometric/planners/bitstar2/datastructures/ConnectionStrategy.h"
@@ -177,6 +178,14 @@ namespace ompl
             void setStuckTreeDrawsPerBatch(unsigned int draws);
             /** \brief Get the draws per batch near a stuck tree. */
             unsigned int getStuckTreeDrawsPerBatch() const;
+
+            /** \brief The random shortcuts tried on each new solution, in [0, 10^6] (solution_shortcuts; 0 switches
+                them off). A shortened solution is published instead of the graph's when it costs less, and its cost
+                bounds the informed set from then on: both trees' samples, pruning and queue. Each shortcut is
+                checked by the motion validator and at twice the checking resolution (bitstar2::shortcutPath()). */
+            void setSolutionShortcuts(unsigned int attempts);
+            /** \brief Get the random shortcuts tried on each new solution. */
+            unsigned int getSolutionShortcuts() const;
 
             /** \brief The most goal states taken before the first batch, in [1, 10^6] (max_initial_goal_states).
                 solve() waits, within its termination condition, for the first; the others are taken if the goal
@@ -381,8 +390,12 @@ namespace ompl
             /** \brief Take the best of the current solution and the meeting states whose cost changed. */
             void updateBestSolution();
 
-            /** \brief Put the best solution into the problem definition and tell the callback, if it improved. */
+            /** \brief Publish the best solution and then, when solution_shortcuts allows, its shortened path. */
             void publishSolution();
+
+            /** \brief Put \e path, of cost \e cost, into the problem definition and tell the callback, if it is
+                better than the last one published. */
+            void publishPath(const std::shared_ptr<PathGeometric> &path, const base::Cost &cost);
 
             /** \brief The states of the solution through \e meeting, start to goal. */
             std::vector<const base::State *> solutionStates(bitstar2::State *meeting) const;
@@ -409,6 +422,9 @@ namespace ompl
 
             /** \brief Draws per batch near a stuck tree (stuck_tree_draws_per_batch). */
             unsigned int stuckTreeDraws_{100u};
+
+            /** \brief Random shortcuts tried on each new solution (solution_shortcuts). */
+            unsigned int solutionShortcuts_{100u};
 
             /** \brief The heuristic's factor in the keys before the first solution (initial_inflation_factor). */
             double inflationFactor_{5.0};
@@ -483,7 +499,8 @@ namespace ompl
             /** \brief Whether the space's interpolation is symmetric (one cache entry per unordered pair). */
             bool symmetricMotions_{true};
 
-            /** \brief The cost of the best solution in the graph. */
+            /** \brief The cost of the best solution known: the graph's best, or its shortened path when that costs
+                less (publishSolution()). */
             base::Cost bestCost_{std::numeric_limits<double>::infinity()};
 
             /** \brief The best cost at the last prune. */
@@ -491,6 +508,9 @@ namespace ompl
 
             /** \brief The cost of the last published solution. */
             base::Cost publishedCost_{std::numeric_limits<double>::infinity()};
+
+            /** \brief The last published path (re-published when the user empties the problem's solutions). */
+            std::shared_ptr<PathGeometric> publishedPath_;
 
             /** \brief A lower bound on the cost of every solution (see isOptimal()). */
             base::Cost lowerBound_{std::numeric_limits<double>::infinity()};

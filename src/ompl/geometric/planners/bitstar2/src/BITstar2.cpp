@@ -48,6 +48,7 @@
 #include "ompl/util/String.h"
 
 #include "ompl/geometric/planners/bitstar2/datastructures/OmplCompat.h"
+#include "ompl/geometric/planners/bitstar2/datastructures/PathShortcut.h"
 
 namespace ompl
 {
@@ -240,6 +241,7 @@ namespace ompl
             bestCost_ = opt_ ? opt_->infiniteCost() : infinite;
             prunedCost_ = bestCost_;
             publishedCost_ = bestCost_;
+            publishedPath_.reset();
             bestMeeting_ = nullptr;
             rewiringPending_ = false;
             nextFullSearch_ = 0u;
@@ -650,11 +652,8 @@ namespace ompl
             if (bestMeeting_ != nullptr)
             {
                 // Solutions are published when found; re-publish if the user emptied the problem's solutions.
-                if (!pdef_->hasExactSolution())
-                {
-                    publishedCost_ = opt_->infiniteCost();
-                    publishSolution();
-                }
+                if (!pdef_->hasExactSolution() && publishedPath_)
+                    bitstar2::compat::addSolution(pdef_, publishedPath_, opt_, publishedCost_, getName(), false, 0.0);
                 OMPL_INFORM("%s: solution of cost %.6f; %u batches, %u iterations, %u forward and %u reverse "
                             "vertices, %u samples, %u edge checks.",
                             getName().c_str(), publishedCost_.value(), static_cast<unsigned int>(batches_.load()),
@@ -1005,16 +1004,33 @@ namespace ompl
 
         void BITstar2::publishSolution()
         {
-            const std::vector<const base::State *> states = solutionStates(bestMeeting_);
-            auto path = bitstar2::compat::makePath(si_, states);
-            const base::Cost cost = path->cost(opt_);
+            // The graph's solution first, so that shortening never delays a first solution; then the same path
+            // shortened. The shorter path is published, and its cost bounds the informed set from here on
+            // (bestCost_): a bound that is the cost of a valid solution excludes no better one, so the search below
+            // it is BIT*'s search of a smaller informed set (doc/2bitstar.md, "Asymptotic optimality").
+            auto path = bitstar2::compat::makePath(si_, solutionStates(bestMeeting_));
+            publishPath(path, path->cost(opt_));
+            if (solutionShortcuts_ == 0u)
+                return;
+            auto shortened = std::make_shared<PathGeometric>(*path);
+            publishPath(shortened, bitstar2::shortcutPath(*shortened, opt_, solutionShortcuts_, rng_));
+        }
+
+        void BITstar2::publishPath(const std::shared_ptr<PathGeometric> &path, const base::Cost &cost)
+        {
             if (opt_->isFinite(publishedCost_) && !better(cost, publishedCost_))
                 return;
             publishedCost_ = cost;
+            publishedPath_ = path;
+            if (better(cost, bestCost_))
+                bestCost_ = cost;
             bestCostValue_ = cost.value();
             bitstar2::compat::addSolution(pdef_, path, opt_, cost, getName(), false, 0.0);
             if (const auto &callback = pdef_->getIntermediateSolutionCallback())
+            {
+                const std::vector<const base::State *> states(path->getStates().begin(), path->getStates().end());
                 callback(this, states, cost);
+            }
         }
 
         void BITstar2::publishApproximateSolution()

@@ -71,6 +71,7 @@ namespace ompl
                 constexpr Range<double> PRUNE_THRESHOLD{"prune_threshold_as_fractional_cost_change", 0.0, 0.01, 1.0};
                 constexpr Range<double> NEAREST_PROBABILITY{"nearest_connection_probability", 0.0, 0.05, 1.0};
                 constexpr Range<unsigned int> STUCK_TREE_DRAWS{"stuck_tree_draws_per_batch", 0u, 10u, 1000000u};
+                constexpr Range<unsigned int> SOLUTION_SHORTCUTS{"solution_shortcuts", 0u, 10u, 1000000u};
                 constexpr Range<double> INFLATION_FACTOR{"initial_inflation_factor", 1.0, 0.5, 1000000.0};
                 constexpr Range<unsigned int> INITIAL_GOAL_STATES{"max_initial_goal_states", 1u, 1u, 1000000u};
                 constexpr Range<unsigned int> GOAL_STATES_PER_BATCH{"max_goal_states_per_batch", 0u, 1u, 1000000u};
@@ -134,6 +135,7 @@ namespace ompl
                         &BITstar2::getDelayRewiringUntilInitialSolution);
             declare(ranges::STUCK_TREE_DRAWS, &BITstar2::setStuckTreeDrawsPerBatch,
                     &BITstar2::getStuckTreeDrawsPerBatch);
+            declare(ranges::SOLUTION_SHORTCUTS, &BITstar2::setSolutionShortcuts, &BITstar2::getSolutionShortcuts);
             declare(ranges::INFLATION_FACTOR, &BITstar2::setInitialInflationFactor,
                     &BITstar2::getInitialInflationFactor);
             declare(ranges::INITIAL_GOAL_STATES, &BITstar2::setMaxInitialGoalStates,
@@ -247,6 +249,16 @@ namespace ompl
         unsigned int BITstar2::getStuckTreeDrawsPerBatch() const
         {
             return stuckTreeDraws_;
+        }
+
+        void BITstar2::setSolutionShortcuts(unsigned int attempts)
+        {
+            solutionShortcuts_ = checked(getName(), ranges::SOLUTION_SHORTCUTS, attempts);
+        }
+
+        unsigned int BITstar2::getSolutionShortcuts() const
+        {
+            return solutionShortcuts_;
         }
 
         void BITstar2::setMaxInitialGoalStates(unsigned int goalStates)

@@ -37,7 +37,8 @@
 // arcnav_first_solution: every selected planner on every problem of a set, each run stopped at its first exact
 // solution (or the problem's time limit). Prints, per problem, the solved runs, the median time to the first
 // solution, its median cost and the median state and motion checks, and each planner's time as a ratio to the
-// fastest planner of the same run. Planners may be variants of a registry planner: "NAME:key=value,key=value"
+// fastest planner of the same sweep. The planners take turns within each run, starting with a different one each
+// run. Planners may be variants of a registry planner: "NAME:key=value,key=value"
 // (e.g. BITstar2:stuck_tree_draws_per_batch=0). See doc/benchmarks.md.
 #include <algorithm>
 #include <atomic>
@@ -275,8 +276,10 @@ int main(int argc, char **argv)
             const double limit = time > 0.0 ? time : spec.timeLimit;
             std::map<std::string, std::vector<Run>> results;
             for (unsigned int r = 0u; r < runs; ++r)
-                for (const auto &planner : planners)
+                for (std::size_t i = 0u; i < planners.size(); ++i)
                 {
+                    // Each run starts with the next planner, so that none always runs first (on a cold cache).
+                    const std::string &planner = planners[(i + r) % planners.size()];
                     ab::configurePlanner(set, planner, problem);
                     const Run run = runOnce(set, planner, problem, limit, counts);
                     results[planner].push_back(run);

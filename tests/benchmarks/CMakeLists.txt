@@ -50,8 +50,11 @@ add_test(NAME benchmarks.tiny_sweep
 add_test(NAME benchmarks.cfg_sweep
     COMMAND ${ARCNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_cfg_sweep.py --runner $<TARGET_FILE:arcnav_benchmark>
             --work ${CMAKE_CURRENT_BINARY_DIR}/cfg_sweep)
+add_test(NAME benchmarks.first_solution
+    COMMAND ${ARCNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_first_solution.py
+            --tool $<TARGET_FILE:arcnav_first_solution>)
 set_tests_properties(benchmarks.report_statistics benchmarks.malformed_configs benchmarks.tiny_sweep
-    benchmarks.cfg_sweep PROPERTIES LABELS benchmarks)
+    benchmarks.cfg_sweep benchmarks.first_solution PROPERTIES LABELS benchmarks)
 set_tests_properties(benchmarks.cfg_sweep PROPERTIES TIMEOUT 300)
 set_tests_properties(benchmarks.tiny_sweep PROPERTIES TIMEOUT 300)
 

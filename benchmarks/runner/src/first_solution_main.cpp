@@ -209,6 +209,17 @@ namespace
         return run;
     }
 
+    // A CSV field: quoted (inner quotes doubled) when it holds a comma or a quote, as a variant's parameters do.
+    std::string csvField(const std::string &text)
+    {
+        if (text.find_first_of(",\"") == std::string::npos)
+            return text;
+        std::string quoted = "\"";
+        for (char c : text)
+            quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+        return quoted + "\"";
+    }
+
     std::string number(double value, int precision = 3)
     {
         if (std::isinf(value))
@@ -284,8 +295,8 @@ int main(int argc, char **argv)
                     const Run run = runOnce(set, planner, problem, limit, counts);
                     results[planner].push_back(run);
                     if (csv)
-                        csv << spec.name << "," << planner << "," << r << "," << run.time << "," << run.cost << ","
-                            << run.states << "," << run.motions << "\n";
+                        csv << spec.name << "," << csvField(planner) << "," << r << "," << run.time << "," << run.cost
+                            << "," << run.states << "," << run.motions << "\n";
                     std::cerr << "\r" << spec.name << ": run " << (r + 1u) << "/" << runs << std::flush;
                 }
             std::cerr << "\r";

@@ -182,7 +182,7 @@ namespace ompl
             /** \brief The random shortcuts tried on each new solution, in [0, 10^6] (solution_shortcuts; 0 switches
                 them off). A shortened solution is published instead of the graph's when it costs less, and its cost
                 bounds the informed set from then on: both trees' samples, pruning and queue. Each shortcut is
-                checked by the motion validator and at twice the checking resolution (bitstar2::shortcutPath()). */
+                checked by the motion validator and at four times the checking resolution (bitstar2::shortcutPath()). */
             void setSolutionShortcuts(unsigned int attempts);
             /** \brief Get the random shortcuts tried on each new solution. */
             unsigned int getSolutionShortcuts() const;

@@ -50,10 +50,10 @@ namespace ompl
             /** \brief Shorten \e path by random shortcuts (Geraerts and Overmars, 2007): \e attempts times, two
                 points on the path (each a random fraction along a random segment) are joined by a straight motion
                 when it costs less than the path between them and it is valid twice over: under the space
-                information's motion validator, and at every state at twice the space's validity-checking
+                information's motion validator, and at every state at four times the space's validity-checking
                 resolution. The second check keeps shortcuts, which run close to obstacles by construction, from
                 grazing one between the states the validator looks at. Returns the path's cost under \e objective.
-                The pieces of the old segments that stay are checked again by the validator. The path's ends do not
+                The pieces of the old segments that stay are checked again, both ways. The path's ends do not
                 move. */
             base::Cost shortcutPath(PathGeometric &path, const base::OptimizationObjectivePtr &objective,
                                     unsigned int attempts, RNG &rng);

@@ -173,25 +173,32 @@ namespace
         ob::PlannerPtr p = ab::makeSetPlanner(set, planner, problem.si());
         p->setProblemDefinition(pdef);
         p->setup();
-        ab::FirstSolutionRecorder recorder;
-        pdef->setIntermediateSolutionCallback(ob::ReportIntermediateSolutionFn()); // not the last run's recorder
-        recorder.start(pdef);
         counts.states = 0u;
         counts.motions = 0u;
         Run run;
         std::size_t statesAtFirst = 0u;
         std::size_t motionsAtFirst = 0u;
         bool seen = false;
+        const auto noteFirst = [&]
+        {
+            if (seen)
+                return;
+            seen = true;
+            statesAtFirst = counts.states;
+            motionsAtFirst = counts.motions;
+        };
+        // The checks are read at the planner's first report (what it does after it, such as shortening the
+        // solution, is not the first solution's work), or where the termination condition first sees a solution.
+        pdef->setIntermediateSolutionCallback(
+            [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost &) { noteFirst(); });
+        ab::FirstSolutionRecorder recorder;
+        recorder.start(pdef);
         // Stops at the first exact solution: the planner's own report, or one in the problem definition.
         const ob::PlannerTerminationCondition first(
             [&]
             {
-                if (!seen && (recorder.calls() > 0u || pdef->hasExactSolution()))
-                {
-                    seen = true;
-                    statesAtFirst = counts.states;
-                    motionsAtFirst = counts.motions;
-                }
+                if (recorder.calls() > 0u || pdef->hasExactSolution())
+                    noteFirst();
                 return seen;
             });
         p->solve(ob::plannerOrTerminationCondition(first, ob::timedPlannerTerminationCondition(timeLimit)));

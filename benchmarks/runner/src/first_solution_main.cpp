@@ -165,14 +165,13 @@ namespace
         }
     }
 
-    Run runOnce(const ab::ProblemSet &set, const std::string &planner, const arcnav::problems::Problem &problem,
-                double timeLimit, CheckCounts &counts)
+    // One run of planner `p` (made for the problem and set up by the caller, cleared after each run, as
+    // ompl::tools::Benchmark does).
+    Run runOnce(const ob::PlannerPtr &p, const arcnav::problems::Problem &problem, double timeLimit,
+                CheckCounts &counts)
     {
         const ob::ProblemDefinitionPtr &pdef = problem.setup->getProblemDefinition();
         pdef->clearSolutionPaths();
-        ob::PlannerPtr p = ab::makeSetPlanner(set, planner, problem.si());
-        p->setProblemDefinition(pdef);
-        p->setup();
         counts.states = 0u;
         counts.motions = 0u;
         Run run;
@@ -293,13 +292,22 @@ int main(int argc, char **argv)
             si->setup();
             const double limit = time > 0.0 ? time : spec.timeLimit;
             std::map<std::string, std::vector<Run>> results;
+            std::map<std::string, ob::PlannerPtr> instances;
+            for (const auto &planner : planners)
+            {
+                ab::configurePlanner(set, planner, problem);
+                ob::PlannerPtr &p = instances[planner];
+                p = ab::makeSetPlanner(set, planner, si);
+                p->setProblemDefinition(problem.setup->getProblemDefinition());
+                p->setup();
+            }
             for (unsigned int r = 0u; r < runs; ++r)
                 for (std::size_t i = 0u; i < planners.size(); ++i)
                 {
                     // Each run starts with the next planner, so that none always runs first (on a cold cache).
                     const std::string &planner = planners[(i + r) % planners.size()];
                     ab::configurePlanner(set, planner, problem);
-                    const Run run = runOnce(set, planner, problem, limit, counts);
+                    const Run run = runOnce(instances.at(planner), problem, limit, counts);
                     results[planner].push_back(run);
                     if (csv)
                         csv << spec.name << "," << csvField(planner) << "," << r << "," << run.time << "," << run.cost

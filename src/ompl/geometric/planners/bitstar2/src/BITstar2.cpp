@@ -1004,16 +1004,21 @@ namespace ompl
 
         void BITstar2::publishSolution()
         {
-            // The graph's solution first, so that shortening never delays a first solution; then the same path
+            // The graph's first solution as found, so that shortening never delays it; then the same path
             // shortened. The shorter path is published, and its cost bounds the informed set from here on
             // (bestCost_): a bound that is the cost of a valid solution excludes no better one, so the search below
             // it is BIT*'s search of a smaller informed set (doc/2bitstar.md, "Asymptotic optimality").
+            // Later graph solutions are published shortened only: the problem definition keeps every path it is
+            // given.
             auto path = bitstar2::compat::makePath(si_, solutionStates(bestMeeting_));
-            publishPath(path, path->cost(opt_));
-            if (solutionShortcuts_ == 0u)
-                return;
-            auto shortened = std::make_shared<PathGeometric>(*path);
-            publishPath(shortened, bitstar2::shortcutPath(*shortened, opt_, solutionShortcuts_, rng_));
+            if (solutionShortcuts_ == 0u || !opt_->isFinite(publishedCost_))
+            {
+                publishPath(path, path->cost(opt_));
+                if (solutionShortcuts_ == 0u)
+                    return;
+                path = std::make_shared<PathGeometric>(*path); // the published path stays as it is
+            }
+            publishPath(path, bitstar2::shortcutPath(*path, opt_, solutionShortcuts_, rng_));
         }
 
         void BITstar2::publishPath(const std::shared_ptr<PathGeometric> &path, const base::Cost &cost)

@@ -124,6 +124,16 @@ TEST(NavDemo, ShortRunReachesTheGoalWithoutCollisionsAndWritesEveryFile)
     ASSERT_NE(wait, std::string::npos) << decisions;
     ASSERT_NE(resume, std::string::npos) << decisions;
     EXPECT_LT(wait, resume);
+    // The summary counts each stop the collision monitor makes that is in the decisions: of a moving command at the
+    // wheels, or of the follower's command, which makes it wait.
+    int stopsLogged = 0;
+    for (const char *line : {"collision monitor: stop (", "the collision monitor stops the robot"})
+        for (std::size_t at = decisions.find(line); at != std::string::npos; at = decisions.find(line, at + 1))
+            ++stopsLogged;
+    const std::size_t stops = out.find("collision monitor ", out.find("safety   "));
+    ASSERT_NE(stops, std::string::npos) << out;
+    EXPECT_GE(stopsLogged, 1) << decisions;
+    EXPECT_EQ(std::stoi(out.substr(stops + 18)), stopsLogged) << out << decisions;
     // The smoother visibly smooths the planned path.
     const std::size_t shape = out.find("max curvature ");
     ASSERT_NE(shape, std::string::npos) << out;

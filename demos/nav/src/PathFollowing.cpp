@@ -332,6 +332,8 @@ namespace arcnav
             {
                 if (action == lastAction_)
                     return;
+                if (action == control::NavigationAction::Wait && !stoppedBy_.empty() && robot_.safety)
+                    robot_.safety->countWait();
                 if (action == control::NavigationAction::Wait)
                     decide_(t, (stoppedBy_.empty() ? "path ahead blocked in the live depth frame (clearance " +
                                                          fmt(step.clearance) + " m)"

@@ -217,13 +217,13 @@ namespace arcnav
                 if (d.action != last_)
                 {
                     using control::MonitorAction;
-                    counts_.stops += d.action == MonitorAction::Stop ? 1 : 0;
+                    // Stops and give-ways that change what the robot does go to the decisions and are counted; every
+                    // change is in the monitor's own log.
+                    const bool moving = std::abs(command.v) > 1e-6 || std::abs(command.w) > 1e-6;
+                    counts_.stops += d.action == MonitorAction::Stop && moving ? 1 : 0;
                     counts_.giveWays += d.action == MonitorAction::GiveWay ? 1 : 0;
                     counts_.slowdowns += d.action == MonitorAction::Slowdown ? 1 : 0;
                     counts_.approaches += d.action == MonitorAction::Approach ? 1 : 0;
-                    // Stops and give-ways that change what the robot does go to the decisions; every change is in
-                    // the monitor's own log.
-                    const bool moving = std::abs(command.v) > 1e-6 || std::abs(command.w) > 1e-6;
                     if ((d.action == MonitorAction::Stop && moving) || d.action == MonitorAction::GiveWay)
                         if (report_)
                             report_(t, std::string("collision monitor: ") + control::toString(d.action) + " (" +

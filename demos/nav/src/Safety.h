@@ -63,8 +63,10 @@ namespace arcnav
             /** \brief What the safety stage did over a run. */
             struct SafetyCounts
             {
-                int stops{0}, giveWays{0}, slowdowns{0}, approaches{0}; ///< onsets of each monitor action
-                int movingTracks{0};                                    ///< tracks found to move
+                /** Onsets of each monitor action; a stop counts when it stops a moving command at the wheels or makes
+                    the path follower wait (each is a decision in decisions.log). */
+                int stops{0}, giveWays{0}, slowdowns{0}, approaches{0};
+                int movingTracks{0};         ///< tracks found to move
                 std::size_t pixelsMasked{0}; ///< map-frame pixels on moving tracks kept out of the map
             };
 
@@ -101,6 +103,11 @@ namespace arcnav
                     kept out of the map. */
                 void mask(DepthImage &frame, double fx, double fy, double cx, double cy,
                           const Eigen::Isometry3d &T_world_optical, double t);
+                /** \brief The path follower waits because preview() stops its command: a stop of the monitor's. */
+                void countWait()
+                {
+                    ++counts_.stops;
+                }
                 /** \brief Moving tracks that have stood still for standAfter: obstacles for the planner. */
                 std::vector<control::MovingObstacle> standing(double t) const;
                 /** \brief A moving track whose disc comes within \e reach of \e p: its id, else -1. */

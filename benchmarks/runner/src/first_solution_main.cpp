@@ -236,6 +236,49 @@ namespace
         out << std::setprecision(precision) << value;
         return out.str();
     }
+    // The problem's table: solved runs, medians of time, cost and checks, and each planner's time over the fastest's.
+    void printTable(std::ostream &out, const std::string &problem, unsigned int runs, double limit,
+                    const std::vector<std::string> &planners, const std::map<std::string, std::vector<Run>> &results)
+    {
+        double fastest = std::numeric_limits<double>::infinity();
+        std::map<std::string, double> medians;
+        for (const auto &[planner, list] : results)
+        {
+            std::vector<double> times;
+            for (const Run &run : list)
+                times.push_back(run.time);
+            medians[planner] = median(times);
+            fastest = std::min(fastest, medians[planner]);
+        }
+        out << "\n### " << problem << " (" << runs << " runs, " << limit << " s)\n\n"
+            << "| planner | solved | median first solution [ms] | / fastest | median first cost | "
+               "median state checks | median motion checks |\n| --- | ---: | ---: | ---: | ---: | ---: | "
+               "---: |\n";
+        for (const auto &planner : planners)
+        {
+            const auto &list = results.at(planner);
+            std::vector<double> costs;
+            std::vector<double> states;
+            std::vector<double> motions;
+            unsigned int solved = 0u;
+            for (const Run &run : list)
+            {
+                costs.push_back(run.cost);
+                if (std::isfinite(run.time))
+                {
+                    ++solved;
+                    states.push_back(run.states);
+                    motions.push_back(run.motions);
+                }
+            }
+            const double t = medians.at(planner);
+            out << "| " << planner << " | " << solved << "/" << list.size() << " | " << number(1e3 * t) << " | "
+                << (std::isfinite(fastest) ? number(t / fastest, 2) : "n/a") << " | " << number(median(costs), 4)
+                << " | " << number(median(states), 4) << " | " << number(median(motions), 4) << " |\n";
+        }
+        out << std::flush;
+    }
+
 } // namespace
 
 int main(int argc, char **argv)
@@ -315,44 +358,7 @@ int main(int argc, char **argv)
                     std::cerr << "\r" << spec.name << ": run " << (r + 1u) << "/" << runs << std::flush;
                 }
             std::cerr << "\r";
-            double fastest = std::numeric_limits<double>::infinity();
-            std::map<std::string, double> medians;
-            for (const auto &[planner, list] : results)
-            {
-                std::vector<double> times;
-                for (const Run &run : list)
-                    times.push_back(run.time);
-                medians[planner] = median(times);
-                fastest = std::min(fastest, medians[planner]);
-            }
-            std::cout << "\n### " << spec.name << " (" << runs << " runs, " << limit << " s)\n\n"
-                      << "| planner | solved | median first solution [ms] | / fastest | median first cost | "
-                         "median state checks | median motion checks |\n| --- | ---: | ---: | ---: | ---: | ---: | "
-                         "---: |\n";
-            for (const auto &planner : planners)
-            {
-                const auto &list = results[planner];
-                std::vector<double> costs;
-                std::vector<double> states;
-                std::vector<double> motions;
-                unsigned int solved = 0u;
-                for (const Run &run : list)
-                {
-                    costs.push_back(run.cost);
-                    if (std::isfinite(run.time))
-                    {
-                        ++solved;
-                        states.push_back(run.states);
-                        motions.push_back(run.motions);
-                    }
-                }
-                const double t = medians[planner];
-                std::cout << "| " << planner << " | " << solved << "/" << list.size() << " | " << number(1e3 * t)
-                          << " | " << (std::isfinite(fastest) ? number(t / fastest, 2) : "n/a") << " | "
-                          << number(median(costs), 4) << " | " << number(median(states), 4) << " | "
-                          << number(median(motions), 4) << " |\n";
-            }
-            std::cout << std::flush;
+            printTable(std::cout, spec.name, runs, limit, planners, results);
         }
     }
     catch (const std::exception &e)

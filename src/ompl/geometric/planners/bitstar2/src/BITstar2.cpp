@@ -233,10 +233,10 @@ namespace ompl
             pendingRoots_.clear();
             std::unordered_map<std::uint64_t, bool>().swap(checkedEdges_);
             stuckReach_[0] = 0.0;
+            stuckReach_[1] = 0.0;
             batchSamples_ = 0u;
             uniformSamples_ = 0u;
             lookupFrom_ = 0u;
-            stuckReach_[1] = 0.0;
             const base::Cost infinite{std::numeric_limits<double>::infinity()};
             bestCost_ = opt_ ? opt_->infiniteCost() : infinite;
             prunedCost_ = bestCost_;

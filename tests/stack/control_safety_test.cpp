@@ -145,6 +145,30 @@ TEST(CollisionMonitor, StopsForAPersonAboutToCrossAndDrivesOnOnceThePredictionCl
     EXPECT_EQ(later.command.v, 0.5);
 }
 
+TEST(CollisionMonitor, PassesAPersonWhoPausedSlowlyAndOthersAtFullSpeed)
+{
+    control::CollisionMonitor monitor;
+    const control::CollisionMonitorParams params;
+    // A person who walked and now stands 1 m ahead, 0.75 m to the left: the way passes 0.2 m from them.
+    monitor.setObstacles(0.0, {}, {person({1.0, 0.75}, {0.0, 0.0})});
+    const auto d = monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.2});
+    EXPECT_EQ(d.action, control::MonitorAction::Slowdown) << d.reason;
+    EXPECT_NEAR(d.command.v, params.pausedPassSpeed, 1e-9);
+    EXPECT_NEAR(d.command.w, 0.2 * params.pausedPassSpeed / 0.5, 1e-9); // the same curve, slower
+    // Slower commands and turns on the spot are left as they are.
+    EXPECT_EQ(monitor.check(0.0, origin, {0.0, 0.0}, {0.15, 0.0}).command.v, 0.15);
+    EXPECT_EQ(monitor.check(0.0, origin, {0.0, 0.0}, {0.0, 1.0}).command.w, 1.0);
+    // The same person 2 m to the side, or the same place holding a static obstacle (a post the map has not caught):
+    // full speed.
+    monitor.setObstacles(0.0, {}, {person({1.0, 2.0}, {0.0, 0.0})});
+    EXPECT_EQ(monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.0}).command.v, 0.5);
+    std::vector<Eigen::Vector2d> post;
+    for (double a = 0.0; a < 2.0 * M_PI; a += 0.3)
+        post.emplace_back(1.0 + 0.25 * std::cos(a), 0.75 + 0.25 * std::sin(a));
+    monitor.setObstacles(0.0, post, {});
+    EXPECT_EQ(monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.0}).command.v, 0.5);
+}
+
 TEST(CollisionMonitor, GivesWayToAPersonWalkingIntoTheStandingRobot)
 {
     control::CollisionMonitor monitor;

@@ -110,8 +110,10 @@ namespace arcnav
         }
 
         double CollisionMonitor::clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving,
-                                             bool uncertain) const
+                                             bool uncertain, double *paused) const
         {
+            if (paused)
+                *paused = std::numeric_limits<double>::infinity();
             double best = std::numeric_limits<double>::infinity();
             for (const Eigen::Vector2d &p : points_)
                 best = std::min(best, (p - c).squaredNorm());
@@ -126,6 +128,8 @@ namespace arcnav
                 // One that stands is an obstacle like a wall (approach, not stop-and-wait or give-way).
                 const bool walks = m.velocity_world.norm() > 0.05;
                 double d = (m.position_world + way - c).norm() - size;
+                if (!walks && paused)
+                    *paused = std::min(*paused, d);
                 if (walks)
                 {
                     moving = std::min(moving, d);
@@ -172,9 +176,11 @@ namespace arcnav
                 x.x += v.v * dt * std::cos(x.yaw);
                 x.y += v.v * dt * std::sin(x.yaw);
                 x.yaw += 0.5 * v.w * dt;
-                const double c = clearanceAt({x.x, x.y}, t + k * dt, id, moving, uncertain);
+                double paused = 0.0;
+                const double c = clearanceAt({x.x, x.y}, t + k * dt, id, moving, uncertain, &paused);
                 p.minClearance = std::min(p.minClearance, c);
                 p.minMovingClearance = std::min(p.minMovingClearance, moving);
+                p.minPausedClearance = std::min(p.minPausedClearance, paused);
                 // Entering the stop zone, or coming nearer inside it: a standing robot in the zone is no contact.
                 if (c < params_.stopMargin && c < previous - 1e-4 && !std::isfinite(p.timeToCollision))
                 {
@@ -326,8 +332,23 @@ namespace arcnav
                             ? "a moving obstacle predicted " + fmt(p.minMovingClearance) + " m from the footprint"
                             : "an obstacle in the slowdown zone ahead";
                 }
+                passPaused(p, grow, d);
             }
             return d;
+        }
+
+        void CollisionMonitor::passPaused(const Prediction &p, double grow, MonitorDecision &d) const
+        {
+            // Someone who paused may set off into the robot before the tracker sees them walk: pass them slowly
+            // (the command's curvature kept), but do not stand by them for good.
+            const double cap = params_.pausedPassSpeed;
+            if (p.minPausedClearance >= params_.pausedPassMargin + grow || std::abs(d.command.v) <= cap)
+                return;
+            const double ratio = cap / std::abs(d.command.v);
+            d.command = scaled(d.command, ratio);
+            d.action = MonitorAction::Slowdown;
+            d.reason = "a person who paused " + fmt(p.minPausedClearance) + " m from the footprint: pass at " +
+                       fmt(cap) + " m/s";
         }
 
         void CollisionMonitor::record(double t, const MonitorDecision &d)

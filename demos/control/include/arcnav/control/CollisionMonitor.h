@@ -92,6 +92,11 @@ namespace arcnav
             /** \brief A track slower than this keeps its constant-velocity prediction: its filter's speed is no surer
                 than that of someone standing whose visible side changes as the robot drives round them. [m/s] */
             double minUncertainSpeed = 0.4;
+            /** \brief A person who paused (a moving track that stands) may set off again at any moment, and the
+                tracker sees it walk only after some 0.3 m: a command whose motion over the approach horizon comes
+                within this of such a track's disc [m] is capped at pausedPassSpeed. */
+            double pausedPassMargin = 0.5;
+            double pausedPassSpeed = 0.2; ///< [m/s]: stops within 2 cm at maxLinearAccel
         };
 
         /** \brief An obstacle that moves (a track): where it is at the monitor's time, its velocity and size. */
@@ -171,6 +176,7 @@ namespace arcnav
                 double timeToCollision{std::numeric_limits<double>::infinity()};
                 double minClearance{std::numeric_limits<double>::infinity()};
                 double minMovingClearance{std::numeric_limits<double>::infinity()};
+                double minPausedClearance{std::numeric_limits<double>::infinity()}; ///< to moving tracks that stand
                 int obstacle{-1}; ///< the moving obstacle hit first (-1: static or none)
             };
             /** \brief The motion under \e command for \e moveFor seconds, then standing, over \e horizon. */
@@ -181,8 +187,12 @@ namespace arcnav
             /** \brief Footprint clearance at \e c [m] at \e t to the static points and the moving obstacles
                 (\e uncertain: each anywhere it may be, see predictionGrowth; else at constant velocity); \e id the
                 nearest moving obstacle when it is the nearest thing (else -1); \e moving the moving ones' alone, at
-                constant velocity. */
-            double clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving, bool uncertain) const;
+                constant velocity; \e paused (when given) the standing ones' alone. */
+            double clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving, bool uncertain,
+                               double *paused = nullptr) const;
+            /** \brief Caps \e d's command at pausedPassSpeed when \e p passes a moving track that stands within
+                pausedPassMargin (+ \e grow, the slowdown's hysteresis). */
+            void passPaused(const Prediction &p, double grow, MonitorDecision &d) const;
             /** \brief The best give-way motion at \e t (action GiveWay), or Stop when none keeps clear. */
             MonitorDecision giveWay(double t, const Pose2 &pose, const VelocityCommand &current) const;
             void record(double t, const MonitorDecision &d);

@@ -38,6 +38,7 @@
 // crowd, pacing across the goal. The robot never drives into a person, gives way where it can, and reaches its goal.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -167,4 +168,35 @@ TEST(NavPeople, PersonPacingAcrossTheGoalLeavesNoTrailAndTheGoalIsReachedOnceItS
         trail += tree->isNodeOccupied(*it) && std::abs(it.getX() - 9.0) < 0.3 && it.getY() > 1.3 && it.getY() < 4.7 &&
                  it.getZ() > 0.06 && it.getZ() < 1.17;
     EXPECT_EQ(trail, 0u);
+}
+
+namespace
+{
+    /** Occupied voxels of the map in \e file within \e reach of \e at, 0.1-1.6 m up. */
+    std::size_t occupiedNear(const std::string &file, const Eigen::Vector2d &at, double reach)
+    {
+        const auto tree = arcnav::loadMap(file);
+        std::size_t n = 0;
+        for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it)
+            n += tree->isNodeOccupied(*it) && std::hypot(it.getX() - at.x(), it.getY() - at.y()) < reach &&
+                 it.getZ() > 0.1 && it.getZ() < 1.6;
+        return n;
+    }
+} // namespace
+
+TEST(NavPeople, PersonWhoStoodSincePowerOnLeavesNoObstacleWhereTheyStoodOnceTheyWalkOff)
+{
+    // The walker stands beside the robot's way from power-on, so the mapping drive maps it as an obstacle; once the
+    // robot has driven past, it walks off behind it, where the camera no longer looks. The safety lidar's beams
+    // through its old spot free it from the map.
+    const Eigen::Vector2d spot(3.5, 4.3);
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(peopleRun(
+        "stood",
+        "  - {name: stander, route: [[3.5, 4.3], [1.0, 4.3]], speed: 1.0, start_time: 24.0, ping_pong: false}\n"));
+    EXPECT_TRUE(s.goalReached) << s.ending << ::testing::PrintToString(s.decisions);
+    EXPECT_EQ(s.personContacts, 0) << ::testing::PrintToString(s.decisions);
+    EXPECT_GE(s.movingTracks, 1);
+    EXPECT_GT(occupiedNear(tmp("people_stood/out/map_after_mapping.bt"), spot, 0.3), 10u);
+    EXPECT_GT(s.voxelsCleared, 0u);
+    EXPECT_EQ(occupiedNear(tmp("people_stood/out/map.bt"), spot, 0.3), 0u);
 }

@@ -188,6 +188,7 @@ namespace arcnav
             summary.monitorApproaches = safe.approaches;
             summary.movingTracks = safe.movingTracks;
             summary.pixelsMasked = safe.pixelsMasked;
+            summary.voxelsCleared = safe.voxelsCleared;
             if (frames)
             {
                 summary.animationFrames = frames->frames();
@@ -262,7 +263,8 @@ namespace arcnav
                                      : std::string("off"))
               << "; "
               << (s.tracking ? std::to_string(s.movingTracks) + " moving tracks, " + std::to_string(s.pixelsMasked) +
-                                   " pixels on them kept out of the map"
+                                   " pixels on them kept out of the map, " + std::to_string(s.voxelsCleared) +
+                                   " voxels where they came from freed"
                              : std::string("tracking off"))
               << "\n";
             o << "  waits / replans          " << s.waits << " / " << s.replans << " (after waits), " << s.mapReplans

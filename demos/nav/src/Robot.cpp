@@ -143,7 +143,8 @@ namespace arcnav
                 {
                     const double now = sim.time();
                     const Pose2 at = ekf.pose(now);
-                    safety->sense(now, sim.pose(), at, ekf.yawRate(), *world, *tree);
+                    safety->sense(now, sim.pose(), at, ekf.yawRate(), *world, *tree,
+                                  mapChanges ? &*mapChanges : nullptr);
                     command = safety->filter(now, at, {ekf.forwardSpeed(), ekf.yawRate()}, wanted);
                 }
                 ekf.command(sim.time(), command);

@@ -98,7 +98,7 @@ namespace arcnav
             }
 
             void Safety::sense(double t, const Pose2 &truePose, const Pose2 &estimated, double yawRate,
-                               const sim::World &world, const octomap::OcTree &map)
+                               const sim::World &world, octomap::OcTree &map, MapChanges *changes)
             {
                 if (t < nextScan_ - 1e-9)
                     return;
@@ -122,7 +122,10 @@ namespace arcnav
                     liveCandidates_.clear();
                 }
                 if (tracking_)
+                {
                     updateTracks(t, map);
+                    clearSeenThrough(map, changes);
+                }
                 std::vector<Eigen::Vector2d> points = scan_;
                 points.insert(points.end(), live_.begin(), live_.end());
                 monitorStage_.setObstacles(t, points,
@@ -172,6 +175,75 @@ namespace arcnav
                                            fmt(tr.velocity().norm()) +
                                            " m/s: kept out of the map, its motion predicted");
                     }
+            }
+
+            void Safety::clearSeenThrough(octomap::OcTree &map, MapChanges *changes)
+            {
+                // A person who stood still from before the robot looked (at a desk, waiting) is in the map, and
+                // points on occupied voxels are not tracked: once they are seen to walk, the scan's beams through
+                // where they came from tell that the map is wrong there.
+                std::vector<Eigen::Vector2d> births;
+                for (const control::Track &tr : tracker_.tracks())
+                    if (tr.confirmed && tr.hasMoved)
+                        births.push_back(tr.birth);
+                if (births.empty())
+                    return;
+                const double res = map.getResolution(), height = lidar_.params().height;
+                for (const Eigen::Vector2d &hit : scan_)
+                {
+                    const Eigen::Vector2d ray = hit - robotAt_;
+                    const double range = ray.norm();
+                    const Eigen::Vector2d dir = ray / std::max(range, 1e-9);
+                    for (double s = model_.radius; s < range - seenThroughGap; s += 0.5 * res)
+                    {
+                        const Eigen::Vector2d q = robotAt_ + s * dir;
+                        bool near = false;
+                        for (const Eigen::Vector2d &b : births)
+                            near = near || (q - b).squaredNorm() < seenThroughReach * seenThroughReach;
+                        if (!near)
+                            continue;
+                        const octomap::OcTreeNode *n =
+                            map.search(octomap::point3d(float(q.x()), float(q.y()), float(height)));
+                        if (n == nullptr || !map.isNodeOccupied(n))
+                            continue;
+                        // A beam grazing a surface passes the edge of its voxels: only a voxel with no return
+                        // beside it is seen through.
+                        bool beside = false;
+                        for (const Eigen::Vector2d &p : scan_)
+                            if ((p - q).squaredNorm() < seenThroughGap * seenThroughGap)
+                            {
+                                beside = true;
+                                break;
+                            }
+                        // The camera saw the body's sides from above at slightly other places than the scan
+                        // does at its height: the neighbouring columns too.
+                        if (!beside)
+                            for (int dx = -1; dx <= 1; ++dx)
+                                for (int dy = -1; dy <= 1; ++dy)
+                                    freeColumn(map, q + res * Eigen::Vector2d(dx, dy), changes);
+                    }
+                }
+            }
+
+            void Safety::freeColumn(octomap::OcTree &map, const Eigen::Vector2d &q, MapChanges *changes)
+            {
+                const double res = map.getResolution();
+                // Voxel centres, not a running sum: a height on a voxel boundary would skip a voxel.
+                for (int k = int(std::floor(0.5 * trackZMin / res)); (k + 0.5) * res <= 1.8; ++k)
+                {
+                    octomap::OcTreeKey key;
+                    if (!map.coordToKeyChecked(octomap::point3d(float(q.x()), float(q.y()), float((k + 0.5) * res)),
+                                               key))
+                        continue;
+                    octomap::OcTreeNode *n = map.search(key);
+                    if (n == nullptr || !map.isNodeOccupied(n))
+                        continue;
+                    const float before = n->getLogOdds();
+                    n = map.setNodeValue(key, map.getClampingThresMinLog());
+                    ++counts_.voxelsCleared;
+                    if (changes)
+                        changes->push_back({key, true, before, n->getLogOdds()});
+                }
             }
 
             void Safety::setLiveFrame(double t, const std::vector<Eigen::Vector2d> &points, const DepthImage &frame,

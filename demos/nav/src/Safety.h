@@ -48,6 +48,7 @@
 #include <octomap/OcTree.h>
 
 #include "arcnav/common/Image.h"
+#include "arcnav/mapping/MapChange.h"
 #include "arcnav/control/CollisionMonitor.h"
 #include "arcnav/control/ObstacleTracker.h"
 #include "arcnav/nav/Navigator.h"
@@ -66,8 +67,9 @@ namespace arcnav
                 /** Onsets of each monitor action; a stop counts when it stops a moving command at the wheels or makes
                     the path follower wait (each is a decision in decisions.log). */
                 int stops{0}, giveWays{0}, slowdowns{0}, approaches{0};
-                int movingTracks{0};         ///< tracks found to move
-                std::size_t pixelsMasked{0}; ///< map-frame pixels on moving tracks kept out of the map
+                int movingTracks{0};          ///< tracks found to move
+                std::size_t pixelsMasked{0};  ///< map-frame pixels on moving tracks kept out of the map
+                std::size_t voxelsCleared{0}; ///< occupied voxels where a moving track came from, seen through
             };
 
             /** \brief The safety stage of the simulated robot. Every scanPeriod it takes a safety-lidar scan (true
@@ -86,9 +88,11 @@ namespace arcnav
                 Safety(const RobotModel &model, bool monitor, bool tracking,
                        std::function<void(double, const std::string &)> report);
 
-                /** \brief A scan and a tracker update when one is due at \e t. */
+                /** \brief A scan and a tracker update when one is due at \e t; then the occupied voxels the scan
+                    sees through near where a moving track was first seen are freed (recorded in \e changes when
+                    given). */
                 void sense(double t, const Pose2 &truePose, const Pose2 &estimated, double yawRate,
-                           const sim::World &world, const octomap::OcTree &map);
+                           const sim::World &world, octomap::OcTree &map, MapChanges *changes = nullptr);
                 /** \brief The live depth frame at \e t (its obstacle points, 2D, for the monitor; \e frame for the
                     tracker). */
                 void setLiveFrame(double t, const std::vector<Eigen::Vector2d> &points, const DepthImage &frame,
@@ -148,10 +152,21 @@ namespace arcnav
                 /** \brief A moving track standing this long becomes a planning obstacle [s]. */
                 static constexpr double standAfter = 1.0;
 
+                /** \brief Occupied voxels this near where a moving track was first seen [m] are freed when a scan beam
+                    passes through them (at the scan's height) and no scan point lies within seenThroughGap of them:
+                    where a person stood before they were seen to move (the map holds them as an obstacle, and points
+                    on occupied voxels are not tracked). */
+                static constexpr double seenThroughReach = 1.2;
+                static constexpr double seenThroughGap = 0.2; ///< [m]
+
             private:
                 /** \brief Whether the map explains a point: in or beside an occupied voxel. */
                 bool explained(const octomap::OcTree &map, const Eigen::Vector3d &p) const;
                 void updateTracks(double t, const octomap::OcTree &map);
+                /** \brief Frees the voxels the last scan sees through near where moving tracks were first seen. */
+                void clearSeenThrough(octomap::OcTree &map, MapChanges *changes);
+                /** \brief Frees the column of occupied voxels at \e q from the floor layer to a person's height. */
+                void freeColumn(octomap::OcTree &map, const Eigen::Vector2d &q, MapChanges *changes);
 
                 RobotModel model_;
                 bool monitor_, tracking_;

@@ -228,6 +228,8 @@ namespace arcnav
                 moving tracks kept out of the map. */
             int monitorStops{0}, monitorGiveWays{0}, monitorSlowdowns{0}, monitorApproaches{0}, movingTracks{0};
             std::size_t pixelsMasked{0};
+            /** Occupied voxels freed where a moving track came from (a person the map held before they walked). */
+            std::size_t voxelsCleared{0};
             bool personCrossesPath{false};            ///< the person's route crosses the first planned path ahead
             Eigen::Vector2d personCrossing{0.0, 0.0}; ///< where [m]
             double personCrossingAlong{0.0};          ///< how far along the planned path [m]

@@ -185,3 +185,33 @@ TEST(Walkers, GeneratedWalkersStandAWhileWhereTheirRouteEndsThenWalkBack)
     }
     EXPECT_GE(walkers, 10);
 }
+
+TEST(Walkers, NoWalkerStandsWhereTheRobotStartsBeforeItSetsOff)
+{
+    // Small rooms, where a walker between random places often begins near the start: it stands there from power-on
+    // until it sets off, and nobody stands where a robot is parked.
+    IndoorWorldOptions small;
+    small.maxRooms = 1;
+    small.maxRoomSize = 6.0;
+    WalkerOptions options;
+    options.count = 6;
+    int walkers = 0;
+    for (std::uint32_t seed = 1; seed <= 40; ++seed)
+    {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const IndoorWorld g = generateIndoorWorld(seed, small);
+        const FreeSpaceGrid grid(g.world, FootprintBody());
+        std::mt19937 rng(seed);
+        const auto start = grid.randomFree(rng);
+        ASSERT_TRUE(start.has_value());
+        const auto goal = grid.randomReachable(*start, rng);
+        if (!goal)
+            continue;
+        for (const CrossingPerson &p : generateWalkers(g.world, *start, *goal, rng, options))
+        {
+            ++walkers;
+            EXPECT_GE((p.position(0.0) - *start).norm(), options.startClearance) << p.name;
+        }
+    }
+    EXPECT_GE(walkers, 100);
+}

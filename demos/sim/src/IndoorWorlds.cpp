@@ -370,7 +370,12 @@ namespace arcnav
             {
                 std::vector<Eigen::Vector2d> route;
                 for (int attempt = 0; attempt < 300 && route.empty(); ++attempt)
+                {
                     route = drawRoute(i % 3, grid, start, goal, rng);
+                    // It stands at its first point from power-on: not where the robot is parked.
+                    if (!route.empty() && (route.front() - start).norm() < o.startClearance)
+                        route.clear();
+                }
                 if (route.empty())
                     continue;
                 CrossingPerson p;

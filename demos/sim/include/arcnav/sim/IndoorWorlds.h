@@ -97,6 +97,9 @@ namespace arcnav
             double minEndPause = 2.0;
             double maxEndPause = 8.0;
             bool walkOn = true;
+            /** \brief Where a walker stands from power-on until it sets off (its route's first point) is at least
+                this far from the robot's start [m]: nobody stands where a robot is parked. */
+            double startClearance = 1.0;
         };
 
         /** \brief People that behave like people for a robot going from \e start to \e goal in \e world: walkers

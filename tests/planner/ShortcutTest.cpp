@@ -135,11 +135,13 @@ TEST(BITstar2Shortcut, NoAttemptsLeaveThePathAsItIs)
 
 TEST(BITstar2Shortcut, FirstSolutionIsPublishedAsFoundThenShortened)
 {
-    // Ten queries with and ten without shortcuts: the first report is the graph's path, the shortened one follows
-    // at once and is valid; its cost is within 5 % of the optimum, the graph's own first paths are not.
+    // Ten queries with and ten without shortcuts: the first report is the graph's path, the shortened one (when a
+    // shortcut improves it) follows at once and is valid; the median is within 5 % of the optimum, the graph's own
+    // first paths' is not.
     const ob::SpaceInformationPtr si = blockSpace();
     std::vector<double> withShortcuts;
     std::vector<double> without;
+    int shortened = 0;
     for (const unsigned int shortcuts : {100u, 0u})
         for (int query = 0; query < 10; ++query)
         {
@@ -168,8 +170,13 @@ TEST(BITstar2Shortcut, FirstSolutionIsPublishedAsFoundThenShortened)
             EXPECT_GE(published, kOptimum - 1e-4);
             if (shortcuts > 0u)
             {
-                ASSERT_GE(reported.size(), 2u) << "no shortened solution was reported";
-                EXPECT_LT(reported.back(), reported.front());
+                // A first path that no shortcut improves (one bend at a corner) is reported once.
+                EXPECT_LE(reported.size(), 2u);
+                if (reported.size() == 2u)
+                {
+                    EXPECT_LT(reported.back(), reported.front());
+                    ++shortened;
+                }
                 withShortcuts.push_back(published);
             }
             else
@@ -178,6 +185,7 @@ TEST(BITstar2Shortcut, FirstSolutionIsPublishedAsFoundThenShortened)
                 without.push_back(published);
             }
         }
+    EXPECT_GE(shortened, 5) << "most first solutions bend more than once, and a shortcut improves them";
     std::sort(withShortcuts.begin(), withShortcuts.end());
     std::sort(without.begin(), without.end());
     EXPECT_LT(withShortcuts[5], 1.05 * kOptimum);

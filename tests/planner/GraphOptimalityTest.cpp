@@ -52,7 +52,7 @@
 #include <vector>
 
 #include <ompl/base/PlannerData.h>
-#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/samplers/InformedStateSampler.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -77,20 +77,13 @@ namespace
 
     ob::SpaceInformationPtr boxesSpace()
     {
-        auto space = std::make_shared<ob::RealVectorStateSpace>(2u);
-        space->setBounds(0.0, 1.0);
-        auto si = std::make_shared<ob::SpaceInformation>(space);
-        si->setStateValidityChecker(
-            [](const ob::State *state)
+        return test::unitSquare(
+            [](double x, double y)
             {
-                const auto *x = state->as<ob::RealVectorStateSpace::StateType>()->values;
                 return std::none_of(kBoxes.begin(), kBoxes.end(),
-                                    [x](const Box &b)
-                                    { return x[0] >= b.x0 && x[0] <= b.x1 && x[1] >= b.y0 && x[1] <= b.y1; });
-            });
-        si->setStateValidityCheckingResolution(0.002);
-        si->setup();
-        return si;
+                                    [x, y](const Box &b) { return x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1; });
+            },
+            0.002);
     }
 
     // Dijkstra from the first to the last state over every pair no farther apart than radius that the motion
@@ -152,14 +145,10 @@ namespace
         for (std::size_t i = 0u; i < numSamples; ++i)
             script->samples.push_back({unit(generator), unit(generator)});
 
-        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-        ob::ScopedState<> start(si), goal(si);
-        start[0] = 0.05;
-        start[1] = 0.05;
-        goal[0] = 0.95;
-        goal[1] = 0.95;
-        pdef->setStartAndGoalStates(start, goal);
-        pdef->setOptimizationObjective(std::make_shared<ScriptedObjective>(si, script));
+        const ob::ProblemDefinitionPtr pdef =
+            test::squareProblem(si, {0.05, 0.05}, {0.95, 0.95}, std::make_shared<ScriptedObjective>(si, script));
+        const ob::State *start = pdef->getStartState(0u);
+        const ob::State *goal = pdef->getGoal()->as<ob::GoalState>()->getState();
 
         auto planner = std::make_shared<test::Planner>(si);
         planner->setProblemDefinition(pdef);
@@ -179,7 +168,7 @@ namespace
         EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
         EXPECT_NE(dryBatch, 0u) << "stopped by the safety cap";
 
-        std::vector<ob::State *> states{si->cloneState(start.get())};
+        std::vector<ob::State *> states{si->cloneState(start)};
         for (const auto &sample : script->handedOut)
         {
             ob::State *state = si->allocState();
@@ -195,7 +184,7 @@ namespace
         planner->getPlannerData(data);
         for (unsigned int i = 0u; i < data.numVertices(); ++i)
             states.push_back(si->cloneState(data.getVertex(i).getState()));
-        states.push_back(si->cloneState(goal.get()));
+        states.push_back(si->cloneState(goal));
         double radius = std::numeric_limits<double>::infinity();
         if (radiusFromRgg)
         {

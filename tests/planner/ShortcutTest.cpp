@@ -58,18 +58,8 @@ namespace
     // The unit square with the block [0.4, 0.6]^2; checked every 0.002 of the diagonal.
     ob::SpaceInformationPtr blockSpace()
     {
-        auto space = std::make_shared<ob::RealVectorStateSpace>(2u);
-        space->setBounds(0.0, 1.0);
-        auto si = std::make_shared<ob::SpaceInformation>(space);
-        si->setStateValidityChecker(
-            [](const ob::State *state)
-            {
-                const auto *x = state->as<ob::RealVectorStateSpace::StateType>()->values;
-                return !(x[0] >= 0.4 && x[0] <= 0.6 && x[1] >= 0.4 && x[1] <= 0.6);
-            });
-        si->setStateValidityCheckingResolution(0.002);
-        si->setup();
-        return si;
+        return test::unitSquare([](double x, double y) { return !(x >= 0.4 && x <= 0.6 && y >= 0.4 && y <= 0.6); },
+                                0.002);
     }
 
     og::PathGeometric pathThrough(const ob::SpaceInformationPtr &si, const std::vector<std::array<double, 2>> &points)
@@ -146,14 +136,8 @@ TEST(BITstar2Shortcut, FirstSolutionIsPublishedAsFoundThenShortened)
         for (int query = 0; query < 10; ++query)
         {
             SCOPED_TRACE("shortcuts " + std::to_string(shortcuts) + ", query " + std::to_string(query));
-            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-            ob::ScopedState<> start(si), goal(si);
-            start[0] = 0.1;
-            start[1] = 0.5;
-            goal[0] = 0.9;
-            goal[1] = 0.5;
-            pdef->setStartAndGoalStates(start, goal);
-            pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+            const ob::ProblemDefinitionPtr pdef = test::squareProblem(
+                si, {0.1, 0.5}, {0.9, 0.5}, std::make_shared<ob::PathLengthOptimizationObjective>(si));
             std::vector<double> reported;
             pdef->setIntermediateSolutionCallback(
                 [&reported](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost &cost)

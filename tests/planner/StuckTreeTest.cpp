@@ -41,7 +41,6 @@
 #include <vector>
 
 #include <ompl/base/PlannerData.h>
-#include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "ScriptedSampler.h"
@@ -145,28 +144,17 @@ namespace
     // and the run stops at its 30th batch. Returns the forward tree's vertices.
     std::size_t forwardVerticesAfterThirtyBatches(const std::vector<std::array<double, 2>> &samples)
     {
-        auto space = std::make_shared<ob::RealVectorStateSpace>(2u);
-        space->setBounds(0.0, 1.0);
-        auto si = std::make_shared<ob::SpaceInformation>(space);
-        si->setStateValidityChecker(
-            [](const ob::State *state)
+        const ob::SpaceInformationPtr si = test::unitSquare(
+            [](double x, double y)
             {
-                const auto *x = state->as<ob::RealVectorStateSpace::StateType>()->values;
-                const bool island = x[0] >= 0.48 && x[0] <= 0.52 && x[1] >= 0.48 && x[1] <= 0.52;
-                return x[0] <= 0.4 || x[0] >= 0.6 || island;
-            });
-        si->setStateValidityCheckingResolution(0.005);
-        si->setup();
+                const bool island = x >= 0.48 && x <= 0.52 && y >= 0.48 && y <= 0.52;
+                return x <= 0.4 || x >= 0.6 || island;
+            },
+            0.005);
         auto script = std::make_shared<test::Script>();
         script->samples = samples;
-        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-        ob::ScopedState<> start(si), goal(si);
-        start[0] = 0.2;
-        start[1] = 0.5;
-        goal[0] = 0.8;
-        goal[1] = 0.5;
-        pdef->setStartAndGoalStates(start, goal);
-        pdef->setOptimizationObjective(std::make_shared<test::ScriptedObjective>(si, script));
+        const ob::ProblemDefinitionPtr pdef =
+            test::squareProblem(si, {0.2, 0.5}, {0.8, 0.5}, std::make_shared<test::ScriptedObjective>(si, script));
 
         auto planner = std::make_shared<test::Planner>(si);
         planner->setProblemDefinition(pdef);

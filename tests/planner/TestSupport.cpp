@@ -44,7 +44,9 @@
 
 #include <unistd.h>
 
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 namespace arcnav
 {
@@ -108,6 +110,38 @@ namespace arcnav
             if (!pdef->hasSolution())
                 return std::numeric_limits<double>::infinity();
             return pdef->getSolutionPath()->cost(pdef->getOptimizationObjective()).value();
+        }
+
+        ob::SpaceInformationPtr unitSquare(std::function<bool(double, double)> isFree, double resolution)
+        {
+            auto space = std::make_shared<ob::RealVectorStateSpace>(2u);
+            space->setBounds(0.0, 1.0);
+            auto si = std::make_shared<ob::SpaceInformation>(space);
+            si->setStateValidityChecker(
+                [isFree = std::move(isFree)](const ob::State *state)
+                {
+                    const auto *x = state->as<ob::RealVectorStateSpace::StateType>()->values;
+                    return isFree(x[0], x[1]);
+                });
+            si->setStateValidityCheckingResolution(resolution);
+            si->setup();
+            return si;
+        }
+
+        ob::ProblemDefinitionPtr squareProblem(const ob::SpaceInformationPtr &si, const std::array<double, 2> &start,
+                                               const std::array<double, 2> &goal,
+                                               const ob::OptimizationObjectivePtr &objective)
+        {
+            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+            ob::ScopedState<> from(si), to(si);
+            for (unsigned int i = 0u; i < 2u; ++i)
+            {
+                from[i] = start[i];
+                to[i] = goal[i];
+            }
+            pdef->setStartAndGoalStates(from, to);
+            pdef->setOptimizationObjective(objective);
+            return pdef;
         }
 
         bool sameState(const ob::SpaceInformationPtr &si, const ob::State *a, const ob::State *b)

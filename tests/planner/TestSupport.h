@@ -39,7 +39,9 @@
 #ifndef ARCNAV_TESTS_PLANNER_TEST_SUPPORT_
 #define ARCNAV_TESTS_PLANNER_TEST_SUPPORT_
 
+#include <array>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -108,6 +110,15 @@ namespace arcnav
                                                    const ob::ProblemDefinitionPtr &pdef);
         /** \brief isValidSolution() against the problem's own problem definition. */
         ::testing::AssertionResult isValidSolution(const problems::Problem &problem, const og::PathGeometric &path);
+
+        /** \brief The unit square [0, 1]^2 whose free points are those \e isFree(x, y) accepts, checked every
+            \e resolution of its diagonal; set up. */
+        ob::SpaceInformationPtr unitSquare(std::function<bool(double, double)> isFree, double resolution);
+
+        /** \brief A problem definition on the R^2 space \e si from \e start to \e goal under \e objective. */
+        ob::ProblemDefinitionPtr squareProblem(const ob::SpaceInformationPtr &si, const std::array<double, 2> &start,
+                                               const std::array<double, 2> &goal,
+                                               const ob::OptimizationObjectivePtr &objective);
 
         /** \brief Whether two states are the same (distance below 1e-9). */
         bool sameState(const ob::SpaceInformationPtr &si, const ob::State *a, const ob::State *b);

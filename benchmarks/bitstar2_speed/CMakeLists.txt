@@ -7,6 +7,6 @@ if(NOT TARGET arcnav_abstract_problems)
 endif()
 
 add_executable(bitstar2_speed main.cpp)
-target_link_libraries(bitstar2_speed PRIVATE bitstar2::bitstar2 arcnav_abstract_problems)
+target_link_libraries(bitstar2_speed PRIVATE bitstar2::bitstar2 arcnav_abstract_problems arcnav::common)
 target_compile_options(bitstar2_speed PRIVATE -Wall -Wextra)
 target_include_directories(bitstar2_speed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../runner/include) # Allocator.h (header only)

@@ -79,6 +79,7 @@
 #include <ompl/geometric/planners/bitstar2/BITstar2.h>
 
 #include "arcnav/problems/AbstractProblems.h"
+#include "arcnav/common/Statistics.h"
 #include <arcnav/benchmark/Allocator.h>
 
 namespace ob = ompl::base;
@@ -87,6 +88,8 @@ namespace ot = ompl::tools;
 
 namespace
 {
+    using arcnav::median;
+
     // --- Run properties. Benchmark::RunProperties is a std::map<std::string, std::string> in OMPL 1.5.2 and a struct
     // deriving from it from 1.7.0 (ompl-notes item 7); both take operator[] and find(), which is all this file uses.
     using RunProperties = ot::Benchmark::RunProperties;
@@ -169,19 +172,6 @@ namespace
                 usage(argv[0], "unknown option '" + arg + "'");
         }
         return o;
-    }
-
-    double median(std::vector<double> values)
-    {
-        if (values.empty())
-            return std::numeric_limits<double>::quiet_NaN();
-        std::sort(values.begin(), values.end());
-        const std::size_t n = values.size();
-        if (n % 2u == 1u)
-            return values[n / 2u];
-        const double a = values[n / 2u - 1u];
-        const double b = values[n / 2u];
-        return std::isinf(a) || std::isinf(b) ? std::max(a, b) : 0.5 * (a + b);
     }
 
     struct PlannerSummary

@@ -70,12 +70,15 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "arcnav/benchmark/MeshProblem.h"
+#include "arcnav/common/Statistics.h"
 
 namespace ob = ompl::base;
 using arcnav::TriangleMesh;
 
 namespace
 {
+    using arcnav::median;
+
     /** \brief Half the side of the cube [-L, L]^3 that holds the world and the states. */
     constexpr double L = 6.0;
 
@@ -142,13 +145,6 @@ namespace
             }
             m.triangles.emplace_back(south, ring(s - 1, j + 1), ring(s - 1, j));
         }
-    }
-
-    double median(std::vector<double> v)
-    {
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
     }
 
     /** \brief CPU time of the calling thread [s]: the time the shared machine gives to other processes is not

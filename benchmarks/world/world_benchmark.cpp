@@ -53,6 +53,7 @@
 #include <CLI/CLI.hpp>
 #include <ompl/util/RandomNumbers.h>
 
+#include "arcnav/common/Statistics.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/mapping/Mapper.h"
 #include "arcnav/mapping/PointCloudIO.h"
@@ -64,12 +65,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace
 {
-    double median(std::vector<double> v)
-    {
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    }
+    using arcnav::median;
 
     double seconds(Clock::time_point since)
     {

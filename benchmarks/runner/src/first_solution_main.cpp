@@ -61,6 +61,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "arcnav/common/Error.h"
+#include "arcnav/common/Statistics.h"
 #include "arcnav/benchmark/Allocator.h"
 #include "arcnav/benchmark/Config.h"
 #include "arcnav/benchmark/Planners.h"
@@ -72,6 +73,7 @@ namespace ob = ompl::base;
 
 namespace
 {
+    using arcnav::median;
     using Clock = std::chrono::steady_clock;
 
     // Counts the checks of the problem's own checker and validator; the planner's calls pass through.
@@ -133,15 +135,6 @@ namespace
         double states{0.0};
         double motions{0.0};
     };
-
-    double median(std::vector<double> values)
-    {
-        if (values.empty())
-            return std::numeric_limits<double>::quiet_NaN();
-        std::sort(values.begin(), values.end());
-        const std::size_t n = values.size();
-        return n % 2u == 1u ? values[n / 2u] : 0.5 * (values[n / 2u - 1u] + values[n / 2u]);
-    }
 
     // "NAME:key=value,key=value" -> an instance of registry planner NAME with those parameters, named as written.
     void addVariant(ab::ProblemSet &set, const std::string &spec)

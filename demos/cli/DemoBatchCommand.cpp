@@ -50,6 +50,7 @@
 #include <vector>
 
 #include "arcnav/common/Error.h"
+#include "arcnav/common/Strings.h"
 #include "arcnav/nav/Navigator.h"
 #include "arcnav/sim/IndoorWorlds.h"
 #include "Commands.h"
@@ -141,14 +142,6 @@ namespace arcnav_cli
                     return p;
             }
             return std::nullopt;
-        }
-
-        std::string csvField(std::string text)
-        {
-            for (char &c : text)
-                if (c == '"')
-                    c = '\'';
-            return "\"" + text + "\"";
         }
 
         /** A distance for the report: empty when there is none (infinity). */
@@ -269,7 +262,8 @@ namespace arcnav_cli
                        << r.summary.personContactsStanding << ',' << metres(r.summary.minPersonClearance) << ','
                        << metres(r.summary.minPersonClearanceMoving) << ',' << (r.summary.goalReached ? 1 : 0) << ','
                        << r.summary.simSeconds << ',' << r.summary.wallSeconds << ',' << r.summary.smoothedLength << ','
-                       << r.summary.ekfRmse << ',' << r.summary.ekfMaxError << ',' << csvField(r.reason) << '\n'
+                       << r.summary.ekfRmse << ',' << r.summary.ekfMaxError << ',' << arcnav::csvField(r.reason, true)
+                       << '\n'
                        << std::flush; // a batch stopped part way keeps the rows of its runs
             }
             std::cout << "arcnav demo-batch: " << a.worlds << " generated worlds (seeds " << a.seed << ".."

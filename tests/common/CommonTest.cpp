@@ -41,6 +41,7 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -52,6 +53,8 @@
 #include "arcnav/common/Mesh.h"
 #include "arcnav/common/Path.h"
 #include "arcnav/common/Progress.h"
+#include "arcnav/common/Statistics.h"
+#include "arcnav/common/Strings.h"
 #include "arcnav/common/Table.h"
 #include "arcnav/common/Tum.h"
 #include "arcnav/common/Yaml.h"
@@ -92,6 +95,25 @@ TEST(Error, NamesInputFieldExpectationAndWhatWasFound)
     EXPECT_EQ(e.field(), "objects[3].size");
     EXPECT_STREQ(Error("--time", "", "expected a positive number").what(), "--time: expected a positive number");
     EXPECT_EQ(atLine("f", 0), "f");
+}
+
+TEST(Strings, CsvFieldQuotesOnlyWhatNeedsItAndDoublesQuotes)
+{
+    EXPECT_EQ(arcnav::csvField("BITstar2"), "BITstar2");
+    EXPECT_EQ(arcnav::csvField("BITstar2:a=1,b=2"), "\"BITstar2:a=1,b=2\"");
+    EXPECT_EQ(arcnav::csvField("say \"hi\""), "\"say \"\"hi\"\"\"");
+    EXPECT_EQ(arcnav::csvField("two\nlines"), "\"two\nlines\"");
+    EXPECT_EQ(arcnav::csvField("", true), "\"\"");
+}
+
+TEST(Statistics, MedianOfOddEvenInfiniteAndNoValues)
+{
+    EXPECT_EQ(arcnav::median({3.0, 1.0, 2.0}), 2.0);
+    EXPECT_EQ(arcnav::median({4.0, 1.0, 3.0, 2.0}), 2.5);
+    const double inf = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(arcnav::median({1.0, inf, inf}), inf);
+    EXPECT_EQ(arcnav::median({1.0, 2.0, inf, inf}), inf);
+    EXPECT_TRUE(std::isnan(arcnav::median({})));
 }
 
 TEST(YamlFields, ReadsValuesAndNamesFileLineAndPathOfEveryProblem)

@@ -62,6 +62,7 @@
 
 #include "arcnav/common/Error.h"
 #include "arcnav/common/Statistics.h"
+#include "arcnav/common/Strings.h"
 #include "arcnav/benchmark/Allocator.h"
 #include "arcnav/benchmark/Config.h"
 #include "arcnav/benchmark/Planners.h"
@@ -73,6 +74,7 @@ namespace ob = ompl::base;
 
 namespace
 {
+    using arcnav::csvField;
     using arcnav::median;
     using Clock = std::chrono::steady_clock;
 
@@ -206,17 +208,6 @@ namespace
         }
         p->clear();
         return run;
-    }
-
-    // A CSV field: quoted (inner quotes doubled) when it holds a comma or a quote, as a variant's parameters do.
-    std::string csvField(const std::string &text)
-    {
-        if (text.find_first_of(",\"") == std::string::npos)
-            return text;
-        std::string quoted = "\"";
-        for (char c : text)
-            quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-        return quoted + "\"";
     }
 
     std::string number(double value, int precision = 3)

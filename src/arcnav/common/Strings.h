@@ -63,6 +63,18 @@ namespace arcnav
         return s.substr(b, e - b + 1);
     }
 
+    /** \brief \e text as a CSV field (RFC 4180): quoted, with its quotes doubled, when it holds a comma, a quote or
+        a line break, or when \e alwaysQuoted. */
+    inline std::string csvField(const std::string &text, bool alwaysQuoted = false)
+    {
+        if (!alwaysQuoted && text.find_first_of(",\"\r\n") == std::string::npos)
+            return text;
+        std::string quoted = "\"";
+        for (char c : text)
+            quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+        return quoted + "\"";
+    }
+
     /** \brief \e s in lower case (ASCII). */
     inline std::string lowercase(std::string s)
     {

@@ -200,3 +200,18 @@ TEST(NavPeople, PersonWhoStoodSincePowerOnLeavesNoObstacleWhereTheyStoodOnceThey
     EXPECT_GT(s.voxelsCleared, 0u);
     EXPECT_EQ(occupiedNear(tmp("people_stood/out/map.bt"), spot, 0.3), 0u);
 }
+
+TEST(NavPeople, PersonWhoStoodSincePowerOnAndSetsOffBesideThePassingRobotIsNotDrivenInto)
+{
+    // The walker stands 0.85 m beside the robot's way from power-on (the mapping drive maps it) and sets off across
+    // the way as the robot comes past. A person-sized column on the map standing free is tracked as a possible person
+    // and passed slowly: the tracker follows it from its first step.
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(peopleRun(
+        "stood_sets_off",
+        "  - {name: stander, route: [[7.0, 3.85], [7.0, 0.8]], speed: 1.0, start_time: 25.5, ping_pong: false}\n"));
+    EXPECT_EQ(s.personContactsMoving, 0) << ::testing::PrintToString(s.decisions);
+    EXPECT_GE(s.minPersonClearanceMoving, stopMargin);
+    EXPECT_GE(s.movingTracks, 1);
+    EXPECT_TRUE(s.goalReached) << s.ending;
+    EXPECT_EQ(s.collisions, 0);
+}

@@ -228,6 +228,40 @@ TEST(CollisionMonitor, GivesWayWithAStepAsideWhenThereIsNoRoomForMore)
     EXPECT_NE(d.command.w, 0.0);
 }
 
+TEST(CollisionMonitor, GivesWayOnlyWithAMotionThatKeepsClearOfTheMapToo)
+{
+    // Head-on at 1 m/s from 3 m; the give-way motion it picks in the open turns to one side.
+    const control::MovingObstacle walker = person({3.0, 0.0}, {-1.0, 0.0});
+    control::CollisionMonitor open;
+    open.setObstacles(0.0, {}, {walker});
+    const auto free = open.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0});
+    ASSERT_EQ(free.action, control::MonitorAction::GiveWay) << free.reason;
+    ASSERT_NE(free.command.w, 0.0);
+    // A desk's top on that side, which only the map has (above the scan plane, out of the camera's view): the motion
+    // picked is the one picked when the sensors see the desk, not the one into it.
+    const double side = free.command.w > 0.0 ? 1.0 : -1.0;
+    std::vector<Eigen::Vector2d> desk;
+    for (double x = -1.0; x <= 1.5; x += 0.05)
+        for (double y = 0.45; y <= 1.2; y += 0.05)
+            desk.emplace_back(x, side * y);
+    control::CollisionMonitor seen;
+    seen.setObstacles(0.0, desk, {walker});
+    const auto sensed = seen.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0});
+    ASSERT_EQ(sensed.action, control::MonitorAction::GiveWay) << sensed.reason;
+    ASSERT_FALSE(sensed.command.v == free.command.v && sensed.command.w == free.command.w);
+    control::CollisionMonitor mapped;
+    mapped.setObstacles(0.0, {}, {walker}, desk);
+    const auto d = mapped.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0});
+    ASSERT_EQ(d.action, control::MonitorAction::GiveWay) << d.reason;
+    EXPECT_EQ(d.command.v, sensed.command.v);
+    EXPECT_EQ(d.command.w, sensed.command.w);
+    // The map's points are for the give-way motions alone: a command towards the desk passes (the planner keeps the
+    // path off the map's obstacles, and the live points are the sensors' word).
+    control::CollisionMonitor alone;
+    alone.setObstacles(0.0, {}, {}, desk);
+    EXPECT_EQ(alone.check(0.0, origin, {0.0, 0.0}, {0.5, side * 1.0}).action, control::MonitorAction::Pass);
+}
+
 TEST(ObstacleTracker, EstimatesTheVelocityOfAWalkingPersonFromTheVisibleSideOfItsBody)
 {
     control::ObstacleTracker tracker;

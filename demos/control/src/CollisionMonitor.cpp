@@ -94,29 +94,38 @@ namespace arcnav
         }
 
         void CollisionMonitor::setObstacles(double t, const std::vector<Eigen::Vector2d> &points_world,
-                                            std::vector<MovingObstacle> moving)
+                                            std::vector<MovingObstacle> moving,
+                                            const std::vector<Eigen::Vector2d> &map_world)
         {
             stamp_ = t;
             moving_ = std::move(moving);
-            points_.clear();
-            for (const Eigen::Vector2d &p : points_world)
+            const auto offTracks = [this](const std::vector<Eigen::Vector2d> &in, std::vector<Eigen::Vector2d> &out)
             {
-                bool onTrack = false;
-                for (const MovingObstacle &m : moving_)
-                    onTrack = onTrack || (p - m.position_world).norm() < m.radius + 0.1;
-                if (!onTrack)
-                    points_.push_back(p);
-            }
+                out.clear();
+                for (const Eigen::Vector2d &p : in)
+                {
+                    bool onTrack = false;
+                    for (const MovingObstacle &m : moving_)
+                        onTrack = onTrack || (!m.possible && (p - m.position_world).norm() < m.radius + 0.1);
+                    if (!onTrack)
+                        out.push_back(p);
+                }
+            };
+            offTracks(points_world, points_);
+            offTracks(map_world, mapPoints_);
         }
 
         double CollisionMonitor::clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving,
-                                             bool uncertain, double *paused) const
+                                             bool uncertain, double *paused, bool withMap) const
         {
             if (paused)
                 *paused = std::numeric_limits<double>::infinity();
             double best = std::numeric_limits<double>::infinity();
             for (const Eigen::Vector2d &p : points_)
                 best = std::min(best, (p - c).squaredNorm());
+            if (withMap)
+                for (const Eigen::Vector2d &p : mapPoints_)
+                    best = std::min(best, (p - c).squaredNorm());
             best = std::sqrt(best) - params_.footprintRadius;
             id = -1;
             moving = std::numeric_limits<double>::infinity();
@@ -130,6 +139,8 @@ namespace arcnav
                 double d = (m.position_world + way - c).norm() - size;
                 if (!walks && paused)
                     *paused = std::min(*paused, d);
+                if (m.possible)
+                    continue; // its points are the obstacle
                 if (walks)
                 {
                     moving = std::min(moving, d);
@@ -157,7 +168,7 @@ namespace arcnav
                                                                const VelocityCommand &current,
                                                                const VelocityCommand &command, double horizon,
                                                                Pose2 *end, VelocityCommand *endVelocity, double moveFor,
-                                                               bool uncertain) const
+                                                               bool uncertain, bool withMap) const
         {
             Prediction p;
             const double dt = params_.simulationStep;
@@ -166,7 +177,7 @@ namespace arcnav
             VelocityCommand v = current;
             int id = -1;
             double moving = 0.0;
-            double previous = clearanceAt({x.x, x.y}, t, id, moving, uncertain);
+            double previous = clearanceAt({x.x, x.y}, t, id, moving, uncertain, nullptr, withMap);
             for (int k = 1; k <= steps; ++k)
             {
                 const bool driving = (k - 1) * dt < moveFor - 1e-9;
@@ -177,7 +188,7 @@ namespace arcnav
                 x.y += v.v * dt * std::sin(x.yaw);
                 x.yaw += 0.5 * v.w * dt;
                 double paused = 0.0;
-                const double c = clearanceAt({x.x, x.y}, t + k * dt, id, moving, uncertain, &paused);
+                const double c = clearanceAt({x.x, x.y}, t + k * dt, id, moving, uncertain, &paused, withMap);
                 p.minClearance = std::min(p.minClearance, c);
                 p.minMovingClearance = std::min(p.minMovingClearance, moving);
                 p.minPausedClearance = std::min(p.minPausedClearance, paused);
@@ -212,7 +223,9 @@ namespace arcnav
                         const double moveFor = share * horizon;
                         Pose2 end;
                         VelocityCommand endVelocity;
-                        const Prediction p = predict(t, pose, current, {v, w}, horizon, &end, &endVelocity, moveFor);
+                        // Against the map too: the motion may go where the live sensors do not look.
+                        const Prediction p =
+                            predict(t, pose, current, {v, w}, horizon, &end, &endVelocity, moveFor, false, true);
                         // Only a motion that keeps clear of everything: moving into someone is worse than standing.
                         if (!std::isinf(p.timeToCollision))
                             continue;
@@ -220,7 +233,8 @@ namespace arcnav
                         // off before someone walking on only puts the contact off); the shorter step; the more
                         // clearance. The motion already under way is kept while it stays clear (no switching
                         // between two).
-                        const Prediction after = predict(t + horizon, end, endVelocity, {0.0, 0.0}, horizon);
+                        const Prediction after = predict(t + horizon, end, endVelocity, {0.0, 0.0}, horizon, nullptr,
+                                                         nullptr, std::numeric_limits<double>::infinity(), false, true);
                         const double score = (std::isinf(after.timeToCollision) ? 100.0 : 0.0) + (1.0 - share) +
                                              std::min(1.0, std::min(p.minClearance, after.minClearance));
                         const bool same = last_ == MonitorAction::GiveWay && lastGiveWay_.v == v && lastGiveWay_.w == w;
@@ -347,8 +361,8 @@ namespace arcnav
             const double ratio = cap / std::abs(d.command.v);
             d.command = scaled(d.command, ratio);
             d.action = MonitorAction::Slowdown;
-            d.reason = "a person who paused " + fmt(p.minPausedClearance) + " m from the footprint: pass at " +
-                       fmt(cap) + " m/s";
+            d.reason = "a person standing who may set off " + fmt(p.minPausedClearance) +
+                       " m from the footprint: pass at " + fmt(cap) + " m/s";
         }
 
         void CollisionMonitor::record(double t, const MonitorDecision &d)

@@ -39,6 +39,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "Format.h"
 
@@ -129,18 +130,143 @@ namespace arcnav
                 std::vector<Eigen::Vector2d> points = scan_;
                 points.insert(points.end(), live_.begin(), live_.end());
                 monitorStage_.setObstacles(t, points,
-                                           tracking_ ? tracker_.moving(t) : std::vector<control::MovingObstacle>());
+                                           tracking_ ? monitorTracks(t) : std::vector<control::MovingObstacle>(),
+                                           monitor_ ? mapPointsNear(map) : std::vector<Eigen::Vector2d>());
+            }
+
+            std::vector<Eigen::Vector2d> Safety::mapPointsNear(const octomap::OcTree &map) const
+            {
+                const double res = map.getResolution();
+                const octomap::point3d lo(float(robotAt_.x() - mapReach), float(robotAt_.y() - mapReach),
+                                          float(mapBandMin)),
+                    hi(float(robotAt_.x() + mapReach), float(robotAt_.y() + mapReach), float(model_.height));
+                std::vector<Eigen::Vector2d> out;
+                std::vector<std::pair<long, long>> cells;
+                for (auto it = map.begin_leafs_bbx(lo, hi), end = map.end_leafs_bbx(); it != end; ++it)
+                {
+                    if (!map.isNodeOccupied(*it))
+                        continue;
+                    // A pruned leaf stands for the cells it covers.
+                    const double size = it.getSize();
+                    const int n = std::max(1, int(std::lround(size / res)));
+                    const double x0 = it.getX() - 0.5 * size + 0.5 * res, y0 = it.getY() - 0.5 * size + 0.5 * res;
+                    for (int i = 0; i < n; ++i)
+                        for (int j = 0; j < n; ++j)
+                        {
+                            const Eigen::Vector2d q(x0 + i * res, y0 + j * res);
+                            if ((q - robotAt_).norm() > mapReach)
+                                continue;
+                            cells.emplace_back(long(std::floor(q.x() / res)), long(std::floor(q.y() / res)));
+                        }
+                }
+                std::sort(cells.begin(), cells.end());
+                cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+                out.reserve(cells.size());
+                for (const auto &c : cells)
+                    out.emplace_back((double(c.first) + 0.5) * res, (double(c.second) + 0.5) * res);
+                return out;
+            }
+
+            std::vector<control::MovingObstacle> Safety::monitorTracks(double t) const
+            {
+                std::vector<control::MovingObstacle> out = tracker_.moving(t);
+                for (const control::Track &tr : tracker_.tracks())
+                    if (tr.confirmed && !tr.hasMoved &&
+                        std::find(possible_.begin(), possible_.end(), tr.id) != possible_.end())
+                        out.push_back({tr.id, tr.position(), Eigen::Vector2d::Zero(), tr.radius, true});
+                return out;
+            }
+
+            bool Safety::personHighColumn(const octomap::OcTree &map, const Eigen::Vector2d &c) const
+            {
+                const double res = map.getResolution(), reach = 0.4;
+                bool chest = false;
+                for (double x = c.x() - reach; x <= c.x() + reach + 1e-9; x += res)
+                    for (double y = c.y() - reach; y <= c.y() + reach + 1e-9; y += res)
+                    {
+                        if (std::hypot(x - c.x(), y - c.y()) > reach)
+                            continue;
+                        for (double z = 0.5 * res; z <= personHead + 0.6; z += res)
+                        {
+                            if (z < personChest || (z > 1.6 && z < personHead))
+                                continue;
+                            const octomap::OcTreeNode *n = map.search(x, y, z);
+                            if (n == nullptr || !map.isNodeOccupied(n))
+                                continue;
+                            if (z >= personHead)
+                                return false;
+                            chest = true;
+                        }
+                    }
+                return chest;
+            }
+
+            std::vector<char> Safety::possiblePeople(const octomap::OcTree &map,
+                                                     std::vector<Eigen::Vector2d> &centres) const
+            {
+                // Runs of the scan (its points come in beam order) with no gap wider than the tracker's clusters'.
+                std::vector<char> on(scan_.size(), 0);
+                centres.clear();
+                const double lidarHeight = lidar_.params().height;
+                const double joined = tracker_.params().clusterDistance;
+                std::size_t first = 0;
+                while (first < scan_.size())
+                {
+                    std::size_t last = first;
+                    while (last + 1 < scan_.size() && (scan_[last + 1] - scan_[last]).norm() <= joined)
+                        ++last;
+                    const std::size_t begin = first, end = last + 1;
+                    first = end;
+                    if (int(end - begin) < tracker_.params().minClusterPoints)
+                        continue;
+                    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+                    for (std::size_t k = begin; k < end; ++k)
+                        mean += scan_[k];
+                    mean /= double(end - begin);
+                    if ((mean - robotAt_).norm() > trackRange)
+                        continue;
+                    bool small = true, mapped = false;
+                    for (std::size_t k = begin; k < end && small; ++k)
+                    {
+                        small = (scan_[k] - mean).norm() <= personExtent;
+                        mapped = mapped || explained(map, Eigen::Vector3d(scan_[k].x(), scan_[k].y(), lidarHeight));
+                    }
+                    if (!small || !mapped)
+                        continue;
+                    bool free = true;
+                    for (std::size_t m = 0; m < scan_.size() && free; ++m)
+                        if (m < begin || m >= end)
+                            for (std::size_t k = begin; k < end && free; ++k)
+                                free = (scan_[m] - scan_[k]).squaredNorm() >= personGap * personGap;
+                    if (!free)
+                        continue;
+                    bool tracked = false;
+                    for (const control::Track &tr : tracker_.tracks())
+                        tracked = tracked || (tr.position() - mean).norm() < tracker_.params().gate;
+                    if (!tracked && !personHighColumn(map, mean))
+                        continue;
+                    for (std::size_t k = begin; k < end; ++k)
+                        on[k] = 1;
+                    centres.push_back(mean);
+                }
+                return on;
             }
 
             void Safety::updateTracks(double t, const octomap::OcTree &map)
             {
-                std::vector<Eigen::Vector2d> candidates, mapped;
+                std::vector<Eigen::Vector2d> candidates, mapped, people;
                 const double lidarHeight = lidar_.params().height;
-                for (const Eigen::Vector2d &p : scan_)
+                std::vector<Eigen::Vector2d> centres;
+                const std::vector<char> onPerson = possiblePeople(map, centres);
+                for (std::size_t i = 0; i < scan_.size(); ++i)
                 {
+                    const Eigen::Vector2d &p = scan_[i];
                     if ((p - robotAt_).norm() > trackRange)
                         continue;
-                    (explained(map, Eigen::Vector3d(p.x(), p.y(), lidarHeight)) ? mapped : candidates).push_back(p);
+                    if (onPerson[i])
+                        people.push_back(p);
+                    else
+                        (explained(map, Eigen::Vector3d(p.x(), p.y(), lidarHeight)) ? mapped : candidates).push_back(p);
                 }
                 for (const Eigen::Vector3d &p : liveCandidates_)
                     if ((p.head<2>() - robotAt_).norm() <= trackRange && !explained(map, p))
@@ -162,7 +288,20 @@ namespace arcnav
                         unexplained.push_back(p);
                 }
                 liveCandidates_.clear(); // each live frame is used once
+                unexplained.insert(unexplained.end(), people.begin(), people.end());
                 tracker_.update(t, unexplained, robotAt_);
+                // A possible person stays one while its track lives (a scan that misses its run does not make it
+                // a wall's piece).
+                std::vector<int> alive;
+                for (const control::Track &tr : tracker_.tracks())
+                {
+                    bool possible = std::find(possible_.begin(), possible_.end(), tr.id) != possible_.end();
+                    for (const Eigen::Vector2d &c : centres)
+                        possible = possible || (tr.position() - c).norm() < tracker_.params().gate;
+                    if (possible)
+                        alive.push_back(tr.id);
+                }
+                possible_ = std::move(alive);
                 for (const control::Track &tr : tracker_.tracks())
                     if (tr.confirmed && tr.hasMoved &&
                         std::find(reported_.begin(), reported_.end(), tr.id) == reported_.end())

@@ -159,6 +159,23 @@ namespace arcnav
                 static constexpr double seenThroughReach = 1.2;
                 static constexpr double seenThroughGap = 0.2; ///< [m]
 
+                /** \brief The map's occupied voxels this near the robot [m], from mapBandMin to the body's top, are
+                    obstacles of the monitor's give-way motions (one that turns or backs the robot moves where the
+                    scan plane and the camera's view may miss what stands: a table top). */
+                static constexpr double mapReach = 1.8;
+                static constexpr double mapBandMin = 0.1; ///< [m]: above the floor filter's layer
+
+                /** \brief Someone who has stood since before the robot looked is in the map, and points on occupied
+                    voxels are not tracked: a run of the scan's points the size of a person (at most personExtent from
+                    its mean), with no other return within personGap of it, on a column the map holds occupied
+                    between personChest and personHead (a table, a chair, a crate or a cart is lower) and not above
+                    personHead (a column of the building is higher), is tracked all the same; so is one on an occupied
+                    column beside a track. The tracks of such runs are possible people: the monitor passes them as it
+                    passes a person who paused, their points staying static obstacles. [m] */
+                static constexpr double personExtent = 0.35;
+                static constexpr double personGap = 0.3;
+                static constexpr double personChest = 1.2, personHead = 1.95;
+
             private:
                 /** \brief Whether the map explains a point: in or beside an occupied voxel. */
                 bool explained(const octomap::OcTree &map, const Eigen::Vector3d &p) const;
@@ -167,6 +184,17 @@ namespace arcnav
                 void clearSeenThrough(octomap::OcTree &map, MapChanges *changes);
                 /** \brief Frees the column of occupied voxels at \e q from the floor layer to a person's height. */
                 void freeColumn(octomap::OcTree &map, const Eigen::Vector2d &q, MapChanges *changes);
+                /** \brief The map's occupied voxels within mapReach of the robot in the body's band, as 2D points
+                    (one per column of the map's resolution). */
+                std::vector<Eigen::Vector2d> mapPointsNear(const octomap::OcTree &map) const;
+                /** \brief Flags the scan's points on possible people (see personExtent) that the map explains; their
+                    runs' means in \e centres. */
+                std::vector<char> possiblePeople(const octomap::OcTree &map,
+                                                 std::vector<Eigen::Vector2d> &centres) const;
+                /** \brief Whether the map holds a person-high column within 0.4 m of \e c (see personChest). */
+                bool personHighColumn(const octomap::OcTree &map, const Eigen::Vector2d &c) const;
+                /** \brief The moving tracks, and the possible people standing (no velocity), for the monitor. */
+                std::vector<control::MovingObstacle> monitorTracks(double t) const;
 
                 RobotModel model_;
                 bool monitor_, tracking_;
@@ -181,6 +209,7 @@ namespace arcnav
                 std::vector<Eigen::Vector3d> liveCandidates_; ///< the live frame's points in the tracking band
                 control::MonitorAction last_{control::MonitorAction::Pass};
                 std::vector<int> reported_;
+                std::vector<int> possible_; ///< ids of standing tracks that are possible people
                 SafetyCounts counts_;
             };
         } // namespace detail

@@ -106,6 +106,9 @@ namespace arcnav
             Eigen::Vector2d position_world{Eigen::Vector2d::Zero()}; ///< [m]
             Eigen::Vector2d velocity_world{Eigen::Vector2d::Zero()}; ///< [m/s]
             double radius{0.25};                                     ///< [m]
+            /** \brief Something standing that may be a person who has stood since before the robot looked: its
+                points stay static obstacles, and it is passed as a person who paused (pausedPassSpeed). */
+            bool possible{false};
         };
 
         /** \brief What the monitor did with a command. */
@@ -144,9 +147,13 @@ namespace arcnav
 
             /** \brief The obstacles sensed at time \e t: live points [m, world frame, in the robot's height band]
                 and the moving obstacles (their positions at \e t). Points within a moving obstacle's radius + 0.1 m
-                belong to it and are not static. */
+                belong to it and are not static. \e map_world: the map's occupied cells near the robot in its height
+                band, for the give-way motions alone (a robot that turns or backs away moves where the live sensors
+                may not look: a table top above the scan plane and out of the camera's view); points on a moving
+                obstacle drop out of them too. */
             void setObstacles(double t, const std::vector<Eigen::Vector2d> &points_world,
-                              std::vector<MovingObstacle> moving);
+                              std::vector<MovingObstacle> moving,
+                              const std::vector<Eigen::Vector2d> &map_world = std::vector<Eigen::Vector2d>());
 
             /** \brief The command to send at time \e t for \e command, the robot at \e pose moving at \e current. A
                 zero command is checked too: a moving obstacle that would reach the standing robot makes it give way
@@ -183,13 +190,15 @@ namespace arcnav
             Prediction predict(double t, const Pose2 &pose, const VelocityCommand &current,
                                const VelocityCommand &command, double horizon, Pose2 *end = nullptr,
                                VelocityCommand *endVelocity = nullptr,
-                               double moveFor = std::numeric_limits<double>::infinity(), bool uncertain = false) const;
+                               double moveFor = std::numeric_limits<double>::infinity(), bool uncertain = false,
+                               bool withMap = false) const;
             /** \brief Footprint clearance at \e c [m] at \e t to the static points and the moving obstacles
                 (\e uncertain: each anywhere it may be, see predictionGrowth; else at constant velocity); \e id the
                 nearest moving obstacle when it is the nearest thing (else -1); \e moving the moving ones' alone, at
-                constant velocity; \e paused (when given) the standing ones' alone. */
+                constant velocity; \e paused (when given) the standing ones' alone; \e withMap: the map's points
+                too. */
             double clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving, bool uncertain,
-                               double *paused = nullptr) const;
+                               double *paused = nullptr, bool withMap = false) const;
             /** \brief Caps \e d's command at pausedPassSpeed when \e p passes a moving track that stands within
                 pausedPassMargin (+ \e grow, the slowdown's hysteresis). */
             void passPaused(const Prediction &p, double grow, MonitorDecision &d) const;
@@ -200,6 +209,7 @@ namespace arcnav
             CollisionMonitorParams params_;
             double stamp_{0.0};
             std::vector<Eigen::Vector2d> points_;
+            std::vector<Eigen::Vector2d> mapPoints_; ///< for the give-way motions
             std::vector<MovingObstacle> moving_;
             MonitorAction last_{MonitorAction::Pass};
             VelocityCommand lastGiveWay_; ///< the last give-way motion

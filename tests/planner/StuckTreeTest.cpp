@@ -139,22 +139,24 @@ TEST(BITstar2StuckTree, LeavesASmallRoomThroughADoorFacingAwayFromTheGoal)
 
 namespace
 {
-    // The unit square cut by a wall at x in (0.4, 0.6) with an island in it, [0.48, 0.52]^2, that neither side
-    // reaches: the start on the left, the goal on the right. The scripted sampler gives out `samples` and then none,
-    // and the run stops at its 30th batch. Returns the forward tree's vertices.
-    std::size_t forwardVerticesAfterThirtyBatches(const std::vector<std::array<double, 2>> &samples)
+    // The unit square cut by a wall at x in (w, w + 0.2) with an island in it, [w + 0.08, w + 0.12] x [0.48, 0.52],
+    // that neither side reaches: the start at (0.2, 0.5) on the left, the goal on the right. The scripted sampler
+    // gives out `samples` and then none (checked to be all given out when `allHandedOut`), and the run stops at its
+    // 30th batch. Returns the forward tree's vertices.
+    std::size_t forwardVerticesAfterThirtyBatches(const std::vector<std::array<double, 2>> &samples, double w = 0.4,
+                                                  bool allHandedOut = true)
     {
         const ob::SpaceInformationPtr si = test::unitSquare(
-            [](double x, double y)
+            [w](double x, double y)
             {
-                const bool island = x >= 0.48 && x <= 0.52 && y >= 0.48 && y <= 0.52;
-                return x <= 0.4 || x >= 0.6 || island;
+                const bool island = x >= w + 0.08 && x <= w + 0.12 && y >= 0.48 && y <= 0.52;
+                return x <= w || x >= w + 0.2 || island;
             },
             0.005);
         auto script = std::make_shared<test::Script>();
         script->samples = samples;
-        const ob::ProblemDefinitionPtr pdef =
-            test::squareProblem(si, {0.2, 0.5}, {0.8, 0.5}, std::make_shared<test::ScriptedObjective>(si, script));
+        const ob::ProblemDefinitionPtr pdef = test::squareProblem(
+            si, {0.2, 0.5}, {w + 0.2 + (0.8 - w) / 2.0, 0.5}, std::make_shared<test::ScriptedObjective>(si, script));
 
         auto planner = std::make_shared<test::Planner>(si);
         planner->setProblemDefinition(pdef);
@@ -163,7 +165,10 @@ namespace
         const PlannerStatus status = planner->solve(test::either(thirtyBatches, test::safetyCap(kCap)));
         EXPECT_EQ(PlannerStatus::StatusType(status), PlannerStatus::TIMEOUT) << status.asString();
         EXPECT_GE(planner->numBatches(), 30u) << "stopped by the safety cap";
-        EXPECT_EQ(script->handedOut.size(), samples.size());
+        if (allHandedOut)
+        {
+            EXPECT_EQ(script->handedOut.size(), samples.size());
+        }
         return static_cast<std::size_t>(test::progressDouble(*planner, "forward vertices INTEGER"));
     }
 } // namespace
@@ -171,8 +176,8 @@ namespace
 TEST(BITstar2StuckTree, BatchesWithoutValidSamplesDoNotMakeATreeStuck)
 {
     // The first batch brings one valid sample, on the island: neither tree reaches it, so both are stuck and draw
-    // once, at the second batch. The later batches bring nothing, which says nothing about the trees: no more draws
-    // (drawing at every batch, the forward tree holds about 2600 vertices here).
+    // once, at the second batch (a probe). The later batches bring nothing, which says nothing about the trees: no
+    // more draws (counting every batch as evidence, the forward tree draws again and holds more than 101 vertices).
     const std::size_t vertices = forwardVerticesAfterThirtyBatches({{0.5, 0.5}});
     EXPECT_GT(vertices, 1u) << "the forward tree never drew";
     EXPECT_LE(vertices, 1u + 100u) << "the forward tree drew in more than one batch";
@@ -183,4 +188,20 @@ TEST(BITstar2StuckTree, DrawsWhileNoBatchHasBroughtAValidSample)
     // No batch brings a valid sample (the script is empty): the draws are the only source of states and go on at
     // every batch.
     EXPECT_GT(forwardVerticesAfterThirtyBatches({}), 1u + 100u);
+}
+
+TEST(BITstar2StuckTree, ATreeWithFreeSpaceAroundItDrawsOnlyProbes)
+{
+    // The wall at x in (0.75, 0.95). Every batch brings valid samples, all on the island, which neither tree reaches:
+    // both trees are stuck at every batch. But the forward tree stands in the open left part, where most draws are
+    // kept: it draws a probe of 5 at batches 2, 4, 8 and 16, not 100 at each batch (drawing 100 at every batch, it
+    // holds about 2,700 vertices).
+    constexpr double w = 0.75;
+    std::vector<std::array<double, 2>> island;
+    for (int i = 0; i < 100; ++i)
+        for (int j = 0; j < 100; ++j)
+            island.push_back({w + 0.0805 + 0.00039 * i, 0.4805 + 0.00039 * j});
+    const std::size_t vertices = forwardVerticesAfterThirtyBatches(island, w, false);
+    EXPECT_GT(vertices, 1u) << "the forward tree never drew";
+    EXPECT_LE(vertices, 1u + 4u * 5u) << "the forward tree drew more than four probes";
 }

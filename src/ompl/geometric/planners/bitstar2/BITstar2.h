@@ -487,8 +487,24 @@ namespace ompl
             /** \brief The valid uniform samples of all batches so far. */
             std::size_t uniformSamples_{0u};
 
-            /** \brief The reach of the draws near each tree's vertices (0 until a tree is first stuck). */
-            double stuckReach_[2]{0.0, 0.0};
+            /** \brief What the draws near a stuck tree have learnt (growStuckTree()). */
+            struct StuckDraws
+            {
+                /** \brief The reach of the draws near the tree's vertices (0 until the tree is first stuck). */
+                double reach{0.0};
+                /** \brief Whether a round has measured the tree's surroundings yet. */
+                bool measured{false};
+                /** \brief Whether the last round kept more than half of its draws. */
+                bool open{false};
+                /** \brief The first batch at which an open tree draws again. */
+                std::size_t nextProbe{0u};
+            };
+
+            /** \brief The draws near each tree. */
+            StuckDraws stuckDraws_[2];
+
+            /** \brief Chooses the vertices the draws start from, apart from the planner's other random choices. */
+            RNG drawRng_;
 
             /** \brief The search queue of both trees. */
             bitstar2::SearchQueue queue_;

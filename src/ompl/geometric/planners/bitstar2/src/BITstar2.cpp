@@ -70,6 +70,8 @@ namespace ompl
             // region, an objective without a direct sampler) an unbounded call can run for seconds; the batch
             // loop looks at the condition between calls.
             constexpr unsigned int SAMPLE_ATTEMPTS_PER_CALL = 100u;
+            // A stuck tree whose draws are mostly kept draws a probe of stuck_tree_draws_per_batch divided by this.
+            constexpr unsigned int STUCK_PROBE_DIVISOR = 20u;
         } // namespace
 
         BITstar2::BITstar2(const base::SpaceInformationPtr &si, const std::string &name) : base::Planner(si, name)
@@ -232,8 +234,8 @@ namespace ompl
             changedMeetings_.clear();
             pendingRoots_.clear();
             std::unordered_map<std::uint64_t, bool>().swap(checkedEdges_);
-            stuckReach_[0] = 0.0;
-            stuckReach_[1] = 0.0;
+            stuckDraws_[0] = StuckDraws{};
+            stuckDraws_[1] = StuckDraws{};
             batchSamples_ = 0u;
             uniformSamples_ = 0u;
             lookupFrom_ = 0u;
@@ -536,18 +538,32 @@ namespace ompl
 
         void BITstar2::growStuckTree(Direction direction, const base::PlannerTerminationCondition &ptc)
         {
-            // The draws' reach starts at the connection radius, halves after a batch that kept none (a cavity much
+            // Draws are refused where the space next to the tree is blocked at their reach: the tree sits in a
+            // cavity or a passage, and a full round of draws is what finds its way out. Where a round keeps more
+            // than half of them, the tree has free space around it at the graph's own scale, and the uniform samples
+            // connect to it as they land there: full rounds would only fill that space, at the cost of a checked
+            // motion per draw. Such a tree draws again only at a batch twice as late, and only a probe of a
+            // twentieth of the budget; the first round of a tree is such a probe too. While no batch has brought a
+            // valid sample, nothing else adds states, and every round is full.
+            StuckDraws &record = stuckDraws_[index(direction)];
+            const bool uniformStream = uniformSamples_ > 0u;
+            if (uniformStream && record.open && batches_.load() < record.nextProbe)
+                return;
+            const bool probe = uniformStream && (!record.measured || record.open);
+            const unsigned int budget = probe ? std::max(1u, stuckTreeDraws_ / STUCK_PROBE_DIVISOR) : stuckTreeDraws_;
+
+            // The draws' reach starts at the connection radius, halves after a round that kept none (a cavity much
             // smaller than the radius, as in high dimensions) and doubles, up to the radius, after one that kept more
             // than a tenth.
-            double &reach = stuckReach_[index(direction)];
+            double &reach = record.reach;
             if (!(reach > 0.0) || reach > graph_.radius())
                 reach = graph_.radius();
             base::State *draw = si_->allocState();
             unsigned int kept = 0u;
             unsigned int drawn = 0u;
-            for (; drawn < stuckTreeDraws_ && bestMeeting_ == nullptr && !ptc; ++drawn)
+            for (; drawn < budget && bestMeeting_ == nullptr && !ptc; ++drawn)
             {
-                bitstar2::State *vertex = tree(direction).randomVertex(rng_);
+                bitstar2::State *vertex = tree(direction).randomVertex(drawRng_);
                 nearSampler_->sampleUniformNear(draw, vertex->raw(), reach);
                 ++stateChecks_;
                 if (!si_->isValid(draw))
@@ -563,7 +579,13 @@ namespace ompl
                 ++kept;
             }
             si_->freeState(draw);
-            if (drawn == stuckTreeDraws_ && kept == 0u)
+            if (drawn < budget)
+                return; // interrupted: the round measured nothing
+            record.measured = true;
+            record.open = 2u * kept > drawn;
+            if (record.open)
+                record.nextProbe = 2u * batches_.load();
+            if (kept == 0u)
                 reach *= 0.5;
             else if (10u * kept > drawn)
                 reach = std::min(2.0 * reach, graph_.radius());

@@ -262,6 +262,28 @@ TEST(CollisionMonitor, GivesWayOnlyWithAMotionThatKeepsClearOfTheMapToo)
     EXPECT_EQ(alone.check(0.0, origin, {0.0, 0.0}, {0.5, side * 1.0}).action, control::MonitorAction::Pass);
 }
 
+TEST(CollisionMonitor, GivesWayWithMoreOfTheRoomWhenNoUsualMotionKeepsClear)
+{
+    // Head-on at 1 m/s from 2.6 m in a corridor 0.84 m wide: forward or turning meets the person or a wall, backing at
+    // half speed is caught up with within the horizon; backing at full speed keeps clear.
+    std::vector<Eigen::Vector2d> walls;
+    for (double x = -5.0; x <= 4.0; x += 0.05)
+    {
+        walls.emplace_back(x, 0.42);
+        walls.emplace_back(x, -0.42);
+    }
+    control::CollisionMonitor monitor;
+    monitor.setObstacles(0.0, walls, {person({2.6, 0.0}, {-1.0, 0.0})});
+    const auto d = monitor.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0});
+    ASSERT_EQ(d.action, control::MonitorAction::GiveWay) << d.reason;
+    EXPECT_EQ(d.command.v, -monitor.params().giveWaySpeed);
+    // The motion under way is kept while it stays clear.
+    const auto next = monitor.check(0.1, {-0.005, 0.0, 0.0}, {-0.1, 0.0}, {0.0, 0.0});
+    ASSERT_EQ(next.action, control::MonitorAction::GiveWay) << next.reason;
+    EXPECT_EQ(next.command.v, d.command.v);
+    EXPECT_EQ(next.command.w, d.command.w);
+}
+
 TEST(ObstacleTracker, EstimatesTheVelocityOfAWalkingPersonFromTheVisibleSideOfItsBody)
 {
     control::ObstacleTracker tracker;

@@ -209,13 +209,35 @@ namespace arcnav
 
         MonitorDecision CollisionMonitor::giveWay(double t, const Pose2 &pose, const VelocityCommand &current) const
         {
+            const double fast = params_.giveWaySpeed, slow = 0.5 * params_.giveWaySpeed;
+            const double turn = params_.giveWayTurnRate;
+            const std::vector<double> speeds{fast, slow, -slow}, turnRates{0.0, turn, -turn};
+            // A motion of the wider set under way is kept while it stays clear, as one of the first.
+            const auto among = [](const std::vector<double> &set, double x)
+            { return std::find(set.begin(), set.end(), x) != set.end(); };
+            const bool wider = last_ == MonitorAction::GiveWay &&
+                               (!among(speeds, lastGiveWay_.v) || !among(turnRates, lastGiveWay_.w));
+            MonitorDecision best;
+            if (!wider)
+                best = giveWay(t, pose, current, speeds, turnRates);
+            if (wider || best.action != MonitorAction::GiveWay)
+                // None of those keeps clear: more of the room, backing as fast as going forward, turning tighter
+                // and wider.
+                best = giveWay(t, pose, current, {fast, slow, -slow, -fast},
+                               {0.0, turn, -turn, 0.5 * turn, -0.5 * turn, 2.0 * turn, -2.0 * turn});
+            return best;
+        }
+
+        MonitorDecision CollisionMonitor::giveWay(double t, const Pose2 &pose, const VelocityCommand &current,
+                                                  const std::vector<double> &speeds,
+                                                  const std::vector<double> &turnRates) const
+        {
             MonitorDecision best;
             best.action = MonitorAction::Stop;
             double bestClearance = -std::numeric_limits<double>::infinity();
-            const double fast = params_.giveWaySpeed, slow = 0.5 * params_.giveWaySpeed;
             const double horizon = params_.giveWayHorizon;
-            for (const double v : {fast, slow, -slow})
-                for (const double w : {0.0, params_.giveWayTurnRate, -params_.giveWayTurnRate})
+            for (const double v : speeds)
+                for (const double w : turnRates)
                     // A step aside and standing (in a furnished room there is often no room for more), or the
                     // motion for the whole horizon.
                     for (const double share : {1.0 / 3.0, 2.0 / 3.0, 1.0})

@@ -78,7 +78,8 @@ namespace arcnav
                 a third or two thirds of it and then standing) that keeps out of the stop zone of every obstacle,
                 static and moving, over this horizon, preferring one after which the robot can stand for another
                 horizon out of the way, then the shortest step, then the most clearance; when none keeps clear, the
-                robot stands. */
+                same with more of the room (back at giveWaySpeed too, turning at half and twice giveWayTurnRate as
+                well); when none of those keeps clear either, the robot stands. */
             double giveWayHorizon = 3.0;
             double giveWaySpeed = 0.5;    ///< [m/s]
             double giveWayTurnRate = 1.0; ///< [rad/s]
@@ -204,6 +205,9 @@ namespace arcnav
             void passPaused(const Prediction &p, double grow, MonitorDecision &d) const;
             /** \brief The best give-way motion at \e t (action GiveWay), or Stop when none keeps clear. */
             MonitorDecision giveWay(double t, const Pose2 &pose, const VelocityCommand &current) const;
+            /** \brief The best of the motions at \e speeds and \e turnRates (each whole or as a step). */
+            MonitorDecision giveWay(double t, const Pose2 &pose, const VelocityCommand &current,
+                                    const std::vector<double> &speeds, const std::vector<double> &turnRates) const;
             void record(double t, const MonitorDecision &d);
 
             CollisionMonitorParams params_;

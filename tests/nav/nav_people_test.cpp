@@ -53,15 +53,16 @@ namespace
         return std::string(ARCNAV_NAV_TEST_TMP) + "/" + name;
     }
 
-    /** The short demo in a 12 x 6 m room with \e people (YAML lines), from (2, 3) facing east to (9, 3): its mapping
-        drive ends at about 21 s at (4.5, 3), then it follows the 4.5 m path. */
-    arcnav::nav::DemoOptions peopleRun(const std::string &name, const std::string &people)
+    /** The short demo in a 12 x 6 m room with \e people (and \e objects: YAML lines), from (2, 3) facing east to
+        (9, 3): its mapping drive ends at about 21 s at (4.5, 3), then it follows the 4.5 m path. */
+    arcnav::nav::DemoOptions peopleRun(const std::string &name, const std::string &people,
+                                       const std::string &objects = "")
     {
         const std::string dir = tmp("people_" + name);
         std::filesystem::create_directories(dir);
         std::ofstream(dir + "/world.yaml") << "name: " << name << "\nobjects:\n"
                                            << "  - {type: room, min: [0, 0], max: [12, 6], height: 2.0}\n"
-                                           << "people:\n"
+                                           << objects << "people:\n"
                                            << people;
         arcnav::nav::DemoOptions o;
         o.world = dir + "/world.yaml";
@@ -213,5 +214,25 @@ TEST(NavPeople, PersonWhoStoodSincePowerOnAndSetsOffBesideThePassingRobotIsNotDr
     EXPECT_GE(s.minPersonClearanceMoving, stopMargin);
     EXPECT_GE(s.movingTracks, 1);
     EXPECT_TRUE(s.goalReached) << s.ending;
+    EXPECT_EQ(s.collisions, 0);
+}
+
+TEST(NavPeople, PersonStandingOnTheGoalSincePowerOnIsWaitedFor)
+{
+    // The goal is in a corridor 1.2 m wide, and a walker stands on it from power-on until 45 s: the map holds the
+    // walker, so the goal is not free and no free pose nearer to it is left once the robot is at the corridor's mouth.
+    // The walker is a possible person at the goal: the robot waits for it to leave instead of giving up.
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(
+        peopleRun("on_goal",
+                  "  - {name: stander, route: [[9.0, 3.0], [11.5, 3.0]], speed: 1.0, start_time: 45.0, "
+                  "ping_pong: false}\n",
+                  "  - {type: box, name: wall_s, center: [10.0, 2.35, 1.0], size: [4.0, 0.1, 2.0]}\n"
+                  "  - {type: box, name: wall_n, center: [10.0, 3.65, 1.0], size: [4.0, 0.1, 2.0]}\n"));
+    EXPECT_TRUE(s.goalReached) << s.ending << ::testing::PrintToString(s.decisions);
+    bool waited = false;
+    for (const std::string &d : s.decisions)
+        waited = waited || d.find("is at the goal: wait for it to leave") != std::string::npos;
+    EXPECT_TRUE(waited) << ::testing::PrintToString(s.decisions);
+    EXPECT_EQ(s.personContactsMoving, 0) << ::testing::PrintToString(s.decisions);
     EXPECT_EQ(s.collisions, 0);
 }

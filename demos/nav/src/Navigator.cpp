@@ -94,10 +94,10 @@ namespace arcnav
         {
             /** The first leg: planned on the map of the mapping drive; the person's crossing scheduled on it.
                 Unsolved: the run ends there, the goal unreachable. */
-            PlanAndSmooth firstLeg(LegPlanner &legs, Robot &robot, DemoSetup &setup, const DemoOptions &o,
-                                   DecisionLog &decide, DemoSummary &summary)
+            PlanAndSmooth firstLeg(PathFollowing &following, LegPlanner &legs, Robot &robot, DemoSetup &setup,
+                                   const DemoOptions &o, DecisionLog &decide, DemoSummary &summary)
             {
-                PlanAndSmooth first = legs.plan(robot.ekf.pose(robot.sim.time()));
+                PlanAndSmooth first = following.firstLeg(robot.ekf.pose(robot.sim.time()));
                 if (!first.plan.solved)
                 {
                     summary.ending = "goal unreachable on the map after the mapping drive: " + legs.failure();
@@ -153,27 +153,27 @@ namespace arcnav
             summary.collisionMonitor = o.collisionMonitor;
             summary.tracking = o.tracking;
             LegPlanner legs(robot, setup.goal, o.unknown, setup.planTime, o.progress, o.log, decide);
-            const PlanAndSmooth first = firstLeg(legs, robot, setup, o, decide, summary);
+            // Boxes dropped into the world while the robot drives: the sensors and the collision check see them.
+            std::vector<bool> dropped(o.drops.size(), false);
+            auto events = [&](double t)
+            {
+                for (std::size_t i = 0; i < o.drops.size(); ++i)
+                    if (!dropped[i] && t >= o.drops[i].time)
+                    {
+                        dropped[i] = true;
+                        const Box &b = o.drops[i].box;
+                        setup.world.boxes.push_back(b);
+                        setup.staticWorld.boxes.push_back(b);
+                        decide(t, "world: a box of " + fmt(b.size.x()) + " x " + fmt(b.size.y()) + " x " +
+                                      fmt(b.size.z()) + " m appears at (" + fmt(b.center_world.x()) + ", " +
+                                      fmt(b.center_world.y()) + ")");
+                    }
+            };
+            PathFollowing following(robot, setup.world, o, setup.maxDrive, legs, decide, contact, events);
+            const PlanAndSmooth first = firstLeg(following, legs, robot, setup, o, decide, summary);
             FollowOutcome follow;
             if (first.plan.solved)
             {
-                // Boxes dropped into the world while the robot drives: the sensors and the collision check see them.
-                std::vector<bool> dropped(o.drops.size(), false);
-                auto events = [&](double t)
-                {
-                    for (std::size_t i = 0; i < o.drops.size(); ++i)
-                        if (!dropped[i] && t >= o.drops[i].time)
-                        {
-                            dropped[i] = true;
-                            const Box &b = o.drops[i].box;
-                            setup.world.boxes.push_back(b);
-                            setup.staticWorld.boxes.push_back(b);
-                            decide(t, "world: a box of " + fmt(b.size.x()) + " x " + fmt(b.size.y()) + " x " +
-                                          fmt(b.size.z()) + " m appears at (" + fmt(b.center_world.x()) + ", " +
-                                          fmt(b.center_world.y()) + ")");
-                        }
-                };
-                PathFollowing following(robot, setup.world, o, setup.maxDrive, legs, decide, contact, events);
                 follow = following.run(first.smoothed);
                 summary.ending = follow.ending;
             }

@@ -217,6 +217,15 @@ namespace arcnav
                 }
             }
 
+            PlanAndSmooth PathFollowing::firstLeg(const Pose2 &from)
+            {
+                const double t0 = robot_.sim.time();
+                nextLive_ = t0;
+                lastLiveFrame_ = t0;
+                nextMap_ = t0 + mapPeriod;
+                return planWaitingForGoal(from);
+            }
+
             PlanAndSmooth PathFollowing::planWaitingForGoal(const Pose2 &from)
             {
                 PlanAndSmooth r = legs_.plan(from);
@@ -230,7 +239,8 @@ namespace arcnav
                 {
                     if (robot_.sim.time() == t0)
                         decide_(t0, "no path, and track " + std::to_string(holder) +
-                                        " (something that moves) is at the goal: wait for it to leave, up to " +
+                                        " (something that moves, or a possible person) is at the goal: wait for it to "
+                                        "leave, up to " +
                                         fmt(goalPatience, 0) + " s");
                     standFor(1.0);
                     r = legs_.plan(robot_.ekf.pose(robot_.sim.time()));

@@ -94,6 +94,8 @@ namespace arcnav
 
                 /** \brief Follow \e path (and the legs after it) until the goal, giving up or \e maxDrive. */
                 FollowOutcome run(const std::vector<Eigen::Vector2d> &path);
+                /** \brief The first leg from \e from, waited for as planWaitingForGoal does (unsolved: none). */
+                PlanAndSmooth firstLeg(const Pose2 &from);
 
             private:
                 enum class Next
@@ -109,9 +111,9 @@ namespace arcnav
                 void senseLive(double t);
                 /** \brief Stand for \e seconds, sensing and mapping. */
                 void standFor(double seconds);
-                /** \brief A leg from \e from; while there is none and a moving track holds the goal, stand (a second
-                    at a time, for up to goalPatience) and plan again: a goal blocked by something that moves is
-                    waited for. */
+                /** \brief A leg from \e from; while there is none and a moving track or a possible person holds the
+                    goal, stand (a second at a time, for up to goalPatience) and plan again: a goal blocked by
+                    someone is waited for. */
                 PlanAndSmooth planWaitingForGoal(const Pose2 &from);
                 /** \brief How long the robot waits for something that moves to leave the goal [s]. */
                 static constexpr double goalPatience = 60.0;

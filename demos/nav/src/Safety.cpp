@@ -154,7 +154,9 @@ namespace arcnav
                         for (int j = 0; j < n; ++j)
                         {
                             const Eigen::Vector2d q(x0 + i * res, y0 + j * res);
-                            if ((q - robotAt_).norm() > mapReach)
+                            // Not under the robot: a voxel there is the map's error, the robot stands there.
+                            const double d = (q - robotAt_).norm();
+                            if (d > mapReach || d < model_.radius)
                                 continue;
                             cells.emplace_back(long(std::floor(q.x() / res)), long(std::floor(q.y() / res)));
                         }
@@ -242,7 +244,10 @@ namespace arcnav
                         continue;
                     bool tracked = false;
                     for (const control::Track &tr : tracker_.tracks())
-                        tracked = tracked || (tr.position() - mean).norm() < tracker_.params().gate;
+                        tracked =
+                            tracked ||
+                            ((tr.hasMoved || std::find(possible_.begin(), possible_.end(), tr.id) != possible_.end()) &&
+                             (tr.position() - mean).norm() < tracker_.params().gate);
                     if (!tracked && !personHighColumn(map, mean))
                         continue;
                     for (std::size_t k = begin; k < end; ++k)
@@ -487,7 +492,7 @@ namespace arcnav
             {
                 if (!tracking_)
                     return -1;
-                for (const control::MovingObstacle &m : tracker_.moving(t))
+                for (const control::MovingObstacle &m : monitorTracks(t))
                     if ((m.position_world - p).norm() < m.radius + reach)
                         return m.id;
                 return -1;

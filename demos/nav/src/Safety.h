@@ -114,7 +114,8 @@ namespace arcnav
                 }
                 /** \brief Moving tracks that have stood still for standAfter: obstacles for the planner. */
                 std::vector<control::MovingObstacle> standing(double t) const;
-                /** \brief A moving track whose disc comes within \e reach of \e p: its id, else -1. */
+                /** \brief A moving track or a possible person whose disc comes within \e reach of \e p: its id, else
+                    -1. */
                 int movingNear(const Eigen::Vector2d &p, double reach, double t) const;
 
                 bool monitoring() const
@@ -169,12 +170,12 @@ namespace arcnav
                     voxels are not tracked: a run of the scan's points the size of a person (at most personExtent from
                     its mean), with no other return within personGap of it, on a column the map holds occupied
                     between personChest and personHead (a table, a chair, a crate or a cart is lower) and not above
-                    personHead (a column of the building is higher), is tracked all the same; so is one on an occupied
-                    column beside a track. The tracks of such runs are possible people: the monitor passes them as it
-                    passes a person who paused, their points staying static obstacles. [m] */
+                    personHead (a column of the building is higher), is tracked all the same; so is one on occupied
+                   voxels beside a moving track or a possible person's. The tracks of such runs are possible people: the
+                   monitor passes them as it passes a person who paused, their points staying static obstacles. [m] */
                 static constexpr double personExtent = 0.35;
-                static constexpr double personGap = 0.3;
-                static constexpr double personChest = 1.2, personHead = 1.95;
+                static constexpr double personGap = 0.25;
+                static constexpr double personChest = 1.05, personHead = 1.95;
 
             private:
                 /** \brief Whether the map explains a point: in or beside an occupied voxel. */

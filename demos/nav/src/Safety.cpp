@@ -242,13 +242,7 @@ namespace arcnav
                                 free = (scan_[m] - scan_[k]).squaredNorm() >= personGap * personGap;
                     if (!free)
                         continue;
-                    bool tracked = false;
-                    for (const control::Track &tr : tracker_.tracks())
-                        tracked =
-                            tracked ||
-                            ((tr.hasMoved || std::find(possible_.begin(), possible_.end(), tr.id) != possible_.end()) &&
-                             (tr.position() - mean).norm() < tracker_.params().gate);
-                    if (!tracked && !personHighColumn(map, mean))
+                    if (!personHighColumn(map, mean))
                         continue;
                     for (std::size_t k = begin; k < end; ++k)
                         on[k] = 1;

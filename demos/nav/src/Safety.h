@@ -170,9 +170,9 @@ namespace arcnav
                     voxels are not tracked: a run of the scan's points the size of a person (at most personExtent from
                     its mean), with no other return within personGap of it, on a column the map holds occupied
                     between personChest and personHead (a table, a chair, a crate or a cart is lower) and not above
-                    personHead (a column of the building is higher), is tracked all the same; so is one on occupied
-                   voxels beside a moving track or a possible person's. The tracks of such runs are possible people: the
-                   monitor passes them as it passes a person who paused, their points staying static obstacles. [m] */
+                    personHead (a column of the building is higher), is tracked all the same. The tracks of such runs
+                    are possible people: the monitor passes them as it passes a person who paused, their points
+                    staying static obstacles, and one at the goal is waited for. [m] */
                 static constexpr double personExtent = 0.35;
                 static constexpr double personGap = 0.25;
                 static constexpr double personChest = 1.05, personHead = 1.95;

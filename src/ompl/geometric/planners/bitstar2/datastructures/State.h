@@ -61,8 +61,6 @@ namespace ompl
                 towards the goal, and \e edgeCost is the cost of the motion child -> parent. */
             struct TreeVertex
             {
-                /** \brief Whether the state is a vertex of this tree. */
-                bool inTree{false};
                 /** \brief The parent in this tree (nullptr for a root). */
                 State *parent{nullptr};
                 /** \brief Cost-to-come from the tree's roots (start-to-goal direction in both trees). */
@@ -73,6 +71,8 @@ namespace ompl
                 std::vector<State *> children;
                 /** \brief Position in the planner's list of this tree's vertices (for O(1) removal). */
                 std::size_t listIndex{0u};
+                /** \brief Whether the state is a vertex of this tree. */
+                bool inTree{false};
                 /** \brief Whether this state is a root of this tree. */
                 bool isRoot{false};
             };
@@ -83,7 +83,7 @@ namespace ompl
             class State
             {
             public:
-                /** \brief Allocate the underlying state in the given space. */
+                /** \brief Allocate the underlying state in the given space, which must outlive the state. */
                 State(const base::SpaceInformationPtr &si, std::size_t id);
 
                 /** \brief Free the underlying state. */
@@ -139,8 +139,9 @@ namespace ompl
                 bool isMeeting{false};
 
             private:
-                /** \brief The space that allocated the state (and frees it). */
-                base::SpaceInformationPtr si_;
+                /** \brief The space that allocated the state (and frees it); the graph that owns the state holds
+                    it. */
+                const base::SpaceInformation *si_;
 
                 /** \brief The OMPL state. */
                 base::State *state_;

@@ -45,7 +45,7 @@ namespace ompl
         namespace bitstar2
         {
             State::State(const base::SpaceInformationPtr &si, std::size_t id)
-                : si_(si), state_(si->allocState()), id_(id)
+                : si_(si.get()), state_(si->allocState()), id_(id)
             {
             }
 

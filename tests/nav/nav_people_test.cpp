@@ -79,6 +79,16 @@ namespace
 
     const char *sideWalker =
         "  - {name: side_walker, start: [6.5, 0.4], end: [6.5, 5.6], speed: 1.2, start_time: 23.0, ping_pong: false}\n";
+
+    /** The run tracked the person, kept the stop margin from them while it moved, and reached its goal without a
+        collision. */
+    void expectTrackedPassedAndReached(const arcnav::nav::DemoSummary &s)
+    {
+        EXPECT_GE(s.minPersonClearanceMoving, stopMargin);
+        EXPECT_GE(s.movingTracks, 1);
+        EXPECT_TRUE(s.goalReached) << s.ending;
+        EXPECT_EQ(s.collisions, 0);
+    }
 } // namespace
 
 TEST(NavPeople, ContactWhileMovingIsCountedWhenNothingChecksTheCommands)
@@ -102,10 +112,7 @@ TEST(NavPeople, PersonCrossingFromOutsideTheCameraViewIsNotDrivenInto)
     // before it would meet the robot: the safety lidar tracks it, the monitor stops or steers the robot.
     const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(peopleRun("side", sideWalker));
     EXPECT_EQ(s.personContacts, 0) << ::testing::PrintToString(s.decisions);
-    EXPECT_GE(s.minPersonClearanceMoving, stopMargin);
-    EXPECT_GE(s.movingTracks, 1);
-    EXPECT_TRUE(s.goalReached) << s.ending;
-    EXPECT_EQ(s.collisions, 0);
+    expectTrackedPassedAndReached(s);
 }
 
 TEST(NavPeople, PersonWalkingHeadOnIsGivenWay)
@@ -211,10 +218,7 @@ TEST(NavPeople, PersonWhoStoodSincePowerOnAndSetsOffBesideThePassingRobotIsNotDr
         "stood_sets_off",
         "  - {name: stander, route: [[7.0, 3.85], [7.0, 0.8]], speed: 1.0, start_time: 25.5, ping_pong: false}\n"));
     EXPECT_EQ(s.personContactsMoving, 0) << ::testing::PrintToString(s.decisions);
-    EXPECT_GE(s.minPersonClearanceMoving, stopMargin);
-    EXPECT_GE(s.movingTracks, 1);
-    EXPECT_TRUE(s.goalReached) << s.ending;
-    EXPECT_EQ(s.collisions, 0);
+    expectTrackedPassedAndReached(s);
 }
 
 TEST(NavPeople, PersonStandingOnTheGoalSincePowerOnIsWaitedFor)

@@ -56,6 +56,13 @@ namespace arcnav
                 constexpr double trackZMin = 0.1, trackZMax = 1.6;
                 constexpr int trackStride = 4; ///< every n-th pixel and row of the live frame
 
+                /** Whether a point of \p points lies closer than \p r to \p p. */
+                bool anyWithin(const std::vector<Eigen::Vector2d> &points, const Eigen::Vector2d &p, double r)
+                {
+                    return std::any_of(points.begin(), points.end(),
+                                       [&](const Eigen::Vector2d &q) { return (q - p).squaredNorm() < r * r; });
+                }
+
                 control::CollisionMonitorParams monitorParams(const RobotModel &model)
                 {
                     control::CollisionMonitorParams p;
@@ -275,17 +282,8 @@ namespace arcnav
                 // an obstacle of the live points, and the map may keep it.)
                 std::vector<Eigen::Vector2d> unexplained;
                 for (const Eigen::Vector2d &p : candidates)
-                {
-                    bool beside = false;
-                    for (const Eigen::Vector2d &q : mapped)
-                        if ((p - q).squaredNorm() < besideMapped * besideMapped)
-                        {
-                            beside = true;
-                            break;
-                        }
-                    if (!beside)
+                    if (!anyWithin(mapped, p, besideMapped))
                         unexplained.push_back(p);
-                }
                 liveCandidates_.clear(); // each live frame is used once
                 unexplained.insert(unexplained.end(), people.begin(), people.end());
                 tracker_.update(t, unexplained, robotAt_);
@@ -335,27 +333,16 @@ namespace arcnav
                     for (double s = model_.radius; s < range - seenThroughGap; s += 0.5 * res)
                     {
                         const Eigen::Vector2d q = robotAt_ + s * dir;
-                        bool near = false;
-                        for (const Eigen::Vector2d &b : births)
-                            near = near || (q - b).squaredNorm() < seenThroughReach * seenThroughReach;
-                        if (!near)
+                        if (!anyWithin(births, q, seenThroughReach))
                             continue;
                         const octomap::OcTreeNode *n =
                             map.search(octomap::point3d(float(q.x()), float(q.y()), float(height)));
                         if (n == nullptr || !map.isNodeOccupied(n))
                             continue;
                         // A beam grazing a surface passes the edge of its voxels: only a voxel with no return
-                        // beside it is seen through.
-                        bool beside = false;
-                        for (const Eigen::Vector2d &p : scan_)
-                            if ((p - q).squaredNorm() < seenThroughGap * seenThroughGap)
-                            {
-                                beside = true;
-                                break;
-                            }
-                        // The camera saw the body's sides from above at slightly other places than the scan
-                        // does at its height: the neighbouring columns too.
-                        if (!beside)
+                        // beside it is seen through, and its neighbouring columns with it (the camera saw the
+                        // body's sides from above at slightly other places than the scan does at its height).
+                        if (!anyWithin(scan_, q, seenThroughGap))
                             for (int dx = -1; dx <= 1; ++dx)
                                 for (int dy = -1; dy <= 1; ++dy)
                                     freeColumn(map, q + res * Eigen::Vector2d(dx, dy), changes);

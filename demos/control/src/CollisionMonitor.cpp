@@ -97,22 +97,45 @@ namespace arcnav
                                             std::vector<MovingObstacle> moving,
                                             const std::vector<Eigen::Vector2d> &map_world)
         {
+            setObstacles(
+                t, points_world, std::move(moving),
+                map_world.empty() ? std::function<std::vector<Eigen::Vector2d>()>()
+                                  : [map_world] { return map_world; });
+        }
+
+        void CollisionMonitor::setObstacles(double t, const std::vector<Eigen::Vector2d> &points_world,
+                                            std::vector<MovingObstacle> moving,
+                                            std::function<std::vector<Eigen::Vector2d>()> map_source)
+        {
             stamp_ = t;
             moving_ = std::move(moving);
-            const auto offTracks = [this](const std::vector<Eigen::Vector2d> &in, std::vector<Eigen::Vector2d> &out)
+            points_ = offTracks(points_world);
+            mapSource_ = std::move(map_source);
+            mapPoints_.clear();
+            mapPointsTaken_ = !mapSource_;
+        }
+
+        std::vector<Eigen::Vector2d> CollisionMonitor::offTracks(const std::vector<Eigen::Vector2d> &in) const
+        {
+            std::vector<Eigen::Vector2d> out;
+            for (const Eigen::Vector2d &p : in)
             {
-                out.clear();
-                for (const Eigen::Vector2d &p : in)
-                {
-                    bool onTrack = false;
-                    for (const MovingObstacle &m : moving_)
-                        onTrack = onTrack || (!m.possible && (p - m.position_world).norm() < m.radius + 0.1);
-                    if (!onTrack)
-                        out.push_back(p);
-                }
-            };
-            offTracks(points_world, points_);
-            offTracks(map_world, mapPoints_);
+                const bool onTrack =
+                    std::any_of(moving_.begin(), moving_.end(),
+                                [&](const MovingObstacle &m)
+                                { return !m.possible && (p - m.position_world).norm() < m.radius + 0.1; });
+                if (!onTrack)
+                    out.push_back(p);
+            }
+            return out;
+        }
+
+        void CollisionMonitor::takeMapPoints() const
+        {
+            if (mapPointsTaken_)
+                return;
+            mapPoints_ = offTracks(mapSource_());
+            mapPointsTaken_ = true;
         }
 
         double CollisionMonitor::clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving,
@@ -209,6 +232,7 @@ namespace arcnav
 
         MonitorDecision CollisionMonitor::giveWay(double t, const Pose2 &pose, const VelocityCommand &current) const
         {
+            takeMapPoints();
             const double fast = params_.giveWaySpeed, slow = 0.5 * params_.giveWaySpeed;
             const double turn = params_.giveWayTurnRate;
             const std::vector<double> speeds{fast, slow, -slow}, turnRates{0.0, turn, -turn};

@@ -136,9 +136,11 @@ namespace arcnav
                 }
                 std::vector<Eigen::Vector2d> points = scan_;
                 points.insert(points.end(), live_.begin(), live_.end());
+                // The map's cells are taken only if a give-way is weighed before the next scan (the robot's map,
+                // which outlives this stage, is the one the monitor reads then).
                 monitorStage_.setObstacles(t, points,
                                            tracking_ ? monitorTracks(t) : std::vector<control::MovingObstacle>(),
-                                           monitor_ ? mapPointsNear(map) : std::vector<Eigen::Vector2d>());
+                                           [this, &map] { return mapPointsNear(map); });
             }
 
             std::vector<Eigen::Vector2d> Safety::mapPointsNear(const octomap::OcTree &map) const

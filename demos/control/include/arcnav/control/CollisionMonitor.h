@@ -37,6 +37,7 @@
 #ifndef ARCNAV_CONTROL_COLLISION_MONITOR_
 #define ARCNAV_CONTROL_COLLISION_MONITOR_
 
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -156,6 +157,13 @@ namespace arcnav
                               std::vector<MovingObstacle> moving,
                               const std::vector<Eigen::Vector2d> &map_world = std::vector<Eigen::Vector2d>());
 
+            /** \brief As above, with the map's cells asked of \e map_source only when a give-way motion is weighed
+                (at most once until the next setObstacles()): most decisions need none of them. \e map_source is
+                not kept past the next setObstacles(). */
+            void setObstacles(double t, const std::vector<Eigen::Vector2d> &points_world,
+                              std::vector<MovingObstacle> moving,
+                              std::function<std::vector<Eigen::Vector2d>()> map_source);
+
             /** \brief The command to send at time \e t for \e command, the robot at \e pose moving at \e current. A
                 zero command is checked too: a moving obstacle that would reach the standing robot makes it give way
                 when a give-way motion keeps clear longer. */
@@ -213,7 +221,14 @@ namespace arcnav
             CollisionMonitorParams params_;
             double stamp_{0.0};
             std::vector<Eigen::Vector2d> points_;
-            std::vector<Eigen::Vector2d> mapPoints_; ///< for the give-way motions
+            /** \brief The points of \p in that lie on no moving obstacle (within its radius + 0.1 m). */
+            std::vector<Eigen::Vector2d> offTracks(const std::vector<Eigen::Vector2d> &in) const;
+            /** \brief Take the map's cells from mapSource_ if not yet taken. */
+            void takeMapPoints() const;
+
+            std::function<std::vector<Eigen::Vector2d>()> mapSource_;
+            mutable std::vector<Eigen::Vector2d> mapPoints_; ///< for the give-way motions, once taken
+            mutable bool mapPointsTaken_{true};
             std::vector<MovingObstacle> moving_;
             MonitorAction last_{MonitorAction::Pass};
             VelocityCommand lastGiveWay_; ///< the last give-way motion

@@ -43,6 +43,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "arcnav/problems/OmplDemoProblems.h"
 #include "ScriptedSampler.h"
 #include "TestSupport.h"
 
@@ -204,4 +205,24 @@ TEST(BITstar2StuckTree, ATreeWithFreeSpaceAroundItDrawsOnlyProbes)
     const std::size_t vertices = forwardVerticesAfterThirtyBatches(island, w, false);
     EXPECT_GT(vertices, 1u) << "the forward tree never drew";
     EXPECT_LE(vertices, 1u + 4u * 5u) << "the forward tree drew more than four probes";
+}
+
+TEST(BITstar2StuckTree, WhileNoBatchHasBroughtAValidSampleATreeRunsAlongAThinCorridor)
+{
+    // OMPL's hypercube corridor in R^6 (width 0.1 along six edges of the unit hypercube) with no uniform sample at
+    // all (the script is empty): the draws are all the trees grow by. Drawn near the vertex nearest to a uniform
+    // state, they extend the trees' frontiers and meet within some 50,000 state checks (four seeds: 33,000-49,000);
+    // drawn near random vertices, the trees fill their corners and have not met after 2,000,000.
+    problems::Problem problem = problems::makeHypercubeCorridor(6u, 0.1);
+    auto script = std::make_shared<test::Script>();
+    const ob::ProblemDefinitionPtr pdef = problem.setup->getProblemDefinition();
+    pdef->setOptimizationObjective(std::make_shared<test::ScriptedObjective>(problem.si(), script));
+    auto planner = std::make_shared<test::Planner>(problem.si());
+    planner->setProblemDefinition(pdef);
+    const ob::PlannerTerminationCondition checks(
+        [&] { return test::progressDouble(*planner, "state collision checks INTEGER") >= 500000.0; });
+    const PlannerStatus status = planner->solve(
+        test::either(test::either(checks, ob::exactSolnPlannerTerminationCondition(pdef)), test::safetyCap(kCap)));
+    EXPECT_EQ(PlannerStatus::StatusType(status), PlannerStatus::EXACT_SOLUTION) << status.asString();
+    EXPECT_TRUE(script->handedOut.empty());
 }

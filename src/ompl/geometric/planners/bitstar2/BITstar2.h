@@ -172,8 +172,9 @@ namespace ompl
 
             /** \brief Before the first solution, the draws per batch near a tree that gained no vertex in the last
                 batch although the batch brought valid samples, or while no batch has brought one (a tree in a
-                cavity): each draw is a state near a random vertex of that tree, kept as that vertex's
-                child when the motion between them is valid. A tree whose last round kept more than half of its
+                cavity): each draw is a state near a random vertex of that tree (while no batch has
+                brought a valid sample, near the vertex nearest to a uniform state), kept as that vertex's child when
+                the motion between them is valid. A tree whose last round kept more than half of its
                 draws draws a twentieth of this, at batches ever further apart. In [0, 10^6]; 0 switches this off
                 (stuck_tree_draws_per_batch). */
             void setStuckTreeDrawsPerBatch(unsigned int draws);
@@ -276,9 +277,13 @@ namespace ompl
                 brought \e endedBatchSamples valid samples, by draws near its vertices. */
             void growStuckTrees(std::size_t endedBatchSamples, const base::PlannerTerminationCondition &ptc);
 
-            /** \brief Draw states near random vertices of the tree in \e direction and keep each valid one whose
-                motion to its vertex is valid, as that vertex's child; adapt the draws' reach. */
+            /** \brief Draw states near vertices of the tree in \e direction (drawVertex()) and keep each valid one
+                whose motion to its vertex is valid, as that vertex's child; adapt the draws' reach. */
             void growStuckTree(Direction direction, const base::PlannerTerminationCondition &ptc);
+
+            /** \brief The vertex of the tree in \e direction to draw near: a random one, or, while no batch has
+                brought a valid sample, the one nearest to a uniform state (drawn into \e target). */
+            bitstar2::State *drawVertex(Direction direction, bitstar2::State &target);
 
             /** \brief Process a queued edge: lazily, heuristic first, then cost, then the collision check. */
             void processEdge(const bitstar2::QueueEntry &edge);

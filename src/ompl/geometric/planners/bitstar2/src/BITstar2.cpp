@@ -559,11 +559,12 @@ namespace ompl
             if (!(reach > 0.0) || reach > graph_.radius())
                 reach = graph_.radius();
             base::State *draw = si_->allocState();
+            bitstar2::State target(si_, 0u);
             unsigned int kept = 0u;
             unsigned int drawn = 0u;
             for (; drawn < budget && bestMeeting_ == nullptr && !ptc; ++drawn)
             {
-                bitstar2::State *vertex = tree(direction).randomVertex(drawRng_);
+                bitstar2::State *vertex = drawVertex(direction, target);
                 nearSampler_->sampleUniformNear(draw, vertex->raw(), reach);
                 ++stateChecks_;
                 if (!si_->isValid(draw))
@@ -589,6 +590,19 @@ namespace ompl
                 reach *= 0.5;
             else if (10u * kept > drawn)
                 reach = std::min(2.0 * reach, graph_.radius());
+        }
+
+        bitstar2::State *BITstar2::drawVertex(Direction direction, bitstar2::State &target)
+        {
+            // A tree that is stuck while valid samples arrive sits in a cavity whose way out may be next to any of its
+            // vertices. While no batch has brought a valid sample, the draws are the only source of states and a tree
+            // explores as a random tree does: the vertex nearest to a uniform state is one on the tree's frontier,
+            // whose Voronoi cell is large (RRT's Voronoi bias), and the tree runs along a thin corridor or a chain's
+            // narrow free space instead of filling the space around its root.
+            if (uniformSamples_ > 0u)
+                return tree(direction).randomVertex(drawRng_);
+            nearSampler_->sampleUniform(target.raw());
+            return tree(direction).nearest(&target);
         }
 
         void BITstar2::processEdge(const QueueEntry &edge)

@@ -78,6 +78,46 @@ namespace
     }
 
     const Pose2 origin{0.0, 0.0, 0.0};
+
+    /** The robot, standing at the origin, under the monitor's commands (every 0.05 s, within the base's limits) for
+        6 s, and a person walking from \a from at \a velocity who, at \a turnAt s, turns by \a turn rad towards the
+        side the robot has stepped to; the monitor sees the person where they are. The least clearance between the
+        robot and the person while the robot moves (at 0.05 m/s or faster) and over the whole run. */
+    std::pair<double, double> giveWayTo(const Eigen::Vector2d &from, const Eigen::Vector2d &velocity, double turnAt,
+                                        double turn, const control::CollisionMonitorParams &params)
+    {
+        control::CollisionMonitor monitor(params);
+        Pose2 at = origin;
+        VelocityCommand v;
+        Eigen::Vector2d p = from, pv = velocity;
+        bool turned = false;
+        double whileMoving = INFINITY, overall = INFINITY;
+        const double dt = 0.05;
+        for (int k = 0; k < 120; ++k)
+        {
+            const double t = dt * k;
+            if (!turned && t >= turnAt)
+            {
+                const double a = at.y >= 0.0 ? -turn : turn; // walking in -x: towards +y is a turn to the right
+                pv = Eigen::Rotation2Dd(a) * pv;
+                turned = true;
+            }
+            monitor.setObstacles(t, {}, {person(p, pv)});
+            const VelocityCommand c = monitor.check(t, at, v, {0.0, 0.0}).command;
+            v.v += std::clamp(c.v - v.v, -params.maxLinearAccel * dt, params.maxLinearAccel * dt);
+            v.w += std::clamp(c.w - v.w, -params.maxAngularAccel * dt, params.maxAngularAccel * dt);
+            at.yaw += 0.5 * v.w * dt;
+            at.x += v.v * dt * std::cos(at.yaw);
+            at.y += v.v * dt * std::sin(at.yaw);
+            at.yaw += 0.5 * v.w * dt;
+            p += pv * dt;
+            const double clearance = (p - Eigen::Vector2d(at.x, at.y)).norm() - 0.25 - params.footprintRadius;
+            overall = std::min(overall, clearance);
+            if (std::abs(v.v) >= 0.05)
+                whileMoving = std::min(whileMoving, clearance);
+        }
+        return {whileMoving, overall};
+    }
 } // namespace
 
 TEST(CollisionMonitor, StopsAtAnObstacleInTheStopZoneOnlyWhenTheCommandApproachesIt)
@@ -149,8 +189,8 @@ TEST(CollisionMonitor, PassesAPersonWhoPausedSlowlyAndOthersAtFullSpeed)
 {
     control::CollisionMonitor monitor;
     const control::CollisionMonitorParams params;
-    // A person who walked and now stands 1 m ahead, 0.75 m to the left: the way passes 0.2 m from them.
-    monitor.setObstacles(0.0, {}, {person({1.0, 0.75}, {0.0, 0.0})});
+    // A person who walked and now stands 1 m ahead, 1.1 m to the left: the way passes some 0.4 m from them.
+    monitor.setObstacles(0.0, {}, {person({1.0, 1.1}, {0.0, 0.0})});
     const auto d = monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.2});
     EXPECT_EQ(d.action, control::MonitorAction::Slowdown) << d.reason;
     EXPECT_NEAR(d.command.v, params.pausedPassSpeed, 1e-9);
@@ -164,9 +204,64 @@ TEST(CollisionMonitor, PassesAPersonWhoPausedSlowlyAndOthersAtFullSpeed)
     EXPECT_EQ(monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.0}).command.v, 0.5);
     std::vector<Eigen::Vector2d> post;
     for (double a = 0.0; a < 2.0 * M_PI; a += 0.3)
-        post.emplace_back(1.0 + 0.25 * std::cos(a), 0.75 + 0.25 * std::sin(a));
+        post.emplace_back(1.0 + 0.25 * std::cos(a), 1.1 + 0.25 * std::sin(a));
     monitor.setObstacles(0.0, post, {});
     EXPECT_EQ(monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.0}).command.v, 0.5);
+}
+
+TEST(CollisionMonitor, DrivesNoNearerThanPausedStopMarginToAPersonWhoPaused)
+{
+    // A person who paused 1.5 m ahead, 0.65 m to the left: the straight way passes 0.1 m from them. Driving at
+    // the slow-pass speed, the robot stops before it comes within pausedStopMargin of them, and backs away; a
+    // possible person there (as often a column of the building) is passed at that speed.
+    const control::CollisionMonitorParams params;
+    for (const bool possible : {false, true})
+    {
+        control::CollisionMonitor monitor;
+        control::MovingObstacle standing = person({1.5, 0.65}, {0.0, 0.0});
+        standing.possible = possible;
+        monitor.setObstacles(0.0, {}, {standing});
+        Pose2 at = origin;
+        VelocityCommand v{params.pausedPassSpeed, 0.0};
+        double nearest = INFINITY;
+        for (int k = 0; k < 200; ++k)
+        {
+            const double t = 0.05 * k;
+            v = monitor.check(t, at, v, {params.pausedPassSpeed, 0.0}).command;
+            at.x += v.v * 0.05;
+            if (v.v > 0.0)
+                nearest = std::min(nearest, (Eigen::Vector2d(at.x, at.y) - standing.position_world).norm() - 0.55);
+        }
+        if (possible)
+        {
+            EXPECT_GT(at.x, 1.9); // past them
+            continue;
+        }
+        EXPECT_EQ(v.v, 0.0);
+        EXPECT_GT(nearest, params.pausedStopMargin - 0.03);
+        EXPECT_EQ(monitor.check(10.0, at, {0.0, 0.0}, {-0.2, 0.0}).command.v, -0.2);
+    }
+}
+
+TEST(CollisionMonitor, StandsWhileAPersonIsAtTheFootprint)
+{
+    // A person walking at 0.3 m/s beside the robot, 0.05 m from its footprint, the way it goes: the robot at
+    // 0.5 m/s would pull away from them, and stands instead until they have walked on.
+    control::CollisionMonitor monitor;
+    monitor.setObstacles(0.0, {}, {person({0.0, 0.6}, {0.3, 0.0})});
+    const auto along = monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.0});
+    EXPECT_EQ(along.action, control::MonitorAction::Stop) << along.reason;
+    EXPECT_EQ(along.command.v, 0.0);
+    // One who paused 0.05 m behind it: driving away from them does not move it either.
+    monitor.setObstacles(0.0, {}, {person({-0.6, 0.0}, {0.0, 0.0})});
+    EXPECT_EQ(monitor.check(0.0, origin, {0.0, 0.0}, {0.5, 0.0}).command.v, 0.0);
+    // The same person walking into it from behind: it stands rather than give way.
+    monitor.setObstacles(0.0, {}, {person({-0.6, 0.0}, {0.5, 0.0})});
+    const auto walkedInto = monitor.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0});
+    EXPECT_EQ(walkedInto.command.v, 0.0) << walkedInto.reason;
+    // Once they are 0.3 m off, the robot drives on.
+    monitor.setObstacles(0.0, {}, {person({0.0, 0.85}, {0.3, 0.0})});
+    EXPECT_GT(monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.0}).command.v, 0.0);
 }
 
 TEST(CollisionMonitor, GivesWayToAPersonWalkingIntoTheStandingRobot)
@@ -405,4 +500,20 @@ TEST(ObstacleTracker, TheCentreOfAStandingPersonStaysPutAsTheViewpointGoesRoundI
     EXPECT_NEAR(tracker.tracks().front().radius, 0.3, 0.06); // its radius, and a 5 cm margin
     EXPECT_FALSE(tracker.tracks().front().hasMoved);
     EXPECT_TRUE(tracker.moving(3.0).empty());
+}
+
+TEST(CollisionMonitor, GivesWayClearOfAPersonWhoTurnsTheWayTheRobotStepped)
+{
+    // Head-on at 1.3 m/s from 3.5 m; once the robot has begun to step aside, the person turns towards the side it
+    // stepped to (0.2 or 0.3 rad after 1 s, 0.5 rad after 1.5 s), or walks straight on. The robot gives way clear of
+    // where the person may walk, not only of their line: it is never walked into, and never moves within the stop
+    // margin of them.
+    const control::CollisionMonitorParams params;
+    const std::vector<std::pair<double, double>> turns{{1.0, 0.0}, {1.0, 0.2}, {1.0, 0.3}, {1.5, 0.5}};
+    for (const auto &[turnAt, turn] : turns)
+    {
+        const auto [whileMoving, overall] = giveWayTo({3.5, 0.0}, {-1.3, 0.0}, turnAt, turn, params);
+        EXPECT_GT(overall, 0.0) << "a turn of " << turn << " rad after " << turnAt << " s";
+        EXPECT_GE(whileMoving, params.stopMargin) << "a turn of " << turn << " rad after " << turnAt << " s";
+    }
 }

@@ -139,10 +139,13 @@ namespace arcnav
         }
 
         double CollisionMonitor::clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving,
-                                             bool uncertain, double *paused, bool withMap) const
+                                             bool uncertain, double *paused, bool withMap, double *pausedPeople,
+                                             bool approachingOnly) const
         {
             if (paused)
                 *paused = std::numeric_limits<double>::infinity();
+            if (pausedPeople)
+                *pausedPeople = std::numeric_limits<double>::infinity();
             double best = std::numeric_limits<double>::infinity();
             for (const Eigen::Vector2d &p : points_)
                 best = std::min(best, (p - c).squaredNorm());
@@ -162,6 +165,8 @@ namespace arcnav
                 double d = (m.position_world + way - c).norm() - size;
                 if (!walks && paused)
                     *paused = std::min(*paused, d);
+                if (!walks && !m.possible && pausedPeople)
+                    *pausedPeople = std::min(*pausedPeople, d);
                 if (m.possible)
                     continue; // its points are the obstacle
                 if (walks)
@@ -175,7 +180,13 @@ namespace arcnav
                     // A turn takes it off the line by about its speed times the time times the turn's angle.
                     const double growth =
                         std::min(params_.predictionGrowth * m.velocity_world.norm() * tau, params_.maxPredictionGrowth);
-                    if (uncertain && m.velocity_world.norm() >= params_.minUncertainSpeed)
+                    // Only those heading at c (within approachCone), when asked: someone crossing ahead of the
+                    // robot is waited for, not given way to.
+                    const Eigen::Vector2d toC = c - m.position_world;
+                    const bool heading =
+                        !approachingOnly || toC.dot(m.velocity_world) >
+                                                std::cos(params_.approachCone) * toC.norm() * m.velocity_world.norm();
+                    if (uncertain && heading && m.velocity_world.norm() >= params_.minUncertainSpeed)
                         d = (m.position_world + along * way - c).norm() - size - growth;
                 }
                 if (d < best)
@@ -187,11 +198,20 @@ namespace arcnav
             return best;
         }
 
+        double CollisionMonitor::personClearance(const Eigen::Vector2d &c) const
+        {
+            double best = std::numeric_limits<double>::infinity();
+            for (const MovingObstacle &m : moving_)
+                if (!m.possible)
+                    best = std::min(best, (m.position_world - c).norm() - m.radius - params_.footprintRadius);
+            return best;
+        }
+
         CollisionMonitor::Prediction CollisionMonitor::predict(double t, const Pose2 &pose,
                                                                const VelocityCommand &current,
                                                                const VelocityCommand &command, double horizon,
                                                                Pose2 *end, VelocityCommand *endVelocity, double moveFor,
-                                                               bool uncertain, bool withMap) const
+                                                               bool uncertain, bool withMap, bool approachingOnly) const
         {
             Prediction p;
             const double dt = params_.simulationStep;
@@ -200,7 +220,9 @@ namespace arcnav
             VelocityCommand v = current;
             int id = -1;
             double moving = 0.0;
-            double previous = clearanceAt({x.x, x.y}, t, id, moving, uncertain, nullptr, withMap);
+            double previousPaused = 0.0, ignored = 0.0;
+            double previous =
+                clearanceAt({x.x, x.y}, t, id, moving, uncertain, &ignored, withMap, &previousPaused, approachingOnly);
             for (int k = 1; k <= steps; ++k)
             {
                 const bool driving = (k - 1) * dt < moveFor - 1e-9;
@@ -210,8 +232,9 @@ namespace arcnav
                 x.x += v.v * dt * std::cos(x.yaw);
                 x.y += v.v * dt * std::sin(x.yaw);
                 x.yaw += 0.5 * v.w * dt;
-                double paused = 0.0;
-                const double c = clearanceAt({x.x, x.y}, t + k * dt, id, moving, uncertain, &paused, withMap);
+                double paused = 0.0, pausedPeople = 0.0;
+                const double c = clearanceAt({x.x, x.y}, t + k * dt, id, moving, uncertain, &paused, withMap,
+                                             &pausedPeople, approachingOnly);
                 p.minClearance = std::min(p.minClearance, c);
                 p.minMovingClearance = std::min(p.minMovingClearance, moving);
                 p.minPausedClearance = std::min(p.minPausedClearance, paused);
@@ -221,7 +244,11 @@ namespace arcnav
                     p.timeToCollision = k * dt;
                     p.obstacle = id;
                 }
+                if (pausedPeople < params_.pausedStopMargin && pausedPeople < previousPaused - 1e-4 &&
+                    !std::isfinite(p.timeToPausedZone))
+                    p.timeToPausedZone = k * dt;
                 previous = c;
+                previousPaused = pausedPeople;
             }
             if (end)
                 *end = x;
@@ -243,18 +270,20 @@ namespace arcnav
                                (!among(speeds, lastGiveWay_.v) || !among(turnRates, lastGiveWay_.w));
             MonitorDecision best;
             if (!wider)
-                best = giveWay(t, pose, current, speeds, turnRates);
+                // Against everywhere the people may be (they stop and turn): a motion clear of the constant-velocity
+                // line alone meets a walker who turns the way the robot stepped.
+                best = giveWay(t, pose, current, speeds, turnRates, true);
             if (wider || best.action != MonitorAction::GiveWay)
                 // None of those keeps clear: more of the room, backing as fast as going forward, turning tighter
-                // and wider.
+                // and wider, against the people's constant-velocity line (of which there is more room clear).
                 best = giveWay(t, pose, current, {fast, slow, -slow, -fast},
-                               {0.0, turn, -turn, 0.5 * turn, -0.5 * turn, 2.0 * turn, -2.0 * turn});
+                               {0.0, turn, -turn, 0.5 * turn, -0.5 * turn, 2.0 * turn, -2.0 * turn}, false);
             return best;
         }
 
         MonitorDecision CollisionMonitor::giveWay(double t, const Pose2 &pose, const VelocityCommand &current,
                                                   const std::vector<double> &speeds,
-                                                  const std::vector<double> &turnRates) const
+                                                  const std::vector<double> &turnRates, bool uncertain) const
         {
             MonitorDecision best;
             best.action = MonitorAction::Stop;
@@ -271,7 +300,7 @@ namespace arcnav
                         VelocityCommand endVelocity;
                         // Against the map too: the motion may go where the live sensors do not look.
                         const Prediction p =
-                            predict(t, pose, current, {v, w}, horizon, &end, &endVelocity, moveFor, false, true);
+                            predict(t, pose, current, {v, w}, horizon, &end, &endVelocity, moveFor, uncertain, true);
                         // Only a motion that keeps clear of everything: moving into someone is worse than standing.
                         if (!std::isinf(p.timeToCollision))
                             continue;
@@ -279,8 +308,9 @@ namespace arcnav
                         // off before someone walking on only puts the contact off); the shorter step; the more
                         // clearance. The motion already under way is kept while it stays clear (no switching
                         // between two).
-                        const Prediction after = predict(t + horizon, end, endVelocity, {0.0, 0.0}, horizon, nullptr,
-                                                         nullptr, std::numeric_limits<double>::infinity(), false, true);
+                        const Prediction after =
+                            predict(t + horizon, end, endVelocity, {0.0, 0.0}, horizon, nullptr, nullptr,
+                                    std::numeric_limits<double>::infinity(), uncertain, true);
                         const double score = (std::isinf(after.timeToCollision) ? 100.0 : 0.0) + (1.0 - share) +
                                              std::min(1.0, std::min(p.minClearance, after.minClearance));
                         const bool same = last_ == MonitorAction::GiveWay && lastGiveWay_.v == v && lastGiveWay_.w == w;
@@ -320,7 +350,8 @@ namespace arcnav
             const double horizon = params_.timeBeforeCollision;
             // Would a moving obstacle walk into the robot if it stood? (After giving way, until it keeps 0.2 m more
             // than the stop margin: the robot does not step back into its way.)
-            const Prediction standing = predict(t, pose, current, {0.0, 0.0}, params_.giveWayHorizon);
+            const Prediction standing =
+                predict(t, pose, current, {0.0, 0.0}, params_.giveWayHorizon, nullptr, nullptr, inf, true, false, true);
             const bool walkedInto =
                 standing.timeToCollision < params_.giveWayHorizon ||
                 (last_ == MonitorAction::GiveWay && standing.minMovingClearance < params_.stopMargin + 0.2);
@@ -329,7 +360,16 @@ namespace arcnav
             const Prediction later =
                 moves ? predict(t, pose, current, command, params_.giveWayHorizon, nullptr, nullptr, inf, true) : p;
             const bool meets = later.obstacle >= 0 && later.timeToCollision < params_.giveWayHorizon;
-            if (walkedInto && (!moves || meets))
+            const double person = personClearance({pose.x, pose.y});
+            if (person < params_.personStopMargin && (std::abs(command.v) > 1e-6 || walkedInto))
+            {
+                // No motion is safe this near someone: the robot stands until they step away (a turn on the spot
+                // does not move the round footprint).
+                d.action = MonitorAction::Stop;
+                d.command = {0.0, command.w};
+                d.reason = "a person " + fmt(person) + " m from the footprint: stand until they step away";
+            }
+            else if (walkedInto && (!moves || meets))
             {
                 MonitorDecision g = giveWay(t, pose, current);
                 g.clearance = d.clearance;
@@ -351,15 +391,21 @@ namespace arcnav
                 d.reason = "obstacle " + std::to_string(p.obstacle) + " (moving) predicted in the stop zone in " +
                            fmt(p.timeToCollision) + " s; it passes the standing robot";
             }
-            else if (p.timeToCollision < horizon && moves)
+            else if (std::min(p.timeToCollision, p.timeToPausedZone) < horizon && moves)
             {
-                const double ratio = p.timeToCollision / horizon;
+                // A person who paused is kept further from than a static obstacle, as one.
+                const bool paused = p.timeToPausedZone < p.timeToCollision;
+                const double ttc = std::min(p.timeToCollision, p.timeToPausedZone);
+                const double ratio = ttc / horizon;
                 d.command = scaled(command, ratio);
                 d.action =
                     std::abs(d.command.v) < params_.minApproachSpeed ? MonitorAction::Stop : MonitorAction::Approach;
                 if (d.action == MonitorAction::Stop)
                     d.command = {0.0, 0.0};
-                d.reason = "a static obstacle in the stop zone in " + fmt(p.timeToCollision) + " s along the command" +
+                d.reason = (paused ? "within " + fmt(params_.pausedStopMargin) +
+                                         " m of a person standing who may set off in " + fmt(ttc) + " s"
+                                   : "a static obstacle in the stop zone in " + fmt(ttc) + " s") +
+                           " along the command" +
                            (d.action == MonitorAction::Stop ? std::string(": stop") : ": speed x" + fmt(ratio));
             }
             else if (!isZero(command))

@@ -94,11 +94,26 @@ namespace arcnav
             /** \brief A track slower than this keeps its constant-velocity prediction: its filter's speed is no surer
                 than that of someone standing whose visible side changes as the robot drives round them. [m/s] */
             double minUncertainSpeed = 0.4;
+            /** \brief Whether the standing robot would be walked into is judged on the wider prediction for a walking
+                track heading at it within this angle of its line to the robot [rad], on the constant-velocity line
+                for others: someone walking at the robot who turns or swerves a little still meets it, someone
+                crossing ahead of it is waited for (stop), not given way to. */
+            double approachCone = 0.7;
             /** \brief A person who paused (a moving track that stands) may set off again at any moment, and the
                 tracker sees it walk only after some 0.3 m: a command whose motion over the approach horizon comes
                 within this of such a track's disc [m] is capped at pausedPassSpeed. */
             double pausedPassMargin = 0.5;
             double pausedPassSpeed = 0.2; ///< [m/s]: stops within 2 cm at maxLinearAccel
+            /** \brief No speed passes a person who paused this near [m]: one who sets off from here towards the
+                robot reaches it before the tracker sees them walk (some 0.3 s at 1 m/s). A command whose motion comes
+                within this of their disc is scaled as an approach to a static obstacle (a stop at its edge); one that
+                keeps as far or moves away passes. A possible person is passed at pausedPassSpeed alone: it is as
+                often a column of the building. */
+            double pausedStopMargin = 0.3;
+            /** \brief A person (a moving track, walking or paused) this near the footprint [m] stops every command
+                that moves the robot (a turn on the spot does not): at a hand's breadth the robot stands until they
+                step away, whether it would drive or give way. */
+            double personStopMargin = 0.1;
         };
 
         /** \brief An obstacle that moves (a track): where it is at the monitor's time, its velocity and size. */
@@ -193,6 +208,9 @@ namespace arcnav
                 double minClearance{std::numeric_limits<double>::infinity()};
                 double minMovingClearance{std::numeric_limits<double>::infinity()};
                 double minPausedClearance{std::numeric_limits<double>::infinity()}; ///< to moving tracks that stand
+                /** \brief When the motion first comes within pausedStopMargin of a person who paused (or, inside it,
+                    nearer). */
+                double timeToPausedZone{std::numeric_limits<double>::infinity()};
                 int obstacle{-1}; ///< the moving obstacle hit first (-1: static or none)
             };
             /** \brief The motion under \e command for \e moveFor seconds, then standing, over \e horizon. */
@@ -200,22 +218,28 @@ namespace arcnav
                                const VelocityCommand &command, double horizon, Pose2 *end = nullptr,
                                VelocityCommand *endVelocity = nullptr,
                                double moveFor = std::numeric_limits<double>::infinity(), bool uncertain = false,
-                               bool withMap = false) const;
+                               bool withMap = false, bool approachingOnly = false) const;
             /** \brief Footprint clearance at \e c [m] at \e t to the static points and the moving obstacles
                 (\e uncertain: each anywhere it may be, see predictionGrowth; else at constant velocity); \e id the
                 nearest moving obstacle when it is the nearest thing (else -1); \e moving the moving ones' alone, at
-                constant velocity; \e paused (when given) the standing ones' alone; \e withMap: the map's points
-                too. */
+                constant velocity; \e paused (when given) the standing ones' alone, \e pausedPeople those of them that
+                are no possible people; \e withMap: the map's points too. */
             double clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving, bool uncertain,
-                               double *paused = nullptr, bool withMap = false) const;
+                               double *paused = nullptr, bool withMap = false, double *pausedPeople = nullptr,
+                               bool approachingOnly = false) const;
+            /** \brief Footprint clearance at \e c [m] to the tracks of people (walking or paused) where they are now.
+             */
+            double personClearance(const Eigen::Vector2d &c) const;
             /** \brief Caps \e d's command at pausedPassSpeed when \e p passes a moving track that stands within
                 pausedPassMargin (+ \e grow, the slowdown's hysteresis). */
             void passPaused(const Prediction &p, double grow, MonitorDecision &d) const;
             /** \brief The best give-way motion at \e t (action GiveWay), or Stop when none keeps clear. */
             MonitorDecision giveWay(double t, const Pose2 &pose, const VelocityCommand &current) const;
-            /** \brief The best of the motions at \e speeds and \e turnRates (each whole or as a step). */
+            /** \brief The best of the motions at \e speeds and \e turnRates (each whole or as a step), against the
+                people's \e uncertain prediction (see predictionGrowth) or their constant-velocity line. */
             MonitorDecision giveWay(double t, const Pose2 &pose, const VelocityCommand &current,
-                                    const std::vector<double> &speeds, const std::vector<double> &turnRates) const;
+                                    const std::vector<double> &speeds, const std::vector<double> &turnRates,
+                                    bool uncertain) const;
             void record(double t, const MonitorDecision &d);
 
             CollisionMonitorParams params_;

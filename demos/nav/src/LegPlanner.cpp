@@ -67,9 +67,12 @@ namespace arcnav
                         return;
                     const double res = robot.tree->getResolution();
                     const double top = robot.model.planningExtent().zMax + res;
-                    // The track's centre is that of the side the sensors see, nearer the robot than the body's: the
-                    // disc is grown to cover the far side.
-                    const double grow = 0.15;
+                    // The disc is grown by the collision monitor's distance for people who may set off (its
+                    // pausedStopMargin), the planning margin beyond it: a path that passed nearer would be stopped at
+                    // its edge. The robot's own volume is left free to plan from.
+                    const double grow = robot.safety->keepOut();
+                    const Pose2 at = robot.ekf.pose(robot.sim.time());
+                    const double own = robot.model.planningExtent().radius + robot.model.planningMargin;
                     for (const control::MovingObstacle &m : robot.safety->standing(robot.sim.time()))
                         for (double z = 0.5 * res; z < top; z += res)
                         {
@@ -80,7 +83,8 @@ namespace arcnav
                                     octomap::OcTreeKey key;
                                     const octomap::point3d q(float(m.position_world.x() + dx),
                                                              float(m.position_world.y() + dy), float(z));
-                                    if (dx * dx + dy * dy <= r * r && robot.tree->coordToKeyChecked(q, key))
+                                    if (dx * dx + dy * dy <= r * r && std::hypot(q.x() - at.x, q.y() - at.y) > own &&
+                                        robot.tree->coordToKeyChecked(q, key))
                                         map.overrides.push_back({key, true});
                                 }
                         }

@@ -230,8 +230,10 @@ namespace arcnav
             {
                 PlanAndSmooth r = legs_.plan(from);
                 const double t0 = robot_.sim.time();
-                // The planning body round the goal, and a margin: a track there holds the goal.
-                const double reach = robot_.model.planningExtent().radius + robot_.model.planningMargin + 0.1;
+                // The planning body round the goal, the distance the planner keeps from a person who stands, and a
+                // margin: a track there holds the goal.
+                const double reach = robot_.model.planningExtent().radius + robot_.model.planningMargin +
+                                     (robot_.safety ? robot_.safety->keepOut() : 0.0) + 0.1;
                 int holder = -1;
                 while (!r.plan.solved && robot_.safety &&
                        (holder = robot_.safety->movingNear(legs_.goal(), reach, robot_.sim.time())) >= 0 &&

@@ -118,6 +118,12 @@ namespace arcnav
                     -1. */
                 int movingNear(const Eigen::Vector2d &p, double reach, double t) const;
 
+                /** \brief How far the monitor keeps the robot from a person who paused and may set off (its
+                    pausedStopMargin) [m]: the planner keeps its paths that far from them too. */
+                double keepOut() const
+                {
+                    return monitorStage_.params().pausedStopMargin;
+                }
                 bool monitoring() const
                 {
                     return monitor_;

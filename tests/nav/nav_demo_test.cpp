@@ -205,7 +205,9 @@ TEST(NavDemo, PersonWhoStopsOnThePathMakesTheRobotWaitThenReplanAndReachTheGoal)
     ASSERT_LT(goal, s.decisions.size()) << ::testing::PrintToString(s.decisions);
     // It waited the whole timeout (3 s) before replanning: the decision lines start with the time.
     EXPECT_GE(std::stod(s.decisions[replan]) - std::stod(s.decisions[wait]), options.waitTimeout - 1e-6);
-    EXPECT_EQ(find("path ahead clear again", wait), s.decisions.size()) << "the person never left";
+    // The wait ends in the replan, not in the way clearing: the person never left (later waits, for something else
+    // the robot meets on the new path, may clear).
+    EXPECT_GT(find("path ahead clear again", wait), replan) << "the person never left";
 }
 
 TEST(NavDemo, CorridorRunReachesItsGoalAndTheFloorIsNoObstacle)

@@ -100,7 +100,8 @@ TEST(BITstar2Shortcut, ShortensAZigZagAroundABlockWithoutCrossingIt)
             pathThrough(si, {{0.1, 0.5}, {0.2, 0.9}, {0.3, 0.65}, {0.5, 0.95}, {0.7, 0.65}, {0.8, 0.9}, {0.9, 0.5}});
         ASSERT_TRUE(everySegmentValid(path));
         const double before = path.length();
-        const double after = og::bitstar2::shortcutPath(path, objective, 200u, rng).value();
+        const double after =
+            og::bitstar2::shortcutPath(path, objective, 200u, rng, ob::plannerNonTerminatingCondition()).value();
         EXPECT_NEAR(after, path.length(), 1e-12);
         EXPECT_TRUE(everySegmentValid(path)) << "trial " << trial;
         EXPECT_LT(after, 0.8 * before) << "trial " << trial;
@@ -119,15 +120,33 @@ TEST(BITstar2Shortcut, NoAttemptsLeaveThePathAsItIs)
     ompl::RNG rng(7u);
     og::PathGeometric path = pathThrough(si, {{0.1, 0.5}, {0.2, 0.9}, {0.8, 0.9}, {0.9, 0.5}});
     const double before = path.length();
-    EXPECT_DOUBLE_EQ(og::bitstar2::shortcutPath(path, objective, 0u, rng).value(), before);
+    EXPECT_DOUBLE_EQ(og::bitstar2::shortcutPath(path, objective, 0u, rng, ob::plannerNonTerminatingCondition()).value(),
+                     before);
     EXPECT_EQ(path.getStateCount(), 4u);
+}
+
+TEST(BITstar2Shortcut, NoAttemptStartsOnceTheTerminationConditionHolds)
+{
+    // The planner's termination condition bounds the shortening of a solution found just before it: with it already
+    // met, a million attempts leave the path as it is (200 shorten it by a fifth, above).
+    const ob::SpaceInformationPtr si = blockSpace();
+    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    ompl::RNG rng(7u);
+    og::PathGeometric path =
+        pathThrough(si, {{0.1, 0.5}, {0.2, 0.9}, {0.3, 0.65}, {0.5, 0.95}, {0.7, 0.65}, {0.8, 0.9}, {0.9, 0.5}});
+    const double before = path.length();
+    EXPECT_DOUBLE_EQ(
+        og::bitstar2::shortcutPath(path, objective, 1000000u, rng, ob::plannerAlwaysTerminatingCondition()).value(),
+        before);
+    EXPECT_EQ(path.getStateCount(), 7u);
 }
 
 TEST(BITstar2Shortcut, FirstSolutionIsPublishedAsFoundThenShortened)
 {
-    // Ten queries with and ten without shortcuts: the first report is the graph's path, the shortened one (when a
-    // shortcut improves it) follows at once and is valid; the median is within 5 % of the optimum, the graph's own
-    // first paths' is not.
+    // Ten queries with and ten without shortcuts, each a solve() until the first solution and then one of a single
+    // iteration: the first report is the graph's path (the first solve's condition holds before a shortcut starts);
+    // the next solve() begins by shortening it, and the shortened path (when a shortcut improves it) is reported and
+    // valid; the median is within 5 % of the optimum, the graph's own first paths' is not.
     const ob::SpaceInformationPtr si = blockSpace();
     std::vector<double> withShortcuts;
     std::vector<double> without;
@@ -145,9 +164,12 @@ TEST(BITstar2Shortcut, FirstSolutionIsPublishedAsFoundThenShortened)
             auto planner = std::make_shared<test::Planner>(si);
             planner->setProblemDefinition(pdef);
             planner->setSolutionShortcuts(shortcuts);
-            const ob::PlannerStatus status = planner->solve(test::firstSolutionOrCap(pdef, kCap));
+            ASSERT_EQ(planner->solve(test::firstSolutionOrCap(pdef, kCap)), ob::PlannerStatus::EXACT_SOLUTION);
+            ASSERT_EQ(reported.size(), 1u);
+            const double iterations = test::progressDouble(*planner, "iterations INTEGER");
+            const ob::PlannerStatus status = planner->solve(ob::PlannerTerminationCondition(
+                [&] { return test::progressDouble(*planner, "iterations INTEGER") > iterations; }));
             ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
-            ASSERT_FALSE(reported.empty());
             const double published = test::solutionCost(pdef);
             EXPECT_NEAR(planner->bestCost().value(), published, 1e-9);
             EXPECT_TRUE(everySegmentValid(*pdef->getSolutionPath()->as<og::PathGeometric>()));

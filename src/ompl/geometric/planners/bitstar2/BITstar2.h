@@ -184,7 +184,9 @@ namespace ompl
             /** \brief The random shortcuts tried on each new solution, in [0, 10^6] (solution_shortcuts; 0 switches
                 them off). A shortened solution is published instead of the graph's when it costs less, and its cost
                 bounds the informed set from then on: both trees' samples, pruning and queue. Each shortcut is
-                checked by the motion validator and at four times the checking resolution (bitstar2::shortcutPath()). */
+                checked by the motion validator and at four times the checking resolution (bitstar2::shortcutPath()).
+                No shortcut starts once solve()'s termination condition holds; a solution whose shortcuts it cut short
+                is shortened again when the next solve() starts. */
             void setSolutionShortcuts(unsigned int attempts);
             /** \brief Get the random shortcuts tried on each new solution. */
             unsigned int getSolutionShortcuts() const;
@@ -489,6 +491,12 @@ namespace ompl
 
             /** \brief The valid uniform samples of the latest batch (addSamples()). */
             std::size_t batchSamples_{0u};
+
+            /** \brief The termination condition of the solve() under way (nullptr outside one). */
+            const base::PlannerTerminationCondition *solveTermination_{nullptr};
+
+            /** \brief Whether the termination condition cut the best solution's shortcuts short. */
+            bool shortcutsPending_{false};
 
             /** \brief The valid uniform samples of all batches so far. */
             std::size_t uniformSamples_{0u};

@@ -38,6 +38,7 @@
 #define OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_PATHSHORTCUT_
 
 #include "ompl/base/OptimizationObjective.h"
+#include "ompl/base/PlannerTerminationCondition.h"
 #include "ompl/geometric/PathGeometric.h"
 #include "ompl/util/RandomNumbers.h"
 
@@ -54,9 +55,9 @@ namespace ompl
                 resolution. The second check keeps shortcuts, which run close to obstacles by construction, from
                 grazing one between the states the validator looks at. Returns the path's cost under \e objective.
                 The pieces of the old segments that stay are checked again, both ways. The path's ends do not
-                move. */
+                move. No attempt starts once \e ptc holds. */
             base::Cost shortcutPath(PathGeometric &path, const base::OptimizationObjectivePtr &objective,
-                                    unsigned int attempts, RNG &rng);
+                                    unsigned int attempts, RNG &rng, const base::PlannerTerminationCondition &ptc);
         } // namespace bitstar2
     }     // namespace geometric
 } // namespace ompl

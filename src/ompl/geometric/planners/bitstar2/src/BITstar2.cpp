@@ -244,6 +244,7 @@ namespace ompl
             prunedCost_ = bestCost_;
             publishedCost_ = bestCost_;
             publishedPath_.reset();
+            shortcutsPending_ = false;
             bestMeeting_ = nullptr;
             rewiringPending_ = false;
             nextFullSearch_ = 0u;
@@ -293,6 +294,18 @@ namespace ompl
                         static_cast<unsigned int>(tree(Direction::FORWARD).numVertices()),
                         static_cast<unsigned int>(tree(Direction::REVERSE).numVertices()));
 
+            // The solutions' shortcuts stop at the same condition (publishSolution()), however deep in the search.
+            struct TerminationScope
+            {
+                const base::PlannerTerminationCondition *&slot;
+                ~TerminationScope()
+                {
+                    slot = nullptr;
+                }
+            } scope{solveTermination_};
+            solveTermination_ = &ptc;
+            if (shortcutsPending_ && bestMeeting_ != nullptr)
+                publishSolution();
             newSolution_ = false;
             while (!ptc && !(stopOnImprovement_ && newSolution_))
             {
@@ -1054,7 +1067,12 @@ namespace ompl
                     return;
                 path = std::make_shared<PathGeometric>(*path); // the published path stays as it is
             }
-            publishPath(path, bitstar2::shortcutPath(*path, opt_, solutionShortcuts_, rng_));
+            // The shortcuts stop at the solve's termination condition; a solution whose shortening it cut short is
+            // shortened again at the start of the next solve() (a first-solution condition, then a timed one).
+            const base::PlannerTerminationCondition &stop =
+                solveTermination_ != nullptr ? *solveTermination_ : base::plannerAlwaysTerminatingCondition();
+            publishPath(path, bitstar2::shortcutPath(*path, opt_, solutionShortcuts_, rng_, stop));
+            shortcutsPending_ = stop();
         }
 
         void BITstar2::publishPath(const std::shared_ptr<PathGeometric> &path, const base::Cost &cost)

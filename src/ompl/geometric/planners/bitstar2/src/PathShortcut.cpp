@@ -71,7 +71,7 @@ namespace ompl
             } // namespace
 
             base::Cost shortcutPath(PathGeometric &path, const base::OptimizationObjectivePtr &opt,
-                                    unsigned int attempts, RNG &rng)
+                                    unsigned int attempts, RNG &rng, const base::PlannerTerminationCondition &ptc)
             {
                 const base::OptimizationObjective &objective = *opt;
                 const base::SpaceInformationPtr &si = path.getSpaceInformation();
@@ -79,7 +79,7 @@ namespace ompl
                 base::State *a = si->allocState();
                 base::State *b = si->allocState();
                 base::State *scratch = si->allocState();
-                for (unsigned int attempt = 0u; attempt < attempts && states.size() >= 3u; ++attempt)
+                for (unsigned int attempt = 0u; attempt < attempts && states.size() >= 3u && !ptc; ++attempt)
                 {
                     // Segments i <= j (segment i runs from states[i] to states[i + 1]); one segment is straight.
                     const auto last = static_cast<int>(states.size()) - 2;

@@ -143,9 +143,14 @@ namespace
     // The unit square cut by a wall at x in (w, w + 0.2) with an island in it, [w + 0.08, w + 0.12] x [0.48, 0.52],
     // that neither side reaches: the start at (0.2, 0.5) on the left, the goal on the right. The scripted sampler
     // gives out `samples` and then none (checked to be all given out when `allHandedOut`), and the run stops at its
-    // 30th batch. Returns the forward tree's vertices.
-    std::size_t forwardVerticesAfterThirtyBatches(const std::vector<std::array<double, 2>> &samples, double w = 0.4,
-                                                  bool allHandedOut = true)
+    // 30th batch. Returns the forward tree's vertices and the planner's state checks (the samples' and the draws').
+    struct ThirtyBatches
+    {
+        std::size_t forwardVertices;
+        std::size_t stateChecks;
+    };
+    ThirtyBatches afterThirtyBatches(const std::vector<std::array<double, 2>> &samples, double w = 0.4,
+                                     bool allHandedOut = true)
     {
         const ob::SpaceInformationPtr si = test::unitSquare(
             [w](double x, double y)
@@ -170,25 +175,27 @@ namespace
         {
             EXPECT_EQ(script->handedOut.size(), samples.size());
         }
-        return static_cast<std::size_t>(test::progressDouble(*planner, "forward vertices INTEGER"));
+        return {static_cast<std::size_t>(test::progressDouble(*planner, "forward vertices INTEGER")),
+                static_cast<std::size_t>(test::progressDouble(*planner, "state collision checks INTEGER"))};
     }
 } // namespace
 
 TEST(BITstar2StuckTree, BatchesWithoutValidSamplesDoNotMakeATreeStuck)
 {
     // The first batch brings one valid sample, on the island: neither tree reaches it, so both are stuck and draw
-    // once, at the second batch (a probe). The later batches bring nothing, which says nothing about the trees: no
-    // more draws (counting every batch as evidence, the forward tree draws again and holds more than 101 vertices).
-    const std::size_t vertices = forwardVerticesAfterThirtyBatches({{0.5, 0.5}});
-    EXPECT_GT(vertices, 1u) << "the forward tree never drew";
-    EXPECT_LE(vertices, 1u + 100u) << "the forward tree drew in more than one batch";
+    // once, at the second batch (a probe; its draws may all be refused). The later batches bring nothing, which says
+    // nothing about the trees: no more draws (counting every batch as evidence, the trees draw again and again).
+    const ThirtyBatches run = afterThirtyBatches({{0.5, 0.5}});
+    EXPECT_GT(run.stateChecks, 1u) << "no tree drew";
+    EXPECT_LE(run.stateChecks, 1u + 2u * 5u) << "a tree drew in more than one batch";
+    EXPECT_LE(run.forwardVertices, 1u + 100u);
 }
 
 TEST(BITstar2StuckTree, DrawsWhileNoBatchHasBroughtAValidSample)
 {
     // No batch brings a valid sample (the script is empty): the draws are the only source of states and go on at
     // every batch.
-    EXPECT_GT(forwardVerticesAfterThirtyBatches({}), 1u + 100u);
+    EXPECT_GT(afterThirtyBatches({}).forwardVertices, 1u + 100u);
 }
 
 TEST(BITstar2StuckTree, ATreeWithFreeSpaceAroundItDrawsOnlyProbes)
@@ -196,15 +203,16 @@ TEST(BITstar2StuckTree, ATreeWithFreeSpaceAroundItDrawsOnlyProbes)
     // The wall at x in (0.75, 0.95). Every batch brings valid samples, all on the island, which neither tree reaches:
     // both trees are stuck at every batch. But the forward tree stands in the open left part, where most draws are
     // kept: it draws a probe of 5 at batches 2, 4, 8 and 16, not 100 at each batch (drawing 100 at every batch, it
-    // holds about 2,700 vertices).
+    // holds about 2,700 vertices). A probe of 5 keeps two or fewer about once in a hundred runs; the tree then draws
+    // one full round, which shows the open space again.
     constexpr double w = 0.75;
     std::vector<std::array<double, 2>> island;
     for (int i = 0; i < 100; ++i)
         for (int j = 0; j < 100; ++j)
             island.push_back({w + 0.0805 + 0.00039 * i, 0.4805 + 0.00039 * j});
-    const std::size_t vertices = forwardVerticesAfterThirtyBatches(island, w, false);
+    const std::size_t vertices = afterThirtyBatches(island, w, false).forwardVertices;
     EXPECT_GT(vertices, 1u) << "the forward tree never drew";
-    EXPECT_LE(vertices, 1u + 4u * 5u) << "the forward tree drew more than four probes";
+    EXPECT_LE(vertices, 1u + 4u * 5u + 100u) << "the forward tree drew more than four probes and one full round";
 }
 
 TEST(BITstar2StuckTree, WhileNoBatchHasBroughtAValidSampleATreeRunsAlongAThinCorridor)

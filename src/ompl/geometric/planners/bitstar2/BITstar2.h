@@ -172,11 +172,10 @@ namespace ompl
 
             /** \brief Before the first solution, the draws per batch near a tree that gained no vertex in the last
                 batch although the batch brought valid samples, or while no batch has brought one (a tree in a
-                cavity): each draw is a state near a random vertex of that tree (while no batch has
-                brought a valid sample, near the vertex nearest to a uniform state), kept as that vertex's child when
-                the motion between them is valid. A tree whose last round kept more than half of its
-                draws draws a twentieth of this, at batches ever further apart. In [0, 10^6]; 0 switches this off
-                (stuck_tree_draws_per_batch). */
+                cavity): each draw is a state near a random vertex of that tree (while no batch has brought a valid
+                sample, near the vertex nearest to a uniform state), kept as that vertex's child when the motion
+                between them is valid. A tree whose last round kept more than half of its draws draws a twentieth of
+                this, at batches ever further apart. In [0, 10^6]; 0 switches this off (stuck_tree_draws_per_batch). */
             void setStuckTreeDrawsPerBatch(unsigned int draws);
             /** \brief Get the draws per batch near a stuck tree. */
             unsigned int getStuckTreeDrawsPerBatch() const;

@@ -38,6 +38,7 @@
 #define OMPL_GEOMETRIC_PLANNERS_BITSTAR2_DATASTRUCTURES_STATE_
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -57,8 +58,9 @@ namespace ompl
         {
             class State;
 
-            /** \brief A state's membership of one tree. In the reverse tree the parent is the next state
-                towards the goal, and \e edgeCost is the cost of the motion child -> parent. */
+            /** \brief A state's membership of one tree, held only while the state is a vertex of it. In the
+                reverse tree the parent is the next state towards the goal, and \e edgeCost is the cost of the
+                motion child -> parent. */
             struct TreeVertex
             {
                 /** \brief The parent in this tree (nullptr for a root). */
@@ -70,8 +72,9 @@ namespace ompl
                 /** \brief The children in this tree. */
                 std::vector<State *> children;
                 /** \brief Position in the planner's list of this tree's vertices (for O(1) removal). */
-                std::size_t listIndex{0u};
-                /** \brief Whether the state is a vertex of this tree. */
+                std::uint32_t listIndex{0u};
+                /** \brief Whether the state is a vertex of this tree (false only in State::vertex()'s empty
+                    membership of a state outside the tree). */
                 bool inTree{false};
                 /** \brief Whether this state is a root of this tree. */
                 bool isRoot{false};
@@ -107,38 +110,54 @@ namespace ompl
                     return id_;
                 }
 
-                /** \brief Membership of the tree in the given direction. */
-                TreeVertex &vertex(Direction direction)
-                {
-                    return vertices_[index(direction)];
-                }
-
-                /** \brief Membership of the tree in the given direction. */
+                /** \brief Membership of the tree in the given direction: an empty one (not in the tree, infinite
+                    cost, no parent, no children) if the state is not a vertex of it. */
                 const TreeVertex &vertex(Direction direction) const
                 {
-                    return vertices_[index(direction)];
+                    const auto &membership = vertices_[index(direction)];
+                    return membership ? *membership : outsideTree();
                 }
 
                 /** \brief Whether the state is a vertex of the tree in the given direction. */
                 bool inTree(Direction direction) const
                 {
-                    return vertices_[index(direction)].inTree;
+                    return vertices_[index(direction)] != nullptr;
+                }
+
+                /** \brief Membership of the tree in the given direction, for the tree to change; the state must be
+                    a vertex of it. */
+                TreeVertex &membership(Direction direction)
+                {
+                    return *vertices_[index(direction)];
+                }
+
+                /** \brief Make the state a vertex of the tree in the given direction (parentless, infinite cost). */
+                TreeVertex &joinTree(Direction direction);
+
+                /** \brief Free the membership of the tree in the given direction. */
+                void leaveTree(Direction direction)
+                {
+                    vertices_[index(direction)].reset();
                 }
 
                 /** \brief Admissible estimate of the cost from the starts to this state. */
                 base::Cost costToComeHeuristic{0.0};
                 /** \brief Admissible estimate of the cost from this state to the goal. */
                 base::Cost costToGoHeuristic{0.0};
-                /** \brief The neighbours in the random geometric graph, valid in the batch neighboursBatch. */
-                std::vector<State *> neighbours;
+                /** \brief The neighbours in the random geometric graph, valid in the batch neighboursBatch (none
+                    while no list is cached). */
+                std::unique_ptr<std::vector<State *>> neighbours;
                 /** \brief The batch in which this state became a sample (or a sample again, after pruning). */
-                std::size_t batchAdded{0u};
+                std::uint32_t batchAdded{0u};
                 /** \brief The batch in which neighbours was computed. */
-                std::size_t neighboursBatch{0u};
+                std::uint32_t neighboursBatch{0u};
                 /** \brief Whether the planner lists this state as a meeting point of the two trees. */
                 bool isMeeting{false};
 
             private:
+                /** \brief The membership of a state outside a tree. */
+                static const TreeVertex &outsideTree();
+
                 /** \brief The space that allocated the state (and frees it); the graph that owns the state holds
                     it. */
                 const base::SpaceInformation *si_;
@@ -147,10 +166,11 @@ namespace ompl
                 base::State *state_;
 
                 /** \brief The unique id. */
-                std::size_t id_;
+                std::uint32_t id_;
 
-                /** \brief Membership of the forward and the reverse tree, indexed by index(Direction). */
-                TreeVertex vertices_[2];
+                /** \brief Membership of the forward and the reverse tree, indexed by index(Direction), allocated
+                    while the state is a vertex of the tree: most states of the graph are vertices of neither. */
+                std::unique_ptr<TreeVertex> vertices_[2];
             };
 
             /** \brief The nearest-neighbour structure OMPL chooses for the planner's space, over states by the

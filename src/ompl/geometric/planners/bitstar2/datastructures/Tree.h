@@ -95,13 +95,14 @@ namespace ompl
                 void updateDescendantCosts(State *state, Updated &&updated)
                 {
                     // Iterative depth-first walk (trees can be deep).
-                    std::vector<State *> stack(state->vertex(direction_).children);
+                    std::vector<State *> stack(state->membership(direction_).children);
                     while (!stack.empty())
                     {
                         State *current = stack.back();
                         stack.pop_back();
-                        TreeVertex &vertex = current->vertex(direction_);
-                        vertex.cost = objective_->combineCosts(vertex.parent->vertex(direction_).cost, vertex.edgeCost);
+                        TreeVertex &vertex = current->membership(direction_);
+                        vertex.cost =
+                            objective_->combineCosts(vertex.parent->membership(direction_).cost, vertex.edgeCost);
                         updated(current);
                         stack.insert(stack.end(), vertex.children.begin(), vertex.children.end());
                     }

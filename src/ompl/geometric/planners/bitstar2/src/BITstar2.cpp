@@ -949,7 +949,7 @@ namespace ompl
             {
                 s->isMeeting = false;
                 if (!prunable[s->id()])
-                    s->batchAdded = batches_.load();
+                    s->batchAdded = static_cast<std::uint32_t>(batches_.load());
             }
         }
 

@@ -37,8 +37,10 @@
 #include "ompl/geometric/planners/bitstar2/datastructures/RandomGeometricGraph.h"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
+#include "ompl/util/Exception.h"
 #include "ompl/util/GeometricEquations.h"
 
 namespace ompl
@@ -66,10 +68,12 @@ namespace ompl
 
             State *RandomGeometricGraph::addState(const base::State *state, std::size_t batch)
             {
+                if (nextId_ > std::numeric_limits<std::uint32_t>::max())
+                    throw Exception("BITstar2: more than 2^32 states drawn in one problem");
                 states_.push_back(std::make_unique<State>(si_, nextId_++));
                 State *added = states_.back().get();
                 si_->copyState(added->raw(), state);
-                added->batchAdded = batch;
+                added->batchAdded = static_cast<std::uint32_t>(batch);
                 nearest_->add(added);
                 return added;
             }
@@ -96,8 +100,8 @@ namespace ompl
                 all.reserve(states_.size());
                 for (const auto &state : states_)
                 {
-                    std::vector<State *>().swap(state->neighbours);
-                    state->neighboursBatch = std::numeric_limits<std::size_t>::max();
+                    state->neighbours.reset();
+                    state->neighboursBatch = std::numeric_limits<std::uint32_t>::max();
                     all.push_back(state.get());
                 }
                 nearest_->clear();
@@ -119,25 +123,27 @@ namespace ompl
 
             const std::vector<State *> &RandomGeometricGraph::neighbours(State *state, std::size_t batch)
             {
-                if (state->neighboursBatch != batch)
+                if (!state->neighbours || state->neighboursBatch != batch)
                 {
-                    state->neighbours.clear();
+                    if (!state->neighbours)
+                        state->neighbours = std::make_unique<std::vector<State *>>();
+                    state->neighbours->clear();
                     if (useKNearest_)
-                        nearest_->nearestK(state, k_ + 1u, state->neighbours);
+                        nearest_->nearestK(state, k_ + 1u, *state->neighbours);
                     else
-                        nearest_->nearestR(state, radius_, state->neighbours);
-                    state->neighboursBatch = batch;
+                        nearest_->nearestR(state, radius_, *state->neighbours);
+                    state->neighboursBatch = static_cast<std::uint32_t>(batch);
                     cached_.push_back(state);
                 }
-                return state->neighbours;
+                return *state->neighbours;
             }
 
             void RandomGeometricGraph::releaseNeighbours()
             {
                 for (State *state : cached_)
                 {
-                    std::vector<State *>().swap(state->neighbours);
-                    state->neighboursBatch = std::numeric_limits<std::size_t>::max();
+                    state->neighbours.reset();
+                    state->neighboursBatch = std::numeric_limits<std::uint32_t>::max();
                 }
                 cached_.clear();
             }

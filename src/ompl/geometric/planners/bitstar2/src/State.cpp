@@ -45,13 +45,27 @@ namespace ompl
         namespace bitstar2
         {
             State::State(const base::SpaceInformationPtr &si, std::size_t id)
-                : si_(si.get()), state_(si->allocState()), id_(id)
+                : si_(si.get()), state_(si->allocState()), id_(static_cast<std::uint32_t>(id))
             {
             }
 
             State::~State()
             {
                 si_->freeState(state_);
+            }
+
+            TreeVertex &State::joinTree(Direction direction)
+            {
+                auto &membership = vertices_[index(direction)];
+                membership = std::make_unique<TreeVertex>();
+                membership->inTree = true;
+                return *membership;
+            }
+
+            const TreeVertex &State::outsideTree()
+            {
+                static const TreeVertex outside;
+                return outside;
             }
 
             std::unique_ptr<NearestNeighbors<State *>> allocNearestNeighbors(const base::Planner *planner)

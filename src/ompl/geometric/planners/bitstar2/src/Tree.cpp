@@ -37,6 +37,7 @@
 #include "ompl/geometric/planners/bitstar2/datastructures/Tree.h"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace ompl
 {
@@ -71,9 +72,8 @@ namespace ompl
 
             void Tree::addVertex(State *state)
             {
-                TreeVertex &vertex = state->vertex(direction_);
-                vertex.inTree = true;
-                vertex.listIndex = vertices_.size();
+                TreeVertex &vertex = state->joinTree(direction_);
+                vertex.listIndex = static_cast<std::uint32_t>(vertices_.size());
                 vertices_.push_back(state);
                 nearest_->add(state);
                 ++numVertices_;
@@ -82,7 +82,7 @@ namespace ompl
             void Tree::addRoot(State *state)
             {
                 addVertex(state);
-                TreeVertex &vertex = state->vertex(direction_);
+                TreeVertex &vertex = state->membership(direction_);
                 vertex.isRoot = true;
                 vertex.parent = nullptr;
                 vertex.cost = objective_->identityCost();
@@ -92,42 +92,43 @@ namespace ompl
 
             bool Tree::connect(State *parent, State *child, const base::Cost &edgeCost)
             {
-                TreeVertex &vertex = child->vertex(direction_);
-                const bool added = !vertex.inTree;
+                const bool added = !child->inTree(direction_);
                 if (added)
                 {
                     addVertex(child);
                     ++growth_;
                 }
-                else
-                    eraseChild(vertex.parent->vertex(direction_), child);
+                TreeVertex &vertex = child->membership(direction_);
+                if (!added)
+                    eraseChild(vertex.parent->membership(direction_), child);
                 vertex.parent = parent;
                 vertex.edgeCost = edgeCost;
-                vertex.cost = objective_->combineCosts(parent->vertex(direction_).cost, edgeCost);
-                parent->vertex(direction_).children.push_back(child);
+                TreeVertex &parentVertex = parent->membership(direction_);
+                vertex.cost = objective_->combineCosts(parentVertex.cost, edgeCost);
+                parentVertex.children.push_back(child);
                 return added;
             }
 
             void Tree::removeSubtree(State *state, std::vector<State *> &removed)
             {
-                TreeVertex &top = state->vertex(direction_);
+                TreeVertex &top = state->membership(direction_);
                 if (top.parent != nullptr)
-                    eraseChild(top.parent->vertex(direction_), state);
+                    eraseChild(top.parent->membership(direction_), state);
                 std::vector<State *> stack{state};
                 while (!stack.empty())
                 {
                     State *current = stack.back();
                     stack.pop_back();
                     removed.push_back(current);
-                    TreeVertex &vertex = current->vertex(direction_);
+                    const TreeVertex &vertex = current->membership(direction_);
                     stack.insert(stack.end(), vertex.children.begin(), vertex.children.end());
                     // O(1) removal from the vertex list: the last vertex takes the removed one's place.
                     State *last = vertices_.back();
                     vertices_[vertex.listIndex] = last;
-                    last->vertex(direction_).listIndex = vertex.listIndex;
+                    last->membership(direction_).listIndex = vertex.listIndex;
                     vertices_.pop_back();
                     --numVertices_;
-                    vertex = TreeVertex();
+                    current->leaveTree(direction_);
                 }
             }
 

@@ -124,9 +124,17 @@ namespace ompl
                     return k_;
                 }
 
-                /** \brief The neighbours of \e state, computed once per \e batch (states are added only when a batch
-                    starts). The list contains \e state itself. */
+                /** \brief The neighbours of \e state in \e batch (states are added only when a batch starts); the
+                    list contains \e state itself. While caching is on, a list is cached on its state for the rest
+                    of the batch (a new sample's look-up and its expansion share it); else it is computed at every
+                    call. The reference is valid until the next call. */
                 const std::vector<State *> &neighbours(State *state, std::size_t batch);
+
+                /** \brief Cache the neighbour lists computed from here on (the default), or not. */
+                void setCacheNeighbours(bool cache)
+                {
+                    cacheNeighbours_ = cache;
+                }
 
                 /** \brief Free the cached neighbour lists, so that the cache holds the current batch's only. Costs
                     the number of lists cached, not the number of states. */
@@ -144,6 +152,12 @@ namespace ompl
 
                 /** \brief The states whose neighbour list is cached (those releaseNeighbours() frees). */
                 std::vector<State *> cached_;
+
+                /** \brief Whether neighbours() caches the lists it computes. */
+                bool cacheNeighbours_{true};
+
+                /** \brief The list of the last call to neighbours() that was not cached. */
+                std::vector<State *> uncached_;
 
                 /** \brief The id of the next state added. */
                 std::size_t nextId_{0u};

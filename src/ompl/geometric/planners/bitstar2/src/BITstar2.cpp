@@ -506,8 +506,11 @@ namespace ompl
                     for (bitstar2::State *vertex : tree(d).vertices())
                         queueExpansion(vertex, d);
             }
-            // Neighbour lists of earlier batches are stale: free them, so the cache holds this batch's only.
+            // Neighbour lists of earlier batches are stale: free them, so the cache holds this batch's only. A full
+            // search looks up and expands every state: cached, its lists would hold k entries for every state of
+            // the graph.
             graph_.releaseNeighbours();
+            graph_.setCacheNeighbours(!fullSearch);
             const auto &states = graph_.states();
             for (std::size_t i = fullSearch ? 0u : lookupFrom_; i < states.size(); ++i)
                 if (fullSearch || states[i]->batchAdded == batches_.load())

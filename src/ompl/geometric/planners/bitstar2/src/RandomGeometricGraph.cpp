@@ -61,6 +61,7 @@ namespace ompl
                     nearest_->clear();
                 states_.clear();
                 cached_.clear();
+                cacheNeighbours_ = true;
                 nextId_ = 0u;
                 radius_ = 0.0;
                 k_ = 0u;
@@ -123,19 +124,23 @@ namespace ompl
 
             const std::vector<State *> &RandomGeometricGraph::neighbours(State *state, std::size_t batch)
             {
-                if (!state->neighbours || state->neighboursBatch != batch)
+                if (state->neighbours && state->neighboursBatch == batch)
+                    return *state->neighbours;
+                std::vector<State *> *list = &uncached_;
+                if (cacheNeighbours_)
                 {
                     if (!state->neighbours)
                         state->neighbours = std::make_unique<std::vector<State *>>();
-                    state->neighbours->clear();
-                    if (useKNearest_)
-                        nearest_->nearestK(state, k_ + 1u, *state->neighbours);
-                    else
-                        nearest_->nearestR(state, radius_, *state->neighbours);
+                    list = state->neighbours.get();
                     state->neighboursBatch = static_cast<std::uint32_t>(batch);
                     cached_.push_back(state);
                 }
-                return *state->neighbours;
+                list->clear();
+                if (useKNearest_)
+                    nearest_->nearestK(state, k_ + 1u, *list);
+                else
+                    nearest_->nearestR(state, radius_, *list);
+                return *list;
             }
 
             void RandomGeometricGraph::releaseNeighbours()

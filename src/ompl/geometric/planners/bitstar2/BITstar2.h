@@ -42,7 +42,6 @@
 #include <limits>
 #include <memory>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -53,6 +52,7 @@
 
 #include "ompl/geometric/planners/bitstar2/datastructures/ConnectionStrategy.h"
 #include "ompl/geometric/planners/bitstar2/datastructures/Direction.h"
+#include "ompl/geometric/planners/bitstar2/datastructures/EdgeCache.h"
 #include "ompl/geometric/planners/bitstar2/datastructures/RandomGeometricGraph.h"
 #include "ompl/geometric/planners/bitstar2/datastructures/SearchQueue.h"
 #include "ompl/geometric/planners/bitstar2/datastructures/State.h"
@@ -523,7 +523,7 @@ namespace ompl
             bitstar2::SearchQueue queue_;
 
             /** \brief Every checked edge and whether it is valid, keyed by the ids of its states. */
-            std::unordered_map<std::uint64_t, bool> checkedEdges_;
+            bitstar2::EdgeCache checkedEdges_;
 
             /** \brief Whether the space's interpolation is symmetric (one cache entry per unordered pair). */
             bool symmetricMotions_{true};

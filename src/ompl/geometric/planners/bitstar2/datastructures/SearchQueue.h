@@ -72,11 +72,11 @@ namespace ompl
                 State *parent;
                 /** \brief The edge's child (nullptr for the other kinds). */
                 State *child;
-                /** \brief The tree the entry belongs to (FORWARD for a look-up, which serves both trees). */
-                Direction direction;
                 /** \brief The sort key, a lower bound on the cost of a solution through the entry. */
                 base::Cost key;
-                /** \brief What processing the entry does. */
+                /** \brief The tree the entry belongs to (FORWARD for a look-up, which serves both trees). */
+                Direction direction;
+                /** \brief What processing the entry does (declared next to the direction: an entry is 32 bytes). */
                 Kind kind;
             };
 

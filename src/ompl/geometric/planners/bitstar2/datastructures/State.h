@@ -158,15 +158,15 @@ namespace ompl
                 /** \brief The membership of a state outside a tree. */
                 static const TreeVertex &outsideTree();
 
+                /** \brief The unique id (declared next to the flag above, so that the two share eight bytes). */
+                std::uint32_t id_;
+
                 /** \brief The space that allocated the state (and frees it); the graph that owns the state holds
                     it. */
                 const base::SpaceInformation *si_;
 
                 /** \brief The OMPL state. */
                 base::State *state_;
-
-                /** \brief The unique id. */
-                std::uint32_t id_;
 
                 /** \brief Membership of the forward and the reverse tree, indexed by index(Direction), allocated
                     while the state is a vertex of the tree: most states of the graph are vertices of neither. */

@@ -233,7 +233,7 @@ namespace ompl
             graph_.clear();
             changedMeetings_.clear();
             pendingRoots_.clear();
-            std::unordered_map<std::uint64_t, bool>().swap(checkedEdges_);
+            checkedEdges_.clear();
             stuckDraws_[0] = StuckDraws{};
             stuckDraws_[1] = StuckDraws{};
             batchSamples_ = 0u;
@@ -524,7 +524,7 @@ namespace ompl
             if (!better(opt_->combineCosts(toCome, toGo), bestCost_))
                 return;
             const base::Cost key = opt_->betterCost(queueKey(toCome, toGo), queueKey(toGo, toCome));
-            queue_.push(QueueEntry{sample, nullptr, Direction::FORWARD, key, QueueEntry::Kind::LOOKUP});
+            queue_.push(QueueEntry{sample, nullptr, key, Direction::FORWARD, QueueEntry::Kind::LOOKUP});
         }
 
         void BITstar2::growStuckTrees(std::size_t endedBatchSamples, const base::PlannerTerminationCondition &ptc)
@@ -860,7 +860,7 @@ namespace ompl
         {
             const base::Cost key = expansionKey(state, direction);
             if (better(key, bestCost_))
-                queue_.push(QueueEntry{state, nullptr, direction, key, QueueEntry::Kind::EXPANSION});
+                queue_.push(QueueEntry{state, nullptr, key, direction, QueueEntry::Kind::EXPANSION});
         }
 
         void BITstar2::expand(bitstar2::State *state, Direction direction)
@@ -887,7 +887,7 @@ namespace ompl
                 return;
             if (childVertex.inTree && !better(via, childVertex.cost))
                 return;
-            queue_.push(QueueEntry{parent, child, direction, queueKey(via, costToGo), QueueEntry::Kind::EDGE});
+            queue_.push(QueueEntry{parent, child, queueKey(via, costToGo), direction, QueueEntry::Kind::EDGE});
         }
 
         void BITstar2::prune()
@@ -959,15 +959,7 @@ namespace ompl
         void BITstar2::forgetCheckedEdges(const std::vector<bool> &removed)
         {
             // Forget checked edges that touch removed states, so the cache stays as small as the graph.
-            for (auto it = checkedEdges_.begin(); it != checkedEdges_.end();)
-            {
-                const std::uint64_t a = it->first >> 32u;
-                const std::uint64_t b = it->first & 0xffffffffu;
-                if (removed[a] || removed[b])
-                    it = checkedEdges_.erase(it);
-                else
-                    ++it;
-            }
+            checkedEdges_.forget(removed);
         }
 
         // ---------------------------------------------------------------------------------------------------
@@ -994,13 +986,12 @@ namespace ompl
             std::uint64_t b = to->id();
             if (symmetricMotions_ && b < a)
                 std::swap(a, b);
-            const std::uint64_t key = (a << 32u) | b;
-            auto found = checkedEdges_.find(key);
-            if (found != checkedEdges_.end())
-                return found->second;
+            const bitstar2::EdgeCache::Result known = checkedEdges_.find(a, b);
+            if (known != bitstar2::EdgeCache::Result::UNKNOWN)
+                return known == bitstar2::EdgeCache::Result::VALID;
             ++edgeChecks_;
             const bool valid = si_->checkMotion(from->raw(), to->raw());
-            checkedEdges_.emplace(key, valid);
+            checkedEdges_.insert(a, b, valid);
             return valid;
         }
 

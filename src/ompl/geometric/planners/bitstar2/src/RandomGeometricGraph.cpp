@@ -41,6 +41,8 @@
 #include <limits>
 
 #include "ompl/util/Exception.h"
+
+#include "ompl/geometric/planners/bitstar2/datastructures/EdgeCache.h"
 #include "ompl/util/GeometricEquations.h"
 
 namespace ompl
@@ -69,8 +71,8 @@ namespace ompl
 
             State *RandomGeometricGraph::addState(const base::State *state, std::size_t batch)
             {
-                if (nextId_ > std::numeric_limits<std::uint32_t>::max())
-                    throw Exception("BITstar2: more than 2^32 states drawn in one problem");
+                if (nextId_ >= EdgeCache::ID_LIMIT)
+                    throw Exception("BITstar2: more than 2^31 states drawn in one problem");
                 states_.push_back(std::make_unique<State>(si_, nextId_++));
                 State *added = states_.back().get();
                 si_->copyState(added->raw(), state);

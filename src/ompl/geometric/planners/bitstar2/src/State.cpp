@@ -45,7 +45,7 @@ namespace ompl
         namespace bitstar2
         {
             State::State(const base::SpaceInformationPtr &si, std::size_t id)
-                : si_(si.get()), state_(si->allocState()), id_(static_cast<std::uint32_t>(id))
+                : id_(static_cast<std::uint32_t>(id)), si_(si.get()), state_(si->allocState())
             {
             }
 

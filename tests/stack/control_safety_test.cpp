@@ -444,6 +444,39 @@ TEST(ObstacleTracker, APersonSettingOffFromStandingMovesWithinItsFirstStepsAndOn
     EXPECT_LT(walkedWhenMoving, 0.45);
 }
 
+TEST(ObstacleTracker, AMovingTrackThatStandsForGoodSettlesAndMovesAgainWhenItSetsOff)
+{
+    // Walks 1 m at 1 m/s, stands 12 s, then walks on at 1 m/s.
+    const auto run = [](double settleTime, double &walkedWhenMovingAgain)
+    {
+        control::ObstacleTrackerParams params;
+        params.settleTime = settleTime;
+        control::ObstacleTracker tracker(params);
+        const Eigen::Vector2d viewer(0.0, -3.0), from(-1.0, 0.0), velocity(1.0, 0.0);
+        bool movedFirst = false, settled = false;
+        walkedWhenMovingAgain = -1.0;
+        for (int k = 0; k <= 160 && walkedWhenMovingAgain < 0.0; ++k)
+        {
+            const double t = 0.1 * k;
+            const double walked = std::min(t, 1.0) + std::max(0.0, t - 13.0);
+            tracker.update(t, visibleArc(from + walked * velocity, 0.25, viewer), viewer);
+            const bool moving = !tracker.moving(t).empty();
+            movedFirst = movedFirst || (moving && t < 1.5);
+            if (t > 12.5 && t <= 13.0)
+                settled = !moving && tracker.tracks().size() == 1u && tracker.tracks().front().settled;
+            if (t > 13.0 && moving && settled)
+                walkedWhenMovingAgain = walked - 1.0;
+        }
+        EXPECT_TRUE(movedFirst);
+        return settled;
+    };
+    double again = -1.0;
+    EXPECT_TRUE(run(10.0, again)) << "standing 12 s, it settles";
+    EXPECT_GE(again, 0.0);
+    EXPECT_LT(again, 0.45) << "it moves again within its first steps";
+    EXPECT_FALSE(run(1e9, again)) << "without settling it stays a moving track that stands";
+}
+
 TEST(ObstacleTracker, AWallIsNoTrack)
 {
     control::ObstacleTracker tracker;

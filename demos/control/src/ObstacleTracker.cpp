@@ -166,6 +166,14 @@ namespace arcnav
                 track.standingSince = t;
                 ++track.moves;
             }
+            if (track.hasMoved && t - track.standingSince >= params_.settleTime)
+            {
+                // Settled: from here on it has to set off as from standing, and where it stands is its birth.
+                track.hasMoved = false;
+                track.settled = true;
+                track.moves = 0;
+                track.birth = track.anchor = track.position();
+            }
             const double speed = track.velocity().norm();
             const bool travelled = track.moves >= 2 && (track.position() - track.birth).norm() >= params_.minTravel;
             // Setting off from standing: one leave of its spot at a speed well above the velocity's uncertainty

@@ -181,9 +181,11 @@ namespace arcnav
             std::vector<control::MovingObstacle> Safety::monitorTracks(double t) const
             {
                 std::vector<control::MovingObstacle> out = tracker_.moving(t);
+                // A moving track that settled (stood the tracker's settleTime) is a possible person too: its points
+                // go into the map and are static obstacles, and the robot passes it slowly.
                 for (const control::Track &tr : tracker_.tracks())
                     if (tr.confirmed && !tr.hasMoved &&
-                        std::find(possible_.begin(), possible_.end(), tr.id) != possible_.end())
+                        (tr.settled || std::find(possible_.begin(), possible_.end(), tr.id) != possible_.end()))
                         out.push_back({tr.id, tr.position(), Eigen::Vector2d::Zero(), tr.radius, true});
                 return out;
             }

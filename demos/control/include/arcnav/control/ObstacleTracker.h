@@ -67,6 +67,12 @@ namespace arcnav
             double startSigmas = 2.0;
             double maxSpeed = 1.8;  ///< faster than people walk: a cluster that jumps, not one that moves [m/s]
             double minRadius = 0.2; ///< the smallest radius given to a track [m]
+            /** \brief A moving track that stays on its spot this long [s] is settled: no longer something that moves
+                but something standing that may be a person (someone waiting at a desk is part of the room by now; a
+                piece of a wall that seemed to move, and whose points were kept out of the map for it, stands for
+                good). It moves again as one who sets off from standing (it leaves its spot with a speed its filter
+                is sure of). */
+            double settleTime = 10.0;
         };
 
         /** \brief One tracked obstacle: a constant-velocity Kalman filter on its cluster's centre. */
@@ -86,6 +92,9 @@ namespace arcnav
                 from standing, it has left its spot once with a speed its filter is sure of (startSpeed,
                 startSigmas). */
             bool hasMoved{false};
+            /** \brief It moved, then stood settleTime on its spot (hasMoved false until it sets off again; this stays
+                true): what it is, is in the map where it settled. */
+            bool settled{false};
             Eigen::Vector2d birth{Eigen::Vector2d::Zero()};  ///< where it was first seen [m]
             Eigen::Vector2d anchor{Eigen::Vector2d::Zero()}; ///< where it was when it last left its spot [m]
             double standingSince{0.0}; ///< since when it has stayed within anchorDistance of \e anchor [s]

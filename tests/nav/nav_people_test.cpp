@@ -240,3 +240,21 @@ TEST(NavPeople, PersonStandingOnTheGoalSincePowerOnIsWaitedFor)
     EXPECT_EQ(s.personContactsMoving, 0) << ::testing::PrintToString(s.decisions);
     EXPECT_EQ(s.collisions, 0);
 }
+
+TEST(NavPeople, PersonWhoLeavesTheGoalPastTheRobotLeavesNoObstacleWhereTheyStood)
+{
+    // As above, but the walker leaves the goal at 45 s back along the corridor, through the robot waiting at its
+    // mouth, and out. The map holds the walker's whole body where it stood; the camera's view from the mouth, 0.8 m
+    // away, does not reach up the edge of its spot, and the scan plane passes there through voxels the camera has
+    // already freed below. Once the scan sees through the middle of the spot, the spot is freed whole.
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(
+        peopleRun("leaves_goal",
+                  "  - {name: stander, route: [[9.0, 3.0], [7.6, 3.0], [7.6, 0.6]], speed: 0.8, start_time: 45.0, "
+                  "ping_pong: false}\n",
+                  "  - {type: box, name: wall_s, center: [10.0, 2.35, 1.0], size: [4.0, 0.1, 2.0]}\n"
+                  "  - {type: box, name: wall_n, center: [10.0, 3.65, 1.0], size: [4.0, 0.1, 2.0]}\n"));
+    EXPECT_TRUE(s.goalReached) << s.ending << ::testing::PrintToString(s.decisions);
+    EXPECT_EQ(s.personContactsMoving, 0) << ::testing::PrintToString(s.decisions);
+    EXPECT_EQ(s.collisions, 0);
+    EXPECT_EQ(occupiedNear(tmp("people_leaves_goal/out/map.bt"), {9.0, 3.0}, 0.3), 0u);
+}

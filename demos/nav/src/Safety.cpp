@@ -322,12 +322,32 @@ namespace arcnav
                 // A person who stood still from before the robot looked (at a desk, waiting) is in the map, and
                 // points on occupied voxels are not tracked: once they are seen to walk, the scan's beams through
                 // where they came from tell that the map is wrong there.
-                std::vector<Eigen::Vector2d> births;
+                // Where each moving track was first seen (kept while the track lives, with whether its spot was
+                // freed whole: freeWhereTheyStood).
+                std::vector<Birth> births;
                 for (const control::Track &tr : tracker_.tracks())
                     if (tr.confirmed && tr.hasMoved)
-                        births.push_back(tr.birth);
-                if (births.empty())
+                    {
+                        const auto it =
+                            std::find_if(births_.begin(), births_.end(), [&](const Birth &b) { return b.id == tr.id; });
+                        // A possible person stood there since before the robot looked; one that settled, since it
+                        // settled: either is in the map with its whole body.
+                        const bool possible =
+                            tr.settled || std::find(possible_.begin(), possible_.end(), tr.id) != possible_.end();
+                        Birth b{tr.id, tr.birth, tr.radius, possible};
+                        if (it != births_.end() && (it->at - tr.birth).norm() < 1e-9)
+                        {
+                            b.possible = b.possible || it->possible;
+                            b.freed = it->freed;
+                        }
+                        births.push_back(b);
+                    }
+                births_ = std::move(births);
+                if (births_.empty())
                     return;
+                std::vector<Eigen::Vector2d> spots;
+                for (const Birth &b : births_)
+                    spots.push_back(b.at);
                 const double res = map.getResolution(), height = lidar_.params().height;
                 for (const Eigen::Vector2d &hit : scan_)
                 {
@@ -337,7 +357,7 @@ namespace arcnav
                     for (double s = model_.radius; s < range - seenThroughGap; s += 0.5 * res)
                     {
                         const Eigen::Vector2d q = robotAt_ + s * dir;
-                        if (!anyWithin(births, q, seenThroughReach))
+                        if (!anyWithin(spots, q, seenThroughReach))
                             continue;
                         const octomap::OcTreeNode *n =
                             map.search(octomap::point3d(float(q.x()), float(q.y()), float(height)));
@@ -351,6 +371,44 @@ namespace arcnav
                                 for (int dy = -1; dy <= 1; ++dy)
                                     freeColumn(map, q + res * Eigen::Vector2d(dx, dy), changes);
                     }
+                }
+                freeWhereTheyStood(map, changes);
+            }
+
+            void Safety::freeWhereTheyStood(octomap::OcTree &map, MapChanges *changes)
+            {
+                // Someone who stood since before the robot looked is in the map with their whole body, and the parts
+                // that neither the scan plane nor the camera's view (from nearby: its top edge) pass through stay.
+                // Once the scan sees through the middle of their spot and nothing stands in it, it is freed whole.
+                const double res = map.getResolution();
+                for (Birth &b : births_)
+                {
+                    if (!b.possible || b.freed || anyWithin(scan_, b.at, b.radius))
+                        continue;
+                    const Eigen::Vector2d to = b.at - robotAt_;
+                    const double d = to.norm();
+                    if (d > trackRange || d < 1e-6)
+                        continue;
+                    const bool through = std::any_of(scan_.begin(), scan_.end(),
+                                                     [&](const Eigen::Vector2d &hit)
+                                                     {
+                                                         const Eigen::Vector2d ray = hit - robotAt_;
+                                                         const double range = ray.norm();
+                                                         if (range < d + b.radius)
+                                                             return false;
+                                                         const Eigen::Vector2d dir = ray / range;
+                                                         const double off =
+                                                             std::abs(dir.x() * to.y() - dir.y() * to.x());
+                                                         return dir.dot(to) > 0.0 && off < seenThroughGap;
+                                                     });
+                    if (!through)
+                        continue;
+                    const int n = int(std::ceil((b.radius + res) / res));
+                    for (int i = -n; i <= n; ++i)
+                        for (int j = -n; j <= n; ++j)
+                            if (res * std::hypot(i, j) <= b.radius + res)
+                                freeColumn(map, b.at + res * Eigen::Vector2d(i, j), changes);
+                    b.freed = true;
                 }
             }
 

@@ -189,6 +189,10 @@ namespace arcnav
                 void updateTracks(double t, const octomap::OcTree &map);
                 /** \brief Frees the voxels the last scan sees through near where moving tracks were first seen. */
                 void clearSeenThrough(octomap::OcTree &map, MapChanges *changes);
+                /** \brief Frees the whole spot (the track's disc, from the floor layer to a person's height) where a
+                    possible person who has walked off stood, once a scan beam passes through its middle (within
+                    seenThroughGap of its centre, returning beyond it) and no scan point lies in it. */
+                void freeWhereTheyStood(octomap::OcTree &map, MapChanges *changes);
                 /** \brief Frees the column of occupied voxels at \e q from the floor layer to a person's height. */
                 void freeColumn(octomap::OcTree &map, const Eigen::Vector2d &q, MapChanges *changes);
                 /** \brief The map's occupied voxels within mapReach of the robot in the body's band, as 2D points
@@ -217,6 +221,16 @@ namespace arcnav
                 control::MonitorAction last_{control::MonitorAction::Pass};
                 std::vector<int> reported_;
                 std::vector<int> possible_; ///< ids of standing tracks that are possible people
+                /** \brief Where a moving track was first seen. */
+                struct Birth
+                {
+                    int id;
+                    Eigen::Vector2d at;
+                    double radius;
+                    bool possible;     ///< a possible person's: it stood there since before the robot looked
+                    bool freed{false}; ///< its spot freed whole (freeWhereTheyStood)
+                };
+                std::vector<Birth> births_;
                 SafetyCounts counts_;
             };
         } // namespace detail

@@ -70,13 +70,14 @@ namespace arcnav
                     // The disc is grown by the collision monitor's distance for people who may set off (its
                     // pausedStopMargin), the planning margin beyond it: a path that passed nearer would be stopped at
                     // its edge. The robot's own volume is left free to plan from.
-                    const double grow = robot.safety->keepOut();
+                    // A settled track (possible) is passed as a possible person is: its disc alone.
+                    const double keepOut = robot.safety->keepOut();
                     const Pose2 at = robot.ekf.pose(robot.sim.time());
                     const double own = robot.model.planningExtent().radius + robot.model.planningMargin;
                     for (const control::MovingObstacle &m : robot.safety->standing(robot.sim.time()))
                         for (double z = 0.5 * res; z < top; z += res)
                         {
-                            const double r = m.radius + grow;
+                            const double r = m.radius + (m.possible ? 0.0 : keepOut);
                             for (double dx = -r; dx <= r; dx += res)
                                 for (double dy = -r; dy <= r; dy += res)
                                 {

@@ -528,6 +528,10 @@ namespace arcnav
                 for (const control::Track &tr : tracker_.tracks())
                     if (tr.confirmed && tr.hasMoved && t - tr.standingSince >= standAfter)
                         out.push_back({tr.id, tr.position(), Eigen::Vector2d::Zero(), tr.radius});
+                    else if (tr.confirmed && !tr.hasMoved && tr.settled)
+                        // A settled track's pixels go into the map, but only once the camera looks its way: until
+                        // then it is a planning obstacle as well (possible: no keep-out).
+                        out.push_back({tr.id, tr.position(), Eigen::Vector2d::Zero(), tr.radius, true});
                 return out;
             }
 

@@ -112,7 +112,8 @@ namespace arcnav
                 {
                     ++counts_.stops;
                 }
-                /** \brief Moving tracks that have stood still for standAfter: obstacles for the planner. */
+                /** \brief Moving tracks that have stood still for standAfter, and settled tracks (marked possible):
+                    obstacles for the planner. */
                 std::vector<control::MovingObstacle> standing(double t) const;
                 /** \brief A moving track or a possible person whose disc comes within \e reach of \e p: its id, else
                     -1. */

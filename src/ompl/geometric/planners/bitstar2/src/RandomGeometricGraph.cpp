@@ -41,9 +41,9 @@
 #include <limits>
 
 #include "ompl/util/Exception.h"
+#include "ompl/util/GeometricEquations.h"
 
 #include "ompl/geometric/planners/bitstar2/datastructures/EdgeCache.h"
-#include "ompl/util/GeometricEquations.h"
 
 namespace ompl
 {

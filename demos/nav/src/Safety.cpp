@@ -184,8 +184,7 @@ namespace arcnav
                 // A moving track that settled (stood the tracker's settleTime) is a possible person too: its points
                 // go into the map and are static obstacles, and the robot passes it slowly.
                 for (const control::Track &tr : tracker_.tracks())
-                    if (tr.confirmed && !tr.hasMoved &&
-                        (tr.settled || std::find(possible_.begin(), possible_.end(), tr.id) != possible_.end()))
+                    if (tr.confirmed && !tr.hasMoved && isPossiblePerson(tr))
                         out.push_back({tr.id, tr.position(), Eigen::Vector2d::Zero(), tr.radius, true});
                 return out;
             }
@@ -332,8 +331,7 @@ namespace arcnav
                             std::find_if(births_.begin(), births_.end(), [&](const Birth &b) { return b.id == tr.id; });
                         // A possible person stood there since before the robot looked; one that settled, since it
                         // settled: either is in the map with its whole body.
-                        const bool possible =
-                            tr.settled || std::find(possible_.begin(), possible_.end(), tr.id) != possible_.end();
+                        const bool possible = isPossiblePerson(tr);
                         Birth b{tr.id, tr.birth, tr.radius, possible};
                         if (it != births_.end() && (it->at - tr.birth).norm() < 1e-9)
                         {
@@ -373,6 +371,11 @@ namespace arcnav
                     }
                 }
                 freeWhereTheyStood(map, changes);
+            }
+
+            bool Safety::isPossiblePerson(const control::Track &tr) const
+            {
+                return tr.settled || std::find(possible_.begin(), possible_.end(), tr.id) != possible_.end();
             }
 
             void Safety::freeWhereTheyStood(octomap::OcTree &map, MapChanges *changes)

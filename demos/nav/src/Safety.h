@@ -194,6 +194,9 @@ namespace arcnav
                     possible person who has walked off stood, once a scan beam passes through its middle (within
                     seenThroughGap of its centre, returning beyond it) and no scan point lies in it. */
                 void freeWhereTheyStood(octomap::OcTree &map, MapChanges *changes);
+                /** \brief Whether \e tr is passed as a possible person: it stood since before the robot looked, or it
+                    settled. */
+                bool isPossiblePerson(const control::Track &tr) const;
                 /** \brief Frees the column of occupied voxels at \e q from the floor layer to a person's height. */
                 void freeColumn(octomap::OcTree &map, const Eigen::Vector2d &q, MapChanges *changes);
                 /** \brief The map's occupied voxels within mapReach of the robot in the body's band, as 2D points

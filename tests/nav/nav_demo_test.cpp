@@ -572,3 +572,33 @@ TEST(NavDemo, BetterPathThatAppearsWhileDrivingIsTaken)
     EXPECT_TRUE(s.goalReached) << all;
     EXPECT_EQ(s.collisions, 0);
 }
+
+TEST(NavDemo, StopBeforeATableCornerThatRepeatsIsBackedOutOfAndTheGoalReached)
+{
+    // Two tables 0.88 m apart: the planning body (0.41 m round with its margin) just fits between them, the collision
+    // monitor's stop zone (0.35 m) with 6 cm to spare. The robot comes into the gap at an angle, a few centimetres off
+    // the path, and the monitor stops it before the east table's corner; the paths planned where it stands (from a
+    // free pose 0.1 m away: its own is blocked on the planning map) curve into the same corner, every time. Backing
+    // off 0.2 m gives the follower the room to line up with the next path.
+    const std::string dir = tmp("demo_table_gap");
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/world.yaml")
+        << "name: table_gap\nobjects:\n"
+        << "  - {type: room, min: [5.0, 7.0], max: [13.0, 16.2], height: 2.0}\n"
+        << "  - {type: table, name: desk_w, center: [7.938, 12.048], size: [1.572, 0.789], height: 0.746, yaw: 1.571}\n"
+        << "  - {type: table, name: table_e, center: [10.095, 12.603], size: [1.779, 1.134], height: 0.746, yaw: 0}\n";
+    arcnav::nav::DemoOptions options = shortRun(dir + "/world.yaml", dir + "/out");
+    options.hasStart = options.hasGoal = true;
+    options.start = Eigen::Vector3d(7.75, 13.95, -1.437);
+    options.goal = Eigen::Vector2d(8.77, 9.0);
+    options.seed = 532;
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(options);
+    const std::string all = ::testing::PrintToString(s.decisions);
+    auto find = [&s](const std::string &what, std::size_t from) { return findDecision(s, what, from); };
+    const std::size_t stop = find("the collision monitor stops the robot: a static obstacle", 0),
+                      back = find("back up 0.20 m", stop), goal = find("goal reached", back);
+    ASSERT_LT(goal, s.decisions.size()) << all;
+    EXPECT_TRUE(s.goalReached) << all;
+    EXPECT_EQ(s.collisions, 0);
+    EXPECT_GT(s.minWorldClearance, 0.0);
+}

@@ -128,6 +128,7 @@ TEST(CollisionMonitor, StopsAtAnObstacleInTheStopZoneOnlyWhenTheCommandApproache
     EXPECT_EQ(forward.action, control::MonitorAction::Stop);
     EXPECT_EQ(forward.command.v, 0.0);
     EXPECT_NEAR(forward.clearance, 0.03, 1e-9);
+    EXPECT_TRUE(forward.byStatic); // the static points decided: the path follower may back out of it
     // Backing away, or turning on the spot (the round footprint does not move), is let through.
     EXPECT_EQ(monitor.check(0.1, origin, {0.0, 0.0}, {-0.2, 0.0}).action, control::MonitorAction::Pass);
     const auto turn = monitor.check(0.2, origin, {0.0, 0.0}, {0.0, 1.0});
@@ -174,6 +175,7 @@ TEST(CollisionMonitor, StopsForAPersonAboutToCrossAndDrivesOnOnceThePredictionCl
     const auto d = monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.0});
     EXPECT_EQ(d.action, control::MonitorAction::Stop);
     EXPECT_EQ(d.obstacle, 7);
+    EXPECT_FALSE(d.byStatic);
     EXPECT_EQ(d.command.v, 0.0);
     // Without its predicted motion (standing there) the person is not in the way.
     monitor.setObstacles(0.0, {}, {person({1.0, -1.0}, {0.0, 0.0})});

@@ -402,6 +402,7 @@ namespace arcnav
                     std::abs(d.command.v) < params_.minApproachSpeed ? MonitorAction::Stop : MonitorAction::Approach;
                 if (d.action == MonitorAction::Stop)
                     d.command = {0.0, 0.0};
+                d.byStatic = !paused;
                 d.reason = (paused ? "within " + fmt(params_.pausedStopMargin) +
                                          " m of a person standing who may set off in " + fmt(ttc) + " s"
                                    : "a static obstacle in the stop zone in " + fmt(ttc) + " s") +

@@ -118,6 +118,7 @@ namespace arcnav
                     // even where the follower would first turn on the spot) is: a turn on the spot is always clear.
                     const bool latched = !stoppedBy_.empty();
                     stoppedBy_.clear();
+                    stoppedByStatic_ = false;
                     if (robot_.safety && robot_.safety->monitoring())
                     {
                         VelocityCommand probe = step.command;
@@ -125,7 +126,10 @@ namespace arcnav
                             probe.v = std::max(probe.v, 0.25);
                         const control::MonitorDecision d = robot_.safety->preview(t, p, current, probe);
                         if (d.action == control::MonitorAction::Stop || d.action == control::MonitorAction::GiveWay)
+                        {
                             stoppedBy_ = d.reason;
+                            stoppedByStatic_ = d.action == control::MonitorAction::Stop && d.byStatic;
+                        }
                     }
                     const control::NavigationAction action =
                         monitor_.update(t, stoppedBy_.empty() ? step.status : control::FollowStatus::Blocked);
@@ -215,6 +219,58 @@ namespace arcnav
                     robot_.step(controlPeriod, {0.0, 0.0});
                     checkTruth();
                 }
+            }
+
+            bool PathFollowing::staticStopRepeats(const Pose2 &p)
+            {
+                const Eigen::Vector2d at(p.x, p.y);
+                const bool repeats = staticStopKnown_ && (at - staticStopAt_).norm() < backUpSpot;
+                staticStopKnown_ = true;
+                staticStopAt_ = at;
+                return repeats;
+            }
+
+            Pose2 PathFollowing::backUp(double t)
+            {
+                decide_(t, "the stop before a static obstacle repeats where the robot stands: back up " +
+                               fmt(backUpDistance) + " m, then replan");
+                doing("backing up");
+                const Pose2 start = robot_.ekf.pose(t);
+                const VelocityCommand back{-backUpSpeed, 0.0};
+                const double end = t + 2.0 * backUpDistance / backUpSpeed;
+                Pose2 at = start;
+                while (robot_.sim.time() < end - 1e-9)
+                {
+                    const double now = robot_.sim.time();
+                    if (events_)
+                        events_(now);
+                    senseLive(now);
+                    if (now >= nextMap_ - 1e-9)
+                    {
+                        robot_.mapFrame(world_);
+                        nextMap_ += mapPeriod;
+                    }
+                    at = robot_.ekf.pose(now);
+                    if (std::hypot(at.x - start.x, at.y - start.y) >= backUpDistance)
+                        break;
+                    const VelocityCommand current{robot_.ekf.forwardSpeed(), robot_.ekf.yawRate()};
+                    const control::MonitorDecision d = robot_.safety->preview(now, at, current, back);
+                    if (d.action != control::MonitorAction::Pass && d.action != control::MonitorAction::Slowdown)
+                    {
+                        decide_(now, "backing up stopped after " + fmt(std::hypot(at.x - start.x, at.y - start.y)) +
+                                         " m: " + d.reason);
+                        break;
+                    }
+                    robot_.step(controlPeriod, back);
+                    checkTruth();
+                }
+                // Come to a stop before planning: the plan starts from where the robot stands.
+                while (std::abs(robot_.ekf.forwardSpeed()) > 0.01 && robot_.sim.time() < end + 1.0)
+                {
+                    robot_.step(controlPeriod, {0.0, 0.0});
+                    checkTruth();
+                }
+                return robot_.ekf.pose(robot_.sim.time());
             }
 
             PlanAndSmooth PathFollowing::firstLeg(const Pose2 &from)
@@ -398,8 +454,14 @@ namespace arcnav
             void PathFollowing::replan(const Pose2 &p, double t)
             {
                 decide_(t, "blocked for " + fmt(options_.waitTimeout, 1) + " s: replan on the updated map");
+                // A static obstacle does not step aside: a stop before one that outlasts the wait again where the
+                // last one did is one the new path did not get out of (it starts where the planning body already
+                // touches the obstacle, and curves into it). Back off first, then plan from there.
+                Pose2 from = p;
+                if (options_.backUp && stoppedByStatic_ && staticStopRepeats(p))
+                    from = backUp(t);
                 robot_.mapFrame(world_);
-                const PlanAndSmooth r = planWaitingForGoal(p);
+                const PlanAndSmooth r = planWaitingForGoal(from);
                 if (r.plan.solved)
                     follow(r);
                 else

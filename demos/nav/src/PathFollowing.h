@@ -111,6 +111,17 @@ namespace arcnav
                 void senseLive(double t);
                 /** \brief Stand for \e seconds, sensing and mapping. */
                 void standFor(double seconds);
+                /** \brief The back-up recovery (Nav2's BackUp behaviour): straight back along the robot's heading at
+                    backUpSpeed, through the safety stage, sensing and mapping, until backUpDistance is driven, the
+                    monitor would stop or turn the backward command, or twice the time it takes; returns where it
+                    ended. */
+                Pose2 backUp(double t);
+                /** \brief Whether \e p is where the last static stop outlasted the wait (within backUpSpot); records
+                    \e p as that place. */
+                bool staticStopRepeats(const Pose2 &p);
+                static constexpr double backUpDistance = 0.2; ///< [m]
+                static constexpr double backUpSpeed = 0.15;   ///< [m/s]
+                static constexpr double backUpSpot = 0.15;    ///< [m]
                 /** \brief A leg from \e from; while there is none and a moving track or a possible person holds the
                     goal, stand (a second at a time, for up to goalPatience) and plan again: a goal blocked by
                     someone is waited for. */
@@ -159,6 +170,9 @@ namespace arcnav
                 double lastLiveFrame_{0.0}; ///< when the live camera last gave a usable frame
                 std::string silent_;        ///< the sensor the robot stands for (empty: driving)
                 std::string stoppedBy_; ///< why the collision monitor stops this step's command (empty: it does not)
+                bool stoppedByStatic_{false};                           ///< the static points alone stop it
+                bool staticStopKnown_{false};                           ///< a static stop has outlasted the wait before
+                Eigen::Vector2d staticStopAt_{Eigen::Vector2d::Zero()}; ///< where the robot stood then
                 int controlSteps_{0};
                 FollowOutcome out_;
                 std::vector<Eigen::Vector2d> current_; ///< the path being followed

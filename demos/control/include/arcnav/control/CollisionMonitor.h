@@ -148,7 +148,9 @@ namespace arcnav
             VelocityCommand command;                                         ///< what to send to the wheels
             double clearance{std::numeric_limits<double>::infinity()};       ///< footprint to nearest obstacle now [m]
             double timeToCollision{std::numeric_limits<double>::infinity()}; ///< along the command [s]
-            int obstacle{-1};   ///< the moving obstacle that decided (-1: the static points, or none)
+            int obstacle{-1}; ///< the moving obstacle that decided (-1: the static points, or none)
+            /** \brief The static points alone decided: an approach to them, or a stop before them. */
+            bool byStatic{false};
             std::string reason; ///< one sentence
         };
 

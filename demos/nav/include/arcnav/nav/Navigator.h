@@ -187,6 +187,10 @@ namespace arcnav
                 predicted motion feeds the collision monitor, their points are kept out of the map, and a goal they
                 hold is waited for; false: none of that. */
             bool tracking{true};
+            /** \brief Back-up recovery: when the collision monitor's stop before a static obstacle outlasts the wait
+                again where the robot stood at the last such timeout, the robot backs off before it replans (see
+                doc/stack.md); false: it replans where it stands. */
+            bool backUp{true};
             /** \brief Write the drive as a PNG sequence, a frame every second of simulated time, into outDir/drive. */
             bool animate{false};
             LogFunction log;   ///< decisions and phase lines (may be empty)

@@ -602,3 +602,19 @@ TEST(NavDemo, StopBeforeATableCornerThatRepeatsIsBackedOutOfAndTheGoalReached)
     EXPECT_EQ(s.collisions, 0);
     EXPECT_GT(s.minWorldClearance, 0.0);
 }
+
+TEST(NavDemo, GoalLeftByAWalkerWhoWalkedIntoTheWaitingRobotIsReachedAfterALookRound)
+{
+    // Generated world 522 (the batch's seed-500 worlds): a walker paces round the goal, which is out of reach from
+    // the waypoint the robot heads for first. The robot waits there for the walker to leave the goal; the walker
+    // walks into it and away, and the plan that follows finds no path (the map round the goal is as the walker left
+    // it). A turn on the spot maps it again, and a plan after that reaches the goal.
+    const std::string dir = tmp("batch_522");
+    std::string out, err;
+    ASSERT_EQ(runCli("demo-batch --worlds 1 --seed 522 --short --max-drive 120 --out " + dir, out, err), 0) << err;
+    EXPECT_NE(err.find("world 522: reached"), std::string::npos) << out << err;
+    const std::string log = readAll(dir + "/run_522/decisions.log");
+    const auto again = log.find("turn on the spot to map, then plan again");
+    ASSERT_NE(again, std::string::npos) << log;
+    EXPECT_NE(log.find("goal reached", again), std::string::npos) << log;
+}

@@ -375,9 +375,28 @@ namespace arcnav
                 follow(*leg);
             }
 
+            void PathFollowing::lookAround()
+            {
+                doing("turning on the spot to map");
+                mappingDrive(robot_, world_, MappingDrive{0.0, 0.0, false, 0.0}, mapFramePeriod(options_.shortMode),
+                             {});
+                lastLookAround_ = robot_.sim.time();
+            }
+
+            PlanAndSmooth PathFollowing::planLookingAround(const Pose2 &from)
+            {
+                const PlanAndSmooth r = planWaitingForGoal(from);
+                if (r.plan.solved || robot_.sim.time() - lastLookAround_ < lookAroundAge)
+                    return r;
+                decide_(robot_.sim.time(),
+                        "no path (" + legs_.failure() + "): turn on the spot to map, then plan again");
+                lookAround();
+                return planWaitingForGoal(robot_.ekf.pose(robot_.sim.time()));
+            }
+
             bool PathFollowing::replanOnNewMap(const Pose2 &p, double t)
             {
-                const PlanAndSmooth r = planWaitingForGoal(p);
+                const PlanAndSmooth r = planLookingAround(p);
                 if (!r.plan.solved)
                 {
                     giveUp("goal unreachable on the map at " + fmt(t, 1) + " s: " + legs_.failure());
@@ -437,10 +456,8 @@ namespace arcnav
             {
                 // A waypoint: look around, then the next leg.
                 decide_(t, "waypoint reached: turn on the spot to map, then plan on");
-                doing("turning on the spot at a waypoint");
-                mappingDrive(robot_, world_, MappingDrive{0.0, 0.0, false, 0.0}, mapFramePeriod(options_.shortMode),
-                             {});
-                const PlanAndSmooth r = planWaitingForGoal(robot_.ekf.pose(robot_.sim.time()));
+                lookAround();
+                const PlanAndSmooth r = planLookingAround(robot_.ekf.pose(robot_.sim.time()));
                 if (!r.plan.solved)
                 {
                     giveUp("goal unreachable from the waypoint: " + legs_.failure());

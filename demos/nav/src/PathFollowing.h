@@ -141,6 +141,15 @@ namespace arcnav
                 void replanWhileDriving(double t);
                 /** \brief A new leg from \e p after the map filled in the path; false when there is none. */
                 bool replanOnNewMap(const Pose2 &p, double t);
+                /** \brief Turn once on the spot, mapping (as at a waypoint). */
+                void lookAround();
+                /** \brief planWaitingForGoal from \e from; when it finds no leg and the robot has not looked round in
+                    the last lookAroundAge seconds, it turns on the spot to map and plans once more (Nav2's spin
+                    recovery): the map changes as the robot drives, and what blocks the way to the goal may be space
+                    half seen (hidden voxels round the goal, a person's trail). */
+                PlanAndSmooth planLookingAround(const Pose2 &from);
+                static constexpr double lookAroundAge = 5.0; ///< [s]
+                double lastLookAround_{-1e9};                ///< when the robot last turned on the spot to map
                 void reportChange(control::NavigationAction action, const control::FollowResult &step, double t);
                 Next act(control::NavigationAction action, const Pose2 &p, double t);
                 bool nextLeg(double t);

@@ -45,6 +45,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/planners/bitstar2/datastructures/PathShortcut.h>
 
+#include "ScriptedSampler.h"
 #include "TestSupport.h"
 
 using namespace arcnav;
@@ -196,4 +197,84 @@ TEST(BITstar2Shortcut, FirstSolutionIsPublishedAsFoundThenShortened)
     std::sort(without.begin(), without.end());
     EXPECT_LT(withShortcuts[5], 1.05 * kOptimum);
     EXPECT_GT(without[5], 1.05 * kOptimum);
+}
+
+namespace
+{
+    // Two routes through a wall (x in [0.35, 0.65]) from (0.1, 0.5) to (0.9, 0.5): route A over the top, through a
+    // gap at y in (0.96, 1]; route B through a channel at y in (0.56, 0.60), behind two fences
+    // (x in [0.2, 0.3] and [0.7, 0.8], y in [0.45, 0.7]) that a path through B's samples passes below. B is the
+    // shorter route, but the graph's path through its samples zig-zags and costs more than A's path shortened.
+    bool inTwoRoutesObstacle(double x, double y)
+    {
+        const bool wall = x >= 0.35 && x <= 0.65 && !(y > 0.56 && y < 0.60) && !(y > 0.96);
+        const bool fences = ((x >= 0.2 && x <= 0.3) || (x >= 0.7 && x <= 0.8)) && y >= 0.45 && y <= 0.7;
+        return wall || fences;
+    }
+
+    double lengthThrough(const std::vector<std::array<double, 2>> &points)
+    {
+        double length = 0.0;
+        for (std::size_t i = 0u; i + 1u < points.size(); ++i)
+            length += std::hypot(points[i + 1u][0] - points[i][0], points[i + 1u][1] - points[i][1]);
+        return length;
+    }
+} // namespace
+
+TEST(BITstar2Shortcut, AGraphSolutionCostlierThanTheShortenedPathIsStillFoundAndShortenedBelowIt)
+{
+    // The first batch brings route A's samples (and states in the wall): the graph's path over the top, shortened.
+    // The second brings route B's: the graph's path through them costs more than A's shortened path, less than A's
+    // graph path; shortened, it costs less than any path over the top. The search is bounded by the graph's own
+    // solution, the samples by the shortened path, so B's graph path is found, shortened, and published.
+    const ob::SpaceInformationPtr si =
+        test::unitSquare([](double x, double y) { return !inTwoRoutesObstacle(x, y); }, 0.002);
+    const std::array<double, 2> start{0.1, 0.5};
+    const std::array<double, 2> goal{0.9, 0.5};
+    const std::array<double, 2> a1{0.15, 0.98}, a2{0.85, 0.98};
+    const std::array<double, 2> b1{0.32, 0.25}, b2{0.34, 0.58}, b3{0.66, 0.58}, b4{0.68, 0.25};
+    const double graphA = lengthThrough({start, a1, a2, goal});
+    const double graphB = lengthThrough({start, b1, b2, b3, b4, goal});
+    // The shortest path over the top: round the fences' upper inner corners into the gap's lower edge.
+    const double optimumA = lengthThrough({start, {0.2, 0.7}, {0.35, 0.96}, {0.65, 0.96}, {0.8, 0.7}, goal});
+    ASSERT_LT(optimumA, graphB);
+    ASSERT_LT(graphB, graphA);
+
+    auto script = std::make_shared<test::Script>();
+    script->samples = {a1, a2};
+    while (script->samples.size() < 10u) // the rest of the first batch of 10, in the wall
+        script->samples.push_back({0.5, 0.05 + 0.05 * static_cast<double>(script->samples.size())});
+    for (const auto &b : {b1, b2, b3, b4})
+        script->samples.push_back(b);
+
+    const ob::ProblemDefinitionPtr pdef =
+        test::squareProblem(si, start, goal, std::make_shared<test::ScriptedObjective>(si, script));
+    std::vector<double> reported;
+    pdef->setIntermediateSolutionCallback([&reported](const ob::Planner *, const std::vector<const ob::State *> &,
+                                                      const ob::Cost &cost) { reported.push_back(cost.value()); });
+    auto planner = std::make_shared<test::Planner>(si);
+    planner->setProblemDefinition(pdef);
+    planner->setRewireFactor(20.0); // every pair of states is a neighbour
+    planner->setStuckTreeDrawsPerBatch(0u);
+    planner->setSolutionShortcuts(1000u); // each route's path shortened close to its optimum
+    std::size_t dryBatch = 0u;
+    const ob::PlannerTerminationCondition searched(
+        [&]
+        {
+            const auto batches = static_cast<std::size_t>(test::progressDouble(*planner, "batches INTEGER"));
+            if (dryBatch == 0u && script->next >= script->samples.size())
+                dryBatch = batches;
+            return dryBatch != 0u && batches >= dryBatch + 2u;
+        });
+    ASSERT_EQ(planner->solve(test::either(searched, test::safetyCap(kCap))), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_NE(dryBatch, 0u) << "stopped by the safety cap";
+
+    // A's graph path first, then A's path shortened to below B's graph path, then B's shortened.
+    ASSERT_GE(reported.size(), 3u);
+    EXPECT_NEAR(reported.front(), graphA, 1e-9);
+    EXPECT_LT(reported[1], graphB);
+    const double published = test::solutionCost(pdef);
+    EXPECT_LT(published, optimumA) << "the published path still goes over the top";
+    EXPECT_TRUE(everySegmentValid(*pdef->getSolutionPath()->as<og::PathGeometric>()));
+    EXPECT_NEAR(planner->bestCost().value(), published, 1e-9);
 }

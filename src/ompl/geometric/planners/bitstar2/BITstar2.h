@@ -529,8 +529,13 @@ namespace ompl
             bool symmetricMotions_{true};
 
             /** \brief The cost of the best solution known: the graph's best, or its shortened path when that costs
-                less (publishSolution()). */
+                less (publishSolution()). It bounds the informed set: the samples, pruning and new goal states. */
             base::Cost bestCost_{std::numeric_limits<double>::infinity()};
+
+            /** \brief The cost of the graph's own best solution (the trees'). It bounds the search: the queue, the
+                sample look-ups and the connection attempts, so that a graph solution that costs more than the
+                shortened path, but may shorten below it, is still found. */
+            base::Cost graphCost_{std::numeric_limits<double>::infinity()};
 
             /** \brief The best cost at the last prune. */
             base::Cost prunedCost_{std::numeric_limits<double>::infinity()};

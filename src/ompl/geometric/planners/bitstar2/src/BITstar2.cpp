@@ -241,6 +241,7 @@ namespace ompl
             lookupFrom_ = 0u;
             const base::Cost infinite{std::numeric_limits<double>::infinity()};
             bestCost_ = opt_ ? opt_->infiniteCost() : infinite;
+            graphCost_ = bestCost_;
             prunedCost_ = bestCost_;
             publishedCost_ = bestCost_;
             publishedPath_.reset();
@@ -394,7 +395,7 @@ namespace ompl
         void BITstar2::iterate(const base::PlannerTerminationCondition &ptc)
         {
             ++iterations_;
-            if (queue_.empty() || !better(queue_.top().key, bestCost_))
+            if (queue_.empty() || !better(queue_.top().key, graphCost_))
             {
                 startNewBatch(ptc);
                 return;
@@ -521,7 +522,7 @@ namespace ompl
         {
             const base::Cost &toCome = sample->costToComeHeuristic;
             const base::Cost &toGo = sample->costToGoHeuristic;
-            if (!better(opt_->combineCosts(toCome, toGo), bestCost_))
+            if (!better(opt_->combineCosts(toCome, toGo), graphCost_))
                 return;
             const base::Cost key = opt_->betterCost(queueKey(toCome, toGo), queueKey(toGo, toCome));
             queue_.push(QueueEntry{sample, nullptr, key, Direction::FORWARD, QueueEntry::Kind::LOOKUP});
@@ -636,14 +637,14 @@ namespace ompl
                 d == Direction::FORWARD ? child->costToGoHeuristic : child->costToComeHeuristic;
             const base::Cost newCostHeuristic =
                 opt_->combineCosts(parentVertex.cost, edgeCostHeuristic(parent, child, d));
-            if (!better(opt_->combineCosts(newCostHeuristic, costToGoHeuristic), bestCost_))
+            if (!better(opt_->combineCosts(newCostHeuristic, costToGoHeuristic), graphCost_))
                 return;
             if (childVertex.inTree && !better(newCostHeuristic, childVertex.cost))
                 return;
 
             const base::Cost cost = edgeCost(parent, child, d);
             const base::Cost newCost = opt_->combineCosts(parentVertex.cost, cost);
-            if (!better(opt_->combineCosts(newCost, costToGoHeuristic), bestCost_))
+            if (!better(opt_->combineCosts(newCost, costToGoHeuristic), graphCost_))
                 return;
             if (childVertex.inTree && !better(newCost, childVertex.cost))
                 return;
@@ -677,7 +678,7 @@ namespace ompl
             const base::Cost &stateCost = state->vertex(direction).cost;
             const base::Cost &otherCost = goal->vertex(other).cost;
             const base::Cost viaHeuristic = opt_->combineCosts(stateCost, edgeCostHeuristic(state, goal, direction));
-            if (!better(opt_->combineCosts(viaHeuristic, otherCost), bestCost_))
+            if (!better(opt_->combineCosts(viaHeuristic, otherCost), graphCost_))
                 return;
             if (goalVertex.inTree && !better(viaHeuristic, goalVertex.cost))
                 return;
@@ -685,7 +686,7 @@ namespace ompl
             ++connectionAttempts_;
             const base::Cost cost = edgeCost(state, goal, direction);
             const base::Cost via = opt_->combineCosts(stateCost, cost);
-            const bool success = better(opt_->combineCosts(via, otherCost), bestCost_) &&
+            const bool success = better(opt_->combineCosts(via, otherCost), graphCost_) &&
                                  (!goalVertex.inTree || better(via, goalVertex.cost)) &&
                                  isEdgeValid(state, goal, direction);
             strategy_.report(target, success);
@@ -859,7 +860,7 @@ namespace ompl
         void BITstar2::queueExpansion(bitstar2::State *state, Direction direction)
         {
             const base::Cost key = expansionKey(state, direction);
-            if (better(key, bestCost_))
+            if (better(key, graphCost_))
                 queue_.push(QueueEntry{state, nullptr, key, direction, QueueEntry::Kind::EXPANSION});
         }
 
@@ -883,7 +884,7 @@ namespace ompl
             if (childVertex.inTree && delayRewiring_ && bestMeeting_ == nullptr)
                 return;
             const base::Cost via = opt_->combineCosts(vertex.cost, edgeCostHeuristic(parent, child, direction));
-            if (!better(opt_->combineCosts(via, costToGo), bestCost_))
+            if (!better(opt_->combineCosts(via, costToGo), graphCost_))
                 return;
             if (childVertex.inTree && !better(via, childVertex.cost))
                 return;
@@ -1021,12 +1022,14 @@ namespace ompl
                 }
             }
             changedMeetings_.clear();
-            if (best == nullptr || !better(bestCost, bestCost_))
+            if (best == nullptr || !better(bestCost, graphCost_))
                 return;
             if (bestMeeting_ == nullptr && delayRewiring_)
                 rewiringPending_ = true;
             bestMeeting_ = best;
-            bestCost_ = bestCost;
+            graphCost_ = bestCost;
+            if (better(graphCost_, bestCost_))
+                bestCost_ = graphCost_;
             newSolution_ = true;
             publishSolution();
         }
@@ -1049,8 +1052,10 @@ namespace ompl
         {
             // The graph's first solution as found, so that shortening never delays it; then the same path
             // shortened. The shorter path is published, and its cost bounds the informed set from here on
-            // (bestCost_): a bound that is the cost of a valid solution excludes no better one, so the search below
-            // it is BIT*'s search of a smaller informed set (doc/2bitstar.md, "Asymptotic optimality").
+            // (bestCost_: the samples, pruning and goal states), while the graph's own cost bounds the search
+            // (graphCost_), so that a graph solution costlier than the published path is still found and shortened:
+            // a bound that is the cost of a valid solution excludes no better one, and a looser bound on the search
+            // drops no edge the tighter one keeps (doc/2bitstar.md, "Asymptotic optimality").
             // Later graph solutions are published shortened only: the problem definition keeps every path it is
             // given.
             auto path = bitstar2::compat::makePath(si_, solutionStates(bestMeeting_));

@@ -278,3 +278,44 @@ TEST(BITstar2Shortcut, AGraphSolutionCostlierThanTheShortenedPathIsStillFoundAnd
     EXPECT_TRUE(everySegmentValid(*pdef->getSolutionPath()->as<og::PathGeometric>()));
     EXPECT_NEAR(planner->bestCost().value(), published, 1e-9);
 }
+
+TEST(BITstar2Shortcut, ThePublishedPathIsShortenedAgainWhileTheGraphFindsNothingBetter)
+{
+    // Two scripted samples high above the block and none after them: the graph's only solution goes over the top
+    // through one of them, and the batches after the script ran dry bring nothing. Ten shortcuts per round leave
+    // that path far from the shortest; the batches that follow shorten the published path again, and in the median
+    // of ten queries it ends within 2 % of the optimum.
+    const ob::SpaceInformationPtr si = blockSpace();
+    std::vector<double> finals;
+    for (int query = 0; query < 10; ++query)
+    {
+        SCOPED_TRACE("query " + std::to_string(query));
+        auto script = std::make_shared<test::Script>();
+        script->samples = {{0.3, 0.9}, {0.7, 0.9}};
+        const ob::ProblemDefinitionPtr pdef =
+            test::squareProblem(si, {0.1, 0.5}, {0.9, 0.5}, std::make_shared<test::ScriptedObjective>(si, script));
+        std::vector<double> reported;
+        pdef->setIntermediateSolutionCallback([&reported](const ob::Planner *, const std::vector<const ob::State *> &,
+                                                          const ob::Cost &cost) { reported.push_back(cost.value()); });
+        auto planner = std::make_shared<test::Planner>(si);
+        planner->setProblemDefinition(pdef);
+        planner->setRewireFactor(20.0);
+        planner->setStuckTreeDrawsPerBatch(0u);
+        planner->setSolutionShortcuts(10u);
+        const ob::PlannerTerminationCondition batches(
+            [&] { return test::progressDouble(*planner, "batches INTEGER") >= 300.0; });
+        ASSERT_EQ(planner->solve(test::either(batches, test::safetyCap(kCap))), ob::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_GE(test::progressDouble(*planner, "batches INTEGER"), 300.0) << "stopped by the safety cap";
+
+        // The graph's path, its first shortening, then the later ones, each shorter than the last.
+        ASSERT_GE(reported.size(), 3u);
+        EXPECT_NEAR(reported.front(), std::hypot(0.2, 0.4) + std::hypot(0.6, 0.4), 1e-9);
+        EXPECT_TRUE(std::is_sorted(reported.rbegin(), reported.rend()));
+        const double published = test::solutionCost(pdef);
+        EXPECT_GE(published, kOptimum - 1e-4);
+        EXPECT_TRUE(everySegmentValid(*pdef->getSolutionPath()->as<og::PathGeometric>()));
+        finals.push_back(published);
+    }
+    std::sort(finals.begin(), finals.end());
+    EXPECT_LT(finals[5], 1.02 * kOptimum);
+}

@@ -150,7 +150,7 @@ namespace
         std::size_t stateChecks;
     };
     ThirtyBatches afterThirtyBatches(const std::vector<std::array<double, 2>> &samples, double w = 0.4,
-                                     bool allHandedOut = true)
+                                     bool allHandedOut = true, unsigned int drawsPerBatch = 100u)
     {
         const ob::SpaceInformationPtr si = test::unitSquare(
             [w](double x, double y)
@@ -166,6 +166,7 @@ namespace
 
         auto planner = std::make_shared<test::Planner>(si);
         planner->setProblemDefinition(pdef);
+        planner->setStuckTreeDrawsPerBatch(drawsPerBatch);
         const ob::PlannerTerminationCondition thirtyBatches(
             [&] { return test::progressDouble(*planner, "batches INTEGER") >= 30.0; });
         const PlannerStatus status = planner->solve(test::either(thirtyBatches, test::safetyCap(kCap)));
@@ -213,6 +214,21 @@ TEST(BITstar2StuckTree, ATreeWithFreeSpaceAroundItDrawsOnlyProbes)
     const std::size_t vertices = afterThirtyBatches(island, w, false).forwardVertices;
     EXPECT_GT(vertices, 1u) << "the forward tree never drew";
     EXPECT_LE(vertices, 1u + 4u * 5u + 100u) << "the forward tree drew more than four probes and one full round";
+}
+
+TEST(BITstar2StuckTree, ARoundStopsOnceItShowsThatMostOfItsDrawsAreKept)
+{
+    // The world of the test above with 2,000 draws per batch, so that a probe is 100 draws. In the open left part
+    // nearly every draw is kept, and each round stops after 5 or a few more: the forward tree, stuck at every batch,
+    // gains a few vertices per probe (drawing each probe whole, about 100: some 400 after four probes).
+    constexpr double w = 0.75;
+    std::vector<std::array<double, 2>> island;
+    for (int i = 0; i < 100; ++i)
+        for (int j = 0; j < 100; ++j)
+            island.push_back({w + 0.0805 + 0.00039 * i, 0.4805 + 0.00039 * j});
+    const std::size_t vertices = afterThirtyBatches(island, w, false, 2000u).forwardVertices;
+    EXPECT_GT(vertices, 1u) << "the forward tree never drew";
+    EXPECT_LE(vertices, 1u + 4u * 20u) << "the forward tree's rounds went on after most of their draws were kept";
 }
 
 TEST(BITstar2StuckTree, WhileNoBatchHasBroughtAValidSampleATreeRunsAlongAThinCorridor)

@@ -566,8 +566,9 @@ namespace ompl
             // than half of them, the tree has free space around it at the graph's own scale, and the uniform samples
             // connect to it as they land there: full rounds would only fill that space, at the cost of a checked
             // motion per draw. Such a tree draws again only at a batch twice as late, and only a probe of a
-            // twentieth of the budget; the first round of a tree is such a probe too. While no batch has brought a
-            // valid sample, nothing else adds states, and every round is full.
+            // twentieth of the budget; the first round of a tree is such a probe too. A round stops early once it
+            // shows that most of its draws are kept. While no batch has brought a valid sample, nothing else adds
+            // states, and every round is full.
             StuckDraws &record = stuckDraws_[index(direction)];
             const bool uniformStream = uniformSamples_ > 0u;
             if (uniformStream && record.open && batches_.load() < record.nextProbe)
@@ -585,7 +586,8 @@ namespace ompl
             bitstar2::State target(si_, 0u);
             unsigned int kept = 0u;
             unsigned int drawn = 0u;
-            for (; drawn < budget && bestMeeting_ == nullptr && !ptc; ++drawn)
+            bool mostKept = false;
+            for (; drawn < budget && bestMeeting_ == nullptr && !ptc && !mostKept; ++drawn)
             {
                 bitstar2::State *vertex = drawVertex(direction, target);
                 nearSampler_->sampleUniformNear(draw, vertex->raw(), reach);
@@ -601,9 +603,15 @@ namespace ompl
                 queueExpansion(added, direction);
                 tryConnectTrees(added, direction);
                 ++kept;
+                // A round ends as soon as its draws show that most are kept (more than half, by two standard
+                // deviations of a fair coin: kept - drawn / 2 > sqrt(drawn), first possible at 5 of 5): the tree has
+                // free space around it, and the rest of a full round would only fill it. Not while the draws are
+                // the only source of states.
+                const double n = static_cast<double>(drawn + 1u);
+                mostKept = uniformStream && static_cast<double>(kept) - 0.5 * n > std::sqrt(n);
             }
             si_->freeState(draw);
-            if (drawn < budget)
+            if (drawn < budget && !mostKept)
                 return; // interrupted: the round measured nothing
             record.measured = true;
             record.open = 2u * kept > drawn;

@@ -67,6 +67,7 @@ namespace ompl
             // A round of shortcuts on the published path that shortens it by more than this fraction of its cost is
             // tried again at the next batch (shortenPublishedPathAgain()).
             constexpr double RESHORTENING_GAIN = 1e-3;
+
             // Goals with more states than this are sampled by rejection (see allocateSampler()).
             constexpr unsigned int MAX_GOALS_FOR_DIRECT_SAMPLING = 10000u;
             // Draws one sampleUniform() call may make before it gives up. A call does not look at the termination
@@ -1101,9 +1102,10 @@ namespace ompl
             auto path = std::make_shared<PathGeometric>(*publishedPath_);
             const base::Cost before = publishedCost_;
             const base::Cost cost = bitstar2::shortcutPath(*path, opt_, solutionShortcuts_, rng_, ptc);
-            const double gain = (before.value() - cost.value()) / std::max(std::abs(before.value()), 1e-12);
+            const bool gained = better(cost, before) &&
+                                std::abs(before.value() - cost.value()) > RESHORTENING_GAIN * std::abs(before.value());
             publishPath(path, cost);
-            nextReshortening_ = gain > RESHORTENING_GAIN ? batches_.load() + 1u : 2u * batches_.load();
+            nextReshortening_ = gained ? batches_.load() + 1u : 2u * batches_.load();
         }
 
         void BITstar2::publishPath(const std::shared_ptr<PathGeometric> &path, const base::Cost &cost)

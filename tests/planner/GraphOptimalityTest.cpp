@@ -155,18 +155,11 @@ namespace
         planner->setUseKNearest(kNearest);
         planner->setRewireFactor(rewireFactor);
         planner->setSolutionShortcuts(0u); // the graph's own solution: a shortened one may undercut it
-        std::size_t dryBatch = 0u;
-        const ob::PlannerTerminationCondition searched(
-            [&]
-            {
-                const auto batches = static_cast<std::size_t>(test::progressDouble(*planner, "batches INTEGER"));
-                if (dryBatch == 0u && script->next >= script->samples.size())
-                    dryBatch = batches;
-                return dryBatch != 0u && batches >= dryBatch + 2u;
-            });
-        const ob::PlannerStatus status = planner->solve(test::either(searched, test::safetyCap(120.0)));
+        auto dryBatch = std::make_shared<std::size_t>(0u);
+        const ob::PlannerStatus status = planner->solve(
+            test::either(test::twoBatchesAfterTheScriptRanDry(*planner, script, dryBatch), test::safetyCap(120.0)));
         EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
-        EXPECT_NE(dryBatch, 0u) << "stopped by the safety cap";
+        EXPECT_NE(*dryBatch, 0u) << "stopped by the safety cap";
 
         std::vector<ob::State *> states{si->cloneState(start)};
         for (const auto &sample : script->handedOut)

@@ -42,8 +42,11 @@
 
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include <ompl/base/Planner.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/samplers/InformedStateSampler.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -121,6 +124,23 @@ namespace arcnav
         private:
             std::shared_ptr<Script> script_;
         };
+
+        // Holds from the second batch after the one at which the script ran dry (those batches add nothing, so they
+        // only search); *dryBatch is that batch, 0 while the script lasts.
+        inline ob::PlannerTerminationCondition twoBatchesAfterTheScriptRanDry(const ob::Planner &planner,
+                                                                              std::shared_ptr<const Script> script,
+                                                                              std::shared_ptr<std::size_t> dryBatch)
+        {
+            return ob::PlannerTerminationCondition(
+                [&planner, script = std::move(script), dryBatch = std::move(dryBatch)]
+                {
+                    const auto batches = static_cast<std::size_t>(
+                        std::stod(planner.getPlannerProgressProperties().at("batches INTEGER")()));
+                    if (*dryBatch == 0u && script->next >= script->samples.size())
+                        *dryBatch = batches;
+                    return *dryBatch != 0u && batches >= *dryBatch + 2u;
+                });
+        }
     } // namespace test
 } // namespace arcnav
 

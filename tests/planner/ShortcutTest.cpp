@@ -257,17 +257,11 @@ TEST(BITstar2Shortcut, AGraphSolutionCostlierThanTheShortenedPathIsStillFoundAnd
     planner->setRewireFactor(20.0); // every pair of states is a neighbour
     planner->setStuckTreeDrawsPerBatch(0u);
     planner->setSolutionShortcuts(1000u); // each route's path shortened close to its optimum
-    std::size_t dryBatch = 0u;
-    const ob::PlannerTerminationCondition searched(
-        [&]
-        {
-            const auto batches = static_cast<std::size_t>(test::progressDouble(*planner, "batches INTEGER"));
-            if (dryBatch == 0u && script->next >= script->samples.size())
-                dryBatch = batches;
-            return dryBatch != 0u && batches >= dryBatch + 2u;
-        });
-    ASSERT_EQ(planner->solve(test::either(searched, test::safetyCap(kCap))), ob::PlannerStatus::EXACT_SOLUTION);
-    ASSERT_NE(dryBatch, 0u) << "stopped by the safety cap";
+    auto dryBatch = std::make_shared<std::size_t>(0u);
+    ASSERT_EQ(planner->solve(test::either(test::twoBatchesAfterTheScriptRanDry(*planner, script, dryBatch),
+                                          test::safetyCap(kCap))),
+              ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_NE(*dryBatch, 0u) << "stopped by the safety cap";
 
     // A's graph path first, then A's path shortened to below B's graph path, then B's shortened.
     ASSERT_GE(reported.size(), 3u);

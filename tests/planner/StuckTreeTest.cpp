@@ -179,6 +179,16 @@ namespace
         return {static_cast<std::size_t>(test::progressDouble(*planner, "forward vertices INTEGER")),
                 static_cast<std::size_t>(test::progressDouble(*planner, "state collision checks INTEGER"))};
     }
+
+    // 10,000 samples on the island of the wall at x in (w, w + 0.2): valid, and out of both trees' reach.
+    std::vector<std::array<double, 2>> islandSamples(double w)
+    {
+        std::vector<std::array<double, 2>> island;
+        for (int i = 0; i < 100; ++i)
+            for (int j = 0; j < 100; ++j)
+                island.push_back({w + 0.0805 + 0.00039 * i, 0.4805 + 0.00039 * j});
+        return island;
+    }
 } // namespace
 
 TEST(BITstar2StuckTree, BatchesWithoutValidSamplesDoNotMakeATreeStuck)
@@ -207,11 +217,7 @@ TEST(BITstar2StuckTree, ATreeWithFreeSpaceAroundItDrawsOnlyProbes)
     // holds about 2,700 vertices). A probe of 5 keeps two or fewer about once in a hundred runs; the tree then draws
     // one full round, which shows the open space again.
     constexpr double w = 0.75;
-    std::vector<std::array<double, 2>> island;
-    for (int i = 0; i < 100; ++i)
-        for (int j = 0; j < 100; ++j)
-            island.push_back({w + 0.0805 + 0.00039 * i, 0.4805 + 0.00039 * j});
-    const std::size_t vertices = afterThirtyBatches(island, w, false).forwardVertices;
+    const std::size_t vertices = afterThirtyBatches(islandSamples(w), w, false).forwardVertices;
     EXPECT_GT(vertices, 1u) << "the forward tree never drew";
     EXPECT_LE(vertices, 1u + 4u * 5u + 100u) << "the forward tree drew more than four probes and one full round";
 }
@@ -222,11 +228,7 @@ TEST(BITstar2StuckTree, ARoundStopsOnceItShowsThatMostOfItsDrawsAreKept)
     // nearly every draw is kept, and each round stops after 5 or a few more: the forward tree, stuck at every batch,
     // gains a few vertices per probe (drawing each probe whole, about 100: some 400 after four probes).
     constexpr double w = 0.75;
-    std::vector<std::array<double, 2>> island;
-    for (int i = 0; i < 100; ++i)
-        for (int j = 0; j < 100; ++j)
-            island.push_back({w + 0.0805 + 0.00039 * i, 0.4805 + 0.00039 * j});
-    const std::size_t vertices = afterThirtyBatches(island, w, false, 2000u).forwardVertices;
+    const std::size_t vertices = afterThirtyBatches(islandSamples(w), w, false, 2000u).forwardVertices;
     EXPECT_GT(vertices, 1u) << "the forward tree never drew";
     EXPECT_LE(vertices, 1u + 4u * 20u) << "the forward tree's rounds went on after most of their draws were kept";
 }

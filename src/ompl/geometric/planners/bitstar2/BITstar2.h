@@ -400,9 +400,6 @@ namespace ompl
             /** \brief Publish the best solution and then, when solution_shortcuts allows, its shortened path. */
             void publishSolution();
 
-            /** \brief At a batch's start, shorten the published path again while the last round shortened it. */
-            void shortenPublishedPathAgain(const base::PlannerTerminationCondition &ptc);
-
             /** \brief Put \e path, of cost \e cost, into the problem definition and tell the callback, if it is
                 better than the last one published. */
             void publishPath(const std::shared_ptr<PathGeometric> &path, const base::Cost &cost);
@@ -499,9 +496,6 @@ namespace ompl
 
             /** \brief Whether the termination condition cut the best solution's shortcuts short. */
             bool shortcutsPending_{false};
-
-            /** \brief The first batch at which the published path is shortened again (shortenPublishedPathAgain()). */
-            std::size_t nextReshortening_{0u};
 
             /** \brief The valid uniform samples of all batches so far. */
             std::size_t uniformSamples_{0u};

@@ -63,11 +63,6 @@ namespace ompl
         {
             // Samples in the first batch; the batches before the first solution double up to samples_per_batch.
             constexpr unsigned int INITIAL_BATCH_SIZE = 10u;
-
-            // A round of shortcuts on the published path that shortens it by more than this fraction of its cost is
-            // tried again at the next batch (shortenPublishedPathAgain()).
-            constexpr double RESHORTENING_GAIN = 1e-3;
-
             // Goals with more states than this are sampled by rejection (see allocateSampler()).
             constexpr unsigned int MAX_GOALS_FOR_DIRECT_SAMPLING = 10000u;
             // Draws one sampleUniform() call may make before it gives up. A call does not look at the termination
@@ -251,7 +246,6 @@ namespace ompl
             publishedCost_ = bestCost_;
             publishedPath_.reset();
             shortcutsPending_ = false;
-            nextReshortening_ = 0u;
             bestMeeting_ = nullptr;
             rewiringPending_ = false;
             nextFullSearch_ = 0u;
@@ -443,7 +437,6 @@ namespace ompl
             if (batches_ > 1u)
                 addNewGoalStates(maxGoalStatesPerBatch_);
             const std::size_t endedBatchSamples = batchSamples_;
-            shortenPublishedPathAgain(ptc);
             addSamples(ptc);
             graph_.updateConnectionLimits(sampler_->getInformedMeasure(bestCost_), rewireFactor_);
             growStuckTrees(endedBatchSamples, ptc);
@@ -1087,25 +1080,6 @@ namespace ompl
                 solveTermination_ != nullptr ? *solveTermination_ : base::plannerAlwaysTerminatingCondition();
             publishPath(path, bitstar2::shortcutPath(*path, opt_, solutionShortcuts_, rng_, stop));
             shortcutsPending_ = stop();
-            nextReshortening_ = batches_.load() + 1u;
-        }
-
-        void BITstar2::shortenPublishedPathAgain(const base::PlannerTerminationCondition &ptc)
-        {
-            // Random shortcuts leave a path short of the shortest in its neighbourhood, and the graph finds a better
-            // solution ever more rarely as the cost falls. Each batch so starts by shortening the published path
-            // again, while the last such round shortened it by more than a RESHORTENING_GAIN fraction; after one
-            // that did not, only at a batch twice as late, or once the graph publishes a new solution. The
-            // shorter path bounds the batch's samples.
-            if (!publishedPath_ || solutionShortcuts_ == 0u || batches_.load() < nextReshortening_ || ptc)
-                return;
-            auto path = std::make_shared<PathGeometric>(*publishedPath_);
-            const base::Cost before = publishedCost_;
-            const base::Cost cost = bitstar2::shortcutPath(*path, opt_, solutionShortcuts_, rng_, ptc);
-            const bool gained = better(cost, before) &&
-                                std::abs(before.value() - cost.value()) > RESHORTENING_GAIN * std::abs(before.value());
-            publishPath(path, cost);
-            nextReshortening_ = gained ? batches_.load() + 1u : 2u * batches_.load();
         }
 
         void BITstar2::publishPath(const std::shared_ptr<PathGeometric> &path, const base::Cost &cost)

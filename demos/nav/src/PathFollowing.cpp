@@ -201,21 +201,25 @@ namespace arcnav
                 }
             }
 
+            void PathFollowing::standStep(double t)
+            {
+                if (events_)
+                    events_(t);
+                senseLive(t);
+                if (t >= nextMap_ - 1e-9)
+                {
+                    robot_.mapFrame(world_);
+                    nextMap_ += mapPeriod;
+                }
+            }
+
             void PathFollowing::standFor(double seconds)
             {
                 const double end = robot_.sim.time() + seconds;
                 doing("waiting for the goal to clear");
                 while (robot_.sim.time() < end - 1e-9)
                 {
-                    const double t = robot_.sim.time();
-                    if (events_)
-                        events_(t);
-                    senseLive(t);
-                    if (t >= nextMap_ - 1e-9)
-                    {
-                        robot_.mapFrame(world_);
-                        nextMap_ += mapPeriod;
-                    }
+                    standStep(robot_.sim.time());
                     robot_.step(controlPeriod, {0.0, 0.0});
                     checkTruth();
                 }
@@ -242,14 +246,7 @@ namespace arcnav
                 while (robot_.sim.time() < end - 1e-9)
                 {
                     const double now = robot_.sim.time();
-                    if (events_)
-                        events_(now);
-                    senseLive(now);
-                    if (now >= nextMap_ - 1e-9)
-                    {
-                        robot_.mapFrame(world_);
-                        nextMap_ += mapPeriod;
-                    }
+                    standStep(now);
                     at = robot_.ekf.pose(now);
                     if (std::hypot(at.x - start.x, at.y - start.y) >= backUpDistance)
                         break;

@@ -109,6 +109,9 @@ namespace arcnav
                 bool sense(double t);
                 /** \brief The live frame due at \e t (the follower's obstacle grid and the safety stage). */
                 void senseLive(double t);
+                /** \brief The world's events, the live frame and the map frame due at \e t, with no path to check
+                    (while standing or backing up). */
+                void standStep(double t);
                 /** \brief Stand for \e seconds, sensing and mapping. */
                 void standFor(double seconds);
                 /** \brief The back-up recovery (Nav2's BackUp behaviour): straight back along the robot's heading at

@@ -38,11 +38,13 @@
 // crowd, pacing across the goal. The robot never drives into a person, gives way where it can, and reaches its goal.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "arcnav/common/Tum.h"
 #include "arcnav/mapping/MapIO.h"
 #include "arcnav/nav/Navigator.h"
 
@@ -79,6 +81,30 @@ namespace
 
     const char *sideWalker =
         "  - {name: side_walker, start: [6.5, 0.4], end: [6.5, 5.6], speed: 1.2, start_time: 23.0, ping_pong: false}\n";
+
+    /** How far the true robot moved between \e t0 and \e t1 in the run written to \e outDir [m]. */
+    double movedBetween(const std::string &outDir, double t0, double t1)
+    {
+        Eigen::Vector3d a = Eigen::Vector3d::Constant(NAN), b = a;
+        for (const auto &p : arcnav::readTum(outDir + "/ground_truth.tum"))
+        {
+            if (p.t <= t0)
+                a = p.p_world_base;
+            if (p.t <= t1)
+                b = p.p_world_base;
+        }
+        return (b - a).norm();
+    }
+
+    /** The time of a decision "...: 12.35 s: ..." (NaN when it has none). */
+    double decisionTime(const std::string &d)
+    {
+        const std::size_t s = d.find(" s: ");
+        if (s == std::string::npos)
+            return NAN;
+        const std::size_t b = d.rfind(' ', s - 1);
+        return std::atof(d.substr(b == std::string::npos ? 0 : b + 1, s).c_str());
+    }
 
     /** The run tracked the person, kept the stop margin from them while it moved, and reached its goal without a
         collision. */
@@ -138,6 +164,33 @@ TEST(NavPeople, PersonWalkingIntoTheStandingRobotIsGivenWay)
     EXPECT_GE(s.monitorGiveWays, 1);
     EXPECT_TRUE(s.goalReached) << s.ending;
     EXPECT_EQ(s.collisions, 0);
+}
+
+TEST(NavPeople, BlindRobotStandsAndGivesNoWay)
+{
+    // The walker of the test above, while the robot's odometry is silent from 0.5 s to 4.5 s: its pose rests on the
+    // gyro alone, and a step aside would be a motion blind. From when the silence is noticed (0.25 s) to when the
+    // odometry is back the robot stands, walked into or not, and the safety stage says why.
+    arcnav::nav::DemoOptions o = peopleRun(
+        "walked_into_blind",
+        "  - {name: walker, start: [2.0, 0.4], end: [2.0, 5.6], speed: 0.8, start_time: 0.5, ping_pong: false}\n");
+    o.faults = {{arcnav::nav::SensorFault::Kind::OdometryMissing, 0.5, 4.0}};
+    o.maxDriveTime = 20.0;
+    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(o);
+    EXPECT_LT(movedBetween(o.outDir, 0.8, 4.5), 0.005);
+    // decisions.log: the run's decisions and the monitor's own log.
+    std::ifstream log(o.outDir + "/decisions.log");
+    int blind = 0;
+    for (std::string line; std::getline(log, line);)
+    {
+        if (line.find("give way") != std::string::npos)
+            EXPECT_FALSE(decisionTime(line) < 4.5) << line;
+        if (line.find("stop (blind: odometry silent") != std::string::npos && decisionTime(line) > 0.5 &&
+            decisionTime(line) < 1.0)
+            ++blind;
+    }
+    EXPECT_GE(blind, 1);
+    EXPECT_EQ(s.personContactsMoving, 0) << ::testing::PrintToString(s.decisions);
 }
 
 TEST(NavPeople, CrowdOfThreeIsNeverDrivenInto)

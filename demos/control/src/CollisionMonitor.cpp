@@ -444,6 +444,16 @@ namespace arcnav
             return d;
         }
 
+        MonitorDecision CollisionMonitor::hold(double t, const std::string &why)
+        {
+            MonitorDecision d;
+            d.action = MonitorAction::Stop;
+            d.command = {0.0, 0.0};
+            d.reason = "blind: " + why + ", stand until it is back";
+            record(t, d);
+            return d;
+        }
+
         void CollisionMonitor::passPaused(const Prediction &p, double grow, MonitorDecision &d) const
         {
             // Someone who paused may set off into the robot before the tracker sees them walk: pass them slowly

@@ -305,12 +305,11 @@ namespace arcnav
 
             std::string PathFollowing::silentSensor(double t) const
             {
-                // Ten odometry periods, fifty IMU periods, five live frames: longer than any gap between batches.
-                const double messages = 0.25, frames = 0.5;
-                if (t - robot_.ekf.odometryGuard().lastAccepted() > messages)
-                    return "odometry";
-                if (t - robot_.ekf.imuGuard().lastAccepted() > messages)
-                    return "IMU";
+                // Five live frames: longer than any gap between them.
+                const double frames = 0.5;
+                const std::string pose = robot_.silentSensor(t);
+                if (!pose.empty())
+                    return pose;
                 if (t - lastLiveFrame_ > frames)
                     return "live camera";
                 return "";
@@ -326,7 +325,7 @@ namespace arcnav
                     silent_ = sensor;
                 }
                 doing(sensor + " silent");
-                robot_.step(controlPeriod, {0.0, 0.0});
+                robot_.step(controlPeriod, {0.0, 0.0}, sensor);
                 out_.blindSeconds += controlPeriod;
                 checkTruth();
             }

@@ -136,7 +136,16 @@ namespace arcnav
                 mapper = std::make_unique<Mapper>(*tree, sensor);
             }
 
-            void Robot::step(double dt, const VelocityCommand &wanted)
+            std::string Robot::silentSensor(double t) const
+            {
+                if (t - ekf.odometryGuard().lastAccepted() > silentAfter)
+                    return "odometry";
+                if (t - ekf.imuGuard().lastAccepted() > silentAfter)
+                    return "IMU";
+                return "";
+            }
+
+            void Robot::step(double dt, const VelocityCommand &wanted, const std::string &blindFor)
             {
                 VelocityCommand command = wanted;
                 if (safety && world)
@@ -145,7 +154,9 @@ namespace arcnav
                     const Pose2 at = ekf.pose(now);
                     safety->sense(now, sim.pose(), at, ekf.yawRate(), *world, *tree,
                                   mapChanges ? &*mapChanges : nullptr);
-                    command = safety->filter(now, at, {ekf.forwardSpeed(), ekf.yawRate()}, wanted);
+                    const std::string blind = blindFor.empty() ? silentSensor(now) : blindFor;
+                    command = blind.empty() ? safety->filter(now, at, {ekf.forwardSpeed(), ekf.yawRate()}, wanted)
+                                            : safety->hold(now, wanted, blind + " silent");
                 }
                 ekf.command(sim.time(), command);
                 sim.advance(dt, command);

@@ -139,8 +139,15 @@ namespace arcnav
                 Robot(const RobotModel &m, const Pose2 &start, std::uint32_t seed, bool downscaled,
                       double reach = DemoOptions{}.hiddenReach);
                 /** \brief Advance the simulator by \e dt holding \e command (after the safety stage, if set) and fuse
-                    the new messages. */
-                void step(double dt, const VelocityCommand &command);
+                    the new messages. While the robot is blind (\e blindFor names a silent sensor, or silentSensor()
+                    does) the safety stage holds it: a zero command, no give-way (a motion on a pose or a view that is
+                    not known is a motion blind). */
+                void step(double dt, const VelocityCommand &command, const std::string &blindFor = std::string());
+                /** \brief The sensor the robot's pose rests on that has given no usable sample for silentAfter at
+                    \e t ("odometry", "IMU"), else empty. */
+                std::string silentSensor(double t) const;
+                /** \brief Ten odometry periods, fifty IMU periods: longer than any gap between batches [s]. */
+                static constexpr double silentAfter = 0.25;
                 /** \brief The optical frame at the true pose (for rendering) and at the estimated pose (for mapping).
                  */
                 Eigen::Isometry3d trueOptical() const;

@@ -476,6 +476,21 @@ namespace arcnav
                 if (!monitor_)
                     return command;
                 const control::MonitorDecision d = monitorStage_.check(t, pose, current, command);
+                note(t, command, d);
+                return d.command;
+            }
+
+            VelocityCommand Safety::hold(double t, const VelocityCommand &command, const std::string &why)
+            {
+                if (!monitor_)
+                    return command;
+                const control::MonitorDecision d = monitorStage_.hold(t, why);
+                note(t, command, d);
+                return d.command;
+            }
+
+            void Safety::note(double t, const VelocityCommand &command, const control::MonitorDecision &d)
+            {
                 if (d.action != last_)
                 {
                     using control::MonitorAction;
@@ -492,7 +507,6 @@ namespace arcnav
                                            d.reason + ")");
                     last_ = d.action;
                 }
-                return d.command;
             }
 
             void Safety::mask(DepthImage &frame, double fx, double fy, double cx, double cy,

@@ -100,6 +100,10 @@ namespace arcnav
                 /** \brief The command to send at \e t: \e command through the monitor (logged). */
                 VelocityCommand filter(double t, const Pose2 &pose, const VelocityCommand &current,
                                        const VelocityCommand &command);
+                /** \brief The command to send at \e t while the robot is blind (\e why: which sensor is silent):
+                    with the monitor, a stop whatever the obstacles, no give-way (logged as filter()'s decisions are);
+                    without it, \e command unchanged. */
+                VelocityCommand hold(double t, const VelocityCommand &command, const std::string &why);
                 /** \brief What the monitor would do with \e command (not logged). */
                 control::MonitorDecision preview(double t, const Pose2 &pose, const VelocityCommand &current,
                                                  const VelocityCommand &command) const;
@@ -185,6 +189,8 @@ namespace arcnav
                 static constexpr double personChest = 1.05, personHead = 1.95;
 
             private:
+                /** \brief Counts and reports the monitor's decision \e d on \e command when it changes. */
+                void note(double t, const VelocityCommand &command, const control::MonitorDecision &d);
                 /** \brief Whether the map explains a point: in or beside an occupied voxel. */
                 bool explained(const octomap::OcTree &map, const Eigen::Vector3d &p) const;
                 void updateTracks(double t, const octomap::OcTree &map);

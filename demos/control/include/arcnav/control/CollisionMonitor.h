@@ -187,6 +187,11 @@ namespace arcnav
             MonitorDecision check(double t, const Pose2 &pose, const VelocityCommand &current,
                                   const VelocityCommand &command);
 
+            /** \brief The robot is blind at \e t (\e why: a sensor its pose or view rests on is silent): a stop
+                (zero command), whatever the obstacles; no give-way, since a motion on a pose that is not known is a
+                motion blind. Logged as check()'s decisions are; a give-way under way ends. */
+            MonitorDecision hold(double t, const std::string &why);
+
             /** \brief check() without logging: what the monitor would do with \e command. */
             MonitorDecision evaluate(double t, const Pose2 &pose, const VelocityCommand &current,
                                      const VelocityCommand &command) const;

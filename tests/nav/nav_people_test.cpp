@@ -184,7 +184,9 @@ TEST(NavPeople, BlindRobotStandsAndGivesNoWay)
     for (std::string line; std::getline(log, line);)
     {
         if (line.find("give way") != std::string::npos)
+        {
             EXPECT_FALSE(decisionTime(line) < 4.5) << line;
+        }
         if (line.find("stop (blind: odometry silent") != std::string::npos && decisionTime(line) > 0.5 &&
             decisionTime(line) < 1.0)
             ++blind;

@@ -352,9 +352,14 @@ namespace arcnav
             // than the stop margin: the robot does not step back into its way.)
             const Prediction standing =
                 predict(t, pose, current, {0.0, 0.0}, params_.giveWayHorizon, nullptr, nullptr, inf, true, false, true);
+            // A give-way under way goes on for giveWayHold after the prediction last had the robot walked into: one
+            // scan's swing of a walker's velocity estimate does not leave the robot standing in their way.
+            const bool predicted = standing.timeToCollision < params_.giveWayHorizon;
+            const bool held = !predicted && last_ == MonitorAction::GiveWay && t - walkedIntoAt_ < params_.giveWayHold;
             const bool walkedInto =
-                standing.timeToCollision < params_.giveWayHorizon ||
+                predicted || held ||
                 (last_ == MonitorAction::GiveWay && standing.minMovingClearance < params_.stopMargin + 0.2);
+            d.walkedInto = predicted;
             const bool moves = !isZero(command);
             // Giving way takes time: look at the command over the give-way horizon, not the approach horizon.
             const Prediction later =
@@ -374,13 +379,17 @@ namespace arcnav
                 MonitorDecision g = giveWay(t, pose, current);
                 g.clearance = d.clearance;
                 g.timeToCollision = standing.timeToCollision;
-                g.obstacle = standing.obstacle;
-                g.reason = "obstacle " + std::to_string(standing.obstacle) +
-                           " (moving) comes at the standing robot (stop zone in " + fmt(standing.timeToCollision) +
-                           " s): " +
-                           (g.action == MonitorAction::GiveWay
-                                ? "move at " + fmt(g.command.v) + " m/s, " + fmt(g.command.w) + " rad/s"
-                                : std::string("no motion keeps clear: stand"));
+                g.obstacle = held ? walkedIntoBy_ : standing.obstacle;
+                g.walkedInto = predicted;
+                g.reason =
+                    "obstacle " + std::to_string(g.obstacle) + " (moving) " +
+                    (held ? "came at the standing robot " + fmt(t - walkedIntoAt_) + " s ago (held for " +
+                                fmt(params_.giveWayHold) + " s)"
+                          : "comes at the standing robot (stop zone in " + fmt(standing.timeToCollision) + " s)") +
+                    ": " +
+                    (g.action == MonitorAction::GiveWay
+                         ? "move at " + fmt(g.command.v) + " m/s, " + fmt(g.command.w) + " rad/s"
+                         : std::string("no motion keeps clear: stand"));
                 d = g;
             }
             else if (p.timeToCollision < horizon && p.obstacle >= 0)
@@ -439,7 +448,7 @@ namespace arcnav
                             ? "a moving obstacle predicted " + fmt(p.minMovingClearance) + " m from the footprint"
                             : "an obstacle in the slowdown zone ahead";
                 }
-                passPaused(p, grow, d);
+                passPaused(p, pose, grow, d);
             }
             return d;
         }
@@ -454,7 +463,7 @@ namespace arcnav
             return d;
         }
 
-        void CollisionMonitor::passPaused(const Prediction &p, double grow, MonitorDecision &d) const
+        void CollisionMonitor::passPaused(const Prediction &p, const Pose2 &pose, double grow, MonitorDecision &d) const
         {
             // Someone who paused may set off into the robot before the tracker sees them walk: pass them slowly
             // (the command's curvature kept), but do not stand by them for good.
@@ -464,7 +473,23 @@ namespace arcnav
             const double ratio = cap / std::abs(d.command.v);
             d.command = scaled(d.command, ratio);
             d.action = MonitorAction::Slowdown;
-            d.reason = "a person standing who may set off " + fmt(p.minPausedClearance) +
+            // Which one, for the log: the standing track nearest to the robot now.
+            const MovingObstacle *nearest = nullptr;
+            double nearestDistance = std::numeric_limits<double>::infinity();
+            for (const MovingObstacle &m : moving_)
+            {
+                const double distance = (m.position_world - Eigen::Vector2d(pose.x, pose.y)).norm() - m.radius;
+                if (m.velocity_world.norm() <= 0.05 && distance < nearestDistance)
+                {
+                    nearest = &m;
+                    nearestDistance = distance;
+                }
+            }
+            const std::string which = nearest
+                                          ? " (obstacle " + std::to_string(nearest->id) +
+                                                (nearest->possible ? ", a possible person)" : ", a person who paused)")
+                                          : std::string();
+            d.reason = "a person standing who may set off" + which + " " + fmt(p.minPausedClearance) +
                        " m from the footprint: pass at " + fmt(cap) + " m/s";
         }
 
@@ -472,6 +497,11 @@ namespace arcnav
         {
             if (d.action == MonitorAction::GiveWay)
                 lastGiveWay_ = d.command;
+            if (d.walkedInto)
+            {
+                walkedIntoAt_ = t;
+                walkedIntoBy_ = d.obstacle;
+            }
             if (d.action == last_)
                 return;
             last_ = d.action;

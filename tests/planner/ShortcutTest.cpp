@@ -38,8 +38,10 @@
 // with and without it around a square block whose optimal path is known.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -140,6 +142,132 @@ TEST(BITstar2Shortcut, NoAttemptStartsOnceTheTerminationConditionHolds)
         og::bitstar2::shortcutPath(path, objective, 1000000u, rng, ob::plannerAlwaysTerminatingCondition()).value(),
         before);
     EXPECT_EQ(path.getStateCount(), 7u);
+}
+
+namespace
+{
+    // A wall at x in [0.5 - w / 2, 0.5 + w / 2], y in [0.2, 0.8], thinner than the validator's step: a straight motion
+    // across it may fall between the states a discrete check looks at.
+    constexpr double kWallStep = 0.02 * 1.4142135623730951; // the unit square's checking step at resolution 0.02
+    constexpr double kWallWidth = 0.6 * kWallStep;
+    bool inThinWall(double x, double y)
+    {
+        return std::abs(x - 0.5) <= 0.5 * kWallWidth && y >= 0.2 && y <= 0.8;
+    }
+
+    // Whether some segment of the path meets the wall's body, two steps away from its ends, looked at every 1e-5.
+    // A segment that clips a corner of the wall may cross it by less than any resolution; one through the body
+    // runs at least the wall's width inside it.
+    bool inThinWallsBody(double x, double y)
+    {
+        return inThinWall(x, y) && y >= 0.2 + 2.0 * kWallStep && y <= 0.8 - 2.0 * kWallStep;
+    }
+    bool crossesThinWall(const og::PathGeometric &path)
+    {
+        for (std::size_t i = 0u; i + 1u < path.getStateCount(); ++i)
+        {
+            const auto *a = path.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
+            const auto *b = path.getState(i + 1u)->as<ob::RealVectorStateSpace::StateType>()->values;
+            const auto steps = static_cast<int>(std::hypot(b[0] - a[0], b[1] - a[1]) / 1e-5) + 1;
+            for (int k = 0; k <= steps; ++k)
+            {
+                const double t = static_cast<double>(k) / steps;
+                if (inThinWallsBody(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])))
+                    return true;
+            }
+        }
+        return false;
+    }
+
+    // The motion validator of a space whose validity checker knows the block [0.4, 0.6]^2: it looks at the segment
+    // itself (every 1e-4, without the validity checker), as an exact or continuous validator would.
+    class OwnBlockValidator : public ob::MotionValidator
+    {
+    public:
+        using ob::MotionValidator::MotionValidator;
+        bool checkMotion(const ob::State *s1, const ob::State *s2) const override
+        {
+            const auto *a = s1->as<ob::RealVectorStateSpace::StateType>()->values;
+            const auto *b = s2->as<ob::RealVectorStateSpace::StateType>()->values;
+            const auto steps = static_cast<int>(std::hypot(b[0] - a[0], b[1] - a[1]) / 1e-4) + 1;
+            for (int k = 1; k <= steps; ++k)
+            {
+                const double t = static_cast<double>(k) / steps;
+                const double x = a[0] + t * (b[0] - a[0]);
+                const double y = a[1] + t * (b[1] - a[1]);
+                if (x >= 0.4 && x <= 0.6 && y >= 0.4 && y <= 0.6)
+                    return false;
+            }
+            return true;
+        }
+        bool checkMotion(const ob::State *s1, const ob::State *s2,
+                         std::pair<ob::State *, double> & /*lastValid*/) const override
+        {
+            return checkMotion(s1, s2);
+        }
+    };
+} // namespace
+
+TEST(BITstar2Shortcut, AShortcutThatCrossesAWallBetweenTheValidatorsStatesIsRefused)
+{
+    // The wall is 0.6 of the validator's step wide: a shortcut across it passes the validator's own check about
+    // four times in ten, and never one at four times its resolution. Every shortcut between the first and the last
+    // segment of the path over the wall crosses it.
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2u);
+    space->setBounds(0.0, 1.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(
+        [](const ob::State *state)
+        {
+            const auto *x = state->as<ob::RealVectorStateSpace::StateType>()->values;
+            return !inThinWall(x[0], x[1]);
+        });
+    si->setStateValidityCheckingResolution(0.02);
+    si->setup();
+    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    ompl::RNG rng(11u);
+    int shortened = 0;
+    for (int trial = 0; trial < 50; ++trial)
+    {
+        og::PathGeometric path = pathThrough(si, {{0.1, 0.5}, {0.1, 0.9}, {0.9, 0.9}, {0.9, 0.5}});
+        ASSERT_FALSE(crossesThinWall(path));
+        const double before = path.length();
+        og::bitstar2::shortcutPath(path, objective, 100u, rng, ob::plannerNonTerminatingCondition());
+        EXPECT_FALSE(crossesThinWall(path)) << "trial " << trial;
+        shortened += path.length() < before - 1e-9 ? 1 : 0;
+    }
+    EXPECT_GE(shortened, 40) << "shortcuts over the wall's top shorten the path";
+}
+
+TEST(BITstar2Shortcut, TheFinerCheckIsTheMotionValidators)
+{
+    // With a motion validator of its own, shortening asks the validity checker for a few states per attempt (the
+    // shortcut's ends and the first state of each of the three shifted copies of its motion and of the two pieces
+    // that stay): the finer check goes through the validator, as fast as it checks any motion.
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2u);
+    space->setBounds(0.0, 1.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    std::size_t stateChecks = 0u;
+    si->setStateValidityChecker(
+        [&stateChecks](const ob::State *state)
+        {
+            ++stateChecks;
+            const auto *x = state->as<ob::RealVectorStateSpace::StateType>()->values;
+            return !(x[0] >= 0.4 && x[0] <= 0.6 && x[1] >= 0.4 && x[1] <= 0.6);
+        });
+    si->setStateValidityCheckingResolution(0.002);
+    si->setMotionValidator(std::make_shared<OwnBlockValidator>(si));
+    si->setup();
+    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    ompl::RNG rng(7u);
+    og::PathGeometric path =
+        pathThrough(si, {{0.1, 0.5}, {0.2, 0.9}, {0.3, 0.65}, {0.5, 0.95}, {0.7, 0.65}, {0.8, 0.9}, {0.9, 0.5}});
+    const double before = path.length();
+    const unsigned int attempts = 200u;
+    og::bitstar2::shortcutPath(path, objective, attempts, rng, ob::plannerNonTerminatingCondition());
+    EXPECT_LT(path.length(), 0.8 * before);
+    EXPECT_TRUE(everySegmentValid(path));
+    EXPECT_LE(stateChecks, attempts * (2u + 3u * 3u));
 }
 
 TEST(BITstar2Shortcut, FirstSolutionIsPublishedAsFoundThenShortened)

@@ -50,9 +50,11 @@ namespace ompl
         {
             /** \brief Shorten \e path by random shortcuts (Geraerts and Overmars, 2007): \e attempts times, two
                 points on the path (each a random fraction along a random segment) are joined by a straight motion
-                when it costs less than the path between them and it is valid twice over: under the space
-                information's motion validator, and at every state at four times the space's validity-checking
-                resolution. The second check keeps shortcuts, which run close to obstacles by construction, from
+                when it costs less than the path between them and it is valid under the space information's
+                motion validator at four times the space's validity-checking resolution: the motion itself, and
+                three copies of it shifted by a quarter, a half and three quarters of a checking step, each a
+                motion for the validator (with OMPL's discrete validator: every state at four times the
+                resolution). The finer check keeps shortcuts, which run close to obstacles by construction, from
                 grazing one between the states the validator looks at. Returns the path's cost under \e objective.
                 The pieces of the old segments that stay are checked again, both ways. The path's ends do not
                 move. No attempt starts once \e ptc holds. */

@@ -54,16 +54,26 @@ namespace ompl
                 // checked at twice the resolution. They are checked at four times it.
                 constexpr unsigned int SHORTCUT_RESOLUTION_FACTOR = 4u;
 
-                // Whether every state at SHORTCUT_RESOLUTION_FACTOR times the space's checking resolution on the
-                // motion from a to b is valid.
+                // Whether the motion from a to b is valid at SHORTCUT_RESOLUTION_FACTOR (F) times the space's
+                // checking resolution: with n = validSegmentCount(a, b), the states a + m / (F n) (b - a), m = 1 ..
+                // F n - 1. Those with m a multiple of F are the states a discrete motion validator checks on the
+                // motion itself; the others form F - 1 shifted copies of that lattice, the copy of phase j the
+                // states j, j + F, ..., j + F (n - 1). Each copy is the motion from its first state to its last,
+                // of n - 1 validity-checking steps, for the motion validator: it checks the copy at its own
+                // resolution (OMPL's discrete validator, at the default segment count factor: exactly the copy's
+                // states) and as fast as any motion (VAMP's validator checks eight states of a motion at once, at
+                // about the cost of one state alone).
                 bool validAtFinerResolution(const base::SpaceInformation &si, const base::State *a,
-                                            const base::State *b, base::State *scratch)
+                                            const base::State *b, base::State *first, base::State *last)
                 {
-                    const unsigned int steps = SHORTCUT_RESOLUTION_FACTOR * si.getStateSpace()->validSegmentCount(a, b);
-                    for (unsigned int k = 1u; k < steps; ++k)
+                    const unsigned int n = std::max(1u, si.getStateSpace()->validSegmentCount(a, b));
+                    const double steps = static_cast<double>(SHORTCUT_RESOLUTION_FACTOR * n);
+                    for (unsigned int j = 1u; j < SHORTCUT_RESOLUTION_FACTOR; ++j)
                     {
-                        si.getStateSpace()->interpolate(a, b, static_cast<double>(k) / steps, scratch);
-                        if (!si.isValid(scratch))
+                        si.getStateSpace()->interpolate(a, b, j / steps, first);
+                        si.getStateSpace()->interpolate(a, b, (j + SHORTCUT_RESOLUTION_FACTOR * (n - 1u)) / steps,
+                                                        last);
+                        if (!si.isValid(first) || !si.checkMotion(first, last))
                             return false;
                     }
                     return true;
@@ -78,7 +88,8 @@ namespace ompl
                 std::vector<base::State *> &states = path.getStates();
                 base::State *a = si->allocState();
                 base::State *b = si->allocState();
-                base::State *scratch = si->allocState();
+                base::State *shiftedA = si->allocState();
+                base::State *shiftedB = si->allocState();
                 for (unsigned int attempt = 0u; attempt < attempts && states.size() >= 3u && !ptc; ++attempt)
                 {
                     // Segments i <= j (segment i runs from states[i] to states[i + 1]); one segment is straight.
@@ -102,9 +113,10 @@ namespace ompl
                     // at other states on a piece than on the whole segment, and a piece of an earlier shortcut runs
                     // as close to an obstacle as the shortcut did.
                     if (!si->isValid(a) || !si->isValid(b) || !si->checkMotion(a, b) ||
-                        !validAtFinerResolution(*si, a, b, scratch) || !si->checkMotion(states[i], a) ||
-                        !validAtFinerResolution(*si, states[i], a, scratch) || !si->checkMotion(b, states[j + 1u]) ||
-                        !validAtFinerResolution(*si, b, states[j + 1u], scratch))
+                        !validAtFinerResolution(*si, a, b, shiftedA, shiftedB) || !si->checkMotion(states[i], a) ||
+                        !validAtFinerResolution(*si, states[i], a, shiftedA, shiftedB) ||
+                        !si->checkMotion(b, states[j + 1u]) ||
+                        !validAtFinerResolution(*si, b, states[j + 1u], shiftedA, shiftedB))
                         continue;
 
                     // states[i], a, b, states[j + 1]: the states between a and b go.
@@ -118,7 +130,8 @@ namespace ompl
                 }
                 si->freeState(a);
                 si->freeState(b);
-                si->freeState(scratch);
+                si->freeState(shiftedA);
+                si->freeState(shiftedB);
                 return path.cost(opt);
             }
         } // namespace bitstar2

@@ -213,17 +213,7 @@ TEST(BITstar2Shortcut, AShortcutThatCrossesAWallBetweenTheValidatorsStatesIsRefu
     // The wall is 0.6 of the validator's step wide: a shortcut across it passes the validator's own check about
     // four times in ten, and never one at four times its resolution. Every shortcut between the first and the last
     // segment of the path over the wall crosses it.
-    auto space = std::make_shared<ob::RealVectorStateSpace>(2u);
-    space->setBounds(0.0, 1.0);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker(
-        [](const ob::State *state)
-        {
-            const auto *x = state->as<ob::RealVectorStateSpace::StateType>()->values;
-            return !inThinWall(x[0], x[1]);
-        });
-    si->setStateValidityCheckingResolution(0.02);
-    si->setup();
+    const ob::SpaceInformationPtr si = test::unitSquare([](double x, double y) { return !inThinWall(x, y); }, 0.02);
     auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
     ompl::RNG rng(11u);
     int shortened = 0;
@@ -244,20 +234,17 @@ TEST(BITstar2Shortcut, TheFinerCheckIsTheMotionValidators)
     // With a motion validator of its own, shortening asks the validity checker for a few states per attempt (the
     // shortcut's ends and the first state of each of the three shifted copies of its motion and of the two pieces
     // that stay): the finer check goes through the validator, as fast as it checks any motion.
-    auto space = std::make_shared<ob::RealVectorStateSpace>(2u);
-    space->setBounds(0.0, 1.0);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
     std::size_t stateChecks = 0u;
-    si->setStateValidityChecker(
-        [&stateChecks](const ob::State *state)
+    const ob::SpaceInformationPtr si = test::unitSquare(
+        [&stateChecks](double x, double y)
         {
             ++stateChecks;
-            const auto *x = state->as<ob::RealVectorStateSpace::StateType>()->values;
-            return !(x[0] >= 0.4 && x[0] <= 0.6 && x[1] >= 0.4 && x[1] <= 0.6);
-        });
-    si->setStateValidityCheckingResolution(0.002);
+            return !(x >= 0.4 && x <= 0.6 && y >= 0.4 && y <= 0.6);
+        },
+        0.002);
     si->setMotionValidator(std::make_shared<OwnBlockValidator>(si));
     si->setup();
+    stateChecks = 0u;
     auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
     ompl::RNG rng(7u);
     og::PathGeometric path =

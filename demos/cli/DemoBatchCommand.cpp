@@ -65,7 +65,7 @@ namespace arcnav_cli
             int maxRooms{3}, walkers{3};
             double maxRoomSize{20.0}, maxDrive{-1.0};
             std::string out{"arcnav_batch_out"}, unknown{"hidden"};
-            bool shortMode{false}, noMonitor{false}, noTracking{false}, noBackUp{false}, noGiveWayHold{false};
+            bool shortMode{false}, noMonitor{false}, noTracking{false}, noBackUp{false};
         };
 
         /** One run's outcome: "reached", "collision" (with the static world), "contact" (the robot moved into a
@@ -93,7 +93,6 @@ namespace arcnav_cli
             o.collisionMonitor = !a.noMonitor;
             o.tracking = !a.noTracking;
             o.backUp = !a.noBackUp;
-            o.giveWayHold = !a.noGiveWayHold;
             Outcome r;
             try
             {
@@ -274,8 +273,7 @@ namespace arcnav_cli
                       << (a.walkers > 0 ? std::to_string(a.walkers) + " walkers per world"
                                         : std::string("one straight walker"))
                       << "; collision monitor " << (a.noMonitor ? "off" : "on") << ", tracking "
-                      << (a.noTracking ? "off" : "on") << ", back-up " << (a.noBackUp ? "off" : "on")
-                      << ", give-way hold " << (a.noGiveWayHold ? "off" : "on") << "\n";
+                      << (a.noTracking ? "off" : "on") << ", back-up " << (a.noBackUp ? "off" : "on") << "\n";
             // Percentages of the runs: a world without a start (skipped) has none.
             const int runs = int(a.worlds) - counts["skipped"];
             for (const auto &[kind, n] : counts)
@@ -313,8 +311,6 @@ namespace arcnav_cli
         sub->add_flag("--no-collision-monitor", a->noMonitor, "As arcnav demo: commands go to the wheels unchecked");
         sub->add_flag("--no-tracking", a->noTracking, "As arcnav demo: nothing that moves is tracked");
         sub->add_flag("--no-back-up", a->noBackUp, "As arcnav demo: no back-up before replanning at a static stop");
-        sub->add_flag("--no-give-way-hold", a->noGiveWayHold,
-                      "As arcnav demo: a give-way ends as soon as no walker seems to come at the robot");
         sub->add_option("--unknown", a->unknown, "Unknown space: hidden (default) or occupied, as arcnav demo");
         sub->callback([a] { run(*a); });
     }

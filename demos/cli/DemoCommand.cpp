@@ -56,7 +56,7 @@ namespace arcnav_cli
             std::string world{"lab"}, goal, start, out{"arcnav_demo_out"}, aerialStart, aerialGoal, unknown{"hidden"};
             double aerialRadius{0.2};
             bool shortMode{false}, quiet{false}, aerial{false}, animate{false}, noMonitor{false}, noTracking{false},
-                noBackUp{false}, noGiveWayHold{false};
+                noBackUp{false};
             unsigned int seed{1};
             int mapStride{1};
             double planTime{-1.0}, waitTimeout{3.0}, personStop{-1.0}, maxDrive{-1.0};
@@ -120,14 +120,11 @@ namespace arcnav_cli
         CLI::Option *noBackUp =
             sub->add_flag("--no-back-up", a->noBackUp,
                           "Replan where the robot stands when a stop before a static obstacle repeats (no back-up)");
-        CLI::Option *noGiveWayHold = sub->add_flag(
-            "--no-give-way-hold", a->noGiveWayHold,
-            "End a give-way as soon as no walker seems to come at the robot (no 1 s hold after the last prediction)");
         sub->add_flag("--quiet", a->quiet, "No progress bars");
         // The aerial variant flies in the lab after the ground robot's lab mapping drive: the ground robot's world,
         // goal and driving options do not apply to it, and its own options need it (an error rather than ignored).
         for (CLI::Option *groundOnly : {world, goal, start, wait, replanPeriod, replanTime, personStop, stride, unknown,
-                                        maxDrive, faults, animate, noMonitor, noTracking, noBackUp, noGiveWayHold})
+                                        maxDrive, faults, animate, noMonitor, noTracking, noBackUp})
             aerial->excludes(groundOnly);
         for (CLI::Option *aerialOnly : {aerialStart, aerialGoal, aerialRadius})
             aerialOnly->needs(aerial);
@@ -139,7 +136,6 @@ namespace arcnav_cli
                 o.collisionMonitor = !a->noMonitor;
                 o.tracking = !a->noTracking;
                 o.backUp = !a->noBackUp;
-                o.giveWayHold = !a->noGiveWayHold;
                 if (!a->goal.empty())
                 {
                     const auto v = parseNumbers(a->goal, "--goal");

@@ -293,39 +293,21 @@ TEST(CollisionMonitor, GivesWayToAPersonWalkingIntoTheStandingRobot)
     EXPECT_EQ(boxed.command.v, 0.0);
 }
 
-TEST(CollisionMonitor, AGiveWayGoesOnForItsHoldWhenThePredictionSwingsOffTheRobotForAScan)
+TEST(CollisionMonitor, ABlindRobotsHoldStopsWhateverComesAndEndsAGiveWay)
 {
-    // Head-on at 1 m/s from 3 m: a give-way. For the next scans the walker's velocity estimate swings across (its
-    // visible side changed): by that alone nobody comes at the robot.
-    for (const double hold : {1.0, 0.0})
-    {
-        control::CollisionMonitorParams params;
-        params.giveWayHold = hold;
-        control::CollisionMonitor monitor(params);
-        monitor.setObstacles(0.0, {}, {person({3.0, 0.0}, {-1.0, 0.0})});
-        ASSERT_EQ(monitor.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0}).action, control::MonitorAction::GiveWay);
-        monitor.setObstacles(0.1, {}, {person({2.9, 0.0}, {0.0, -1.0})});
-        const auto swung = monitor.check(0.1, origin, {0.0, 0.0}, {0.0, 0.0});
-        if (hold > 0.0)
-        {
-            EXPECT_EQ(swung.action, control::MonitorAction::GiveWay) << swung.reason;
-            EXPECT_NE(swung.reason.find("held"), std::string::npos) << swung.reason;
-            EXPECT_EQ(swung.obstacle, 7);
-            // The hold runs from the last prediction that had the robot walked into, not from the last give-way.
-            monitor.setObstacles(0.9, {}, {person({2.9, -0.8}, {0.0, -1.0})});
-            EXPECT_EQ(monitor.check(0.9, origin, {0.0, 0.0}, {0.0, 0.0}).action, control::MonitorAction::GiveWay);
-            monitor.setObstacles(1.1, {}, {person({2.9, -1.0}, {0.0, -1.0})});
-            EXPECT_NE(monitor.check(1.1, origin, {0.0, 0.0}, {0.0, 0.0}).action, control::MonitorAction::GiveWay);
-        }
-        else
-            EXPECT_NE(swung.action, control::MonitorAction::GiveWay) << swung.reason;
-    }
-    // A blind robot's hold ends a give-way at once.
     control::CollisionMonitor monitor;
+    // Head-on at 1 m/s from 3 m: a give-way; then the robot is blind: a stop, and the give-way is over.
     monitor.setObstacles(0.0, {}, {person({3.0, 0.0}, {-1.0, 0.0})});
     ASSERT_EQ(monitor.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0}).action, control::MonitorAction::GiveWay);
-    EXPECT_EQ(monitor.hold(0.05, "odometry silent").action, control::MonitorAction::Stop);
-    monitor.setObstacles(0.1, {}, {person({2.9, 0.0}, {0.0, -1.0})});
+    const auto blind = monitor.hold(0.05, "odometry silent");
+    EXPECT_EQ(blind.action, control::MonitorAction::Stop);
+    EXPECT_EQ(blind.command.v, 0.0);
+    EXPECT_EQ(blind.command.w, 0.0);
+    ASSERT_FALSE(monitor.log().empty());
+    EXPECT_NE(monitor.log().back().find("stop (blind: odometry silent"), std::string::npos) << monitor.log().back();
+    // The walker near the robot the next scan, heading across: the give-way under way is not kept on its nearness
+    // (as it would be after a give-way, within the stop margin + 0.2 m).
+    monitor.setObstacles(0.1, {}, {person({0.7, 0.3}, {0.0, 1.0})});
     EXPECT_NE(monitor.check(0.1, origin, {0.0, 0.0}, {0.0, 0.0}).action, control::MonitorAction::GiveWay);
 }
 

@@ -352,14 +352,9 @@ namespace arcnav
             // than the stop margin: the robot does not step back into its way.)
             const Prediction standing =
                 predict(t, pose, current, {0.0, 0.0}, params_.giveWayHorizon, nullptr, nullptr, inf, true, false, true);
-            // A give-way under way goes on for giveWayHold after the prediction last had the robot walked into: one
-            // scan's swing of a walker's velocity estimate does not leave the robot standing in their way.
-            const bool predicted = standing.timeToCollision < params_.giveWayHorizon;
-            const bool held = !predicted && last_ == MonitorAction::GiveWay && t - walkedIntoAt_ < params_.giveWayHold;
             const bool walkedInto =
-                predicted || held ||
+                standing.timeToCollision < params_.giveWayHorizon ||
                 (last_ == MonitorAction::GiveWay && standing.minMovingClearance < params_.stopMargin + 0.2);
-            d.walkedInto = predicted;
             const bool moves = !isZero(command);
             // Giving way takes time: look at the command over the give-way horizon, not the approach horizon.
             const Prediction later =
@@ -379,17 +374,13 @@ namespace arcnav
                 MonitorDecision g = giveWay(t, pose, current);
                 g.clearance = d.clearance;
                 g.timeToCollision = standing.timeToCollision;
-                g.obstacle = held ? walkedIntoBy_ : standing.obstacle;
-                g.walkedInto = predicted;
-                g.reason =
-                    "obstacle " + std::to_string(g.obstacle) + " (moving) " +
-                    (held ? "came at the standing robot " + fmt(t - walkedIntoAt_) + " s ago (held for " +
-                                fmt(params_.giveWayHold) + " s)"
-                          : "comes at the standing robot (stop zone in " + fmt(standing.timeToCollision) + " s)") +
-                    ": " +
-                    (g.action == MonitorAction::GiveWay
-                         ? "move at " + fmt(g.command.v) + " m/s, " + fmt(g.command.w) + " rad/s"
-                         : std::string("no motion keeps clear: stand"));
+                g.obstacle = standing.obstacle;
+                g.reason = "obstacle " + std::to_string(standing.obstacle) +
+                           " (moving) comes at the standing robot (stop zone in " + fmt(standing.timeToCollision) +
+                           " s): " +
+                           (g.action == MonitorAction::GiveWay
+                                ? "move at " + fmt(g.command.v) + " m/s, " + fmt(g.command.w) + " rad/s"
+                                : std::string("no motion keeps clear: stand"));
                 d = g;
             }
             else if (p.timeToCollision < horizon && p.obstacle >= 0)
@@ -497,11 +488,6 @@ namespace arcnav
         {
             if (d.action == MonitorAction::GiveWay)
                 lastGiveWay_ = d.command;
-            if (d.walkedInto)
-            {
-                walkedIntoAt_ = t;
-                walkedIntoBy_ = d.obstacle;
-            }
             if (d.action == last_)
                 return;
             last_ = d.action;

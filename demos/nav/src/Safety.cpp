@@ -63,20 +63,18 @@ namespace arcnav
                                        [&](const Eigen::Vector2d &q) { return (q - p).squaredNorm() < r * r; });
                 }
 
-                control::CollisionMonitorParams monitorParams(const RobotModel &model, bool giveWayHold)
+                control::CollisionMonitorParams monitorParams(const RobotModel &model)
                 {
                     control::CollisionMonitorParams p;
                     p.footprintRadius = model.radius;
-                    if (!giveWayHold)
-                        p.giveWayHold = 0.0;
                     return p;
                 }
             } // namespace
 
-            Safety::Safety(const RobotModel &model, bool monitor, bool tracking, bool giveWayHold,
+            Safety::Safety(const RobotModel &model, bool monitor, bool tracking,
                            std::function<void(double, const std::string &)> report)
                 : model_(model), monitor_(monitor), tracking_(tracking), report_(std::move(report)),
-                  monitorStage_(monitorParams(model, giveWayHold))
+                  monitorStage_(monitorParams(model))
             {
             }
 

@@ -83,10 +83,9 @@ namespace arcnav
                 static constexpr double scanPeriod = 0.1; ///< [s]
 
                 /** \brief With \e monitor false commands pass unchanged; with \e tracking false nothing is tracked
-                    (no prediction, nothing kept out of the map); with \e giveWayHold false a give-way ends as soon as
-                    no walker seems to come at the robot (CollisionMonitorParams::giveWayHold 0). \e report gets the
-                    monitor's stops and give-ways and the tracks' first sightings (time, sentence; may be empty). */
-                Safety(const RobotModel &model, bool monitor, bool tracking, bool giveWayHold,
+                    (no prediction, nothing kept out of the map). \e report gets the monitor's stops and give-ways
+                    and the tracks' first sightings (time, sentence; may be empty). */
+                Safety(const RobotModel &model, bool monitor, bool tracking,
                        std::function<void(double, const std::string &)> report);
 
                 /** \brief A scan and a tracker update when one is due at \e t; then the occupied voxels the scan

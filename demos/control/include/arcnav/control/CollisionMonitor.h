@@ -84,11 +84,6 @@ namespace arcnav
             double giveWayHorizon = 3.0;
             double giveWaySpeed = 0.5;    ///< [m/s]
             double giveWayTurnRate = 1.0; ///< [rad/s]
-            /** \brief A give-way goes on this long [s] after the prediction last had a track walking into the
-                standing robot (its motion still checked as any give-way's): a track whose velocity estimate swings
-                off the robot for a scan or two (its visible side changes, its cluster splits, it is unseen for a
-                moment) does not end it and leave the robot standing in the walker's way. 0: it ends at once. */
-            double giveWayHold = 1.0;
             /** \brief Where a moving obstacle may be \e tau seconds ahead, for the commanded motion's check:
                 anywhere between where it is now and where constant velocity takes it (it may slow down or stop),
                 within a disc grown by predictionGrowth times its speed times \e tau, up to maxPredictionGrowth (it
@@ -156,8 +151,6 @@ namespace arcnav
             int obstacle{-1}; ///< the moving obstacle that decided (-1: the static points, or none)
             /** \brief The static points alone decided: an approach to them, or a stop before them. */
             bool byStatic{false};
-            /** \brief The prediction has a moving obstacle walking into the standing robot (the give-way's cause). */
-            bool walkedInto{false};
             std::string reason; ///< one sentence
         };
 
@@ -271,9 +264,6 @@ namespace arcnav
             std::vector<MovingObstacle> moving_;
             MonitorAction last_{MonitorAction::Pass};
             VelocityCommand lastGiveWay_; ///< the last give-way motion
-            /** \brief When the prediction last had a track walking into the standing robot, and which. */
-            double walkedIntoAt_{-std::numeric_limits<double>::infinity()};
-            int walkedIntoBy_{-1};
             std::vector<std::string> log_;
         };
     } // namespace control

@@ -191,9 +191,6 @@ namespace arcnav
                 again where the robot stood at the last such timeout, the robot backs off before it replans (see
                 doc/stack.md); false: it replans where it stands. */
             bool backUp{true};
-            /** \brief The collision monitor's give-way goes on for its giveWayHold (1 s) after a walker last seemed
-                to come at the standing robot (see doc/stack.md); false: it ends as soon as none seems to. */
-            bool giveWayHold{true};
             /** \brief Write the drive as a PNG sequence, a frame every second of simulated time, into outDir/drive. */
             bool animate{false};
             LogFunction log;   ///< decisions and phase lines (may be empty)

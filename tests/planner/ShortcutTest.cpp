@@ -314,6 +314,44 @@ TEST(BITstar2Shortcut, FirstSolutionIsPublishedAsFoundThenShortened)
     EXPECT_GT(without[5], 1.05 * kOptimum);
 }
 
+TEST(BITstar2Shortcut, TheFirstSolutionsShorteningIsPublishedAsItGoes)
+{
+    // One solve() per query, on until the iteration after the first solution's: the first report is the graph's
+    // path, then the shortened paths after 1, 2, 4, ... of the 100 attempts, each reported when it is shorter.
+    // Published once at the end (as later solutions are), a query would report at most two costs.
+    const ob::SpaceInformationPtr si = blockSpace();
+    int reportedAsItGoes = 0;
+    for (int query = 0; query < 10; ++query)
+    {
+        SCOPED_TRACE("query " + std::to_string(query));
+        const ob::ProblemDefinitionPtr pdef =
+            test::squareProblem(si, {0.1, 0.5}, {0.9, 0.5}, std::make_shared<ob::PathLengthOptimizationObjective>(si));
+        auto planner = std::make_shared<test::Planner>(si);
+        std::vector<double> reported;
+        double firstIteration = -1.0;
+        pdef->setIntermediateSolutionCallback(
+            [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost &cost)
+            {
+                if (reported.empty())
+                    firstIteration = test::progressDouble(*planner, "iterations INTEGER");
+                reported.push_back(cost.value());
+            });
+        planner->setProblemDefinition(pdef);
+        const ob::PlannerTerminationCondition afterTheFirst(
+            [&] { return !reported.empty() && test::progressDouble(*planner, "iterations INTEGER") > firstIteration; });
+        ASSERT_EQ(planner->solve(
+                      ob::plannerOrTerminationCondition(afterTheFirst, ob::timedPlannerTerminationCondition(kCap))),
+                  ob::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_FALSE(reported.empty());
+        for (std::size_t i = 1u; i < reported.size(); ++i)
+            EXPECT_LT(reported[i], reported[i - 1u]);
+        EXPECT_NEAR(reported.back(), test::solutionCost(pdef), 1e-9);
+        EXPECT_TRUE(everySegmentValid(*pdef->getSolutionPath()->as<og::PathGeometric>()));
+        reportedAsItGoes += reported.size() >= 3u ? 1 : 0;
+    }
+    EXPECT_GE(reportedAsItGoes, 5) << "most first paths bend more than once and are shortened in several steps";
+}
+
 namespace
 {
     // Two routes through a wall (x in [0.35, 0.65]) from (0.1, 0.5) to (0.9, 0.5): route A over the top, through a

@@ -397,7 +397,8 @@ namespace ompl
             /** \brief Take the best of the current solution and the meeting states whose cost changed. */
             void updateBestSolution();
 
-            /** \brief Publish the best solution and then, when solution_shortcuts allows, its shortened path. */
+            /** \brief Publish the best solution and then, when solution_shortcuts allows, its shortened path (the
+                first solution's as its shortening goes). */
             void publishSolution();
 
             /** \brief Put \e path, of cost \e cost, into the problem definition and tell the callback, if it is

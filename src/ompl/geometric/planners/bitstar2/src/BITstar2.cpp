@@ -1067,7 +1067,8 @@ namespace ompl
             // Later graph solutions are published shortened only: the problem definition keeps every path it is
             // given.
             auto path = bitstar2::compat::makePath(si_, solutionStates(bestMeeting_));
-            if (solutionShortcuts_ == 0u || !opt_->isFinite(publishedCost_))
+            const bool first = !opt_->isFinite(publishedCost_);
+            if (solutionShortcuts_ == 0u || first)
             {
                 publishPath(path, path->cost(opt_));
                 if (solutionShortcuts_ == 0u)
@@ -1078,7 +1079,20 @@ namespace ompl
             // shortened again at the start of the next solve() (a first-solution condition, then a timed one).
             const base::PlannerTerminationCondition &stop =
                 solveTermination_ != nullptr ? *solveTermination_ : base::plannerAlwaysTerminatingCondition();
-            publishPath(path, bitstar2::shortcutPath(*path, opt_, solutionShortcuts_, rng_, stop));
+            // The first solution is published as its shortening goes, after 1, 2, 4, ... attempts (the same
+            // attempts as in one run): a caller waiting for a path gets the shorter ones as they come. Later ones
+            // are published once, so that the problem definition holds a few paths per solution.
+            unsigned int done = 0u;
+            for (unsigned int chunk = first ? 1u : solutionShortcuts_; done < solutionShortcuts_ && !stop();
+                 chunk *= 2u)
+            {
+                const unsigned int attempts = std::min(chunk, solutionShortcuts_ - done);
+                const base::Cost cost = bitstar2::shortcutPath(*path, opt_, attempts, rng_, stop);
+                done += attempts;
+                publishPath(done < solutionShortcuts_ ? std::make_shared<PathGeometric>(*path) : path, cost);
+            }
+            if (done == 0u) // stopped before any attempt: the graph's path, where it beats the published one
+                publishPath(path, path->cost(opt_));
             shortcutsPending_ = stop();
         }
 

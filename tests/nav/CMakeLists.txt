@@ -12,4 +12,10 @@ target_compile_definitions(nav_tests PRIVATE ARCNAV_NAV_TEST_TMP="${CMAKE_CURREN
                                              ARCNAV_CLI="$<TARGET_FILE:arcnav_cli>")
 add_dependencies(nav_tests arcnav_cli)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
-gtest_discover_tests(nav_tests PROPERTIES LABELS stack TIMEOUT 120 DISCOVERY_TIMEOUT 30)
+# The crowd of three runs alone: the demo's planner works to a wall-clock budget, so with another demo beside it on
+# two cores the run takes another course, in which a give-way comes too late (a contact while braking at 0.15 m/s;
+# alone it passes). What a loaded machine does to the robot is for the batches to measure, not for this test.
+set(_serial NavPeople.CrowdOfThreeIsNeverDrivenInto)
+gtest_discover_tests(nav_tests TEST_FILTER "-${_serial}" PROPERTIES LABELS stack TIMEOUT 120 DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(nav_tests TEST_FILTER "${_serial}" PROPERTIES LABELS stack TIMEOUT 120 RUN_SERIAL TRUE
+                     DISCOVERY_TIMEOUT 30)

@@ -599,7 +599,9 @@ TEST(NavDemo, StopBeforeATableCornerThatRepeatsIsBackedOutOfAndTheGoalReached)
     // repeats and the robot backs up before it reaches the goal.
     const std::size_t back = findDecision(s, "back up 0.20 m", 0);
     if (back < s.decisions.size())
+    {
         EXPECT_LT(back, findDecision(s, "goal reached", 0)) << all;
+    }
     EXPECT_TRUE(s.goalReached) << all;
     EXPECT_EQ(s.collisions, 0);
     EXPECT_GT(s.minWorldClearance, 0.0);

@@ -416,10 +416,15 @@ TEST(BITstar2Shortcut, AGraphSolutionCostlierThanTheShortenedPathIsStillFoundAnd
               ob::PlannerStatus::EXACT_SOLUTION);
     ASSERT_NE(*dryBatch, 0u) << "stopped by the safety cap";
 
-    // A's graph path first, then A's path shortened to below B's graph path, then B's shortened.
-    ASSERT_GE(reported.size(), 3u);
-    EXPECT_NEAR(reported.front(), graphA, 1e-9);
-    EXPECT_LT(reported[1], graphB);
+    // A's graph path first, then A's path as its shortening goes, down to below B's graph path, then B's shortened.
+    std::vector<double> overTheTop;
+    for (const double cost : reported)
+        if (cost >= optimumA - 1e-4)
+            overTheTop.push_back(cost);
+    ASSERT_GE(overTheTop.size(), 2u);
+    ASSERT_GT(reported.size(), overTheTop.size());
+    EXPECT_NEAR(overTheTop.front(), graphA, 1e-9);
+    EXPECT_LT(overTheTop.back(), graphB);
     const double published = test::solutionCost(pdef);
     EXPECT_LT(published, optimumA) << "the published path still goes over the top";
     EXPECT_TRUE(everySegmentValid(*pdef->getSolutionPath()->as<og::PathGeometric>()));

@@ -111,11 +111,12 @@ namespace ompl
                         continue;
                     // The pieces of the old segments that stay are checked again, as finely: a discrete check looks
                     // at other states on a piece than on the whole segment, and a piece of an earlier shortcut runs
-                    // as close to an obstacle as the shortcut did.
+                    // as close to an obstacle as the shortcut did. The validator's checks of the three motions come
+                    // first, the three times as many finer ones after them.
                     if (!si->isValid(a) || !si->isValid(b) || !si->checkMotion(a, b) ||
-                        !validAtFinerResolution(*si, a, b, shiftedA, shiftedB) || !si->checkMotion(states[i], a) ||
+                        !si->checkMotion(states[i], a) || !si->checkMotion(b, states[j + 1u]) ||
+                        !validAtFinerResolution(*si, a, b, shiftedA, shiftedB) ||
                         !validAtFinerResolution(*si, states[i], a, shiftedA, shiftedB) ||
-                        !si->checkMotion(b, states[j + 1u]) ||
                         !validAtFinerResolution(*si, b, states[j + 1u], shiftedA, shiftedB))
                         continue;
 

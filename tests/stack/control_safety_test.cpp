@@ -211,6 +211,40 @@ TEST(CollisionMonitor, PassesAPersonWhoPausedSlowlyAndOthersAtFullSpeed)
     EXPECT_EQ(monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.0}).command.v, 0.5);
 }
 
+TEST(CollisionMonitor, PassesAPersonStandingSlowlyOnlyWhileItComesNearerToThem)
+{
+    // The robot 0.45 m from the footprint of someone standing beside it (a person who paused, and a possible person):
+    // driving on past them along its heading it comes nearer, driving away it does not. Only the motion that comes
+    // nearer is capped at the slow-pass speed; with fullSpeedAway false both are.
+    for (const bool possible : {false, true})
+    {
+        control::MovingObstacle standing = person({0.3, 0.95}, {0.0, 0.0});
+        standing.possible = possible;
+        for (const bool away : {true, false})
+        {
+            control::CollisionMonitorParams params;
+            params.fullSpeedAway = away;
+            control::CollisionMonitor monitor(params);
+            monitor.setObstacles(0.0, {}, {standing});
+            const auto towards = monitor.check(0.0, origin, {0.5, 0.0}, {0.5, 0.0});
+            EXPECT_EQ(towards.action, control::MonitorAction::Slowdown) << towards.reason;
+            EXPECT_NEAR(towards.command.v, params.pausedPassSpeed, 1e-9);
+            const Pose2 leaving{0.0, 0.0, -M_PI / 2}; // heading straight away from them
+            const auto off = monitor.check(0.05, leaving, {0.5, 0.0}, {0.5, 0.0});
+            if (away)
+            {
+                EXPECT_EQ(off.action, control::MonitorAction::Pass) << off.reason;
+                EXPECT_EQ(off.command.v, 0.5);
+            }
+            else
+            {
+                EXPECT_EQ(off.action, control::MonitorAction::Slowdown) << off.reason;
+                EXPECT_NEAR(off.command.v, params.pausedPassSpeed, 1e-9);
+            }
+        }
+    }
+}
+
 TEST(CollisionMonitor, DrivesNoNearerThanPausedStopMarginToAPersonWhoPaused)
 {
     // A person who paused 1.5 m ahead, 0.65 m to the left: the straight way passes 0.1 m from them. Driving at

@@ -198,6 +198,13 @@ namespace arcnav
             return best;
         }
 
+        double CollisionMonitor::standingDistance(const MovingObstacle &m, const Eigen::Vector2d &c) const
+        {
+            if (m.velocity_world.norm() > 0.05)
+                return std::numeric_limits<double>::infinity();
+            return (m.position_world - c).norm() - m.radius - params_.footprintRadius;
+        }
+
         double CollisionMonitor::personClearance(const Eigen::Vector2d &c) const
         {
             double best = std::numeric_limits<double>::infinity();
@@ -223,6 +230,10 @@ namespace arcnav
             double previousPaused = 0.0, ignored = 0.0;
             double previous =
                 clearanceAt({x.x, x.y}, t, id, moving, uncertain, &ignored, withMap, &previousPaused, approachingOnly);
+            // Each standing track's distance from where the motion starts: the slow pass looks at those it nears.
+            std::vector<double> standingFrom;
+            for (const MovingObstacle &m : moving_)
+                standingFrom.push_back(standingDistance(m, {x.x, x.y}));
             for (int k = 1; k <= steps; ++k)
             {
                 const bool driving = (k - 1) * dt < moveFor - 1e-9;
@@ -238,6 +249,12 @@ namespace arcnav
                 p.minClearance = std::min(p.minClearance, c);
                 p.minMovingClearance = std::min(p.minMovingClearance, moving);
                 p.minPausedClearance = std::min(p.minPausedClearance, paused);
+                for (std::size_t i = 0; i < moving_.size(); ++i)
+                {
+                    const double d = standingDistance(moving_[i], {x.x, x.y});
+                    if (d < standingFrom[i] - 0.01)
+                        p.minPausedClearanceNearer = std::min(p.minPausedClearanceNearer, d);
+                }
                 // Entering the stop zone, or coming nearer inside it: a standing robot in the zone is no contact.
                 if (c < params_.stopMargin && c < previous - 1e-4 && !std::isfinite(p.timeToCollision))
                 {
@@ -459,7 +476,8 @@ namespace arcnav
             // Someone who paused may set off into the robot before the tracker sees them walk: pass them slowly
             // (the command's curvature kept), but do not stand by them for good.
             const double cap = params_.pausedPassSpeed;
-            if (p.minPausedClearance >= params_.pausedPassMargin + grow || std::abs(d.command.v) <= cap)
+            const double passes = params_.fullSpeedAway ? p.minPausedClearanceNearer : p.minPausedClearance;
+            if (passes >= params_.pausedPassMargin + grow || std::abs(d.command.v) <= cap)
                 return;
             const double ratio = cap / std::abs(d.command.v);
             d.command = scaled(d.command, ratio);
@@ -480,7 +498,7 @@ namespace arcnav
                                           ? " (obstacle " + std::to_string(nearest->id) +
                                                 (nearest->possible ? ", a possible person)" : ", a person who paused)")
                                           : std::string();
-            d.reason = "a person standing who may set off" + which + " " + fmt(p.minPausedClearance) +
+            d.reason = "a person standing who may set off" + which + " " + fmt(passes) +
                        " m from the footprint: pass at " + fmt(cap) + " m/s";
         }
 

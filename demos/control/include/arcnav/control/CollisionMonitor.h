@@ -104,6 +104,11 @@ namespace arcnav
                 within this of such a track's disc [m] is capped at pausedPassSpeed. */
             double pausedPassMargin = 0.5;
             double pausedPassSpeed = 0.2; ///< [m/s]: stops within 2 cm at maxLinearAccel
+            /** \brief The slow pass caps only a motion that comes nearer to the standing track (by 1 cm or more over
+                the approach horizon): a robot that drives away from someone who sets off, or keeps as far, has
+                their walk's distance and its own motion to stop in, where one that drives towards them has less
+                than the tracker's 0.3 m. false: every motion within pausedPassMargin is capped. */
+            bool fullSpeedAway = true;
             /** \brief No speed passes a person who paused this near [m]: one who sets off from here towards the
                 robot reaches it before the tracker sees them walk (some 0.3 s at 1 m/s). A command whose motion comes
                 within this of their disc is scaled as an approach to a static obstacle (a stop at its edge); one that
@@ -215,6 +220,9 @@ namespace arcnav
                 double minClearance{std::numeric_limits<double>::infinity()};
                 double minMovingClearance{std::numeric_limits<double>::infinity()};
                 double minPausedClearance{std::numeric_limits<double>::infinity()}; ///< to moving tracks that stand
+                /** \brief The same, counting only the standing tracks the motion comes nearer to (1 cm or more than
+                    where it starts). */
+                double minPausedClearanceNearer{std::numeric_limits<double>::infinity()};
                 /** \brief When the motion first comes within pausedStopMargin of a person who paused (or, inside it,
                     nearer). */
                 double timeToPausedZone{std::numeric_limits<double>::infinity()};
@@ -237,6 +245,8 @@ namespace arcnav
             /** \brief Footprint clearance at \e c [m] to the tracks of people (walking or paused) where they are now.
              */
             double personClearance(const Eigen::Vector2d &c) const;
+            /** \brief The clearance from a footprint at \e c to \e m if it stands (infinite if it walks). */
+            double standingDistance(const MovingObstacle &m, const Eigen::Vector2d &c) const;
             /** \brief Caps \e d's command at pausedPassSpeed when \e p passes a moving track that stands within
                 pausedPassMargin (+ \e grow, the slowdown's hysteresis); the reason names the standing track nearest
                 to the robot at \e pose. */

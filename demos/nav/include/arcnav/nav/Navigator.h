@@ -191,6 +191,9 @@ namespace arcnav
                 again where the robot stood at the last such timeout, the robot backs off before it replans (see
                 doc/stack.md); false: it replans where it stands. */
             bool backUp{true};
+            /** \brief The collision monitor slows down past a standing person only while its motion comes nearer to
+                them (CollisionMonitorParams::fullSpeedAway; see doc/stack.md); false: also while it drives away. */
+            bool fullSpeedAway{true};
             /** \brief Write the drive as a PNG sequence, a frame every second of simulated time, into outDir/drive. */
             bool animate{false};
             LogFunction log;   ///< decisions and phase lines (may be empty)

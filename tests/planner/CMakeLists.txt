@@ -51,6 +51,7 @@ bitstar2_test(bitstar2_test_graph_optimality LABELS planner SOURCES GraphOptimal
 bitstar2_test(bitstar2_test_stuck_tree LABELS planner SOURCES StuckTreeTest.cpp)
 bitstar2_test(bitstar2_test_shortcut LABELS planner SOURCES ShortcutTest.cpp)
 bitstar2_test(bitstar2_test_edge_cache LABELS planner SOURCES EdgeCacheTest.cpp)
+bitstar2_test(bitstar2_test_memory LABELS planner SOURCES MemoryTest.cpp)
 bitstar2_test(bitstar2_test_status LABELS planner SOURCES StatusTest.cpp)
 bitstar2_test(bitstar2_test_goal_region LABELS planner SOURCES GoalRegionTest.cpp)
 bitstar2_test(bitstar2_test_interface LABELS planner SOURCES InterfaceTest.cpp)

@@ -60,7 +60,19 @@ namespace ompl
             class RandomGeometricGraph
             {
             public:
-                /** \brief Make the nearest-neighbour structure OMPL chooses for the planner's space. */
+                RandomGeometricGraph() = default;
+
+                /** \brief Free every state. */
+                ~RandomGeometricGraph();
+
+                /** \brief Not copyable: it owns its states. */
+                RandomGeometricGraph(const RandomGeometricGraph &) = delete;
+
+                /** \brief Not copyable: it owns its states. */
+                RandomGeometricGraph &operator=(const RandomGeometricGraph &) = delete;
+
+                /** \brief Forget every state and make the nearest-neighbour structure OMPL chooses for the
+                    planner's space. */
                 void setup(const base::Planner *planner);
 
                 /** \brief Forget every state; ids start from 0 again. */
@@ -144,7 +156,8 @@ namespace ompl
                 /** \brief The space the states live in. */
                 base::SpaceInformationPtr si_;
 
-                /** \brief Every state of the graph, owned here; trees and queue entries point into it. */
+                /** \brief Every state of the graph, owned here with its OMPL state; trees and queue entries point
+                    into it. */
                 std::vector<std::unique_ptr<State>> states_;
 
                 /** \brief All states, for neighbour queries. */
@@ -152,6 +165,10 @@ namespace ompl
 
                 /** \brief The states whose neighbour list is cached (those releaseNeighbours() frees). */
                 std::vector<State *> cached_;
+                /** \brief The cached neighbour lists; State::neighboursSlot indexes them. */
+                std::vector<std::vector<State *>> lists_;
+                /** \brief The batch the cached lists belong to. */
+                std::size_t cacheBatch_{0u};
 
                 /** \brief Whether neighbours() caches the lists it computes. */
                 bool cacheNeighbours_{true};

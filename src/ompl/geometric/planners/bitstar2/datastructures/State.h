@@ -69,8 +69,14 @@ namespace ompl
                 base::Cost cost{std::numeric_limits<double>::infinity()};
                 /** \brief Cost of the edge between the parent and this state, in start-to-goal direction. */
                 base::Cost edgeCost{std::numeric_limits<double>::infinity()};
-                /** \brief The children in this tree. */
-                std::vector<State *> children;
+                /** \brief The first child in this tree (nullptr for a leaf). The children form a list through
+                    their \e nextSibling and \e previousSibling: a vertex's children take no allocation of their
+                    own. */
+                State *firstChild{nullptr};
+                /** \brief The next child of the same parent (nullptr for the last). */
+                State *nextSibling{nullptr};
+                /** \brief The previous child of the same parent (nullptr for the first). */
+                State *previousSibling{nullptr};
                 /** \brief Position in the planner's list of this tree's vertices (for O(1) removal). */
                 std::uint32_t listIndex{0u};
                 /** \brief Whether the state is a vertex of this tree (false only in State::vertex()'s empty
@@ -82,15 +88,15 @@ namespace ompl
 
             /** \brief One sample of the shared random geometric graph. It can be a vertex of the forward
                 tree, of the reverse tree, of both, or of neither (an unconnected sample). Owned by the
-                planner; vertices refer to each other by raw pointers only (no ownership cycles). */
+                graph; vertices refer to each other by raw pointers only (no ownership cycles). The graph allocates
+                and frees the OMPL state, so that a state holds no pointer to its space. */
             class State
             {
             public:
-                /** \brief Allocate the underlying state in the given space, which must outlive the state. */
-                State(const base::SpaceInformationPtr &si, std::size_t id);
-
-                /** \brief Free the underlying state. */
-                ~State();
+                /** \brief A state of the graph around \e raw, an OMPL state the graph allocated. */
+                State(base::State *raw, std::size_t id) : id_(static_cast<std::uint32_t>(id)), state_(raw)
+                {
+                }
 
                 /** \brief Not copyable: trees and queue entries point to a state. */
                 State(const State &) = delete;
@@ -144,13 +150,13 @@ namespace ompl
                 base::Cost costToComeHeuristic{0.0};
                 /** \brief Admissible estimate of the cost from this state to the goal. */
                 base::Cost costToGoHeuristic{0.0};
-                /** \brief The neighbours in the random geometric graph, valid in the batch neighboursBatch (none
-                    while no list is cached). */
-                std::unique_ptr<std::vector<State *>> neighbours;
                 /** \brief The batch in which this state became a sample (or a sample again, after pruning). */
                 std::uint32_t batchAdded{0u};
-                /** \brief The batch in which neighbours was computed. */
-                std::uint32_t neighboursBatch{0u};
+                /** \brief Where the graph caches this batch's neighbour list of this state (NO_NEIGHBOURS while
+                    none is cached). */
+                std::uint32_t neighboursSlot{NO_NEIGHBOURS};
+                /** \brief The value of neighboursSlot while no list is cached. */
+                static constexpr std::uint32_t NO_NEIGHBOURS = std::numeric_limits<std::uint32_t>::max();
                 /** \brief Whether the planner lists this state as a meeting point of the two trees. */
                 bool isMeeting{false};
 
@@ -158,12 +164,8 @@ namespace ompl
                 /** \brief The membership of a state outside a tree. */
                 static const TreeVertex &outsideTree();
 
-                /** \brief The unique id (declared next to the flag above, so that the two share eight bytes). */
+                /** \brief The unique id (declared next to the fields above, so that a State takes 56 bytes). */
                 std::uint32_t id_;
-
-                /** \brief The space that allocated the state (and frees it); the graph that owns the state holds
-                    it. */
-                const base::SpaceInformation *si_;
 
                 /** \brief The OMPL state. */
                 base::State *state_;

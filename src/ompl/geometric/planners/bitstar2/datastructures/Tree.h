@@ -95,7 +95,8 @@ namespace ompl
                 void updateDescendantCosts(State *state, Updated &&updated)
                 {
                     // Iterative depth-first walk (trees can be deep).
-                    std::vector<State *> stack(state->membership(direction_).children);
+                    std::vector<State *> stack;
+                    pushChildren(state->membership(direction_), stack);
                     while (!stack.empty())
                     {
                         State *current = stack.back();
@@ -104,7 +105,7 @@ namespace ompl
                         vertex.cost =
                             objective_->combineCosts(vertex.parent->membership(direction_).cost, vertex.edgeCost);
                         updated(current);
-                        stack.insert(stack.end(), vertex.children.begin(), vertex.children.end());
+                        pushChildren(vertex, stack);
                     }
                 }
 
@@ -160,6 +161,17 @@ namespace ompl
             private:
                 /** \brief Append \e state to the vertex list and the nearest-neighbour structure. */
                 void addVertex(State *state);
+                /** \brief Put \e child, a vertex without a parent's list, at the front of \e parent's children. */
+                void linkChild(State *parent, State *child);
+                /** \brief Take \e child, which has a parent, out of its parent's children. */
+                void unlinkChild(State *child);
+                /** \brief Append the children of \e vertex, a vertex of this tree, to \e stack. */
+                void pushChildren(const TreeVertex &vertex, std::vector<State *> &stack) const
+                {
+                    for (State *child = vertex.firstChild; child != nullptr;
+                         child = child->membership(direction_).nextSibling)
+                        stack.push_back(child);
+                }
 
                 /** \brief The direction the tree grows in (which TreeVertex of a state is this tree's). */
                 const Direction direction_;

@@ -39,6 +39,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ompl/base/ScopedState.h"
 #include "ompl/base/goals/GoalSampleableRegion.h"
 #include "ompl/base/goals/GoalState.h"
 #include "ompl/base/goals/GoalStates.h"
@@ -577,7 +578,8 @@ namespace ompl
             if (!(reach > 0.0) || reach > graph_.radius())
                 reach = graph_.radius();
             base::State *draw = si_->allocState();
-            bitstar2::State target(si_, 0u);
+            base::ScopedState<> targetState(si_);
+            bitstar2::State target(targetState.get(), 0u);
             unsigned int kept = 0u;
             unsigned int drawn = 0u;
             bool mostKept = false;

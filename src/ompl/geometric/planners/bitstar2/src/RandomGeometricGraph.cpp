@@ -53,16 +53,25 @@ namespace ompl
         {
             void RandomGeometricGraph::setup(const base::Planner *planner)
             {
+                // The states of an earlier setup are freed by the space that allocated them.
+                clear();
                 si_ = planner->getSpaceInformation();
                 nearest_ = allocNearestNeighbors(planner);
             }
 
+            RandomGeometricGraph::~RandomGeometricGraph()
+            {
+                clear();
+            }
+
             void RandomGeometricGraph::clear()
             {
+                releaseNeighbours();
                 if (nearest_)
                     nearest_->clear();
+                for (const auto &state : states_)
+                    si_->freeState(state->raw());
                 states_.clear();
-                cached_.clear();
                 cacheNeighbours_ = true;
                 nextId_ = 0u;
                 radius_ = 0.0;
@@ -73,7 +82,17 @@ namespace ompl
             {
                 if (nextId_ >= EdgeCache::ID_LIMIT)
                     throw Exception("BITstar2: more than 2^31 states drawn in one problem");
-                states_.push_back(std::make_unique<State>(si_, nextId_++));
+                base::State *raw = si_->allocState();
+                try
+                {
+                    states_.push_back(std::make_unique<State>(raw, nextId_));
+                }
+                catch (...)
+                {
+                    si_->freeState(raw);
+                    throw;
+                }
+                ++nextId_;
                 State *added = states_.back().get();
                 si_->copyState(added->raw(), state);
                 added->batchAdded = static_cast<std::uint32_t>(batch);
@@ -83,30 +102,35 @@ namespace ompl
 
             void RandomGeometricGraph::removeLastState()
             {
-                if (!cached_.empty() && cached_.back() == states_.back().get())
+                State *last = states_.back().get();
+                if (!cached_.empty() && cached_.back() == last)
+                {
                     cached_.pop_back();
-                nearest_->remove(states_.back().get());
+                    lists_.pop_back();
+                }
+                nearest_->remove(last);
+                si_->freeState(last->raw());
                 states_.pop_back();
             }
 
             void RandomGeometricGraph::removeStates(const std::vector<bool> &remove)
             {
+                releaseNeighbours();
                 std::vector<std::unique_ptr<State>> survivors;
                 survivors.reserve(states_.size());
                 for (auto &state : states_)
-                    if (!remove[state->id()])
+                {
+                    if (remove[state->id()])
+                        si_->freeState(state->raw());
+                    else
                         survivors.push_back(std::move(state));
+                }
                 states_ = std::move(survivors);
-                cached_.clear();
 
                 std::vector<State *> all;
                 all.reserve(states_.size());
                 for (const auto &state : states_)
-                {
-                    state->neighbours.reset();
-                    state->neighboursBatch = std::numeric_limits<std::uint32_t>::max();
                     all.push_back(state.get());
-                }
                 nearest_->clear();
                 nearest_->add(all);
             }
@@ -126,16 +150,20 @@ namespace ompl
 
             const std::vector<State *> &RandomGeometricGraph::neighbours(State *state, std::size_t batch)
             {
-                if (state->neighbours && state->neighboursBatch == batch)
-                    return *state->neighbours;
+                if (batch != cacheBatch_)
+                {
+                    releaseNeighbours();
+                    cacheBatch_ = batch;
+                }
+                if (state->neighboursSlot != State::NO_NEIGHBOURS)
+                    return lists_[state->neighboursSlot];
                 std::vector<State *> *list = &uncached_;
                 if (cacheNeighbours_)
                 {
-                    if (!state->neighbours)
-                        state->neighbours = std::make_unique<std::vector<State *>>();
-                    list = state->neighbours.get();
-                    state->neighboursBatch = static_cast<std::uint32_t>(batch);
+                    state->neighboursSlot = static_cast<std::uint32_t>(lists_.size());
                     cached_.push_back(state);
+                    lists_.emplace_back();
+                    list = &lists_.back();
                 }
                 list->clear();
                 if (useKNearest_)
@@ -148,11 +176,9 @@ namespace ompl
             void RandomGeometricGraph::releaseNeighbours()
             {
                 for (State *state : cached_)
-                {
-                    state->neighbours.reset();
-                    state->neighboursBatch = std::numeric_limits<std::uint32_t>::max();
-                }
-                cached_.clear();
+                    state->neighboursSlot = State::NO_NEIGHBOURS;
+                std::vector<State *>().swap(cached_);
+                std::vector<std::vector<State *>>().swap(lists_);
             }
         } // namespace bitstar2
     }     // namespace geometric

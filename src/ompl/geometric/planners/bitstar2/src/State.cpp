@@ -44,16 +44,6 @@ namespace ompl
     {
         namespace bitstar2
         {
-            State::State(const base::SpaceInformationPtr &si, std::size_t id)
-                : id_(static_cast<std::uint32_t>(id)), si_(si.get()), state_(si->allocState())
-            {
-            }
-
-            State::~State()
-            {
-                si_->freeState(state_);
-            }
-
             TreeVertex &State::joinTree(Direction direction)
             {
                 auto &membership = vertices_[index(direction)];

@@ -36,7 +36,6 @@
 
 #include "ompl/geometric/planners/bitstar2/datastructures/Tree.h"
 
-#include <algorithm>
 #include <cstdint>
 
 namespace ompl
@@ -45,14 +44,29 @@ namespace ompl
     {
         namespace bitstar2
         {
-            namespace
+            void Tree::linkChild(State *parent, State *child)
             {
-                void eraseChild(TreeVertex &parent, State *child)
-                {
-                    auto &children = parent.children;
-                    children.erase(std::find(children.begin(), children.end(), child));
-                }
-            } // namespace
+                TreeVertex &parentVertex = parent->membership(direction_);
+                TreeVertex &childVertex = child->membership(direction_);
+                childVertex.previousSibling = nullptr;
+                childVertex.nextSibling = parentVertex.firstChild;
+                if (parentVertex.firstChild != nullptr)
+                    parentVertex.firstChild->membership(direction_).previousSibling = child;
+                parentVertex.firstChild = child;
+            }
+
+            void Tree::unlinkChild(State *child)
+            {
+                TreeVertex &childVertex = child->membership(direction_);
+                if (childVertex.previousSibling != nullptr)
+                    childVertex.previousSibling->membership(direction_).nextSibling = childVertex.nextSibling;
+                else
+                    childVertex.parent->membership(direction_).firstChild = childVertex.nextSibling;
+                if (childVertex.nextSibling != nullptr)
+                    childVertex.nextSibling->membership(direction_).previousSibling = childVertex.previousSibling;
+                childVertex.previousSibling = nullptr;
+                childVertex.nextSibling = nullptr;
+            }
 
             void Tree::setup(const base::Planner *planner, const base::OptimizationObjectivePtr &objective)
             {
@@ -100,20 +114,18 @@ namespace ompl
                 }
                 TreeVertex &vertex = child->membership(direction_);
                 if (!added)
-                    eraseChild(vertex.parent->membership(direction_), child);
+                    unlinkChild(child);
                 vertex.parent = parent;
                 vertex.edgeCost = edgeCost;
-                TreeVertex &parentVertex = parent->membership(direction_);
-                vertex.cost = objective_->combineCosts(parentVertex.cost, edgeCost);
-                parentVertex.children.push_back(child);
+                vertex.cost = objective_->combineCosts(parent->membership(direction_).cost, edgeCost);
+                linkChild(parent, child);
                 return added;
             }
 
             void Tree::removeSubtree(State *state, std::vector<State *> &removed)
             {
-                TreeVertex &top = state->membership(direction_);
-                if (top.parent != nullptr)
-                    eraseChild(top.parent->membership(direction_), state);
+                if (state->membership(direction_).parent != nullptr)
+                    unlinkChild(state);
                 std::vector<State *> stack{state};
                 while (!stack.empty())
                 {
@@ -121,7 +133,7 @@ namespace ompl
                     stack.pop_back();
                     removed.push_back(current);
                     const TreeVertex &vertex = current->membership(direction_);
-                    stack.insert(stack.end(), vertex.children.begin(), vertex.children.end());
+                    pushChildren(vertex, stack);
                     // O(1) removal from the vertex list: the last vertex takes the removed one's place.
                     State *last = vertices_.back();
                     vertices_[vertex.listIndex] = last;

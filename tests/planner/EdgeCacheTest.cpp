@@ -127,3 +127,40 @@ TEST(BITstar2EdgeCache, ForgetsTheMotionsOfRemovedStatesAndKeepsTheOthers)
     EXPECT_EQ(cache.size(), 0u);
     EXPECT_EQ(cache.find(reference.begin()->first.first, reference.begin()->first.second), EdgeCache::Result::UNKNOWN);
 }
+
+TEST(BITstar2EdgeCache, ItsTableIsAtMostThreeQuartersFullAndNoLargerThanThatNeeds)
+{
+    // The table is the smallest power of two (of at least 64 slots) that holds the motions at three quarters full:
+    // after every insert, and after forgetting some.
+    const auto expectTight = [](const EdgeCache &cache)
+    {
+        const std::size_t slots = cache.capacity();
+        EXPECT_LE(4u * cache.size(), 3u * slots) << cache.size() << " motions in " << slots << " slots";
+        if (slots > 64u)
+        {
+            EXPECT_GT(8u * cache.size(), 3u * slots) << cache.size() << " motions in " << slots << " slots";
+        }
+    };
+    std::mt19937_64 rng(5u);
+    constexpr std::uint64_t idLimit = 4000u;
+    std::uniform_int_distribution<std::uint64_t> id(0u, idLimit - 1u);
+    EdgeCache cache;
+    Motions reference;
+    while (reference.size() < 10000u)
+    {
+        const auto motion = std::make_pair(id(rng), id(rng));
+        if (reference.count(motion) != 0u)
+            continue;
+        cache.insert(motion.first, motion.second, true);
+        reference[motion] = true;
+        expectTight(cache);
+        if (::testing::Test::HasFailure())
+            return;
+    }
+    std::vector<bool> removed(idLimit, false);
+    for (std::uint64_t s = 0u; s < idLimit; s += 2u)
+        removed[s] = true;
+    cache.forget(removed);
+    expectTight(cache);
+    EXPECT_LT(cache.size(), reference.size() / 2u);
+}

@@ -48,8 +48,8 @@ namespace ompl
         namespace bitstar2
         {
             /** \brief Which motions have been checked and whether they were valid, keyed by the ids of the motion's
-                two states (each below 2^31). An open-addressing hash table with linear probing, at most half full:
-                8 bytes a slot, so 16-32 bytes an entry (a node-based map takes about 40). */
+                two states (each below 2^31). An open-addressing hash table with linear probing, at most three
+                quarters full: 8 bytes a slot, so 11-21 bytes an entry (a node-based map takes about 40). */
             class EdgeCache
             {
             public:
@@ -80,6 +80,12 @@ namespace ompl
                 std::size_t size() const
                 {
                     return size_;
+                }
+
+                /** \brief The number of slots of the table (8 bytes each). */
+                std::size_t capacity() const
+                {
+                    return slots_.size();
                 }
 
             private:

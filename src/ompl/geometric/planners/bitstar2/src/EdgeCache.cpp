@@ -44,6 +44,8 @@ namespace ompl
         {
             namespace
             {
+                // The table grows (doubles) before it is more than three quarters full: linear probing then looks at
+                // 2.5 slots on average for a motion the cache holds and 8.5 for one it does not, neighbours in memory.
                 constexpr std::size_t MIN_CAPACITY = 64u;
 
                 std::uint64_t keyOf(std::uint64_t slot)
@@ -81,7 +83,7 @@ namespace ompl
 
             void EdgeCache::insert(std::uint64_t from, std::uint64_t to, bool valid)
             {
-                if (2u * (size_ + 1u) > slots_.size())
+                if (4u * (size_ + 1u) > 3u * slots_.size())
                     rebuild(slots_.empty() ? MIN_CAPACITY : 2u * slots_.size(), nullptr);
                 place(1u + (key(from, to) << 1u | (valid ? 1u : 0u)));
                 ++size_;
@@ -102,7 +104,7 @@ namespace ompl
                     if (slot != 0u && !touches(slot, removed))
                         ++kept;
                 std::size_t capacity = MIN_CAPACITY;
-                while (2u * kept > capacity)
+                while (4u * kept > 3u * capacity)
                     capacity *= 2u;
                 rebuild(capacity, &removed);
             }

@@ -83,7 +83,12 @@ namespace ompl
             /** \brief One priority queue for the entries of both trees, best key first. Both searches are
                 interleaved by their keys, so the tree whose best entry promises the cheaper solution is
                 expanded next. Keys can go stale when a parent is rewired; the planner re-evaluates an
-                entry when it is popped, so stale entries cost time, never correctness. */
+                entry when it is popped, so stale entries cost time, never correctness.
+
+                The expansions and look-ups queued when a batch starts (every state and vertex of the graph in a
+                full search) are known all at once: pushed between beginSweep() and endSweep(), they are held in
+                three sorted arrays (look-ups, forward and reverse expansions) of 16 bytes an entry instead of
+                the binary heap's 32, and come up in the same order as from the heap. */
             class SearchQueue
             {
             public:
@@ -96,11 +101,17 @@ namespace ompl
                 /** \brief Insert an entry. */
                 void push(const QueueEntry &entry);
 
-                /** \brief The entry with the best key; the queue must not be empty. */
-                const QueueEntry &top() const
+                /** \brief From here to endSweep(), push() puts expansions and look-ups into the sweep. */
+                void beginSweep()
                 {
-                    return heap_.front();
+                    sweeping_ = true;
                 }
+
+                /** \brief Sort the sweep's entries; push() puts every entry into the heap again. */
+                void endSweep();
+
+                /** \brief The entry with the best key; the queue must not be empty, nor in a sweep. */
+                QueueEntry top() const;
 
                 /** \brief Remove the entry with the best key. */
                 void pop();
@@ -108,22 +119,44 @@ namespace ompl
                 /** \brief Whether the queue is empty. */
                 bool empty() const
                 {
-                    return heap_.empty();
+                    return size() == 0u;
                 }
 
                 /** \brief Number of queued entries. */
                 std::size_t size() const
                 {
-                    return heap_.size();
+                    return heap_.size() + sweep_[0].size() + sweep_[1].size() + sweep_[2].size();
                 }
 
                 /** \brief Remove all entries and release their memory. */
-                void clear()
-                {
-                    std::vector<QueueEntry>().swap(heap_);
-                }
+                void clear();
 
             private:
+                /** \brief An entry of a sweep: its kind and direction are those of its array. */
+                struct SweepEntry
+                {
+                    State *state;
+                    base::Cost key;
+                };
+
+                /** \brief The number of sweep arrays: look-ups, forward and reverse expansions. */
+                static constexpr std::size_t SWEEPS = 3u;
+
+                /** \brief best()'s answer when the best entry is in the heap. */
+                static constexpr std::size_t HEAP = SWEEPS;
+
+                /** \brief The sweep array of an expansion or look-up entry. */
+                static std::size_t sweepOf(const QueueEntry &entry)
+                {
+                    return entry.kind == QueueEntry::Kind::LOOKUP ? 0u : 1u + index(entry.direction);
+                }
+
+                /** \brief The queue entry of \e entry, an entry of sweep_[sweep]. */
+                static QueueEntry entryOf(const SweepEntry &entry, std::size_t sweep);
+
+                /** \brief Where the best entry is: sweep_[i], or HEAP (the queue must not be empty). */
+                std::size_t best() const;
+
                 /** \brief The heap order: whether \e a comes after \e b (worse key; ties broken by kind and ids). */
                 bool worse(const QueueEntry &a, const QueueEntry &b) const;
 
@@ -132,6 +165,12 @@ namespace ompl
 
                 /** \brief The entries, a binary heap under worse(). */
                 std::vector<QueueEntry> heap_;
+
+                /** \brief The sweep: look-ups, forward and reverse expansions, each sorted best last. */
+                std::vector<SweepEntry> sweep_[SWEEPS];
+
+                /** \brief Whether push() puts expansions and look-ups into the sweep. */
+                bool sweeping_{false};
             };
         } // namespace bitstar2
     }     // namespace geometric

@@ -495,7 +495,8 @@ namespace ompl
             // expanded at every batch; a full search (every vertex expanded, every state looked up) runs at the first
             // batch after the first solution (the rewirings delayed until then) and from there at batches whose
             // number has doubled (b, 2b, 4b, ...): infinitely many batches search the whole current graph, as BIT*
-            // does at every batch (doc/2bitstar.md, "Asymptotic optimality").
+            // does at every batch (doc/2bitstar.md, "Asymptotic optimality"). All of these go to the queue's sweep.
+            queue_.beginSweep();
             for (const auto &[root, direction] : pendingRoots_)
                 queueExpansion(root, direction);
             pendingRoots_.clear();
@@ -517,6 +518,7 @@ namespace ompl
             for (std::size_t i = fullSearch ? 0u : lookupFrom_; i < states.size(); ++i)
                 if (fullSearch || states[i]->batchAdded == batches_.load())
                     queueLookup(states[i].get());
+            queue_.endSweep();
         }
 
         void BITstar2::queueLookup(bitstar2::State *sample)

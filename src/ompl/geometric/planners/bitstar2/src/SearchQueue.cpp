@@ -51,27 +51,90 @@ namespace ompl
                     return true;
                 if (objective_->isCostBetterThan(a.key, b.key))
                     return false;
-                // Equal keys: expansions and look-ups before edges (their keys bound their edges' keys), then a
-                // deterministic order by ids.
+                // Equal keys: expansions, then look-ups, then edges (the first two bound their edges' keys), then by
+                // ids and direction: a total order, so that the entries come up in one order however they were queued.
+                const auto rank = [](QueueEntry::Kind kind) {
+                    return kind == QueueEntry::Kind::EXPANSION ? 0 : kind == QueueEntry::Kind::LOOKUP ? 1 : 2;
+                };
                 if (a.kind != b.kind)
-                    return a.kind == QueueEntry::Kind::EDGE;
+                    return rank(a.kind) > rank(b.kind);
                 if (a.parent->id() != b.parent->id())
                     return a.parent->id() > b.parent->id();
+                if (a.direction != b.direction)
+                    return a.direction == Direction::REVERSE;
                 return a.kind == QueueEntry::Kind::EDGE && a.child->id() > b.child->id();
             }
 
             void SearchQueue::push(const QueueEntry &entry)
             {
+                if (sweeping_ && entry.kind != QueueEntry::Kind::EDGE)
+                {
+                    sweep_[sweepOf(entry)].push_back(SweepEntry{entry.parent, entry.key});
+                    return;
+                }
                 heap_.push_back(entry);
                 std::push_heap(heap_.begin(), heap_.end(),
                                [this](const QueueEntry &a, const QueueEntry &b) { return worse(a, b); });
             }
 
+            QueueEntry SearchQueue::entryOf(const SweepEntry &entry, std::size_t sweep)
+            {
+                return QueueEntry{entry.state, nullptr, entry.key,
+                                  sweep == 2u ? Direction::REVERSE : Direction::FORWARD,
+                                  sweep == 0u ? QueueEntry::Kind::LOOKUP : QueueEntry::Kind::EXPANSION};
+            }
+
+            void SearchQueue::endSweep()
+            {
+                sweeping_ = false;
+                for (std::size_t i = 0u; i < SWEEPS; ++i)
+                {
+                    std::sort(sweep_[i].begin(), sweep_[i].end(),
+                              [this, i](const SweepEntry &a, const SweepEntry &b)
+                              { return worse(entryOf(a, i), entryOf(b, i)); });
+                    sweep_[i].shrink_to_fit();
+                }
+            }
+
+            std::size_t SearchQueue::best() const
+            {
+                std::size_t where = HEAP;
+                for (std::size_t i = 0u; i < SWEEPS; ++i)
+                {
+                    if (sweep_[i].empty())
+                        continue;
+                    if (where == HEAP ? heap_.empty() || worse(heap_.front(), entryOf(sweep_[i].back(), i))
+                                      : worse(entryOf(sweep_[where].back(), where), entryOf(sweep_[i].back(), i)))
+                        where = i;
+                }
+                return where;
+            }
+
+            QueueEntry SearchQueue::top() const
+            {
+                const std::size_t where = best();
+                return where == HEAP ? heap_.front() : entryOf(sweep_[where].back(), where);
+            }
+
             void SearchQueue::pop()
             {
+                const std::size_t where = best();
+                if (where != HEAP)
+                {
+                    sweep_[where].pop_back();
+                    return;
+                }
                 std::pop_heap(heap_.begin(), heap_.end(),
                               [this](const QueueEntry &a, const QueueEntry &b) { return worse(a, b); });
                 heap_.pop_back();
+            }
+
+            void SearchQueue::clear()
+            {
+                std::vector<QueueEntry>().swap(heap_);
+                for (auto &sweep : sweep_)
+                    std::vector<SweepEntry>().swap(sweep);
+                sweeping_ = false;
             }
         } // namespace bitstar2
     }     // namespace geometric

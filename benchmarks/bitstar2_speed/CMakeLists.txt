@@ -1,5 +1,5 @@
 # Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
-# bitstar2_speed: the issue-2 speed benchmark (2BIT* against RRTConnect and BIT* on ompl::tools::Benchmark).
+# bitstar2_speed: the speed benchmark of 2BIT* against RRTConnect and BIT* on ompl::tools::Benchmark.
 #   bitstar2_speed [--runs N] [--time T] [--out DIR] [--seed S]
 # The abstract problems are a sibling folder without a parent CMakeLists.txt of their own: add them here.
 if(NOT TARGET arcnav_abstract_problems)

@@ -34,7 +34,7 @@
 
 /* Authors: ARC Nav authors */
 
-// bitstar2_speed: the issue-2 speed benchmark of 2BIT* against its peers, on ompl::tools::Benchmark.
+// bitstar2_speed: the speed benchmark of 2BIT* against its peers, on ompl::tools::Benchmark.
 //
 //   bitstar2_speed [--runs N] [--time T] [--out DIR] [--seed S]
 //

@@ -34,7 +34,7 @@
 
 /* Authors: ARC Nav authors */
 
-// Mapping at sensor rate (issue 16): full 848 x 480 depth frames, every pixel, of a synthetic room seen from a moving
+// Mapping at sensor rate: full 848 x 480 depth frames, every pixel, of a synthetic room seen from a moving
 // camera, inserted one after another into a 0.05 m octree that already holds the frames before them (the steady
 // state a robot sees), by arcnav::Mapper::insertDepthImage and by OctoMap from the same points, in the same run.
 // Two option sets: pixels without a return clear nothing (the reference is OcTree::insertPointCloud with

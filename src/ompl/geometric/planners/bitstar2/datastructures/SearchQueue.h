@@ -110,11 +110,21 @@ namespace ompl
                 /** \brief Sort the sweep's entries; push() puts every entry into the heap again. */
                 void endSweep();
 
-                /** \brief The entry with the best key; the queue must not be empty, nor in a sweep. */
-                QueueEntry top() const;
+                /** \brief The entry with the best key; the queue must not be empty, nor in a sweep. The reference is
+                    valid until the next push() or pop(). */
+                const QueueEntry &top() const
+                {
+                    return bestSweep_ == HEAP ? heap_.front() : topWithSweep();
+                }
 
                 /** \brief Remove the entry with the best key. */
-                void pop();
+                void pop()
+                {
+                    if (bestSweep_ == HEAP)
+                        popHeap();
+                    else
+                        popWithSweep();
+                }
 
                 /** \brief Whether the queue is empty. */
                 bool empty() const
@@ -157,6 +167,18 @@ namespace ompl
                 /** \brief Where the best entry is: sweep_[i], or HEAP (the queue must not be empty). */
                 std::size_t best() const;
 
+                /** \brief Find the sweep array whose last entry is the best of the arrays' last entries. */
+                void updateBestSweep();
+
+                /** \brief top() while a sweep array holds entries. */
+                const QueueEntry &topWithSweep() const;
+
+                /** \brief Remove the heap's best entry. */
+                void popHeap();
+
+                /** \brief pop() while a sweep array holds entries. */
+                void popWithSweep();
+
                 /** \brief The heap order: whether \e a comes after \e b (worse key; ties broken by kind and ids). */
                 bool worse(const QueueEntry &a, const QueueEntry &b) const;
 
@@ -171,6 +193,19 @@ namespace ompl
 
                 /** \brief Whether push() puts expansions and look-ups into the sweep. */
                 bool sweeping_{false};
+
+                /** \brief The sweep array with the best last entry (HEAP while all are empty). */
+                std::size_t bestSweep_{HEAP};
+
+                /** \brief best()'s last answer, while bestKnown_ (a push or pop forgets it). */
+                mutable std::size_t best_{HEAP};
+
+                /** \brief Whether best_ is up to date. */
+                mutable bool bestKnown_{false};
+
+                /** \brief The best entry while it is a sweep array's (what top() refers to then). */
+                mutable QueueEntry sweepTop_{nullptr, nullptr, base::Cost(0.0), Direction::FORWARD,
+                                             QueueEntry::Kind::EDGE};
             };
         } // namespace bitstar2
     }     // namespace geometric

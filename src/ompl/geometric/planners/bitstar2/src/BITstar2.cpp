@@ -495,14 +495,15 @@ namespace ompl
             // expanded at every batch; a full search (every vertex expanded, every state looked up) runs at the first
             // batch after the first solution (the rewirings delayed until then) and from there at batches whose
             // number has doubled (b, 2b, 4b, ...): infinitely many batches search the whole current graph, as BIT*
-            // does at every batch (doc/2bitstar.md, "Asymptotic optimality"). All of these go to the queue's sweep.
-            queue_.beginSweep();
+            // does at every batch (doc/2bitstar.md, "Asymptotic optimality"). A full search's expansions and
+            // look-ups go to the queue's sweep.
             for (const auto &[root, direction] : pendingRoots_)
                 queueExpansion(root, direction);
             pendingRoots_.clear();
             const bool fullSearch = bestMeeting_ != nullptr && (rewiringPending_ || batches_ >= nextFullSearch_);
             if (fullSearch)
             {
+                queue_.beginSweep();
                 rewiringPending_ = false;
                 nextFullSearch_ = 2u * batches_.load();
                 for (auto d : {Direction::FORWARD, Direction::REVERSE})

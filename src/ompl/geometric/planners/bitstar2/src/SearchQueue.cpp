@@ -75,6 +75,7 @@ namespace ompl
                 heap_.push_back(entry);
                 std::push_heap(heap_.begin(), heap_.end(),
                                [this](const QueueEntry &a, const QueueEntry &b) { return worse(a, b); });
+                bestKnown_ = false;
             }
 
             QueueEntry SearchQueue::entryOf(const SweepEntry &entry, std::size_t sweep)
@@ -94,39 +95,58 @@ namespace ompl
                               { return worse(entryOf(a, i), entryOf(b, i)); });
                     sweep_[i].shrink_to_fit();
                 }
+                updateBestSweep();
+            }
+
+            void SearchQueue::updateBestSweep()
+            {
+                bestSweep_ = HEAP;
+                for (std::size_t i = 0u; i < SWEEPS; ++i)
+                    if (!sweep_[i].empty() &&
+                        (bestSweep_ == HEAP ||
+                         worse(entryOf(sweep_[bestSweep_].back(), bestSweep_), entryOf(sweep_[i].back(), i))))
+                        bestSweep_ = i;
+                bestKnown_ = false;
             }
 
             std::size_t SearchQueue::best() const
             {
-                std::size_t where = HEAP;
-                for (std::size_t i = 0u; i < SWEEPS; ++i)
+                if (!bestKnown_)
                 {
-                    if (sweep_[i].empty())
-                        continue;
-                    if (where == HEAP ? heap_.empty() || worse(heap_.front(), entryOf(sweep_[i].back(), i))
-                                      : worse(entryOf(sweep_[where].back(), where), entryOf(sweep_[i].back(), i)))
-                        where = i;
+                    best_ = bestSweep_ != HEAP && (heap_.empty() ||
+                                                   worse(heap_.front(), entryOf(sweep_[bestSweep_].back(), bestSweep_)))
+                                ? bestSweep_
+                                : HEAP;
+                    if (best_ != HEAP)
+                        sweepTop_ = entryOf(sweep_[best_].back(), best_);
+                    bestKnown_ = true;
                 }
-                return where;
+                return best_;
             }
 
-            QueueEntry SearchQueue::top() const
+            const QueueEntry &SearchQueue::topWithSweep() const
             {
-                const std::size_t where = best();
-                return where == HEAP ? heap_.front() : entryOf(sweep_[where].back(), where);
+                return best() == HEAP ? heap_.front() : sweepTop_;
             }
 
-            void SearchQueue::pop()
+            void SearchQueue::popHeap()
             {
-                const std::size_t where = best();
-                if (where != HEAP)
-                {
-                    sweep_[where].pop_back();
-                    return;
-                }
                 std::pop_heap(heap_.begin(), heap_.end(),
                               [this](const QueueEntry &a, const QueueEntry &b) { return worse(a, b); });
                 heap_.pop_back();
+                bestKnown_ = false;
+            }
+
+            void SearchQueue::popWithSweep()
+            {
+                const std::size_t where = best();
+                if (where == HEAP)
+                {
+                    popHeap();
+                    return;
+                }
+                sweep_[where].pop_back();
+                updateBestSweep();
             }
 
             void SearchQueue::clear()
@@ -135,6 +155,8 @@ namespace ompl
                 for (auto &sweep : sweep_)
                     std::vector<SweepEntry>().swap(sweep);
                 sweeping_ = false;
+                bestSweep_ = HEAP;
+                bestKnown_ = false;
             }
         } // namespace bitstar2
     }     // namespace geometric

@@ -200,24 +200,11 @@ namespace arcnav
             {
                 // Past the people standing outside the monitor's slow pass when there is a way to the goal so (a
                 // person who paused may set off into a robot passing near them, and a possible person is passed
-                // slowly) that is no more than passDetour longer than the way near them; else as near as the monitor
-                // lets the robot come.
+                // slowly); else as near as the monitor lets the robot come.
                 const double passBy = robot_.safety ? robot_.safety->passBy() : 0.0;
-                std::optional<PlanAndSmooth> past;
                 if (passBy > 0.0 && !robot_.safety->passedSlowly(robot_.sim.time()).empty())
-                    past = planPast(from, passBy);
-                PlanAndSmooth near = planNear(from);
-                if (past && (!near.plan.solved || !targetIsGoal() ||
-                             pathLength(past->smoothed) <= pathLength(near.smoothed) + passDetour))
-                {
-                    target_ = goal_;
-                    return *std::move(past);
-                }
-                return near;
-            }
-
-            PlanAndSmooth LegPlanner::planNear(const Pose2 &from)
-            {
+                    if (std::optional<PlanAndSmooth> r = planPast(from, passBy))
+                        return *std::move(r);
                 const auto tm = Clock::now();
                 const PlanningMap map = planningMap(robot_, policy_, goal_);
                 timings_.mapSeconds += secondsSince(tm);
@@ -284,6 +271,7 @@ namespace arcnav
                 PlanAndSmooth r = attempt(planning, from, goal_);
                 if (!r.plan.solved)
                     return std::nullopt;
+                target_ = goal_;
                 return r;
             }
 

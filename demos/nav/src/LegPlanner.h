@@ -98,11 +98,6 @@ namespace arcnav
                 map: the robot steps straight out to the nearest free pose. */
             inline constexpr double escapeDistance = 0.5;
 
-            /** \brief How much longer (m) a leg past the people standing outside the monitor's slow pass may be than
-                the leg as near to them as the monitor lets the robot come, and still be taken: 1.5 m take 3 s at
-                0.5 m/s, what a slow pass of 1 m costs (5 s at 0.2 m/s against 2 s). */
-            inline constexpr double passDetour = 1.5;
-
             /** \brief Plans the robot's legs on its current map: to the goal if the map has it free and a path to
                 it; otherwise to the mapped free pose nearest the goal that 2BIT* reaches (at least half a metre
                 nearer than the robot), to map on from there. Each plan brings one IncrementalWorld up to date with
@@ -188,9 +183,6 @@ namespace arcnav
 
             private:
                 PlanAndSmooth planLeg(const Pose2 &from);
-                /** \brief The leg from \e from as near to people standing as the monitor lets the robot come: to the
-                    goal, else a waypoint. */
-                PlanAndSmooth planNear(const Pose2 &from);
                 /** \brief The planning world brought up to date with the robot's map and \e map's overrides. */
                 const World &updateWorld(const PlanningMap &map);
                 /** \brief A leg from \e from to the goal on the planning map whose standing tracks are grown by \e

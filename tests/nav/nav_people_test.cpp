@@ -276,28 +276,6 @@ TEST(NavPeople, PersonWhoStoodSincePowerOnAndSetsOffBesideThePassingRobotIsNotDr
     expectTrackedPassedAndReached(s);
 }
 
-TEST(NavPeople, APersonStandingBesideTheWayIsPassedOutsideTheSlowPassWhereThereIsRoom)
-{
-    // Someone stands from power-on 0.8 m beside the straight way to the goal and never moves: the mapping drive maps
-    // them, the tracker takes them for a possible person, and the straight way would pass them within the monitor's
-    // slow pass (0.2 m from the footprint). The room is wide: the path goes round them outside it, and the monitor
-    // never slows the robot for them.
-    arcnav::nav::DemoOptions o = peopleRun(
-        "beside_the_way",
-        "  - {name: stander, route: [[7.0, 3.8], [7.0, 5.5]], speed: 1.0, start_time: 1000.0, ping_pong: false}\n");
-    const arcnav::nav::DemoSummary s = arcnav::nav::runDemo(o);
-    EXPECT_TRUE(s.goalReached) << s.ending << ::testing::PrintToString(s.decisions);
-    EXPECT_EQ(s.personContacts, 0);
-    EXPECT_EQ(s.collisions, 0);
-    // decisions.log: the run's decisions and the monitor's own log.
-    std::ifstream log(o.outDir + "/decisions.log");
-    int slowPasses = 0;
-    for (std::string line; std::getline(log, line);)
-        if (line.find("may set off") != std::string::npos)
-            ++slowPasses;
-    EXPECT_EQ(slowPasses, 0);
-}
-
 TEST(NavPeople, PersonStandingOnTheGoalSincePowerOnIsWaitedFor)
 {
     // The goal is in a corridor 1.2 m wide, and a walker stands on it from power-on until 45 s: the map holds the

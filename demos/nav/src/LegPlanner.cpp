@@ -71,14 +71,11 @@ namespace arcnav
                     // pausedStopMargin), the planning margin beyond it: a path that passed nearer would be stopped at
                     // its edge. The robot's own volume is left free to plan from.
                     // A settled track (possible) is passed as a possible person is: its disc alone. With passBy, every
-                    // track the monitor passes slowly (possible people too) is, grown by that: a path round them
-                    // outside the slow pass.
+                    // disc is grown by that instead (a path round them outside the monitor's slow pass).
                     const double keepOut = robot.safety->keepOut();
                     const Pose2 at = robot.ekf.pose(robot.sim.time());
                     const double own = robot.model.planningExtent().radius + robot.model.planningMargin;
-                    const double t = robot.sim.time();
-                    for (const control::MovingObstacle &m :
-                         passBy > 0.0 ? robot.safety->passedSlowly(t) : robot.safety->standing(t))
+                    for (const control::MovingObstacle &m : robot.safety->standing(robot.sim.time()))
                         for (double z = 0.5 * res; z < top; z += res)
                         {
                             const double r = m.radius + (passBy > 0.0 ? passBy : m.possible ? 0.0 : keepOut);
@@ -202,7 +199,7 @@ namespace arcnav
                 // person who paused may set off into a robot passing near them, and a possible person is passed
                 // slowly); else as near as the monitor lets the robot come.
                 const double passBy = robot_.safety ? robot_.safety->passBy() : 0.0;
-                if (passBy > 0.0 && !robot_.safety->passedSlowly(robot_.sim.time()).empty())
+                if (passBy > 0.0 && !robot_.safety->standing(robot_.sim.time()).empty())
                     if (std::optional<PlanAndSmooth> r = planPast(from, passBy))
                         return *std::move(r);
                 const auto tm = Clock::now();

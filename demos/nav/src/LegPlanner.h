@@ -76,8 +76,7 @@ namespace arcnav
 
             /** \brief The planning map of \e robot under \e policy for a leg to \e goal: hiddenOverrides() and the
                 discs of the moving tracks that stand (Safety::standing) occupied, grown by the monitor's keep-out
-                (Safety::keepOut; a possible person's not at all); with \e passBy > 0, the discs of everyone the
-                monitor passes slowly (Safety::passedSlowly: possible people too) grown by that. */
+                (Safety::keepOut; a possible person's not at all), or with \e passBy > 0 every one by that. */
             PlanningMap planningMap(const Robot &robot, UnknownSpace policy, const Eigen::Vector2d &goal,
                                     double passBy = 0.0);
             /** \brief The overrides of unknown space alone (see PlanningMap). */

@@ -553,17 +553,6 @@ namespace arcnav
                 return out;
             }
 
-            std::vector<control::MovingObstacle> Safety::passedSlowly(double t) const
-            {
-                std::vector<control::MovingObstacle> out;
-                if (!tracking_)
-                    return out;
-                for (const control::MovingObstacle &m : monitorTracks(t))
-                    if (m.velocity_world.norm() <= 0.05)
-                        out.push_back(m);
-                return out;
-            }
-
             int Safety::movingNear(const Eigen::Vector2d &p, double reach, double t) const
             {
                 if (!tracking_)

@@ -120,9 +120,6 @@ namespace arcnav
                 /** \brief Moving tracks that have stood still for standAfter, and settled tracks (marked possible):
                     obstacles for the planner. */
                 std::vector<control::MovingObstacle> standing(double t) const;
-                /** \brief Everyone the monitor passes slowly at \e t: the moving tracks that stand and the possible
-                    people. */
-                std::vector<control::MovingObstacle> passedSlowly(double t) const;
                 /** \brief A moving track or a possible person whose disc comes within \e reach of \e p: its id, else
                     -1. */
                 int movingNear(const Eigen::Vector2d &p, double reach, double t) const;
@@ -133,12 +130,12 @@ namespace arcnav
                 {
                     return monitorStage_.params().pausedStopMargin;
                 }
-                /** \brief How far the planner first tries to keep its path from everyone the monitor passes slowly
-                    [m]: the monitor's pausedPassMargin and 0.1 m (a path along that edge would enter and leave the slow
-                    pass as the robot sways), or 0 when the Safety was made with \e planPastStanding false. */
+                /** \brief How far the planner first tries to keep its path from everyone standing [m]: the monitor's
+                    pausedPassMargin (a path that far passes them at full speed), or 0 when the Safety was made with
+                    \e planPastStanding false. */
                 double passBy() const
                 {
-                    return planPastStanding_ && tracking_ ? monitorStage_.params().pausedPassMargin + 0.1 : 0.0;
+                    return planPastStanding_ && tracking_ ? monitorStage_.params().pausedPassMargin : 0.0;
                 }
                 bool monitoring() const
                 {

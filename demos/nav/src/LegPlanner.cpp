@@ -61,7 +61,7 @@ namespace arcnav
                 /** Something that moves and has stood still for a while (Safety::standing) is an obstacle for the
                     planner, as occupied overrides of its disc up to the planning body's top: the map itself never
                     holds it, so once it walks on the space is free again. */
-                void addStandingTracks(const Robot &robot, PlanningMap &map, double passBy)
+                void addStandingTracks(const Robot &robot, PlanningMap &map)
                 {
                     if (!robot.safety)
                         return;
@@ -70,15 +70,14 @@ namespace arcnav
                     // The disc is grown by the collision monitor's distance for people who may set off (its
                     // pausedStopMargin), the planning margin beyond it: a path that passed nearer would be stopped at
                     // its edge. The robot's own volume is left free to plan from.
-                    // A settled track (possible) is passed as a possible person is: its disc alone. With passBy, every
-                    // disc is grown by that instead (a path round them outside the monitor's slow pass).
+                    // A settled track (possible) is passed as a possible person is: its disc alone.
                     const double keepOut = robot.safety->keepOut();
                     const Pose2 at = robot.ekf.pose(robot.sim.time());
                     const double own = robot.model.planningExtent().radius + robot.model.planningMargin;
                     for (const control::MovingObstacle &m : robot.safety->standing(robot.sim.time()))
                         for (double z = 0.5 * res; z < top; z += res)
                         {
-                            const double r = m.radius + (passBy > 0.0 ? passBy : m.possible ? 0.0 : keepOut);
+                            const double r = m.radius + (m.possible ? 0.0 : keepOut);
                             for (double dx = -r; dx <= r; dx += res)
                                 for (double dy = -r; dy <= r; dy += res)
                                 {
@@ -93,10 +92,10 @@ namespace arcnav
                 }
             } // namespace
 
-            PlanningMap planningMap(const Robot &robot, UnknownSpace policy, const Eigen::Vector2d &goal, double passBy)
+            PlanningMap planningMap(const Robot &robot, UnknownSpace policy, const Eigen::Vector2d &goal)
             {
                 PlanningMap map = hiddenOverrides(robot, policy, goal);
-                addStandingTracks(robot, map, passBy);
+                addStandingTracks(robot, map);
                 return map;
             }
 
@@ -195,17 +194,28 @@ namespace arcnav
 
             PlanAndSmooth LegPlanner::planLeg(const Pose2 &from)
             {
-                // Past the people standing outside the monitor's slow pass when there is a way to the goal so (a
-                // person who paused may set off into a robot passing near them, and a possible person is passed
-                // slowly); else as near as the monitor lets the robot come.
-                const double passBy = robot_.safety ? robot_.safety->passBy() : 0.0;
-                if (passBy > 0.0 && !robot_.safety->standing(robot_.sim.time()).empty())
-                    if (std::optional<PlanAndSmooth> r = planPast(from, passBy))
-                        return *std::move(r);
                 const auto tm = Clock::now();
                 const PlanningMap map = planningMap(robot_, policy_, goal_);
                 timings_.mapSeconds += secondsSince(tm);
-                const World &planning = updateWorld(map);
+                const std::size_t builds = world_.statistics().builds;
+                const auto tf = Clock::now();
+                const World &planning = robot_.mapChangesLost
+                                            ? world_.update(*robot_.tree, map.overrides)
+                                            : world_.update(*robot_.tree, *robot_.mapChanges, map.overrides);
+                robot_.mapChanges->clear();
+                robot_.mapChangesLost = false;
+                const double field = secondsSince(tf);
+                if (world_.statistics().builds > builds)
+                {
+                    timings_.fieldBuildSeconds += field;
+                    ++timings_.fieldBuilds;
+                }
+                else
+                {
+                    timings_.fieldUpdateSeconds += field;
+                    timings_.worstFieldUpdateSeconds = std::max(timings_.worstFieldUpdateSeconds, field);
+                    ++timings_.fieldUpdates;
+                }
                 const bool goalFree = planning.engine->isFree(bodyPose(goal_.x(), goal_.y()));
                 const Eigen::Vector2d at(from.x, from.y);
                 if (!planning.engine->isFree(bodyPose(from.x, from.y)))
@@ -230,46 +240,6 @@ namespace arcnav
                     }
                 }
                 return plan(planning, from, goalFree);
-            }
-
-            const World &LegPlanner::updateWorld(const PlanningMap &map)
-            {
-                const std::size_t builds = world_.statistics().builds;
-                const auto tf = Clock::now();
-                const World &planning = robot_.mapChangesLost
-                                            ? world_.update(*robot_.tree, map.overrides)
-                                            : world_.update(*robot_.tree, *robot_.mapChanges, map.overrides);
-                robot_.mapChanges->clear();
-                robot_.mapChangesLost = false;
-                const double field = secondsSince(tf);
-                if (world_.statistics().builds > builds)
-                {
-                    timings_.fieldBuildSeconds += field;
-                    ++timings_.fieldBuilds;
-                }
-                else
-                {
-                    timings_.fieldUpdateSeconds += field;
-                    timings_.worstFieldUpdateSeconds = std::max(timings_.worstFieldUpdateSeconds, field);
-                    ++timings_.fieldUpdates;
-                }
-                return planning;
-            }
-
-            std::optional<PlanAndSmooth> LegPlanner::planPast(const Pose2 &from, double passBy)
-            {
-                const auto tm = Clock::now();
-                const PlanningMap map = planningMap(robot_, policy_, goal_, passBy);
-                timings_.mapSeconds += secondsSince(tm);
-                const World &planning = updateWorld(map);
-                if (!planning.engine->isFree(bodyPose(from.x, from.y)) ||
-                    !planning.engine->isFree(bodyPose(goal_.x(), goal_.y())))
-                    return std::nullopt;
-                PlanAndSmooth r = attempt(planning, from, goal_);
-                if (!r.plan.solved)
-                    return std::nullopt;
-                target_ = goal_;
-                return r;
             }
 
             PlanAndSmooth LegPlanner::plan(const World &planning, const Pose2 &from, bool goalFree)

@@ -75,10 +75,8 @@ namespace arcnav
             };
 
             /** \brief The planning map of \e robot under \e policy for a leg to \e goal: hiddenOverrides() and the
-                discs of the moving tracks that stand (Safety::standing) occupied, grown by the monitor's keep-out
-                (Safety::keepOut; a possible person's not at all), or with \e passBy > 0 every one by that. */
-            PlanningMap planningMap(const Robot &robot, UnknownSpace policy, const Eigen::Vector2d &goal,
-                                    double passBy = 0.0);
+                discs of the moving tracks that stand (Safety::standing) occupied. */
+            PlanningMap planningMap(const Robot &robot, UnknownSpace policy, const Eigen::Vector2d &goal);
             /** \brief The overrides of unknown space alone (see PlanningMap). */
             PlanningMap hiddenOverrides(const Robot &robot, UnknownSpace policy, const Eigen::Vector2d &goal);
 
@@ -182,12 +180,6 @@ namespace arcnav
 
             private:
                 PlanAndSmooth planLeg(const Pose2 &from);
-                /** \brief The planning world brought up to date with the robot's map and \e map's overrides. */
-                const World &updateWorld(const PlanningMap &map);
-                /** \brief A leg from \e from to the goal on the planning map whose standing tracks are grown by \e
-                    passBy (planningMap()), or none when the goal or the robot's pose is not free there or 2BIT* finds
-                    no path. */
-                std::optional<PlanAndSmooth> planPast(const Pose2 &from, double passBy);
                 /** \brief A decision of planning at \e t: logged, or kept for better() to log if its plan is taken. */
                 void decide(double t, const std::string &what);
                 /** \brief " (the planning body touches ... at (x, y, z))", or "" when the body is free at \e at. */

@@ -73,9 +73,9 @@ namespace arcnav
             } // namespace
 
             Safety::Safety(const RobotModel &model, bool monitor, bool tracking, bool fullSpeedAway,
-                           bool planPastStanding, std::function<void(double, const std::string &)> report)
-                : model_(model), monitor_(monitor), tracking_(tracking), planPastStanding_(planPastStanding),
-                  report_(std::move(report)), monitorStage_(monitorParams(model, fullSpeedAway))
+                           std::function<void(double, const std::string &)> report)
+                : model_(model), monitor_(monitor), tracking_(tracking), report_(std::move(report)),
+                  monitorStage_(monitorParams(model, fullSpeedAway))
             {
             }
 

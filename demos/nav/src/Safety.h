@@ -84,9 +84,9 @@ namespace arcnav
 
                 /** \brief With \e monitor false commands pass unchanged; with \e tracking false nothing is tracked
                     (no prediction, nothing kept out of the map); \e fullSpeedAway is the monitor's
-                    CollisionMonitorParams::fullSpeedAway; \e planPastStanding: see passBy(). \e report gets the
-                   monitor's stops and give-ways and the tracks' first sightings (time, sentence; may be empty). */
-                Safety(const RobotModel &model, bool monitor, bool tracking, bool fullSpeedAway, bool planPastStanding,
+                    CollisionMonitorParams::fullSpeedAway. \e report gets the monitor's stops and give-ways and the
+                    tracks' first sightings (time, sentence; may be empty). */
+                Safety(const RobotModel &model, bool monitor, bool tracking, bool fullSpeedAway,
                        std::function<void(double, const std::string &)> report);
 
                 /** \brief A scan and a tracker update when one is due at \e t; then the occupied voxels the scan
@@ -129,13 +129,6 @@ namespace arcnav
                 double keepOut() const
                 {
                     return monitorStage_.params().pausedStopMargin;
-                }
-                /** \brief How far the planner first tries to keep its path from everyone standing [m]: the monitor's
-                    pausedPassMargin (a path that far passes them at full speed), or 0 when the Safety was made with
-                    \e planPastStanding false. */
-                double passBy() const
-                {
-                    return planPastStanding_ && tracking_ ? monitorStage_.params().pausedPassMargin : 0.0;
                 }
                 bool monitoring() const
                 {
@@ -226,7 +219,7 @@ namespace arcnav
                 std::vector<control::MovingObstacle> monitorTracks(double t) const;
 
                 RobotModel model_;
-                bool monitor_, tracking_, planPastStanding_;
+                bool monitor_, tracking_;
                 std::function<void(double, const std::string &)> report_;
                 sim::SafetyLidar lidar_;
                 control::ObstacleTracker tracker_;

@@ -194,10 +194,6 @@ namespace arcnav
             /** \brief The collision monitor slows down past a standing person only while its motion comes nearer to
                 them (CollisionMonitorParams::fullSpeedAway; see doc/stack.md); false: also while it drives away. */
             bool fullSpeedAway{true};
-            /** \brief The planner first looks for a path to the goal that keeps the collision monitor's
-                pausedPassMargin from everyone standing (people who paused, possible people), and plans as near as the
-                monitor lets the robot come only when there is none (see doc/stack.md); false: only the latter. */
-            bool planPastStanding{true};
             /** \brief Write the drive as a PNG sequence, a frame every second of simulated time, into outDir/drive. */
             bool animate{false};
             LogFunction log;   ///< decisions and phase lines (may be empty)

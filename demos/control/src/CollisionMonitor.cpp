@@ -69,6 +69,13 @@ namespace arcnav
             {
                 return {c.v * ratio, c.w * ratio};
             }
+
+            /** Whether a track walks (faster than 0.05 m/s); one that does not stands, as a person who paused or a
+                possible person does. */
+            bool walks(const MovingObstacle &m)
+            {
+                return m.velocity_world.norm() > 0.05;
+            }
         } // namespace
 
         const char *toString(MonitorAction action)
@@ -161,15 +168,15 @@ namespace arcnav
                 const Eigen::Vector2d way = tau * m.velocity_world;
                 const double size = m.radius + params_.footprintRadius;
                 // One that stands is an obstacle like a wall (approach, not stop-and-wait or give-way).
-                const bool walks = m.velocity_world.norm() > 0.05;
+                const bool walking = walks(m);
                 double d = (m.position_world + way - c).norm() - size;
-                if (!walks && paused)
+                if (!walking && paused)
                     *paused = std::min(*paused, d);
-                if (!walks && !m.possible && pausedPeople)
+                if (!walking && !m.possible && pausedPeople)
                     *pausedPeople = std::min(*pausedPeople, d);
                 if (m.possible)
                     continue; // its points are the obstacle
-                if (walks)
+                if (walking)
                 {
                     moving = std::min(moving, d);
                     // Anywhere from where it is now to where constant velocity takes it (it may stop), within a
@@ -192,7 +199,7 @@ namespace arcnav
                 if (d < best)
                 {
                     best = d;
-                    id = walks ? m.id : -1;
+                    id = walking ? m.id : -1;
                 }
             }
             return best;
@@ -200,7 +207,7 @@ namespace arcnav
 
         double CollisionMonitor::standingDistance(const MovingObstacle &m, const Eigen::Vector2d &c) const
         {
-            if (m.velocity_world.norm() > 0.05)
+            if (walks(m))
                 return std::numeric_limits<double>::infinity();
             return (m.position_world - c).norm() - m.radius - params_.footprintRadius;
         }
@@ -487,8 +494,8 @@ namespace arcnav
             double nearestDistance = std::numeric_limits<double>::infinity();
             for (const MovingObstacle &m : moving_)
             {
-                const double distance = (m.position_world - Eigen::Vector2d(pose.x, pose.y)).norm() - m.radius;
-                if (m.velocity_world.norm() <= 0.05 && distance < nearestDistance)
+                const double distance = standingDistance(m, {pose.x, pose.y});
+                if (distance < nearestDistance)
                 {
                     nearest = &m;
                     nearestDistance = distance;

@@ -107,7 +107,8 @@ namespace ompl
                     sweeping_ = true;
                 }
 
-                /** \brief Sort the sweep's entries; push() puts every entry into the heap again. */
+                /** \brief Sort the sweep's entries (nothing to do after no beginSweep()); push() puts every entry
+                    into the heap again. */
                 void endSweep();
 
                 /** \brief The entry with the best key; the queue must not be empty, nor in a sweep. The reference is

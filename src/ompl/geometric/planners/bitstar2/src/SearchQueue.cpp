@@ -87,6 +87,8 @@ namespace ompl
 
             void SearchQueue::endSweep()
             {
+                if (!sweeping_)
+                    return;
                 sweeping_ = false;
                 for (std::size_t i = 0u; i < SWEEPS; ++i)
                 {

@@ -549,8 +549,10 @@ namespace arcnav
                                         : std::abs(r.x() * u.y() - r.y() * u.x());
             };
             const double from = off({pose.x, pose.y});
-            if (std::isinf(from))
-                return false; // it has passed the robot
+            // Passed, or the robot is in the lane already (there the walker's own prediction decides): nothing to
+            // enter.
+            if (std::isinf(from) || from < halfWidth)
+                return false;
             const double dt = params_.simulationStep;
             const int steps = std::max(1, int(std::ceil(params_.timeBeforeCollision / dt - 1e-9)));
             Pose2 x = pose;

@@ -186,6 +186,7 @@ TEST(BITstar2, EverySetterRejectsAValueOutsideItsRangeAndAcceptsOneInside)
         {"prune_threshold_as_fractional_cost_change", "1.5", "0.25", "[0, 1]"},
         {"nearest_connection_probability", "-0.1", "0.75", "[0, 1]"},
         {"stuck_tree_draws_per_batch", "1000001", "20", "[0, 1000000]"},
+        {"root_draws", "1000001", "0", "[0, 1000000]"},
         {"initial_inflation_factor", "0.9", "2.5", "[1, 1000000]"},
         {"max_initial_goal_states", "0", "3", "[1, 1000000]"},
         {"max_goal_states_per_batch", "1000001", "0", "[0, 1000000]"},

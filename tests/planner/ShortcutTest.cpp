@@ -409,6 +409,7 @@ TEST(BITstar2Shortcut, AGraphSolutionCostlierThanTheShortenedPathIsStillFoundAnd
     planner->setProblemDefinition(pdef);
     planner->setRewireFactor(20.0); // every pair of states is a neighbour
     planner->setStuckTreeDrawsPerBatch(0u);
+    planner->setRootDraws(0u);            // the graph holds the script's states only
     planner->setSolutionShortcuts(1000u); // each route's path shortened close to its optimum
     auto dryBatch = std::make_shared<std::size_t>(0u);
     ASSERT_EQ(planner->solve(test::either(test::twoBatchesAfterTheScriptRanDry(*planner, script, dryBatch),

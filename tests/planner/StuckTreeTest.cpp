@@ -167,6 +167,7 @@ namespace
         auto planner = std::make_shared<test::Planner>(si);
         planner->setProblemDefinition(pdef);
         planner->setStuckTreeDrawsPerBatch(drawsPerBatch);
+        planner->setRootDraws(0u); // the state checks counted here are the stuck trees' draws only
         const ob::PlannerTerminationCondition thirtyBatches(
             [&] { return test::progressDouble(*planner, "batches INTEGER") >= 30.0; });
         const PlannerStatus status = planner->solve(test::either(thirtyBatches, test::safetyCap(kCap)));

@@ -237,6 +237,7 @@ namespace arcnav
                 "nearest_connection_probability",
                 "delay_rewiring_to_first_solution",
                 "stuck_tree_draws_per_batch",
+                "root_draws",
                 "initial_inflation_factor",
                 "max_initial_goal_states",
                 "max_goal_states_per_batch",

@@ -180,6 +180,15 @@ namespace ompl
             /** \brief Get the draws per batch near a stuck tree. */
             unsigned int getStuckTreeDrawsPerBatch() const;
 
+            /** \brief The draws near each tree's roots at the first batch of a query, in [0, 10^6] (root_draws; 0
+                switches them off): states at a tenth, a twentieth and a fortieth of the space's maximum extent from a
+                root, in turn, spread over the tree's roots. The valid ones are samples of the first batch, so the
+                first search has short edges out of a root that long edges cannot leave (a gripper inside a shelf);
+                they are not uniform samples and a tree's growth does not count them. */
+            void setRootDraws(unsigned int draws);
+            /** \brief Get the draws near each tree's roots at the first batch. */
+            unsigned int getRootDraws() const;
+
             /** \brief The random shortcuts tried on each new solution, in [0, 10^6] (solution_shortcuts; 0 switches
                 them off). A shortened solution is published instead of the graph's when it costs less, and its cost
                 bounds the informed set from then on: both trees' samples, pruning and queue. Each shortcut is
@@ -269,6 +278,10 @@ namespace ompl
 
             /** \brief Draw this batch's samples from the informed set and add the valid ones to the graph. */
             void addSamples(const base::PlannerTerminationCondition &ptc);
+
+            /** \brief At the first batch of a query, add valid states drawn near each tree's roots as samples
+                (root_draws). */
+            void addRootDraws(const base::PlannerTerminationCondition &ptc);
 
             /** \brief Queue the batch's search: expansions of new roots (of every vertex in a full search) and
                 look-ups of the new samples (of every state in a full search). */
@@ -430,6 +443,9 @@ namespace ompl
 
             /** \brief Draws per batch near a stuck tree (stuck_tree_draws_per_batch). */
             unsigned int stuckTreeDraws_{100u};
+
+            /** \brief Draws near each tree's roots at the first batch (root_draws). */
+            unsigned int rootDraws_{10u};
 
             /** \brief Random shortcuts tried on each new solution (solution_shortcuts). */
             unsigned int solutionShortcuts_{100u};

@@ -159,6 +159,9 @@ namespace ompl
                 static constexpr std::uint32_t NO_NEIGHBOURS = std::numeric_limits<std::uint32_t>::max();
                 /** \brief Whether the planner lists this state as a meeting point of the two trees. */
                 bool isMeeting{false};
+                /** \brief Whether the state was drawn near a root rather than sampled uniformly
+                    (BITstar2::addRootDraws()): a tree's growth does not count it. */
+                bool drawnNearRoot{false};
 
             private:
                 /** \brief The membership of a state outside a tree. */

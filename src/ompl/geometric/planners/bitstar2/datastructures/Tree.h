@@ -146,7 +146,8 @@ namespace ompl
                     return numVertices_.load();
                 }
 
-                /** \brief The number of vertices connect() added since the last resetGrowth(). */
+                /** \brief The number of vertices connect() added since the last resetGrowth(), not counting states
+                    drawn near a root: those say nothing about whether the tree reaches the uniform samples. */
                 std::size_t growth() const
                 {
                     return growth_;

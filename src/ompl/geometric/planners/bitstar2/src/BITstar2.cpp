@@ -38,6 +38,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "ompl/base/ScopedState.h"
 #include "ompl/base/goals/GoalSampleableRegion.h"
@@ -73,6 +74,8 @@ namespace ompl
             constexpr unsigned int SAMPLE_ATTEMPTS_PER_CALL = 100u;
             // A stuck tree whose draws are mostly kept draws a probe of stuck_tree_draws_per_batch divided by this.
             constexpr unsigned int STUCK_PROBE_DIVISOR = 20u;
+            // The reaches of the draws near the roots, as fractions of the space's maximum extent, taken in turn.
+            constexpr double ROOT_DRAW_REACHES[] = {0.1, 0.05, 0.025};
         } // namespace
 
         BITstar2::BITstar2(const base::SpaceInformationPtr &si, const std::string &name) : base::Planner(si, name)
@@ -439,6 +442,8 @@ namespace ompl
                 addNewGoalStates(maxGoalStatesPerBatch_);
             const std::size_t endedBatchSamples = batchSamples_;
             addSamples(ptc);
+            if (batches_ == 1u)
+                addRootDraws(ptc);
             graph_.updateConnectionLimits(sampler_->getInformedMeasure(bestCost_), rewireFactor_);
             growStuckTrees(endedBatchSamples, ptc);
             // From here on, the trees' growth counts what this batch's search adds (the draws above do not count).
@@ -483,6 +488,39 @@ namespace ompl
                 }
             }
             si_->freeState(sample);
+        }
+
+        void BITstar2::addRootDraws(const base::PlannerTerminationCondition &ptc)
+        {
+            // A root can be confined where the uniform samples are not: a gripper's goal inside a shelf, an arm
+            // tucked between obstacles. Every long edge from it fails, and the first batches search in vain, where
+            // RRT-Connect's steps of a fifth of the extent leave it. States drawn near each root at a few scales give
+            // the first search short edges out of such a root, and a straight line perturbed at its ends, without
+            // knowing the scale at which the root's free space opens. They are samples of the first batch, checked
+            // lazily like the uniform ones; finitely many, once per query (doc/2bitstar.md, "Asymptotic optimality").
+            if (rootDraws_ == 0u || bestMeeting_ != nullptr)
+                return;
+            const double extent = si_->getMaximumExtent();
+            base::State *draw = si_->allocState();
+            for (auto d : {Direction::FORWARD, Direction::REVERSE})
+            {
+                const std::vector<bitstar2::State *> &roots = tree(d).roots();
+                for (unsigned int i = 0u; i < rootDraws_ && !roots.empty() && !ptc; ++i)
+                {
+                    const bitstar2::State *root = roots[i % roots.size()];
+                    const double reach = extent * ROOT_DRAW_REACHES[i % std::size(ROOT_DRAW_REACHES)];
+                    nearSampler_->sampleUniformNear(draw, root->raw(), reach);
+                    ++stateChecks_;
+                    if (si_->isValid(draw))
+                        addState(draw)->drawnNearRoot = true;
+                }
+            }
+            si_->freeState(draw);
+            // The draws are a root's nearest neighbours and would crowd the other tree's roots out of its list: the
+            // straight edges between start and goal roots are queued as they are without the draws.
+            for (bitstar2::State *start : tree(Direction::FORWARD).roots())
+                for (bitstar2::State *goal : tree(Direction::REVERSE).roots())
+                    queueEdge(start, goal, Direction::FORWARD);
         }
 
         void BITstar2::queueBatchSearch()

@@ -71,6 +71,7 @@ namespace ompl
                 constexpr Range<double> PRUNE_THRESHOLD{"prune_threshold_as_fractional_cost_change", 0.0, 0.01, 1.0};
                 constexpr Range<double> NEAREST_PROBABILITY{"nearest_connection_probability", 0.0, 0.05, 1.0};
                 constexpr Range<unsigned int> STUCK_TREE_DRAWS{"stuck_tree_draws_per_batch", 0u, 10u, 1000000u};
+                constexpr Range<unsigned int> ROOT_DRAWS{"root_draws", 0u, 1u, 1000000u};
                 constexpr Range<unsigned int> SOLUTION_SHORTCUTS{"solution_shortcuts", 0u, 10u, 1000000u};
                 constexpr Range<double> INFLATION_FACTOR{"initial_inflation_factor", 1.0, 0.5, 1000000.0};
                 constexpr Range<unsigned int> INITIAL_GOAL_STATES{"max_initial_goal_states", 1u, 1u, 1000000u};
@@ -135,6 +136,7 @@ namespace ompl
                         &BITstar2::getDelayRewiringUntilInitialSolution);
             declare(ranges::STUCK_TREE_DRAWS, &BITstar2::setStuckTreeDrawsPerBatch,
                     &BITstar2::getStuckTreeDrawsPerBatch);
+            declare(ranges::ROOT_DRAWS, &BITstar2::setRootDraws, &BITstar2::getRootDraws);
             declare(ranges::SOLUTION_SHORTCUTS, &BITstar2::setSolutionShortcuts, &BITstar2::getSolutionShortcuts);
             declare(ranges::INFLATION_FACTOR, &BITstar2::setInitialInflationFactor,
                     &BITstar2::getInitialInflationFactor);
@@ -249,6 +251,16 @@ namespace ompl
         unsigned int BITstar2::getStuckTreeDrawsPerBatch() const
         {
             return stuckTreeDraws_;
+        }
+
+        void BITstar2::setRootDraws(unsigned int draws)
+        {
+            rootDraws_ = checked(getName(), ranges::ROOT_DRAWS, draws);
+        }
+
+        unsigned int BITstar2::getRootDraws() const
+        {
+            return rootDraws_;
         }
 
         void BITstar2::setSolutionShortcuts(unsigned int attempts)

@@ -110,7 +110,8 @@ namespace ompl
                 if (added)
                 {
                     addVertex(child);
-                    ++growth_;
+                    if (!child->drawnNearRoot)
+                        ++growth_;
                 }
                 TreeVertex &vertex = child->membership(direction_);
                 if (!added)

@@ -562,6 +562,12 @@ namespace ompl
 
         void BITstar2::queueLookup(bitstar2::State *sample)
         {
+            // Before the first solution a state drawn near a root is not looked up: it is one of its root's nearest
+            // neighbours, so the root's expansion queues the edge to it, and once it has joined, its connection
+            // attempt reaches for the other tree. Its look-up would come first of all (its key is about the straight
+            // edge's) and query the neighbours of a state that most problems do not need.
+            if (sample->drawnNearRoot && bestMeeting_ == nullptr)
+                return;
             const base::Cost &toCome = sample->costToComeHeuristic;
             const base::Cost &toGo = sample->costToGoHeuristic;
             if (!better(opt_->combineCosts(toCome, toGo), graphCost_))

@@ -279,8 +279,8 @@ namespace ompl
             /** \brief Draw this batch's samples from the informed set and add the valid ones to the graph. */
             void addSamples(const base::PlannerTerminationCondition &ptc);
 
-            /** \brief At the first batch of a query, add valid states drawn near each tree's roots as samples
-                (root_draws). */
+            /** \brief When the first batch's search of a query has ended without a solution, add valid states drawn
+                near each tree's roots as samples of that batch and expand the roots again (root_draws). */
             void addRootDraws(const base::PlannerTerminationCondition &ptc);
 
             /** \brief Queue the batch's search: expansions of new roots (of every vertex in a full search) and
@@ -446,6 +446,10 @@ namespace ompl
 
             /** \brief Draws near each tree's roots at the first batch (root_draws). */
             unsigned int rootDraws_{10u};
+
+            /** \brief Whether the first batch's search has yet to end: the draws near the roots come then, unless
+                it found a solution (addRootDraws()). */
+            bool rootDrawsDue_{false};
 
             /** \brief Random shortcuts tried on each new solution (solution_shortcuts). */
             unsigned int solutionShortcuts_{100u};

@@ -260,6 +260,7 @@ namespace ompl
             bestCostValue_ = bestCost_.value();
             iterations_ = 0u;
             batches_ = 0u;
+            rootDrawsDue_ = false;
             stateChecks_ = 0u;
             edgeChecks_ = 0u;
             connectionAttempts_ = 0u;
@@ -401,6 +402,12 @@ namespace ompl
             ++iterations_;
             if (queue_.empty() || !better(queue_.top().key, graphCost_))
             {
+                if (rootDrawsDue_)
+                {
+                    rootDrawsDue_ = false;
+                    addRootDraws(ptc);
+                    return;
+                }
                 startNewBatch(ptc);
                 return;
             }
@@ -442,8 +449,7 @@ namespace ompl
                 addNewGoalStates(maxGoalStatesPerBatch_);
             const std::size_t endedBatchSamples = batchSamples_;
             addSamples(ptc);
-            if (batches_ == 1u)
-                addRootDraws(ptc);
+            rootDrawsDue_ = batches_ == 1u && rootDraws_ > 0u;
             graph_.updateConnectionLimits(sampler_->getInformedMeasure(bestCost_), rewireFactor_);
             growStuckTrees(endedBatchSamples, ptc);
             // From here on, the trees' growth counts what this batch's search adds (the draws above do not count).
@@ -494,13 +500,20 @@ namespace ompl
         {
             // A root can be confined where the uniform samples are not: a gripper's goal inside a shelf, an arm
             // tucked between obstacles. Every long edge from it fails, and the first batches search in vain, where
-            // RRT-Connect's steps of a fifth of the extent leave it. States drawn near each root at a few scales give
-            // the first search short edges out of such a root, and a straight line perturbed at its ends, without
-            // knowing the scale at which the root's free space opens. They are samples of the first batch, checked
-            // lazily like the uniform ones; finitely many, once per query (doc/2bitstar.md, "Asymptotic optimality").
-            if (rootDraws_ == 0u || bestMeeting_ != nullptr)
+            // RRT-Connect's steps of a fifth of the extent leave it. When the first batch's search has ended without
+            // a solution, states drawn near each root at a few scales give the search short edges out of such a root,
+            // and a straight line perturbed at its ends, without knowing the scale at which the root's free space
+            // opens; the batch's search goes on with them. Drawn only then, they cost nothing where the first batch
+            // solves the problem (extra states in every neighbour query cost more than a search where the space's
+            // distance is dear, as a car's is). They are samples of the first batch, checked lazily like the
+            // uniform ones; finitely many, once per query (doc/2bitstar.md, "Asymptotic optimality").
+            if (bestMeeting_ != nullptr)
                 return;
             const double extent = si_->getMaximumExtent();
+            // A sampler's neighbourhood need not be near in the space's distance: for a car (Dubins, Reeds-Shepp) a
+            // state beside the root with another heading is a long manoeuvre away. A draw counts only if its motion
+            // from (to) the root is no longer than the diagonal of the box a real vector sampler draws it from.
+            const double nearFactor = std::sqrt(static_cast<double>(si_->getStateDimension()));
             base::State *draw = si_->allocState();
             for (auto d : {Direction::FORWARD, Direction::REVERSE})
             {
@@ -510,17 +523,22 @@ namespace ompl
                     const bitstar2::State *root = roots[i % roots.size()];
                     const double reach = extent * ROOT_DRAW_REACHES[i % std::size(ROOT_DRAW_REACHES)];
                     nearSampler_->sampleUniformNear(draw, root->raw(), reach);
+                    const double distance =
+                        d == Direction::FORWARD ? si_->distance(root->raw(), draw) : si_->distance(draw, root->raw());
+                    if (distance > nearFactor * reach)
+                        continue;
                     ++stateChecks_;
                     if (si_->isValid(draw))
                         addState(draw)->drawnNearRoot = true;
                 }
             }
             si_->freeState(draw);
-            // The draws are a root's nearest neighbours and would crowd the other tree's roots out of its list: the
-            // straight edges between start and goal roots are queued as they are without the draws.
-            for (bitstar2::State *start : tree(Direction::FORWARD).roots())
-                for (bitstar2::State *goal : tree(Direction::REVERSE).roots())
-                    queueEdge(start, goal, Direction::FORWARD);
+            // The roots' cached neighbour lists lack the draws: expanded again, each root queues its edges to them
+            // (the edges it has tried are in the edge cache).
+            graph_.releaseNeighbours();
+            for (auto d : {Direction::FORWARD, Direction::REVERSE})
+                for (bitstar2::State *root : tree(d).roots())
+                    queueExpansion(root, d);
         }
 
         void BITstar2::queueBatchSearch()

@@ -56,13 +56,28 @@ namespace
     constexpr double kCap = 60.0; // seconds, safety only
     constexpr unsigned int kDimension = 16u;
 
+    // A real vector space whose distance is a hundred times the Euclidean one: its sampler's neighbourhoods are far
+    // in its own distance.
+    class StretchedSpace : public ob::RealVectorStateSpace
+    {
+    public:
+        StretchedSpace() : ob::RealVectorStateSpace(kDimension)
+        {
+        }
+        double distance(const ob::State *a, const ob::State *b) const override
+        {
+            return 100.0 * ob::RealVectorStateSpace::distance(a, b);
+        }
+    };
+
     // [0, 1]^16 cut in two by a wall at x0 in [0.45, 0.55]: no solution, so every batch searches its graph to the
     // end. The start at 0.25 and the goal at 0.75 in every coordinate, each with free space around it.
     struct WalledCube
     {
-        WalledCube()
+        explicit WalledCube(bool stretched = false)
         {
-            auto space = std::make_shared<ob::RealVectorStateSpace>(kDimension);
+            auto space =
+                stretched ? std::make_shared<StretchedSpace>() : std::make_shared<ob::RealVectorStateSpace>(kDimension);
             space->setBounds(0.0, 1.0);
             si = std::make_shared<ob::SpaceInformation>(space);
             si->setStateValidityChecker(
@@ -138,6 +153,51 @@ TEST(BITstar2RootDraws, TheFirstBatchHoldsStatesDrawnNearEachRootAtItsSmallestRe
         EXPECT_EQ(verticesNear(planner, cube.si, 1, 0.25, smallestReach), expected) << draws << " draws, forward";
         EXPECT_EQ(verticesNear(planner, cube.si, 2, 0.75, smallestReach), expected) << draws << " draws, reverse";
     }
+}
+
+TEST(BITstar2RootDraws, ADrawFarFromItsRootInTheSpacesDistanceIsDropped)
+{
+    // In the stretched space every draw is a hundred times its reach from its root in the space's own distance, past
+    // the box's diagonal (four times the reach here): none is kept, and none is checked.
+    const double smallestReach = 0.025 * std::sqrt(double(kDimension));
+    WalledCube cube(true);
+    test::Planner planner(cube.si);
+    planner.setProblemDefinition(cube.pdef);
+    planner.setStuckTreeDrawsPerBatch(0u);
+    planUntilBatch(planner, 2.0);
+    EXPECT_EQ(verticesNear(planner, cube.si, 1, 0.25, smallestReach), 0u);
+    EXPECT_EQ(verticesNear(planner, cube.si, 2, 0.75, smallestReach), 0u);
+}
+
+TEST(BITstar2RootDraws, NoDrawsWhereTheFirstBatchSolvesTheProblem)
+{
+    // Without the wall the first batch's search finds the straight edge: the draws, which come when that search ends
+    // without a solution, are never made, and the planner checks the states the planner without them checks.
+    double stateChecks[2] = {0.0, 0.0};
+    for (const unsigned int draws : {10u, 0u})
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(kDimension);
+        space->setBounds(0.0, 1.0);
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        si->setStateValidityChecker([](const ob::State *) { return true; });
+        si->setup();
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+        ob::ScopedState<> start(space), goal(space);
+        for (unsigned int i = 0u; i < kDimension; ++i)
+        {
+            start[i] = 0.25;
+            goal[i] = 0.75;
+        }
+        pdef->setStartAndGoalStates(start, goal);
+        pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+        test::Planner planner(si);
+        planner.setProblemDefinition(pdef);
+        planner.setRootDraws(draws);
+        ASSERT_EQ(planner.solve(test::firstSolutionOrCap(pdef, kCap)), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(test::progressDouble(planner, "batches INTEGER"), 1.0) << draws << " draws";
+        stateChecks[draws == 0u ? 1 : 0] = test::progressDouble(planner, "state collision checks INTEGER");
+    }
+    EXPECT_EQ(stateChecks[0], stateChecks[1]);
 }
 
 TEST(BITstar2RootDraws, OnlyTheFirstBatchOfEachQueryDraws)

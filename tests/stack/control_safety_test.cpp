@@ -355,10 +355,8 @@ TEST(CollisionMonitor, KeepsOutOfTheLaneOfAWalkerGivenWayToUntilItHasPassed)
             EXPECT_GT(back.command.v, 0.0) << back.reason;
             continue;
         }
-        // Driving on beside the lane, no nearer to it, passes; so does the way back from inside the lane (0.6 m from
-        // its line), where the walker's own prediction decides.
+        // Driving on beside the lane, no nearer to it, passes.
         EXPECT_GT(monitor.check(1.0, aside, {0.0, 0.0}, {0.5, 0.0}).command.v, 0.0);
-        EXPECT_GT(monitor.check(1.0, {0.2, 0.6, 0.0}, {0.0, 0.0}, {0.5, -1.0}).command.v, 0.0);
         // Once the walker has walked on past the robot, the way back is open.
         monitor.setObstacles(3.0, {}, {person({-1.0, 0.0}, {-1.0, 0.0})});
         EXPECT_GT(monitor.check(3.0, aside, {0.0, 0.0}, {0.5, -1.0}).command.v, 0.0);

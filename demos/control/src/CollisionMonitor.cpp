@@ -549,10 +549,8 @@ namespace arcnav
                                         : std::abs(r.x() * u.y() - r.y() * u.x());
             };
             const double from = off({pose.x, pose.y});
-            // Passed, or the robot is in the lane already (there the walker's own prediction decides): nothing to
-            // enter.
-            if (std::isinf(from) || from < halfWidth)
-                return false;
+            if (std::isinf(from))
+                return false; // it has passed the robot
             const double dt = params_.simulationStep;
             const int steps = std::max(1, int(std::ceil(params_.timeBeforeCollision / dt - 1e-9)));
             Pose2 x = pose;

@@ -65,8 +65,7 @@ namespace arcnav_cli
             int maxRooms{3}, walkers{3};
             double maxRoomSize{20.0}, maxDrive{-1.0};
             std::string out{"arcnav_batch_out"}, unknown{"hidden"};
-            bool shortMode{false}, noMonitor{false}, noTracking{false}, noBackUp{false}, slowAway{false}, noLane{false},
-                noWalkingSpeed{false};
+            bool shortMode{false}, noMonitor{false}, noTracking{false}, noBackUp{false}, slowAway{false}, noLane{false};
         };
 
         /** One run's outcome: "reached", "collision" (with the static world), "contact" (the robot moved into a
@@ -96,7 +95,6 @@ namespace arcnav_cli
             o.backUp = !a.noBackUp;
             o.fullSpeedAway = !a.slowAway;
             o.giveWayLane = !a.noLane;
-            o.giveWayWalkingSpeed = !a.noWalkingSpeed;
             Outcome r;
             try
             {
@@ -279,8 +277,7 @@ namespace arcnav_cli
                       << "; collision monitor " << (a.noMonitor ? "off" : "on") << ", tracking "
                       << (a.noTracking ? "off" : "on") << ", back-up " << (a.noBackUp ? "off" : "on") << ", slow pass "
                       << (a.slowAway ? "towards and away" : "towards") << ", give-way lane "
-                      << (a.noLane ? "off" : "on") << ", give-way at walking speed "
-                      << (a.noWalkingSpeed ? "off" : "on") << "\n";
+                      << (a.noLane ? "off" : "on") << "\n";
             // Percentages of the runs: a world without a start (skipped) has none.
             const int runs = int(a.worlds) - counts["skipped"];
             for (const auto &[kind, n] : counts)
@@ -322,8 +319,6 @@ namespace arcnav_cli
                       "As arcnav demo: the slow pass of a person standing caps driving away from them too");
         sub->add_flag("--no-give-way-lane", a->noLane,
                       "As arcnav demo: after a give-way the robot may drive back into the walker's lane at once");
-        sub->add_flag("--no-give-way-walking-speed", a->noWalkingSpeed,
-                      "As arcnav demo: a give-way is judged on the tracks' filtered speed alone");
         sub->add_option("--unknown", a->unknown, "Unknown space: hidden (default) or occupied, as arcnav demo");
         sub->callback([a] { run(*a); });
     }

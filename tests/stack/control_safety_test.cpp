@@ -366,33 +366,6 @@ TEST(CollisionMonitor, KeepsOutOfTheLaneOfAWalkerGivenWayToUntilItHasPassed)
     }
 }
 
-TEST(CollisionMonitor, GivesWayToAWalkerSettingOffAsIfAtWalkingSpeed)
-{
-    for (const double walkingSpeed : {1.0, 0.0})
-    {
-        control::CollisionMonitorParams params;
-        params.giveWayWalkingSpeed = walkingSpeed;
-        control::CollisionMonitor monitor(params);
-        // Head-on from 3 m, the filter's first estimate 0.6 m/s (the person is at walking speed within a step): at
-        // 0.6 m/s it would reach the stop zone after the give-way horizon, at 1 m/s within it.
-        monitor.setObstacles(0.0, {}, {person({3.0, 0.0}, {-0.6, 0.0})});
-        const auto d = monitor.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0});
-        if (walkingSpeed > 0.0)
-        {
-            EXPECT_EQ(d.action, control::MonitorAction::GiveWay) << d.reason;
-        }
-        else
-        {
-            EXPECT_EQ(d.action, control::MonitorAction::Pass) << d.reason;
-        }
-        // Farther away, or crossing ahead of the robot rather than heading at it: no give-way.
-        monitor.setObstacles(0.1, {}, {person({4.5, 0.0}, {-0.6, 0.0})});
-        EXPECT_NE(monitor.check(0.1, origin, {0.0, 0.0}, {0.0, 0.0}).action, control::MonitorAction::GiveWay);
-        monitor.setObstacles(0.2, {}, {person({1.5, -1.5}, {0.0, 0.6})});
-        EXPECT_NE(monitor.check(0.2, origin, {0.0, 0.0}, {0.0, 0.0}).action, control::MonitorAction::GiveWay);
-    }
-}
-
 TEST(CollisionMonitor, ABlindRobotsHoldStopsWhateverComesAndEndsAGiveWay)
 {
     control::CollisionMonitor monitor;

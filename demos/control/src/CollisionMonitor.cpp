@@ -147,7 +147,7 @@ namespace arcnav
 
         double CollisionMonitor::clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving,
                                              bool uncertain, double *paused, bool withMap, double *pausedPeople,
-                                             bool approachingOnly, bool walkingSpeed) const
+                                             bool approachingOnly) const
         {
             if (paused)
                 *paused = std::numeric_limits<double>::infinity();
@@ -179,6 +179,11 @@ namespace arcnav
                 if (walking)
                 {
                     moving = std::min(moving, d);
+                    // Anywhere from where it is now to where constant velocity takes it (it may stop), within a
+                    // growing disc (it may turn).
+                    const double length2 = way.squaredNorm();
+                    const double along =
+                        length2 > 1e-12 ? std::clamp((c - m.position_world).dot(way) / length2, 0.0, 1.0) : 0.0;
                     // A turn takes it off the line by about its speed times the time times the turn's angle.
                     const double growth =
                         std::min(params_.predictionGrowth * m.velocity_world.norm() * tau, params_.maxPredictionGrowth);
@@ -188,19 +193,8 @@ namespace arcnav
                     const bool heading =
                         !approachingOnly || toC.dot(m.velocity_world) >
                                                 std::cos(params_.approachCone) * toC.norm() * m.velocity_world.norm();
-                    const double speed = m.velocity_world.norm();
-                    if (uncertain && heading && speed >= params_.minUncertainSpeed)
-                    {
-                        // Anywhere from where it is now to where constant velocity takes it (it may stop), within a
-                        // growing disc (it may turn); when asked, as far as walking speed takes it (it may be at
-                        // walking speed already, though its filter says less).
-                        const double reach = walkingSpeed ? std::max(1.0, params_.giveWayWalkingSpeed / speed) : 1.0;
-                        const Eigen::Vector2d far = reach * way;
-                        const double far2 = far.squaredNorm();
-                        const double on =
-                            far2 > 1e-12 ? std::clamp((c - m.position_world).dot(far) / far2, 0.0, 1.0) : 0.0;
-                        d = (m.position_world + on * far - c).norm() - size - growth;
-                    }
+                    if (uncertain && heading && m.velocity_world.norm() >= params_.minUncertainSpeed)
+                        d = (m.position_world + along * way - c).norm() - size - growth;
                 }
                 if (d < best)
                 {
@@ -231,8 +225,7 @@ namespace arcnav
                                                                const VelocityCommand &current,
                                                                const VelocityCommand &command, double horizon,
                                                                Pose2 *end, VelocityCommand *endVelocity, double moveFor,
-                                                               bool uncertain, bool withMap, bool approachingOnly,
-                                                               bool walkingSpeed) const
+                                                               bool uncertain, bool withMap, bool approachingOnly) const
         {
             Prediction p;
             const double dt = params_.simulationStep;
@@ -242,8 +235,8 @@ namespace arcnav
             int id = -1;
             double moving = 0.0;
             double previousPaused = 0.0, ignored = 0.0;
-            double previous = clearanceAt({x.x, x.y}, t, id, moving, uncertain, &ignored, withMap, &previousPaused,
-                                          approachingOnly, walkingSpeed);
+            double previous =
+                clearanceAt({x.x, x.y}, t, id, moving, uncertain, &ignored, withMap, &previousPaused, approachingOnly);
             // Each standing track's distance from where the motion starts: the slow pass looks at those it nears.
             std::vector<double> standingFrom;
             for (const MovingObstacle &m : moving_)
@@ -259,7 +252,7 @@ namespace arcnav
                 x.yaw += 0.5 * v.w * dt;
                 double paused = 0.0, pausedPeople = 0.0;
                 const double c = clearanceAt({x.x, x.y}, t + k * dt, id, moving, uncertain, &paused, withMap,
-                                             &pausedPeople, approachingOnly, walkingSpeed);
+                                             &pausedPeople, approachingOnly);
                 p.minClearance = std::min(p.minClearance, c);
                 p.minMovingClearance = std::min(p.minMovingClearance, moving);
                 p.minPausedClearance = std::min(p.minPausedClearance, paused);
@@ -330,8 +323,8 @@ namespace arcnav
                         Pose2 end;
                         VelocityCommand endVelocity;
                         // Against the map too: the motion may go where the live sensors do not look.
-                        const Prediction p = predict(t, pose, current, {v, w}, horizon, &end, &endVelocity, moveFor,
-                                                     uncertain, true, false, uncertain);
+                        const Prediction p =
+                            predict(t, pose, current, {v, w}, horizon, &end, &endVelocity, moveFor, uncertain, true);
                         // Only a motion that keeps clear of everything: moving into someone is worse than standing.
                         if (!std::isinf(p.timeToCollision))
                             continue;
@@ -341,7 +334,7 @@ namespace arcnav
                         // between two).
                         const Prediction after =
                             predict(t + horizon, end, endVelocity, {0.0, 0.0}, horizon, nullptr, nullptr,
-                                    std::numeric_limits<double>::infinity(), uncertain, true, false, uncertain);
+                                    std::numeric_limits<double>::infinity(), uncertain, true);
                         const double score = (std::isinf(after.timeToCollision) ? 100.0 : 0.0) + (1.0 - share) +
                                              std::min(1.0, std::min(p.minClearance, after.minClearance));
                         const bool same = last_ == MonitorAction::GiveWay && lastGiveWay_.v == v && lastGiveWay_.w == w;
@@ -381,8 +374,8 @@ namespace arcnav
             const double horizon = params_.timeBeforeCollision;
             // Would a moving obstacle walk into the robot if it stood? (After giving way, until it keeps 0.2 m more
             // than the stop margin: the robot does not step back into its way.)
-            const Prediction standing = predict(t, pose, current, {0.0, 0.0}, params_.giveWayHorizon, nullptr, nullptr,
-                                                inf, true, false, true, true);
+            const Prediction standing =
+                predict(t, pose, current, {0.0, 0.0}, params_.giveWayHorizon, nullptr, nullptr, inf, true, false, true);
             const bool walkedInto =
                 standing.timeToCollision < params_.giveWayHorizon ||
                 (last_ == MonitorAction::GiveWay && standing.minMovingClearance < params_.stopMargin + 0.2);

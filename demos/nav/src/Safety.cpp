@@ -63,23 +63,22 @@ namespace arcnav
                                        [&](const Eigen::Vector2d &q) { return (q - p).squaredNorm() < r * r; });
                 }
 
-                control::CollisionMonitorParams monitorParams(const RobotModel &model, const DemoOptions &options)
+                control::CollisionMonitorParams monitorParams(const RobotModel &model, bool fullSpeedAway,
+                                                              bool giveWayLane)
                 {
                     control::CollisionMonitorParams p;
                     p.footprintRadius = model.radius;
-                    p.fullSpeedAway = options.fullSpeedAway;
-                    if (!options.giveWayLane)
+                    p.fullSpeedAway = fullSpeedAway;
+                    if (!giveWayLane)
                         p.giveWayLaneTime = 0.0;
-                    if (!options.giveWayWalkingSpeed)
-                        p.giveWayWalkingSpeed = 0.0;
                     return p;
                 }
             } // namespace
 
-            Safety::Safety(const RobotModel &model, const DemoOptions &options,
+            Safety::Safety(const RobotModel &model, bool monitor, bool tracking, bool fullSpeedAway, bool giveWayLane,
                            std::function<void(double, const std::string &)> report)
-                : model_(model), monitor_(options.collisionMonitor), tracking_(options.tracking),
-                  report_(std::move(report)), monitorStage_(monitorParams(model, options))
+                : model_(model), monitor_(monitor), tracking_(tracking), report_(std::move(report)),
+                  monitorStage_(monitorParams(model, fullSpeedAway, giveWayLane))
             {
             }
 

@@ -82,11 +82,12 @@ namespace arcnav
             public:
                 static constexpr double scanPeriod = 0.1; ///< [s]
 
-                /** \brief With \e options.collisionMonitor false commands pass unchanged; with \e options.tracking
-                    false nothing is tracked (no prediction, nothing kept out of the map); the monitor's switches
-                    (fullSpeedAway, giveWayLane, giveWayWalkingSpeed) are \e options' too. \e report gets the
-                    monitor's stops and give-ways and the tracks' first sightings (time, sentence; may be empty). */
-                Safety(const RobotModel &model, const DemoOptions &options,
+                /** \brief With \e monitor false commands pass unchanged; with \e tracking false nothing is tracked
+                    (no prediction, nothing kept out of the map); \e fullSpeedAway is the monitor's
+                    CollisionMonitorParams::fullSpeedAway; \e giveWayLane false sets its giveWayLaneTime to 0. \e report
+                   gets the monitor's stops and give-ways and the tracks' first sightings (time, sentence; may be
+                   empty). */
+                Safety(const RobotModel &model, bool monitor, bool tracking, bool fullSpeedAway, bool giveWayLane,
                        std::function<void(double, const std::string &)> report);
 
                 /** \brief A scan and a tracker update when one is due at \e t; then the occupied voxels the scan

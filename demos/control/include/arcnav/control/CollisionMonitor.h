@@ -99,12 +99,6 @@ namespace arcnav
                 for others: someone walking at the robot who turns or swerves a little still meets it, someone
                 crossing ahead of it is waited for (stop), not given way to. */
             double approachCone = 0.7;
-            /** \brief Whether the standing robot would be walked into, and where a give-way motion keeps clear, are
-                judged on the wider prediction reaching as far as this speed takes a walking track [m/s] when its
-                filter says less (it may be anywhere from where it is to there): someone who sets off, or turns
-                back, is at walking speed within a step, and the filter follows in some 0.5 s, so a give-way
-                weighed on its first estimate comes late and moves too little. 0: the filter's speed alone. */
-            double giveWayWalkingSpeed = 1.0;
             /** \brief A person who paused (a moving track that stands) may set off again at any moment, and the
                 tracker sees it walk only after some 0.3 m: a command whose motion over the approach horizon comes
                 within this of such a track's disc [m] is capped at pausedPassSpeed. */
@@ -246,16 +240,15 @@ namespace arcnav
                                const VelocityCommand &command, double horizon, Pose2 *end = nullptr,
                                VelocityCommand *endVelocity = nullptr,
                                double moveFor = std::numeric_limits<double>::infinity(), bool uncertain = false,
-                               bool withMap = false, bool approachingOnly = false, bool walkingSpeed = false) const;
+                               bool withMap = false, bool approachingOnly = false) const;
             /** \brief Footprint clearance at \e c [m] at \e t to the static points and the moving obstacles
                 (\e uncertain: each anywhere it may be, see predictionGrowth; else at constant velocity); \e id the
                 nearest moving obstacle when it is the nearest thing (else -1); \e moving the moving ones' alone, at
                 constant velocity; \e paused (when given) the standing ones' alone, \e pausedPeople those of them that
-                are no possible people; \e withMap: the map's points too; \e walkingSpeed: the uncertain prediction
-                reaches as far as giveWayWalkingSpeed takes a slower track. */
+                are no possible people; \e withMap: the map's points too. */
             double clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving, bool uncertain,
                                double *paused = nullptr, bool withMap = false, double *pausedPeople = nullptr,
-                               bool approachingOnly = false, bool walkingSpeed = false) const;
+                               bool approachingOnly = false) const;
             /** \brief Footprint clearance at \e c [m] to the tracks of people (walking or paused) where they are now.
              */
             double personClearance(const Eigen::Vector2d &c) const;

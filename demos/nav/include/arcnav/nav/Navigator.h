@@ -197,10 +197,6 @@ namespace arcnav
             /** \brief After giving way to a walker the collision monitor keeps the robot out of its lane until it has
                 passed (CollisionMonitorParams::giveWayLaneTime; see doc/stack.md); false: it does not. */
             bool giveWayLane{true};
-            /** \brief The collision monitor judges a give-way on a walker heading at the robot as if it may already
-                walk at walking speed (CollisionMonitorParams::giveWayWalkingSpeed; see doc/stack.md); false: at its
-                filter's speed. */
-            bool giveWayWalkingSpeed{true};
             /** \brief Write the drive as a PNG sequence, a frame every second of simulated time, into outDir/drive. */
             bool animate{false};
             LogFunction log;   ///< decisions and phase lines (may be empty)

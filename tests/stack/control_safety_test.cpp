@@ -327,45 +327,6 @@ TEST(CollisionMonitor, GivesWayToAPersonWalkingIntoTheStandingRobot)
     EXPECT_EQ(boxed.command.v, 0.0);
 }
 
-TEST(CollisionMonitor, KeepsOutOfTheLaneOfAWalkerGivenWayToUntilItHasPassed)
-{
-    for (const double laneTime : {8.0, 0.0})
-    {
-        control::CollisionMonitorParams params;
-        params.giveWayLaneTime = laneTime;
-        control::CollisionMonitor monitor(params);
-        // Head-on at 1 m/s from 3 m: the robot gives way.
-        monitor.setObstacles(0.0, {}, {person({3.0, 0.0}, {-1.0, 0.0})});
-        ASSERT_EQ(monitor.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0}).action, control::MonitorAction::GiveWay);
-        // A second on, the robot stands 0.9 m beside the walker's line and the walker has paused 1.8 m on along it:
-        // the way back to the path (curving into the line) would put the robot in its way when it walks on.
-        const Pose2 aside{0.2, 0.9, 0.0};
-        monitor.setObstacles(1.0, {}, {person({2.0, 0.0}, {0.0, 0.0})});
-        const auto back = monitor.check(1.0, aside, {0.0, 0.0}, {0.5, -1.0});
-        if (laneTime > 0.0)
-        {
-            EXPECT_EQ(back.action, control::MonitorAction::Stop) << back.reason;
-            EXPECT_EQ(back.command.v, 0.0);
-            EXPECT_EQ(back.obstacle, 7);
-            EXPECT_NE(back.reason.find("keep out of its lane"), std::string::npos) << back.reason;
-        }
-        else
-        {
-            // Without the lane nothing else stops it: the walker is too far to be met within the approach horizon.
-            EXPECT_GT(back.command.v, 0.0) << back.reason;
-            continue;
-        }
-        // Driving on beside the lane, no nearer to it, passes.
-        EXPECT_GT(monitor.check(1.0, aside, {0.0, 0.0}, {0.5, 0.0}).command.v, 0.0);
-        // Once the walker has walked on past the robot, the way back is open.
-        monitor.setObstacles(3.0, {}, {person({-1.0, 0.0}, {-1.0, 0.0})});
-        EXPECT_GT(monitor.check(3.0, aside, {0.0, 0.0}, {0.5, -1.0}).command.v, 0.0);
-        // Standing where it paused again 8 s after the give-way, it is passed as anyone who paused.
-        monitor.setObstacles(8.5, {}, {person({2.0, 0.0}, {0.0, 0.0})});
-        EXPECT_GT(monitor.check(8.5, aside, {0.0, 0.0}, {0.5, -1.0}).command.v, 0.0);
-    }
-}
-
 TEST(CollisionMonitor, ABlindRobotsHoldStopsWhateverComesAndEndsAGiveWay)
 {
     control::CollisionMonitor monitor;

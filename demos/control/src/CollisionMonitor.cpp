@@ -415,16 +415,6 @@ namespace arcnav
                 d.reason = "obstacle " + std::to_string(p.obstacle) + " (moving) predicted in the stop zone in " +
                            fmt(p.timeToCollision) + " s; it passes the standing robot";
             }
-            else if (std::abs(command.v) > 1e-6 && entersLane(t, pose, current, command))
-            {
-                // The walker just given way to comes back along its route, or on along it after a pause: the robot
-                // stands out of its lane until it has passed.
-                d.action = MonitorAction::Stop;
-                d.command = {0.0, command.w};
-                d.obstacle = lane_.id;
-                d.reason = "obstacle " + std::to_string(lane_.id) + " (moving), given way to " +
-                           fmt(t - lane_.since, 1) + " s ago, has not passed: keep out of its lane";
-            }
             else if (std::min(p.timeToCollision, p.timeToPausedZone) < horizon && moves)
             {
                 // A person who paused is kept further from than a static obstacle, as one.
@@ -519,58 +509,10 @@ namespace arcnav
                        " m from the footprint: pass at " + fmt(cap) + " m/s";
         }
 
-        bool CollisionMonitor::entersLane(double t, const Pose2 &pose, const VelocityCommand &current,
-                                          const VelocityCommand &command) const
-        {
-            if (lane_.id < 0 || !(params_.giveWayLaneTime > 0.0) || t - lane_.since > params_.giveWayLaneTime)
-                return false;
-            const auto walker = std::find_if(moving_.begin(), moving_.end(),
-                                             [&](const MovingObstacle &m) { return m.id == lane_.id && !m.possible; });
-            if (walker == moving_.end())
-                return false;
-            // The way it walks now, or walked before it paused.
-            const Eigen::Vector2d u =
-                walks(*walker) ? Eigen::Vector2d(walker->velocity_world.normalized()) : lane_.direction;
-            const Eigen::Vector2d at = walker->position_world + std::max(0.0, t - stamp_) * walker->velocity_world;
-            const double size = walker->radius + params_.footprintRadius + params_.stopMargin;
-            const double halfWidth = size + params_.giveWayLaneMargin;
-            // Distance from the lane's middle ahead of the walker; where it has passed is no lane.
-            const auto off = [&](const Eigen::Vector2d &c)
-            {
-                const Eigen::Vector2d r = c - at;
-                return r.dot(u) < -size ? std::numeric_limits<double>::infinity()
-                                        : std::abs(r.x() * u.y() - r.y() * u.x());
-            };
-            const double from = off({pose.x, pose.y});
-            if (std::isinf(from))
-                return false; // it has passed the robot
-            const double dt = params_.simulationStep;
-            const int steps = std::max(1, int(std::ceil(params_.timeBeforeCollision / dt - 1e-9)));
-            Pose2 x = pose;
-            VelocityCommand v = current;
-            for (int k = 1; k <= steps; ++k)
-            {
-                v.v = towards(command.v, v.v, params_.maxLinearAccel * dt);
-                v.w = towards(command.w, v.w, params_.maxAngularAccel * dt);
-                x.yaw += 0.5 * v.w * dt;
-                x.x += v.v * dt * std::cos(x.yaw);
-                x.y += v.v * dt * std::sin(x.yaw);
-                x.yaw += 0.5 * v.w * dt;
-                const double d = off({x.x, x.y});
-                if (d < halfWidth && d < from - 0.01)
-                    return true;
-            }
-            return false;
-        }
-
         void CollisionMonitor::record(double t, const MonitorDecision &d)
         {
             if (d.action == MonitorAction::GiveWay)
                 lastGiveWay_ = d.command;
-            if (d.action == MonitorAction::GiveWay && d.obstacle >= 0)
-                for (const MovingObstacle &m : moving_)
-                    if (m.id == d.obstacle && walks(m))
-                        lane_ = {m.id, m.velocity_world.normalized(), t};
             if (d.action == last_)
                 return;
             last_ = d.action;

@@ -63,22 +63,19 @@ namespace arcnav
                                        [&](const Eigen::Vector2d &q) { return (q - p).squaredNorm() < r * r; });
                 }
 
-                control::CollisionMonitorParams monitorParams(const RobotModel &model, bool fullSpeedAway,
-                                                              bool giveWayLane)
+                control::CollisionMonitorParams monitorParams(const RobotModel &model, bool fullSpeedAway)
                 {
                     control::CollisionMonitorParams p;
                     p.footprintRadius = model.radius;
                     p.fullSpeedAway = fullSpeedAway;
-                    if (!giveWayLane)
-                        p.giveWayLaneTime = 0.0;
                     return p;
                 }
             } // namespace
 
-            Safety::Safety(const RobotModel &model, bool monitor, bool tracking, bool fullSpeedAway, bool giveWayLane,
+            Safety::Safety(const RobotModel &model, bool monitor, bool tracking, bool fullSpeedAway,
                            std::function<void(double, const std::string &)> report)
                 : model_(model), monitor_(monitor), tracking_(tracking), report_(std::move(report)),
-                  monitorStage_(monitorParams(model, fullSpeedAway, giveWayLane))
+                  monitorStage_(monitorParams(model, fullSpeedAway))
             {
             }
 

@@ -84,10 +84,9 @@ namespace arcnav
 
                 /** \brief With \e monitor false commands pass unchanged; with \e tracking false nothing is tracked
                     (no prediction, nothing kept out of the map); \e fullSpeedAway is the monitor's
-                    CollisionMonitorParams::fullSpeedAway; \e giveWayLane false sets its giveWayLaneTime to 0. \e report
-                   gets the monitor's stops and give-ways and the tracks' first sightings (time, sentence; may be
-                   empty). */
-                Safety(const RobotModel &model, bool monitor, bool tracking, bool fullSpeedAway, bool giveWayLane,
+                    CollisionMonitorParams::fullSpeedAway. \e report gets the monitor's stops and give-ways and the
+                    tracks' first sightings (time, sentence; may be empty). */
+                Safety(const RobotModel &model, bool monitor, bool tracking, bool fullSpeedAway,
                        std::function<void(double, const std::string &)> report);
 
                 /** \brief A scan and a tracker update when one is due at \e t; then the occupied voxels the scan

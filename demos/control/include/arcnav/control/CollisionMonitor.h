@@ -119,13 +119,6 @@ namespace arcnav
                 that moves the robot (a turn on the spot does not): at a hand's breadth the robot stands until they
                 step away, whether it would drive or give way. */
             double personStopMargin = 0.1;
-            /** \brief After giving way to a walker, a command whose motion over the approach horizon comes into its
-                lane (the line it walks, or walked before it paused, ahead of it; as wide as its disc and the stop
-                zone and giveWayLaneMargin to either side) is stopped, for this long after the last give-way to it
-                [s], until it has passed the robot or its track is gone: a walker paces back along its route, and a
-                robot that returns to its path ahead of them meets them again with less time to give way. 0: off. */
-            double giveWayLaneTime = 8.0;
-            double giveWayLaneMargin = 0.2; ///< [m]
         };
 
         /** \brief An obstacle that moves (a track): where it is at the monitor's time, its velocity and size. */
@@ -265,10 +258,6 @@ namespace arcnav
             MonitorDecision giveWay(double t, const Pose2 &pose, const VelocityCommand &current,
                                     const std::vector<double> &speeds, const std::vector<double> &turnRates,
                                     bool uncertain) const;
-            /** \brief Whether \e command's motion over the approach horizon comes into the lane of the walker last
-                given way to (see giveWayLaneTime), from \e pose moving at \e current at \e t. */
-            bool entersLane(double t, const Pose2 &pose, const VelocityCommand &current,
-                            const VelocityCommand &command) const;
             void record(double t, const MonitorDecision &d);
 
             CollisionMonitorParams params_;
@@ -285,14 +274,6 @@ namespace arcnav
             std::vector<MovingObstacle> moving_;
             MonitorAction last_{MonitorAction::Pass};
             VelocityCommand lastGiveWay_; ///< the last give-way motion
-            /** \brief The walker last given way to: its track, the way it walked and when. */
-            struct Lane
-            {
-                int id{-1};
-                Eigen::Vector2d direction{Eigen::Vector2d::UnitX()};
-                double since{-std::numeric_limits<double>::infinity()};
-            };
-            Lane lane_;
             std::vector<std::string> log_;
         };
     } // namespace control

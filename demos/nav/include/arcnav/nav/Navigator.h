@@ -194,9 +194,6 @@ namespace arcnav
             /** \brief The collision monitor slows down past a standing person only while its motion comes nearer to
                 them (CollisionMonitorParams::fullSpeedAway; see doc/stack.md); false: also while it drives away. */
             bool fullSpeedAway{true};
-            /** \brief After giving way to a walker the collision monitor keeps the robot out of its lane until it has
-                passed (CollisionMonitorParams::giveWayLaneTime; see doc/stack.md); false: it does not. */
-            bool giveWayLane{true};
             /** \brief Write the drive as a PNG sequence, a frame every second of simulated time, into outDir/drive. */
             bool animate{false};
             LogFunction log;   ///< decisions and phase lines (may be empty)

@@ -180,13 +180,14 @@ namespace ompl
             /** \brief Get the draws per batch near a stuck tree. */
             unsigned int getStuckTreeDrawsPerBatch() const;
 
-            /** \brief The draws near each tree's roots at the first batch of a query, in [0, 10^6] (root_draws; 0
-                switches them off): states at a tenth, a twentieth and a fortieth of the space's maximum extent from a
-                root, in turn, spread over the tree's roots. The valid ones are samples of the first batch, so the
-                first search has short edges out of a root that long edges cannot leave (a gripper inside a shelf);
-                they are not uniform samples and a tree's growth does not count them. */
+            /** \brief The draws near each tree's roots when the first batch's search of a query ends without a
+                solution, in [0, 10^6] (root_draws; 0 switches them off): states at a tenth, a twentieth and a fortieth
+                of the space's maximum extent from a root, in turn, spread over the tree's roots, each kept only if the
+                space's distance to it is at most sqrt(dimension) times its reach. The valid ones join the first
+                batch as samples, so its search gets short edges out of a root that long edges cannot leave (a
+                gripper inside a shelf); they are not uniform samples and a tree's growth does not count them. */
             void setRootDraws(unsigned int draws);
-            /** \brief Get the draws near each tree's roots at the first batch. */
+            /** \brief Get the draws near each tree's roots after a first batch without a solution. */
             unsigned int getRootDraws() const;
 
             /** \brief The random shortcuts tried on each new solution, in [0, 10^6] (solution_shortcuts; 0 switches
@@ -444,7 +445,7 @@ namespace ompl
             /** \brief Draws per batch near a stuck tree (stuck_tree_draws_per_batch). */
             unsigned int stuckTreeDraws_{100u};
 
-            /** \brief Draws near each tree's roots at the first batch (root_draws). */
+            /** \brief Draws near each tree's roots after a first batch without a solution (root_draws). */
             unsigned int rootDraws_{10u};
 
             /** \brief Whether the first batch's search has yet to end: the draws near the roots come then, unless

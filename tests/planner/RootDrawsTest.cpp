@@ -71,20 +71,21 @@ namespace
     };
 
     // [0, 1]^16 cut in two by a wall at x0 in [0.45, 0.55]: no solution, so every batch searches its graph to the
-    // end. The start at 0.25 and the goal at 0.75 in every coordinate, each with free space around it.
+    // end (without the wall, the straight edge solves it). The start at 0.25 and the goal at 0.75 in every
+    // coordinate, each with free space around it.
     struct WalledCube
     {
-        explicit WalledCube(bool stretched = false)
+        explicit WalledCube(bool stretched = false, bool wall = true)
         {
             auto space =
                 stretched ? std::make_shared<StretchedSpace>() : std::make_shared<ob::RealVectorStateSpace>(kDimension);
             space->setBounds(0.0, 1.0);
             si = std::make_shared<ob::SpaceInformation>(space);
             si->setStateValidityChecker(
-                [](const ob::State *s)
+                [wall](const ob::State *s)
                 {
                     const double x0 = s->as<ob::RealVectorStateSpace::StateType>()->values[0];
-                    return x0 < 0.45 || x0 > 0.55;
+                    return !wall || x0 < 0.45 || x0 > 0.55;
                 });
             si->setup();
             pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -176,24 +177,11 @@ TEST(BITstar2RootDraws, NoDrawsWhereTheFirstBatchSolvesTheProblem)
     double stateChecks[2] = {0.0, 0.0};
     for (const unsigned int draws : {10u, 0u})
     {
-        auto space = std::make_shared<ob::RealVectorStateSpace>(kDimension);
-        space->setBounds(0.0, 1.0);
-        auto si = std::make_shared<ob::SpaceInformation>(space);
-        si->setStateValidityChecker([](const ob::State *) { return true; });
-        si->setup();
-        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-        ob::ScopedState<> start(space), goal(space);
-        for (unsigned int i = 0u; i < kDimension; ++i)
-        {
-            start[i] = 0.25;
-            goal[i] = 0.75;
-        }
-        pdef->setStartAndGoalStates(start, goal);
-        pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
-        test::Planner planner(si);
-        planner.setProblemDefinition(pdef);
+        WalledCube open(false, false);
+        test::Planner planner(open.si);
+        planner.setProblemDefinition(open.pdef);
         planner.setRootDraws(draws);
-        ASSERT_EQ(planner.solve(test::firstSolutionOrCap(pdef, kCap)), ob::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_EQ(planner.solve(test::firstSolutionOrCap(open.pdef, kCap)), ob::PlannerStatus::EXACT_SOLUTION);
         EXPECT_EQ(test::progressDouble(planner, "batches INTEGER"), 1.0) << draws << " draws";
         stateChecks[draws == 0u ? 1 : 0] = test::progressDouble(planner, "state collision checks INTEGER");
     }

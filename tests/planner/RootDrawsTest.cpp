@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -55,6 +56,8 @@ namespace
 {
     constexpr double kCap = 60.0; // seconds, safety only
     constexpr unsigned int kDimension = 16u;
+    // The smallest reach of the draws: a fortieth of the cube's maximum extent, sqrt(16).
+    const double kSmallestReach = 0.025 * std::sqrt(double(kDimension));
 
     // A real vector space whose distance is a hundred times the Euclidean one: its sampler's neighbourhoods are far
     // in its own distance.
@@ -134,6 +137,12 @@ namespace
         }
         return near;
     }
+    // Both trees hold this many vertices within the smallest reach of their root (start at 0.25, goal at 0.75).
+    void expectVerticesNearEachRoot(const test::Planner &planner, const WalledCube &cube, unsigned int expected)
+    {
+        EXPECT_EQ(verticesNear(planner, cube.si, 1, 0.25, kSmallestReach), expected) << "forward";
+        EXPECT_EQ(verticesNear(planner, cube.si, 2, 0.75, kSmallestReach), expected) << "reverse";
+    }
 } // namespace
 
 TEST(BITstar2RootDraws, TheFirstBatchHoldsStatesDrawnNearEachRootAtItsSmallestReach)
@@ -141,7 +150,6 @@ TEST(BITstar2RootDraws, TheFirstBatchHoldsStatesDrawnNearEachRootAtItsSmallestRe
     // Ten draws near each root, at a tenth, a twentieth and a fortieth of the extent in turn: three of them within a
     // fortieth (0.1 here) of their root in every coordinate, where a uniform sample lands with probability 0.2^16.
     // Free space all round, so each joins its root's tree in the first batch's search.
-    const double smallestReach = 0.025 * std::sqrt(double(kDimension));
     for (const unsigned int draws : {10u, 0u})
     {
         WalledCube cube;
@@ -151,8 +159,8 @@ TEST(BITstar2RootDraws, TheFirstBatchHoldsStatesDrawnNearEachRootAtItsSmallestRe
         planner.setStuckTreeDrawsPerBatch(0u);
         planUntilBatch(planner, 2.0);
         const unsigned int expected = draws == 0u ? 0u : 3u;
-        EXPECT_EQ(verticesNear(planner, cube.si, 1, 0.25, smallestReach), expected) << draws << " draws, forward";
-        EXPECT_EQ(verticesNear(planner, cube.si, 2, 0.75, smallestReach), expected) << draws << " draws, reverse";
+        SCOPED_TRACE(std::to_string(draws) + " draws");
+        expectVerticesNearEachRoot(planner, cube, expected);
     }
 }
 
@@ -160,14 +168,12 @@ TEST(BITstar2RootDraws, ADrawFarFromItsRootInTheSpacesDistanceIsDropped)
 {
     // In the stretched space every draw is a hundred times its reach from its root in the space's own distance, past
     // the box's diagonal (four times the reach here): none is kept, and none is checked.
-    const double smallestReach = 0.025 * std::sqrt(double(kDimension));
     WalledCube cube(true);
     test::Planner planner(cube.si);
     planner.setProblemDefinition(cube.pdef);
     planner.setStuckTreeDrawsPerBatch(0u);
     planUntilBatch(planner, 2.0);
-    EXPECT_EQ(verticesNear(planner, cube.si, 1, 0.25, smallestReach), 0u);
-    EXPECT_EQ(verticesNear(planner, cube.si, 2, 0.75, smallestReach), 0u);
+    expectVerticesNearEachRoot(planner, cube, 0u);
 }
 
 TEST(BITstar2RootDraws, NoDrawsWhereTheFirstBatchSolvesTheProblem)
@@ -191,18 +197,15 @@ TEST(BITstar2RootDraws, NoDrawsWhereTheFirstBatchSolvesTheProblem)
 TEST(BITstar2RootDraws, OnlyTheFirstBatchOfEachQueryDraws)
 {
     // Six batches later the roots have still only their three nearest draws; a new query after clear() has its own.
-    const double smallestReach = 0.025 * std::sqrt(double(kDimension));
     WalledCube cube;
     test::Planner planner(cube.si);
     planner.setProblemDefinition(cube.pdef);
     planner.setStuckTreeDrawsPerBatch(0u);
     planUntilBatch(planner, 7.0);
-    EXPECT_EQ(verticesNear(planner, cube.si, 1, 0.25, smallestReach), 3u);
-    EXPECT_EQ(verticesNear(planner, cube.si, 2, 0.75, smallestReach), 3u);
+    expectVerticesNearEachRoot(planner, cube, 3u);
     planner.clear();
     planUntilBatch(planner, 2.0);
-    EXPECT_EQ(verticesNear(planner, cube.si, 1, 0.25, smallestReach), 3u);
-    EXPECT_EQ(verticesNear(planner, cube.si, 2, 0.75, smallestReach), 3u);
+    expectVerticesNearEachRoot(planner, cube, 3u);
 }
 
 TEST(BITstar2RootDraws, AStateDrawnNearARootIsNoGrowthOfItsTree)

@@ -4,8 +4,9 @@ if(NOT TARGET arcnav_nav OR NOT TARGET arcnav_cli)
     message(STATUS "tests/nav: arcnav_nav or the arcnav CLI not built; skipping")
     return()
 endif()
-add_executable(nav_tests nav_demo_test.cpp nav_bad_data_test.cpp nav_people_test.cpp)
-target_include_directories(nav_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
+add_executable(nav_tests nav_demo_test.cpp nav_bad_data_test.cpp nav_people_test.cpp nav_contact_test.cpp)
+# nav_contact_test.cpp checks the run's contact count (demos/nav/src/WorldContact.h) directly.
+target_include_directories(nav_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common ${PROJECT_SOURCE_DIR}/demos/nav/src)
 target_link_libraries(nav_tests PRIVATE arcnav_nav GTest::gtest GTest::gtest_main)
 target_compile_options(nav_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(nav_tests PRIVATE ARCNAV_NAV_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"

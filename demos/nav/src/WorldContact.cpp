@@ -74,6 +74,7 @@ namespace arcnav
             void PersonContact::check(double x, double y, double speed, double t)
             {
                 inside_.resize(world_.people.size(), false);
+                countedMoving_.resize(world_.people.size(), false);
                 const bool moving = std::abs(speed) >= standingSpeed;
                 for (std::size_t i = 0; i < world_.people.size(); ++i)
                 {
@@ -84,13 +85,24 @@ namespace arcnav
                     if (moving)
                         minClearanceMoving_ = std::min(minClearanceMoving_, c);
                     const bool touch = c < 0.0;
+                    const std::string at = moving ? "at " + fmt(std::abs(speed)) + " m/s" : std::string("standing");
                     if (touch && !inside_[i])
                     {
                         (moving ? moving_ : standing_) += 1;
+                        countedMoving_[i] = moving;
                         if (report_)
-                            report_(t, "contact with " + person.name + " (robot " +
-                                           (moving ? "at " + fmt(std::abs(speed)) + " m/s" : std::string("standing")) +
-                                           ", " + status + ")");
+                            report_(t, "contact with " + person.name + " (robot " + at + ", " + status + ")");
+                    }
+                    else if (touch && moving && !countedMoving_[i])
+                    {
+                        // One contact, one kind: a robot that moves while it touches someone moves in contact, as
+                        // the closest approach while moving counts it.
+                        standing_ -= 1;
+                        moving_ += 1;
+                        countedMoving_[i] = true;
+                        if (report_)
+                            report_(t, "the robot moves in contact with " + person.name + " (" + at + ", " + status +
+                                           "): a contact while moving");
                     }
                     inside_[i] = touch;
                 }

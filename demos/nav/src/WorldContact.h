@@ -91,9 +91,12 @@ namespace arcnav
 
             /** \brief The true robot body against the world's people at every simulator step, whatever the robot is
                 doing (mapping drive, following, waiting): each entry into a person is a contact, counted as "while
-                moving" when the robot's true forward speed is at least standingSpeed, else "while standing" (a
-                turn on the spot does not move the round body: the person walked into it); and the closest
-                approach to any person, overall and while moving. */
+                moving" when the robot's true forward speed is at least standingSpeed at any step while it touches
+                them (as it enters, or later: a robot walked into that then drives on moves in contact), else "while
+                standing" (a turn on the spot does not move the round body: the person walked into it); and the
+                closest approach to any person, overall and while moving (at the steps with that speed). The two
+                agree: the closest approach while moving is negative exactly when a contact while moving is
+                counted. */
             class PersonContact
             {
             public:
@@ -133,6 +136,7 @@ namespace arcnav
                 RobotModel model_;
                 std::function<void(double, const std::string &)> report_;
                 std::vector<bool> inside_;
+                std::vector<bool> countedMoving_; ///< the contact under way is counted as one while moving
                 int moving_{0}, standing_{0};
                 double minClearance_, minClearanceMoving_;
             };

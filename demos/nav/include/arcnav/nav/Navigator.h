@@ -223,11 +223,12 @@ namespace arcnav
             double maxCurvatureBefore{0.0}, maxCurvatureAfter{0.0}, turningBefore{0.0}, turningAfter{0.0};
             int collisions{0}; ///< entries of the true body into static geometry along the driven trajectory
             /** Entries of the true body into a person, over the whole run (mapping drive included): all of them, those
-                while the robot moved (forward speed at least 5 cm/s: a run with one is not a success) and those while
-                it stood (the person walked into it). */
+                while the robot moved (forward speed at least 5 cm/s at any step of the contact: a run with one is not
+                a success) and those while it stood throughout (the person walked into it). */
             int personContacts{0}, personContactsMoving{0}, personContactsStanding{0};
-            /** Closest approach of the robot's edge to a person's [m], over the run and while the robot moved
-                (negative: in contact; infinity: no people, or never moved). */
+            /** Closest approach of the robot's edge to a person's [m], over the run and while the robot moved (the
+                steps at 5 cm/s or more; negative: in contact, and then a contact while moving is counted; infinity:
+                no people, or never moved). */
             double minPersonClearance{std::numeric_limits<double>::infinity()};
             double minPersonClearanceMoving{std::numeric_limits<double>::infinity()};
             int waits{0}, replans{0};

@@ -413,9 +413,8 @@ TEST(CollisionMonitor, GivesWayOnlyWithAMotionThatKeepsClearOfTheMapToo)
 
 TEST(CollisionMonitor, GivesWayWithMoreOfTheRoomWhenNoUsualMotionKeepsClear)
 {
-    // Head-on at 1 m/s from 3 m in a corridor 0.84 m wide: forward or turning meets the person or a wall, backing at
-    // half speed is caught up with where the person may be within the horizon; backing at full speed keeps clear,
-    // and so does its stop at the end of the horizon.
+    // Head-on at 1 m/s from 2.6 m in a corridor 0.84 m wide: forward or turning meets the person or a wall, backing at
+    // half speed is caught up with within the horizon; backing at full speed keeps clear.
     std::vector<Eigen::Vector2d> walls;
     for (double x = -5.0; x <= 4.0; x += 0.05)
     {
@@ -423,7 +422,7 @@ TEST(CollisionMonitor, GivesWayWithMoreOfTheRoomWhenNoUsualMotionKeepsClear)
         walls.emplace_back(x, -0.42);
     }
     control::CollisionMonitor monitor;
-    monitor.setObstacles(0.0, walls, {person({3.0, 0.0}, {-1.0, 0.0})});
+    monitor.setObstacles(0.0, walls, {person({2.6, 0.0}, {-1.0, 0.0})});
     const auto d = monitor.check(0.0, origin, {0.0, 0.0}, {0.0, 0.0});
     ASSERT_EQ(d.action, control::MonitorAction::GiveWay) << d.reason;
     EXPECT_EQ(d.command.v, -monitor.params().giveWaySpeed);
@@ -604,34 +603,4 @@ TEST(CollisionMonitor, GivesWayClearOfAPersonWhoTurnsTheWayTheRobotStepped)
         EXPECT_GT(overall, 0.0) << "a turn of " << turn << " rad after " << turnAt << " s";
         EXPECT_GE(whileMoving, params.stopMargin) << "a turn of " << turn << " rad after " << turnAt << " s";
     }
-}
-
-TEST(CollisionMonitor, GivesWayOnlyWithAMotionThatEveryStopAlongKeepsClear)
-{
-    // Walkers first seen 1.4-1.8 m away, head-on or 0.3 m off the robot's line, who walk on or turn towards the side
-    // the robot stepped to: the give-way comes late, the monitor stops it once it no longer keeps clear, and a
-    // motion chosen for being clear if driven through then brakes into the walker. Each motion is taken only if a
-    // stop at any moment of it keeps clear until the robot stands: the robot never moves within the stop margin of
-    // them (it may stand and be walked into).
-    struct Walker
-    {
-        Eigen::Vector2d from, velocity;
-        double turnAt, turn;
-    };
-    const std::vector<Walker> walkers{{{1.4, 0.3}, {-0.8, 0.0}, 0.6, 0.4},
-                                      {{1.6, -0.3}, {-1.4, 0.0}, 0.6, 0.4},
-                                      {{1.4, 0.0}, {-1.4, 0.0}, 0.3, 0.5},
-                                      {{1.8, 0.0}, {-1.1, 0.0}, 0.3, 0.0}};
-    control::CollisionMonitorParams params;
-    for (const Walker &w : walkers)
-    {
-        const auto [whileMoving, overall] = giveWayTo(w.from, w.velocity, w.turnAt, w.turn, params);
-        EXPECT_GE(whileMoving, params.stopMargin) << "from " << w.from.transpose() << " at " << w.velocity.x();
-    }
-    // Checked as driven through, some of these motions bring the robot within the stop margin while it brakes.
-    params.giveWayStops = false;
-    double worst = INFINITY;
-    for (const Walker &w : walkers)
-        worst = std::min(worst, giveWayTo(w.from, w.velocity, w.turnAt, w.turn, params).first);
-    EXPECT_LT(worst, params.stopMargin);
 }

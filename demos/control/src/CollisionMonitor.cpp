@@ -179,14 +179,22 @@ namespace arcnav
                 if (walking)
                 {
                     moving = std::min(moving, d);
+                    // Anywhere from where it is now to where constant velocity takes it (it may stop), within a
+                    // growing disc (it may turn).
+                    const double length2 = way.squaredNorm();
+                    const double along =
+                        length2 > 1e-12 ? std::clamp((c - m.position_world).dot(way) / length2, 0.0, 1.0) : 0.0;
+                    // A turn takes it off the line by about its speed times the time times the turn's angle.
+                    const double growth =
+                        std::min(params_.predictionGrowth * m.velocity_world.norm() * tau, params_.maxPredictionGrowth);
                     // Only those heading at c (within approachCone), when asked: someone crossing ahead of the
                     // robot is waited for, not given way to.
                     const Eigen::Vector2d toC = c - m.position_world;
                     const bool heading =
                         !approachingOnly || toC.dot(m.velocity_world) >
                                                 std::cos(params_.approachCone) * toC.norm() * m.velocity_world.norm();
-                    if (uncertain && heading)
-                        d = walkerDistance(m, c, tau, true);
+                    if (uncertain && heading && m.velocity_world.norm() >= params_.minUncertainSpeed)
+                        d = (m.position_world + along * way - c).norm() - size - growth;
                 }
                 if (d < best)
                 {
@@ -195,75 +203,6 @@ namespace arcnav
                 }
             }
             return best;
-        }
-
-        double CollisionMonitor::walkerDistance(const MovingObstacle &m, const Eigen::Vector2d &c, double tau,
-                                                bool uncertain) const
-        {
-            const Eigen::Vector2d way = tau * m.velocity_world;
-            const double size = m.radius + params_.footprintRadius;
-            if (!uncertain || m.velocity_world.norm() < params_.minUncertainSpeed)
-                return (m.position_world + way - c).norm() - size;
-            // Anywhere from where it is now to where constant velocity takes it (it may stop), within a growing disc
-            // (it may turn).
-            const double length2 = way.squaredNorm();
-            const double along =
-                length2 > 1e-12 ? std::clamp((c - m.position_world).dot(way) / length2, 0.0, 1.0) : 0.0;
-            // A turn takes it off the line by about its speed times the time times the turn's angle.
-            const double growth =
-                std::min(params_.predictionGrowth * m.velocity_world.norm() * tau, params_.maxPredictionGrowth);
-            return (m.position_world + along * way - c).norm() - size - growth;
-        }
-
-        bool CollisionMonitor::stopsClear(double t, const Pose2 &pose, const VelocityCommand &current,
-                                          const VelocityCommand &command, double horizon, double moveFor) const
-        {
-            const double dt = params_.simulationStep;
-            const int steps = std::max(1, int(std::ceil(horizon / dt - 1e-9)));
-            // The walkers alone, on their constant-velocity line: a stop along the motion goes where the motion
-            // itself goes (the static points are its own check's). Against everywhere a walker may be, braking near
-            // where the robot started is always in the way of someone coming at it, and the robot would stand for
-            // nearly every walker.
-            const auto walkerClearance = [&](const Pose2 &x, double at)
-            {
-                double best = std::numeric_limits<double>::infinity();
-                for (const MovingObstacle &m : moving_)
-                    if (!m.possible && walks(m))
-                        best = std::min(best, walkerDistance(m, {x.x, x.y}, std::max(0.0, at - stamp_), false));
-                return best;
-            };
-            const auto advance = [&](Pose2 &x, VelocityCommand &v, const VelocityCommand &target)
-            {
-                v.v = towards(target.v, v.v, params_.maxLinearAccel * dt);
-                v.w = towards(target.w, v.w, params_.maxAngularAccel * dt);
-                x.yaw += 0.5 * v.w * dt;
-                x.x += v.v * dt * std::cos(x.yaw);
-                x.y += v.v * dt * std::sin(x.yaw);
-                x.yaw += 0.5 * v.w * dt;
-            };
-            Pose2 x = pose;
-            VelocityCommand v = current;
-            // Every step of the motion, and the one after it ends (a motion for the whole horizon stops after it).
-            for (int k = 0; k <= steps; ++k)
-            {
-                if (k > 0)
-                    advance(x, v, (k - 1) * dt < moveFor - 1e-9 ? command : VelocityCommand{0.0, 0.0});
-                if (std::abs(v.v) < 1e-3)
-                    continue; // standing here: what walks into it meets a robot that stands
-                // The stop from here, under the acceleration limits, until the robot stands.
-                Pose2 y = x;
-                VelocityCommand u = v;
-                double previous = walkerClearance(y, t + k * dt);
-                for (int j = 1; std::abs(u.v) >= 1e-3; ++j)
-                {
-                    advance(y, u, {0.0, 0.0});
-                    const double c = walkerClearance(y, t + (k + j) * dt);
-                    if (c < params_.stopMargin && c < previous - 1e-4)
-                        return false;
-                    previous = c;
-                }
-            }
-            return true;
         }
 
         double CollisionMonitor::standingDistance(const MovingObstacle &m, const Eigen::Vector2d &c) const
@@ -388,12 +327,6 @@ namespace arcnav
                             predict(t, pose, current, {v, w}, horizon, &end, &endVelocity, moveFor, uncertain, true);
                         // Only a motion that keeps clear of everything: moving into someone is worse than standing.
                         if (!std::isinf(p.timeToCollision))
-                            continue;
-                        // And one that the robot can stop at any moment without meeting a walker while it brakes:
-                        // the monitor stops the motion as soon as the walker does other than predicted (a track
-                        // first seen a moment ago has a poor velocity), and a robot braking into someone meets
-                        // them moving, where standing it would have been walked into.
-                        if (params_.giveWayStops && !stopsClear(t, pose, current, {v, w}, horizon, moveFor))
                             continue;
                         // Out of the way: standing where the motion ends, still clear for another horizon (backing
                         // off before someone walking on only puts the contact off); the shorter step; the more

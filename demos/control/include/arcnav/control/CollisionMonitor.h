@@ -119,12 +119,6 @@ namespace arcnav
                 that moves the robot (a turn on the spot does not): at a hand's breadth the robot stands until they
                 step away, whether it would drive or give way. */
             double personStopMargin = 0.1;
-            /** \brief A give-way motion is taken only if a stop at any moment of it (and after it, for one that goes
-                on for the whole horizon), braking under the acceleration limits, keeps out of every walker's stop
-                zone (on its constant-velocity line) until the robot stands: the monitor stops a give-way as soon as
-                it no longer keeps clear, and a robot that brakes into someone meets them while moving, where
-                standing it would have been walked into. false: the motion is checked as driven through. */
-            bool giveWayStops = true;
         };
 
         /** \brief An obstacle that moves (a track): where it is at the monitor's time, its velocity and size. */
@@ -248,14 +242,6 @@ namespace arcnav
             double clearanceAt(const Eigen::Vector2d &c, double t, int &id, double &moving, bool uncertain,
                                double *paused = nullptr, bool withMap = false, double *pausedPeople = nullptr,
                                bool approachingOnly = false) const;
-            /** \brief Footprint clearance at \e c [m] to the walking track \e m \e tau seconds on: on its
-                constant-velocity line, or (\e uncertain) anywhere it may be (see predictionGrowth). */
-            double walkerDistance(const MovingObstacle &m, const Eigen::Vector2d &c, double tau, bool uncertain) const;
-            /** \brief Whether the motion under \e command for \e moveFor seconds (then standing), over \e horizon,
-                can be stopped at each of its steps, and after it, without its braking entering a walker's stop zone
-                (see giveWayStops). */
-            bool stopsClear(double t, const Pose2 &pose, const VelocityCommand &current, const VelocityCommand &command,
-                            double horizon, double moveFor) const;
             /** \brief Footprint clearance at \e c [m] to the tracks of people (walking or paused) where they are now.
              */
             double personClearance(const Eigen::Vector2d &c) const;

@@ -194,10 +194,6 @@ namespace arcnav
             /** \brief The collision monitor slows down past a standing person only while its motion comes nearer to
                 them (CollisionMonitorParams::fullSpeedAway; see doc/stack.md); false: also while it drives away. */
             bool fullSpeedAway{true};
-            /** \brief The collision monitor gives way only with a motion that a stop at any moment of it keeps clear
-                of the walkers too (CollisionMonitorParams::giveWayStops; see doc/stack.md); false: a motion clear
-                if driven through. */
-            bool giveWayStops{true};
             /** \brief Write the drive as a PNG sequence, a frame every second of simulated time, into outDir/drive. */
             bool animate{false};
             LogFunction log;   ///< decisions and phase lines (may be empty)

@@ -76,6 +76,9 @@ namespace arcnav
                 inside_.resize(world_.people.size(), false);
                 countedMoving_.resize(world_.people.size(), false);
                 const bool moving = std::abs(speed) >= standingSpeed;
+                // Said only when a contact is reported: this runs at every simulator step.
+                const auto robotMotion = [&]
+                { return moving ? "at " + fmt(std::abs(speed)) + " m/s" : std::string("standing"); };
                 for (std::size_t i = 0; i < world_.people.size(); ++i)
                 {
                     const sim::CrossingPerson &person = world_.people[i];
@@ -85,13 +88,13 @@ namespace arcnav
                     if (moving)
                         minClearanceMoving_ = std::min(minClearanceMoving_, c);
                     const bool touch = c < 0.0;
-                    const std::string at = moving ? "at " + fmt(std::abs(speed)) + " m/s" : std::string("standing");
                     if (touch && !inside_[i])
                     {
                         (moving ? moving_ : standing_) += 1;
                         countedMoving_[i] = moving;
                         if (report_)
-                            report_(t, "contact with " + person.name + " (robot " + at + ", " + status + ")");
+                            report_(t,
+                                    "contact with " + person.name + " (robot " + robotMotion() + ", " + status + ")");
                     }
                     else if (touch && moving && !countedMoving_[i])
                     {
@@ -101,8 +104,8 @@ namespace arcnav
                         moving_ += 1;
                         countedMoving_[i] = true;
                         if (report_)
-                            report_(t, "the robot moves in contact with " + person.name + " (" + at + ", " + status +
-                                           "): a contact while moving");
+                            report_(t, "the robot moves in contact with " + person.name + " (" + robotMotion() + ", " +
+                                           status + "): a contact while moving");
                     }
                     inside_[i] = touch;
                 }

@@ -4,6 +4,23 @@
 # checks of how the planner leaves this repository (the upstream-tree and downstream checks of tests/planner).
 find_program(ARCNAV_BASH bash)
 find_program(ARCNAV_GIT git)
+
+# The reproducers of the faults reported to OMPL (scripts/upstream/reports/NAME/repro.cpp), each built against the
+# OMPL this build links and run by report-test.sh, which passes while the reproducer shows its fault or reports it
+# fixed: a report that no longer describes what OMPL does fails. Reproducers that need VAMP are built by their own
+# instructions only.
+set(ARCNAV_UPSTREAM_REPORTS dubins-distance-assertion)
+if(ARCNAV_BASH)
+    foreach(report IN LISTS ARCNAV_UPSTREAM_REPORTS)
+        set(target upstream_report_${report})
+        string(REPLACE "-" "_" target ${target})
+        add_executable(${target} ${PROJECT_SOURCE_DIR}/scripts/upstream/reports/${report}/repro.cpp)
+        target_link_libraries(${target} PRIVATE arcnav::ompl)
+        add_test(NAME ${target} COMMAND ${ARCNAV_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/report-test.sh $<TARGET_FILE:${target}>)
+        set_tests_properties(${target} PROPERTIES LABELS install TIMEOUT 60)
+    endforeach()
+endif()
+
 find_package(Python3 COMPONENTS Interpreter QUIET)
 # The script copies the planner's files as git lists them, so the source tree must be a git work tree.
 if(NOT ARCNAV_BASH OR NOT ARCNAV_GIT OR NOT Python3_FOUND OR NOT EXISTS ${PROJECT_SOURCE_DIR}/.git)

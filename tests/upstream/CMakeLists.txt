@@ -9,7 +9,7 @@ find_program(ARCNAV_GIT git)
 # OMPL this build links and run by report-test.sh, which passes while the reproducer shows its fault or reports it
 # fixed: a report that no longer describes what OMPL does fails. Reproducers that need VAMP are built by their own
 # instructions only.
-set(ARCNAV_UPSTREAM_REPORTS dubins-distance-assertion)
+set(ARCNAV_UPSTREAM_REPORTS aorrtc-straight-line-path dubins-distance-assertion)
 if(ARCNAV_BASH)
     foreach(report IN LISTS ARCNAV_UPSTREAM_REPORTS)
         set(target upstream_report_${report})
@@ -17,7 +17,7 @@ if(ARCNAV_BASH)
         add_executable(${target} ${PROJECT_SOURCE_DIR}/scripts/upstream/reports/${report}/repro.cpp)
         target_link_libraries(${target} PRIVATE arcnav::ompl)
         add_test(NAME ${target} COMMAND ${ARCNAV_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/report-test.sh $<TARGET_FILE:${target}>)
-        set_tests_properties(${target} PROPERTIES LABELS install TIMEOUT 60)
+        set_tests_properties(${target} PROPERTIES LABELS install TIMEOUT 60 SKIP_RETURN_CODE 77)
     endforeach()
 endif()
 

@@ -9,7 +9,8 @@ find_program(ARCNAV_GIT git)
 # OMPL this build links and run by report-test.sh, which passes while the reproducer shows its fault or reports it
 # fixed: a report that no longer describes what OMPL does fails. Reproducers that need VAMP are built by their own
 # instructions only.
-set(ARCNAV_UPSTREAM_REPORTS aorrtc-clear-and-setup aorrtc-straight-line-path dubins-distance-assertion)
+set(ARCNAV_UPSTREAM_REPORTS aitstar-clear-before-setup aorrtc-clear-and-setup aorrtc-straight-line-path
+                            dubins-distance-assertion)
 if(ARCNAV_BASH)
     foreach(report IN LISTS ARCNAV_UPSTREAM_REPORTS)
         set(target upstream_report_${report})

@@ -1,7 +1,8 @@
 # Copyright (c) 2026, ARC Nav authors. BSD 3-Clause License: see LICENSE at the repository's root.
-# The upstream pull request's script (scripts/upstream/make-pr.sh), run on a small fake OMPL tree that the test makes
-# in a temporary folder: no OMPL sources needed, only bash, git and python3. Labelled "install" with the other
-# checks of how the planner leaves this repository (the upstream-tree and downstream checks of tests/planner).
+# What the project hands to OMPL, labelled "install" with the other checks of how the planner leaves this repository
+# (the upstream-tree and downstream checks of tests/planner): the reproducers of its reports, and the upstream pull
+# request's script (scripts/upstream/make-pr.sh), run on a small fake OMPL tree that the test makes in a temporary
+# folder (no OMPL sources needed, only bash, git and python3).
 find_program(ARCNAV_BASH bash)
 find_program(ARCNAV_GIT git)
 
@@ -9,15 +10,20 @@ find_program(ARCNAV_GIT git)
 # OMPL this build links and run by report-test.sh, which passes while the reproducer shows its fault or reports it
 # fixed: a report that no longer describes what OMPL does fails. Reproducers that need VAMP are built by their own
 # instructions only.
-set(ARCNAV_UPSTREAM_REPORTS aitstar-clear-before-setup aorrtc-clear-and-setup aorrtc-straight-line-path
-                            dubins-distance-assertion)
+set(ARCNAV_UPSTREAM_REPORTS
+    aitstar-clear-before-setup
+    aorrtc-clear-and-setup
+    aorrtc-straight-line-path
+    blitstar-parent-cycle
+    dubins-distance-assertion)
 if(ARCNAV_BASH)
     foreach(report IN LISTS ARCNAV_UPSTREAM_REPORTS)
         set(target upstream_report_${report})
         string(REPLACE "-" "_" target ${target})
         add_executable(${target} ${PROJECT_SOURCE_DIR}/scripts/upstream/reports/${report}/repro.cpp)
         target_link_libraries(${target} PRIVATE arcnav::ompl)
-        add_test(NAME ${target} COMMAND ${ARCNAV_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/report-test.sh $<TARGET_FILE:${target}>)
+        add_test(NAME ${target} COMMAND ${ARCNAV_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/report-test.sh
+                                         $<TARGET_FILE:${target}>)
         set_tests_properties(${target} PROPERTIES LABELS install TIMEOUT 60 SKIP_RETURN_CODE 77)
     endforeach()
 endif()

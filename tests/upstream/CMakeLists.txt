@@ -15,7 +15,8 @@ set(ARCNAV_UPSTREAM_REPORTS
     aorrtc-clear-and-setup
     aorrtc-straight-line-path
     blitstar-parent-cycle
-    dubins-distance-assertion)
+    dubins-distance-assertion
+    sorrtstar-empty-informed-set)
 if(ARCNAV_BASH)
     foreach(report IN LISTS ARCNAV_UPSTREAM_REPORTS)
         set(target upstream_report_${report})

@@ -14,6 +14,7 @@ set(ARCNAV_UPSTREAM_REPORTS
     aitstar-clear-before-setup
     aorrtc-clear-and-setup
     aorrtc-straight-line-path
+    blitstar-clear
     blitstar-parent-cycle
     dubins-distance-assertion
     sorrtstar-empty-informed-set)

@@ -65,8 +65,7 @@ namespace arcnav_cli
             int maxRooms{3}, walkers{3};
             double maxRoomSize{20.0}, maxDrive{-1.0};
             std::string out{"arcnav_batch_out"}, unknown{"hidden"};
-            bool shortMode{false}, noMonitor{false}, noTracking{false}, noBackUp{false}, slowAway{false},
-                noLeastBad{false};
+            bool shortMode{false}, noMonitor{false}, noTracking{false}, noBackUp{false}, slowAway{false};
         };
 
         /** One run's outcome: "reached", "collision" (with the static world), "contact" (the robot moved into a
@@ -95,7 +94,6 @@ namespace arcnav_cli
             o.tracking = !a.noTracking;
             o.backUp = !a.noBackUp;
             o.fullSpeedAway = !a.slowAway;
-            o.leastBadMotion = !a.noLeastBad;
             Outcome r;
             try
             {
@@ -277,8 +275,7 @@ namespace arcnav_cli
                                         : std::string("one straight walker"))
                       << "; collision monitor " << (a.noMonitor ? "off" : "on") << ", tracking "
                       << (a.noTracking ? "off" : "on") << ", back-up " << (a.noBackUp ? "off" : "on") << ", slow pass "
-                      << (a.slowAway ? "towards and away" : "towards") << ", least bad motion "
-                      << (a.noLeastBad ? "off" : "on") << "\n";
+                      << (a.slowAway ? "towards and away" : "towards") << "\n";
             // Percentages of the runs: a world without a start (skipped) has none.
             const int runs = int(a.worlds) - counts["skipped"];
             for (const auto &[kind, n] : counts)
@@ -316,8 +313,6 @@ namespace arcnav_cli
         sub->add_flag("--no-collision-monitor", a->noMonitor, "As arcnav demo: commands go to the wheels unchecked");
         sub->add_flag("--no-tracking", a->noTracking, "As arcnav demo: nothing that moves is tracked");
         sub->add_flag("--no-back-up", a->noBackUp, "As arcnav demo: no back-up before replanning at a static stop");
-        sub->add_flag("--no-least-bad", a->noLeastBad,
-                      "As arcnav demo: when no give-way motion keeps clear, brake to stand whatever comes");
         sub->add_flag("--slow-pass-away", a->slowAway,
                       "As arcnav demo: the slow pass of a person standing caps driving away from them too");
         sub->add_option("--unknown", a->unknown, "Unknown space: hidden (default) or occupied, as arcnav demo");

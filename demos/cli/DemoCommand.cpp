@@ -56,7 +56,7 @@ namespace arcnav_cli
             std::string world{"lab"}, goal, start, out{"arcnav_demo_out"}, aerialStart, aerialGoal, unknown{"hidden"};
             double aerialRadius{0.2};
             bool shortMode{false}, quiet{false}, aerial{false}, animate{false}, noMonitor{false}, noTracking{false},
-                noBackUp{false}, slowAway{false}, noLeastBad{false};
+                noBackUp{false}, slowAway{false};
             unsigned int seed{1};
             int mapStride{1};
             double planTime{-1.0}, waitTimeout{3.0}, personStop{-1.0}, maxDrive{-1.0};
@@ -123,16 +123,11 @@ namespace arcnav_cli
         CLI::Option *slowAway = sub->add_flag(
             "--slow-pass-away", a->slowAway,
             "Pass a person standing who may set off slowly while driving away from them too (not only towards them)");
-        CLI::Option *noLeastBad = sub->add_flag(
-            "--no-least-bad", a->noLeastBad,
-            "When no give-way motion keeps clear, brake to stand even where braking meets the walker while the robot "
-            "still moves (not the motion that meets it last, or only once the robot stands)");
         sub->add_flag("--quiet", a->quiet, "No progress bars");
         // The aerial variant flies in the lab after the ground robot's lab mapping drive: the ground robot's world,
         // goal and driving options do not apply to it, and its own options need it (an error rather than ignored).
-        for (CLI::Option *groundOnly :
-             {world, goal, start, wait, replanPeriod, replanTime, personStop, stride, unknown, maxDrive, faults,
-              animate, noMonitor, noTracking, noBackUp, slowAway, noLeastBad})
+        for (CLI::Option *groundOnly : {world, goal, start, wait, replanPeriod, replanTime, personStop, stride, unknown,
+                                        maxDrive, faults, animate, noMonitor, noTracking, noBackUp, slowAway})
             aerial->excludes(groundOnly);
         for (CLI::Option *aerialOnly : {aerialStart, aerialGoal, aerialRadius})
             aerialOnly->needs(aerial);
@@ -145,7 +140,6 @@ namespace arcnav_cli
                 o.tracking = !a->noTracking;
                 o.backUp = !a->noBackUp;
                 o.fullSpeedAway = !a->slowAway;
-                o.leastBadMotion = !a->noLeastBad;
                 if (!a->goal.empty())
                 {
                     const auto v = parseNumbers(a->goal, "--goal");

@@ -118,46 +118,6 @@ namespace
         }
         return {whileMoving, overall};
     }
-
-    /** The robot at the origin driving at 0.5 m/s along +x (the follower's command; once the monitor stops it or
-        gives way, the follower waits and commands nothing, as the demo's does), under the monitor's commands every
-        0.05 s for 4 s, and a person setting off from \a from at \a velocity, whom the monitor sees standing for
-        0.25 s, then walking at half their speed and at their full speed 0.3 s later (the tracker sees someone who sets
-        off walk only after their first steps, and its speed lags); the least clearance between them while the robot
-        moves (at 0.05 m/s or faster) and over the whole run. */
-    std::pair<double, double> drivingMet(const Eigen::Vector2d &from, const Eigen::Vector2d &velocity,
-                                         const control::CollisionMonitorParams &params, double speed = 0.5)
-    {
-        control::CollisionMonitor monitor(params);
-        Pose2 at = origin;
-        VelocityCommand v{speed, 0.0};
-        Eigen::Vector2d p = from;
-        double whileMoving = INFINITY, overall = INFINITY;
-        bool waits = false;
-        const double dt = 0.05;
-        for (int k = 0; k < 80; ++k)
-        {
-            const double t = dt * k;
-            // The tracker sees a person who sets off walk only after their first steps, and its speed lags.
-            const double seen = std::clamp((t - 0.25) / 0.3, 0.0, 1.0);
-            monitor.setObstacles(t, {}, {person(p, (t < 0.25 ? 0.0 : 0.5 + 0.5 * seen) * velocity)});
-            const control::MonitorDecision d =
-                monitor.check(t, at, v, waits ? VelocityCommand{0.0, 0.0} : VelocityCommand{speed, 0.0});
-            waits = waits || d.action == control::MonitorAction::Stop || d.action == control::MonitorAction::GiveWay;
-            v.v += std::clamp(d.command.v - v.v, -params.maxLinearAccel * dt, params.maxLinearAccel * dt);
-            v.w += std::clamp(d.command.w - v.w, -params.maxAngularAccel * dt, params.maxAngularAccel * dt);
-            at.yaw += 0.5 * v.w * dt;
-            at.x += v.v * dt * std::cos(at.yaw);
-            at.y += v.v * dt * std::sin(at.yaw);
-            at.yaw += 0.5 * v.w * dt;
-            p += velocity * dt;
-            const double clearance = (p - Eigen::Vector2d(at.x, at.y)).norm() - 0.25 - params.footprintRadius;
-            overall = std::min(overall, clearance);
-            if (std::abs(v.v) >= 0.05)
-                whileMoving = std::min(whileMoving, clearance);
-        }
-        return {whileMoving, overall};
-    }
 } // namespace
 
 TEST(CollisionMonitor, StopsAtAnObstacleInTheStopZoneOnlyWhenTheCommandApproachesIt)
@@ -643,37 +603,4 @@ TEST(CollisionMonitor, GivesWayClearOfAPersonWhoTurnsTheWayTheRobotStepped)
         EXPECT_GT(overall, 0.0) << "a turn of " << turn << " rad after " << turnAt << " s";
         EXPECT_GE(whileMoving, params.stopMargin) << "a turn of " << turn << " rad after " << turnAt << " s";
     }
-}
-
-TEST(CollisionMonitor, TakesTheLeastBadMotionWhereBrakingWouldMeetAWalkerWhileMoving)
-{
-    // The robot drives at 0.2 or 0.5 m/s; a person 0.7-1.3 m from its footprint, all round it, sets off at 1 m/s
-    // for a point of its way (behind it, beside it, ahead of it), seen walking after 0.25 s at half their speed, at
-    // full speed 0.3 s later. Often no motion keeps clear, and braking to stand meets them while the robot still
-    // moves; the least bad motion (one that meets them only once the robot stands, or slower, or later) is walked
-    // into while moving, or comes within the stop margin while moving, in fewer of these than braking.
-    int contacts[2] = {0, 0}, near[2] = {0, 0}, all[2] = {0, 0};
-    for (const bool on : {true, false})
-    {
-        control::CollisionMonitorParams params;
-        params.leastBadMotion = on;
-        for (double bearing = -2.8; bearing <= 2.81; bearing += 0.8)
-            for (const double gap : {0.7, 1.0, 1.3})
-                for (const double aimAhead : {-0.3, 0.0, 0.3, 0.6})
-                    for (const double robotSpeed : {0.2, 0.5})
-                    {
-                        const Eigen::Vector2d from =
-                            (0.55 + gap) * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
-                        const Eigen::Vector2d velocity = (Eigen::Vector2d(aimAhead, 0.0) - from).normalized();
-                        const auto [moving, overall] = drivingMet(from, velocity, params, robotSpeed);
-                        contacts[on] += moving < 0.0;
-                        near[on] += moving < params.stopMargin;
-                        all[on] += overall < 0.0;
-                    }
-    }
-    // 192 scenarios each: with the least bad motion 6 walked into while moving and 17 within the stop margin while
-    // moving, against 16 and 28 braking; 108 walked into at all against 116.
-    EXPECT_LT(contacts[1], 0.8 * contacts[0]) << contacts[1] << " against " << contacts[0];
-    EXPECT_LT(near[1], 0.8 * near[0]) << near[1] << " against " << near[0];
-    EXPECT_LE(all[1], all[0]) << all[1] << " against " << all[0];
 }

@@ -267,7 +267,6 @@ namespace arcnav
                 {
                     p.timeToCollision = k * dt;
                     p.obstacle = id;
-                    p.speedAtCollision = std::abs(v.v);
                 }
                 if (pausedPeople < params_.pausedStopMargin && pausedPeople < previousPaused - 1e-4 &&
                     !std::isfinite(p.timeToPausedZone))
@@ -349,60 +348,6 @@ namespace arcnav
             return best;
         }
 
-        MonitorDecision CollisionMonitor::leastBad(double t, const Pose2 &pose, const VelocityCommand &current) const
-        {
-            MonitorDecision best;
-            best.action = MonitorAction::Stop;
-            best.command = {0.0, 0.0};
-            if (!params_.leastBadMotion)
-                return best;
-            const double horizon = params_.giveWayHorizon;
-            const double inf = std::numeric_limits<double>::infinity();
-            // A meeting once the robot stands is the walker's; one while it moves is the robot's.
-            const auto standsThen = [](const Prediction &p) { return p.speedAtCollision < 0.05; };
-            const Prediction stand = predict(t, pose, current, {0.0, 0.0}, horizon, nullptr, nullptr, inf, false, true);
-            if (std::isinf(stand.timeToCollision) || stand.obstacle < 0 || standsThen(stand))
-                return best;
-            takeMapPoints();
-            const double fast = params_.giveWaySpeed, slow = 0.5 * params_.giveWaySpeed;
-            const double turn = params_.giveWayTurnRate;
-            // Better: keeps clear; else meets the walker only once the robot stands; else at a lower speed (by
-            // 0.02 m/s or more: braking meets it slowest more often than not); else later, by a step at least.
-            // Braking stays the choice when nothing is clearly better, and so does the motion under way.
-            const auto kind = [&](const Prediction &p) {
-                return std::isinf(p.timeToCollision) ? 2 : standsThen(p) ? 1 : 0;
-            };
-            Prediction bestP = stand;
-            bool bestSame = false;
-            for (const double v : {fast, slow, -slow, -fast})
-                for (const double w : {0.0, turn, -turn, 0.5 * turn, -0.5 * turn, 2.0 * turn, -2.0 * turn})
-                    for (const double share : {1.0 / 3.0, 2.0 / 3.0, 1.0})
-                    {
-                        const Prediction p =
-                            predict(t, pose, current, {v, w}, horizon, nullptr, nullptr, share * horizon, false, true);
-                        const bool same = last_ == MonitorAction::GiveWay && lastGiveWay_.v == v && lastGiveWay_.w == w;
-                        const int a = kind(p), b = kind(bestP);
-                        bool better = a > b;
-                        if (a == b && a < 2)
-                        {
-                            const double slower = a == 0 ? bestP.speedAtCollision - p.speedAtCollision : 0.0;
-                            const double later = p.timeToCollision - bestP.timeToCollision;
-                            if (same)
-                                better = slower > -0.02 && (slower > 0.02 || later > -params_.simulationStep);
-                            else if (!bestSame)
-                                better = slower > 0.02 || (slower > -0.02 && later > params_.simulationStep);
-                        }
-                        if (better)
-                        {
-                            best.action = MonitorAction::GiveWay;
-                            best.command = {v, w};
-                            bestP = p;
-                            bestSame = same;
-                        }
-                    }
-            return best;
-        }
-
         MonitorDecision CollisionMonitor::check(double t, const Pose2 &pose, const VelocityCommand &current,
                                                 const VelocityCommand &command)
         {
@@ -447,27 +392,10 @@ namespace arcnav
                 d.action = MonitorAction::Stop;
                 d.command = {0.0, command.w};
                 d.reason = "a person " + fmt(person) + " m from the footprint: stand until they step away";
-                // Unless braking meets them while the robot still moves: then the least bad motion.
-                if (walkedInto)
-                {
-                    const MonitorDecision g = leastBad(t, pose, current);
-                    if (g.action == MonitorAction::GiveWay)
-                    {
-                        d.action = g.action;
-                        d.command = g.command;
-                        d.reason += "; braking meets them moving: the least bad, move at " + fmt(g.command.v) +
-                                    " m/s, " + fmt(g.command.w) + " rad/s";
-                    }
-                }
             }
             else if (walkedInto && (!moves || meets))
             {
                 MonitorDecision g = giveWay(t, pose, current);
-                // None keeps clear: standing is a stop from the robot's speed; if braking meets the walker before
-                // the robot stands, the least bad motion.
-                const bool leastBadOne = g.action != MonitorAction::GiveWay;
-                if (leastBadOne)
-                    g = leastBad(t, pose, current);
                 g.clearance = d.clearance;
                 g.timeToCollision = standing.timeToCollision;
                 g.obstacle = standing.obstacle;
@@ -475,10 +403,7 @@ namespace arcnav
                            " (moving) comes at the standing robot (stop zone in " + fmt(standing.timeToCollision) +
                            " s): " +
                            (g.action == MonitorAction::GiveWay
-                                ? (leastBadOne ? std::string("no motion keeps clear and braking meets it moving: the "
-                                                             "least bad, ")
-                                               : std::string()) +
-                                      "move at " + fmt(g.command.v) + " m/s, " + fmt(g.command.w) + " rad/s"
+                                ? "move at " + fmt(g.command.v) + " m/s, " + fmt(g.command.w) + " rad/s"
                                 : std::string("no motion keeps clear: stand"));
                 d = g;
             }

@@ -142,7 +142,7 @@ namespace arcnav
             PersonContact people(setup.world, robot.model,
                                  [&decide](double t, const std::string &what) { decide(t, what); });
             robot.people = &people;
-            Safety safety(robot.model, o.collisionMonitor, o.tracking, o.fullSpeedAway, o.leastBadMotion,
+            Safety safety(robot.model, o.collisionMonitor, o.tracking, o.fullSpeedAway,
                           [&decide](double t, const std::string &what) { decide(t, what); });
             robot.safety = &safety;
             robot.world = &setup.world;

@@ -63,21 +63,19 @@ namespace arcnav
                                        [&](const Eigen::Vector2d &q) { return (q - p).squaredNorm() < r * r; });
                 }
 
-                control::CollisionMonitorParams monitorParams(const RobotModel &model, bool fullSpeedAway,
-                                                              bool leastBadMotion)
+                control::CollisionMonitorParams monitorParams(const RobotModel &model, bool fullSpeedAway)
                 {
                     control::CollisionMonitorParams p;
                     p.footprintRadius = model.radius;
                     p.fullSpeedAway = fullSpeedAway;
-                    p.leastBadMotion = leastBadMotion;
                     return p;
                 }
             } // namespace
 
             Safety::Safety(const RobotModel &model, bool monitor, bool tracking, bool fullSpeedAway,
-                           bool leastBadMotion, std::function<void(double, const std::string &)> report)
+                           std::function<void(double, const std::string &)> report)
                 : model_(model), monitor_(monitor), tracking_(tracking), report_(std::move(report)),
-                  monitorStage_(monitorParams(model, fullSpeedAway, leastBadMotion))
+                  monitorStage_(monitorParams(model, fullSpeedAway))
             {
             }
 

@@ -83,10 +83,10 @@ namespace arcnav
                 static constexpr double scanPeriod = 0.1; ///< [s]
 
                 /** \brief With \e monitor false commands pass unchanged; with \e tracking false nothing is tracked
-                    (no prediction, nothing kept out of the map); \e fullSpeedAway and \e leastBadMotion are the
-                    monitor's CollisionMonitorParams::fullSpeedAway and leastBadMotion. \e report gets the monitor's
-                   stops and give-ways and the tracks' first sightings (time, sentence; may be empty). */
-                Safety(const RobotModel &model, bool monitor, bool tracking, bool fullSpeedAway, bool leastBadMotion,
+                    (no prediction, nothing kept out of the map); \e fullSpeedAway is the monitor's
+                    CollisionMonitorParams::fullSpeedAway. \e report gets the monitor's stops and give-ways and the
+                    tracks' first sightings (time, sentence; may be empty). */
+                Safety(const RobotModel &model, bool monitor, bool tracking, bool fullSpeedAway,
                        std::function<void(double, const std::string &)> report);
 
                 /** \brief A scan and a tracker update when one is due at \e t; then the occupied voxels the scan

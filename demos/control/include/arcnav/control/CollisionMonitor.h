@@ -119,14 +119,6 @@ namespace arcnav
                 that moves the robot (a turn on the spot does not): at a hand's breadth the robot stands until they
                 step away, whether it would drive or give way. */
             double personStopMargin = 0.1;
-            /** \brief Standing is itself a stop from the robot's speed. When the robot would stand for a walker
-                coming at it (no give-way motion keeps clear, or a person is within personStopMargin) and braking
-                would bring it into the walker's stop zone before it stands (on the constant-velocity line), it takes
-                the least bad of the give-way motions (the wider set, the map included): one that meets the walker
-                only once the robot stands, else one that meets them 0.02 m/s slower or more, else a step later or
-                more, the motion under way kept while none is clearly better; braking when none is. false: the robot
-                brakes to stand whatever comes. */
-            bool leastBadMotion = true;
         };
 
         /** \brief An obstacle that moves (a track): where it is at the monitor's time, its velocity and size. */
@@ -235,8 +227,6 @@ namespace arcnav
                     nearer). */
                 double timeToPausedZone{std::numeric_limits<double>::infinity()};
                 int obstacle{-1}; ///< the moving obstacle hit first (-1: static or none)
-                /** \brief The robot's forward speed when it first enters the stop zone (0 if it never does) [m/s]. */
-                double speedAtCollision{0.0};
             };
             /** \brief The motion under \e command for \e moveFor seconds, then standing, over \e horizon. */
             Prediction predict(double t, const Pose2 &pose, const VelocityCommand &current,
@@ -268,9 +258,6 @@ namespace arcnav
             MonitorDecision giveWay(double t, const Pose2 &pose, const VelocityCommand &current,
                                     const std::vector<double> &speeds, const std::vector<double> &turnRates,
                                     bool uncertain) const;
-            /** \brief When no give-way motion keeps clear and braking to stand meets a walker before the robot
-                stands (leastBadMotion): the least bad motion (action GiveWay), else Stop. */
-            MonitorDecision leastBad(double t, const Pose2 &pose, const VelocityCommand &current) const;
             void record(double t, const MonitorDecision &d);
 
             CollisionMonitorParams params_;

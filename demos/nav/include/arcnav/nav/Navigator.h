@@ -194,10 +194,6 @@ namespace arcnav
             /** \brief The collision monitor slows down past a standing person only while its motion comes nearer to
                 them (CollisionMonitorParams::fullSpeedAway; see doc/stack.md); false: also while it drives away. */
             bool fullSpeedAway{true};
-            /** \brief When no give-way motion keeps clear and braking to stand would meet the walker while the robot
-                still moves, the collision monitor takes the least bad motion (CollisionMonitorParams::leastBadMotion;
-                see doc/stack.md); false: it brakes to stand. */
-            bool leastBadMotion{true};
             /** \brief Write the drive as a PNG sequence, a frame every second of simulated time, into outDir/drive. */
             bool animate{false};
             LogFunction log;   ///< decisions and phase lines (may be empty)

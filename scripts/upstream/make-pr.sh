@@ -5,7 +5,7 @@
 #   2. BITstar2 in OMPL's optimizing-planner tests (tests/geometric/2d/2dcircles_optimize.cpp);
 #   3. BITstar2 in the optimal-planning demo, the multilevel hypercube benchmark demo, doc/markdown/planners.md and
 #      doc/markdown/releaseNotes.md;
-#   4. the Python binding (py-bindings), its pytest and the choice in demos/OptimalPlanning.py.
+#   4. the Python binding (py-bindings), its pytests and the choice in demos/OptimalPlanning.py.
 # Every edit of an OMPL file is a small insertion next to an anchor line that names BIT*, ABIT*, BLIT* or EIT* (the
 # table EDITS below); the script checks every anchor before it creates the branch and stops, naming the file and the
 # anchor, when one is missing or not unique (OMPL moved on). See DEVELOPERS.md.
@@ -66,6 +66,8 @@ repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 planner_dir=src/ompl/geometric/planners/bitstar2
 binding_src="$repo/scripts/upstream/py-bindings/BITstar2.cpp"
 binding_dst=py-bindings/geometric/planners/bitstar2/BITstar2.cpp
+pytest_src="$repo/scripts/upstream/py-bindings/test_bitstar2.py"
+pytest_dst=tests/pytests/test_bitstar2.py
 
 # --- The checkout -------------------------------------------------------------------------------------------------
 [[ -d "$ompl" ]] || die "$ompl: no such directory"
@@ -81,10 +83,12 @@ fi
     die "$ompl: uncommitted changes to tracked files; commit or stash them first"
 [[ ! -e "$ompl/$planner_dir" ]] || die "$ompl: $planner_dir exists already"
 [[ ! -e "$ompl/$binding_dst" ]] || die "$ompl: $binding_dst exists already"
+[[ ! -e "$ompl/$pytest_dst" ]] || die "$ompl: $pytest_dst exists already"
 
 mapfile -t planner_files < <(git -C "$repo" ls-files "$planner_dir")
 [[ ${#planner_files[@]} -gt 0 ]] || die "$repo: no files under $planner_dir"
 [[ -f "$binding_src" ]] || die "$binding_src: missing"
+[[ -f "$pytest_src" ]] || die "$pytest_src: missing"
 
 # --- Identity: the environment, else the checkout's configuration, else the project's ------------------------------
 export GIT_AUTHOR_NAME="${GIT_AUTHOR_NAME:-$(git -C "$ompl" config user.name || echo "ARC Nav authors")}"
@@ -173,6 +177,11 @@ EDITS = [
     ("python", "py-bindings/geometric/init.h",
      "void initPlannersInformedtrees_BITstar(nanobind::module_ &m);", "after",
      ["void initPlannersBitstar2_BITstar2(nanobind::module_ &m);"], None),
+    # OMPL 2.0.2's binding of Planner::getPlannerProgressProperties() returns a std::map, whose nanobind type caster
+    # this file does not include: every planner's progress properties fail to convert in Python without it.
+    ("python", "py-bindings/base/Planner.cpp",
+     "#include <nanobind/stl/function.h>", "after",
+     ["#include <nanobind/stl/map.h>"], None),
     ("python", "py-bindings/python.cpp",
      "ompl::binding::geometric::initPlannersInformedtrees_BITstar(geometric);", "after",
      ["ompl::binding::geometric::initPlannersBitstar2_BITstar2(geometric);"], None),
@@ -306,15 +315,22 @@ commit "Add BITstar2 to the demos, the planner list and the release notes" \
 # 4. Python bindings.
 mkdir -p "$ompl/$(dirname "$binding_dst")"
 cp "$binding_src" "$ompl/$binding_dst"
+cp "$pytest_src" "$ompl/$pytest_dst"
 list="$(edit python apply)"
 mapfile -t files <<<"$list"
 commit "Python bindings for BITstar2" \
 "Binds ompl::geometric::BITstar2 (solve, getPlannerData, setup/clear, its
 progress and parameters) as ompl.geometric.BITstar2, registered after BITstar
 as the py-bindings README describes; adds test_bitstar2 to
-tests/pytests/test_optimal_planning.py and BITstar2 to the choices of
-demos/OptimalPlanning.py." \
-    "$binding_dst" "${files[@]}"
+tests/pytests/test_optimal_planning.py, tests/pytests/test_bitstar2.py
+(planning in R^2 and SE(2), every parameter set from Python, the progress
+properties read during solve(), the planner data and a second query after
+clear()) and BITstar2 to the choices of demos/OptimalPlanning.py.
+
+py-bindings/base/Planner.cpp includes nanobind's std::map caster, without
+which Planner.getPlannerProgressProperties() fails to convert its result for
+every planner (Unable to convert function return value to a Python type)." \
+    "$binding_dst" "$pytest_dst" "${files[@]}"
 
 trap - ERR
 echo "make-pr.sh: branch $branch of $ompl, on $described ($base):"

@@ -86,6 +86,12 @@ namespace ompl::binding::geometric
     void initPlannersInformedtrees_BITstar(nanobind::module_ &m);
 }
 EOF
+    mkdir -p "$t/py-bindings/base"
+    cat >"$t/py-bindings/base/Planner.cpp" <<'EOF'
+#include <nanobind/nanobind.h>
+#include <nanobind/stl/function.h>
+#include <nanobind/trampoline.h>
+EOF
     cat >"$t/py-bindings/python.cpp" <<'EOF'
 {
     ompl::binding::geometric::initPlannersInformedtrees_BITstar(geometric);
@@ -181,13 +187,17 @@ EOF
 files_of "${commits[3]}" >"$work/c4"
 expect "$work/c4" <<'EOF'
 demos/OptimalPlanning.py
+py-bindings/base/Planner.cpp
 py-bindings/geometric/init.h
 py-bindings/geometric/planners/bitstar2/BITstar2.cpp
 py-bindings/python.cpp
+tests/pytests/test_bitstar2.py
 tests/pytests/test_optimal_planning.py
 EOF
 check "the binding is this repository's file" cmp -s "$repo/scripts/upstream/py-bindings/BITstar2.cpp" \
     "$t/py-bindings/geometric/planners/bitstar2/BITstar2.cpp"
+check "the binding's pytest is this repository's file" cmp -s "$repo/scripts/upstream/py-bindings/test_bitstar2.py" \
+    "$t/tests/pytests/test_bitstar2.py"
 
 # The edits, whole files.
 expect "$t/tests/geometric/2d/2dcircles_optimize.cpp" <<'EOF'
@@ -258,6 +268,12 @@ namespace ompl::binding::geometric
     void initPlannersInformedtrees_BITstar(nanobind::module_ &m);
     void initPlannersBitstar2_BITstar2(nanobind::module_ &m);
 }
+EOF
+expect "$t/py-bindings/base/Planner.cpp" <<'EOF'
+#include <nanobind/nanobind.h>
+#include <nanobind/stl/function.h>
+#include <nanobind/stl/map.h>
+#include <nanobind/trampoline.h>
 EOF
 expect "$t/py-bindings/python.cpp" <<'EOF'
 {

@@ -39,3 +39,6 @@ endif()
 add_test(NAME upstream_make_pr_script COMMAND ${ARCNAV_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/make-pr-test.sh
                                               ${PROJECT_SOURCE_DIR})
 set_tests_properties(upstream_make_pr_script PROPERTIES LABELS install TIMEOUT 120)
+add_test(NAME upstream_make_fix_branches_script
+         COMMAND ${ARCNAV_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/make-fix-branches-test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(upstream_make_fix_branches_script PROPERTIES LABELS install TIMEOUT 120)

@@ -17,6 +17,7 @@ set(ARCNAV_UPSTREAM_REPORTS
     blitstar-clear
     blitstar-parent-cycle
     dubins-distance-assertion
+    eitstar-own-edge-checks
     sorrtstar-empty-informed-set)
 if(ARCNAV_BASH)
     foreach(report IN LISTS ARCNAV_UPSTREAM_REPORTS)

@@ -67,10 +67,9 @@ if [[ ${#reports[@]} -eq 0 ]]; then
 fi
 [[ ${#reports[@]} -gt 0 ]] || die "no report has a fix.patch"
 
-export GIT_AUTHOR_NAME="${GIT_AUTHOR_NAME:-$(git -C "$ompl" config user.name || echo "ARC Nav authors")}"
-export GIT_AUTHOR_EMAIL="${GIT_AUTHOR_EMAIL:-$(git -C "$ompl" config user.email || echo "arcnav@users.noreply.github.com")}"
-export GIT_COMMITTER_NAME="${GIT_COMMITTER_NAME:-$GIT_AUTHOR_NAME}"
-export GIT_COMMITTER_EMAIL="${GIT_COMMITTER_EMAIL:-$GIT_AUTHOR_EMAIL}"
+# shellcheck source=identity.sh
+source "$(dirname "${BASH_SOURCE[0]}")/identity.sh"
+export_commit_identity "$ompl"
 
 for report in "${reports[@]}"; do
     patch="$here/$report/fix.patch"

@@ -91,10 +91,9 @@ mapfile -t planner_files < <(git -C "$repo" ls-files "$planner_dir")
 [[ -f "$pytest_src" ]] || die "$pytest_src: missing"
 
 # --- Identity: the environment, else the checkout's configuration, else the project's ------------------------------
-export GIT_AUTHOR_NAME="${GIT_AUTHOR_NAME:-$(git -C "$ompl" config user.name || echo "ARC Nav authors")}"
-export GIT_AUTHOR_EMAIL="${GIT_AUTHOR_EMAIL:-$(git -C "$ompl" config user.email || echo "arcnav@users.noreply.github.com")}"
-export GIT_COMMITTER_NAME="${GIT_COMMITTER_NAME:-$GIT_AUTHOR_NAME}"
-export GIT_COMMITTER_EMAIL="${GIT_COMMITTER_EMAIL:-$GIT_AUTHOR_EMAIL}"
+# shellcheck source=identity.sh
+source "$(dirname "${BASH_SOURCE[0]}")/identity.sh"
+export_commit_identity "$ompl"
 
 # --- The edits ----------------------------------------------------------------------------------------------------
 # edit.py GROUP check|apply: the insertions of one commit group (or of "all"). An anchor is the start of a line, leading

@@ -101,22 +101,15 @@ def check_path(ss, si, start):
     assert path.length() >= si.distance(start, last) - 1e-9
 
 
-def test_bitstar2_r2():
-    ss, si, start = r2_setup()
-    planner = og.BITstar2(si)
-    ss.setPlanner(planner)
-    assert ss.solve(1.0)
+@pytest.mark.parametrize("make_setup, seconds", [(r2_setup, 1.0), (se2_setup, 2.0)], ids=["R2", "SE2"])
+def test_bitstar2_plans(make_setup, seconds):
+    ss, si, start = make_setup()
+    ss.setPlanner(og.BITstar2(si))
+    assert ss.solve(seconds)
     check_path(ss, si, start)
-    # A path around the removed square is longer than the diagonal.
-    assert ss.getSolutionPath().length() > math.hypot(0.8, 0.8)
-
-
-def test_bitstar2_se2():
-    ss, si, start = se2_setup()
-    planner = og.BITstar2(si)
-    ss.setPlanner(planner)
-    assert ss.solve(2.0)
-    check_path(ss, si, start)
+    # The obstacle stands on the straight line in both problems: the path goes round it.
+    path = ss.getSolutionPath()
+    assert path.length() > si.distance(start, path.getState(path.getStateCount() - 1)) + 1e-3
 
 
 def test_bitstar2_every_parameter():
